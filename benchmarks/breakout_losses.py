@@ -31,10 +31,10 @@ import statistics
 import sys
 from pathlib import Path
 
-from pct_core.agent import Agent
-from pct_core.envs import make_env
-from pct_core.loading import load_checked_spec
-from pct_core.runner import run_episode
+from pct_core.control.agent import Agent
+from pct_core.play.envs import make_env
+from pct_core.play.runner import run_episode
+from pct_core.spec.check import load_checked_spec
 
 KEYS = ("paddle_x", "paddle_width", "ball_x", "ball_y", "ball_vx", "ball_vy", "landing_x",
         "contact_offset", "ball_present", "steps_since_brick", "bricks_remaining")

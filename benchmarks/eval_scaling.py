@@ -50,7 +50,7 @@ from pathlib import Path
 from pct_core.evaluation.episode import EpisodePlayer, versions_of
 from pct_core.evaluation.plan import make_plan
 from pct_core.evaluation.runner import evaluate
-from pct_core.plugins import load_plugins
+from pct_core.plugins.registry import load_plugins
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "benchmarks" / "results" / "eval_scaling.json"

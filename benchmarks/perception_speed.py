@@ -33,9 +33,9 @@ import statistics
 import time
 
 import gymnasium as gym
-
 from pct_breakout.perception import BreakoutParams, BreakoutPerceiver
-from pct_core.perception_api import EnvInfo
+
+from pct_core.api import EnvInfo
 
 ENV_IDS = ("BreakoutNoFrameskip-v4", "ALE/Breakout-v5")
 OBS_TYPES = ("rgb", "grayscale")

@@ -9,7 +9,7 @@ In one run, for the environment the spec describes (same id and kwargs):
 * **bare** - the emulator alone: ``env.step`` with uniformly random actions
   from the env's action space, no perception and no control;
 * **agent** - the whole agent: the per-step loop of
-  :func:`pct_core.runner.run_episode` (perceive, control, act, step, reward and
+  :func:`pct_core.play.runner.run_episode` (perceive, control, act, step, reward and
   lives bookkeeping, frame-cap check), run here chunk by chunk on a
   continuing episode.
 
@@ -37,10 +37,10 @@ from pathlib import Path
 
 import numpy as np
 
-from pct_core.agent import Agent
-from pct_core.envs import describe_env, make_env
-from pct_core.loading import load_checked_spec
-from pct_core.runner import PlayState, play
+from pct_core.control.agent import Agent
+from pct_core.play.envs import describe_env, make_env
+from pct_core.play.runner import PlayState, play
+from pct_core.spec.check import load_checked_spec
 
 RESULTS = Path(__file__).resolve().parent / "results"
 
@@ -76,7 +76,7 @@ class Bare:
 
 
 class Looped:
-    """The agent, stepped exactly as :func:`pct_core.runner.run_episode` steps it."""
+    """The agent, stepped exactly as :func:`pct_core.play.runner.run_episode` steps it."""
 
     def __init__(self, env, agent: Agent, seed: int) -> None:
         self.env, self.agent, self.seed = env, agent, seed

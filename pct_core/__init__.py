@@ -1,9 +1,21 @@
-"""pctagent core: control units, hierarchies from YAML, plugins, runner and the `pct` CLI."""
+"""pctagent core: the PCT framework, game-agnostic.
+
+Sub-packages show the architecture:
+
+- :mod:`pct_core.api`: the plugin API (the one module a perception plugin imports);
+- :mod:`pct_core.spec`: the YAML format (models, loading with line numbers, checks, docs);
+- :mod:`pct_core.control`: control units, output functions, the hierarchy, the actuator, the agent;
+- :mod:`pct_core.plugins`: finding and loading plugins through entry points;
+- :mod:`pct_core.play`: environments and the episode loop;
+- :mod:`pct_core.evaluation`: ``pct eval`` / ``pct report`` (protocols, backends, results);
+- :mod:`pct_core.observe`: ``pct record`` / ``trace`` / ``plot`` / ``draw``;
+- :mod:`pct_core.commands` and :mod:`pct_core.cli`: the ``pct`` command line;
+- :mod:`pct_core.errors`: the one-line errors every part reports.
+"""
 
 from importlib.metadata import PackageNotFoundError, version
 
-from pct_core.hookspecs import hookimpl
-from pct_core.perception_api import EnvInfo, PerceptionProvider, Perceiver
+from pct_core.api import EnvInfo, Perceiver, PerceptionProvider, hookimpl
 
 try:
     __version__ = version("pctagent")

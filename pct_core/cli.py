@@ -13,8 +13,7 @@ from collections.abc import Sequence
 
 from pct_core import __version__
 from pct_core.commands import COMMANDS
-from pct_core.envs import EnvError
-from pct_core.problems import SpecError, UsageError
+from pct_core.errors import EnvError, SpecError, UsageError
 
 
 class _Parser(argparse.ArgumentParser):

@@ -13,8 +13,8 @@ from pathlib import Path
 
 import pytest
 
-from pct_core.spec import HierarchySpec
-from pct_core.spec_load import load_spec
+from pct_core.spec.load import load_spec
+from pct_core.spec.model import HierarchySpec
 
 HIERARCHIES = Path(__file__).resolve().parents[1] / "hierarchies"
 

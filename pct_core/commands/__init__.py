@@ -1,6 +1,16 @@
 """Sub-commands of ``pct``. Each module has ``add_parser(subparsers)`` setting ``handler``."""
 
-from pct_core.commands import (draw, eval, plot, plugins_cmd, record, report, run, schema, trace,
-                               validate)
+from pct_core.commands import (
+                               draw,
+                               eval,
+                               plot,
+                               plugins_cmd,
+                               record,
+                               report,
+                               run,
+                               schema,
+                               trace,
+                               validate,
+)
 
 COMMANDS = (run, validate, schema, plugins_cmd, eval, report, record, trace, plot, draw)

@@ -4,11 +4,17 @@ from __future__ import annotations
 
 import argparse
 
-from pct_core.loading import load_checked_spec
+from pct_core.errors import UsageError
 from pct_core.observe import session
-from pct_core.observe.graph import (DRAW_EXTENSIONS, hierarchy_graph, render_picture, to_dot,
-                                    to_markdown, to_mermaid)
-from pct_core.problems import UsageError
+from pct_core.observe.graph import (
+    DRAW_EXTENSIONS,
+    hierarchy_graph,
+    render_picture,
+    to_dot,
+    to_markdown,
+    to_mermaid,
+)
+from pct_core.spec.check import load_checked_spec
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:

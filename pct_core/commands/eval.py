@@ -8,14 +8,14 @@ import sys
 from pathlib import Path
 
 from pct_core.commands.options import non_negative_int, positive_int
+from pct_core.errors import UsageError
 from pct_core.evaluation.backends import BACKENDS
 from pct_core.evaluation.episode import versions_of
 from pct_core.evaluation.plan import make_plan
 from pct_core.evaluation.protocols import PROTOCOLS
 from pct_core.evaluation.runner import evaluate, replay_command
 from pct_core.evaluation.store import EPISODES, HISTOGRAM, SUMMARY
-from pct_core.plugins import load_plugins
-from pct_core.problems import UsageError
+from pct_core.plugins.registry import load_plugins
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:

@@ -3,8 +3,9 @@
 from __future__ import annotations
 
 import argparse
-from pct_core.runner import EpisodeSettings
-from pct_core.spec import RunSpec
+
+from pct_core.play.runner import EpisodeSettings
+from pct_core.spec.model import RunSpec
 
 
 def _whole_number_at_least(text: str, minimum: int) -> int:

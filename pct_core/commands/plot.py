@@ -6,7 +6,12 @@ import argparse
 
 from pct_core.commands.options import positive_int
 from pct_core.observe import session
-from pct_core.observe.plot import INSTALL_HINT, PLOT_EXTENSIONS, plot_trace, require_matplotlib
+from pct_core.observe.plot import (
+    INSTALL_HINT,
+    PLOT_EXTENSIONS,
+    plot_trace,
+    require_matplotlib,
+)
 from pct_core.observe.trace import read_trace
 
 

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import argparse
 
-from pct_core.plugins import DISABLE_AUTOLOAD_ENV, load_plugins
-from pct_core.spec_check import CORE_SIGNALS
+from pct_core.plugins.registry import DISABLE_AUTOLOAD_ENV, load_plugins
+from pct_core.spec.check import CORE_SIGNALS
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:

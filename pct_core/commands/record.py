@@ -4,10 +4,20 @@ from __future__ import annotations
 
 import argparse
 
-from pct_core.commands.options import add_episode_arguments, episode_settings, positive_int
+from pct_core.commands.options import (
+    add_episode_arguments,
+    episode_settings,
+    positive_int,
+)
+from pct_core.errors import UsageError
 from pct_core.observe import session
-from pct_core.observe.video import MP4_CODEC, VIDEO_EXTENSIONS, FrameRenderer, Recorder, open_sink
-from pct_core.problems import UsageError
+from pct_core.observe.video import (
+    MP4_CODEC,
+    VIDEO_EXTENSIONS,
+    FrameRenderer,
+    Recorder,
+    open_sink,
+)
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:

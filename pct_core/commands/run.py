@@ -7,12 +7,16 @@ import os
 import statistics
 import sys
 
-from pct_core.agent import Agent
-from pct_core.commands.options import add_episode_arguments, episode_settings, positive_int
-from pct_core.envs import make_env
-from pct_core.loading import load_checked_spec
-from pct_core.problems import UsageError
-from pct_core.runner import EpisodeResult, run_episode
+from pct_core.commands.options import (
+    add_episode_arguments,
+    episode_settings,
+    positive_int,
+)
+from pct_core.control.agent import Agent
+from pct_core.errors import UsageError
+from pct_core.play.envs import make_env
+from pct_core.play.runner import EpisodeResult, run_episode
+from pct_core.spec.check import load_checked_spec
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:

@@ -6,9 +6,9 @@ import argparse
 import sys
 
 from pct_core.commands.options import add_episode_arguments, episode_settings
+from pct_core.errors import UsageError
 from pct_core.observe import session
 from pct_core.observe.trace import TraceWriter
-from pct_core.problems import UsageError
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import argparse
 
-from pct_core.loading import load_checked_spec
-from pct_core.plugins import load_plugins
-from pct_core.problems import SpecError
+from pct_core.errors import SpecError
+from pct_core.plugins.registry import load_plugins
+from pct_core.spec.check import load_checked_spec
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:

@@ -18,10 +18,10 @@ from collections import deque
 from collections.abc import Callable
 from typing import Any
 
+from pct_core.errors import UsageError
 from pct_core.evaluation.episode import EpisodePlayer, error_row, one_line, play_cached
 from pct_core.evaluation.plan import EvalPlan
-from pct_core.problems import UsageError
-from pct_core.spec_check import CheckedSpec
+from pct_core.spec.check import CheckedSpec
 
 Emit = Callable[[dict[str, Any]], None]
 Task = tuple[int, int]

@@ -16,12 +16,13 @@ import time
 from importlib import metadata
 from typing import Any
 
-from pct_core.agent import Agent
-from pct_core.envs import EnvError, make_env
+from pct_core.control.agent import Agent
+from pct_core.errors import EnvError
 from pct_core.evaluation.plan import EvalPlan, check_plan
-from pct_core.plugins import PluginRegistry, load_plugins
-from pct_core.runner import run_episode
-from pct_core.spec_check import CheckedSpec
+from pct_core.play.envs import make_env
+from pct_core.play.runner import run_episode
+from pct_core.plugins.registry import PluginRegistry, load_plugins
+from pct_core.spec.check import CheckedSpec
 
 _DISTRIBUTIONS = ("pctagent", "ale-py", "gymnasium", "numpy")
 

@@ -15,12 +15,15 @@ from typing import Any
 import yaml
 
 from pct_core.evaluation.protocols import (
-    PROTOCOLS, game_of, protocol_env, protocol_noop_max,
+    PROTOCOLS,
+    game_of,
+    protocol_env,
+    protocol_noop_max,
 )
-from pct_core.plugins import PluginRegistry, load_plugins
-from pct_core.spec_check import CheckedSpec, check_spec
-from pct_core.spec_load import LoadedSpec, load_spec, parse_spec
-from pct_core.yaml_lines import LocatedData
+from pct_core.plugins.registry import PluginRegistry, load_plugins
+from pct_core.spec.check import CheckedSpec, check_spec
+from pct_core.spec.load import LoadedSpec, load_spec, parse_spec
+from pct_core.spec.yaml_lines import LocatedData
 
 _NOT_BEHAVIOUR = {"name", "description", "run"}
 

@@ -14,9 +14,9 @@ from typing import Any
 
 import gymnasium as gym
 
-from pct_core.envs import register_ale
-from pct_core.problems import UsageError
-from pct_core.spec import EnvKwargs, EnvSpec, HierarchySpec
+from pct_core.errors import UsageError
+from pct_core.play.envs import register_ale
+from pct_core.spec.model import EnvKwargs, EnvSpec, HierarchySpec
 
 FRAME_CAP = 108_000
 """Emulator frames per episode (30 minutes of play at 60 Hz), in every protocol's environment."""

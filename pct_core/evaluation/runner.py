@@ -17,9 +17,15 @@ from pct_core.evaluation.plan import EvalPlan
 from pct_core.evaluation.plot import MATPLOTLIB_MISSING, write_histogram
 from pct_core.evaluation.stats import summarize
 from pct_core.evaluation.store import (
-    EPISODES, HISTOGRAM, SPEC_COPY, SUMMARY, Episode, ResultsDir, write_atomic,
+    EPISODES,
+    HISTOGRAM,
+    SPEC_COPY,
+    SUMMARY,
+    Episode,
+    ResultsDir,
+    write_atomic,
 )
-from pct_core.spec_check import CheckedSpec
+from pct_core.spec.check import CheckedSpec
 
 SUMMARY_EVERY_SECONDS = 2.0
 

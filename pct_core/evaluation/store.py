@@ -3,7 +3,7 @@
 Rows are appended, flushed and fsynced one at a time, so an interrupted or
 killed evaluation loses no finished episode. A directory is resumed only by
 the same evaluation (same :meth:`EvalPlan.identity`); anything else is refused
-with a one-line :class:`~pct_core.problems.UsageError`.
+with a one-line :class:`~pct_core.errors.UsageError`.
 """
 
 from __future__ import annotations
@@ -19,8 +19,8 @@ from pathlib import Path
 from typing import Any
 
 from pct_core import __version__
+from pct_core.errors import UsageError
 from pct_core.evaluation.plan import EvalPlan
-from pct_core.problems import UsageError
 
 FORMAT = "pctagent-eval/1"
 MANIFEST = "run.json"

@@ -7,7 +7,7 @@
 * :mod:`pct_core.observe.graph` - the hierarchy as DOT, Mermaid or PNG (``pct draw``);
 * :mod:`pct_core.observe.session` - playing one observed episode.
 
-All of it hangs off :func:`pct_core.runner.run_episode`'s ``observer``: an
+All of it hangs off :func:`pct_core.play.runner.run_episode`'s ``observer``: an
 episode played without one (``pct run``, ``pct eval``) does none of this work.
 See docs/observing.md.
 """

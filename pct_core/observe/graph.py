@@ -24,8 +24,8 @@ import subprocess
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from pct_core.spec import OutputSpec, PerceptionInput, ReferenceInput
-from pct_core.spec_check import CORE_SIGNALS, CheckedSpec
+from pct_core.spec.check import CORE_SIGNALS, CheckedSpec
+from pct_core.spec.model import OutputSpec, PerceptionInput, ReferenceInput
 
 TEXT_EXTENSIONS = (".dot", ".gv", ".md", ".mmd")
 PICTURE_EXTENSIONS = (".png", ".svg")
@@ -285,7 +285,7 @@ def graphviz_available() -> bool:
 
 def render_picture(graph: Graph, out: Path, engine: str = "auto") -> str:
     """Write a PNG or SVG; returns the engine used (``graphviz`` or ``matplotlib``)."""
-    from pct_core.problems import UsageError
+    from pct_core.errors import UsageError
 
     if engine == "graphviz" or (engine == "auto" and graphviz_available()):
         if not graphviz_available():

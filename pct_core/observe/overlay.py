@@ -11,8 +11,19 @@ from collections.abc import Callable, Iterable, Mapping
 import cv2
 import numpy as np
 
-from pct_core.annotations import (CYAN, GREEN, MAGENTA, ORANGE, YELLOW, Annotation, Box, Colour,
-                                  Line, Point, colour_of)
+from pct_core.api import (
+    CYAN,
+    GREEN,
+    MAGENTA,
+    ORANGE,
+    YELLOW,
+    Annotation,
+    Box,
+    Colour,
+    Line,
+    Point,
+    colour_of,
+)
 
 FONT = cv2.FONT_HERSHEY_SIMPLEX
 FONT_SCALE = 0.42

@@ -15,8 +15,8 @@ from collections.abc import Sequence
 import cv2
 import numpy as np
 
-from pct_core.agent import Agent
-from pct_core.annotations import CYAN, GREEN, ORANGE, RED, WHITE, Colour
+from pct_core.api import CYAN, GREEN, ORANGE, RED, WHITE, Colour
+from pct_core.control.agent import Agent
 from pct_core.observe.overlay import dashed_line, text_width
 from pct_core.observe.overlay import put_text as _put_text
 

@@ -11,8 +11,8 @@ from typing import Any
 
 import numpy as np
 
+from pct_core.errors import UsageError
 from pct_core.observe.trace import Trace
-from pct_core.problems import UsageError
 
 PLOT_EXTENSIONS = (".png", ".svg", ".pdf")
 INSTALL_HINT = "pip install 'pctagent[plot]'"

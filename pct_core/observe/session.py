@@ -8,12 +8,16 @@ from typing import Any
 
 import numpy as np
 
-from pct_core.agent import Agent
-from pct_core.envs import make_env
-from pct_core.loading import load_checked_spec
-from pct_core.problems import UsageError
-from pct_core.runner import EpisodeResult, EpisodeSettings, StepObserver, run_episode
-from pct_core.spec_check import CheckedSpec
+from pct_core.control.agent import Agent
+from pct_core.errors import UsageError
+from pct_core.play.envs import make_env
+from pct_core.play.runner import (
+    EpisodeResult,
+    EpisodeSettings,
+    StepObserver,
+    run_episode,
+)
+from pct_core.spec.check import CheckedSpec, load_checked_spec
 
 
 def fan_out(observers: Sequence[StepObserver]) -> StepObserver:

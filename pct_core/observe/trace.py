@@ -27,9 +27,9 @@ from typing import IO, Any
 
 import numpy as np
 
-from pct_core.agent import Agent
-from pct_core.problems import UsageError
-from pct_core.spec_check import CORE_SIGNALS
+from pct_core.control.agent import Agent
+from pct_core.errors import UsageError
+from pct_core.spec.check import CORE_SIGNALS
 
 STEP_COLUMNS = ("step", "frame", "action", "action_meaning", "reward", "score", "lives", "pressed")
 UNIT_QUANTITIES = ("reference", "perception", "error", "output")

@@ -17,11 +17,11 @@ from typing import Any, Protocol
 import cv2
 import numpy as np
 
-from pct_core.agent import Agent
-from pct_core.annotations import RED
+from pct_core.api import RED
+from pct_core.control.agent import Agent
+from pct_core.errors import UsageError
 from pct_core.observe.overlay import annotation_source, draw_annotations
 from pct_core.observe.panel import SignalPanel
-from pct_core.problems import UsageError
 
 VIDEO_EXTENSIONS = (".mp4", ".gif")
 MP4_CODEC = "mp4v"

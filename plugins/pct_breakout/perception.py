@@ -79,8 +79,7 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from pct_breakout.aim import choose_side, contact_offset
 from pct_breakout.landing import BrickField, march
-from pct_core.annotations import CYAN, Annotation, Box, Line, Point
-from pct_core.perception_api import EnvInfo
+from pct_core.api import CYAN, Annotation, Box, EnvInfo, Line, Point
 from pct_perception.grid import expand_cells, filled_cells
 from pct_perception.image import byte_plane
 from pct_perception.objects import SizeFilter, find_objects, nearest

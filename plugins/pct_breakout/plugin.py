@@ -5,8 +5,7 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from pct_breakout.perception import SIGNALS, BreakoutParams, make_perceiver
-from pct_core.hookspecs import hookimpl
-from pct_core.perception_api import PerceptionProvider
+from pct_core.api import PerceptionProvider, hookimpl
 
 PROVIDER = PerceptionProvider(
     name="breakout",

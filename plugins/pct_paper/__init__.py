@@ -6,8 +6,15 @@ provides the perceptions ``breakout_paper`` and ``pong_paper`` used by
 (see ``docs/paper.md``).
 """
 
-from pct_paper.perception import (BREAKOUT_SIGNALS, PONG_SIGNALS, BreakoutPaperParams, DeadBand,
-                                  PaperPerceiver, PongPaperParams, line_landing)
+from pct_paper.perception import (
+                                  BREAKOUT_SIGNALS,
+                                  PONG_SIGNALS,
+                                  BreakoutPaperParams,
+                                  DeadBand,
+                                  PaperPerceiver,
+                                  PongPaperParams,
+                                  line_landing,
+)
 
 __all__ = ["BREAKOUT_SIGNALS", "PONG_SIGNALS", "BreakoutPaperParams", "DeadBand",
            "PaperPerceiver", "PongPaperParams", "line_landing"]

@@ -46,8 +46,8 @@ from typing import Literal
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from pct_core.annotations import MAGENTA, Annotation, Box as BoxShape, Point
-from pct_core.perception_api import EnvInfo
+from pct_core.api import MAGENTA, Annotation, EnvInfo, Point
+from pct_core.api import Box as BoxShape
 from pct_perception.image import Region, binarise, crop
 from pct_perception.objects import Box, find_objects
 

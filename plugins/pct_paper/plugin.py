@@ -4,10 +4,15 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from pct_core.hookspecs import hookimpl
-from pct_core.perception_api import PerceptionProvider
-from pct_paper.perception import (BREAKOUT_SIGNALS, PONG_SIGNALS, BreakoutPaperParams,
-                                  PongPaperParams, make_breakout_perceiver, make_pong_perceiver)
+from pct_core.api import PerceptionProvider, hookimpl
+from pct_paper.perception import (
+    BREAKOUT_SIGNALS,
+    PONG_SIGNALS,
+    BreakoutPaperParams,
+    PongPaperParams,
+    make_breakout_perceiver,
+    make_pong_perceiver,
+)
 
 BREAKOUT = PerceptionProvider(
     name="breakout_paper",

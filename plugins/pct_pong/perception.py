@@ -60,8 +60,7 @@ from typing import Literal
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from pct_core.annotations import Annotation, Box, Line, Point
-from pct_core.perception_api import EnvInfo
+from pct_core.api import Annotation, Box, EnvInfo, Line, Point
 from pct_perception.anchored import AnchoredAxis
 from pct_perception.image import Region, byte_plane
 from pct_pong.strategy import OpponentModel, Shot, ShotTable

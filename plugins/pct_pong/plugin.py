@@ -4,8 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from pct_core.hookspecs import hookimpl
-from pct_core.perception_api import PerceptionProvider
+from pct_core.api import PerceptionProvider, hookimpl
 from pct_pong.perception import SIGNALS, PongParams, make_perceiver
 
 PROVIDER = PerceptionProvider(

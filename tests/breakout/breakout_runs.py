@@ -20,9 +20,9 @@ from dataclasses import dataclass, field
 import gymnasium as gym
 import numpy as np
 import pytest
-
 from pct_breakout.perception import BreakoutParams, BreakoutPerceiver
-from pct_core.perception_api import EnvInfo
+
+from pct_core.api import EnvInfo
 from pct_perception.grid import filled_cells
 from pct_perception.trajectory import crossing_horizontal
 

@@ -2,11 +2,11 @@
 
 import numpy as np
 import pytest
-
 from pct_breakout.aim import DROP, choose_side, contact_offset, path_hits, schedule_side
 from pct_breakout.landing import BrickField, march
 from pct_breakout.perception import BreakoutParams, BreakoutPerceiver
-from pct_core.perception_api import EnvInfo
+
+from pct_core.api import EnvInfo
 
 # The game's geometry (see BreakoutParams): 18 columns of 8 px from x 8, rows of 6 px from y 57.
 FIELD = BrickField(x_min=7.5, x_max=151.5, y_min=33.5, landing_y=187.5,

@@ -12,9 +12,9 @@ import gymnasium as gym
 import numpy as np
 import pytest
 from breakout_runs import BALL_TOL, Record, fs1_run, fs4_run, oracle  # noqa: F401 (fixtures)
-
 from pct_breakout.perception import BreakoutParams, BreakoutPerceiver
-from pct_core.perception_api import EnvInfo
+
+from pct_core.api import EnvInfo
 from pct_perception.trajectory import crossing_horizontal
 
 OBS_TYPES = ("rgb", "grayscale")

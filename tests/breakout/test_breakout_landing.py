@@ -1,8 +1,8 @@
 """The brick-aware landing prediction (pct_breakout.landing.march), hand-made walls."""
 
 import pytest
-
 from pct_breakout.landing import BrickField, march
+
 from pct_perception.trajectory import crossing_horizontal
 
 # Two brick rows of four 10-px bricks over x 0..40; rows span y 20..30 and 30..40.

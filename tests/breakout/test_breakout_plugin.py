@@ -4,12 +4,12 @@ import math
 
 import numpy as np
 import pytest
-from pydantic import ValidationError
-
 from pct_breakout import plugin
 from pct_breakout.perception import SIGNALS, BreakoutParams, BreakoutPerceiver
-from pct_core.plugins import providers_of
-from pct_core.perception_api import EnvInfo, PerceptionProvider, Perceiver
+from pydantic import ValidationError
+
+from pct_core.api import EnvInfo, Perceiver, PerceptionProvider
+from pct_core.plugins.registry import providers_of
 
 ENV = EnvInfo("BreakoutNoFrameskip-v4", (210, 160, 3), "rgb", 1, ("NOOP", "FIRE", "RIGHT", "LEFT"))
 
@@ -62,7 +62,7 @@ def test_rejects_frames_of_another_game():
 
 
 def test_annotations_describe_paddle_ball_path_and_landing():
-    from pct_core.annotations import AnnotatingPerceiver, Box, Line, Point
+    from pct_core.api import AnnotatingPerceiver, Box, Line, Point
 
     perceiver = BreakoutPerceiver(BreakoutParams(brick_rows=0), ENV)
     assert isinstance(perceiver, AnnotatingPerceiver)

@@ -1,7 +1,8 @@
 """docs/spec.md is generated from the models and must match them exactly."""
 
 from support import ROOT
-from pct_core.spec_docs import json_schema, markdown_reference
+
+from pct_core.spec.docs import json_schema, markdown_reference
 
 
 def test_spec_reference_is_up_to_date():

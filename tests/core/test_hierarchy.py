@@ -1,7 +1,6 @@
 """Wiring, step order, input functions and the actuator of a compiled hierarchy."""
 
 import pytest
-
 from core.fixtures import checked, hierarchy
 
 ACTIONS = {"NOOP": 0, "FIRE": 1, "RIGHT": 2, "LEFT": 3}  # BreakoutNoFrameskip-v4

@@ -11,9 +11,8 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-
-from support import ROOT, run_pct
 from distributions import make_distribution, pip_install
+from support import ROOT, run_pct
 
 EXAMPLE = ROOT / "docs" / "examples" / "kaboom"
 
@@ -92,3 +91,14 @@ def test_unknown_plugin_error_mentions_failed_plugins(site, write_yaml):
     assert result.returncode == 2
     assert "unknown perception plugin 'broken_import'" in result.stderr
     assert "plugins that failed to load: broken_import" in result.stderr
+
+
+def test_plugin_api_paths_of_0_1_still_import():
+    """Plugins written for 0.1 import from these modules; they stay aliases of pct_core.api."""
+    import pct_core
+    from pct_core import annotations, api, hookspecs, perception_api
+
+    assert hookspecs.hookimpl is api.hookimpl is pct_core.hookimpl
+    assert perception_api.PerceptionProvider is api.PerceptionProvider
+    assert perception_api.EnvInfo is api.EnvInfo
+    assert annotations.Box is api.Box and annotations.colour_of is api.colour_of

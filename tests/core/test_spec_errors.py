@@ -5,8 +5,8 @@ with ``# <-`` and the message must contain the expected text.
 """
 
 import pytest
-
 from support import run_pct
+
 from pct_core.cli import main
 
 VALID = """\

@@ -4,7 +4,14 @@ import math
 
 import pytest
 
-from pct_core.units import ControlUnit, Integrator, LeakyIntegrator, Limit, Proportional, Sign
+from pct_core.control.units import (
+    ControlUnit,
+    Integrator,
+    LeakyIntegrator,
+    Limit,
+    Proportional,
+    Sign,
+)
 
 
 def test_comparator_and_gain():

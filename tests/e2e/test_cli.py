@@ -3,8 +3,8 @@
 import re
 
 import pytest
-
 from support import HIERARCHIES, run_pct
+
 from pct_core import __version__
 
 EPISODE = re.compile(r"episode 1: seed (\d+)  score (-?\d+)  frames (\d+)")

@@ -13,8 +13,8 @@ from __future__ import annotations
 import csv
 from pathlib import Path
 
-from support import HIERARCHIES, run_pct
 from distributions import make_distribution, pip_install
+from support import HIERARCHIES, run_pct
 
 BREAKOUT = HIERARCHIES / "breakout.yaml"
 SHORT = ("--max-frames", "1200")

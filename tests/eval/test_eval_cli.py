@@ -9,13 +9,19 @@ import subprocess
 import time
 
 import pytest
-
-from support import pct_command, run_pct
 from eval_support import (
-    BREAKOUT, crashy_spec, install_crashy, one_line_error, pct_eval, played, rows,
+    BREAKOUT,
+    crashy_spec,
+    install_crashy,
+    one_line_error,
+    pct_eval,
+    played,
+    rows,
     shadow_module,
 )
-from pct_core.runner import noop_count
+from support import pct_command, run_pct
+
+from pct_core.play.runner import noop_count
 
 
 @pytest.fixture(scope="module")

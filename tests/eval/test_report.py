@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from support import run_pct
 from eval_support import BREAKOUT, pct_eval, rows
+from support import run_pct
 
 
 def test_report_puts_a_run_beside_the_published_agents(tmp_path):

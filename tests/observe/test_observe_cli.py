@@ -10,10 +10,10 @@ from pathlib import Path
 
 import cv2
 import pytest
-
 from support import HIERARCHIES, ROOT, run_pct
-from pct_core.loading import load_checked_spec
+
 from pct_core.observe.trace import STEP_COLUMNS, UNIT_QUANTITIES
+from pct_core.spec.check import load_checked_spec
 
 FRAMES = 300
 ALE_BANNER = ("A.L.E: Arcade Learning Environment", "[Powered by Stella]")  # ale-py's own stderr

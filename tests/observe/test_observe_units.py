@@ -6,15 +6,28 @@ import io
 
 import numpy as np
 import pytest
-
 from core.fixtures import checked
-from pct_core.agent import Agent
-from pct_core.annotations import (GREEN, LABEL_COLOURS, MAGENTA, YELLOW, AnnotatingPerceiver, Box,
-                                  Line, Point, colour_of)
-from pct_core.observe.overlay import annotation_source, annotations_from_signals, draw_annotations
+
+from pct_core.api import (
+    GREEN,
+    LABEL_COLOURS,
+    MAGENTA,
+    YELLOW,
+    AnnotatingPerceiver,
+    Box,
+    Line,
+    Point,
+    colour_of,
+)
+from pct_core.control.agent import Agent
+from pct_core.errors import UsageError
+from pct_core.observe.overlay import (
+    annotation_source,
+    annotations_from_signals,
+    draw_annotations,
+)
 from pct_core.observe.trace import TraceWriter, read_trace, trace_columns
 from pct_core.observe.video import FrameRenderer, Recorder
-from pct_core.problems import UsageError
 
 TWO_LEVELS = """
 units:

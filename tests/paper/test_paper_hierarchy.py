@@ -12,9 +12,9 @@ from pathlib import Path
 
 import pytest
 
-from pct_core.hierarchy import Hierarchy
-from pct_core.loading import load_checked_spec
-from pct_core.spec_load import load_spec
+from pct_core.control.hierarchy import Hierarchy
+from pct_core.spec.check import load_checked_spec
+from pct_core.spec.load import load_spec
 
 ROOT = Path(__file__).resolve().parents[2]
 HIERARCHIES = ROOT / "hierarchies"

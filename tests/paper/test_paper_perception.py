@@ -12,10 +12,15 @@ from collections import Counter
 import gymnasium as gym
 import numpy as np
 import pytest
+from pct_paper.perception import (
+    BreakoutPaperParams,
+    DeadBand,
+    PaperPerceiver,
+    PongPaperParams,
+    line_landing,
+)
 
-from pct_core.envs import register_ale
-from pct_paper.perception import (BreakoutPaperParams, DeadBand, PaperPerceiver, PongPaperParams,
-                                  line_landing)
+from pct_core.play.envs import register_ale
 
 RED = (200, 72, 72)
 

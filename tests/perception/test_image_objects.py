@@ -4,7 +4,14 @@ import numpy as np
 import pytest
 
 from pct_perception.grid import cell_fill, expand_cells, filled_cells
-from pct_perception.image import Region, binarise, byte_plane, crop, nonzero_rect, to_gray
+from pct_perception.image import (
+    Region,
+    binarise,
+    byte_plane,
+    crop,
+    nonzero_rect,
+    to_gray,
+)
 from pct_perception.objects import Box, SizeFilter, bounding_box, find_objects, nearest
 
 

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import pytest
-
 from pong_support import Record, record_run
 
 

@@ -17,9 +17,9 @@ from dataclasses import dataclass, field
 
 import gymnasium as gym
 import numpy as np
-
-from pct_core.perception_api import EnvInfo
 from pct_pong.perception import PongParams, PongPerceiver
+
+from pct_core.api import EnvInfo
 
 OFFSETS = (6, 0, 12, 2, 10, 4, 8, 1)  # contact offsets (ball top - paddle top) cycled per hit
 @dataclass

@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from pong_support import Record
 
 FIELD_TOP, FIELD_BOTTOM = 34, 194

@@ -4,13 +4,13 @@ import math
 
 import numpy as np
 import pytest
-from pydantic import ValidationError
-
-from pct_core.plugins import providers_of
-from pct_core.perception_api import EnvInfo, PerceptionProvider, Perceiver
 from pct_pong import plugin
 from pct_pong.perception import SIGNALS, PongParams, PongPerceiver, key_bytes
 from pct_pong.strategy import OpponentModel, Shot, ShotTable, opponent_margin
+from pydantic import ValidationError
+
+from pct_core.api import EnvInfo, Perceiver, PerceptionProvider
+from pct_core.plugins.registry import providers_of
 
 MEANINGS = ("NOOP", "FIRE", "RIGHT", "LEFT", "RIGHTFIRE", "LEFTFIRE")
 GRAY = EnvInfo("PongNoFrameskip-v4", (210, 160), "grayscale", 1, MEANINGS)

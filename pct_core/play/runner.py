@@ -10,16 +10,12 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
-from pct_core.agent import Agent
-from pct_core.envs import EnvError
-from pct_core.spec import RunSpec
+from pct_core.control.agent import Agent
+from pct_core.errors import EnvError, EpisodeError
+from pct_core.spec.model import RunSpec
 
 StepObserver = Callable[[int, np.ndarray, int, float, dict[str, Any], Agent], None]
 """Called after every agent step with (step, frame acted on, action, reward, info, agent)."""
-
-
-class EpisodeError(EnvError):
-    """An episode stopped because the emulator or the agent raised (one-line message)."""
 
 
 @dataclass(frozen=True)

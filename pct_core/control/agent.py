@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from pct_core.hierarchy import Hierarchy
-from pct_core.perception_api import Perceiver
-from pct_core.spec_check import CheckedSpec
+from pct_core.api import Perceiver
+from pct_core.control.hierarchy import Hierarchy
+from pct_core.spec.check import CheckedSpec
 
 
 class Agent:

@@ -118,7 +118,7 @@ class Sign:
 
 
 class ControlUnit:
-    """One PCT control unit; its inputs are wired by the :class:`~pct_core.hierarchy.Hierarchy`.
+    """One PCT control unit; its inputs are wired by the :class:`~pct_core.control.hierarchy.Hierarchy`.
 
     The last computed values are kept as attributes (``reference``,
     ``perception``, ``error``, ``output``) so they can be traced.

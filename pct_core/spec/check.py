@@ -1,6 +1,6 @@
 """Cross-reference checks of a spec against the installed plugins and the environment.
 
-After :mod:`pct_core.spec_load` has checked structure and types, this module
+After :mod:`pct_core.spec.load` has checked structure and types, this module
 checks what only the live system knows: that the perception plugin exists and
 accepts the parameters, that every perceived or referenced signal is one the
 plugin provides, that references name existing units without cycles, that the
@@ -11,16 +11,17 @@ action meanings. All problems are collected and raised together.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 from pydantic import BaseModel, ValidationError
 
-from pct_core.envs import EnvError, describe_env, make_env
-from pct_core.perception_api import EnvInfo, PerceptionProvider
-from pct_core.plugins import PluginRegistry
-from pct_core.problems import Problem, SpecError, allowed
-from pct_core.spec import HierarchySpec
-from pct_core.spec_load import LoadedSpec, pydantic_problems
+from pct_core.api import EnvInfo, PerceptionProvider
+from pct_core.errors import EnvError, Problem, SpecError, allowed
+from pct_core.play.envs import describe_env, make_env
+from pct_core.plugins.registry import PluginRegistry, load_plugins
+from pct_core.spec.load import LoadedSpec, load_spec, pydantic_problems
+from pct_core.spec.model import HierarchySpec
 
 CORE_SIGNALS = {"press_rate": "the actuator's signed press rate (-1..1), a leaky average of "
                 "its own presses: the proprioceptive signal of the bottom level"}
@@ -183,3 +184,8 @@ def _check_env(loaded: LoadedSpec, provider: PerceptionProvider | None,
             problems.append(located.problem(path, f"action {action!r} is not one of "
                             f"{spec.env.id}'s actions" + allowed(meanings)))
     return info
+
+
+def load_checked_spec(path: str | Path, registry: PluginRegistry | None = None) -> CheckedSpec:
+    """Load, validate and cross-check a spec file; raises :class:`~pct_core.errors.SpecError`."""
+    return check_spec(load_spec(path), registry if registry is not None else load_plugins())

@@ -1,4 +1,4 @@
-"""The JSON Schema and the Markdown key reference, both generated from :mod:`pct_core.spec`.
+"""The JSON Schema and the Markdown key reference, both generated from :mod:`pct_core.spec.model`.
 
 ``docs/spec.md`` is the output of :func:`markdown_reference`; a test fails when
 the file and the models disagree, so the documentation cannot drift.
@@ -13,7 +13,7 @@ from typing import Any
 from pydantic import BaseModel
 from pydantic_core import PydanticUndefined
 
-from pct_core.spec import SHORT_FORMS, HierarchySpec, OutputFunctionName
+from pct_core.spec.model import SHORT_FORMS, HierarchySpec, OutputFunctionName
 
 SCHEMA_ID = "https://pctagent.invalid/schema/hierarchy.json"
 

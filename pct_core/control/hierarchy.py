@@ -22,11 +22,18 @@ import math
 from collections.abc import Callable
 from operator import itemgetter
 
-from pct_core.actuator import Actuator
-from pct_core.spec import OutputSpec, PerceptionInput, ReferenceInput
-from pct_core.spec_check import CheckedSpec
-from pct_core.units import (ControlUnit, Integrator, LeakyIntegrator, Limit, OutputFunction,
-                            Proportional, Sign)
+from pct_core.control.actuator import Actuator
+from pct_core.control.units import (
+    ControlUnit,
+    Integrator,
+    LeakyIntegrator,
+    Limit,
+    OutputFunction,
+    Proportional,
+    Sign,
+)
+from pct_core.spec.check import CheckedSpec
+from pct_core.spec.model import OutputSpec, PerceptionInput, ReferenceInput
 
 Signals = dict[str, float]
 SignalFunction = Callable[[Signals], float]

@@ -7,12 +7,9 @@ from typing import Any
 
 import gymnasium as gym
 
-from pct_core.perception_api import EnvInfo
-from pct_core.spec import EnvSpec
-
-
-class EnvError(Exception):
-    """The environment could not be created or stepped (one-line message)."""
+from pct_core.api import EnvInfo
+from pct_core.errors import EnvError
+from pct_core.spec.model import EnvSpec
 
 
 def register_ale() -> None:

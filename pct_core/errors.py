@@ -1,4 +1,10 @@
-"""Problems found in user input, reported one line each as ``file:line: key: message``."""
+"""The errors pctagent reports, each as one line: problems in user input and failures of a run.
+
+Exit codes (see :mod:`pct_core.cli`): :class:`SpecError` and :class:`UsageError`
+are bad input (2); :class:`EnvError` and :class:`EpisodeError` are failures of
+the emulator, a plugin or an episode (1). A spec problem is reported as
+``file:line: key: message``.
+"""
 
 from __future__ import annotations
 
@@ -49,3 +55,11 @@ class SpecError(Exception):
 
 class UsageError(Exception):
     """A one-line error in how a command was called or in its run-time inputs (exit code 2)."""
+
+
+class EnvError(Exception):
+    """The environment could not be created or stepped (one-line message)."""
+
+
+class EpisodeError(EnvError):
+    """An episode stopped because the emulator or the agent raised (one-line message)."""

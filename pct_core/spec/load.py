@@ -1,7 +1,7 @@
 """Read a hierarchy YAML file into a validated :class:`~pct_core.spec.HierarchySpec`.
 
 Structure and types are checked by the pydantic models; every pydantic error is
-rewritten as a :class:`~pct_core.problems.Problem` with the file, line and
+rewritten as a :class:`~pct_core.errors.Problem` with the file, line and
 dotted key, and, where the fix is a choice, the allowed values.
 """
 
@@ -15,9 +15,9 @@ from typing import Any
 
 from pydantic import BaseModel, ValidationError
 
-from pct_core.problems import Path, Problem, SpecError, allowed
-from pct_core.spec import SHORT_FORMS, HierarchySpec
-from pct_core.yaml_lines import LocatedData, load_yaml
+from pct_core.errors import Path, Problem, SpecError, allowed
+from pct_core.spec.model import SHORT_FORMS, HierarchySpec
+from pct_core.spec.yaml_lines import LocatedData, load_yaml
 
 
 @dataclass(frozen=True)

@@ -13,7 +13,7 @@ from typing import Any
 
 import yaml
 
-from pct_core.problems import Path, Problem, SpecError
+from pct_core.errors import Path, Problem, SpecError
 
 
 @dataclass

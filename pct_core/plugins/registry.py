@@ -2,7 +2,7 @@
 
 Every plugin, built-in or third-party, is found the same way: an entry point
 in the ``pctagent`` group whose value is a module (or object) implementing the
-hooks in :mod:`pct_core.hookspecs`. A plugin that fails to import, or that
+hooks in :mod:`pct_core.api`. A plugin that fails to import, or that
 implements a hook name that does not exist (``check_pending``), is recorded as
 a :class:`PluginFailure` and left out; the other plugins keep working.
 
@@ -19,8 +19,8 @@ from dataclasses import dataclass, field
 
 import pluggy
 
-from pct_core import hookspecs
-from pct_core.perception_api import PerceptionProvider
+from pct_core import api
+from pct_core.api import PerceptionProvider
 
 ENTRY_POINT_GROUP = "pctagent"
 OWN_DISTRIBUTION = "pctagent"
@@ -116,8 +116,8 @@ def providers_of(plugin: object, name: str) -> tuple[PerceptionProvider, ...]:
     Raises :class:`PluginError` when a hook name is unknown (``check_pending``) or
     ``pct_register_perceptions`` fails or registers something that is not a provider.
     """
-    manager = pluggy.PluginManager(hookspecs.PROJECT_NAME)
-    manager.add_hookspecs(hookspecs)
+    manager = pluggy.PluginManager(api.PROJECT_NAME)
+    manager.add_hookspecs(api)
     try:
         manager.register(plugin, name=name)
         manager.check_pending()

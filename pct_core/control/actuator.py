@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from pct_core.spec import ActuatorSpec
+from pct_core.spec.model import ActuatorSpec
 
 
 class Actuator:

@@ -1,0 +1,207 @@
+"""The pctagent plugin API: everything a perception plugin imports, in one documented module.
+
+A plugin is any importable module registered under the ``pctagent`` entry-point
+group of its distribution::
+
+    [project.entry-points.pctagent]
+    mygame = "my_package.plugin"
+
+The module implements the hook :func:`pct_register_perceptions`, marked with
+:data:`hookimpl`, and registers one :class:`PerceptionProvider` per perception
+it offers. A provider's ``factory`` builds a :class:`Perceiver`, which turns
+each raw frame into signal values (it runs once per emulator step: keep
+``perceive`` cheap and return a plain ``dict``). The built-in Breakout, Pong
+and paper plugins are registered the same way, through the ``pctagent``
+distribution's own entry points, and import only from this module.
+
+Hook names are checked when a plugin is registered (pluggy's
+``check_pending``): a misspelled hook is reported as an error of that plugin
+instead of being silently ignored.
+
+**Overlays.** A perceiver may also offer the optional method ``annotations()
+-> list[Annotation]`` describing what its last ``perceive`` call found, as
+shapes in frame pixels (:class:`Box`, :class:`Point`, :class:`Line`). Only
+``pct record`` calls it, to draw overlays on the video; it is never on the hot
+path. Without it the overlays are drawn from well-known signals
+(``ball_x``/``ball_y``, ``paddle_x``/``paddle_y``, ``landing_x``,
+``crossing_y``). Coordinates: ``x`` grows to the right from column 0, ``y``
+downwards from row 0. A :class:`Box` is the pixel rectangle ``x .. x+w-1`` by
+``y .. y+h-1`` (what ``cv2.boundingRect`` returns); :class:`Point` and
+:class:`Line` take pixel-centre coordinates. ``label`` is drawn next to the
+shape (usual ones: ``ball``, ``paddle``, ``opponent``, ``landing``,
+``crossing``); ``colour`` is ``(r, g, b)`` or ``None`` for the label's default
+(:data:`LABEL_COLOURS`). Example, in a Breakout perceiver::
+
+    from pct_core.api import Box, Point
+
+    def annotations(self):
+        shapes = [Box(self.paddle_left, 189, self.paddle_width, 4, "paddle")]
+        shapes.append(Point(self.landing_x, 187.5, "landing"))
+        return shapes
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from typing import Any, Literal, Protocol, runtime_checkable
+
+import numpy as np
+import pluggy
+from pydantic import BaseModel
+
+PROJECT_NAME = "pctagent"
+"""The entry-point group and pluggy project name."""
+
+hookspec = pluggy.HookspecMarker(PROJECT_NAME)
+hookimpl = pluggy.HookimplMarker(PROJECT_NAME)
+"""Mark a plugin's hook implementations with ``@hookimpl``."""
+
+
+@dataclass(frozen=True)
+class EnvInfo:
+    """Facts about the environment a perceiver is built for."""
+
+    env_id: str
+    obs_shape: tuple[int, ...]
+    """Shape of the observation: ``(210, 160, 3)`` for RGB, ``(210, 160)`` for grayscale."""
+    obs_type: str
+    """``"rgb"`` or ``"grayscale"``."""
+    frameskip: int
+    """Emulator frames per environment step (1 for ``*NoFrameskip-v4``, 4 for ``ALE/*-v5``)."""
+    action_meanings: tuple[str, ...]
+
+
+@runtime_checkable
+class Perceiver(Protocol):
+    """Turns frames into signals. One instance plays one episode at a time.
+
+    Optional (not part of this protocol, see the module doc and
+    :class:`AnnotatingPerceiver`)::
+
+        def annotations(self) -> list[Annotation]:
+            # what the last perceive() call found, as shapes in frame pixels
+    """
+
+    def reset(self, frame: np.ndarray) -> None:
+        """Forget all state; ``frame`` is the first observation of a new episode."""
+
+    def perceive(self, frame: np.ndarray) -> dict[str, float]:
+        """Return the value of every declared signal for this frame.
+
+        Missing objects are reported through the provider's own signals (e.g. a
+        ``ball_present`` signal of 0.0) and the last known values, never NaN.
+        """
+
+
+@dataclass(frozen=True)
+class PerceptionProvider:
+    """One perception a plugin contributes, selected in YAML by ``name``."""
+
+    name: str
+    """The value of ``perception.plugin`` in a hierarchy YAML."""
+    signals: Mapping[str, str]
+    """Signal name -> one-line description (with units), in a stable order."""
+    factory: Callable[[Any, EnvInfo], Perceiver]
+    """Build a perceiver from validated parameters (an instance of ``params_model``)."""
+    params_model: type[BaseModel] | None = None
+    """Pydantic model of ``perception.params``; ``None`` accepts no parameters."""
+    description: str = ""
+    launch_action: str | None = None
+    """Per-game helper: the action meaning that launches/serves a ball (e.g. ``"FIRE"``)."""
+    launch_signal: str | None = None
+    """Per-game helper: a signal that is > 0.5 while a launch is needed."""
+    extra: Mapping[str, Any] = field(default_factory=dict)
+
+
+# --- overlay shapes (optional annotations() of a perceiver) -------------------
+
+Colour = tuple[int, int, int]
+"""An ``(r, g, b)`` colour, each 0..255."""
+
+YELLOW: Colour = (255, 220, 0)
+GREEN: Colour = (60, 230, 90)
+MAGENTA: Colour = (255, 60, 255)
+CYAN: Colour = (0, 220, 255)
+ORANGE: Colour = (255, 150, 30)
+RED: Colour = (255, 60, 60)
+WHITE: Colour = (255, 255, 255)
+
+LABEL_COLOURS: dict[str, Colour] = {
+    "ball": YELLOW,
+    "paddle": GREEN,
+    "opponent": ORANGE,
+    "landing": MAGENTA,
+    "crossing": MAGENTA,
+    "path": CYAN,
+}
+"""The colour of a shape whose ``colour`` is ``None``, by label (others are white)."""
+
+
+@dataclass(frozen=True, slots=True)
+class Box:
+    """A detected object: the pixel rectangle ``x .. x+w-1`` by ``y .. y+h-1``."""
+
+    x: float
+    y: float
+    w: float
+    h: float
+    label: str = ""
+    colour: Colour | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class Point:
+    """A point of interest, e.g. the predicted landing point, at pixel centre ``(x, y)``."""
+
+    x: float
+    y: float
+    label: str = ""
+    colour: Colour | None = None
+    marker: Literal["cross", "circle", "diamond"] = "cross"
+
+
+@dataclass(frozen=True, slots=True)
+class Line:
+    """A segment from ``(x0, y0)`` to ``(x1, y1)``, e.g. one leg of a predicted path."""
+
+    x0: float
+    y0: float
+    x1: float
+    y1: float
+    label: str = ""
+    colour: Colour | None = None
+    dashed: bool = False
+
+
+Annotation = Box | Point | Line
+"""Any shape a perceiver can describe."""
+
+
+@runtime_checkable
+class AnnotatingPerceiver(Protocol):
+    """A perceiver that also describes what it last perceived (the optional method)."""
+
+    def annotations(self) -> list[Annotation]:
+        """Shapes for the frame given to the last ``perceive`` call; ``[]`` if nothing is seen."""
+        ...
+
+
+def colour_of(shape: Annotation) -> Colour:
+    """The shape's colour, or its label's default."""
+    if shape.colour is not None:
+        return shape.colour
+    return LABEL_COLOURS.get(shape.label, WHITE)
+
+
+# --- hooks ----------------------------------------------------------------
+
+@hookspec
+def pct_register_perceptions(register: Callable[[PerceptionProvider], None]) -> None:
+    """Contribute perception providers.
+
+    Call ``register(provider)`` once for each :class:`PerceptionProvider` the
+    plugin offers. A YAML hierarchy selects one by its ``name`` under
+    ``perception.plugin``; the provider's signals are the names that units may
+    perceive.
+    """

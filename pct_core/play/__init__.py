@@ -1,0 +1,1 @@
+"""Playing: the game environments and the per-step episode loop."""

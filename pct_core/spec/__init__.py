@@ -1,0 +1,28 @@
+"""The YAML hierarchy format: its models, loading with line numbers, cross-checks and docs.
+
+- :mod:`~pct_core.spec.model`: the pydantic models, the single source of truth for the format;
+- :mod:`~pct_core.spec.yaml_lines` and :mod:`~pct_core.spec.load`: YAML to a validated model,
+  every problem one line ``file:line: key: message``;
+- :mod:`~pct_core.spec.check`: cross-references against the installed plugins and the game;
+- :mod:`~pct_core.spec.docs`: ``docs/spec.md`` and ``pct schema --markdown``.
+
+The models are re-exported here, so ``from pct_core.spec import HierarchySpec`` (the 0.1 path)
+keeps working.
+"""
+
+from pct_core.spec.model import (
+                                 ActuatorSpec,
+                                 EnvKwargs,
+                                 EnvSpec,
+                                 HierarchySpec,
+                                 LaunchSpec,
+                                 OutputSpec,
+                                 PerceptionInput,
+                                 PerceptionPluginSpec,
+                                 ReferenceInput,
+                                 RunSpec,
+                                 UnitSpec,
+)
+
+__all__ = ["ActuatorSpec", "EnvKwargs", "EnvSpec", "HierarchySpec", "LaunchSpec", "OutputSpec",
+           "PerceptionInput", "PerceptionPluginSpec", "ReferenceInput", "RunSpec", "UnitSpec"]
