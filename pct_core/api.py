@@ -20,23 +20,24 @@ instead of being silently ignored.
 
 **Overlays.** A perceiver may also offer the optional method ``annotations()
 -> list[Annotation]`` describing what its last ``perceive`` call found, as
-shapes in frame pixels (:class:`Box`, :class:`Point`, :class:`Line`). Only
+shapes in frame pixels (:class:`BoxMark`, :class:`PointMark`, :class:`LineMark`;
+``Box``, ``Point`` and ``Line`` are their 0.1 names, kept as aliases). Only
 ``pct record`` calls it, to draw overlays on the video; it is never on the hot
 path. Without it the overlays are drawn from well-known signals
 (``ball_x``/``ball_y``, ``paddle_x``/``paddle_y``, ``landing_x``,
 ``crossing_y``). Coordinates: ``x`` grows to the right from column 0, ``y``
-downwards from row 0. A :class:`Box` is the pixel rectangle ``x .. x+w-1`` by
-``y .. y+h-1`` (what ``cv2.boundingRect`` returns); :class:`Point` and
-:class:`Line` take pixel-centre coordinates. ``label`` is drawn next to the
+downwards from row 0. A :class:`BoxMark` is the pixel rectangle ``x .. x+w-1`` by
+``y .. y+h-1`` (what ``cv2.boundingRect`` returns); :class:`PointMark` and
+:class:`LineMark` take pixel-centre coordinates. ``label`` is drawn next to the
 shape (usual ones: ``ball``, ``paddle``, ``opponent``, ``landing``,
 ``crossing``); ``colour`` is ``(r, g, b)`` or ``None`` for the label's default
 (:data:`LABEL_COLOURS`). Example, in a Breakout perceiver::
 
-    from pct_core.api import Box, Point
+    from pct_core.api import BoxMark, PointMark
 
     def annotations(self):
-        shapes = [Box(self.paddle_left, 189, self.paddle_width, 4, "paddle")]
-        shapes.append(Point(self.landing_x, 187.5, "landing"))
+        shapes = [BoxMark(self.paddle_left, 189, self.paddle_width, 4, "paddle")]
+        shapes.append(PointMark(self.landing_x, 187.5, "landing"))
         return shapes
 """
 
@@ -112,6 +113,14 @@ class PerceptionProvider:
     launch_signal: str | None = None
     """Per-game helper: a signal that is > 0.5 while a launch is needed."""
     extra: Mapping[str, Any] = field(default_factory=dict)
+    requires_obs_type: Literal["rgb", "grayscale"] | None = None
+    """The observation the perceiver needs (``"rgb"`` or ``"grayscale"``; ``None``: either).
+
+    ``pct validate`` (and every command that loads a spec) refuses a spec whose
+    environment gives other frames, with one line naming this provider, before
+    the game starts. Signal names ``press_rate`` and ``press_rate_*`` are
+    reserved for the core (the actuator's press rates) and refused likewise.
+    """
 
 
 # --- overlay shapes (optional annotations() of a perceiver) -------------------
@@ -139,7 +148,7 @@ LABEL_COLOURS: dict[str, Colour] = {
 
 
 @dataclass(frozen=True, slots=True)
-class Box:
+class BoxMark:
     """A detected object: the pixel rectangle ``x .. x+w-1`` by ``y .. y+h-1``."""
 
     x: float
@@ -151,7 +160,7 @@ class Box:
 
 
 @dataclass(frozen=True, slots=True)
-class Point:
+class PointMark:
     """A point of interest, e.g. the predicted landing point, at pixel centre ``(x, y)``."""
 
     x: float
@@ -162,7 +171,7 @@ class Point:
 
 
 @dataclass(frozen=True, slots=True)
-class Line:
+class LineMark:
     """A segment from ``(x0, y0)`` to ``(x1, y1)``, e.g. one leg of a predicted path."""
 
     x0: float
@@ -174,8 +183,14 @@ class Line:
     dashed: bool = False
 
 
-Annotation = Box | Point | Line
+Annotation = BoxMark | PointMark | LineMark
 """Any shape a perceiver can describe."""
+
+# The 0.1 names of the shapes, kept for plugins written against them (``Box``
+# clashed with :class:`pct_perception.Box`, a detected object, not an overlay).
+Box = BoxMark
+Point = PointMark
+Line = LineMark
 
 
 @runtime_checkable

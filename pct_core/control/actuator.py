@@ -1,74 +1,139 @@
-"""The bottom of the tree: from the last unit's output to the game's discrete action.
+"""The bottom of the tree: from the units' outputs to the game's one discrete action.
 
 Actions are looked up by meaning (``RIGHT``, ``LEFT``, ``NOOP``, ``FIRE``) in
 the environment's own action list, so the same YAML works with the minimal
 and the full 18-action set.
+
+An actuator has one or more **axes**. Each axis turns one unit's output (its
+drive) into a pressed direction (+1, -1 or 0) with its own dead band and
+button-press integrator. The directions of all axes are then combined into one
+action by meaning: the ALE names an action by the buttons it holds, vertical
+first, then horizontal, then fire (``UP`` + ``RIGHT`` + ``FIRE`` is
+``UPRIGHTFIRE``; nothing pressed is ``NOOP``), so a combination is looked up
+as the set of its parts. The one-axis form of the YAML (``positive``,
+``negative``, ``neutral``) is one axis whose three directions map directly to
+the three named actions, exactly as before several axes existed.
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+import itertools
+from collections.abc import Mapping, Sequence
 
-from pct_core.spec.model import ActuatorSpec
+from pct_core.spec.model import ActuatorSpec, AxisSpec
+
+PARTS = ("UP", "DOWN", "RIGHT", "LEFT", "FIRE")
+"""The buttons an ALE action meaning is made of, in the order the ALE writes them."""
+NEUTRAL = "NOOP"
+OPPOSITE = {"UP": "DOWN", "DOWN": "UP", "RIGHT": "LEFT", "LEFT": "RIGHT"}
 
 
-class Actuator:
-    """Dead band, direction, the button-press integrator, and ball launch.
+def parts_of(meaning: str) -> frozenset[str] | None:
+    """The buttons of an ALE action meaning (``"UPLEFTFIRE"`` -> UP, LEFT, FIRE), or ``None``.
 
-    Each step (see :meth:`act`):
+    ``NOOP`` is the empty set; a name that is not a concatenation of
+    :data:`PARTS` in the ALE's order (vertical, horizontal, fire) gives ``None``.
+    """
+    if meaning == NEUTRAL:
+        return frozenset()
+    rest, found = meaning, []
+    for group in (("UP", "DOWN"), ("RIGHT", "LEFT"), ("FIRE",)):
+        for part in group:
+            if rest.startswith(part):
+                found.append(part)
+                rest = rest[len(part):]
+                break
+    return frozenset(found) if found and not rest else None
 
-    1. if launching is enabled and the launch signal is > 0.5, press the launch
-       action on one step in ``every`` (neutral otherwise);
-    2. else the direction is +1 / -1 / 0 for a drive above ``dead_band``,
-       below ``-dead_band``, or inside it;
-    3. the button-press integrator counts consecutive presses in the same
-       direction; when the count reaches ``press_limit`` the step is a release
-       (neutral) and the count resets;
-    4. ``press_rate`` (the signed presses, averaged with time constant
-       ``press_rate_slow``) is updated; the hierarchy offers it as a signal.
+
+def combined_name(parts: frozenset[str]) -> str:
+    """The ALE name of a set of buttons: ``{FIRE, UP, LEFT}`` -> ``UPLEFTFIRE``; none: ``NOOP``."""
+    if any(OPPOSITE.get(p) in parts for p in parts):
+        return "+".join(p for p in PARTS if p in parts)  # e.g. UP+DOWN: no such action
+    return "".join(p for p in PARTS if p in parts) or NEUTRAL
+
+
+def directions_of(axis: AxisSpec) -> tuple[int, ...]:
+    """The directions an axis can press: (-1, 0, 1), or (0, 1) for a one-direction axis."""
+    return (-1, 0, 1) if axis.negative is not None else (0, 1)
+
+
+def combinations(axes: Mapping[str, AxisSpec]) -> list[tuple[tuple[int, ...], str]]:
+    """Every tuple of axis directions with the name of the action it combines into.
+
+    Raises ``ValueError`` when an axis's action is not made of :data:`PARTS`.
+    """
+    parts: list[dict[int, frozenset[str]]] = []
+    for name, axis in axes.items():
+        by_direction = {0: frozenset()}
+        for direction, meaning in ((1, axis.positive), (-1, axis.negative)):
+            if meaning is None:
+                continue
+            found = parts_of(meaning)
+            if not found:
+                raise ValueError(f"axis {name!r}: {meaning!r} is not a combination of "
+                                 + ", ".join(PARTS))
+            by_direction[direction] = found
+        parts.append(by_direction)
+    table = []
+    for directions in itertools.product(*(directions_of(a) for a in axes.values())):
+        pressed = frozenset().union(*(p[d] for p, d in zip(parts, directions)))
+        table.append((directions, combined_name(pressed)))
+    return table
+
+
+def missing_combinations(axes: Mapping[str, AxisSpec], action_meanings: Sequence[str]) -> list[str]:
+    """The combined action names the axes can ask for that the game does not offer."""
+    offered = {parts_of(m) for m in action_meanings} - {None}
+    missing: list[str] = []
+    for _, name in combinations(axes):
+        if parts_of(name) not in offered and name not in missing:
+            missing.append(name)
+    return missing
+
+
+def _index_of_parts(action_meanings: Sequence[str]) -> dict[frozenset[str], int]:
+    index: dict[frozenset[str], int] = {}
+    for i, meaning in enumerate(action_meanings):
+        parts = parts_of(meaning)
+        if parts is not None:
+            index.setdefault(parts, i)
+    return index
+
+
+class Axis:
+    """One axis: dead band, direction, the button-press integrator and its press rate.
+
+    Each step (see :meth:`press`): the direction is +1 / -1 / 0 for a drive
+    above ``dead_band``, below ``-dead_band`` (only if the axis has a negative
+    action), or inside it; the integrator counts consecutive presses in the
+    same direction, and when the count reaches ``press_limit`` the step is a
+    release (0) and the count resets; ``press_rate`` (the signed presses,
+    averaged with time constant ``press_rate_slow``) is updated.
     """
 
-    __slots__ = ("dead_band", "press_limit", "rate_slow", "launch_signal", "launch_every",
-                 "_positive", "_negative", "_neutral", "_launch", "count", "direction",
-                 "press_rate", "launch_count", "action", "pressed")
+    __slots__ = ("name", "dead_band", "press_limit", "rate_slow", "two_way", "count",
+                 "direction", "press_rate", "pressed")
 
-    def __init__(self, spec: ActuatorSpec, action_meanings: Sequence[str],
-                 launch_action: str | None, launch_signal: str | None) -> None:
-        index = {meaning: i for i, meaning in enumerate(action_meanings)}
-        self._positive = index[spec.positive]
-        self._negative = index[spec.negative]
-        self._neutral = index[spec.neutral]
-        enabled = spec.launch.enabled and launch_action is not None and launch_signal is not None
-        self._launch = index[launch_action] if enabled else None
-        self.launch_signal = launch_signal if enabled else None
-        self.launch_every = spec.launch.every
+    def __init__(self, name: str, spec: AxisSpec) -> None:
+        self.name = name
         self.dead_band = spec.dead_band
         self.press_limit = spec.press_limit
         self.rate_slow = spec.press_rate_slow
+        self.two_way = spec.negative is not None
         self.reset()
 
     def reset(self) -> None:
         self.count = 0
         self.direction = 0
         self.press_rate = 0.0
-        self.launch_count = 0
-        self.action = self._neutral
         self.pressed = 0
 
-    def act(self, drive: float, signals: dict[str, float]) -> int:
-        """Return the action index for this step's drive."""
-        if self.launch_signal is not None and signals[self.launch_signal] > 0.5:
-            self.launch_count += 1
-            self.count = 0
-            self.pressed = 0
-            self.press_rate -= self.press_rate / self.rate_slow
-            pressing = (self.launch_count - 1) % self.launch_every == 0
-            self.action = self._launch if pressing else self._neutral
-            return self.action
-        self.launch_count = 0
+    def press(self, drive: float) -> int:
+        """This step's pressed direction for ``drive``."""
         if drive > self.dead_band:
             direction = 1
-        elif drive < -self.dead_band:
+        elif drive < -self.dead_band and self.two_way:
             direction = -1
         else:
             direction = 0
@@ -82,6 +147,98 @@ class Actuator:
                 direction = 0
         self.pressed = direction
         self.press_rate += (direction - self.press_rate) / self.rate_slow
-        self.action = (self._positive if direction > 0 else
-                       self._negative if direction < 0 else self._neutral)
+        return direction
+
+    def hold(self) -> None:
+        """A step on which a launch overrides this axis: nothing pressed, the rate decays."""
+        self.count = 0
+        self.pressed = 0
+        self.press_rate -= self.press_rate / self.rate_slow
+
+
+class Actuator:
+    """The axes, their combination into one action, and ball launch.
+
+    Each step (see :meth:`act`):
+
+    1. if launching is enabled and the launch signal is > 0.5, press the launch
+       action on one step in ``every`` (neutral otherwise); every axis is held
+       (its count resets and its press rate decays towards 0);
+    2. else every axis presses its direction for its drive (:class:`Axis`);
+    3. the directions are combined into the action whose meaning is their
+       combination, from a table built once.
+
+    ``press_rate`` and ``pressed`` are the first axis's (the only one's in the
+    one-axis form); every axis's are on :attr:`axes`.
+    """
+
+    __slots__ = ("axes", "launch_signal", "launch_every", "_first", "_table", "_strides",
+                 "_neutral", "_launch", "launch_count", "action")
+
+    def __init__(self, spec: ActuatorSpec, action_meanings: Sequence[str],
+                 launch_action: str | None, launch_signal: str | None,
+                 default_input: str = "") -> None:
+        axis_specs = spec.axis_specs(default_input)
+        self.axes = tuple(Axis(name, axis) for name, axis in axis_specs.items())
+        self._first = self.axes[0]
+        index = {meaning: i for i, meaning in enumerate(action_meanings)}
+        self._neutral = index[spec.neutral if spec.axes is None else NEUTRAL]
+        self._table, self._strides = self._build_table(spec, axis_specs, action_meanings, index)
+        enabled = spec.launch.enabled and launch_action is not None and launch_signal is not None
+        self._launch = index[launch_action] if enabled else None
+        self.launch_signal = launch_signal if enabled else None
+        self.launch_every = spec.launch.every
+        self.reset()
+
+    @staticmethod
+    def _build_table(spec: ActuatorSpec, axes: Mapping[str, AxisSpec],
+                     action_meanings: Sequence[str],
+                     index: Mapping[str, int]) -> tuple[list[int], tuple[int, ...]]:
+        """Action index for every tuple of directions, at ``sum((d + 1) * stride)``."""
+        strides = tuple(3 ** k for k in range(len(axes)))
+        table = [index[NEUTRAL] if NEUTRAL in index else 0] * 3 ** len(axes)
+        if spec.axes is None:  # one axis: the three named actions, as written
+            for direction, meaning in ((-1, spec.negative), (0, spec.neutral), (1, spec.positive)):
+                table[direction + 1] = index[meaning]  # type: ignore[index]
+            return table, strides
+        by_parts = _index_of_parts(action_meanings)
+        for directions, name in combinations(axes):
+            key = sum((d + 1) * s for d, s in zip(directions, strides))
+            parts = parts_of(name)
+            if parts not in by_parts:
+                raise ValueError(f"the game has no action {name} (actions: "
+                                 f"{', '.join(action_meanings)})")
+            table[key] = by_parts[parts]
+        return table, strides
+
+    @property
+    def press_rate(self) -> float:
+        """The first axis's press rate (the ``press_rate`` signal)."""
+        return self._first.press_rate
+
+    @property
+    def pressed(self) -> int:
+        """The first axis's pressed direction this step (+1, -1, 0)."""
+        return self._first.pressed
+
+    def reset(self) -> None:
+        for axis in self.axes:
+            axis.reset()
+        self.launch_count = 0
+        self.action = self._neutral
+
+    def act(self, drives: Sequence[float], signals: dict[str, float]) -> int:
+        """Return the action index for this step's drives (one per axis, in axis order)."""
+        if self.launch_signal is not None and signals[self.launch_signal] > 0.5:
+            self.launch_count += 1
+            for axis in self.axes:
+                axis.hold()
+            pressing = (self.launch_count - 1) % self.launch_every == 0
+            self.action = self._launch if pressing else self._neutral  # type: ignore[assignment]
+            return self.action
+        self.launch_count = 0
+        key = 0
+        for axis, drive, stride in zip(self.axes, drives, self._strides):
+            key += (axis.press(drive) + 1) * stride
+        self.action = self._table[key]
         return self.action

@@ -3,12 +3,14 @@
 Step order, every environment step:
 
 1. **perceive**: the perception plugin turns the frame into signals; the core
-   adds ``press_rate`` (the actuator's presses so far);
+   adds ``press_rate`` (the actuator's presses so far) and, for an actuator
+   with ``axes``, ``press_rate_<axis>`` for each axis;
 2. **top-down control**: units in level order (every unit after the unit that
    sets its reference): read the reference (constant, signal, or the output
    the unit above produced *this* step), compute the input function, then
    error = reference - perception and output = f(gain * error);
-3. **act**: the actuator turns the input unit's output into an action.
+3. **act**: the actuator turns the output of each axis's input unit into one
+   combined action.
 
 The spec is compiled once into a flat plan of small closures, so the per-step
 work is a handful of float operations per unit. Every unit's last reference,
@@ -32,7 +34,7 @@ from pct_core.control.units import (
     Proportional,
     Sign,
 )
-from pct_core.spec.check import CheckedSpec
+from pct_core.spec.check import CheckedSpec, axis_press_rate_signals
 from pct_core.spec.model import OutputSpec, PerceptionInput, ReferenceInput
 
 Signals = dict[str, float]
@@ -116,12 +118,19 @@ class Hierarchy:
         ]
         launch = spec.actuator.launch
         provider = checked.provider
+        last_unit = list(spec.units)[-1]
         self.actuator = Actuator(
             spec.actuator, checked.env_info.action_meanings,
             launch_action=launch.action or provider.launch_action,
             launch_signal=launch.when or provider.launch_signal,
+            default_input=last_unit,
         )
-        self.input_unit = self.units[spec.actuator.input or list(spec.units)[-1]]
+        axis_specs = spec.actuator.axis_specs(last_unit)
+        self.drive_units = tuple(self.units[axis.input] for axis in axis_specs.values())
+        """The unit driving each axis of the actuator, in axis order."""
+        self.input_unit = self.drive_units[0]
+        self._axis_signals = tuple((name, axis) for name, axis in
+                                   zip(axis_press_rate_signals(spec.actuator), self.actuator.axes))
 
     def reset(self) -> None:
         """Forget all state (integrators, press counts) before a new episode."""
@@ -133,6 +142,8 @@ class Hierarchy:
         """Run one control step on this frame's signals; return the action index."""
         actuator = self.actuator
         signals["press_rate"] = actuator.press_rate
+        for name, axis in self._axis_signals:
+            signals[name] = axis.press_rate
         for step, reference, perception in self._plan:
             step(reference(signals), perception(signals))
-        return actuator.act(self.input_unit.output, signals)
+        return actuator.act([unit.output for unit in self.drive_units], signals)

@@ -18,10 +18,10 @@ from pct_core.api import (
     ORANGE,
     YELLOW,
     Annotation,
-    Box,
+    BoxMark,
     Colour,
-    Line,
-    Point,
+    LineMark,
+    PointMark,
     colour_of,
 )
 
@@ -70,7 +70,7 @@ def draw_annotations(image: np.ndarray, shapes: Iterable[Annotation], scale: int
     labels: list[tuple[str, int, int, Colour]] = []
     for shape in shapes:
         colour = colour_of(shape)
-        if isinstance(shape, Box):
+        if isinstance(shape, BoxMark):
             if not _finite(shape.x, shape.y, shape.w, shape.h):
                 continue
             x0, y0 = round(shape.x * scale) - 2, round(shape.y * scale) - 2
@@ -80,7 +80,7 @@ def draw_annotations(image: np.ndarray, shapes: Iterable[Annotation], scale: int
             if shape.label:
                 ty = y0 - 4 if y0 - 4 > _TEXT_HEIGHT else y1 + _TEXT_HEIGHT + 4
                 labels.append((shape.label, x0, ty, colour))
-        elif isinstance(shape, Point):
+        elif isinstance(shape, PointMark):
             if not _finite(shape.x, shape.y):
                 continue
             cx, cy = round((shape.x + 0.5) * scale), round((shape.y + 0.5) * scale)
@@ -96,7 +96,7 @@ def draw_annotations(image: np.ndarray, shapes: Iterable[Annotation], scale: int
             if shape.label:
                 ty = cy - r - 3 if cy - r - 3 > _TEXT_HEIGHT else cy + r + _TEXT_HEIGHT + 3
                 labels.append((shape.label, cx + r + 2, ty, colour))
-        elif isinstance(shape, Line):
+        elif isinstance(shape, LineMark):
             if not _finite(shape.x0, shape.y0, shape.x1, shape.y1):
                 continue
             p0 = (round((shape.x0 + 0.5) * scale), round((shape.y0 + 0.5) * scale))
@@ -146,25 +146,25 @@ def annotations_from_signals(signals: Mapping[str, float], width: int = 160,
     right, bottom = width - 1, height - 1
     px, py = get("paddle_x"), get("paddle_y")
     if px is not None and py is not None:
-        shapes.append(Point(px, py, "paddle", GREEN, "diamond"))
+        shapes.append(PointMark(px, py, "paddle", GREEN, "diamond"))
     elif px is not None:
-        shapes.append(Line(px, 0, px, bottom, "paddle_x", GREEN))
+        shapes.append(LineMark(px, 0, px, bottom, "paddle_x", GREEN))
     elif py is not None:
-        shapes.append(Line(0, py, right, py, "paddle_y", GREEN))
+        shapes.append(LineMark(0, py, right, py, "paddle_y", GREEN))
     landing = get("landing_x")
     if landing is not None:
-        shapes.append(Line(landing, 0, landing, bottom, "landing_x", MAGENTA, dashed=True))
+        shapes.append(LineMark(landing, 0, landing, bottom, "landing_x", MAGENTA, dashed=True))
     crossing = get("crossing_y")
     if crossing is not None:
-        shapes.append(Line(0, crossing, right, crossing, "crossing_y", MAGENTA, dashed=True))
+        shapes.append(LineMark(0, crossing, right, crossing, "crossing_y", MAGENTA, dashed=True))
     tx, ty = get("target_x"), get("target_y")
     if tx is not None:
-        shapes.append(Line(tx, 0, tx, bottom, "target_x", ORANGE, dashed=True))
+        shapes.append(LineMark(tx, 0, tx, bottom, "target_x", ORANGE, dashed=True))
     if ty is not None:
-        shapes.append(Line(0, ty, right, ty, "target_y", ORANGE, dashed=True))
+        shapes.append(LineMark(0, ty, right, ty, "target_y", ORANGE, dashed=True))
     bx, by = get("ball_x"), get("ball_y")
     if bx is not None and by is not None and get("ball_present", 1.0) > 0.5:
-        shapes.append(Point(bx, by, "ball", YELLOW, "circle"))
+        shapes.append(PointMark(bx, by, "ball", YELLOW, "circle"))
     return shapes
 
 

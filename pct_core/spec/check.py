@@ -17,14 +17,33 @@ from typing import Any
 from pydantic import BaseModel, ValidationError
 
 from pct_core.api import EnvInfo, PerceptionProvider
+from pct_core.control.actuator import missing_combinations, parts_of
 from pct_core.errors import EnvError, Problem, SpecError, allowed
 from pct_core.play.envs import describe_env, make_env
 from pct_core.plugins.registry import PluginRegistry, load_plugins
 from pct_core.spec.load import LoadedSpec, load_spec, pydantic_problems
-from pct_core.spec.model import HierarchySpec
+from pct_core.spec.model import ActuatorSpec, HierarchySpec
 
 CORE_SIGNALS = {"press_rate": "the actuator's signed press rate (-1..1), a leaky average of "
                 "its own presses: the proprioceptive signal of the bottom level"}
+PRESS_RATE_PREFIX = "press_rate_"
+"""``press_rate_<axis>``: the press rate of one axis of an actuator with ``axes``."""
+
+
+def axis_press_rate_signals(actuator: ActuatorSpec) -> dict[str, str]:
+    """``press_rate_<axis>`` -> description, one per axis of ``actuator.axes`` (none otherwise)."""
+    return {f"{PRESS_RATE_PREFIX}{name}": f"signed press rate (-1..1) of the actuator's "
+            f"{name!r} axis" for name in actuator.axes or ()}
+
+
+def core_signals(actuator: ActuatorSpec) -> dict[str, str]:
+    """The signals the core adds for a spec with this actuator: ``press_rate`` and one per axis."""
+    return {**CORE_SIGNALS, **axis_press_rate_signals(actuator)}
+
+
+def is_reserved_signal(name: str) -> bool:
+    """Names a perception provider may not declare: ``press_rate`` and ``press_rate_*``."""
+    return name in CORE_SIGNALS or name.startswith(PRESS_RATE_PREFIX)
 
 
 @dataclass(frozen=True)
@@ -47,12 +66,15 @@ def check_spec(loaded: LoadedSpec, registry: PluginRegistry) -> CheckedSpec:
     problems: list[Problem] = []
 
     provider, params = _check_plugin(loaded, registry, problems)
-    signals = dict(CORE_SIGNALS)
+    signals = core_signals(spec.actuator)
     if provider is not None:
-        signals.update(provider.signals)
+        _check_reserved_signals(loaded, registry, provider, problems)
+        signals = {**provider.signals, **signals}
         _check_signals(loaded, signals, provider, problems)
     order, levels = _check_wiring(loaded, problems)
     env_info = _check_env(loaded, provider, problems)
+    if provider is not None and env_info is not None:
+        _check_requirements(loaded, registry, provider, env_info, problems)
     if problems or provider is None or env_info is None:
         raise SpecError(problems)
     return CheckedSpec(spec, located.file, provider, params, env_info, order, levels)
@@ -151,10 +173,13 @@ def _check_wiring(loaded: LoadedSpec, problems: list[Problem]) -> tuple[tuple[st
             for depth, unit in enumerate(reversed(chain), start=1):
                 levels[unit] = base + depth
                 order.append(unit)
-    actuator_input = spec.actuator.input
-    if actuator_input is not None and actuator_input not in spec.units:
-        problems.append(located.problem(("actuator", "input"),
-                        f"unknown unit {actuator_input!r}" + allowed(names)))
+    actuator_inputs = [(("actuator", "input"), spec.actuator.input)]
+    actuator_inputs += [(("actuator", "axes", axis, "input"), spec.actuator.axes[axis].input)
+                        for axis in spec.actuator.axes or ()]
+    for path, actuator_input in actuator_inputs:
+        if actuator_input is not None and actuator_input not in spec.units:
+            problems.append(located.problem(path, f"unknown unit {actuator_input!r}"
+                                            + allowed(names)))
     return tuple(order), levels
 
 
@@ -174,16 +199,78 @@ def _check_env(loaded: LoadedSpec, provider: PerceptionProvider | None,
     meanings = info.action_meanings
     actuator = spec.actuator
     launch_action = actuator.launch.action or (provider.launch_action if provider else None)
-    checks = [(("actuator", "positive"), actuator.positive),
-              (("actuator", "negative"), actuator.negative),
-              (("actuator", "neutral"), actuator.neutral)]
+    checks: list[tuple[tuple, str | None]] = []
+    if actuator.axes is None:
+        checks += [(("actuator", "positive"), actuator.positive),
+                   (("actuator", "negative"), actuator.negative),
+                   (("actuator", "neutral"), actuator.neutral)]
     if actuator.launch.enabled and launch_action is not None:
         checks.append((("actuator", "launch", "action"), launch_action))
     for path, action in checks:
         if action not in meanings:
             problems.append(located.problem(path, f"action {action!r} is not one of "
                             f"{spec.env.id}'s actions" + allowed(meanings)))
+    if actuator.axes is not None:
+        _check_axes(loaded, actuator, meanings, problems)
     return info
+
+
+def _check_axes(loaded: LoadedSpec, actuator: ActuatorSpec, meanings: tuple[str, ...],
+                problems: list[Problem]) -> None:
+    """Every axis presses buttons, and every combination of axes is one of the game's actions."""
+    located, env_id = loaded.located, loaded.spec.env.id
+    axes = actuator.axes or {}
+    bad = False
+    for name, axis in axes.items():
+        for key in ("positive", "negative"):
+            meaning = getattr(axis, key)
+            if meaning is not None and not parts_of(meaning):
+                bad = True
+                problems.append(located.problem(("actuator", "axes", name, key),
+                                f"{meaning!r} is not a button of an axis (UP, DOWN, RIGHT, "
+                                "LEFT, FIRE or a combination such as UPRIGHT); "
+                                f"{env_id}'s actions" + allowed(meanings)))
+    if bad:
+        return
+    missing = missing_combinations(axes, meanings)
+    if missing:
+        problems.append(located.problem(("actuator", "axes"), f"the axes combine into "
+                        f"{', '.join(missing)}, not {'one' if len(missing) == 1 else 'ones'} of "
+                        f"{env_id}'s actions (try env.kwargs.full_action_space: true, or fewer "
+                        "axes)" + allowed(meanings)))
+
+
+def _plugin_label(registry: PluginRegistry, provider: PerceptionProvider) -> str:
+    owner = registry.provider_owner(provider.name)
+    return (f"perception '{provider.name}' of plugin '{owner.name}' ({owner.distribution})"
+            if owner is not None else f"perception '{provider.name}'")
+
+
+def _check_reserved_signals(loaded: LoadedSpec, registry: PluginRegistry,
+                            provider: PerceptionProvider, problems: list[Problem]) -> None:
+    reserved = [name for name in provider.signals if is_reserved_signal(name)]
+    if reserved:
+        problems.append(loaded.located.problem(("perception", "plugin"),
+                        f"{_plugin_label(registry, provider)} declares the reserved core "
+                        f"signal{'s' if len(reserved) > 1 else ''} "
+                        f"{', '.join(map(repr, reserved))}: press_rate and press_rate_<axis> are "
+                        "the actuator's; the plugin must rename them"))
+
+
+def _check_requirements(loaded: LoadedSpec, registry: PluginRegistry,
+                        provider: PerceptionProvider, env_info: EnvInfo,
+                        problems: list[Problem]) -> None:
+    """What the provider declares it needs (``requires_obs_type``) against the environment."""
+    needed = provider.requires_obs_type
+    if needed is None or needed == env_info.obs_type:
+        return
+    spec, located = loaded.spec, loaded.located
+    given = spec.env.kwargs.obs_type is not None
+    path = ("env", "kwargs", "obs_type") if given else ("env", "id")
+    source = "" if given else f" ({spec.env.id}'s default)"
+    problems.append(located.problem(path, f"{_plugin_label(registry, provider)} needs "
+                    f"obs_type {needed!r} frames, not {env_info.obs_type!r}{source}; set "
+                    f"env.kwargs.obs_type: {needed}"))
 
 
 def load_checked_spec(path: str | Path, registry: PluginRegistry | None = None) -> CheckedSpec:

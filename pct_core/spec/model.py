@@ -13,7 +13,8 @@ from __future__ import annotations
 
 from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic_core import InitErrorDetails
 
 NAME_PATTERN = r"^[A-Za-z_][A-Za-z0-9_]*$"
 UnitName = Annotated[str, Field(pattern=NAME_PATTERN)]
@@ -182,33 +183,111 @@ class LaunchSpec(StrictModel):
                        "a held button does not re-trigger in some games.")
 
 
-class ActuatorSpec(StrictModel):
-    """Turns the bottom unit's output into a discrete action.
+def _press_limit_not_one(press_limit: int) -> None:
+    if press_limit == 1:
+        raise ValueError("press_limit 1 would never press; use 0 (no limit) or >= 2")
 
-    Each step: the drive is the input unit's output; inside ``dead_band`` the
-    neutral action is pressed; otherwise the positive or negative action. The
-    button-press integrator counts consecutive presses; when the count reaches
-    ``press_limit`` that step is released (neutral) and the count resets, which
-    caps the press rate at (press_limit - 1) / press_limit.
+
+class AxisSpec(StrictModel):
+    """One axis of a several-axis actuator: one unit's output pressed in one or two directions.
+
+    Each step the axis has its own dead band and button-press integrator (as the
+    one-axis actuator); the pressed directions of all axes are combined into the
+    one action whose meaning is their combination (``UP`` + ``RIGHT`` + ``FIRE``
+    = ``UPRIGHTFIRE``). An axis with only ``positive`` (e.g. fire) is pressed
+    while its drive is above ``dead_band``.
+    """
+
+    input: str = Field(description="Unit whose output drives this axis.")
+    positive: str = Field(description="Action meaning for a drive above `dead_band`: `RIGHT`, "
+                          "`LEFT`, `UP`, `DOWN` or `FIRE` (or a combination such as `UPRIGHT`).")
+    negative: str | None = Field(None, description="Action meaning for a drive below "
+                                 "`-dead_band`; none for a one-direction axis such as fire.")
+    dead_band: float = Field(0.0, ge=0.0, description="|drive| at or below this presses nothing "
+                             "on this axis.")
+    press_limit: int = Field(0, ge=0, description="Button-press integrator limit of this axis: "
+                             "presses in a row before one release step (0 = no limit; 1 is not "
+                             "allowed).")
+    press_rate_slow: float = Field(4.0, ge=1.0, description="Time constant (steps) of this "
+                                   "axis's `press_rate_<axis>` signal.")
+
+    @model_validator(mode="after")
+    def _press_limit_not_one(self) -> AxisSpec:
+        _press_limit_not_one(self.press_limit)
+        return self
+
+
+ONE_AXIS_KEYS = ("input", "positive", "negative", "neutral", "dead_band", "press_limit",
+                 "press_rate_slow")
+"""The keys of the one-axis form; with ``axes`` they are written inside each axis instead."""
+
+
+class ActuatorSpec(StrictModel):
+    """Turns the bottom unit's output (or several units' outputs) into a discrete action.
+
+    **One axis** (``positive``, ``negative``, ...): each step the drive is the
+    input unit's output; inside ``dead_band`` the neutral action is pressed;
+    otherwise the positive or negative action. The button-press integrator
+    counts consecutive presses; when the count reaches ``press_limit`` that step
+    is released (neutral) and the count resets, which caps the press rate at
+    (press_limit - 1) / press_limit.
+
+    **Several axes** (``axes``): each axis is driven by its own unit with its
+    own dead band and integrator, and the pressed directions are combined into
+    the action whose meaning is the combination (``UPRIGHTFIRE``, ``LEFTFIRE``,
+    ``NOOP`` when nothing is pressed). Every combination the axes can ask for
+    must be one of the game's actions. While a launch is needed the launch
+    action overrides every axis (as in the one-axis form).
     """
 
     input: str | None = Field(None, description="Unit whose output drives the buttons "
                               "(default: the last unit).")
-    positive: str = Field(description="Action meaning for a positive drive, e.g. RIGHT.")
-    negative: str = Field(description="Action meaning for a negative drive, e.g. LEFT.")
+    positive: str | None = Field(None, description="Action meaning for a positive drive, e.g. "
+                                 "RIGHT (required unless `axes` is given).")
+    negative: str | None = Field(None, description="Action meaning for a negative drive, e.g. "
+                                 "LEFT (required unless `axes` is given).")
     neutral: str = Field("NOOP", description="Action meaning inside the dead band.")
     dead_band: float = Field(0.0, ge=0.0, description="|drive| at or below this presses neutral.")
     press_limit: int = Field(0, ge=0, description="Button-press integrator limit: presses in a "
                              "row before one release step (0 = no limit; 1 is not allowed).")
     press_rate_slow: float = Field(4.0, ge=1.0, description="Time constant (steps) of the "
                                    "`press_rate` signal: a leaky average of the signed presses.")
+    axes: dict[UnitName, AxisSpec] | None = Field(
+        None, min_length=1, description="Several axes instead of the one-axis keys above, by "
+        "name (e.g. `horizontal`, `vertical`, `fire`); each offers its press rate as the signal "
+        "`press_rate_<name>`, and `press_rate` is the first axis's.")
     launch: LaunchSpec = Field(default_factory=LaunchSpec, description="Ball launch / serve.")
 
     @model_validator(mode="after")
-    def _press_limit_not_one(self) -> ActuatorSpec:
-        if self.press_limit == 1:
-            raise ValueError("press_limit 1 would never press; use 0 (no limit) or >= 2")
+    def _one_form(self) -> ActuatorSpec:
+        if self.axes is not None:
+            given = [key for key in ONE_AXIS_KEYS if key in self.model_fields_set]
+            if given:
+                raise ValueError(f"with axes, write {', '.join(given)} inside each axis, "
+                                 "not beside axes")
+            return self
+        missing = [key for key in ("positive", "negative") if getattr(self, key) is None]
+        if missing:
+            raise ValidationError.from_exception_data(type(self).__name__, [
+                InitErrorDetails(type="missing", loc=(key,), input={}) for key in missing])
+        _press_limit_not_one(self.press_limit)
         return self
+
+    def axis_specs(self, default_input: str) -> dict[str, AxisSpec]:
+        """The axes, by name; the one-axis form is one axis named ``press`` (signal ``press_rate``).
+
+        ``default_input`` is the unit that drives a one-axis actuator without ``input``.
+        """
+        if self.axes is not None:
+            return dict(self.axes)
+        return {ONE_AXIS_NAME: AxisSpec(
+            input=self.input or default_input, positive=self.positive, negative=self.negative,
+            dead_band=self.dead_band, press_limit=self.press_limit,
+            press_rate_slow=self.press_rate_slow)}
+
+
+ONE_AXIS_NAME = "press"
+"""The name of the one axis of the one-axis form (its press rate is only ``press_rate``)."""
 
 
 class RunSpec(StrictModel):

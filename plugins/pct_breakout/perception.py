@@ -79,7 +79,7 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from pct_breakout.aim import choose_side, contact_offset
 from pct_breakout.landing import BrickField, march
-from pct_core.api import CYAN, Annotation, Box, EnvInfo, Line, Point
+from pct_core.api import CYAN, Annotation, BoxMark, EnvInfo, LineMark, PointMark
 from pct_perception.grid import expand_cells, filled_cells
 from pct_perception.image import byte_plane
 from pct_perception.objects import SizeFilter, find_objects, nearest
@@ -604,22 +604,22 @@ class BreakoutPerceiver:
         For ``pct record`` only (allocates; never called on the hot path).
         """
         p = self.params
-        shapes: list[Annotation] = [Box(self.paddle_left, p.paddle_top, self.paddle_width,
+        shapes: list[Annotation] = [BoxMark(self.paddle_left, p.paddle_top, self.paddle_width,
                                         p.paddle_row - p.paddle_top + 1, "paddle")]
         if self._absent:
             return shapes
         tracker = self.tracker
         if tracker.found and self.last_box is not None:
-            shapes.append(Box(*self.last_box, "ball"))
+            shapes.append(BoxMark(*self.last_box, "ball"))
         x, y, vx, vy = tracker.x, tracker.y, tracker.vx, tracker.vy
         if vy != 0 and y < p.landing_y:
             points = [(x, y)]
             march(x, y, vx, vy, self._cells_list, self._field, p.max_bounces, points=points)
-            shapes.extend(Line(x0, y0, x1, y1, "" if i else "path", CYAN, dashed=True)
+            shapes.extend(LineMark(x0, y0, x1, y1, "" if i else "path", CYAN, dashed=True)
                           for i, ((x0, y0), (x1, y1)) in enumerate(zip(points, points[1:])))
-        shapes.append(Point(self.landing_x, p.landing_y, "landing"))
+        shapes.append(PointMark(self.landing_x, p.landing_y, "landing"))
         if self.contact_offset != 0.0:
-            shapes.append(Point(self.target_x, p.paddle_top + 1.5, "target", marker="diamond"))
+            shapes.append(PointMark(self.target_x, p.paddle_top + 1.5, "target", marker="diamond"))
         return shapes
 
     def _aim(self, vx: float, vy: float) -> None:

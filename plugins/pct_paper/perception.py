@@ -46,8 +46,7 @@ from typing import Literal
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from pct_core.api import MAGENTA, Annotation, EnvInfo, Point
-from pct_core.api import Box as BoxShape
+from pct_core.api import MAGENTA, Annotation, BoxMark, EnvInfo, PointMark
 from pct_perception.image import Region, binarise, crop
 from pct_perception.objects import Box, find_objects
 
@@ -301,14 +300,14 @@ class PaperPerceiver:
         shapes: list[Annotation] = []
         if self.paddle is not None:
             b = self.paddle
-            shapes.append(BoxShape(b.x, b.y, b.w, b.h, "paddle"))
+            shapes.append(BoxMark(b.x, b.y, b.w, b.h, "paddle"))
         if self.present and self.ball is not None:
             b = self.ball
-            shapes.append(BoxShape(b.x, b.y, b.w, b.h, "ball"))
+            shapes.append(BoxMark(b.x, b.y, b.w, b.h, "ball"))
         line = self.params.contact_line
         label = ("landing" if self.axis == "x" else "crossing") if self.approaching else "target"
         point = (self.target, line) if self.axis == "x" else (line, self.target)
-        shapes.append(Point(*point, label, MAGENTA))
+        shapes.append(PointMark(*point, label, MAGENTA))
         return shapes
 
 

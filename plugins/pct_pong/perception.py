@@ -60,7 +60,7 @@ from typing import Literal
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from pct_core.api import Annotation, Box, EnvInfo, Line, Point
+from pct_core.api import Annotation, BoxMark, EnvInfo, LineMark, PointMark
 from pct_perception.anchored import AnchoredAxis
 from pct_perception.image import Region, byte_plane
 from pct_pong.strategy import OpponentModel, Shot, ShotTable
@@ -436,19 +436,19 @@ class PongPerceiver:
         half = self._half_paddle
         paddle_x = p.contact_x + 1.0  # the ball's left column touches our paddle's left side
         shapes: list[Annotation] = [
-            Box(paddle_x, self.paddle_y - half, 4, p.paddle_height, "paddle"),
-            Box(p.opponent_contact_x - 4.0, self.opponent_y - half, 4, p.paddle_height,
+            BoxMark(paddle_x, self.paddle_y - half, 4, p.paddle_height, "paddle"),
+            BoxMark(p.opponent_contact_x - 4.0, self.opponent_y - half, 4, p.paddle_height,
                 "opponent"),
         ]
         if self._tracking:
             ball_y = self.ball_top + self._half_ball
             crossing_y = self.crossing_top + self._half_ball
-            shapes.append(Box(self.ball_x, self.ball_top, 2, p.ball_height, "ball"))
+            shapes.append(BoxMark(self.ball_x, self.ball_top, 2, p.ball_height, "ball"))
             if self.ball_vx > 0.0:
-                shapes.append(Line(self.ball_x + 1.0, ball_y, p.contact_x, crossing_y, "path",
+                shapes.append(LineMark(self.ball_x + 1.0, ball_y, p.contact_x, crossing_y, "path",
                                    dashed=True))
-            shapes.append(Point(p.contact_x, crossing_y, "crossing"))
-            shapes.append(Point(paddle_x + 1.5, self.target_y, "target", marker="diamond"))
+            shapes.append(PointMark(p.contact_x, crossing_y, "crossing"))
+            shapes.append(PointMark(paddle_x + 1.5, self.target_y, "target", marker="diamond"))
         return shapes
 
     def _track(self, t: int, x: float, top: float) -> None:

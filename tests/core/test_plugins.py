@@ -51,7 +51,7 @@ def test_plugins_lists_builtins_with_distribution_version_and_signals():
 def test_third_party_plugin_is_discovered_through_its_entry_point(site):
     result = run_pct("plugins", env=pythonpath(site))
     assert result.returncode == 0, result.stderr
-    assert "kaboom  (pct-kaboom-example 0.1.0)" in result.stdout
+    assert "kaboom  (pct-kaboom-example 0.2.0)" in result.stdout
     assert "bucket_x" in result.stdout
 
 
@@ -81,7 +81,7 @@ def test_disabling_autoload_keeps_only_the_builtins(site):
     assert "kaboom  (" not in result.stdout and "FAILED" not in result.stdout
     assert "not loaded" in result.stdout and "kaboom" in result.stdout
     enabled = run_pct("plugins", env={**env, "PCTAGENT_PLUGINS": "kaboom"})
-    assert "kaboom  (pct-kaboom-example 0.1.0)" in enabled.stdout
+    assert "kaboom  (pct-kaboom-example 0.2.0)" in enabled.stdout
 
 
 def test_unknown_plugin_error_mentions_failed_plugins(site, write_yaml):
@@ -101,4 +101,5 @@ def test_plugin_api_paths_of_0_1_still_import():
     assert hookspecs.hookimpl is api.hookimpl is pct_core.hookimpl
     assert perception_api.PerceptionProvider is api.PerceptionProvider
     assert perception_api.EnvInfo is api.EnvInfo
-    assert annotations.Box is api.Box and annotations.colour_of is api.colour_of
+    assert annotations.Box is api.Box is api.BoxMark and annotations.colour_of is api.colour_of
+    assert api.Point is api.PointMark and api.Line is api.LineMark

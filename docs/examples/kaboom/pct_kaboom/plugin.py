@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 
-from pct_core import EnvInfo, PerceptionProvider, hookimpl
+from pct_core.api import EnvInfo, PerceptionProvider, hookimpl
 
 
 class KaboomParams(BaseModel):
@@ -28,9 +28,7 @@ class KaboomPerceiver:
     """Signals ``bucket_x``, ``bomb_x``, ``bomb_present``, ``bomb_absent`` from RGB frames."""
 
     def __init__(self, params: KaboomParams, env: EnvInfo) -> None:
-        if env.obs_type != "rgb":
-            raise ValueError("the Kaboom example perceives RGB frames (obs_type: rgb)")
-        self.p = params
+        self.p = params  # RGB frames: the provider declares requires_obs_type="rgb"
         self.signals = {"bucket_x": 80.0, "bomb_x": 80.0, "bomb_present": 0.0, "bomb_absent": 1.0}
 
     def reset(self, frame: np.ndarray) -> None:
@@ -67,4 +65,5 @@ def pct_register_perceptions(register):
         params_model=KaboomParams,
         launch_action="FIRE",
         launch_signal="bomb_absent",
+        requires_obs_type="rgb",  # `pct validate` refuses a grayscale spec before the game starts
     ))
