@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 
 from pct_core.plugins.registry import DISABLE_AUTOLOAD_ENV, load_plugins
-from pct_core.spec.check import CORE_SIGNALS
+from pct_core.spec.check import CORE_SIGNALS, PRESS_RATE_PREFIX
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -26,6 +26,8 @@ def main(args: argparse.Namespace) -> int:
             helpers = []
             if provider.launch_action:
                 helpers.append(f"launch: {provider.launch_action} while {provider.launch_signal}")
+            if provider.requires_obs_type:
+                helpers.append(f"needs obs_type {provider.requires_obs_type}")
             print(f"  perception '{provider.name}': {provider.description}"
                   + (f"  [{'; '.join(helpers)}]" if helpers else ""))
             for name, text in provider.signals.items():
@@ -37,6 +39,7 @@ def main(args: argparse.Namespace) -> int:
     print("core signals (every hierarchy):")
     for name, text in CORE_SIGNALS.items():
         print(f"    {name:18s} {text}")
+    print(f"    {PRESS_RATE_PREFIX + '<axis>':18s} the same, per axis of an actuator with axes")
     for failure in registry.failures:
         print(f"FAILED {failure.name}  ({failure.distribution}): {failure.reason}")
     if registry.skipped:

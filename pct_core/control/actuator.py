@@ -82,14 +82,18 @@ def combinations(axes: Mapping[str, AxisSpec]) -> list[tuple[tuple[int, ...], st
     return table
 
 
+ALE_ORDER = ("NOOP", "FIRE", "UP", "RIGHT", "LEFT", "DOWN", "UPRIGHT", "UPLEFT", "DOWNRIGHT",
+             "DOWNLEFT", "UPFIRE", "RIGHTFIRE", "LEFTFIRE", "DOWNFIRE", "UPRIGHTFIRE",
+             "UPLEFTFIRE", "DOWNRIGHTFIRE", "DOWNLEFTFIRE")
+"""The 18 actions of the full Atari action set, in the ALE's order."""
+
+
 def missing_combinations(axes: Mapping[str, AxisSpec], action_meanings: Sequence[str]) -> list[str]:
-    """The combined action names the axes can ask for that the game does not offer."""
+    """The combined action names the axes can ask for that the game does not offer (ALE order)."""
     offered = {parts_of(m) for m in action_meanings} - {None}
-    missing: list[str] = []
-    for _, name in combinations(axes):
-        if parts_of(name) not in offered and name not in missing:
-            missing.append(name)
-    return missing
+    missing = {name for _, name in combinations(axes) if parts_of(name) not in offered}
+    rank = {name: i for i, name in enumerate(ALE_ORDER)}
+    return sorted(missing, key=lambda name: (rank.get(name, len(rank)), name))
 
 
 def _index_of_parts(action_meanings: Sequence[str]) -> dict[frozenset[str], int]:

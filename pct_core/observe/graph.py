@@ -12,7 +12,8 @@ the environment and the perception plugin. Edges:
 * ``reference``: a unit's output (or a signal) sets another unit's reference;
 * ``perception``: a signal enters a unit's input function (labelled with its
   weight unless that is +1 or -1: the unit's formula shows the sign);
-* ``drive``: the actuator's input unit drives the buttons;
+* ``drive``: the actuator's input unit drives the buttons (one edge per axis,
+  labelled with the axis's name, for an actuator with ``axes``);
 * ``action`` / ``frames`` / ``signals``: actuator -> game -> perception -> signals,
   and ``press_rate`` from the actuator (the loop through the world).
 """
@@ -24,8 +25,8 @@ import subprocess
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from pct_core.spec.check import CORE_SIGNALS, CheckedSpec
-from pct_core.spec.model import OutputSpec, PerceptionInput, ReferenceInput
+from pct_core.spec.check import CheckedSpec, core_signals
+from pct_core.spec.model import ActuatorSpec, OutputSpec, PerceptionInput, ReferenceInput
 
 TEXT_EXTENSIONS = (".dot", ".gv", ".md", ".mmd")
 PICTURE_EXTENSIONS = (".png", ".svg")
@@ -112,6 +113,28 @@ def _weight(weight: float) -> str:
     return f"x{_num(weight)}"
 
 
+def _press_text(dead_band: float, press_limit: int) -> str:
+    return (f"dead band {_num(dead_band)}"
+            + (f"  press limit {press_limit}" if press_limit else ""))
+
+
+def actuator_lines(actuator: ActuatorSpec) -> list[str]:
+    """The actuator's box: its actions and dead band, or one line per axis.
+
+    One axis: ``+ RIGHT   - LEFT   0 NOOP`` and ``dead band 0.7``; several axes:
+    ``horizontal: + RIGHT - LEFT, dead band 0.7``, ... and ``combined: RIGHTFIRE, ...``.
+    """
+    if actuator.axes is None:
+        return [f"+ {actuator.positive}   - {actuator.negative}   0 {actuator.neutral}",
+                _press_text(actuator.dead_band, actuator.press_limit)]
+    lines = []
+    for name, axis in actuator.axes.items():
+        buttons = f"+ {axis.positive}" + (f" - {axis.negative}" if axis.negative else "")
+        lines.append(f"{name}: {buttons}, {_press_text(axis.dead_band, axis.press_limit)}")
+    lines.append("pressed buttons combine into one action")
+    return lines
+
+
 def hierarchy_graph(checked: CheckedSpec) -> Graph:
     """The graph of a checked spec."""
     spec = checked.spec
@@ -140,20 +163,21 @@ def hierarchy_graph(checked: CheckedSpec) -> Graph:
             graph.edges.append(Edge(f"signal_{signal}", f"unit_{name}", "perception",
                                     "" if abs(weight) == 1 else _weight(weight)))
     actuator = spec.actuator
-    input_unit = actuator.input or list(spec.units)[-1]
     launch = actuator.launch
     launch_action = launch.action or checked.provider.launch_action
     launch_signal = launch.when or checked.provider.launch_signal
-    lines = [f"+ {actuator.positive}   - {actuator.negative}   0 {actuator.neutral}",
-             f"dead band {_num(actuator.dead_band)}"
-             + (f"  press limit {actuator.press_limit}" if actuator.press_limit else "")]
+    lines = actuator_lines(actuator)
     if launch.enabled and launch_action and launch_signal:
         lines.append(f"{launch_action} while {launch_signal}")
         used.append(launch_signal)
     graph.add(Node("actuator", "actuator", "actuator", tuple(lines), graph.max_level + 1))
     if launch.enabled and launch_action and launch_signal:
         graph.edges.append(Edge(f"signal_{launch_signal}", "actuator", "perception", "launch"))
-    graph.edges.append(Edge(f"unit_{input_unit}", "actuator", "drive", "output"))
+    if actuator.axes is None:
+        input_unit = actuator.input or list(spec.units)[-1]
+        graph.edges.append(Edge(f"unit_{input_unit}", "actuator", "drive", "output"))
+    for name, axis in (actuator.axes or {}).items():
+        graph.edges.append(Edge(f"unit_{axis.input}", "actuator", "drive", name))
     env_level = graph.max_level + 2
     graph.add(Node("env", "env", spec.env.id, ("the game (ALE)",), env_level))
     graph.add(Node("perception", "perception", f"perception '{checked.provider.name}'",
@@ -161,12 +185,13 @@ def hierarchy_graph(checked: CheckedSpec) -> Graph:
     graph.edges.append(Edge("actuator", "env", "action", "action"))
     graph.edges.append(Edge("env", "perception", "frames", "frame"))
     seen: set[str] = set()
+    core = core_signals(actuator)
     for signal in used:
         if signal in seen:
             continue
         seen.add(signal)
         graph.add(Node(f"signal_{signal}", "signal", signal, ()))
-        source = "actuator" if signal in CORE_SIGNALS else "perception"
+        source = "actuator" if signal in core else "perception"
         graph.edges.append(Edge(source, f"signal_{signal}", "signals", ""))
     # Signal nodes sit one row below the first unit that uses them.
     first_use: dict[str, int] = {}

@@ -9,7 +9,8 @@ Columns, in this order (see docs/observing.md):
   0 neutral or launching);
 * per unit, top-down (step order): ``L<level>.<unit>.reference``,
   ``.perception``, ``.error``, ``.output``, e.g. ``L1.distance.error``;
-* per perception signal, in the plugin's declared order then ``press_rate``:
+* per perception signal, in the plugin's declared order then ``press_rate``
+  (and ``press_rate_<axis>`` for each axis of an actuator with ``axes``):
   ``signal.<name>``, e.g. ``signal.ball_x``.
 
 Numbers are written with 6 significant digits.
@@ -29,7 +30,7 @@ import numpy as np
 
 from pct_core.control.agent import Agent
 from pct_core.errors import UsageError
-from pct_core.spec.check import CORE_SIGNALS
+from pct_core.spec.check import core_signals
 
 STEP_COLUMNS = ("step", "frame", "action", "action_meaning", "reward", "score", "lives", "pressed")
 UNIT_QUANTITIES = ("reference", "perception", "error", "output")
@@ -58,9 +59,9 @@ def trace_columns(agent: Agent) -> list[str]:
 
 
 def signal_names(agent: Agent) -> list[str]:
-    """The perception's declared signals, then the core ones (``press_rate``)."""
+    """The perception's declared signals, then the core ones (``press_rate``, ``press_rate_<axis>``)."""
     names = list(agent.checked.provider.signals)
-    return names + [name for name in CORE_SIGNALS if name not in names]
+    return names + [name for name in core_signals(agent.checked.spec.actuator) if name not in names]
 
 
 class TraceWriter:

@@ -116,6 +116,10 @@ def _model_of_loc(root: type[BaseModel], loc: tuple) -> type[BaseModel] | None:
             continue
         args = [a for a in typing.get_args(annotation) if a is not type(None)]
         origin = typing.get_origin(annotation)
+        if origin in (typing.Union, types.UnionType) and len(args) == 1:  # X | None
+            annotation = args[0]
+            args = list(typing.get_args(annotation))
+            origin = typing.get_origin(annotation)
         if origin is dict and len(args) == 2:
             annotation = args[1]
         elif origin in (list, tuple) and args:

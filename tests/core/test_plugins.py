@@ -103,3 +103,15 @@ def test_plugin_api_paths_of_0_1_still_import():
     assert perception_api.EnvInfo is api.EnvInfo
     assert annotations.Box is api.Box is api.BoxMark and annotations.colour_of is api.colour_of
     assert api.Point is api.PointMark and api.Line is api.LineMark
+
+
+def test_a_grayscale_spec_for_the_rgb_example_fails_validate_in_one_line(site, write_yaml):
+    spec = (EXAMPLE / "kaboom.yaml").read_text()
+    path = write_yaml(spec.replace("repeat_action_probability: 0.0}",
+                                   "repeat_action_probability: 0.0, obs_type: grayscale}"))
+    for command in ("validate", "run"):
+        result = run_pct(command, str(path), env=pythonpath(site))
+        assert result.returncode == 2, result.stdout
+        (line,) = result.stderr.strip().splitlines()
+        assert line.startswith(f"{path}:6: env.kwargs.obs_type: perception 'kaboom' of plugin "
+                               "'kaboom' (pct-kaboom-example) needs obs_type 'rgb' frames"), line

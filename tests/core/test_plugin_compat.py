@@ -1,0 +1,44 @@
+"""Plugins written against the 0.1 API keep working: a frozen copy of the 0.1 Kaboom! example.
+
+``tests/data/kaboom_0_1/`` is the ``docs/examples/kaboom`` distribution exactly as it was in
+0.1 (imports from ``pct_core``, no ``requires_obs_type``); it is never edited. It is installed
+with pip into its own directory and played through ``pct`` like any third-party plugin.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from distributions import pip_install
+from support import ROOT, run_pct
+
+FROZEN = ROOT / "tests" / "data" / "kaboom_0_1"
+
+
+@pytest.fixture(scope="module")
+def site(tmp_path_factory) -> dict[str, str]:
+    return {"PYTHONPATH": str(pip_install(tmp_path_factory.mktemp("kaboom_0_1"), FROZEN))}
+
+
+def test_the_0_1_plugin_is_listed_with_its_version(site):
+    result = run_pct("plugins", env=site)
+    assert result.returncode == 0, result.stderr
+    assert "kaboom  (pct-kaboom-example 0.1.0)" in result.stdout
+    assert "FAILED" not in result.stdout
+
+
+def test_the_0_1_plugin_and_its_yaml_play_unchanged(site):
+    spec = FROZEN / "kaboom.yaml"
+    assert run_pct("validate", str(spec), env=site).returncode == 0
+    result = run_pct("run", str(spec), "--max-frames", "3000", env=site)
+    assert result.returncode == 0, result.stderr
+    assert "episode 1: seed 0  score" in result.stdout
+
+
+def test_the_frozen_copy_is_the_0_1_source():
+    """Guards the copy against edits: it still imports from the 0.1 path and declares nothing new."""
+    source = (FROZEN / "pct_kaboom" / "plugin.py").read_text()
+    assert "from pct_core import EnvInfo, PerceptionProvider, hookimpl" in source
+    assert "requires_obs_type" not in source
+    assert 'version = "0.1.0"' in (FROZEN / "pyproject.toml").read_text()
