@@ -1,0 +1,1 @@
+"""Example pctagent plugin: perceive the laser cannon and its nearest target in Atari Space Invaders."""

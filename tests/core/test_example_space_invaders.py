@@ -1,0 +1,52 @@
+"""The Space Invaders example (docs/examples/space_invaders): two action axes, installed and played.
+
+The distribution is installed with pip into a temporary directory on PYTHONPATH, as any
+third-party plugin would be; `pct trace` then plays a short real episode, in which the
+horizontal and fire axes must combine into the game's RIGHTFIRE / LEFTFIRE actions.
+"""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import pytest
+from distributions import pip_install
+from support import ROOT, run_pct
+
+EXAMPLE = ROOT / "docs" / "examples" / "space_invaders"
+SPEC = EXAMPLE / "space_invaders.yaml"
+
+
+@pytest.fixture(scope="module")
+def site(tmp_path_factory) -> dict[str, str]:
+    return {"PYTHONPATH": str(pip_install(tmp_path_factory.mktemp("space_invaders"), EXAMPLE))}
+
+
+def test_the_example_is_written_only_with_the_public_api():
+    source = (EXAMPLE / "pct_space_invaders" / "plugin.py").read_text()
+    imports = [line for line in source.splitlines() if line.startswith(("from pct", "import pct"))]
+    assert imports and all(line.startswith(("from pct_core.api import", "from pct_perception"))
+                           for line in imports), imports
+
+
+def test_the_example_validates_and_plays_with_combined_actions(site, tmp_path: Path):
+    assert run_pct("validate", str(SPEC), env=site).returncode == 0
+    trace = tmp_path / "trace.csv"
+    result = run_pct("trace", str(SPEC), "--max-frames", "2500", "--out", str(trace), env=site)
+    assert result.returncode == 0, result.stderr
+    rows = list(csv.DictReader(trace.open()))
+    actions = {row["action_meaning"] for row in rows}
+    assert {"RIGHTFIRE", "LEFTFIRE", "FIRE", "RIGHT", "LEFT"} <= actions, actions
+    assert "signal.press_rate_fire" in rows[0] and "signal.press_rate_horizontal" in rows[0]
+    assert float(rows[-1]["score"]) > 0  # the aimed shots hit invaders
+
+
+def test_the_example_drawing_shows_both_axes(site, tmp_path: Path):
+    out = tmp_path / "tree.dot"
+    result = run_pct("draw", str(SPEC), "--out", str(out), env=site)
+    assert result.returncode == 0, result.stderr
+    dot = out.read_text()
+    assert 'unit_move -> actuator [' in dot and 'label="horizontal"' in dot
+    assert 'unit_aligned -> actuator [' in dot and 'label="fire"' in dot
+    assert "horizontal: + RIGHT - LEFT" in dot and "fire: + FIRE, dead band 0" in dot
