@@ -6,6 +6,7 @@ import numpy as np
 
 from pct_core.api import Perceiver
 from pct_core.control.hierarchy import Hierarchy
+from pct_core.errors import EpisodeError
 from pct_core.spec.check import CheckedSpec
 
 
@@ -14,7 +15,12 @@ class Agent:
 
     def __init__(self, checked: CheckedSpec) -> None:
         self.checked = checked
-        self.perceiver: Perceiver = checked.provider.factory(checked.params, checked.env_info)
+        provider = checked.provider
+        try:
+            self.perceiver: Perceiver = provider.factory(checked.params, checked.env_info)
+        except Exception as exc:  # the plugin's own code refused or failed: one line, exit 1
+            raise EpisodeError(f"perception '{provider.name}' could not be built: "
+                               f"{type(exc).__name__}: {' '.join(str(exc).split())}") from None
         self.hierarchy = Hierarchy(checked)
         self.signals: dict[str, float] = {}
 

@@ -79,7 +79,8 @@ class PerceptionInput(StrictModel):
 
     signals: dict[str, float] = Field(
         min_length=1, description="Signal name -> weight. Names come from the perception plugin, "
-        "or `press_rate` (the actuator's own signed press rate, -1..1).")
+        "or `press_rate` (the actuator's own signed press rate, -1..1), or `press_rate_<axis>` "
+        "(one axis's, for an actuator with `axes`).")
     bias: float = Field(0.0, description="Constant added to the weighted sum.")
     transform: TransformName = Field("none", description="Applied last: `abs` or `sign` of the sum.")
 

@@ -42,3 +42,14 @@ def test_the_frozen_copy_is_the_0_1_source():
     assert "from pct_core import EnvInfo, PerceptionProvider, hookimpl" in source
     assert "requires_obs_type" not in source
     assert 'version = "0.1.0"' in (FROZEN / "pyproject.toml").read_text()
+
+
+def test_a_0_1_perceiver_that_refuses_its_frames_fails_in_one_line(site, write_yaml):
+    """The 0.1 plugin cannot declare requires_obs_type; its own refusal is still one line, exit 1."""
+    spec = (FROZEN / "kaboom.yaml").read_text().replace(
+        "repeat_action_probability: 0.0}", "repeat_action_probability: 0.0, obs_type: grayscale}")
+    result = run_pct("run", str(write_yaml(spec)), "--max-frames", "100", env=site)
+    assert result.returncode == 1
+    assert result.stderr.strip() == ("pct run: error: perception 'kaboom' could not be built: "
+                                     "ValueError: the Kaboom example perceives RGB frames "
+                                     "(obs_type: rgb)")
