@@ -131,8 +131,11 @@ def markdown_reference() -> str:
     ]
     for model in _models(HierarchySpec):
         doc = " ".join((model.__doc__ or "").split())
-        lines += [f"## {model.__name__}", "", doc, "",
-                  "| key | type | default | meaning |", "|---|---|---|---|"]
+        lines += [f"## {model.__name__}", "", doc, ""]
+        example = getattr(model, "doc_example", "")  # a model's own example (a ClassVar)
+        if example:
+            lines += [example.strip(), ""]
+        lines += ["| key | type | default | meaning |", "|---|---|---|---|"]
         for name, field in model.model_fields.items():
             meaning = " ".join((field.description or _model_summary(field.annotation)).split())
             meaning = meaning.replace("|", "\\|")

@@ -11,7 +11,7 @@ names, which unit feeds which, the environment's actions) are checked in
 
 from __future__ import annotations
 
-from typing import Annotated, Any, Literal
+from typing import Annotated, Any, ClassVar, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 from pydantic_core import InitErrorDetails
@@ -258,6 +258,33 @@ class ActuatorSpec(StrictModel):
         "name (e.g. `horizontal`, `vertical`, `fire`); each offers its press rate as the signal "
         "`press_rate_<name>`, and `press_rate` is the first axis's.")
     launch: LaunchSpec = Field(default_factory=LaunchSpec, description="Ball launch / serve.")
+
+    doc_example: ClassVar[str] = """
+Two axes (from `docs/examples/space_invaders/space_invaders.yaml`): the `move` unit drives
+RIGHT / LEFT, the `aligned` unit drives FIRE, and each step their buttons combine into one
+of the game's actions (`RIGHTFIRE`, `LEFTFIRE`, `FIRE`, `RIGHT`, `LEFT`, `NOOP`):
+
+```yaml
+actuator:
+  axes:
+    horizontal: {input: move, positive: RIGHT, negative: LEFT, dead_band: 0.05, press_rate_slow: 3}
+    fire: {input: aligned, positive: FIRE, press_limit: 3}
+  launch: {enabled: false}
+```
+
+`pct draw` of it (trimmed):
+
+```mermaid
+flowchart TD
+  unit_move("<b>move</b><br/>p = press_rate_horizontal")
+  unit_aligned("<b>aligned</b><br/>p = abs(cannon_x - invader_x)<br/>r = 3")
+  actuator["<b>actuator</b><br/>horizontal: + RIGHT - LEFT, dead band 0.05<br/>fire: + FIRE, dead band 0  press limit 3<br/>pressed buttons combine into one action"]
+  env[/"<b>ALE/SpaceInvaders-v5</b><br/>the game (ALE)"/]
+  unit_move ==>|horizontal| actuator
+  unit_aligned ==>|fire| actuator
+  actuator -->|action| env
+```
+"""
 
     @model_validator(mode="after")
     def _one_form(self) -> ActuatorSpec:
