@@ -228,3 +228,10 @@ def test_validate_cli_passes_a_good_axes_spec(write_yaml, capsys):
             .replace("perception: a,", "perception: paddle_x,")
             .replace("perception: b,", "perception: landing_x,"))
     assert main(["validate", str(write_yaml(text))]) == 0
+
+
+def test_pong_names_up_and_down_right_and_left_and_meanings_still_combine(hier):
+    """Pong's minimal set moves the paddle with RIGHT (up) / LEFT (down): axes use the game's names."""
+    h, meanings = hier(env="PongNoFrameskip-v4")
+    assert meanings == ["NOOP", "FIRE", "RIGHT", "LEFT", "RIGHTFIRE", "LEFTFIRE"]
+    assert play(h, meanings, [(2, 2), (-2, 0), (-2, 2)]) == ["RIGHTFIRE", "LEFT", "LEFTFIRE"]

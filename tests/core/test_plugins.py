@@ -53,6 +53,7 @@ def test_third_party_plugin_is_discovered_through_its_entry_point(site):
     assert result.returncode == 0, result.stderr
     assert "kaboom  (pct-kaboom-example 0.2.0)" in result.stdout
     assert "bucket_x" in result.stdout
+    assert "[launch: FIRE while bomb_absent; needs obs_type rgb]" in result.stdout
 
 
 def test_failed_plugins_are_reported_by_name_and_do_not_break_other_commands(site):
