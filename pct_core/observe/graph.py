@@ -122,7 +122,7 @@ def actuator_lines(actuator: ActuatorSpec) -> list[str]:
     """The actuator's box: its actions and dead band, or one line per axis.
 
     One axis: ``+ RIGHT   - LEFT   0 NOOP`` and ``dead band 0.7``; several axes:
-    ``horizontal: + RIGHT - LEFT, dead band 0.7``, ... and ``combined: RIGHTFIRE, ...``.
+    ``horizontal: + RIGHT - LEFT, dead band 0.7``, ``fire: + FIRE, dead band 0``, ...
     """
     if actuator.axes is None:
         return [f"+ {actuator.positive}   - {actuator.negative}   0 {actuator.neutral}",

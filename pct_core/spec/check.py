@@ -69,7 +69,7 @@ def check_spec(loaded: LoadedSpec, registry: PluginRegistry) -> CheckedSpec:
     signals = core_signals(spec.actuator)
     if provider is not None:
         _check_reserved_signals(loaded, registry, provider, problems)
-        signals = {**provider.signals, **signals}
+        signals = {**signals, **provider.signals}
         _check_signals(loaded, signals, provider, problems)
     order, levels = _check_wiring(loaded, problems)
     env_info = _check_env(loaded, provider, problems)
