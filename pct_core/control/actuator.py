@@ -231,18 +231,31 @@ class Actuator:
         self.launch_count = 0
         self.action = self._neutral
 
-    def act(self, drives: Sequence[float], signals: dict[str, float]) -> int:
-        """Return the action index for this step's drives (one per axis, in axis order)."""
+    def _launching(self, signals: dict[str, float]) -> bool:
+        """Step 1: while a launch is needed, press it (or neutral) and hold every axis."""
         if self.launch_signal is not None and signals[self.launch_signal] > 0.5:
             self.launch_count += 1
             for axis in self.axes:
                 axis.hold()
             pressing = (self.launch_count - 1) % self.launch_every == 0
             self.action = self._launch if pressing else self._neutral  # type: ignore[assignment]
-            return self.action
+            return True
         self.launch_count = 0
+        return False
+
+    def act(self, drives: Sequence[float], signals: dict[str, float]) -> int:
+        """Return the action index for this step's drives (one per axis, in axis order)."""
+        if self._launching(signals):
+            return self.action
         key = 0
         for axis, drive, stride in zip(self.axes, drives, self._strides):
             key += (axis.press(drive) + 1) * stride
         self.action = self._table[key]
+        return self.action
+
+    def act_one(self, drive: float, signals: dict[str, float]) -> int:
+        """:meth:`act` for the first axis only: the one-axis actuator's per-step call."""
+        if self._launching(signals):
+            return self.action
+        self.action = self._table[self._first.press(drive) + 1]
         return self.action

@@ -129,6 +129,7 @@ class Hierarchy:
         self.drive_units = tuple(self.units[axis.input] for axis in axis_specs.values())
         """The unit driving each axis of the actuator, in axis order."""
         self.input_unit = self.drive_units[0]
+        self._one_axis = len(self.drive_units) == 1
         self._axis_signals = tuple((name, axis) for name, axis in
                                    zip(axis_press_rate_signals(spec.actuator), self.actuator.axes))
 
@@ -146,4 +147,6 @@ class Hierarchy:
             signals[name] = axis.press_rate
         for step, reference, perception in self._plan:
             step(reference(signals), perception(signals))
+        if self._one_axis:
+            return actuator.act_one(self.input_unit.output, signals)
         return actuator.act([unit.output for unit in self.drive_units], signals)
