@@ -16,7 +16,8 @@ from __future__ import annotations
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 
-from pct_core.api import (GREEN, EnvInfo, LineMark, PerceptionProvider, PointMark, hookimpl)
+from pct_core.api import (CYAN, GREEN, MAGENTA, EnvInfo, LineMark, PerceptionProvider, PointMark,
+                          hookimpl)
 
 
 class SpaceInvadersParams(BaseModel):
@@ -123,12 +124,12 @@ class SpaceInvadersPerceiver:
         return s
 
     def annotations(self):
-        """The cannon and the column it aims at, for ``pct record``."""
+        """The cannon, the invader column it aims at and where it should be, for ``pct record``."""
         s, p = self.signals, self.p
-        return [PointMark(s["cannon_x"], p.cannon_rows[0] + 4.0, "paddle", GREEN, "diamond"),
+        return [PointMark(s["cannon_x"], p.cannon_rows[0] + 4.0, "cannon", GREEN, "diamond"),
                 LineMark(s["invader_x"], p.invader_rows[0], s["invader_x"], p.cannon_rows[0],
-                         "target", dashed=True),
-                PointMark(s["target_x"], p.cannon_rows[0] - 2.0, "landing")]
+                         "invader", CYAN, dashed=True),
+                PointMark(s["target_x"], p.cannon_rows[0] - 2.0, "target", MAGENTA)]
 
 
 @hookimpl
