@@ -50,3 +50,31 @@ def test_the_example_drawing_shows_both_axes(site, tmp_path: Path):
     assert 'unit_move -> actuator [' in dot and 'label="horizontal"' in dot
     assert 'unit_aligned -> actuator [' in dot and 'label="fire"' in dot
     assert "horizontal: + RIGHT - LEFT" in dot and "fire: + FIRE, dead band 0" in dot
+
+
+def test_the_perceiver_on_real_frames(monkeypatch):
+    """The cannon starts on columns 34-40; the invaders are above it; overlays are three shapes."""
+    monkeypatch.syspath_prepend(str(EXAMPLE))
+    from pct_space_invaders.plugin import SpaceInvadersParams, SpaceInvadersPerceiver
+
+    from pct_core.api import EnvInfo, LineMark, PointMark
+    from pct_core.play.envs import make_env
+    from pct_core.spec.model import EnvSpec
+
+    env = make_env(EnvSpec(id="ALE/SpaceInvaders-v5",
+                           kwargs={"frameskip": 1, "repeat_action_probability": 0.0}))
+    try:
+        frame, _ = env.reset(seed=0)
+        for _ in range(200):  # the cannon appears after the start-up animation
+            frame, *_ = env.step(0)
+        info = EnvInfo("ALE/SpaceInvaders-v5", frame.shape, "rgb", 1, ())
+        perceiver = SpaceInvadersPerceiver(SpaceInvadersParams(), info)
+        perceiver.reset(frame)
+        signals = perceiver.perceive(frame)
+    finally:
+        env.close()
+    assert signals["cannon_x"] == 37.0 and signals["invaders_present"] == 1.0
+    assert 20 <= signals["invader_x"] <= 140 and signals["bomb_near"] == 0.0
+    assert signals["target_x"] == signals["invader_x"]
+    shapes = perceiver.annotations()
+    assert [type(s) for s in shapes] == [PointMark, LineMark, PointMark]
