@@ -196,6 +196,13 @@ def colour_of(shape: Annotation) -> Colour:
 
 # --- hooks ----------------------------------------------------------------
 
+# What a plugin's pct_register_functions needs (the function registry's types).
+from pct_core.control.functions import (  # noqa: E402
+    FunctionContext,
+    FunctionParams,
+    OutputFunctionEntry,
+)
+
 @hookspec
 def pct_register_perceptions(register: Callable[[PerceptionProvider], None]) -> None:
     """Contribute perception providers.
@@ -204,4 +211,18 @@ def pct_register_perceptions(register: Callable[[PerceptionProvider], None]) -> 
     plugin offers. A YAML hierarchy selects one by its ``name`` under
     ``perception.plugin``; the provider's signals are the names that units may
     perceive.
+    """
+
+
+@hookspec
+def pct_register_functions(register: Callable[[Any], None]) -> None:
+    """Contribute output functions (optional hook).
+
+    Call ``register(entry)`` once for each
+    :class:`pct_core.control.functions.OutputFunctionEntry` the plugin offers:
+    a name, a one-line summary, a pydantic parameter model (a subclass of
+    ``FunctionParams``) and a factory ``factory(params, context) -> function``.
+    A YAML unit then selects it with ``output: {function: NAME, ...params}``.
+    The name must not be one of the built-ins or another plugin's. See
+    docs/graph.md, "Output functions from a plugin".
     """

@@ -18,10 +18,13 @@ class Agent:
         self.hierarchy = Hierarchy(checked)
         self.signals: dict[str, float] = {}
 
-    def reset(self, frame: np.ndarray) -> None:
-        """Start a new episode whose first observation is ``frame``."""
+    def reset(self, frame: np.ndarray, seed: int | None = None) -> None:
+        """Start a new episode whose first observation is ``frame``; ``seed`` is the episode's.
+
+        The seed reaches the output functions that draw random numbers (``ecoli``).
+        """
         self.perceiver.reset(frame)
-        self.hierarchy.reset()
+        self.hierarchy.reset(seed)
         self.signals = {}
 
     def act(self, frame: np.ndarray) -> int:

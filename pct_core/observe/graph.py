@@ -9,9 +9,12 @@ Nodes: one per unit (name, level, gain, input function, output function, the
 constant reference), one per perceived or referenced signal, the actuator,
 the environment and the perception plugin. Edges:
 
-* ``reference``: a unit's output (or a signal) sets another unit's reference;
-* ``perception``: a signal enters a unit's input function (labelled with its
-  weight unless that is +1 or -1: the unit's formula shows the sign);
+* ``reference``: a unit's output (or a signal) sets another unit's reference,
+  one edge per source of a fan-in sum (labelled with its weight unless 1), or
+  is read by another unit's output function (labelled with the parameter);
+* ``perception``: a signal, or a lower unit's perception (the perceptual
+  hierarchy), enters a unit's input function (labelled with its weight unless
+  that is +1 or -1: the unit's formula shows the sign);
 * ``drive``: the actuator's input unit drives the buttons;
 * ``action`` / ``frames`` / ``signals``: actuator -> game -> perception -> signals,
   and ``press_rate`` from the actuator (the loop through the world).
@@ -25,7 +28,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from pct_core.spec.check import CORE_SIGNALS, CheckedSpec
-from pct_core.spec.model import OutputSpec, PerceptionInput, ReferenceInput
+from pct_core.spec.model import PerceptionInput, ReferenceInput
 
 TEXT_EXTENSIONS = (".dot", ".gv", ".md", ".mmd")
 PICTURE_EXTENSIONS = (".png", ".svg")
@@ -69,34 +72,41 @@ def _num(value: float) -> str:
     return f"{value:g}"
 
 
-def perception_text(spec: PerceptionInput) -> str:
-    """``paddle_x - landing_x``, ``abs(0.5*a + b + 1)``: the input function as a formula."""
+def _formula(terms: list[tuple[str, float]], bias: float) -> str:
+    """``a - 0.5*b + 1``: a weighted sum as text."""
     parts = []
-    for name, weight in spec.signals.items():
+    for name, weight in terms:
         sign = "-" if weight < 0 else "+"
         magnitude = abs(weight)
-        term = name if magnitude == 1 else f"{_num(magnitude)}*{name}"
-        parts.append((sign, term))
+        parts.append((sign, name if magnitude == 1 else f"{_num(magnitude)}*{name}"))
+    if not parts:
+        return _num(bias)
     text = ("-" if parts[0][0] == "-" else "") + parts[0][1]
     for sign, term in parts[1:]:
         text += f" {sign} {term}"
-    if spec.bias:
-        text += f" {'-' if spec.bias < 0 else '+'} {_num(abs(spec.bias))}"
+    if bias:
+        text += f" {'-' if bias < 0 else '+'} {_num(abs(bias))}"
+    return text
+
+
+def perception_text(spec: PerceptionInput) -> str:
+    """``paddle_x - landing_x``, ``abs(0.5*a + b + 1)``, ``distance.p + b``: the input function."""
+    terms = list(spec.signals.items()) + [(f"{n}.p", w) for n, w in spec.units.items()]
+    text = _formula(terms, spec.bias)
     if spec.transform != "none":
         text = f"{spec.transform}({text})"
     return text
 
 
-def output_text(spec: OutputSpec) -> str:
-    """``proportional [-6, 6]``, ``leaky_integrator slow 4``, ``sign dead band 0.1``."""
-    text = spec.function
-    if spec.slow is not None:
-        text += f" slow {_num(spec.slow)}"
-    if spec.function == "sign" and spec.dead_band:
-        text += f" dead band {_num(spec.dead_band)}"
-    if spec.limit is not None:
-        text += f" [{_num(spec.limit[0])}, {_num(spec.limit[1])}]"
-    return text
+def reference_text(spec: ReferenceInput) -> str:
+    """``3``, ``aim + landing_x + 2``: the reference as a formula (``x.out`` is unit x's output)."""
+    if not spec.is_sum:
+        assert spec.value is not None
+        return _num(spec.value * spec.scale + spec.offset)
+    terms = [(f"{n}.out", w) for n, w in spec.units.items()] + list(spec.signals.items())
+    text = _formula(terms, spec.value or 0.0)
+    scaling = _scaling(spec)
+    return f"({text}) {scaling}" if scaling else text
 
 
 def _scaling(spec: ReferenceInput) -> str:
@@ -118,27 +128,46 @@ def hierarchy_graph(checked: CheckedSpec) -> Graph:
     graph = Graph(spec.name)
     for name in checked.order:
         unit = spec.units[name]
+        entry, params = checked.outputs[name]
         lines = [f"level {checked.levels[name]}  gain {_num(unit.gain)}",
                  f"p = {perception_text(unit.perception)}"]
-        if unit.reference.value is not None:
-            lines.append(f"r = {_num(unit.reference.value * unit.reference.scale + unit.reference.offset)}")
-        lines.append(f"out: {output_text(unit.output)}")
+        if unit.reference.value is not None or unit.reference.is_sum:
+            lines.append(f"r = {reference_text(unit.reference)}")
+        lines.append(f"out: {entry.label(params)}")
         graph.add(Node(f"unit_{name}", "unit", name, tuple(lines), checked.levels[name]))
     used: list[str] = []
     for name in checked.order:
         unit = spec.units[name]
         ref = unit.reference
-        if ref.unit is not None:
-            graph.edges.append(Edge(f"unit_{ref.unit}", f"unit_{name}", "reference",
-                                    " ".join(p for p in ("reference", _scaling(ref)) if p)))
-        elif ref.signal is not None:
-            used.append(ref.signal)
-            graph.edges.append(Edge(f"signal_{ref.signal}", f"unit_{name}", "reference",
-                                    " ".join(p for p in ("reference", _scaling(ref)) if p)))
+        target = f"unit_{name}"
+        scaling = "" if ref.is_sum else _scaling(ref)
+        for kind, weights in (("unit", ref.unit_weights()), ("signal", ref.signal_weights())):
+            for source, weight in weights.items():
+                if kind == "signal":
+                    used.append(source)
+                label = " ".join(p for p in ("reference", scaling,
+                                             "" if weight == 1 else _weight(weight)) if p)
+                graph.edges.append(Edge(f"{kind}_{source}", target, "reference", label))
+        for source, weight in unit.perception.units.items():
+            graph.edges.append(Edge(f"unit_{source}", target, "perception",
+                                    "perception" + ("" if abs(weight) == 1 else
+                                                    " " + _weight(weight))))
         for signal, weight in unit.perception.signals.items():
             used.append(signal)
-            graph.edges.append(Edge(f"signal_{signal}", f"unit_{name}", "perception",
+            graph.edges.append(Edge(f"signal_{signal}", target, "perception",
                                     "" if abs(weight) == 1 else _weight(weight)))
+        params = checked.outputs[name][1]
+        for path, signal in params.signals():
+            used.append(signal)
+            graph.edges.append(Edge(f"signal_{signal}", target, "perception", str(path[0])))
+        for path, reference in params.references():
+            label = " ".join(str(p) for p in path)
+            for kind, weights in (("unit", reference.unit_weights()),
+                                  ("signal", reference.signal_weights())):
+                for source in weights:
+                    if kind == "signal":
+                        used.append(source)
+                    graph.edges.append(Edge(f"{kind}_{source}", target, "reference", label))
     actuator = spec.actuator
     input_unit = actuator.input or list(spec.units)[-1]
     launch = actuator.launch

@@ -139,7 +139,7 @@ def run_episode(env: gym.Env, agent: Agent, seed: int, *, noop_max: int = 0,
             break
     state = PlayState(frame, info.get("lives", 0), int(info.get("episode_frame_number", 0)),
                       score, terminated=terminated, truncated=truncated)
-    agent.reset(frame)
+    agent.reset(frame, seed)
     try:
         play(env, agent, state, max_frames if max_frames is not None else -1, observer)
     except Exception as exc:  # the emulator, a plugin or an observer: report it in one line

@@ -21,6 +21,7 @@ import pluggy
 
 from pct_core import api
 from pct_core.api import PerceptionProvider
+from pct_core.control.functions import FunctionRegistry, OutputFunctionEntry, builtin_functions
 
 ENTRY_POINT_GROUP = "pctagent"
 OWN_DISTRIBUTION = "pctagent"
@@ -36,6 +37,8 @@ class PluginInfo:
     distribution: str
     version: str
     providers: tuple[PerceptionProvider, ...]
+    functions: tuple[OutputFunctionEntry, ...] = ()
+    """Output functions from the ``pct_register_functions`` hook."""
 
 
 @dataclass(frozen=True)
@@ -59,6 +62,15 @@ class PluginRegistry:
     def providers(self) -> dict[str, PerceptionProvider]:
         """Perception providers by name, from every loaded plugin."""
         return {p.name: p for info in self.plugins for p in info.providers}
+
+    @property
+    def functions(self) -> FunctionRegistry:
+        """The built-in output functions, then every loaded plugin's."""
+        registry = builtin_functions()
+        for info in self.plugins:
+            for entry in info.functions:
+                registry.register(entry)
+        return registry
 
     def provider_owner(self, name: str) -> PluginInfo | None:
         for info in self.plugins:
@@ -137,6 +149,25 @@ def providers_of(plugin: object, name: str) -> tuple[PerceptionProvider, ...]:
     return tuple(providers)
 
 
+def functions_of(plugin: object, name: str) -> tuple[OutputFunctionEntry, ...]:
+    """The output functions one plugin registers through ``pct_register_functions``."""
+    manager = pluggy.PluginManager(api.PROJECT_NAME)
+    manager.add_hookspecs(api)
+    manager.register(plugin, name=name)
+    entries: list[OutputFunctionEntry] = []
+
+    def register(entry: OutputFunctionEntry) -> None:
+        if not isinstance(entry, OutputFunctionEntry):
+            raise TypeError(f"register() takes an OutputFunctionEntry, got {type(entry).__name__}")
+        entries.append(entry)
+
+    try:
+        manager.hook.pct_register_functions(register=register)
+    except Exception as exc:  # the plugin's own code failed
+        raise PluginError(f"pct_register_functions failed: {_one_line(exc)}") from None
+    return tuple(entries)
+
+
 def _load_one(ep: metadata.EntryPoint, dist_name: str, version: str,
               registry: PluginRegistry) -> PluginInfo | PluginFailure:
     try:
@@ -145,12 +176,19 @@ def _load_one(ep: metadata.EntryPoint, dist_name: str, version: str,
         return PluginFailure(ep.name, dist_name, f"failed to import {ep.value}: {_one_line(exc)}")
     try:
         providers = providers_of(plugin, ep.name)
+        functions = functions_of(plugin, ep.name)
     except PluginError as exc:
         return PluginFailure(ep.name, dist_name, str(exc))
+    known = registry.functions
+    for entry in functions:
+        if entry.name in known:
+            return PluginFailure(ep.name, dist_name, f"output function '{entry.name}' is already "
+                                 "registered (a built-in or another plugin's)")
+        known.register(entry)
     taken = registry.providers
     for provider in providers:
         if provider.name in taken:
             owner = registry.provider_owner(provider.name)
             return PluginFailure(ep.name, dist_name, f"perception '{provider.name}' is already "
                                  f"provided by plugin '{owner.name if owner else '?'}'")
-    return PluginInfo(ep.name, dist_name, version, providers)
+    return PluginInfo(ep.name, dist_name, version, providers, functions)

@@ -17,11 +17,12 @@ from typing import Any
 from pydantic import BaseModel, ValidationError
 
 from pct_core.api import EnvInfo, PerceptionProvider
+from pct_core.control.functions import FunctionParams, FunctionRegistry, OutputFunctionEntry
 from pct_core.errors import EnvError, Problem, SpecError, allowed
 from pct_core.play.envs import describe_env, make_env
 from pct_core.plugins.registry import PluginRegistry, load_plugins
 from pct_core.spec.load import LoadedSpec, load_spec, pydantic_problems
-from pct_core.spec.model import HierarchySpec
+from pct_core.spec.model import HierarchySpec, ReferenceInput
 
 CORE_SIGNALS = {"press_rate": "the actuator's signed press rate (-1..1), a leaky average of "
                 "its own presses: the proprioceptive signal of the bottom level"}
@@ -37,8 +38,12 @@ class CheckedSpec:
     params: Any
     env_info: EnvInfo
     order: tuple[str, ...]
-    """Units in step order: every unit after the unit its reference comes from."""
+    """Units in control order (top-down): every unit after the units its reference reads."""
     levels: dict[str, int]
+    outputs: dict[str, tuple[OutputFunctionEntry, FunctionParams]]
+    """Each unit's output function entry and its validated parameters."""
+    perception_order: tuple[str, ...] = ()
+    """Units in perception order (bottom-up): every unit after the units it perceives."""
 
 
 def check_spec(loaded: LoadedSpec, registry: PluginRegistry) -> CheckedSpec:
@@ -47,15 +52,61 @@ def check_spec(loaded: LoadedSpec, registry: PluginRegistry) -> CheckedSpec:
     problems: list[Problem] = []
 
     provider, params = _check_plugin(loaded, registry, problems)
+    outputs = _check_outputs(loaded, registry.functions, problems)
     signals = dict(CORE_SIGNALS)
     if provider is not None:
         signals.update(provider.signals)
-        _check_signals(loaded, signals, provider, problems)
-    order, levels = _check_wiring(loaded, problems)
+        _check_signals(loaded, signals, provider, outputs, problems)
+    order, levels = _check_wiring(loaded, outputs, problems)
+    perception_order = _check_perceptual_wiring(loaded, problems)
     env_info = _check_env(loaded, provider, problems)
     if problems or provider is None or env_info is None:
         raise SpecError(problems)
-    return CheckedSpec(spec, located.file, provider, params, env_info, order, levels)
+    return CheckedSpec(spec, located.file, provider, params, env_info, order, levels, outputs,
+                       perception_order)
+
+
+def _check_outputs(loaded: LoadedSpec, functions: FunctionRegistry, problems: list[Problem]
+                   ) -> dict[str, tuple[OutputFunctionEntry, FunctionParams]]:
+    """Each unit's output function: a registered name, and parameters its model accepts."""
+    located = loaded.located
+    outputs: dict[str, tuple[OutputFunctionEntry, FunctionParams]] = {}
+    for name, unit in loaded.spec.units.items():
+        path = ("units", name, "output")
+        entry = functions.entries.get(unit.output.function)
+        if entry is None:
+            problems.append(located.problem((*path, "function"), f"invalid value "
+                            f"{unit.output.function!r}" + allowed(functions.names)))
+            continue
+        try:
+            outputs[name] = (entry, entry.params.model_validate(unit.output.params))
+        except ValidationError as exc:
+            problems.extend(pydantic_problems(exc, located, entry.params, path))
+    return outputs
+
+
+def _reference_reads(path: tuple, reference: ReferenceInput, kind: str
+                     ) -> list[tuple[tuple, str]]:
+    """``(key path, name)`` of every unit (``kind='unit'``) or signal a reference reads."""
+    single = reference.unit if kind == "unit" else reference.signal
+    if single is not None:
+        return [((*path, kind), single)]
+    return [((*path, f"{kind}s", name), name) for name in getattr(reference, f"{kind}s")]
+
+
+def _reads(loaded: LoadedSpec, outputs: dict[str, tuple[OutputFunctionEntry, FunctionParams]],
+           name: str, kind: str) -> list[tuple[tuple, str]]:
+    """Units or signals that unit ``name``'s reference and output function read."""
+    unit = loaded.spec.units[name]
+    reads = _reference_reads(("units", name, "reference"), unit.reference, kind)
+    if name in outputs:
+        params = outputs[name][1]
+        out = ("units", name, "output")
+        for sub, reference in params.references():
+            reads += _reference_reads((*out, *sub), reference, kind)
+        if kind == "signal":
+            reads += [((*out, *sub), signal) for sub, signal in params.signals()]
+    return reads
 
 
 def _check_plugin(loaded: LoadedSpec, registry: PluginRegistry,
@@ -91,6 +142,7 @@ def _check_params(provider: PerceptionProvider, params: dict[str, Any], loaded: 
 
 
 def _check_signals(loaded: LoadedSpec, signals: dict[str, str], provider: PerceptionProvider,
+                   outputs: dict[str, tuple[OutputFunctionEntry, FunctionParams]],
                    problems: list[Problem]) -> None:
     spec, located = loaded.spec, loaded.located
 
@@ -102,7 +154,8 @@ def _check_signals(loaded: LoadedSpec, signals: dict[str, str], provider: Percep
     for unit_name, unit in spec.units.items():
         for signal in unit.perception.signals:
             need(signal, ("units", unit_name, "perception", "signals", signal))
-        need(unit.reference.signal, ("units", unit_name, "reference", "signal"))
+        for path, signal in _reads(loaded, outputs, unit_name, "signal"):
+            need(signal, path)
     launch = spec.actuator.launch
     if launch.enabled:
         when = launch.when or provider.launch_signal
@@ -113,49 +166,83 @@ def _check_signals(loaded: LoadedSpec, signals: dict[str, str], provider: Percep
                             "launch.enabled: false"))
 
 
-def _check_wiring(loaded: LoadedSpec, problems: list[Problem]) -> tuple[tuple[str, ...], dict[str, int]]:
-    """Check references between units; return the step order and each unit's level."""
-    spec, located = loaded.spec, loaded.located
-    names = list(spec.units)
-    parent: dict[str, str | None] = {}
-    for name, unit in spec.units.items():
-        source = unit.reference.unit
-        if source is not None and source not in spec.units:
-            problems.append(located.problem(("units", name, "reference", "unit"),
-                            f"unknown unit {source!r}" + allowed(n for n in names if n != name)))
-            source = None
-        elif source == name:
-            problems.append(located.problem(("units", name, "reference", "unit"),
-                            "a unit cannot be its own reference"))
-            source = None
-        parent[name] = source
+def _check_wiring(loaded: LoadedSpec,
+                  outputs: dict[str, tuple[OutputFunctionEntry, FunctionParams]],
+                  problems: list[Problem]) -> tuple[tuple[str, ...], dict[str, int]]:
+    """Check the units each reference reads; return the control order and each unit's level.
 
+    A unit's level is 1 + the highest level among the units it reads (its
+    reference's and its output function's sources); a unit that reads none is
+    level 1. The order is depth-first in file order, every unit after its sources.
+    """
+    spec, located = loaded.spec, loaded.located
+    sources = {name: _unit_sources(loaded, name, _reads(loaded, outputs, name, "unit"), problems)
+               for name in spec.units}
+    order = _depth_first(sources, "references", located, problems)
     levels: dict[str, int] = {}
-    order: list[str] = []
-    reported: set[str] = set()
-    for name in names:
-        chain: list[str] = []
-        current: str | None = name
-        while current is not None and current not in levels:
-            if current in chain:
-                cycle = chain[chain.index(current):] + [current]
-                if not reported & set(cycle):
-                    problems.append(located.problem(("units", current, "reference", "unit"),
-                                    "references form a cycle: " + " -> ".join(cycle)))
-                    reported.update(cycle)
-                break
-            chain.append(current)
-            current = parent[current]
-        else:
-            base = levels[current] if current is not None else 0
-            for depth, unit in enumerate(reversed(chain), start=1):
-                levels[unit] = base + depth
-                order.append(unit)
+    for name in order:
+        levels[name] = 1 + max((levels[s] for s in sources[name] if s in levels), default=0)
     actuator_input = spec.actuator.input
     if actuator_input is not None and actuator_input not in spec.units:
         problems.append(located.problem(("actuator", "input"),
-                        f"unknown unit {actuator_input!r}" + allowed(names)))
+                        f"unknown unit {actuator_input!r}" + allowed(spec.units)))
     return tuple(order), levels
+
+
+def _check_perceptual_wiring(loaded: LoadedSpec, problems: list[Problem]) -> tuple[str, ...]:
+    """Check the units each input function perceives; return the bottom-up perception order."""
+    spec = loaded.spec
+    sources = {name: _unit_sources(loaded, name, [(("units", name, "perception", "units", s), s)
+                                                  for s in unit.perception.units], problems)
+               for name, unit in spec.units.items()}
+    return tuple(_depth_first(sources, "perceptions", loaded.located, problems))
+
+
+def _unit_sources(loaded: LoadedSpec, name: str, reads: list[tuple[tuple, str]],
+                  problems: list[Problem]) -> dict[str, tuple]:
+    """The existing units among ``reads`` (name -> key path); unknown names and self are problems."""
+    names = list(loaded.spec.units)
+    found: dict[str, tuple] = {}
+    for path, source in reads:
+        if source not in loaded.spec.units:
+            problems.append(loaded.located.problem(path, f"unknown unit {source!r}"
+                            + allowed(n for n in names if n != name)))
+        elif source == name:
+            problems.append(loaded.located.problem(path, "a unit cannot read its own output"
+                            if path[2] != "perception" else "a unit cannot perceive itself"))
+        else:
+            found.setdefault(source, path)
+    return found
+
+
+def _depth_first(sources: dict[str, dict[str, tuple]], what: str, located: Any,
+                 problems: list[Problem]) -> list[str]:
+    """Every unit after its sources, in file order; each cycle is one problem."""
+    order: list[str] = []
+    done: set[str] = set()
+    reported: set[str] = set()
+
+    def visit(name: str, stack: list[str]) -> None:
+        if name in done:
+            return
+        if name in stack:
+            cycle = stack[stack.index(name):] + [name]
+            if not reported & set(cycle):
+                problems.append(located.problem(sources[cycle[0]][cycle[1]],
+                                f"{what} form a cycle: " + " -> ".join(cycle)))
+                reported.update(cycle)
+            return
+        stack.append(name)
+        for source in sources[name]:
+            visit(source, stack)
+        stack.pop()
+        if name not in done:
+            done.add(name)
+            order.append(name)
+
+    for name in sources:
+        visit(name, [])
+    return order
 
 
 def _check_env(loaded: LoadedSpec, provider: PerceptionProvider | None,

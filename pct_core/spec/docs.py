@@ -13,7 +13,8 @@ from typing import Any
 from pydantic import BaseModel
 from pydantic_core import PydanticUndefined
 
-from pct_core.spec.model import SHORT_FORMS, HierarchySpec, OutputFunctionName
+from pct_core.control.functions import FunctionRegistry, builtin_functions
+from pct_core.spec.model import SHORT_FORMS, HierarchySpec
 
 SCHEMA_ID = "https://pctagent.invalid/schema/hierarchy.json"
 
@@ -22,7 +23,7 @@ SCHEMA_ID = "https://pctagent.invalid/schema/hierarchy.json"
 _SHORT_FORMS: dict[str, dict[str, Any]] = {
     "ReferenceInput": {"type": "number", "description": "a constant reference"},
     "PerceptionInput": {"type": "string", "description": "a single signal name"},
-    "OutputSpec": {"enum": list(typing.get_args(OutputFunctionName)),
+    "OutputSpec": {"enum": builtin_functions().names,
                    "description": "an output function name with its defaults"},
 }
 assert set(_SHORT_FORMS) == set(SHORT_FORMS)
@@ -31,9 +32,28 @@ assert set(_SHORT_FORMS) == set(SHORT_FORMS)
 def json_schema() -> dict[str, Any]:
     """The JSON Schema (draft 2020-12) of a hierarchy YAML file."""
     schema = HierarchySpec.model_json_schema()
+    _output_functions_schema(schema, builtin_functions())
     _allow_short_forms(schema)
     return {"$schema": "https://json-schema.org/draft/2020-12/schema", "$id": SCHEMA_ID,
             "title": "pctagent hierarchy", **schema}
+
+
+def _output_functions_schema(schema: dict[str, Any], functions: FunctionRegistry) -> None:
+    """Make ``OutputSpec`` one of the registered functions, each with its own keys."""
+    defs = schema.setdefault("$defs", {})
+    variants = []
+    for entry in functions.entries.values():
+        params = entry.params.model_json_schema(ref_template="#/$defs/{model}")
+        defs.update(params.pop("$defs", {}))
+        required = ["function", *params.get("required", [])]
+        if entry.name == "proportional":  # the default function: `function` may be left out
+            required.remove("function")
+        variants.append({
+            "type": "object", "title": entry.name, "description": entry.summary,
+            "properties": {"function": {"const": entry.name}, **params.get("properties", {})},
+            "required": required, "additionalProperties": False})
+    defs["OutputSpec"] = {"description": defs["OutputSpec"].get("description", ""),
+                          "anyOf": variants}
 
 
 def _allow_short_forms(node: Any) -> None:
@@ -131,12 +151,24 @@ def markdown_reference() -> str:
     ]
     for model in _models(HierarchySpec):
         doc = " ".join((model.__doc__ or "").split())
-        lines += [f"## {model.__name__}", "", doc, "",
-                  "| key | type | default | meaning |", "|---|---|---|---|"]
-        for name, field in model.model_fields.items():
-            meaning = " ".join((field.description or _model_summary(field.annotation)).split())
-            meaning = meaning.replace("|", "\\|")
-            lines.append(f"| `{name}` | {_type_name(field.annotation)} | {_default(field)} | "
-                         f"{meaning} |")
-        lines.append("")
+        lines += [f"## {model.__name__}", "", doc, "", *_table(model), ""]
+    lines += ["## Output functions", "",
+              "Each is written `output: {function: NAME, ...}` with the keys below beside "
+              "`function` (or just `output: NAME` when its defaults suffice). Plugins can add "
+              "more (`pct_register_functions`, see docs/graph.md).", ""]
+    for entry in builtin_functions().entries.values():
+        lines += [f"### `{entry.name}`", "", entry.summary, ""]
+        lines += [*_table(entry.params), ""] if entry.params.model_fields else \
+            ["No parameters.", ""]
     return "\n".join(lines)
+
+
+def _table(model: type[BaseModel]) -> list[str]:
+    """The key / type / default / meaning table of a model's fields."""
+    lines = ["| key | type | default | meaning |", "|---|---|---|---|"]
+    for name, field in model.model_fields.items():
+        meaning = " ".join((field.description or _model_summary(field.annotation)).split())
+        meaning = meaning.replace("|", "\\|")
+        lines.append(f"| `{name}` | {_type_name(field.annotation)} | {_default(field)} | "
+                     f"{meaning} |")
+    return lines

@@ -18,7 +18,6 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 NAME_PATTERN = r"^[A-Za-z_][A-Za-z0-9_]*$"
 UnitName = Annotated[str, Field(pattern=NAME_PATTERN)]
 
-OutputFunctionName = Literal["proportional", "limit", "integrator", "leaky_integrator", "sign"]
 TransformName = Literal["none", "abs", "sign"]
 
 SHORT_FORMS = {
@@ -71,14 +70,20 @@ class PerceptionPluginSpec(StrictModel):
 
 
 class PerceptionInput(StrictModel):
-    """A unit's input function: ``transform(sum(weight * signal) + bias)``.
+    """A unit's input function: ``transform(sum(weight * signal) + sum(weight * perception) + bias)``.
 
     Written either as a signal name (``perception: paddle_x``) or as a mapping.
+    ``units`` makes a perceptual hierarchy: the unit perceives a weighted sum of
+    other units' perceptions of this step (perceptions are computed bottom-up,
+    before any comparator; see docs/graph.md).
     """
 
     signals: dict[str, float] = Field(
-        min_length=1, description="Signal name -> weight. Names come from the perception plugin, "
-        "or `press_rate` (the actuator's own signed press rate, -1..1).")
+        default_factory=dict, description="Signal name -> weight. Names come from the "
+        "perception plugin, or `press_rate` (the actuator's own signed press rate, -1..1).")
+    units: dict[str, float] = Field(
+        default_factory=dict, description="Unit name -> weight: other units' perceptions of "
+        "this step, summed like signals.")
     bias: float = Field(0.0, description="Constant added to the weighted sum.")
     transform: TransformName = Field("none", description="Applied last: `abs` or `sign` of the sum.")
 
@@ -89,19 +94,33 @@ class PerceptionInput(StrictModel):
             return {"signals": {value: 1.0}}
         return value
 
+    @model_validator(mode="after")
+    def _something_perceived(self) -> PerceptionInput:
+        if not self.signals and not self.units:
+            raise ValueError("give signals or units (or both) to perceive")
+        return self
+
 
 class ReferenceInput(StrictModel):
-    """Where a unit's reference comes from: exactly one of `value`, `unit` or `signal`.
+    """Where a unit's reference comes from: one source, or a weighted sum of several.
 
     Written as a number (a constant), or as ``{unit: NAME}`` (the output of that
     unit, the usual case below the top), or ``{signal: NAME}`` (a plugin signal
     used as a set-point: stands for a higher system that is not modelled as units).
+    Fan-in, like an input function: ``{units: {aim: 1.0, b: -0.5}, signals:
+    {landing_x: 1.0}, value: 3}`` is ``3 + aim - 0.5*b + landing_x``; units'
+    outputs are those of this step. ``scale`` and ``offset`` apply last, to any form.
     """
 
-    value: float | None = Field(None, description="A constant reference.")
+    value: float | None = Field(None, description="A constant reference, or the constant term "
+                                "of a sum.")
     unit: str | None = Field(None, description="The unit whose output is this reference.")
     signal: str | None = Field(None, description="A perception signal used as the reference.")
-    scale: float = Field(1.0, description="Multiplies the unit output or signal.")
+    units: dict[str, float] = Field(default_factory=dict, description="Fan-in: unit name -> "
+                                    "weight of its output in the sum.")
+    signals: dict[str, float] = Field(default_factory=dict, description="Fan-in: signal name -> "
+                                      "weight in the sum.")
+    scale: float = Field(1.0, description="Multiplies the unit output, signal or sum.")
     offset: float = Field(0.0, description="Added after scaling.")
 
     @model_validator(mode="before")
@@ -112,28 +131,47 @@ class ReferenceInput(StrictModel):
         return value
 
     @model_validator(mode="after")
-    def _exactly_one_source(self) -> ReferenceInput:
+    def _sources_fit(self) -> ReferenceInput:
+        if self.units or self.signals:
+            single = [k for k in ("unit", "signal") if getattr(self, k) is not None]
+            if single:
+                raise ValueError(f"a sum takes units: and signals: mappings, not {single[0]}: "
+                                 f"(write {single[0]}s: {{{getattr(self, single[0])}: 1.0}})")
+            return self
         given = [k for k in ("value", "unit", "signal") if getattr(self, k) is not None]
         if len(given) != 1:
-            raise ValueError("give exactly one of value, unit, signal"
-                             + (f" (got: {', '.join(given)})" if given else ""))
+            raise ValueError("give exactly one of value, unit, signal, or a sum of units, "
+                             "signals and value" + (f" (got: {', '.join(given)})" if given else ""))
         return self
 
+    @property
+    def is_sum(self) -> bool:
+        """Written as a fan-in sum (``units:`` / ``signals:``) rather than one source."""
+        return bool(self.units or self.signals)
 
-class OutputSpec(StrictModel):
-    """The output function applied to ``gain * error``."""
+    def unit_weights(self) -> dict[str, float]:
+        """Every unit this reference reads, with its weight."""
+        return {self.unit: 1.0} if self.unit is not None else dict(self.units)
 
-    function: OutputFunctionName = Field(
-        "proportional", description="`proportional`: gain*error; `limit`: clip(gain*error, "
-        "limit); `integrator`: v += gain*error; `leaky_integrator`: v += (gain*error - v)/slow; "
-        "`sign`: -1/0/+1 of gain*error with a dead band.")
-    limit: tuple[float, float] | None = Field(
-        None, description="[low, high] clip of the output (required for `limit`; optional for "
-        "the others except `sign`).")
-    slow: float | None = Field(None, ge=1.0, description="Time constant in steps of "
-                               "`leaky_integrator` (required there).")
-    dead_band: float = Field(0.0, ge=0.0, description="`sign` only: |gain*error| at or below this "
-                             "gives 0.")
+    def signal_weights(self) -> dict[str, float]:
+        """Every signal this reference reads, with its weight."""
+        return {self.signal: 1.0} if self.signal is not None else dict(self.signals)
+
+
+class OutputSpec(BaseModel):
+    """The output function applied to ``gain * error``: a name and that function's parameters.
+
+    Written as a name (``output: integrator``) or as ``{function: NAME, ...}``
+    with the function's own keys beside ``function`` (see "Output functions"
+    below). The names and parameters come from the function registry
+    (:mod:`pct_core.control.functions`), which plugins can extend; they are
+    checked with the installed plugins, like signal names.
+    """
+
+    model_config = ConfigDict(extra="allow", frozen=True)
+
+    function: str = Field("proportional", description="The output function's name; its "
+                          "parameters sit beside it (see Output functions).")
 
     @model_validator(mode="before")
     @classmethod
@@ -142,21 +180,10 @@ class OutputSpec(StrictModel):
             return {"function": value}
         return value
 
-    @model_validator(mode="after")
-    def _parameters_fit_function(self) -> OutputSpec:
-        if self.limit is not None and not self.limit[0] < self.limit[1]:
-            raise ValueError(f"limit must be [low, high] with low < high, got {list(self.limit)}")
-        if self.function == "limit" and self.limit is None:
-            raise ValueError("function 'limit' needs limit: [low, high]")
-        if self.function == "leaky_integrator" and self.slow is None:
-            raise ValueError("function 'leaky_integrator' needs slow (>= 1)")
-        if self.function == "sign" and self.limit is not None:
-            raise ValueError("function 'sign' takes no limit (its output is -1, 0 or 1)")
-        if self.function != "sign" and self.dead_band:
-            raise ValueError("dead_band applies only to function 'sign'")
-        if self.function != "leaky_integrator" and self.slow is not None:
-            raise ValueError("slow applies only to function 'leaky_integrator'")
-        return self
+    @property
+    def params(self) -> dict[str, Any]:
+        """The keys beside ``function``: the function's parameters, not yet validated."""
+        return dict(self.model_extra or {})
 
 
 class UnitSpec(StrictModel):
@@ -232,6 +259,7 @@ class HierarchySpec(StrictModel):
     perception: PerceptionPluginSpec
     units: dict[UnitName, UnitSpec] = Field(
         min_length=1, description="Control units by name, written top-down. A unit's level is "
-        "1 + the level of the unit its reference comes from (top units are level 1).")
+        "1 + the highest level among the units its reference (and output function) reads; "
+        "units that read no unit are level 1.")
     actuator: ActuatorSpec
     run: RunSpec = Field(default_factory=RunSpec)

@@ -1,0 +1,352 @@
+"""The registry of output functions and input transforms.
+
+An output function maps a unit's amplified error ``gain * error`` (its *drive*)
+to the unit's output. Each one is an :class:`OutputFunctionEntry` of a
+:class:`FunctionRegistry`: a name, a one-line summary, a pydantic model of its
+parameters and a factory. The parameter model is what validates the YAML
+(``output: {function: NAME, ...params}``), what ``pct schema`` and
+``docs/spec.md`` show, and what labels the unit in ``pct draw``; the factory
+builds the stateful function for one unit.
+
+A function that needs more than its drive (a trigger signal, other inputs)
+gets it from the :class:`FunctionContext` its factory receives: the context
+hands out *getters* (zero-argument closures) that read this step's signals or
+another unit's output, and a random generator seeded from the episode's seed.
+The factory asks for its getters once, when the hierarchy is built, so a step
+costs a call of the function and nothing else.
+
+Plugins add functions with the ``pct_register_functions`` hook
+(:mod:`pct_core.api`); the built-ins are :func:`builtin_functions`.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass, field
+from typing import Annotated, Any, Literal, Protocol
+
+import numpy as np
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field, model_validator
+
+from pct_core.control.units import (
+    Integrator,
+    LeakyIntegrator,
+    Limit,
+    OutputFunction,
+    Proportional,
+    Sign,
+)
+from pct_core.spec.model import ReferenceInput
+
+Getter = Callable[[], float]
+KeyPath = tuple[str | int, ...]
+
+
+class FunctionContext(Protocol):
+    """What a factory may ask of the hierarchy it is built into (once, at build time)."""
+
+    unit: str
+    """The name of the unit whose output function is being built."""
+
+    def signal(self, name: str) -> Getter:
+        """A getter of this step's value of signal ``name``."""
+        ...
+
+    def source(self, reference: ReferenceInput) -> Getter:
+        """A getter of a reference-like source (constant, units' outputs, signals) this step."""
+        ...
+
+    def rng(self) -> np.random.Generator:
+        """A generator seeded from the episode's seed and the unit's name (call it in ``reset``)."""
+        ...
+
+
+def _low_below_high(limit: tuple[float, float]) -> tuple[float, float]:
+    if not limit[0] < limit[1]:
+        raise ValueError(f"limit must be [low, high] with low < high, got {list(limit)}")
+    return limit
+
+
+LimitPair = Annotated[tuple[float, float], AfterValidator(_low_below_high)]
+
+
+class FunctionParams(BaseModel):
+    """Base of every parameter model: unknown keys are errors, values cannot change.
+
+    Override :meth:`signals` and :meth:`references` when the function reads
+    signals or other units, so that the spec check finds unknown names and the
+    wiring (levels, step order, cycles) includes them.
+    """
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    def signals(self) -> Iterator[tuple[KeyPath, str]]:
+        """Signal names this function reads, with their key path under ``output``."""
+        return iter(())
+
+    def references(self) -> Iterator[tuple[KeyPath, ReferenceInput]]:
+        """Reference-like sources this function reads, with their key path under ``output``."""
+        return iter(())
+
+
+@dataclass(frozen=True)
+class OutputFunctionEntry:
+    """One output function: its name, summary, parameter model and factory."""
+
+    name: str
+    summary: str
+    params: type[FunctionParams]
+    factory: Callable[[Any, FunctionContext], OutputFunction]
+
+    def label(self, params: FunctionParams) -> str:
+        """``proportional [-6, 6]``, ``leaky_integrator slow 4``: the name and non-default values."""
+        text = self.name
+        limit = None
+        for key, info in type(params).model_fields.items():
+            value = getattr(params, key)
+            if value == info.default or value is None:
+                continue
+            if key == "limit":
+                limit = value
+            elif isinstance(value, (int, float)) and not isinstance(value, bool):
+                text += f" {key.replace('_', ' ')} {value:g}"
+            elif isinstance(value, str):
+                text += f" {key.replace('_', ' ')} {value}"
+            elif isinstance(value, (list, tuple)):
+                text += f" {key.replace('_', ' ')} {len(value)}"
+        if limit is not None:
+            text += f" [{limit[0]:g}, {limit[1]:g}]"
+        return text
+
+
+@dataclass
+class FunctionRegistry:
+    """Output functions by name, in registration order (built-ins first)."""
+
+    entries: dict[str, OutputFunctionEntry] = field(default_factory=dict)
+
+    def register(self, entry: OutputFunctionEntry) -> None:
+        """Add ``entry``; a name can be registered once."""
+        if not isinstance(entry, OutputFunctionEntry):
+            raise TypeError(f"register() takes an OutputFunctionEntry, got {type(entry).__name__}")
+        if entry.name in self.entries:
+            raise ValueError(f"output function {entry.name!r} is already registered")
+        if not (isinstance(entry.params, type) and issubclass(entry.params, FunctionParams)):
+            raise TypeError(f"output function {entry.name!r}: params must be a FunctionParams "
+                            "subclass")
+        self.entries[entry.name] = entry
+
+    def __contains__(self, name: object) -> bool:
+        return name in self.entries
+
+    def __getitem__(self, name: str) -> OutputFunctionEntry:
+        return self.entries[name]
+
+    @property
+    def names(self) -> list[str]:
+        return list(self.entries)
+
+
+# --- the classic output functions -------------------------------------------
+
+def _bounds(limit: tuple[float, float] | None) -> tuple[float, float]:
+    return limit if limit is not None else (-math.inf, math.inf)
+
+
+class ProportionalParams(FunctionParams):
+    limit: LimitPair | None = Field(None, description="[low, high] clip of the output.")
+
+
+class LimitParams(FunctionParams):
+    limit: LimitPair = Field(description="[low, high] clip of the output.")
+
+
+class IntegratorParams(FunctionParams):
+    limit: LimitPair | None = Field(None, description="[low, high] clip of the stored value "
+                                    "(also its anti-windup).")
+
+
+class LeakyIntegratorParams(FunctionParams):
+    slow: float = Field(ge=1.0, description="Time constant in steps (the slowing factor).")
+    limit: LimitPair | None = Field(None, description="[low, high] clip of the output.")
+
+
+class SignParams(FunctionParams):
+    dead_band: float = Field(0.0, ge=0.0, description="|gain*error| at or below this gives 0.")
+
+
+# --- sample-and-hold, selector, E. coli ---------------------------------------
+
+class Latch:
+    """Sample-and-hold: keep a value; take the drive as the new value when a trigger rises.
+
+    The trigger *rises* on a step where it is above ``threshold`` and was not on
+    the step before (at the first step of an episode it counts as not above).
+    """
+
+    __slots__ = ("trigger", "threshold", "initial", "low", "high", "value", "was_high")
+
+    def __init__(self, trigger: Getter, threshold: float, initial: float,
+                 low: float = -math.inf, high: float = math.inf) -> None:
+        self.trigger, self.threshold, self.initial = trigger, threshold, initial
+        self.low, self.high = low, high
+        self.reset()
+
+    def __call__(self, drive: float) -> float:
+        high = self.trigger() > self.threshold
+        if high and not self.was_high:
+            self.value = min(max(drive, self.low), self.high)
+        self.was_high = high
+        return self.value
+
+    def reset(self) -> None:
+        self.value = self.initial
+        self.was_high = False
+
+
+class LatchParams(FunctionParams):
+    trigger: str = Field(description="Signal whose rise (crossing above `threshold`) takes a "
+                         "new sample of gain*error.")
+    threshold: float = Field(0.5, description="The trigger is high above this.")
+    initial: float = Field(0.0, description="The held value until the first rise.")
+    limit: LimitPair | None = Field(None, description="[low, high] clip of a sample.")
+
+    def signals(self) -> Iterator[tuple[KeyPath, str]]:
+        yield ("trigger",), self.trigger
+
+
+class Selector:
+    """Pass one of several inputs: input ``round(by)``, clipped to the first and last."""
+
+    __slots__ = ("by", "inputs", "last")
+
+    def __init__(self, by: Getter, inputs: list[Getter | None]) -> None:
+        self.by, self.inputs, self.last = by, inputs, len(inputs) - 1
+
+    def __call__(self, drive: float) -> float:
+        index = min(max(int(round(self.by())), 0), self.last)
+        chosen = self.inputs[index]
+        return drive if chosen is None else chosen()
+
+    def reset(self) -> None:
+        pass
+
+
+class SelectorParams(FunctionParams):
+    by: str = Field(description="Signal that chooses: input number round(by), counted from 0; "
+                    "below 0 the first, beyond the end the last.")
+    inputs: list[Literal["drive"] | ReferenceInput] = Field(
+        min_length=1, description="The inputs, each written like a reference (a number, "
+        "`{unit: NAME}`, `{signal: NAME}` or a sum), or `drive` for this unit's gain*error.")
+
+    def signals(self) -> Iterator[tuple[KeyPath, str]]:
+        yield ("by",), self.by
+
+    def references(self) -> Iterator[tuple[KeyPath, ReferenceInput]]:
+        for index, item in enumerate(self.inputs):
+            if isinstance(item, ReferenceInput):
+                yield ("inputs", index), item
+
+
+def _selector(params: SelectorParams, context: FunctionContext) -> Selector:
+    inputs = [None if item == "drive" else context.source(item) for item in params.inputs]
+    return Selector(context.signal(params.by), inputs)  # type: ignore[arg-type]
+
+
+class EColi:
+    """Powers' E. coli reorganisation as an output: keep the output while |error| falls.
+
+    Each step compares ``|drive|`` (``|gain * error|``) with the step before.
+    When it has not fallen for ``patience`` steps in a row, the output jumps to a
+    new value drawn uniformly from ``[low, high]`` and the count starts again.
+    Draws come from the context's generator, seeded from the episode's seed, so
+    an episode replays exactly.
+    """
+
+    __slots__ = ("rng_of", "low", "high", "patience", "start", "rng", "value", "previous",
+                 "stalled")
+
+    def __init__(self, rng_of: Callable[[], np.random.Generator], low: float, high: float,
+                 patience: int, start: float | None) -> None:
+        self.rng_of, self.low, self.high = rng_of, low, high
+        self.patience, self.start = patience, start
+        self.reset()
+
+    def __call__(self, drive: float) -> float:
+        size = abs(drive)
+        if size < self.previous:
+            self.stalled = 0
+        else:
+            self.stalled += 1
+            if self.stalled >= self.patience:
+                self.value = float(self.rng.uniform(self.low, self.high))
+                self.stalled = 0
+        self.previous = size
+        return self.value
+
+    def reset(self) -> None:
+        self.rng = self.rng_of()
+        self.value = (self.start if self.start is not None
+                      else float(self.rng.uniform(self.low, self.high)))
+        self.previous = math.inf
+        self.stalled = 0
+
+
+class EColiParams(FunctionParams):
+    low: float = Field(description="Lowest output a jump can draw.")
+    high: float = Field(description="Highest output a jump can draw.")
+    patience: int = Field(10, ge=1, description="Steps in a row without |error| falling "
+                          "before a jump.")
+    start: float | None = Field(None, description="Output at the start of an episode "
+                                "(null: drawn like a jump).")
+
+    @model_validator(mode="after")
+    def _low_below_high(self) -> EColiParams:
+        if not self.low < self.high:
+            raise ValueError(f"ecoli needs low < high, got low {self.low:g}, high {self.high:g}")
+        return self
+
+
+def builtin_functions() -> FunctionRegistry:
+    """A new registry holding the built-in output functions."""
+    registry = FunctionRegistry()
+    for entry in (
+        OutputFunctionEntry("proportional", "gain*error, optionally clipped to `limit`.",
+                            ProportionalParams, lambda p, c: Proportional(*_bounds(p.limit))),
+        OutputFunctionEntry("limit", "clip(gain*error, limit).", LimitParams,
+                            lambda p, c: Limit(*p.limit)),
+        OutputFunctionEntry("integrator", "v += gain*error each step, clipped to `limit`.",
+                            IntegratorParams, lambda p, c: Integrator(*_bounds(p.limit))),
+        OutputFunctionEntry("leaky_integrator", "v += (gain*error - v) / slow: a first-order "
+                            "lag (Powers' slowing factor).", LeakyIntegratorParams,
+                            lambda p, c: LeakyIntegrator(p.slow, *_bounds(p.limit))),
+        OutputFunctionEntry("sign", "-1, 0 or +1 of gain*error, 0 inside the dead band.",
+                            SignParams, lambda p, c: Sign(p.dead_band)),
+        OutputFunctionEntry("latch", "sample-and-hold: keeps a value, takes gain*error as the "
+                            "new one when the `trigger` signal rises.", LatchParams,
+                            lambda p, c: Latch(c.signal(p.trigger), p.threshold, p.initial,
+                                               *_bounds(p.limit))),
+        OutputFunctionEntry("selector", "passes input number round(`by`) of `inputs`.",
+                            SelectorParams, _selector),
+        OutputFunctionEntry("ecoli", "Powers' E. coli reorganisation: keeps the output while "
+                            "|error| falls; after `patience` steps without a fall, jumps to a "
+                            "random value in [low, high] (seeded by the episode).", EColiParams,
+                            lambda p, c: EColi(c.rng, p.low, p.high, p.patience, p.start)),
+    ):
+        registry.register(entry)
+    return registry
+
+
+# --- input transforms -----------------------------------------------------------
+
+def _sign(value: float) -> float:
+    return float(value > 0) - float(value < 0)
+
+
+TRANSFORMS: dict[str, tuple[str, Callable[[float], float] | None]] = {
+    "none": ("the weighted sum itself", None),
+    "abs": ("its absolute value", abs),
+    "sign": ("-1, 0 or +1", _sign),
+}
+"""Input transforms by name: a summary and the function applied last (``None``: identity)."""
