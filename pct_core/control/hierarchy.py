@@ -121,6 +121,7 @@ class _Step:
     """What output functions may read during a step: its signals and the episode's seed."""
 
     __slots__ = ("signals", "seed", "used")
+    # ``used``: some output function reads signals or sources, so ``step`` must store them
 
     def __init__(self) -> None:
         self.signals: Signals = {}
@@ -184,6 +185,8 @@ class Hierarchy:
             launch_signal=launch.when or provider.launch_signal,
         )
         self.input_unit = self.units[spec.actuator.input or list(spec.units)[-1]]
+        if not self._perceive and not self._step.used:
+            self.step = self._step_fused  # type: ignore[method-assign]
 
     def reset(self, seed: int | None = None) -> None:
         """Forget all state (integrators, press counts) before a new episode.
@@ -200,10 +203,18 @@ class Hierarchy:
         """Run one control step on this frame's signals; return the action index."""
         actuator = self.actuator
         signals["press_rate"] = actuator.press_rate
-        if self._step.used:
-            self._step.signals = signals
+        self._step.signals = signals
         for unit, perception in self._perceive:
             unit.perception = perception(signals)
+        for step, reference, perception in self._plan:
+            step(reference(signals), perception(signals))
+        return actuator.act(self.input_unit.output, signals)
+
+    def _step_fused(self, signals: Signals) -> int:
+        """:meth:`step` when no input function reads a unit and no output function reads
+        signals: one pass and nothing else, the per-step cost of a plain tree."""
+        actuator = self.actuator
+        signals["press_rate"] = actuator.press_rate
         for step, reference, perception in self._plan:
             step(reference(signals), perception(signals))
         return actuator.act(self.input_unit.output, signals)

@@ -185,6 +185,20 @@ class OutputSpec(BaseModel):
         """The keys beside ``function``: the function's parameters, not yet validated."""
         return dict(self.model_extra or {})
 
+    # The 0.1 attributes, kept for code that reads them: the parameter as written, or its default.
+    @property
+    def limit(self) -> tuple[float, float] | None:
+        limit = self.params.get("limit")
+        return tuple(limit) if limit is not None else None  # type: ignore[return-value]
+
+    @property
+    def slow(self) -> float | None:
+        return self.params.get("slow")
+
+    @property
+    def dead_band(self) -> float:
+        return self.params.get("dead_band", 0.0)
+
 
 class UnitSpec(StrictModel):
     """One control unit: error = reference - perception; output = f(gain * error)."""

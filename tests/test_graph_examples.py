@@ -1,0 +1,36 @@
+"""The control-graph example in docs/examples/graph: it validates, draws, and plays like breakout.yaml."""
+
+from pathlib import Path
+
+import pytest
+from support import ROOT, run_pct
+
+EXAMPLES = sorted((ROOT / "docs" / "examples" / "graph").glob("*.yaml"))
+
+
+@pytest.mark.parametrize("path", EXAMPLES, ids=[p.stem for p in EXAMPLES])
+def test_every_graph_example_validates(path: Path):
+    result = run_pct("validate", str(path))
+    assert result.returncode == 0, result.stderr
+
+
+def _episode_line(spec: Path) -> str:
+    result = run_pct("run", str(spec), "--seed", "3", "--max-frames", "3000")
+    assert result.returncode == 0, result.stderr
+    line = next(line for line in result.stdout.splitlines() if line.startswith("episode 1:"))
+    return "  ".join(line.split("  ")[1:4])  # score, frames, lives: not the wall time
+
+
+def test_the_perceptual_example_plays_exactly_like_breakout_yaml():
+    example = ROOT / "docs" / "examples" / "graph" / "breakout-graph.yaml"
+    assert _episode_line(example) == _episode_line(ROOT / "hierarchies" / "breakout.yaml")
+
+
+def test_the_example_draws_two_units_on_level_one(tmp_path):
+    out = tmp_path / "g.dot"
+    result = run_pct("draw", str(ROOT / "docs" / "examples" / "graph" / "breakout-graph.yaml"),
+                     "--out", str(out))
+    assert result.returncode == 0, result.stderr
+    dot = out.read_text()
+    assert "rank=same; unit_gap; unit_distance;" in dot
+    assert 'unit_gap -> unit_distance' in dot and 'unit_gap -> unit_position' in dot
