@@ -122,12 +122,8 @@ class PluginError(Exception):
     """A plugin object cannot be used: a hook that does not exist, or a failing hook (one line)."""
 
 
-def providers_of(plugin: object, name: str) -> tuple[PerceptionProvider, ...]:
-    """Register one plugin object with pluggy, check its hooks, and collect its providers.
-
-    Raises :class:`PluginError` when a hook name is unknown (``check_pending``) or
-    ``pct_register_perceptions`` fails or registers something that is not a provider.
-    """
+def _manager(plugin: object, name: str) -> pluggy.PluginManager:
+    """A plugin manager holding only ``plugin``, its hook names checked (``check_pending``)."""
     manager = pluggy.PluginManager(api.PROJECT_NAME)
     manager.add_hookspecs(api)
     try:
@@ -135,37 +131,37 @@ def providers_of(plugin: object, name: str) -> tuple[PerceptionProvider, ...]:
         manager.check_pending()
     except (pluggy.PluginValidationError, ValueError) as exc:
         raise PluginError(_one_line(exc)) from None
-    providers: list[PerceptionProvider] = []
+    return manager
 
-    def register(provider: PerceptionProvider) -> None:
-        if not isinstance(provider, PerceptionProvider):
-            raise TypeError(f"register() takes a PerceptionProvider, got {type(provider).__name__}")
-        providers.append(provider)
+
+def _collect(manager: pluggy.PluginManager, hook: str, kind: type) -> tuple:
+    """Call a ``register`` hook; return what it registered, each checked to be a ``kind``."""
+    items: list = []
+
+    def register(item: object) -> None:
+        if not isinstance(item, kind):
+            raise TypeError(f"register() takes a {kind.__name__}, got {type(item).__name__}")
+        items.append(item)
 
     try:
-        manager.hook.pct_register_perceptions(register=register)
+        getattr(manager.hook, hook)(register=register)
     except Exception as exc:  # the plugin's own code failed
-        raise PluginError(f"pct_register_perceptions failed: {_one_line(exc)}") from None
-    return tuple(providers)
+        raise PluginError(f"{hook} failed: {_one_line(exc)}") from None
+    return tuple(items)
+
+
+def providers_of(plugin: object, name: str) -> tuple[PerceptionProvider, ...]:
+    """Register one plugin object with pluggy, check its hooks, and collect its providers.
+
+    Raises :class:`PluginError` when a hook name is unknown (``check_pending``) or
+    ``pct_register_perceptions`` fails or registers something that is not a provider.
+    """
+    return _collect(_manager(plugin, name), "pct_register_perceptions", PerceptionProvider)
 
 
 def functions_of(plugin: object, name: str) -> tuple[OutputFunctionEntry, ...]:
     """The output functions one plugin registers through ``pct_register_functions``."""
-    manager = pluggy.PluginManager(api.PROJECT_NAME)
-    manager.add_hookspecs(api)
-    manager.register(plugin, name=name)
-    entries: list[OutputFunctionEntry] = []
-
-    def register(entry: OutputFunctionEntry) -> None:
-        if not isinstance(entry, OutputFunctionEntry):
-            raise TypeError(f"register() takes an OutputFunctionEntry, got {type(entry).__name__}")
-        entries.append(entry)
-
-    try:
-        manager.hook.pct_register_functions(register=register)
-    except Exception as exc:  # the plugin's own code failed
-        raise PluginError(f"pct_register_functions failed: {_one_line(exc)}") from None
-    return tuple(entries)
+    return _collect(_manager(plugin, name), "pct_register_functions", OutputFunctionEntry)
 
 
 def _load_one(ep: metadata.EntryPoint, dist_name: str, version: str,
