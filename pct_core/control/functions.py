@@ -71,6 +71,10 @@ def _low_below_high(limit: tuple[float, float]) -> tuple[float, float]:
 LimitPair = Annotated[tuple[float, float], AfterValidator(_low_below_high)]
 
 
+Source = str | ReferenceInput
+"""A signal name, or a reference-like source (``{unit: NAME}``, ``{signal: NAME}``, a sum)."""
+
+
 class FunctionParams(BaseModel):
     """Base of every parameter model: unknown keys are errors, values cannot change.
 
@@ -88,6 +92,23 @@ class FunctionParams(BaseModel):
     def references(self) -> Iterator[tuple[KeyPath, ReferenceInput]]:
         """Reference-like sources this function reads, with their key path under ``output``."""
         return iter(())
+
+    def _named(self, key: str) -> Iterator[tuple[KeyPath, str]]:
+        """``key``'s value if it is a :data:`Source` written as a signal name."""
+        value = getattr(self, key)
+        if isinstance(value, str):
+            yield (key,), value
+
+    def _sourced(self, key: str) -> Iterator[tuple[KeyPath, ReferenceInput]]:
+        """``key``'s value if it is a :data:`Source` written like a reference."""
+        value = getattr(self, key)
+        if isinstance(value, ReferenceInput):
+            yield (key,), value
+
+
+def read_source(context: FunctionContext, source: Source) -> Getter:
+    """A getter of a :data:`Source`: a signal by name, or a reference-like source."""
+    return context.signal(source) if isinstance(source, str) else context.source(source)
 
 
 @dataclass(frozen=True)
@@ -206,14 +227,18 @@ class Latch:
 
 
 class LatchParams(FunctionParams):
-    trigger: str = Field(description="Signal whose rise (crossing above `threshold`) takes a "
-                         "new sample of gain*error.")
+    trigger: Source = Field(description="Signal name (or a source written like a reference, "
+                            "e.g. `{unit: NAME}`) whose rise above `threshold` takes a new "
+                            "sample of gain*error.")
     threshold: float = Field(0.5, description="The trigger is high above this.")
     initial: float = Field(0.0, description="The held value until the first rise.")
     limit: LimitPair | None = Field(None, description="[low, high] clip of a sample.")
 
     def signals(self) -> Iterator[tuple[KeyPath, str]]:
-        yield ("trigger",), self.trigger
+        return self._named("trigger")
+
+    def references(self) -> Iterator[tuple[KeyPath, ReferenceInput]]:
+        return self._sourced("trigger")
 
 
 class Selector:
@@ -234,16 +259,18 @@ class Selector:
 
 
 class SelectorParams(FunctionParams):
-    by: str = Field(description="Signal that chooses: input number round(by), counted from 0; "
-                    "below 0 the first, beyond the end the last.")
+    by: Source = Field(description="Signal name (or a source written like a reference, e.g. "
+                       "`{unit: NAME}`) that chooses: input number round(by), counted from 0; "
+                       "below 0 the first, beyond the end the last.")
     inputs: list[Literal["drive"] | ReferenceInput] = Field(
         min_length=1, description="The inputs, each written like a reference (a number, "
         "`{unit: NAME}`, `{signal: NAME}` or a sum), or `drive` for this unit's gain*error.")
 
     def signals(self) -> Iterator[tuple[KeyPath, str]]:
-        yield ("by",), self.by
+        return self._named("by")
 
     def references(self) -> Iterator[tuple[KeyPath, ReferenceInput]]:
+        yield from self._sourced("by")
         for index, item in enumerate(self.inputs):
             if isinstance(item, ReferenceInput):
                 yield ("inputs", index), item
@@ -251,7 +278,7 @@ class SelectorParams(FunctionParams):
 
 def _selector(params: SelectorParams, context: FunctionContext) -> Selector:
     inputs = [None if item == "drive" else context.source(item) for item in params.inputs]
-    return Selector(context.signal(params.by), inputs)  # type: ignore[arg-type]
+    return Selector(read_source(context, params.by), inputs)  # type: ignore[arg-type]
 
 
 class EColi:
@@ -325,7 +352,7 @@ def builtin_functions() -> FunctionRegistry:
                             SignParams, lambda p, c: Sign(p.dead_band)),
         OutputFunctionEntry("latch", "sample-and-hold: keeps a value, takes gain*error as the "
                             "new one when the `trigger` signal rises.", LatchParams,
-                            lambda p, c: Latch(c.signal(p.trigger), p.threshold, p.initial,
+                            lambda p, c: Latch(read_source(c, p.trigger), p.threshold, p.initial,
                                                *_bounds(p.limit))),
         OutputFunctionEntry("selector", "passes input number round(`by`) of `inputs`.",
                             SelectorParams, _selector),

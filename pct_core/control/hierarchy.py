@@ -157,11 +157,12 @@ class Hierarchy:
         spec = checked.spec
         self.levels = dict(checked.levels)
         self._step = _Step()
-        self.units: dict[str, ControlUnit] = {}
-        for name, unit in spec.units.items():
+        built: dict[str, ControlUnit] = {}
+        for name in checked.order:  # sources first: a factory may ask for their getters
             entry, params = checked.outputs[name]
-            function = entry.factory(params, _Context(name, self.units, self._step))
-            self.units[name] = ControlUnit(name, unit.gain, function)
+            function = entry.factory(params, _Context(name, built, self._step))
+            built[name] = ControlUnit(name, spec.units[name].gain, function)
+        self.units: dict[str, ControlUnit] = {name: built[name] for name in spec.units}
         self.order = checked.order
         self.perception_order = checked.perception_order or self.order
         perceives_units = any(u.perception.units for u in spec.units.values())

@@ -259,3 +259,20 @@ def _write(tmp_path, body):
     path = tmp_path / "h.yaml"
     path.write_text(HEADER + body, encoding="utf-8")
     return path
+
+
+def test_trigger_and_choice_can_come_from_a_unit(tmp_path):
+    h = hierarchy(tmp_path, """
+units:
+  low:
+    perception: b
+    output: {function: selector, by: {unit: chooser}, inputs: [10, 20]}
+  hold: {perception: b, reference: 5, output: {function: latch, trigger: {unit: chooser}}}
+  chooser: {perception: a, reference: 1}
+""" + ACTUATOR)
+    assert h.levels == {"chooser": 1, "low": 2, "hold": 2}
+    assert h.order.index("chooser") < h.order.index("low")
+    h.step({"a": 1.0, "b": 0.0, "go": 0.0})  # chooser's output 0: first input, trigger low
+    assert (h.units["low"].output, h.units["hold"].output) == (10.0, 0.0)
+    h.step({"a": 0.0, "b": 2.0, "go": 0.0})  # chooser's output 1: second input, trigger rises
+    assert (h.units["low"].output, h.units["hold"].output) == (20.0, 3.0)
