@@ -34,6 +34,8 @@ def main(args: argparse.Namespace) -> int:
                 print("    parameters:")
                 for field_name, field in provider.params_model.model_fields.items():
                     print(f"      {field_name} = {field.default!r}  {field.description or ''}")
+        for entry in info.functions:
+            print(f"  output function '{entry.name}': {entry.summary}")
     print("core signals (every hierarchy):")
     for name, text in CORE_SIGNALS.items():
         print(f"    {name:18s} {text}")
