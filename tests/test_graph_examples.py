@@ -34,3 +34,16 @@ def test_the_example_draws_two_units_on_level_one(tmp_path):
     dot = out.read_text()
     assert "rank=same; unit_gap; unit_distance;" in dot
     assert 'unit_gap -> unit_distance' in dot and 'unit_gap -> unit_position' in dot
+
+
+def test_trace_and_plot_show_both_units_of_level_one(tmp_path):
+    example = ROOT / "docs" / "examples" / "graph" / "breakout-graph.yaml"
+    trace = tmp_path / "t.csv"
+    result = run_pct("trace", str(example), "--max-frames", "400", "--out", str(trace))
+    assert result.returncode == 0, result.stderr
+    header = trace.read_text().splitlines()[0].split(",")
+    assert "L1.gap.perception" in header and "L1.distance.perception" in header
+    picture = tmp_path / "t.png"
+    result = run_pct("plot", str(trace), "--out", str(picture))
+    assert result.returncode == 0, result.stderr
+    assert picture.stat().st_size > 0
