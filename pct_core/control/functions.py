@@ -27,7 +27,14 @@ from dataclasses import dataclass, field
 from typing import Annotated, Any, Literal, Protocol
 
 import numpy as np
-from pydantic import AfterValidator, BaseModel, ConfigDict, Field, model_validator
+from pydantic import (
+    AfterValidator,
+    BaseModel,
+    ConfigDict,
+    Field,
+    field_validator,
+    model_validator,
+)
 
 from pct_core.control.units import (
     Integrator,
@@ -194,7 +201,48 @@ class LeakyIntegratorParams(FunctionParams):
 
 
 class SignParams(FunctionParams):
-    dead_band: float = Field(0.0, ge=0.0, description="|gain*error| at or below this gives 0.")
+    dead_band: Annotated[float, Field(ge=0.0)] | Source = Field(
+        0.0, description="|gain*error| at or below this gives 0: a number, or a signal name "
+        "(or a source written like a reference) for a dead band that changes with the game.")
+
+    @field_validator("dead_band", mode="before")
+    @classmethod
+    def _number_at_least_zero(cls, value: Any) -> Any:
+        if isinstance(value, (int, float)) and not isinstance(value, bool) and not value >= 0:
+            raise ValueError(f"dead_band must be >= 0, got {value!r}")
+        return value
+
+    def signals(self) -> Iterator[tuple[KeyPath, str]]:
+        return self._named("dead_band")
+
+    def references(self) -> Iterator[tuple[KeyPath, ReferenceInput]]:
+        return self._sourced("dead_band")
+
+
+class VariableSign:
+    """:class:`~pct_core.control.units.Sign` whose dead band is read each step (a signal)."""
+
+    __slots__ = ("dead_band",)
+
+    def __init__(self, dead_band: Getter) -> None:
+        self.dead_band = dead_band
+
+    def __call__(self, drive: float) -> float:
+        band = self.dead_band()
+        if drive > band:
+            return 1.0
+        if drive < -band:
+            return -1.0
+        return 0.0
+
+    def reset(self) -> None:
+        pass
+
+
+def _sign(params: SignParams, context: FunctionContext) -> OutputFunction:
+    if isinstance(params.dead_band, (int, float)):
+        return Sign(params.dead_band)
+    return VariableSign(read_source(context, params.dead_band))
 
 
 # --- sample-and-hold, selector, E. coli ---------------------------------------
@@ -349,7 +397,7 @@ def builtin_functions() -> FunctionRegistry:
                             "lag (Powers' slowing factor).", LeakyIntegratorParams,
                             lambda p, c: LeakyIntegrator(p.slow, *_bounds(p.limit))),
         OutputFunctionEntry("sign", "-1, 0 or +1 of gain*error, 0 inside the dead band.",
-                            SignParams, lambda p, c: Sign(p.dead_band)),
+                            SignParams, _sign),
         OutputFunctionEntry("latch", "sample-and-hold: keeps a value, takes gain*error as the "
                             "new one when the `trigger` signal rises.", LatchParams,
                             lambda p, c: Latch(read_source(c, p.trigger), p.threshold, p.initial,
@@ -367,13 +415,13 @@ def builtin_functions() -> FunctionRegistry:
 
 # --- input transforms -----------------------------------------------------------
 
-def _sign(value: float) -> float:
+def _signum(value: float) -> float:
     return float(value > 0) - float(value < 0)
 
 
 TRANSFORMS: dict[str, tuple[str, Callable[[float], float] | None]] = {
     "none": ("the weighted sum itself", None),
     "abs": ("its absolute value", abs),
-    "sign": ("-1, 0 or +1", _sign),
+    "sign": ("-1, 0 or +1", _signum),
 }
 """Input transforms by name: a summary and the function applied last (``None``: identity)."""

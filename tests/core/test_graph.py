@@ -276,3 +276,18 @@ units:
     assert (h.units["low"].output, h.units["hold"].output) == (10.0, 0.0)
     h.step({"a": 0.0, "b": 2.0, "go": 0.0})  # chooser's output 1: second input, trigger rises
     assert (h.units["low"].output, h.units["hold"].output) == (20.0, 3.0)
+
+
+def test_sign_dead_band_can_be_a_signal_read_each_step(tmp_path):
+    h = hierarchy(tmp_path, """
+units:
+  low: {perception: a, gain: -1, output: {function: sign, dead_band: b}}
+""" + ACTUATOR)
+    got = []
+    for a, band in ((2.0, 3.0), (2.0, 1.0), (-2.0, 1.0), (-2.0, 2.0)):
+        h.step({"a": a, "b": band})
+        got.append(h.units["low"].output)
+    assert got == [0.0, 1.0, -1.0, 0.0]
+    constant = hierarchy(tmp_path, "units:\n  low: {perception: a, output: {function: sign, "
+                         "dead_band: 0.5}}\n" + ACTUATOR)
+    assert type(constant.units["low"].function).__name__ == "Sign"  # the constant stays cheap
