@@ -21,6 +21,7 @@ import pluggy
 
 from pct_core import api
 from pct_core.api import PerceptionProvider
+from pct_core.control.functions import FunctionRegistry, OutputFunctionEntry, builtin_functions
 
 ENTRY_POINT_GROUP = "pctagent"
 OWN_DISTRIBUTION = "pctagent"
@@ -36,6 +37,8 @@ class PluginInfo:
     distribution: str
     version: str
     providers: tuple[PerceptionProvider, ...]
+    functions: tuple[OutputFunctionEntry, ...] = ()
+    """Output functions from the ``pct_register_functions`` hook."""
 
 
 @dataclass(frozen=True)
@@ -59,6 +62,15 @@ class PluginRegistry:
     def providers(self) -> dict[str, PerceptionProvider]:
         """Perception providers by name, from every loaded plugin."""
         return {p.name: p for info in self.plugins for p in info.providers}
+
+    @property
+    def functions(self) -> FunctionRegistry:
+        """The built-in output functions, then every loaded plugin's."""
+        registry = builtin_functions()
+        for info in self.plugins:
+            for entry in info.functions:
+                registry.register(entry)
+        return registry
 
     def provider_owner(self, name: str) -> PluginInfo | None:
         for info in self.plugins:
@@ -110,12 +122,8 @@ class PluginError(Exception):
     """A plugin object cannot be used: a hook that does not exist, or a failing hook (one line)."""
 
 
-def providers_of(plugin: object, name: str) -> tuple[PerceptionProvider, ...]:
-    """Register one plugin object with pluggy, check its hooks, and collect its providers.
-
-    Raises :class:`PluginError` when a hook name is unknown (``check_pending``) or
-    ``pct_register_perceptions`` fails or registers something that is not a provider.
-    """
+def _manager(plugin: object, name: str) -> pluggy.PluginManager:
+    """A plugin manager holding only ``plugin``, its hook names checked (``check_pending``)."""
     manager = pluggy.PluginManager(api.PROJECT_NAME)
     manager.add_hookspecs(api)
     try:
@@ -123,18 +131,37 @@ def providers_of(plugin: object, name: str) -> tuple[PerceptionProvider, ...]:
         manager.check_pending()
     except (pluggy.PluginValidationError, ValueError) as exc:
         raise PluginError(_one_line(exc)) from None
-    providers: list[PerceptionProvider] = []
+    return manager
 
-    def register(provider: PerceptionProvider) -> None:
-        if not isinstance(provider, PerceptionProvider):
-            raise TypeError(f"register() takes a PerceptionProvider, got {type(provider).__name__}")
-        providers.append(provider)
+
+def _collect(manager: pluggy.PluginManager, hook: str, kind: type) -> tuple:
+    """Call a ``register`` hook; return what it registered, each checked to be a ``kind``."""
+    items: list = []
+
+    def register(item: object) -> None:
+        if not isinstance(item, kind):
+            raise TypeError(f"register() takes a {kind.__name__}, got {type(item).__name__}")
+        items.append(item)
 
     try:
-        manager.hook.pct_register_perceptions(register=register)
+        getattr(manager.hook, hook)(register=register)
     except Exception as exc:  # the plugin's own code failed
-        raise PluginError(f"pct_register_perceptions failed: {_one_line(exc)}") from None
-    return tuple(providers)
+        raise PluginError(f"{hook} failed: {_one_line(exc)}") from None
+    return tuple(items)
+
+
+def providers_of(plugin: object, name: str) -> tuple[PerceptionProvider, ...]:
+    """Register one plugin object with pluggy, check its hooks, and collect its providers.
+
+    Raises :class:`PluginError` when a hook name is unknown (``check_pending``) or
+    ``pct_register_perceptions`` fails or registers something that is not a provider.
+    """
+    return _collect(_manager(plugin, name), "pct_register_perceptions", PerceptionProvider)
+
+
+def functions_of(plugin: object, name: str) -> tuple[OutputFunctionEntry, ...]:
+    """The output functions one plugin registers through ``pct_register_functions``."""
+    return _collect(_manager(plugin, name), "pct_register_functions", OutputFunctionEntry)
 
 
 def _load_one(ep: metadata.EntryPoint, dist_name: str, version: str,
@@ -145,12 +172,19 @@ def _load_one(ep: metadata.EntryPoint, dist_name: str, version: str,
         return PluginFailure(ep.name, dist_name, f"failed to import {ep.value}: {_one_line(exc)}")
     try:
         providers = providers_of(plugin, ep.name)
+        functions = functions_of(plugin, ep.name)
     except PluginError as exc:
         return PluginFailure(ep.name, dist_name, str(exc))
+    known = registry.functions
+    for entry in functions:
+        if entry.name in known:
+            return PluginFailure(ep.name, dist_name, f"output function '{entry.name}' is already "
+                                 "registered (a built-in or another plugin's)")
+        known.register(entry)
     taken = registry.providers
     for provider in providers:
         if provider.name in taken:
             owner = registry.provider_owner(provider.name)
             return PluginFailure(ep.name, dist_name, f"perception '{provider.name}' is already "
                                  f"provided by plugin '{owner.name if owner else '?'}'")
-    return PluginInfo(ep.name, dist_name, version, providers)
+    return PluginInfo(ep.name, dist_name, version, providers, functions)

@@ -14,8 +14,9 @@ def core_imports(text: str) -> set[str]:
 
 
 def test_built_in_plugins_and_examples_import_only_pct_core_api():
-    files = [*sorted((ROOT / "plugins").rglob("*.py")),
-             *sorted((ROOT / "docs" / "examples").rglob("*.py"))]
+    files = [path for path in (*sorted((ROOT / "plugins").rglob("*.py")),
+                               *sorted((ROOT / "docs" / "examples").rglob("*.py")))
+             if "build" not in path.parts]  # pip's build copies of an example are not sources
     assert len(files) > 5
     for path in files:
         assert core_imports(path.read_text()) <= {"pct_core.api"}, path
