@@ -2,12 +2,14 @@
 
 Every user error ends as one line per problem on stderr and a non-zero exit
 code, never a traceback: 2 for bad input (arguments, specs, missing files),
-1 for failures while running (the emulator), 130 when interrupted.
+1 for failures while running (the emulator), 130 when interrupted, 141 (quietly)
+when the reader of standard output has gone.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from collections.abc import Sequence
 
@@ -53,7 +55,26 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"pct {args.command}: interrupted", file=sys.stderr)
         return 130
     except BrokenPipeError:
-        return 1
+        return quiet_broken_pipe()
+
+
+SIGPIPE_EXIT = 128 + 13
+"""What a shell reports for a program that SIGPIPE ended, as ``yes | head -1`` does."""
+
+
+def quiet_broken_pipe() -> int:
+    """End quietly when the reader of stdout has gone (``pct trace --out - | head -1``).
+
+    Like Unix tools killed by SIGPIPE: no message, exit status 141. Standard output
+    is pointed at /dev/null so that Python's flush at exit does not complain either.
+    """
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
+    except (OSError, ValueError):  # stdout is not a real file: nothing will be flushed to it
+        pass
+    return SIGPIPE_EXIT
 
 
 if __name__ == "__main__":

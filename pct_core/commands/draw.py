@@ -5,7 +5,6 @@ from __future__ import annotations
 import argparse
 
 from pct_core.errors import UsageError
-from pct_core.observe import session
 from pct_core.observe.graph import (
     DRAW_EXTENSIONS,
     hierarchy_graph,
@@ -14,6 +13,7 @@ from pct_core.observe.graph import (
     to_markdown,
     to_mermaid,
 )
+from pct_core.paths import check_output_file
 from pct_core.spec.check import load_checked_spec
 
 
@@ -34,11 +34,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
-    path = session.check_extension(args.out, DRAW_EXTENSIONS)
+    out = check_output_file(args.out, DRAW_EXTENSIONS)
     checked = load_checked_spec(args.spec)
     graph = hierarchy_graph(checked)
-    out = session.output_path(args.out, DRAW_EXTENSIONS)
-    suffix = path.suffix.lower()
+    suffix = out.suffix.lower()
     how = suffix.lstrip(".")
     try:
         if suffix in (".dot", ".gv"):

@@ -7,7 +7,7 @@ import os
 import sys
 from pathlib import Path
 
-from pct_core.commands.options import non_negative_int, positive_int
+from pct_core.commands.options import positive_int, run_option
 from pct_core.errors import UsageError
 from pct_core.evaluation.backends import BACKENDS
 from pct_core.evaluation.episode import versions_of
@@ -33,7 +33,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="episodes to have in DIR (those already there are kept and skipped)")
     p.add_argument("--protocol", choices=sorted(PROTOCOLS), required=True,
                    help="the environment and start rules to evaluate under")
-    p.add_argument("--seed", type=non_negative_int, metavar="S",
+    p.add_argument("--seed", type=run_option("seed"), metavar="S",
                    help="seed of episode 0; episode i plays S+i (default: the spec's run.seed)")
     p.add_argument("--workers", type=positive_int, metavar="W",
                    help="episodes played at once (default: the local cores for process; the "
@@ -47,7 +47,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    "local Ray)")
     p.add_argument("--out", metavar="DIR",
                    help="results directory (default: pct-eval/<spec name>-<protocol>-seed<S>)")
-    p.add_argument("--max-frames", type=positive_int, metavar="F",
+    p.add_argument("--max-frames", type=run_option("max_frames"), metavar="F",
                    help="stop each episode after F emulator frames (for quick checks; default: "
                    "play to game over or the 108,000-frame cap)")
     p.add_argument("--no-plot", action="store_true",

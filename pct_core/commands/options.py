@@ -3,30 +3,55 @@
 from __future__ import annotations
 
 import argparse
+from collections.abc import Callable
 
 from pct_core.play.runner import EpisodeSettings
 from pct_core.spec.model import RunSpec
 
 
-def _whole_number_at_least(text: str, minimum: int) -> int:
+def _whole_number_in(text: str, minimum: int, maximum: int | None = None) -> int:
     try:
         value = int(text)
     except ValueError:
         value = None
-    if value is None or value < minimum:
+    if value is None or value < minimum or (maximum is not None and value > maximum):
         shown = repr(text) if value is None else value
-        raise argparse.ArgumentTypeError(f"expected a whole number >= {minimum}, got {shown}")
+        wanted = (f">= {minimum}" if maximum is None else f"from {minimum} to {maximum}")
+        raise argparse.ArgumentTypeError(f"expected a whole number {wanted}, got {shown}")
     return value
 
 
 def positive_int(text: str) -> int:
     """An argparse type: a whole number >= 1."""
-    return _whole_number_at_least(text, 1)
+    return _whole_number_in(text, 1)
 
 
-def non_negative_int(text: str) -> int:
-    """An argparse type: a whole number >= 0."""
-    return _whole_number_at_least(text, 0)
+def run_field_bounds(name: str) -> tuple[int, int | None]:
+    """The (minimum, maximum or None) the spec allows for ``run.<name>``, read from the model."""
+    low, high = 0, None
+    for rule in RunSpec.model_fields[name].metadata:
+        if getattr(rule, "ge", None) is not None:
+            low = rule.ge
+        if getattr(rule, "gt", None) is not None:
+            low = rule.gt + 1
+        if getattr(rule, "le", None) is not None:
+            high = rule.le
+        if getattr(rule, "lt", None) is not None:
+            high = rule.lt - 1
+    return low, high
+
+
+def run_option(name: str) -> Callable[[str], int]:
+    """An argparse type for the option that overrides ``run.<name>``: the spec's own bounds.
+
+    So ``--noop-max 100000000`` is refused just as ``run: {noop_max: 100000000}`` is.
+    """
+    low, high = run_field_bounds(name)
+
+    def parse(text: str) -> int:
+        return _whole_number_in(text, low, high)
+    parse.__name__ = name
+    return parse
 
 
 def add_episode_arguments(parser: argparse.ArgumentParser, *, several: bool = False) -> None:
@@ -34,11 +59,11 @@ def add_episode_arguments(parser: argparse.ArgumentParser, *, several: bool = Fa
     parser.add_argument("spec", metavar="SPEC", help="hierarchy YAML file")
     seed_help = ("seed of the first episode; episode i uses S+i" if several
                  else "seed of the episode")
-    parser.add_argument("--seed", type=non_negative_int, metavar="S",
+    parser.add_argument("--seed", type=run_option("seed"), metavar="S",
                         help=f"{seed_help} (default: the spec's run.seed)")
-    parser.add_argument("--max-frames", type=positive_int, metavar="F",
+    parser.add_argument("--max-frames", type=run_option("max_frames"), metavar="F",
                         help="stop each episode after F emulator frames (default: run.max_frames)")
-    parser.add_argument("--noop-max", type=non_negative_int, metavar="K",
+    parser.add_argument("--noop-max", type=run_option("noop_max"), metavar="K",
                         help="up to K random no-op steps at each start (default: run.noop_max)")
 
 

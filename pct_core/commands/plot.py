@@ -5,7 +5,6 @@ from __future__ import annotations
 import argparse
 
 from pct_core.commands.options import positive_int
-from pct_core.observe import session
 from pct_core.observe.plot import (
     INSTALL_HINT,
     PLOT_EXTENSIONS,
@@ -13,6 +12,7 @@ from pct_core.observe.plot import (
     require_matplotlib,
 )
 from pct_core.observe.trace import read_trace
+from pct_core.paths import check_output_file
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -31,10 +31,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
-    session.check_extension(args.out, PLOT_EXTENSIONS)
+    out = check_output_file(args.out, PLOT_EXTENSIONS)
     require_matplotlib()
     trace = read_trace(args.trace)
-    out = session.output_path(args.out, PLOT_EXTENSIONS)
     rows = plot_trace(trace, out, start=args.start, end=args.end, title=args.title)
     levels = len(trace.levels)
     print(f"{args.trace}: {rows} steps, {levels} level(s) -> {out}")

@@ -16,8 +16,10 @@ from pct_core.observe.video import (
     VIDEO_EXTENSIONS,
     FrameRenderer,
     Recorder,
+    VideoSink,
     open_sink,
 )
+from pct_core.paths import check_output_file
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -47,7 +49,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
-    out = session.output_path(args.out, VIDEO_EXTENSIONS)
+    out = check_output_file(args.out, VIDEO_EXTENSIONS)
     checked, agent = session.load(args.spec)
     settings = episode_settings(checked.spec.run, args)
     info = checked.env_info
@@ -60,7 +62,7 @@ def main(args: argparse.Namespace) -> int:
     try:
         result = session.play(checked, agent, settings, recorder)
     finally:
-        sink.close()
+        _finish(sink, args.out)
     width, height = renderer.size
     print(f"{checked.spec.name}: {result.steps} steps (seed {result.seed}, score "
           f"{result.score:g}, frames {result.frames}) -> {out} ({width}x{height}, {fps} fps, "
@@ -73,3 +75,11 @@ def main(args: argparse.Namespace) -> int:
         raise UsageError(f"--still {', '.join(map(str, missing))}: the episode ended after "
                          f"{result.steps} steps")
     return 0
+
+
+def _finish(sink: VideoSink, text: str) -> None:
+    """Close the video; a write that fails now (disk full) is one line, not a traceback."""
+    try:
+        sink.close()
+    except OSError as exc:
+        raise UsageError(f"--out {text}: cannot write: {exc.strerror or exc}") from None

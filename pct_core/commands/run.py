@@ -10,7 +10,7 @@ import sys
 from pct_core.commands.options import (
     add_episode_arguments,
     episode_settings,
-    positive_int,
+    run_option,
 )
 from pct_core.control.agent import Agent
 from pct_core.errors import UsageError
@@ -25,7 +25,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                        "Prints each episode's score, frames and wall time, then a summary. The "
                        "same spec and seed always give the same score.")
     add_episode_arguments(p, several=True)
-    p.add_argument("--episodes", type=positive_int, metavar="N",
+    p.add_argument("--episodes", type=run_option("episodes"), metavar="N",
                    help="episodes to play (default: the spec's run.episodes)")
     p.add_argument("--render", action="store_true",
                    help="show the game in the ALE window (needs a display)")

@@ -9,6 +9,7 @@ from pct_core.commands.options import add_episode_arguments, episode_settings
 from pct_core.errors import UsageError
 from pct_core.observe import session
 from pct_core.observe.trace import TraceWriter
+from pct_core.paths import check_output_file
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -26,7 +27,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 def main(args: argparse.Namespace) -> int:
     to_stdout = args.out == "-"
-    out = None if to_stdout else session.output_path(args.out)
+    out = None if to_stdout else check_output_file(args.out)
     checked, agent = session.load(args.spec)
     settings = episode_settings(checked.spec.run, args)
     try:

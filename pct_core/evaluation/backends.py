@@ -8,12 +8,15 @@ workers (see :mod:`pct_core.evaluation.episode`).
 
 from __future__ import annotations
 
+import ctypes
 import logging
 import multiprocessing as mp
 import multiprocessing.connection
 import os
 import signal
 import sys
+import threading
+import time
 from collections import deque
 from collections.abc import Callable
 from typing import Any
@@ -43,8 +46,45 @@ def run_serial(plan: EvalPlan, todo: list[Task], emit: Emit, prepared: Prepared 
 
 
 # -- local process pool ------------------------------------------------------------------------
+PARENT_CHECK_SECONDS = 0.5
+"""Where the kernel cannot kill a worker with its parent, how often a worker looks."""
+
+
+def die_with_parent(parent_pid: int) -> None:
+    """End this worker as soon as ``parent_pid`` (the evaluation) dies, even by SIGKILL.
+
+    A worker left behind would play on for nobody (and, forked, hold inherited
+    descriptors). On Linux the kernel sends SIGKILL when the parent dies
+    (``prctl(PR_SET_PDEATHSIG)``); elsewhere a daemon thread checks every
+    :data:`PARENT_CHECK_SECONDS` whether the parent is still ours. Either way,
+    a parent that died before this ran ends the worker at once.
+    """
+    if not _kernel_kills_with_parent():
+        def watch() -> None:
+            while os.getppid() == parent_pid:
+                time.sleep(PARENT_CHECK_SECONDS)
+            os._exit(1)
+        threading.Thread(target=watch, name="pct-parent-watch", daemon=True).start()
+    if os.getppid() != parent_pid:  # died between the fork and now
+        os._exit(1)
+
+
+PR_SET_PDEATHSIG = 1
+
+
+def _kernel_kills_with_parent() -> bool:
+    if not sys.platform.startswith("linux"):
+        return False
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        return libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0) == 0
+    except (OSError, AttributeError):
+        return False
+
+
 def _worker_main(plan: EvalPlan, conn: multiprocessing.connection.Connection,
-                 prepared: Prepared) -> None:
+                 prepared: Prepared, parent_pid: int) -> None:
+    die_with_parent(parent_pid)
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent handles Ctrl-C and stops us
     signal.signal(signal.SIGTERM, signal.SIG_DFL)  # not the parent's handler: just stop
     player = EpisodePlayer(plan, prepared)
@@ -71,7 +111,8 @@ class _Worker:
         # A forked worker inherits the parent's checked spec; a spawned one checks it again.
         if ctx.get_start_method() != "fork":
             prepared = None
-        self.proc = ctx.Process(target=_worker_main, args=(plan, child, prepared), daemon=True,
+        self.proc = ctx.Process(target=_worker_main, args=(plan, child, prepared, os.getpid()),
+                                daemon=True,
                                 name="pct-eval-worker")
         self.proc.start()
         child.close()

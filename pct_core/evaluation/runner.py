@@ -159,7 +159,7 @@ def _evaluate(plan: EvalPlan, results: ResultsDir, episodes: int, *, backend: st
 
     def write_summary() -> dict[str, Any]:
         document = summary_document(plan, results, list(latest.values()))
-        write_atomic(results.path / SUMMARY, json.dumps(document, indent=2) + "\n")
+        write_atomic(results.path / SUMMARY, json.dumps(document, indent=2, allow_nan=False) + "\n")
         last_summary[0] = time.monotonic()
         return document
 

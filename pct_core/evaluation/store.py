@@ -11,15 +11,19 @@ from __future__ import annotations
 import csv
 import io
 import json
+import math
 import os
+import socket
 import sys
 import time
+import weakref
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 from pct_core import __version__
 from pct_core.errors import UsageError
+from pct_core.paths import PROBE_PREFIX, check_output_dir
 from pct_core.evaluation.plan import EvalPlan
 
 FORMAT = "pctagent-eval/1"
@@ -29,6 +33,7 @@ SUMMARY = "summary.json"
 HISTOGRAM = "scores.png"
 SPEC_COPY = "spec.yaml"
 LOCK = ".lock"
+TEMP_SUFFIX = ".tmp"
 
 FIELDS = ("episode", "seed", "status", "score", "noops", "frames", "steps", "lives_lost",
           "terminated", "truncated", "wall_seconds", "error", "spec_hash", "versions", "worker",
@@ -71,9 +76,12 @@ def parse_row(row: dict[str, str]) -> Episode:
         if text == "" and optional:
             return None
         try:
-            return kind(text)
+            value = kind(text)
         except ValueError:
             raise ValueError(f"{name} is {text!r}, not a number") from None
+        if not math.isfinite(value):  # nan and inf would make summary.json not JSON
+            raise ValueError(f"{name} is {text!r}, not a finite number")
+        return value
 
     def flag(name: str, optional: bool) -> bool | None:
         text = row[name]
@@ -149,36 +157,38 @@ class ResultsDir:
     def open(cls, path: str | Path, plan: EvalPlan) -> ResultsDir:
         """Create ``path`` for ``plan`` or resume it; refuse a corrupt, foreign or busy directory.
 
-        The directory stays locked against other evaluations until :meth:`close`.
+        The lock is taken before anything in the directory is read or written: of
+        two evaluations started at once on a new directory, one makes it and the
+        other is refused as busy (or, once the first has finished, resumes it or
+        is refused as another evaluation). The lock is held until :meth:`close`.
         """
         path = Path(path)
-        if path.exists() and not path.is_dir():
-            raise UsageError(f"--out {path}: is a file, not a directory")
-        manifest = _read_manifest(path) if path.is_dir() else None
-        if manifest is None:
-            if path.is_dir() and any(path.iterdir()):
-                raise UsageError(f"--out {path}: directory is not empty and has no {MANIFEST}, "
-                                 "so it is not a pct eval results directory; choose another "
-                                 "--out")
-            path.mkdir(parents=True, exist_ok=True)
-            manifest = {"format": FORMAT, **plan.identity(), "spec_name": plan.spec_name,
-                        "spec_file": plan.spec_file, "game": plan.game, "env_id": plan.env_id,
-                        "env_kwargs": plan.env_kwargs,
-                        "created": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
-                        "pctagent": __version__, "plan": plan.as_dict()}
-            write_atomic(path / MANIFEST, json.dumps(manifest, indent=2) + "\n")
-        else:
-            recorded = {key: manifest.get(key) for key in plan.identity()}
-            if recorded != plan.identity():
-                raise UsageError(f"--out {path}: holds another evaluation "
-                                 f"({_describe_difference(recorded, plan.identity())}); "
-                                 "use a new --out, or the spec and options it was made with")
-        results = cls(path, manifest)
-        results.lock = DirLock(path)
+        if path.is_dir() and not (path / MANIFEST).exists() and _foreign_entries(path):
+            raise _not_a_results_directory(path)  # refused before a .lock is put in it
+        check_output_dir(path)
+        lock = DirLock(path)
         try:
+            _remove_stale_temporaries(path)
+            manifest = _read_manifest(path)
+            if manifest is None:
+                if _foreign_entries(path):
+                    raise _not_a_results_directory(path)
+                manifest = {"format": FORMAT, **plan.identity(), "spec_name": plan.spec_name,
+                            "spec_file": plan.spec_file, "game": plan.game,
+                            "env_id": plan.env_id, "env_kwargs": plan.env_kwargs,
+                            "created": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
+                            "pctagent": __version__, "plan": plan.as_dict()}
+                write_atomic(path / MANIFEST, json.dumps(manifest, indent=2) + "\n")
+            else:
+                recorded = {key: manifest.get(key) for key in plan.identity()}
+                if recorded != plan.identity():
+                    raise UsageError(f"--out {path}: holds another evaluation "
+                                     f"({_describe_difference(recorded, plan.identity())}); "
+                                     "use a new --out, or the spec and options it was made with")
+            results = cls(path, manifest, lock=lock)
             results.rows = _read_rows(path / EPISODES, manifest, repair=True)
         except BaseException:
-            results.close()
+            lock.release()
             raise
         return results
 
@@ -193,6 +203,54 @@ class ResultsDir:
         return RowWriter(self.episodes_csv)
 
 
+def _not_a_results_directory(path: Path) -> UsageError:
+    return UsageError(f"--out {path}: directory is not empty and has no {MANIFEST}, so it is "
+                      "not a pct eval results directory; choose another --out")
+
+
+def _is_ours(name: str) -> bool:
+    """The lock, a writability probe or an unfinished atomic write: not a sign of foreign use."""
+    return name == LOCK or name.startswith(PROBE_PREFIX) or (name.startswith(".")
+                                                             and name.endswith(TEMP_SUFFIX))
+
+
+def _foreign_entries(path: Path) -> list[str]:
+    return [entry.name for entry in path.iterdir() if not _is_ours(entry.name)]
+
+
+def _remove_stale_temporaries(path: Path) -> None:
+    """Left by a writer killed mid-write; safe to remove while holding the lock."""
+    for entry in path.iterdir():
+        if entry.name != LOCK and _is_ours(entry.name):
+            try:
+                entry.unlink()
+            except OSError:
+                pass
+
+
+_WHOLE = "a whole number >= 0"
+_MANIFEST_KEYS: dict[str, tuple[str, Any]] = {
+    "protocol": ("a string", lambda v: isinstance(v, str)),
+    "spec_hash": ("a string", lambda v: isinstance(v, str)),
+    "seed": (_WHOLE, lambda v: _is_whole(v, 0)),
+    "noop_max": (_WHOLE, lambda v: _is_whole(v, 0)),
+    "max_frames": ("a whole number >= 1 or null", lambda v: v is None or _is_whole(v, 1)),
+}
+"""The keys every run.json has (the evaluation's identity), with the type each must have."""
+_OPTIONAL_KEYS: dict[str, tuple[str, Any]] = {
+    "spec_name": ("a string", lambda v: isinstance(v, str)),
+    "spec_file": ("a string", lambda v: isinstance(v, str)),
+    "game": ("a string", lambda v: isinstance(v, str)),
+    "env_id": ("a string", lambda v: isinstance(v, str)),
+    "env_kwargs": ("a mapping", lambda v: isinstance(v, dict)),
+}
+"""Descriptive keys: checked when present (an older run.json may lack some)."""
+
+
+def _is_whole(value: Any, minimum: int) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool) and value >= minimum
+
+
 def _read_manifest(path: Path) -> dict[str, Any] | None:
     file = path / MANIFEST
     if not file.exists():
@@ -205,6 +263,17 @@ def _read_manifest(path: Path) -> dict[str, Any] | None:
     if not isinstance(manifest, dict) or manifest.get("format") != FORMAT:
         raise UsageError(f"{file}: not a {FORMAT} manifest; this is not a pct eval results "
                          "directory: choose another --out")
+    for key, (wanted, valid) in (*_MANIFEST_KEYS.items(), *_OPTIONAL_KEYS.items()):
+        if key not in manifest and key in _OPTIONAL_KEYS:
+            continue
+        if key not in manifest:
+            raise UsageError(f"{file}: corrupt: no key {key!r} ({wanted}); this is not a "
+                             "usable results directory")
+        if not valid(manifest[key]):
+            shown = json.dumps(manifest[key])
+            shown = shown if len(shown) <= 40 else shown[:37] + "..."
+            raise UsageError(f"{file}: corrupt: key {key!r} is {shown}, not {wanted}; this is "
+                             "not a usable results directory")
     return manifest
 
 
@@ -223,25 +292,33 @@ def _read_rows(file: Path, manifest: dict[str, Any], *, repair: bool) -> list[Ep
                 handle.truncate(len(text.encode("utf-8")))
             print(f"pct eval: {file}: dropped a partly written last row", file=sys.stderr)
     reader = csv.DictReader(io.StringIO(text, newline=""))
-    if text and tuple(reader.fieldnames or ()) != FIELDS:
-        raise UsageError(f"{file}: corrupt: the header is not {','.join(FIELDS)}; fix or "
-                         "remove the file, or choose another --out")
     rows = []
-    seed0 = manifest.get("seed", 0)
-    for number, raw in enumerate(reader, start=2):
-        try:
-            if None in raw or any(v is None for v in raw.values()):
-                raise ValueError("wrong number of fields")
-            row = parse_row(raw)
-            if row.seed != seed0 + row.episode:
-                raise ValueError(f"seed {row.seed} is not {seed0} + episode {row.episode}")
-            if row.spec_hash != manifest.get("spec_hash"):
-                raise ValueError(f"spec hash {row.spec_hash!r} is not this run's")
-        except (ValueError, KeyError) as exc:
-            raise UsageError(f"{file}:{number}: corrupt row ({exc}); fix or remove the row, "
-                             "or choose another --out") from None
-        rows.append(row)
+    seed0 = manifest["seed"]
+    try:
+        if text and tuple(reader.fieldnames or ()) != FIELDS:
+            raise UsageError(f"{file}: corrupt: the header is not {','.join(FIELDS)}; fix or "
+                             "remove the file, or choose another --out")
+        for raw in reader:
+            try:
+                if None in raw or any(v is None for v in raw.values()):
+                    raise ValueError("wrong number of fields")
+                row = parse_row(raw)
+                if row.seed != seed0 + row.episode:
+                    raise ValueError(f"seed {row.seed} is not {seed0} + episode {row.episode}")
+                if row.spec_hash != manifest["spec_hash"]:
+                    raise ValueError(f"spec hash {row.spec_hash!r} is not this run's")
+            except (ValueError, KeyError) as exc:
+                raise UsageError(f"{file}:{reader.line_num}: corrupt row ({exc}); fix or "
+                                 "remove the row, or choose another --out") from None
+            rows.append(row)
+    except csv.Error as exc:  # e.g. a field longer than the csv module reads
+        raise UsageError(f"{file}:{reader.line_num}: corrupt row ({exc}); fix or remove the "
+                         "row, or choose another --out") from None
     return rows
+
+
+MAX_ERROR_CHARS = 2000
+"""An error message is cut to this length, far below what the csv module can read back."""
 
 
 class RowWriter:
@@ -256,8 +333,11 @@ class RowWriter:
             self._sync()
 
     def write(self, row: dict[str, Any]) -> Episode:
-        clean = {k: " ".join(str(row.get(k, "")).split()) if k == "error" else row.get(k, "")
-                 for k in FIELDS}
+        clean = {k: row.get(k, "") for k in FIELDS}
+        error = " ".join(str(clean["error"]).split())
+        if len(error) > MAX_ERROR_CHARS:
+            error = error[:MAX_ERROR_CHARS - 3] + "..."
+        clean["error"] = error
         self.csv.writerow(clean)
         self._sync()
         return parse_row({k: str(v) for k, v in clean.items()})
@@ -277,7 +357,15 @@ class RowWriter:
 
 
 class DirLock:
-    """An exclusive lock on a results directory, so two evaluations never append to one file."""
+    """An exclusive ``flock`` on ``DIR/.lock`` that lives exactly as long as its holder.
+
+    The kernel drops a flock when the last descriptor of the locked file is
+    closed, and a process's descriptors are closed when it dies, also by
+    SIGKILL: so a lock can never outlive its holder and block a resume. Forked
+    children (the eval workers) would inherit the descriptor and keep the lock
+    alive, so each child closes its copy right after the fork. The file holds
+    the holder's process id and host, only to name it in the busy message.
+    """
 
     def __init__(self, path: Path) -> None:
         self.handle = None
@@ -288,17 +376,24 @@ class DirLock:
         handle = open(path / LOCK, "a+", encoding="utf-8")
         try:
             fcntl.flock(handle.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except OSError:
+        except BlockingIOError:
             handle.seek(0)
-            owner = handle.read().strip() or "?"
+            owner = _describe_owner(handle.read())
             handle.close()
-            raise UsageError(f"--out {path}: in use by another pct eval (process {owner}); wait "
-                             "for it to finish or choose another --out") from None
+            raise UsageError(f"--out {path}: in use by another pct eval{owner}; wait for it "
+                             "to finish or choose another --out") from None
+        except OSError as exc:  # a file system without locks
+            handle.close()
+            raise UsageError(f"--out {path}: cannot lock {path / LOCK}: "
+                             f"{exc.strerror or exc}") from None
         handle.seek(0)
         handle.truncate()
-        handle.write(f"{os.getpid()}\n")
+        handle.write(f"{os.getpid()} {socket.gethostname()}\n")
         handle.flush()
         self.handle = handle
+        if hasattr(os, "register_at_fork"):
+            held = weakref.ref(self)
+            os.register_at_fork(after_in_child=lambda: _drop_in_child(held))
 
     def release(self) -> None:
         if self.handle is not None:
@@ -306,12 +401,43 @@ class DirLock:
             self.handle = None
 
 
+def _drop_in_child(held: weakref.ref[DirLock]) -> None:
+    """In a forked child: close the inherited descriptor (the parent keeps the lock)."""
+    lock = held()
+    if lock is not None and lock.handle is not None:
+        try:
+            lock.handle.close()
+        except OSError:
+            pass
+        lock.handle = None
+
+
+def _describe_owner(text: str) -> str:
+    """`` (process N)`` or `` (process N on HOST)`` from the lock file's "pid host"."""
+    parts = text.split()
+    if not parts or not parts[0].isdigit():
+        return ""
+    if len(parts) > 1 and parts[1] != socket.gethostname():
+        return f" (process {parts[0]} on {parts[1]})"
+    return f" (process {parts[0]})"
+
+
 def write_atomic(file: Path, text: str | bytes) -> None:
-    """Write ``file`` so that readers see the old or the new content, never a part."""
-    tmp = file.with_name(f".{file.name}.tmp")
-    mode = "wb" if isinstance(text, bytes) else "w"
-    with open(tmp, mode, **({} if isinstance(text, bytes) else {"encoding": "utf-8"})) as handle:
-        handle.write(text)
-        handle.flush()
-        os.fsync(handle.fileno())
-    os.replace(tmp, file)
+    """Write ``file`` so that readers see the old or the new content, never a part.
+
+    The temporary file's name is unique, so two writers never share one.
+    """
+    tmp = file.with_name(f".{file.name}.{os.getpid()}.{os.urandom(4).hex()}{TEMP_SUFFIX}")
+    mode = "xb" if isinstance(text, bytes) else "x"
+    try:
+        with open(tmp, mode, **({} if isinstance(text, bytes) else {"encoding": "utf-8"})) as handle:
+            handle.write(text)
+            handle.flush()
+            os.fsync(handle.fileno())
+        os.replace(tmp, file)
+    except BaseException:
+        try:
+            tmp.unlink()
+        except OSError:
+            pass
+        raise

@@ -3,13 +3,11 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from pct_core.control.agent import Agent
-from pct_core.errors import UsageError
 from pct_core.play.envs import make_env
 from pct_core.play.runner import (
     EpisodeResult,
@@ -47,24 +45,3 @@ def play(checked: CheckedSpec, agent: Agent, settings: EpisodeSettings,
                            max_frames=settings.max_frames, observer=observer)
     finally:
         env.close()
-
-
-def check_extension(text: str, allowed: Sequence[str] | None) -> Path:
-    """``--out`` as a path; a :class:`UsageError` if its extension is not ``allowed``."""
-    path = Path(text)
-    if allowed is not None and path.suffix.lower() not in allowed:
-        raise UsageError(f"--out {text}: unknown extension {path.suffix or '(none)'!r} "
-                         f"(allowed: {', '.join(allowed)})")
-    return path
-
-
-def output_path(text: str, allowed: Sequence[str] | None = None) -> Path:
-    """The ``--out`` path, its extension checked and its directory created (UsageError)."""
-    path = check_extension(text, allowed)
-    if path.is_dir():
-        raise UsageError(f"--out {text}: is a directory; give a file name")
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise UsageError(f"--out {text}: cannot create its directory: {exc.strerror}") from None
-    return path

@@ -129,19 +129,25 @@ def run_episode(env: gym.Env, agent: Agent, seed: int, *, noop_max: int = 0,
         raise EnvError(f"environment reset failed: {' '.join(str(exc).split())}") from None
     meanings = env.unwrapped.get_action_meanings()
     noop_action = meanings.index("NOOP") if "NOOP" in meanings else 0
-    noops = noop_count(seed, noop_max)
     score = 0.0
     terminated = truncated = False
-    for _ in range(noops):
+    noops = 0
+    for _ in range(noop_count(seed, noop_max)):
         frame, reward, terminated, truncated, info = env.step(noop_action)
+        noops += 1
         score += float(reward)
         if terminated or truncated:
             break
+        if max_frames is not None and info.get("episode_frame_number", 0) >= max_frames:
+            break  # the frame cap holds for the no-op start too
     state = PlayState(frame, info.get("lives", 0), int(info.get("episode_frame_number", 0)),
                       score, terminated=terminated, truncated=truncated)
     agent.reset(frame)
     try:
-        play(env, agent, state, max_frames if max_frames is not None else -1, observer)
+        if not (max_frames is not None and state.frame_number >= max_frames):
+            play(env, agent, state, max_frames if max_frames is not None else -1, observer)
+    except BrokenPipeError:  # the observer's reader has gone (``| head``): not the episode's fault
+        raise
     except Exception as exc:  # the emulator, a plugin or an observer: report it in one line
         raise EpisodeError(f"episode with seed {seed} failed at step {state.steps}: "
                            f"{type(exc).__name__}: {' '.join(str(exc).split())}") from exc

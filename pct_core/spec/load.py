@@ -16,6 +16,7 @@ from typing import Any
 from pydantic import BaseModel, ValidationError
 
 from pct_core.errors import Path, Problem, SpecError, allowed
+from pct_core.paths import InputFileError, read_text_file
 from pct_core.spec.model import SHORT_FORMS, HierarchySpec
 from pct_core.spec.yaml_lines import LocatedData, load_yaml
 
@@ -36,13 +37,9 @@ def read_spec_file(path: str | FilePath) -> LocatedData:
     """Read and parse the YAML of a spec file (syntax and duplicate keys only)."""
     name = str(path)
     try:
-        text = FilePath(path).read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise SpecError([Problem(name, None, (), "file not found")]) from None
-    except IsADirectoryError:
-        raise SpecError([Problem(name, None, (), "is a directory, not a YAML file")]) from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise SpecError([Problem(name, None, (), f"cannot read: {exc}")]) from None
+        text = read_text_file(path, kind="YAML file")
+    except InputFileError as exc:
+        raise SpecError([Problem(name, None, (), str(exc))]) from None
     return load_yaml(text, name)
 
 

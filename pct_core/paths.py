@@ -1,0 +1,135 @@
+"""The files a command reads and writes, checked before it does any work.
+
+A command that plays an episode for a minute and then cannot write its output
+has wasted the minute; one that reads ``/dev/zero`` as a spec never ends. So
+output paths are checked (and their directory made) up front with
+:func:`check_output_file` / :func:`check_output_dir`, and small text inputs are
+read with :func:`read_text_file`, which refuses what is not a regular file or
+is larger than a size cap. Problems are one-line :class:`~pct_core.errors.UsageError`
+(outputs) or :class:`InputFileError` (inputs, wrapped by the caller, e.g. as a
+spec problem).
+"""
+
+from __future__ import annotations
+
+import os
+import stat
+import tempfile
+from collections.abc import Sequence
+from pathlib import Path
+
+from pct_core.errors import UsageError
+
+MAX_TEXT_BYTES = 1024 * 1024
+"""The largest text input (spec) read: the shipped hierarchies are a few kB."""
+
+
+PROBE_PREFIX = ".pct-probe-"
+"""Names of the files :func:`check_output_dir` creates and removes to test writability."""
+
+
+class InputFileError(Exception):
+    """An input file that cannot be read as text; the message says why, without the name."""
+
+
+def read_text_file(path: str | Path, *, kind: str = "text file",
+                   limit: int = MAX_TEXT_BYTES) -> str:
+    """The UTF-8 text of a regular file or pipe of at most ``limit`` bytes, else :class:`InputFileError`.
+
+    Reading stops after ``limit`` bytes, so a device or an endless pipe cannot fill memory.
+    """
+    path = Path(path)
+    try:
+        info = path.stat()
+    except FileNotFoundError:
+        raise InputFileError("file not found") from None
+    except OSError as exc:
+        raise InputFileError(f"cannot read: {_reason(exc)}") from None
+    if stat.S_ISDIR(info.st_mode):
+        raise InputFileError(f"is a directory, not a {kind}")
+    if not (stat.S_ISREG(info.st_mode) or stat.S_ISFIFO(info.st_mode)):  # a pipe: <(...)
+        raise InputFileError(f"a device or socket, not a {kind}")
+    if info.st_size > limit:
+        raise InputFileError(f"{info.st_size} bytes, larger than the {_size(limit)} a "
+                             f"{kind} may have")
+    try:
+        with open(path, "rb") as handle:
+            data = handle.read(limit + 1)  # the file may have grown since stat
+    except OSError as exc:
+        raise InputFileError(f"cannot read: {_reason(exc)}") from None
+    if len(data) > limit:
+        raise InputFileError(f"larger than the {_size(limit)} a {kind} may have")
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise InputFileError(f"cannot read: not UTF-8 text (byte {exc.start})") from None
+
+
+def check_output_file(text: str, allowed: Sequence[str] | None = None, *,
+                      option: str = "--out") -> Path:
+    """``option``'s file: extension in ``allowed``, directory made, writable; else UsageError."""
+    path = Path(text)
+    if allowed is not None and path.suffix.lower() not in allowed:
+        raise UsageError(f"{option} {text}: unknown extension {path.suffix or '(none)'!r} "
+                         f"(allowed: {', '.join(allowed)})")
+    if path.is_dir():
+        raise UsageError(f"{option} {text}: is a directory; give a file name")
+    parent = path.parent
+    _make_directory(parent, text, option, "its directory")
+    if path.exists():
+        if not os.access(path, os.W_OK):
+            raise UsageError(f"{option} {text}: cannot write: Permission denied")
+    else:
+        _probe_writable(parent, text, option)
+    return path
+
+
+def check_output_dir(text: str | Path, *, option: str = "--out") -> Path:
+    """``option``'s directory, made if missing and checked writable; else UsageError."""
+    path = Path(text)
+    if path.exists() and not path.is_dir():
+        raise UsageError(f"{option} {text}: is a file, not a directory")
+    _make_directory(path, str(text), option, "the directory")
+    _probe_writable(path, str(text), option)
+    return path
+
+
+def _make_directory(directory: Path, text: str, option: str, what: str) -> None:
+    blocker = _file_in_the_way(directory)
+    if blocker is not None:
+        raise UsageError(f"{option} {text}: {blocker} is a file, not a directory")
+    try:
+        directory.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise UsageError(f"{option} {text}: cannot create {what}: {_reason(exc)}") from None
+
+
+def _probe_writable(directory: Path, text: str, option: str) -> None:
+    """Create and remove a file in ``directory``: the only test that also catches read-only
+    file systems and works for the superuser (for whom permission bits do not apply)."""
+    try:
+        handle, name = tempfile.mkstemp(prefix=PROBE_PREFIX, dir=directory)
+    except OSError as exc:
+        where = "" if directory == Path(".") else f" in {directory}"
+        raise UsageError(f"{option} {text}: cannot write{where}: {_reason(exc)}") from None
+    os.close(handle)
+    try:
+        os.unlink(name)
+    except FileNotFoundError:  # removed meanwhile as stale by a process holding the lock
+        pass
+
+
+def _file_in_the_way(directory: Path) -> Path | None:
+    """The nearest existing ancestor of ``directory`` (itself included) if it is not a directory."""
+    for candidate in (directory, *directory.parents):
+        if candidate.exists():
+            return None if candidate.is_dir() else candidate
+    return None
+
+
+def _reason(exc: OSError) -> str:
+    return exc.strerror or " ".join(str(exc).split())
+
+
+def _size(limit: int) -> str:
+    return f"{limit // (1024 * 1024)} MiB" if limit % (1024 * 1024) == 0 else f"{limit} bytes"
