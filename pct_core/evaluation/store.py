@@ -312,7 +312,8 @@ def _read_rows(file: Path, manifest: dict[str, Any], *, repair: bool) -> list[Ep
                                  "remove the row, or choose another --out") from None
             rows.append(row)
     except csv.Error as exc:  # e.g. a field longer than the csv module reads
-        raise UsageError(f"{file}:{reader.line_num}: corrupt row ({exc}); fix or remove the "
+        line = reader.reader.line_num  # DictReader's own count is of the rows read whole
+        raise UsageError(f"{file}:{line}: corrupt row ({exc}); fix or remove the "
                          "row, or choose another --out") from None
     return rows
 
