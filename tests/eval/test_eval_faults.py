@@ -2,13 +2,14 @@
 
 Real subprocesses on short real episodes (Breakout under the Machado protocol: sticky
 actions make the scores differ from seed to seed, and an episode ends in game over
-within 5000 frames, a fraction of a second). What must hold: the workers die with the
+is cut at 5000 frames, a fraction of a second). What must hold: the workers die with the
 evaluation, the results directory is never left locked, and a resume keeps every
 finished episode exactly once and ends with the rows an uninterrupted run has.
 """
 
 from __future__ import annotations
 
+import json
 import os
 import signal
 import subprocess
@@ -26,8 +27,8 @@ pytestmark = pytest.mark.skipif(not sys.platform.startswith("linux"),
 EPISODES = 6
 
 
-def eval_args(out: Path) -> list[str]:
-    return ["eval", str(BREAKOUT), "--episodes", str(EPISODES), "--protocol", "machado",
+def eval_args(out: Path, episodes: int = EPISODES) -> list[str]:
+    return ["eval", str(BREAKOUT), "--episodes", str(episodes), "--protocol", "machado",
             "--out", str(out), "--workers", "2", "--max-frames", "5000", "--no-plot"]
 
 
@@ -160,3 +161,26 @@ def test_sigkill_of_one_worker_records_its_episode_and_resume_replays_it(tmp_pat
     assert process.returncode == (1 if failed else 0), stderr
     assert not children_of(process.pid)
     resume_and_check(out, recorded, uninterrupted)
+
+
+def test_two_evaluations_started_at_once_on_a_new_directory_never_mix(tmp_path):
+    """One makes the directory; the other is refused in one line (busy, or another run)."""
+    for trial in range(3):
+        out = tmp_path / f"results{trial}"
+        command = [*pct_command(), "eval", str(BREAKOUT), "--episodes", "1", "--protocol",
+                   "paper", "--out", str(out), "--max-frames", "300", "--backend", "serial",
+                   "--no-plot"]
+        processes = [subprocess.Popen([*command, "--seed", str(seed)], stdout=subprocess.PIPE,
+                                      stderr=subprocess.PIPE, text=True) for seed in (0, 5)]
+        outcomes = [(p.wait(timeout=120), p.communicate()[1]) for p in processes]
+        assert sorted(code for code, _ in outcomes) == [0, 2], outcomes
+        winner = [seed for seed, (code, _) in zip((0, 5), outcomes) if code == 0][0]
+        refusal = next(err for code, err in outcomes if code == 2).strip()
+        assert "Traceback" not in refusal and refusal.count("\n") == 0, refusal
+        assert ("in use by another pct eval (process " in refusal
+                or f"holds another evaluation (seed {winner} here" in refusal), refusal
+        manifest = json.loads((out / "run.json").read_text())
+        assert manifest["seed"] == winner
+        assert [r["seed"] for r in rows(out)] == [str(winner)]
+        assert not [p.name for p in out.iterdir() if p.name.endswith(".tmp")]
+
