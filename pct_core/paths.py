@@ -32,15 +32,13 @@ class InputFileError(Exception):
     """An input file that cannot be read as text; the message says why, without the name."""
 
 
-def read_text_file(path: str | Path, *, kind: str = "text file",
-                   limit: int = MAX_TEXT_BYTES) -> str:
-    """The UTF-8 text of a regular file or pipe of at most ``limit`` bytes, else :class:`InputFileError`.
+def check_input_file(path: str | Path, kind: str = "file") -> os.stat_result:
+    """``path``'s status if it is a regular file or a pipe; :class:`InputFileError` if not.
 
-    Reading stops after ``limit`` bytes, so a device or an endless pipe cannot fill memory.
+    A device (``/dev/zero``) or a directory is refused before anything reads it.
     """
-    path = Path(path)
     try:
-        info = path.stat()
+        info = Path(path).stat()
     except FileNotFoundError:
         raise InputFileError("file not found") from None
     except OSError as exc:
@@ -49,6 +47,17 @@ def read_text_file(path: str | Path, *, kind: str = "text file",
         raise InputFileError(f"is a directory, not a {kind}")
     if not (stat.S_ISREG(info.st_mode) or stat.S_ISFIFO(info.st_mode)):  # a pipe: <(...)
         raise InputFileError(f"a device or socket, not a {kind}")
+    return info
+
+
+def read_text_file(path: str | Path, *, kind: str = "text file",
+                   limit: int = MAX_TEXT_BYTES) -> str:
+    """The UTF-8 text of a regular file or pipe of at most ``limit`` bytes, else :class:`InputFileError`.
+
+    Reading stops after ``limit`` bytes, so a device or an endless pipe cannot fill memory.
+    """
+    path = Path(path)
+    info = check_input_file(path, kind)
     if info.st_size > limit:
         raise InputFileError(f"{info.st_size} bytes, larger than the {_size(limit)} a "
                              f"{kind} may have")

@@ -30,6 +30,7 @@ import numpy as np
 
 from pct_core.control.agent import Agent
 from pct_core.errors import UsageError
+from pct_core.paths import InputFileError, check_input_file
 from pct_core.spec.check import core_signals
 
 STEP_COLUMNS = ("step", "frame", "action", "action_meaning", "reward", "score", "lives", "pressed")
@@ -141,6 +142,10 @@ def _float(text: str) -> float:
 def read_trace(path: str | Path) -> Trace:
     """Read a trace CSV; raises :class:`UsageError` (one line) if it is not one."""
     name = str(path)
+    try:
+        check_input_file(path, "trace file")
+    except InputFileError as exc:
+        raise UsageError(f"{name}: {exc}") from None
     try:
         with open(path, newline="", encoding="utf-8") as stream:
             reader = csv.reader(stream)

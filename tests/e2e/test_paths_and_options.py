@@ -122,7 +122,7 @@ def test_an_output_that_is_a_directory_is_refused(command, tmp_path, trace_file)
     assert one_line_error(result).endswith(f"--out {out}: is a directory; give a file name")
 
 
-def test_validate_refuses_a_device_and_a_huge_file_at_once(tmp_path):
+def test_a_device_or_a_huge_file_as_input_is_refused_at_once(tmp_path):
     huge = tmp_path / "huge.yaml"
     huge.write_text("# " + "x" * (2 * 1024 * 1024) + "\n")
     result = run_pct("validate", "/dev/zero", timeout=QUICK)
@@ -130,6 +130,9 @@ def test_validate_refuses_a_device_and_a_huge_file_at_once(tmp_path):
     result = run_pct("validate", str(huge), timeout=QUICK)
     assert one_line_error(result) == (f"{huge}: (top level): {huge.stat().st_size} bytes, "
                                       "larger than the 1 MiB a YAML file may have")
+    result = run_pct("plot", "/dev/zero", "--out", str(tmp_path / "p.png"), timeout=QUICK)
+    assert one_line_error(result) == ("pct plot: error: /dev/zero: a device or socket, not a "
+                                      "trace file")
 
 
 def test_validate_reads_a_spec_from_a_pipe():
