@@ -52,7 +52,7 @@ def check_input_file(path: str | Path, kind: str = "file") -> os.stat_result:
 
 def read_text_file(path: str | Path, *, kind: str = "text file",
                    limit: int = MAX_TEXT_BYTES) -> str:
-    """The UTF-8 text of a regular file or pipe of at most ``limit`` bytes, else :class:`InputFileError`.
+    """The UTF-8 text of a regular file or pipe of at most ``limit`` bytes; else InputFileError.
 
     Reading stops after ``limit`` bytes, so a device or an endless pipe cannot fill memory.
     """

@@ -27,3 +27,17 @@ def run_pct(*args: str, env: dict[str, str] | None = None, cwd: Path | None = No
     full_env = {**os.environ, **(env or {})}
     return subprocess.run([*pct_command(), *args], capture_output=True, text=True,
                           env=full_env, cwd=cwd or ROOT, timeout=timeout)
+
+
+ALE_BANNER = ("A.L.E: Arcade Learning Environment", "[Powered by Stella]")
+"""The start of the lines ale-py itself may print on stderr (not pctagent's)."""
+
+
+def one_line_error(result: subprocess.CompletedProcess[str], code: int = 2) -> str:
+    """The single line ``pct`` printed on stderr for an error with exit ``code``."""
+    assert result.returncode == code, (result.returncode, result.stdout, result.stderr)
+    lines = [line for line in result.stderr.splitlines()
+             if line.strip() and not line.startswith(ALE_BANNER)]
+    assert len(lines) == 1, result.stderr
+    assert "Traceback" not in result.stderr
+    return lines[0]

@@ -159,7 +159,8 @@ def _evaluate(plan: EvalPlan, results: ResultsDir, episodes: int, *, backend: st
 
     def write_summary() -> dict[str, Any]:
         document = summary_document(plan, results, list(latest.values()))
-        write_atomic(results.path / SUMMARY, json.dumps(document, indent=2, allow_nan=False) + "\n")
+        text = json.dumps(document, indent=2, allow_nan=False)  # strict JSON: no NaN
+        write_atomic(results.path / SUMMARY, text + "\n")
         last_summary[0] = time.monotonic()
         return document
 

@@ -23,8 +23,8 @@ from typing import Any
 
 from pct_core import __version__
 from pct_core.errors import UsageError
-from pct_core.paths import PROBE_PREFIX, check_output_dir
 from pct_core.evaluation.plan import EvalPlan
+from pct_core.paths import PROBE_PREFIX, check_output_dir
 
 FORMAT = "pctagent-eval/1"
 MANIFEST = "run.json"
@@ -429,10 +429,10 @@ def write_atomic(file: Path, text: str | bytes) -> None:
     The temporary file's name is unique, so two writers never share one.
     """
     tmp = file.with_name(f".{file.name}.{os.getpid()}.{os.urandom(4).hex()}{TEMP_SUFFIX}")
-    mode = "xb" if isinstance(text, bytes) else "x"
+    data = text if isinstance(text, bytes) else text.encode("utf-8")
     try:
-        with open(tmp, mode, **({} if isinstance(text, bytes) else {"encoding": "utf-8"})) as handle:
-            handle.write(text)
+        with open(tmp, "xb") as handle:
+            handle.write(data)
             handle.flush()
             os.fsync(handle.fileno())
         os.replace(tmp, file)

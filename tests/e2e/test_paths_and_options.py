@@ -12,23 +12,13 @@ import tempfile
 from pathlib import Path
 
 import pytest
-from support import HIERARCHIES, pct_command, run_pct
+from support import ALE_BANNER, HIERARCHIES, one_line_error, pct_command, run_pct
 
 from pct_core.play.runner import noop_count
 
 BREAKOUT = str(HIERARCHIES / "breakout.yaml")
-ALE_BANNER = ("A.L.E: Arcade Learning Environment", "[Powered by Stella]")  # ale-py's own stderr
 QUICK = 60
 """Seconds within which a refused command must have ended (a whole episode takes longer)."""
-
-
-def one_line_error(result: subprocess.CompletedProcess[str], code: int = 2) -> str:
-    assert result.returncode == code, (result.returncode, result.stdout, result.stderr)
-    lines = [line for line in result.stderr.splitlines()
-             if line.strip() and not line.startswith(ALE_BANNER)]
-    assert len(lines) == 1, result.stderr
-    assert "Traceback" not in result.stderr
-    return lines[0]
 
 
 def _refuses_new_files(directory: Path) -> bool:

@@ -9,12 +9,14 @@ finished episode exactly once and ends with the rows an uninterrupted run has.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import signal
 import subprocess
 import sys
 import time
+from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
@@ -73,9 +75,19 @@ def complete_rows(out: Path) -> int:
     return max(0, text.count("\n") - 1)
 
 
-def start_eval(out: Path) -> subprocess.Popen:
-    return subprocess.Popen([*pct_command(), *eval_args(out)], stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True, start_new_session=True)
+@contextlib.contextmanager
+def running_eval(out: Path) -> Iterator[subprocess.Popen]:
+    """`pct eval` started in its own process group, which is killed whole at the end."""
+    process = subprocess.Popen([*pct_command(), *eval_args(out)], stdout=subprocess.PIPE,
+                               stderr=subprocess.PIPE, text=True, start_new_session=True)
+    try:
+        yield process
+    finally:
+        try:
+            os.killpg(process.pid, signal.SIGKILL)  # leaves nothing behind if a check failed
+        except ProcessLookupError:
+            pass
+        process.communicate()
 
 
 def wait_for_rows(process: subprocess.Popen, out: Path, count: int) -> None:
@@ -113,23 +125,18 @@ def latest_played(out: Path) -> list[tuple[str, ...]]:
 def test_sigkill_of_the_evaluation_takes_its_workers_and_resume_completes(tmp_path,
                                                                          uninterrupted):
     out = tmp_path / "results"
-    process = start_eval(out)
-    try:
+    with running_eval(out) as process:
         wait_for_rows(process, out, 2)
         workers = children_of(process.pid)
         if complete_rows(out) >= EPISODES - 1:
             pytest.skip("the evaluation nearly finished before it could be killed")
         assert workers, "the evaluation had no worker processes"
         process.kill()
-        process.communicate(timeout=30)
+        process.wait(timeout=30)
         deadline = time.monotonic() + 5
         while any(alive(w) for w in workers) and time.monotonic() < deadline:
             time.sleep(0.05)
         assert not [w for w in workers if alive(w)], "workers outlived the evaluation"
-    finally:
-        if process.poll() is None:
-            os.killpg(process.pid, signal.SIGKILL)
-            process.wait()
     kept = kept_rows(out)
     assert 2 <= len(kept) < EPISODES
     resume_and_check(out, kept, uninterrupted)
@@ -139,18 +146,13 @@ def test_sigkill_of_the_evaluation_takes_its_workers_and_resume_completes(tmp_pa
 def test_sigkill_of_one_worker_records_its_episode_and_resume_replays_it(tmp_path,
                                                                         uninterrupted):
     out = tmp_path / "results"
-    process = start_eval(out)
-    try:
+    with running_eval(out) as process:
         wait_for_rows(process, out, 1)
         workers = sorted(children_of(process.pid))
         if complete_rows(out) >= EPISODES - 2 or not workers:
             pytest.skip("the evaluation nearly finished before a worker could be killed")
         os.kill(workers[0], signal.SIGKILL)
         stdout, stderr = process.communicate(timeout=120)
-    finally:
-        if process.poll() is None:
-            os.killpg(process.pid, signal.SIGKILL)
-            process.wait()
     assert "Traceback" not in stderr
     recorded = rows(out)
     assert sorted({int(r["episode"]) for r in recorded}) == list(range(EPISODES))

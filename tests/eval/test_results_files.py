@@ -50,7 +50,8 @@ DAMAGE = [
      "run.json: corrupt: key 'seed' is \"zero\", not a whole number >= 0"),
     ({"manifest": {"max_frames": 0}},
      "run.json: corrupt: key 'max_frames' is 0, not a whole number >= 1 or null"),
-    ({"manifest": {"env_kwargs": [1]}}, "run.json: corrupt: key 'env_kwargs' is [1], not a mapping"),
+    ({"manifest": {"env_kwargs": [1]}},
+     "run.json: corrupt: key 'env_kwargs' is [1], not a mapping"),
     ({"manifest": {"spec_hash": KeyError}}, "run.json: corrupt: no key 'spec_hash' (a string)"),
 ]
 

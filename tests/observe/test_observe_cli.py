@@ -10,13 +10,12 @@ from pathlib import Path
 
 import cv2
 import pytest
-from support import HIERARCHIES, ROOT, run_pct
+from support import HIERARCHIES, ROOT, one_line_error, run_pct
 
 from pct_core.observe.trace import STEP_COLUMNS, UNIT_QUANTITIES
 from pct_core.spec.check import load_checked_spec
 
 FRAMES = 300
-ALE_BANNER = ("A.L.E: Arcade Learning Environment", "[Powered by Stella]")  # ale-py's own stderr
 GAMES = ["breakout", "pong"]
 SUMMARY = re.compile(r": (\d+) steps \(seed (\d+), score (-?[\d.]+), frames (\d+)\)")
 
@@ -40,15 +39,6 @@ def spec(game: str) -> Path:
     if not path.exists():
         pytest.skip(f"{path.name} is not in hierarchies/ yet")
     return path
-
-
-def one_line_error(result: subprocess.CompletedProcess[str], code: int = 2) -> str:
-    assert result.returncode == code, (result.returncode, result.stdout, result.stderr)
-    lines = [line for line in result.stderr.splitlines()
-             if line.strip() and not line.startswith(ALE_BANNER)]
-    assert len(lines) == 1, result.stderr
-    assert "Traceback" not in result.stderr
-    return lines[0]
 
 
 def steps_of(result: subprocess.CompletedProcess[str]) -> int:
