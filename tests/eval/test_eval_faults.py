@@ -148,6 +148,9 @@ def test_sigkill_of_one_worker_records_its_episode_and_resume_replays_it(tmp_pat
     out = tmp_path / "results"
     with running_eval(out) as process:
         wait_for_rows(process, out, 1)
+        # Half an episode later both workers are in the middle of one (killed just as it
+        # reports, a worker loses nothing: then no error row is expected).
+        time.sleep(float(rows(out)[0]["wall_seconds"]) / 2)
         workers = sorted(children_of(process.pid))
         if complete_rows(out) >= EPISODES - 2 or not workers:
             pytest.skip("the evaluation nearly finished before a worker could be killed")
