@@ -10,7 +10,8 @@ from pct_core.commands import (
                                run,
                                schema,
                                trace,
+                               tune,
                                validate,
 )
 
-COMMANDS = (run, validate, schema, plugins_cmd, eval, report, record, trace, plot, draw)
+COMMANDS = (run, validate, schema, plugins_cmd, eval, report, record, trace, plot, draw, tune)

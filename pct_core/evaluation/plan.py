@@ -25,7 +25,7 @@ from pct_core.spec.check import CheckedSpec, check_spec
 from pct_core.spec.load import LoadedSpec, load_spec, parse_spec
 from pct_core.spec.yaml_lines import LocatedData
 
-_NOT_BEHAVIOUR = {"name", "description", "run"}
+_NOT_BEHAVIOUR = {"name", "description", "run", "tune"}
 
 
 @dataclass(frozen=True)
@@ -86,7 +86,7 @@ def _strip_descriptions(value: Any) -> Any:
 def spec_hash(spec_data: dict[str, Any]) -> str:
     """Hash of the parts of a spec that change how it plays (env, perception, units, actuator).
 
-    Names, descriptions and ``run`` defaults are left out, so editing a comment or a
+    Names, descriptions, ``run`` defaults and ``tune`` ranges are left out, so editing a comment or a
     description does not make a results directory foreign.
     """
     behaviour = {k: v for k, v in spec_data.items() if k not in _NOT_BEHAVIOUR}

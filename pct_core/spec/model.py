@@ -371,6 +371,23 @@ class RunSpec(StrictModel):
                           "DQN/paper protocol).")
 
 
+class TuneRange(StrictModel):
+    """The range `pct tune` searches for one numeric parameter (see docs/tuning.md)."""
+
+    low: float = Field(allow_inf_nan=False, description="Smallest value tried.")
+    high: float = Field(allow_inf_nan=False, description="Largest value tried (> low).")
+    log: bool = Field(False, description="Search the logarithm of the value (needs low > 0): "
+                      "for gains and other scale parameters.")
+
+    @model_validator(mode="after")
+    def _ordered(self) -> TuneRange:
+        if not self.low < self.high:
+            raise ValueError(f"low must be < high, got low {self.low:g}, high {self.high:g}")
+        if self.log and self.low <= 0:
+            raise ValueError(f"log needs low > 0, got low {self.low:g}")
+        return self
+
+
 class HierarchySpec(StrictModel):
     """A complete PCT agent: environment, perception, control units, actuator, run options."""
 
@@ -384,3 +401,7 @@ class HierarchySpec(StrictModel):
         "units that read no unit are level 1.")
     actuator: ActuatorSpec
     run: RunSpec = Field(default_factory=RunSpec)
+    tune: dict[str, TuneRange] | None = Field(
+        None, description="Parameters `pct tune` may change, by dotted path (e.g. "
+        "`units.distance.gain`, `perception.params.aim_offset`, `actuator.dead_band`) -> range. "
+        "Ignored by every other command.")

@@ -1,0 +1,88 @@
+# A deliberately detuned copy of hierarchies/breakout-v5.yaml for benchmarks/tune_recovery.py:
+# every gain of the four-level tree multiplied by 0.3, everything else unchanged. `pct tune`
+# searches the gains declared in the tune section (at the end) to recover the hand-tuned score.
+# The notes below are the original's and explain the hand-tuned numbers.
+#
+# Breakout at frameskip 4 with sticky actions (ALE/Breakout-v5, the Machado et al. 2018 protocol):
+# the same four-level tree, perception and loop breaker as breakout.yaml; only the numbers that
+# depend on the frameskip differ (the perception's time parameters are in frames and converted).
+#
+#   distance  (paddle - target, reference 0)                   -> wanted paddle velocity
+#   direction (paddle velocity: direction and speed of motion)  -> velocity shortfall
+#   position  (paddle position relative to the target)          -> wanted press rate
+#   press     (the actuator's own signed press rate)            -> RIGHT / LEFT / NOOP
+#
+# Why these numbers: one step of RIGHT now holds the button 4 frames and moves the paddle's
+# set-point 22-25 px; by the end of that step the drawn paddle has covered about half of it, one
+# step later nearly all. So after a step without a press the set-point is where the paddle is
+# (what is left is ~1/16 of the last step's motion: direction.gain is small), while after a
+# press it is ~10 px ahead (press_rate, the last step's press, carries that). With
+# e = target - paddle_x the drive to the actuator is
+#     position.gain * ((1 + distance.gain * direction.gain) * e - direction.gain * paddle_vx)
+#     - press_rate  =  0.1 * (e - 0.07 * paddle_vx) - press_rate,
+# one unit of press_rate standing for 10 px. The dead band 0.7 presses while that estimate of
+# the set-point is more than 7 px from the target, finer than one press: the paddle hunts, and
+# sticky actions (each frame repeats the previous action with probability 0.25) land every
+# reversal a random multiple of 6 px off, until the paddle rests within 7 px of the target,
+# where the 12-px paddle still meets the ball. A dead band of half a press (12 px) rests the
+# paddle on a fixed 24-px grid and misses the landing points in between (mean ~200 instead of
+# ~500 over 10 episodes, seeds 100-109).
+name: breakout-v5-detuned
+description: Meet the ball where the paddle sends it towards the bricks.
+env:
+  id: ALE/Breakout-v5           # frameskip 4, sticky actions 0.25
+  kwargs: {obs_type: grayscale, full_action_space: true}
+perception:
+  plugin: breakout
+  params:
+    centre_offset: 0.0         # ball - paddle centre at contact while bricks keep falling (px)
+    aim_offset: 3.0            # |ball - paddle centre| when aiming: the side sets the direction
+    aim_after_frames: 1500     # frames without a brick before the loop breaker aims
+    aim_switch_frames: 600     # aiming and no side's path hits a brick: switch sides this often
+    aim_spread: 2.0            # a path hits a brick only if it does from every start +-2 px
+    drop_after_frames: 4000    # frames without a brick before the paddle lets the ball go
+    drop_offset: 30.0          # ball - paddle centre while letting it go (px)
+units:
+  distance:
+    description: paddle-to-target distance at the paddle's row; kept at 0
+    perception: {signals: {paddle_x: 1.0, target_x: -1.0}}
+    reference: 0
+    gain: 0.15   # hand-tuned 0.5 x 0.3
+    output: {function: proportional, limit: [-12.0, 12.0]}
+  direction:
+    description: direction (and speed) of paddle motion, px per step
+    perception: paddle_vx
+    reference: {unit: distance}
+    gain: 0.02175   # hand-tuned 0.0725 x 0.3
+    output: {function: proportional, limit: [-24.0, 24.0]}
+  position:
+    description: paddle position relative to the target, px
+    perception: {signals: {paddle_x: 1.0, target_x: -1.0}}
+    reference: {unit: direction}
+    gain: 0.02895   # hand-tuned 0.0965 x 0.3
+    output: {function: proportional, limit: [-3.0, 3.0]}
+  press:
+    description: signed button-press rate (-1 full LEFT .. +1 full RIGHT)
+    perception: press_rate
+    reference: {unit: position}
+    gain: 0.3   # hand-tuned 1.0 x 0.3
+    output: {function: proportional}
+actuator:
+  input: press
+  positive: RIGHT
+  negative: LEFT
+  neutral: NOOP
+  dead_band: 0.7
+  press_limit: 0
+  press_rate_slow: 1
+  launch: {action: FIRE, when: ball_absent, every: 2}
+run:
+  episodes: 1
+  seed: 0
+tune:
+  # One decade either side of the detuned values, searched on a log scale: the ranges are centred
+  # on the starting point, not on the hand-tuned answer (which sits at 3.3x, inside every range).
+  units.distance.gain: {low: 0.015, high: 1.5, log: true}
+  units.direction.gain: {low: 0.002175, high: 0.2175, log: true}
+  units.position.gain: {low: 0.002895, high: 0.2895, log: true}
+  units.press.gain: {low: 0.03, high: 3.0, log: true}

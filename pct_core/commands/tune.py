@@ -1,0 +1,116 @@
+"""``pct tune SPEC``: search a spec's numeric parameters for the best mean score (reorganisation)."""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import shlex
+import sys
+from pathlib import Path
+
+from pct_core.commands.options import non_negative_int, positive_int
+from pct_core.errors import UsageError
+from pct_core.evaluation.backends import BACKENDS
+from pct_core.evaluation.protocols import PROTOCOLS
+from pct_core.tuning.ecoli import DEFAULT_STEP
+from pct_core.tuning.study import METHODS, TuneSettings, Tuner, describe_values
+
+
+def _step(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        value = math.nan
+    if not 0.0 < value <= 1.0:
+        raise argparse.ArgumentTypeError(f"expected a number in (0, 1], got {text!r}")
+    return value
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "tune", help="tune a hierarchy's numeric parameters for the best mean score",
+        description="Search the numeric parameters a spec marks as tunable (its tune: section, "
+        "or --param) for the best mean score over N episodes under a protocol. Every trial plays "
+        "the same seeds S..S+N-1, so trials compare fairly. Methods: ecoli (Powers' e-coli "
+        "reorganisation, a random walk that keeps its direction while the score improves), tpe "
+        "and cmaes (Optuna's samplers). Trials are kept in an Optuna study (DIR/study.db, or a "
+        "database URL); running the same command again resumes it. Writes the best spec (a "
+        "copy; the original is untouched), trials.csv and tune-curve.png into --out. Needs "
+        "pip install 'pctagent[tune]'. See docs/tuning.md.")
+    p.add_argument("spec", metavar="SPEC", help="hierarchy YAML file")
+    p.add_argument("--protocol", choices=sorted(PROTOCOLS), required=True,
+                   help="the environment and start rules every trial is played under")
+    p.add_argument("--episodes", type=positive_int, metavar="N", required=True,
+                   help="episodes per trial; the score of a trial is their mean")
+    p.add_argument("--trials", type=positive_int, metavar="T", default=30,
+                   help="trials in the study (those already in the storage count; default 30)")
+    p.add_argument("--method", choices=METHODS, default="ecoli",
+                   help="ecoli (default): Powers' reorganisation; tpe, cmaes: Optuna's samplers")
+    p.add_argument("--param", action="append", default=[], metavar="PATH=LOW:HIGH[:log]",
+                   help="tune PATH (e.g. units.distance.gain) in [LOW, HIGH], on a log scale "
+                   "with :log; adds to or replaces the spec's tune: section; repeatable")
+    p.add_argument("--seed", type=non_negative_int, metavar="S",
+                   help="seed of episode 0 of every trial (default: the spec's run.seed)")
+    p.add_argument("--sampler-seed", type=non_negative_int, metavar="K", default=0,
+                   help="seed of the method's random choices (default 0): the same seeds give "
+                   "the same study")
+    p.add_argument("--step", type=_step, metavar="X", default=DEFAULT_STEP,
+                   help=f"ecoli: length of one move in the normalised space (default "
+                   f"{DEFAULT_STEP})")
+    p.add_argument("--workers", type=positive_int, metavar="W",
+                   help="episodes of a trial played at once (default: the local cores for "
+                   "process; the cluster's CPUs for ray)")
+    p.add_argument("--backend", choices=BACKENDS, default="process",
+                   help="where episodes are played, as in pct eval: process (default), ray, "
+                   "serial")
+    p.add_argument("--address", metavar="ADDR",
+                   help="Ray cluster address for --backend ray (default: RAY_ADDRESS)")
+    p.add_argument("--study", metavar="DIR|URL",
+                   help="the study storage: a directory (DIR/study.db, SQLite) or a database "
+                   "URL Optuna accepts (default: the --out directory)")
+    p.add_argument("--out", metavar="DIR",
+                   help="output directory (default: pct-tune/<spec name>-<method>-<protocol>)")
+    p.add_argument("--max-frames", type=positive_int, metavar="F",
+                   help="stop each episode after F emulator frames (for quick checks)")
+    p.add_argument("--no-bar", action="store_true",
+                   help="print one line per trial instead of a progress bar")
+    p.set_defaults(handler=main)
+
+
+def main(args: argparse.Namespace) -> int:
+    if args.address and args.backend != "ray":
+        raise UsageError("--address is for --backend ray")
+    if args.backend == "serial" and args.workers not in (None, 1):
+        raise UsageError("--backend serial plays in this process: --workers must be 1")
+    workers = args.workers
+    if args.backend == "process" and workers is None:
+        workers = os.cpu_count() or 1
+    stem = Path(args.spec).stem
+    out = Path(args.out or f"pct-tune/{stem}-{args.method}-{args.protocol}")
+    settings = TuneSettings(
+        spec=args.spec, protocol=args.protocol, episodes=args.episodes, trials=args.trials,
+        method=args.method, seed=args.seed, sampler_seed=args.sampler_seed, step=args.step,
+        max_frames=args.max_frames, backend=args.backend, workers=workers or 1,
+        address=args.address, out=out, study=args.study, params=tuple(args.param),
+        command=shlex.join(["pct", *sys.argv[1:]]) if sys.argv[1:2] == ["tune"] else "")
+    tuner = Tuner(settings)
+    names = ", ".join(p.name + (" (log)" if p.log else "") for p in tuner.params)
+    print(f"{tuner.plan.spec_name}: method {args.method}, {args.trials} trial(s) x "
+          f"{args.episodes} episode(s) (seeds {tuner.seeds}), protocol {args.protocol}"
+          + (f", max {tuner.plan.max_frames} frames" if tuner.plan.max_frames else "")
+          + f"; tuning {names}; study {tuner.study_name} -> {out}", flush=True)
+    outcome = tuner.run(bar=False if args.no_bar else None)
+    best = outcome.best
+    if best is None:
+        print("pct tune: no trial scored (see the error column of "
+              f"{out / 'trials.csv'})", file=sys.stderr)
+        return 1
+    first = outcome.records[0]
+    print(f"best: trial {best.number}, mean score {best.score:.2f} over {args.episodes} "
+          f"episode(s) ({describe_values(best.values, tuner.params)})"
+          + (f"; the original values scored {first.score:.2f}" if first.score is not None
+             else ""))
+    print(f"played {outcome.ran} trial(s) now, {outcome.resumed} resumed from the study")
+    print(f"results: {', '.join(str(f) for f in outcome.files)}")
+    return 0

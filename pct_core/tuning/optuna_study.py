@@ -1,0 +1,116 @@
+"""Optuna, as `pct tune` uses it: the study storage and the samplers (imported late).
+
+Every method, e-coli included, keeps its trials in an Optuna study, so there is
+one storage story: SQLite in a directory by default, or any database URL
+Optuna accepts (several machines can then share a study).
+"""
+
+from __future__ import annotations
+
+import os
+import socket
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+from pct_core.errors import UsageError
+from pct_core.tuning.params import TunableParam
+
+OPTUNA_MISSING = ("pct tune needs Optuna, which is not installed here; install it with "
+                  "pip install 'pctagent[tune]'")
+STUDY_FILE = "study.db"
+
+
+def import_optuna() -> Any:
+    try:
+        import optuna
+    except ImportError:
+        raise UsageError(OPTUNA_MISSING) from None
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    return optuna
+
+
+def storage_url(study: str | None, out: Path) -> str:
+    """``--study``: a database URL as given, else a directory holding ``study.db``."""
+    if study and "://" in study:
+        return study
+    directory = Path(study) if study else out
+    directory.mkdir(parents=True, exist_ok=True)
+    return f"sqlite:///{(directory / STUDY_FILE).resolve()}"
+
+
+def distributions(params: list[TunableParam]) -> dict[str, Any]:
+    optuna = import_optuna()
+    made: dict[str, Any] = {}
+    for p in params:
+        if p.integer:
+            made[p.name] = optuna.distributions.IntDistribution(
+                int(round(p.low)), int(round(p.high)), log=p.log)
+        else:
+            made[p.name] = optuna.distributions.FloatDistribution(p.low, p.high, log=p.log)
+    return made
+
+
+def _tpe(seed: int, params: list[TunableParam]) -> Any:
+    return import_optuna().samplers.TPESampler(seed=seed)
+
+
+def _cmaes(seed: int, params: list[TunableParam]) -> Any:
+    optuna = import_optuna()
+    try:
+        import cmaes  # noqa: F401  (Optuna's CMA-ES sampler is built on it)
+    except ImportError:
+        raise UsageError("--method cmaes needs the cmaes package; install it with "
+                         "pip install 'pctagent[tune]'") from None
+    x0 = {p.name: min(p.high, max(p.low, p.start)) for p in params}
+    return optuna.samplers.CmaEsSampler(x0=x0, seed=seed)
+
+
+def _ecoli(seed: int, params: list[TunableParam]) -> Any:
+    # e-coli proposes its own points and adds them as finished trials; the study's sampler is
+    # never asked, but a study needs one.
+    return import_optuna().samplers.RandomSampler(seed=seed)
+
+
+SAMPLERS: dict[str, Callable[[int, list[TunableParam]], Any]] = {
+    "ecoli": _ecoli, "tpe": _tpe, "cmaes": _cmaes}
+"""Method name -> the Optuna sampler of its study."""
+
+
+def open_study(url: str, name: str, sampler: Any) -> Any:
+    optuna = import_optuna()
+    try:
+        return optuna.create_study(storage=url, study_name=name, sampler=sampler,
+                                   direction="maximize", load_if_exists=True)
+    except Exception as exc:  # a bad URL, an unreachable server, a missing driver
+        text = " ".join(str(exc).split())
+        raise UsageError(f"--study {url}: cannot open the study storage: {text}") from None
+
+
+def owner_attrs() -> dict[str, Any]:
+    """Who is evaluating a trial: so a later run can tell a dead owner's trial from a live one."""
+    return {"host": socket.gethostname(), "pid": os.getpid()}
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+def fail_abandoned(study: Any) -> int:
+    """Mark as failed the running trials whose process on this host is gone (a killed run)."""
+    optuna = import_optuna()
+    host = socket.gethostname()
+    failed = 0
+    for trial in study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.RUNNING,)):
+        attrs = trial.user_attrs
+        if attrs.get("host") == host and isinstance(attrs.get("pid"), int) \
+                and attrs["pid"] != os.getpid() and not _alive(attrs["pid"]):
+            study.tell(trial.number, state=optuna.trial.TrialState.FAIL)
+            failed += 1
+    return failed
