@@ -311,8 +311,8 @@ class Tuner:
 
     def best_header(self, best: TrialRecord, records: list[TrialRecord]) -> str:
         s = self.settings
-        changes = ", ".join(f"{p.name} {format_number(p.start, p.integer)} -> "
-                            f"{format_number(best.values[p.name], p.integer)}" for p in self.params)
+        changes = [f"  {p.name}: {format_number(p.start, p.integer)} -> "
+                   f"{format_number(best.values[p.name], p.integer)}" for p in self.params]
         first = records[0].score
         lines = [
             f"Tuned by `pct tune` from {s.spec} (that file is unchanged).",
@@ -321,7 +321,7 @@ class Tuner:
             + (f", max {self.plan.max_frames} frames" if self.plan.max_frames else "") + ".",
             f"Best: trial {best.number}, mean score {best.score:.2f}"
             + (f" (the original values: {first:.2f})" if first is not None else "") + ".",
-            f"Values: {changes}.",
+            "Tuned values (original -> tuned):", *changes,
         ]
         if s.command:
             lines.append(f"Command: {s.command}")
