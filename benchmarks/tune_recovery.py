@@ -111,7 +111,7 @@ def main() -> int:
               f"{s['trials']} trials, {s['episodes_spent']} episodes, "
               f"{s['trial_wall_seconds'] / 60:.1f} min of trials (>= 90% after "
               f"{s['episodes_to_90_percent']} episodes); values {s['best_values']}")
-        print(f"  curve (episodes spent, best so far): "
+        print("  curve (episodes spent, best so far): "
               + " ".join(f"{int(a)}:{b:.1f}" for a, b in s["curve"]))
     print(f"unseen seeds {args.unseen_seed}-{args.unseen_seed + args.unseen - 1} "
           f"({args.unseen} episodes): "

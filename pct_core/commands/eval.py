@@ -3,13 +3,15 @@
 from __future__ import annotations
 
 import argparse
-import os
 import sys
 from pathlib import Path
 
-from pct_core.commands.options import positive_int, run_option
-from pct_core.errors import UsageError
-from pct_core.evaluation.backends import BACKENDS
+from pct_core.commands.options import (
+    add_backend_arguments,
+    backend_workers,
+    positive_int,
+    run_option,
+)
 from pct_core.evaluation.episode import versions_of
 from pct_core.evaluation.plan import make_plan
 from pct_core.evaluation.protocols import PROTOCOLS
@@ -35,16 +37,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="the environment and start rules to evaluate under")
     p.add_argument("--seed", type=run_option("seed"), metavar="S",
                    help="seed of episode 0; episode i plays S+i (default: the spec's run.seed)")
-    p.add_argument("--workers", type=positive_int, metavar="W",
-                   help="episodes played at once (default: the local cores for process; the "
-                   "cluster's CPUs for ray)")
-    p.add_argument("--backend", choices=BACKENDS, default="process",
-                   help="process: a pool of local processes (default); ray: Ray tasks on a "
-                   "local Ray or a cluster (extra [ray]); serial: one after the other in this "
-                   "process")
-    p.add_argument("--address", metavar="ADDR",
-                   help="Ray cluster address for --backend ray (default: RAY_ADDRESS, else a "
-                   "local Ray)")
+    add_backend_arguments(p)
     p.add_argument("--out", metavar="DIR",
                    help="results directory (default: pct-eval/<spec name>-<protocol>-seed<S>)")
     p.add_argument("--max-frames", type=run_option("max_frames"), metavar="F",
@@ -63,16 +56,10 @@ def _format_env(plan) -> str:
 
 
 def main(args: argparse.Namespace) -> int:
-    if args.address and args.backend != "ray":
-        raise UsageError("--address is for --backend ray")
-    if args.backend == "serial" and args.workers not in (None, 1):
-        raise UsageError("--backend serial plays in this process: --workers must be 1")
+    workers = backend_workers(args)
     registry = load_plugins()
     plan, checked = make_plan(args.spec, args.protocol, seed=args.seed,
                               max_frames=args.max_frames, registry=registry)
-    workers = args.workers
-    if args.backend == "process" and workers is None:
-        workers = os.cpu_count() or 1
     out = Path(args.out or f"pct-eval/{plan.spec_name}-{plan.protocol}-seed{plan.seed}")
     how = {"process": f"{min(workers or 1, args.episodes)} local process(es)",
            "serial": "this process",

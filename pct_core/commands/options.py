@@ -3,8 +3,11 @@
 from __future__ import annotations
 
 import argparse
+import os
 from collections.abc import Callable
 
+from pct_core.errors import UsageError
+from pct_core.evaluation.backends import BACKENDS
 from pct_core.play.runner import EpisodeSettings
 from pct_core.spec.model import RunSpec
 
@@ -70,3 +73,28 @@ def add_episode_arguments(parser: argparse.ArgumentParser, *, several: bool = Fa
 def episode_settings(run: RunSpec, args: argparse.Namespace) -> EpisodeSettings:
     """The episode options of :func:`add_episode_arguments`, else the spec's ``run`` defaults."""
     return EpisodeSettings.resolve(run, args.seed, args.max_frames, args.noop_max)
+
+
+def add_backend_arguments(parser: argparse.ArgumentParser) -> None:
+    """--workers, --backend and --address: where `pct eval` and `pct tune` play episodes."""
+    parser.add_argument("--workers", type=positive_int, metavar="W",
+                        help="episodes played at once (default: the local cores for process; "
+                        "the cluster's CPUs for ray)")
+    parser.add_argument("--backend", choices=BACKENDS, default="process",
+                        help="process: a pool of local processes (default); ray: Ray tasks on "
+                        "a local Ray or a cluster (extra [ray]); serial: one after the other "
+                        "in this process")
+    parser.add_argument("--address", metavar="ADDR",
+                        help="Ray cluster address for --backend ray (default: RAY_ADDRESS, "
+                        "else a local Ray)")
+
+
+def backend_workers(args: argparse.Namespace) -> int | None:
+    """Check the options of :func:`add_backend_arguments`; the workers (None: Ray decides)."""
+    if args.address and args.backend != "ray":
+        raise UsageError("--address is for --backend ray")
+    if args.backend == "serial" and args.workers not in (None, 1):
+        raise UsageError("--backend serial plays in this process: --workers must be 1")
+    if args.backend == "process" and args.workers is None:
+        return os.cpu_count() or 1
+    return args.workers

@@ -4,14 +4,16 @@ from __future__ import annotations
 
 import argparse
 import math
-import os
 import shlex
 import sys
 from pathlib import Path
 
-from pct_core.commands.options import non_negative_int, positive_int
-from pct_core.errors import UsageError
-from pct_core.evaluation.backends import BACKENDS
+from pct_core.commands.options import (
+    add_backend_arguments,
+    backend_workers,
+    positive_int,
+    run_option,
+)
 from pct_core.evaluation.protocols import PROTOCOLS
 from pct_core.tuning.ecoli import DEFAULT_STEP
 from pct_core.tuning.study import METHODS, TuneSettings, Tuner, describe_values
@@ -50,28 +52,21 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--param", action="append", default=[], metavar="PATH=LOW:HIGH[:log]",
                    help="tune PATH (e.g. units.distance.gain) in [LOW, HIGH], on a log scale "
                    "with :log; adds to or replaces the spec's tune: section; repeatable")
-    p.add_argument("--seed", type=non_negative_int, metavar="S",
+    p.add_argument("--seed", type=run_option("seed"), metavar="S",
                    help="seed of episode 0 of every trial (default: the spec's run.seed)")
-    p.add_argument("--sampler-seed", type=non_negative_int, metavar="K", default=0,
+    p.add_argument("--sampler-seed", type=run_option("seed"), metavar="K", default=0,
                    help="seed of the method's random choices (default 0): the same seeds give "
                    "the same study")
     p.add_argument("--step", type=_step, metavar="X", default=DEFAULT_STEP,
                    help=f"ecoli: length of one move in the normalised space (default "
                    f"{DEFAULT_STEP})")
-    p.add_argument("--workers", type=positive_int, metavar="W",
-                   help="episodes of a trial played at once (default: the local cores for "
-                   "process; the cluster's CPUs for ray)")
-    p.add_argument("--backend", choices=BACKENDS, default="process",
-                   help="where episodes are played, as in pct eval: process (default), ray, "
-                   "serial")
-    p.add_argument("--address", metavar="ADDR",
-                   help="Ray cluster address for --backend ray (default: RAY_ADDRESS)")
+    add_backend_arguments(p)
     p.add_argument("--study", metavar="DIR|URL",
                    help="the study storage: a directory (DIR/study.db, SQLite) or a database "
                    "URL Optuna accepts (default: the --out directory)")
     p.add_argument("--out", metavar="DIR",
                    help="output directory (default: pct-tune/<spec name>-<method>-<protocol>)")
-    p.add_argument("--max-frames", type=positive_int, metavar="F",
+    p.add_argument("--max-frames", type=run_option("max_frames"), metavar="F",
                    help="stop each episode after F emulator frames (for quick checks)")
     p.add_argument("--no-bar", action="store_true",
                    help="print one line per trial instead of a progress bar")
@@ -79,13 +74,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
-    if args.address and args.backend != "ray":
-        raise UsageError("--address is for --backend ray")
-    if args.backend == "serial" and args.workers not in (None, 1):
-        raise UsageError("--backend serial plays in this process: --workers must be 1")
-    workers = args.workers
-    if args.backend == "process" and workers is None:
-        workers = os.cpu_count() or 1
+    workers = backend_workers(args)
     stem = Path(args.spec).stem
     out = Path(args.out or f"pct-tune/{stem}-{args.method}-{args.protocol}")
     settings = TuneSettings(
