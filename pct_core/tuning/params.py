@@ -98,6 +98,8 @@ def _param(name: str, rng: TuneRange, spec_data: dict[str, Any]) -> TunableParam
     integer = isinstance(value, int)
     if integer and math.floor(rng.high) < math.ceil(rng.low):
         raise ValueError(f"whole-number field: no whole number in [{rng.low:g}, {rng.high:g}]")
+    if integer and rng.log and rng.low < 1:
+        raise ValueError(f"whole-number field on a log scale needs low >= 1, got low {rng.low:g}")
     return TunableParam(name, path, rng.low, rng.high, rng.log, integer, float(value))
 
 

@@ -20,13 +20,16 @@ from pct_core.errors import Path
 from pct_core.tuning.params import substitute
 
 
-def format_number(value: float, integer: bool = False) -> str:
-    """A YAML number that reads back as the same type: ``12``, ``0.15``, ``1.0e-05``."""
+def format_number(value: float, integer: bool = False, digits: int = 6) -> str:
+    """A YAML number that reads back as the same type: ``12``, ``0.15``, ``1.0e-05``.
+
+    ``digits`` significant digits (17 give the float exactly).
+    """
     if integer:
         return str(int(round(value)))
     if not math.isfinite(value):
         raise ValueError(f"not a finite number: {value!r}")
-    text = f"{value:.6g}"
+    text = f"{value:.{digits}g}"
     mantissa, e, exponent = text.partition("e")
     if "." not in mantissa:
         mantissa += ".0"

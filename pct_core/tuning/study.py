@@ -133,16 +133,24 @@ class Tuner:
         return f"{self.plan.seed}-{self.plan.seed + self.settings.episodes - 1}"
 
     # -- one trial ------------------------------------------------------------------------
+    @staticmethod
+    def written(param: TunableParam, value: float) -> str:
+        """How a value is written into a candidate: 6 significant digits if that stays in range."""
+        text = format_number(value, param.integer)
+        if not param.low <= float(text) <= param.high:
+            text = format_number(value, param.integer, digits=17)
+        return text
+
     def played_values(self, values: dict[str, float]) -> dict[str, float]:
-        """The values as written into the candidate (6 significant digits, whole numbers)."""
-        return {p.name: float(format_number(values[p.name], p.integer)) for p in self.params}
+        """The values exactly as written into the candidate."""
+        return {p.name: float(self.written(p, values[p.name])) for p in self.params}
 
     def candidate_text(self, values: dict[str, float]) -> str:
         return replace_values(self.text, self.raw, {
-            p.path: format_number(values[p.name], p.integer) for p in self.params})
+            p.path: self.written(p, values[p.name]) for p in self.params})
 
     def trial_key(self, values: dict[str, float]) -> str:
-        text = json.dumps({p.name: format_number(values[p.name], p.integer) for p in self.params},
+        text = json.dumps({p.name: self.written(p, values[p.name]) for p in self.params},
                           sort_keys=True)
         return hashlib.sha256(text.encode()).hexdigest()[:12]
 
@@ -215,7 +223,11 @@ class Tuner:
                     trial = study.ask(dists)
                     for k, v in optuna_study.owner_attrs().items():
                         trial.set_user_attr(k, v)
-                    record = self.play(dict(trial.params))
+                    try:
+                        record = self.play(dict(trial.params))
+                    except BaseException:  # interrupted: the trial is not finished, not counted
+                        study.tell(trial, state=optuna.trial.TrialState.FAIL)
+                        raise
                     for k, v in _attrs(record).items():
                         trial.set_user_attr(k, v)
                     if record.error:

@@ -131,3 +131,12 @@ def test_numbers_read_back_as_numbers():
         assert isinstance(yaml.safe_load(text), float), text
         assert math.isclose(yaml.safe_load(text), value, rel_tol=1e-5)
     assert format_number(1500.4, integer=True) == "1500"
+
+
+def test_without_optuna_the_error_says_what_to_install(monkeypatch, capsys):
+    import sys
+    monkeypatch.setitem(sys.modules, "optuna", None)  # `import optuna` now raises ImportError
+    code, err = _tune(capsys, str(V5), "--param", "units.distance.gain=0.1:1")
+    assert code == 2
+    assert err == ["pct tune: error: pct tune needs Optuna, which is not installed here; "
+                   "install it with pip install 'pctagent[tune]'"]
