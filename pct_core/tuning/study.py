@@ -350,13 +350,14 @@ def finished_trials(study: Any) -> list[Any]:
 
 
 def _attrs(record: TrialRecord) -> dict[str, Any]:
-    return {"error": record.error, "episodes": record.episodes,
+    return {"error": record.error, "episodes": record.episodes, "played": record.values,
             "wall_seconds": round(record.wall_seconds, 3), "key": record.key}
 
 
 def record_of(trial: Any, params: list[TunableParam]) -> TrialRecord:
     attrs = trial.user_attrs
-    return TrialRecord(trial.number, {p.name: float(trial.params[p.name]) for p in params},
+    played = attrs.get("played") or trial.params  # the values as written into the candidate
+    return TrialRecord(trial.number, {p.name: float(played[p.name]) for p in params},
                        trial.value, attrs.get("error", ""), attrs.get("episodes", 0),
                        attrs.get("wall_seconds", 0.0), attrs.get("key", ""))
 
