@@ -121,6 +121,22 @@ class PerceptionProvider:
     the game starts. Signal names ``press_rate`` and ``press_rate_*`` are
     reserved for the core (the actuator's press rates) and refused likewise.
     """
+    signals_for: Callable[[Any], Mapping[str, str]] | None = None
+    """Optional: the signals for given validated parameters, when they depend on them.
+
+    A provider configured by its parameters (the built-in ``objects``
+    perception names its signals after the objects its YAML declares) sets
+    this; ``pct validate`` then checks signal names against
+    ``signals_for(params)`` and ``signals`` only documents them (patterns such
+    as ``<object>_x``). ``None``: the signals are ``signals``, whatever the
+    parameters.
+    """
+
+    def signals_of(self, params: Any) -> Mapping[str, str]:
+        """The signals a perceiver built from ``params`` returns."""
+        if self.signals_for is None:
+            return self.signals
+        return self.signals_for(params)
 
 
 # --- overlay shapes (optional annotations() of a perceiver) -------------------

@@ -5,13 +5,19 @@ plugin can take them from YAML):
 
 * :mod:`pct_perception.image` - regions, cropping, grayscale, binarisation,
   the zero-copy "byte plane" view of RGB frames;
+* :mod:`pct_perception.colour` - colour keys: the pixels of, or not of, given
+  RGB colours (or gray levels), for games drawn on a coloured field;
 * :mod:`pct_perception.objects` - boxes of lit blobs (bounding box, contours);
 * :mod:`pct_perception.grid` - which cells of an aligned wall are filled;
 * :mod:`pct_perception.tracking` - one object's position/velocity over time;
 * :mod:`pct_perception.trajectory` - where a moving point crosses a line,
-  with reflections off two walls.
+  with reflections off two walls;
+* :mod:`pct_perception.anchored` - motion along one axis at one of a few known
+  speeds, fitted from an anchor (:class:`AnchoredAxis`).
 """
 
+from pct_perception.anchored import AnchoredAxis
+from pct_perception.colour import ColourKey, colour_mask, pack_rgb
 from pct_perception.grid import cell_fill, expand_cells, filled_cells
 from pct_perception.image import Region, binarise, byte_plane, crop, nonzero_rect, to_gray
 from pct_perception.objects import Box, SizeFilter, bounding_box, find_objects, nearest
@@ -27,8 +33,10 @@ from pct_perception.trajectory import (
 )
 
 __all__ = [
+    "AnchoredAxis",
     "AxisVelocity",
     "Box",
+    "ColourKey",
     "Crossing",
     "ObjectTracker",
     "Region",
@@ -37,6 +45,7 @@ __all__ = [
     "binarise",
     "bounding_box",
     "byte_plane",
+    "colour_mask",
     "cell_fill",
     "crop",
     "crossing_horizontal",
@@ -47,6 +56,7 @@ __all__ = [
     "line_crossing",
     "nearest",
     "nonzero_rect",
+    "pack_rgb",
     "reflect",
     "steps_to_reach",
     "to_gray",

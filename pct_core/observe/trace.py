@@ -61,7 +61,7 @@ def trace_columns(agent: Agent) -> list[str]:
 
 def signal_names(agent: Agent) -> list[str]:
     """The perception's declared signals, then the core ones (``press_rate``, ``press_rate_<axis>``)."""
-    names = list(agent.checked.provider.signals)
+    names = list(agent.checked.signals or agent.checked.provider.signals)
     return names + [name for name in core_signals(agent.checked.spec.actuator) if name not in names]
 
 

@@ -10,7 +10,8 @@ action meanings. All problems are collected and raised together.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections.abc import Mapping
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -23,7 +24,7 @@ from pct_core.errors import EnvError, Problem, SpecError, allowed
 from pct_core.play.envs import describe_env, make_env
 from pct_core.plugins.registry import PluginRegistry, load_plugins
 from pct_core.spec.load import LoadedSpec, load_spec, pydantic_problems
-from pct_core.spec.model import ActuatorSpec, HierarchySpec, ReferenceInput
+from pct_core.spec.model import ActuatorSpec, HierarchySpec, LaunchSpec, ReferenceInput
 
 CORE_SIGNALS = {"press_rate": "the actuator's signed press rate (-1..1), a leaky average of "
                 "its own presses: the proprioceptive signal of the bottom level"}
@@ -63,6 +64,8 @@ class CheckedSpec:
     """Each unit's output function entry and its validated parameters."""
     perception_order: tuple[str, ...] = ()
     """Units in perception order (bottom-up): every unit after the units it perceives."""
+    signals: Mapping[str, str] = field(default_factory=dict)
+    """The provider's signals for these parameters (:meth:`PerceptionProvider.signals_of`)."""
 
 
 def check_spec(loaded: LoadedSpec, registry: PluginRegistry) -> CheckedSpec:
@@ -73,9 +76,11 @@ def check_spec(loaded: LoadedSpec, registry: PluginRegistry) -> CheckedSpec:
     provider, params = _check_plugin(loaded, registry, problems)
     outputs = _check_outputs(loaded, registry.functions, problems)
     signals = core_signals(spec.actuator)
-    if provider is not None:
-        _check_reserved_signals(loaded, registry, provider, problems)
-        signals = {**signals, **provider.signals}
+    provided: Mapping[str, str] = {}
+    if provider is not None and (params is not None or provider.params_model is None):
+        provided = provider.signals_of(params)
+        _check_reserved_signals(loaded, registry, provider, provided, problems)
+        signals = {**signals, **provided}
         _check_signals(loaded, signals, provider, outputs, problems)
     order, levels = _check_wiring(loaded, outputs, problems)
     perception_order = _check_perceptual_wiring(loaded, problems)
@@ -85,7 +90,7 @@ def check_spec(loaded: LoadedSpec, registry: PluginRegistry) -> CheckedSpec:
     if problems or provider is None or env_info is None:
         raise SpecError(problems)
     return CheckedSpec(spec, located.file, provider, params, env_info, order, levels, outputs,
-                       perception_order)
+                       perception_order, dict(provided))
 
 
 def _check_outputs(loaded: LoadedSpec, functions: FunctionRegistry, problems: list[Problem]
@@ -179,13 +184,31 @@ def _check_signals(loaded: LoadedSpec, signals: dict[str, str], provider: Percep
         for path, signal in _reads(loaded, outputs, unit_name, "signal"):
             need(signal, path)
     launch = spec.actuator.launch
-    if launch.enabled:
+    if launch_requested(launch, provider):
         when = launch.when or provider.launch_signal
         need(when, ("actuator", "launch", "when"))
         if when is None:
             problems.append(located.problem(("actuator", "launch"), f"perception "
                             f"'{provider.name}' has no launch signal: set launch.when, or "
                             "launch.enabled: false"))
+        elif launch.action is None and provider.launch_action is None:
+            problems.append(located.problem(("actuator", "launch"), f"perception "
+                            f"'{provider.name}' has no launch action: set launch.action "
+                            "(e.g. FIRE), or launch.enabled: false"))
+
+
+def launch_requested(launch: LaunchSpec, provider: PerceptionProvider) -> bool:
+    """Whether the spec launches: enabled, and asked for by the YAML or offered by the plugin.
+
+    A provider without launch helpers (``launch_action``/``launch_signal``)
+    plays without launching unless the YAML sets ``launch.when``/``action``
+    or writes ``enabled: true`` itself.
+    """
+    if not launch.enabled:
+        return False
+    asked = bool(launch.model_fields_set & {"enabled", "when", "action"})
+    offered = provider.launch_action is not None or provider.launch_signal is not None
+    return asked or offered
 
 
 def _check_wiring(loaded: LoadedSpec,
@@ -291,7 +314,8 @@ def _check_env(loaded: LoadedSpec, provider: PerceptionProvider | None,
         checks += [(("actuator", "positive"), actuator.positive),
                    (("actuator", "negative"), actuator.negative),
                    (("actuator", "neutral"), actuator.neutral)]
-    if actuator.launch.enabled and launch_action is not None:
+    if (provider is not None and launch_requested(actuator.launch, provider)
+            and launch_action is not None):
         checks.append((("actuator", "launch", "action"), launch_action))
     for path, action in checks:
         if action not in meanings:
@@ -334,8 +358,9 @@ def _plugin_label(registry: PluginRegistry, provider: PerceptionProvider) -> str
 
 
 def _check_reserved_signals(loaded: LoadedSpec, registry: PluginRegistry,
-                            provider: PerceptionProvider, problems: list[Problem]) -> None:
-    reserved = [name for name in provider.signals if is_reserved_signal(name)]
+                            provider: PerceptionProvider, signals: Mapping[str, str],
+                            problems: list[Problem]) -> None:
+    reserved = [name for name in signals if is_reserved_signal(name)]
     if reserved:
         problems.append(loaded.located.problem(("perception", "plugin"),
                         f"{_plugin_label(registry, provider)} declares the reserved core "
