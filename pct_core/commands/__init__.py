@@ -3,6 +3,7 @@
 from pct_core.commands import (
                                draw,
                                eval,
+                               explore,
                                plot,
                                plugins_cmd,
                                record,
@@ -14,4 +15,5 @@ from pct_core.commands import (
                                validate,
 )
 
-COMMANDS = (run, validate, schema, plugins_cmd, eval, report, record, trace, plot, draw, tune)
+COMMANDS = (run, validate, schema, plugins_cmd, eval, report, record, trace, plot, draw, tune,
+            explore)

@@ -353,12 +353,14 @@ class Mover:
     speed: float
     """Median frame-to-frame move of its centre (px per frame, both axes), while moving."""
     appeared_after: str | None
-    """The action pressed when it first appeared, if it appeared during a press window."""
+    """The last action that does not move the player (FIRE, say) pressed before the mover was
+    first seen, if it was first seen after the no-ops: what launches it."""
 
 
 def find_movers(run: ScriptedRun, tracks: list[Track], player: Player | None) -> list[Mover]:
     """Tracks other than the player's that move, fastest first."""
     mine = set() if player is None else {t.id for t in (player.track, *player.others)}
+    moving_actions = set() if player is None else {r.action for r in player.responses}
     movers = []
     for track in tracks:
         if track.id in mine or len(track.parts) < 3 or track.path_length() < 3.0:
@@ -368,8 +370,10 @@ def find_movers(run: ScriptedRun, tracks: list[Track], player: Player | None) ->
                  for a, b in zip(keys, keys[1:]) if b == a + 1]
         moving = [m for m in moves if m > 0]
         first = keys[0]
-        appeared = next((w.action for w in run.windows if w.start <= first < w.start + w.press + 2),
-                        None) if first > 0 else None
+        appeared = None
+        if first > run.noops:
+            before = [w.action for w in run.windows if w.start <= first and w.action not in moving_actions]
+            appeared = before[-1] if before else None
         movers.append(Mover(track, float(np.median(moving)) if moving else 0.0, appeared))
     movers.sort(key=lambda m: (-len(m.track.parts) * m.speed))
     return movers

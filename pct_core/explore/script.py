@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pct_core.errors import UsageError
+from pct_core.errors import EnvError, UsageError
 from pct_core.play.envs import make_env
 from pct_core.spec.model import EnvKwargs, EnvSpec
 
@@ -80,7 +80,10 @@ def run_script(env_id: str, *, noops: int = 60, press: int = 12, release: int = 
     for obs_type in ("rgb", "grayscale"):
         spec = EnvSpec(id=env_id, kwargs=EnvKwargs(obs_type=obs_type, frameskip=frameskip,
                                                     repeat_action_probability=0.0))
-        env = make_env(spec)
+        try:
+            env = make_env(spec)
+        except EnvError as exc:  # an unknown id is bad input (exit 2), not a failure of a run
+            raise UsageError(str(exc)) from None
         try:
             meanings = tuple(env.unwrapped.get_action_meanings())
             steps, windows = script_actions(meanings, noops, press, release)

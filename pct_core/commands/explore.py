@@ -1,0 +1,76 @@
+"""``pct explore ENV_ID``: what a plugin author needs to know about a game, from a scripted run."""
+
+from __future__ import annotations
+
+import argparse
+import re
+from pathlib import Path
+
+from pct_core.commands.options import non_negative_int, positive_int
+from pct_core.errors import UsageError
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("explore", help="explore a new game: colours, objects, the player and "
+                       "how it responds; suggests a YAML",
+                       description="Play a short scripted run on ENV_ID (NOOPs, then each action "
+                       "pressed and released) and write DIR/report.md with pictures (frames with "
+                       "a pixel grid), the distinct colours with their pixel counts and extents, "
+                       "the objects found per frame, which object the actions move (the player) "
+                       "and how (pixels per frame against frames pressed, the lag after "
+                       "release), which objects move by themselves, DIR/explore.json (the same "
+                       "as data) and DIR/suggested.yaml (a starting hierarchy with the generic "
+                       "'objects' perception). See docs/new-game.md.")
+    p.add_argument("env_id", metavar="ENV_ID", help="a gymnasium id, e.g. ALE/Kaboom-v5")
+    p.add_argument("--out", type=Path, metavar="DIR",
+                   help="output directory (default: explore-<game>)")
+    p.add_argument("--noops", type=non_negative_int, default=60, metavar="N",
+                   help="NOOP frames before the first press (default 60)")
+    p.add_argument("--press", type=positive_int, default=12, metavar="N",
+                   help="frames each action is pressed (default 12)")
+    p.add_argument("--release", type=positive_int, default=24, metavar="N",
+                   help="frames released after each press (default 24)")
+    p.add_argument("--frameskip", type=positive_int, default=1, metavar="K",
+                   help="emulator frames per step (default 1: per-frame dynamics)")
+    p.add_argument("--seed", type=non_negative_int, default=0, metavar="S")
+    p.set_defaults(handler=main)
+
+
+def game_name(env_id: str) -> str:
+    """``ALE/Kaboom-v5`` -> ``kaboom``; ``PongNoFrameskip-v4`` -> ``pong``."""
+    base = env_id.split("/")[-1]
+    base = re.sub(r"(NoFrameskip)?-v\d+$", "", base)
+    return re.sub(r"[^a-z0-9]+", "-", base.lower()).strip("-") or "game"
+
+
+def main(args: argparse.Namespace) -> int:
+    from pct_core.explore.analysis import explore
+    from pct_core.explore.report import write_report
+    from pct_core.explore.script import run_script
+
+    out: Path = args.out or Path(f"explore-{game_name(args.env_id)}")
+    if out.exists() and not out.is_dir():
+        raise UsageError(f"--out {out} exists and is not a directory")
+    run = run_script(args.env_id, noops=args.noops, press=args.press, release=args.release,
+                     seed=args.seed, frameskip=args.frameskip)
+    exploration = explore(run)
+    write_report(exploration, out, f"{game_name(args.env_id)}-objects")
+    player = exploration.player
+    print(f"{args.env_id}: {len(run.rgb)} frames, {len(exploration.colours)} colours, "
+          f"{len(exploration.tracks)} objects tracked")
+    if player is None:
+        print("player: none found (no object moved with the actions)")
+    else:
+        rows = player.rows()
+        print(f"player: colours {[list(c) for c in player.colours()]}, rows {rows[0]}-{rows[1]}, "
+              f"moves along {player.axis} at up to {player.speed():g} px per frame")
+        for r in player.responses:
+            print(f"  {r.action:12s} {r.direction:+d}{player.axis}  top {r.speed:g} px/frame, "
+                  f"lag {r.onset_lag}, keeps moving {r.release_lag} frames after release")
+    for mover in exploration.movers[:5]:
+        w, h = mover.track.size()
+        print(f"moves by itself: #{mover.track.id} colours "
+              f"{[list(c) for c in mover.track.colours()]} {w}x{h} px, {mover.speed:g} px/frame"
+              + (f", appeared after {mover.appeared_after}" if mover.appeared_after else ""))
+    print(f"wrote {out / 'report.md'}, {out / 'explore.json'}, {out / 'suggested.yaml'}")
+    return 0
