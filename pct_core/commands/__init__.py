@@ -4,6 +4,7 @@ from pct_core.commands import (
                                draw,
                                eval,
                                explore,
+                               new,
                                plot,
                                plugins_cmd,
                                record,
@@ -16,4 +17,4 @@ from pct_core.commands import (
 )
 
 COMMANDS = (run, validate, schema, plugins_cmd, eval, report, record, trace, plot, draw, tune,
-            explore)
+            explore, new)
