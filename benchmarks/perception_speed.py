@@ -24,6 +24,16 @@ numbers only within one run.
 Usage::
 
     PYTHONPATH=.:plugins python benchmarks/perception_speed.py [--frames 20000] [--repeats 3]
+
+**Any plugin** (``SPEC`` given): the per-frame cost of the perceiver a hierarchy
+names, with that hierarchy playing (its agent chooses the actions)::
+
+    python benchmarks/perception_speed.py hierarchies/kaboom-objects.yaml [--frames 20000]
+
+prints microseconds per ``perceive()``, per control step (the hierarchy and the
+actuator) and per ``env.step`` of the same run, and the fraction of the bare
+emulator's frame rate left, ``step / (step + perceive + control)``; written
+as JSON to ``benchmarks/results/perception-<spec name>.json``.
 """
 
 from __future__ import annotations
@@ -99,12 +109,66 @@ def bare(env: gym.Env, actions: list[int], seed: int) -> tuple[float, float]:
     return (time.perf_counter() - t0) / n * 1e6, (time.thread_time() - cpu0) / n * 1e6
 
 
+def spec_speed(spec_path: str, frames: int, repeats: int, seed: int) -> dict:
+    """Time any spec's perceiver, control step and env.step inline while its agent plays."""
+    from pct_core.control.agent import Agent
+    from pct_core.play.envs import make_env
+    from pct_core.spec.check import load_checked_spec
+
+    checked = load_checked_spec(spec_path)
+    env = make_env(checked.spec.env)
+    agent = Agent(checked)
+    perceive, control, clock = agent.perceiver.perceive, agent.hierarchy.step, time.perf_counter
+    steps = max(1, frames // checked.env_info.frameskip)
+    runs = []
+    for r in range(repeats):
+        obs, _ = env.reset(seed=seed + r)
+        agent.reset(obs)
+        t_perceive = t_control = t_step = 0.0
+        for _ in range(steps):
+            t0 = clock()
+            signals = perceive(obs)
+            t1 = clock()
+            action = control(signals)
+            t2 = clock()
+            obs, _, terminated, truncated, _ = env.step(action)
+            t3 = clock()
+            t_perceive, t_control, t_step = t_perceive + t1 - t0, t_control + t2 - t1, t_step + t3 - t2
+            if terminated or truncated:
+                obs, _ = env.reset()
+                agent.reset(obs)
+        runs.append((t_perceive / steps * 1e6, t_control / steps * 1e6, t_step / steps * 1e6))
+    env.close()
+    p, c, b = (statistics.median(v) for v in zip(*runs))
+    return {"spec": spec_path, "name": checked.spec.name, "env_id": checked.spec.env.id,
+            "plugin": checked.provider.name, "frameskip": checked.env_info.frameskip,
+            "steps": steps, "repeats": repeats, "perceive_us_per_step": round(p, 2),
+            "control_us_per_step": round(c, 2), "env_step_us": round(b, 2),
+            "ratio": round(b / (b + p + c), 4)}
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("spec", nargs="?", help="time this hierarchy's perceiver (any plugin) "
+                        "instead of the built-in Breakout perceiver")
     parser.add_argument("--frames", type=int, default=20000, help="emulator frames per measurement")
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args()
+    if args.spec:
+        import json
+        from pathlib import Path
+
+        result = spec_speed(args.spec, args.frames, args.repeats, args.seed)
+        print(f"{result['name']} (perception '{result['plugin']}', {result['env_id']}): "
+              f"perceive {result['perceive_us_per_step']} us/step, control "
+              f"{result['control_us_per_step']} us/step, env.step {result['env_step_us']} us; "
+              f"ratio {result['ratio']:.3f} of the bare emulator's frame rate")
+        out = Path(__file__).resolve().parent / "results" / f"perception-{result['name']}.json"
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_text(json.dumps(result, indent=2) + "\n", encoding="utf-8")
+        print(f"wrote {out}")
+        return
 
     print(f"{'env id':24s} {'obs':9s} {'bare us/step':>12s} {'perceive us/step':>16s} "
           f"{'(by CPU time)':>13s} {'us/frame':>9s} {'ratio':>6s}  ball seen / among bricks")

@@ -1,4 +1,15 @@
 # Kaboom! from YAML only: the generic `objects` perception (no game plugin).
+#
+# The field is plain green (82, 126, 45): the buckets are whatever is not field green in their
+# rows, the bombs whatever is not field green above them (rows 53-145, below the bomber); the
+# bomb picked is the one nearest the buckets (the lowest), its band 8 rows tall. A screen flash
+# (a bomb hit the ground) makes a box wider than 40 px: ignored. `pct explore ALE/Kaboom-v5`
+# found the rows, the colours and the buckets' top speed (about 5.5 px per frame).
+#
+# The tree is the example plugin's two levels (docs/plugins.md), with one change: the distance
+# unit's output limit is +-2, not +-1, so that at full speed the drive (reference - press_rate)
+# stays above the dead band instead of stalling into R, R, ..., NOOP as press_rate nears 1.
+# FIRE starts a wave while no bomb is seen.
 name: kaboom-objects
 description: Buckets follow the lowest falling bomb; perception by colour keys only.
 env:
@@ -11,7 +22,7 @@ perception:
     axis: x
     target: bomb
     objects:
-      buckets: {colours: [[84, 92, 214]], rows: [146, 176], columns: [8, 152], max_size: 40}
+      buckets: {not_colours: [[82, 126, 45]], rows: [146, 176], columns: [8, 152], max_size: 40}
       bomb: {not_colours: [[82, 126, 45]], rows: [53, 146], columns: [8, 152], pick: nearest,
              band: 8, max_size: 40}
 units:
@@ -20,7 +31,7 @@ units:
     perception: distance
     reference: 0
     gain: 0.5
-    output: {function: limit, limit: [-1.0, 1.0]}
+    output: {function: limit, limit: [-2.0, 2.0]}
   press:
     description: signed button-press rate, set by the distance unit
     perception: press_rate

@@ -360,7 +360,13 @@ class Mover:
 def find_movers(run: ScriptedRun, tracks: list[Track], player: Player | None) -> list[Mover]:
     """Tracks other than the player's that move, fastest first."""
     mine = set() if player is None else {t.id for t in (player.track, *player.others)}
-    moving_actions = set() if player is None else {r.action for r in player.responses}
+    moving_actions: set[str] = set()
+    if player is not None:  # actions that move the player along either axis
+        for window in run.windows:
+            for axis in ("x", "y"):
+                r = response(player.track, window, axis)
+                if r is not None and abs(r.displacement) >= 1.0:
+                    moving_actions.add(window.action)
     movers = []
     for track in tracks:
         if track.id in mine or len(track.parts) < 3 or track.path_length() < 3.0:

@@ -214,15 +214,25 @@ class UnitSpec(StrictModel):
 
 
 class LaunchSpec(StrictModel):
-    """Pressing an action while a signal says a ball must be launched or served."""
+    """Pressing an action while a signal says a ball must be launched or served.
 
-    enabled: bool = Field(True, description="Set false to never launch.")
+    While the `when` signal is > 0.5 the actuator presses `action` on one step in
+    `every` and the neutral action on the others; it ignores the drive, resets the
+    press count, and lets `press_rate` decay towards 0 (launch presses are not
+    counted as presses). A perception without launch helpers (`pct plugins` shows
+    them) plays without launching unless `when` and `action` are set here.
+    """
+
+    enabled: bool = Field(True, description="Set false to never launch. Launching happens only "
+                          "if the plugin offers a launch action and signal, or `when` and "
+                          "`action` are set.")
     action: str | None = Field(None, description="Action meaning to press (default: the "
                                "plugin's launch action, e.g. FIRE).")
     when: str | None = Field(None, description="Signal that is > 0.5 while a launch is needed "
                              "(default: the plugin's launch signal).")
-    every: int = Field(2, ge=1, description="Press on one step in `every` (1 = hold); "
-                       "a held button does not re-trigger in some games.")
+    every: int = Field(2, ge=1, description="Press on one step in `every` (1 = hold), the "
+                       "neutral action on the others; a held button does not re-trigger in "
+                       "some games.")
 
 
 def _press_limit_not_one(press_limit: int) -> None:
