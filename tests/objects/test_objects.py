@@ -1,0 +1,128 @@
+"""The generic `objects` perception: YAML-configured objects, signals named after them, real frames."""
+
+from __future__ import annotations
+
+import numpy as np
+from support import HIERARCHIES
+
+from pct_core.api import EnvInfo
+from pct_core.cli import main
+from pct_core.control.agent import Agent
+from pct_core.play.envs import make_env
+from pct_core.spec.check import load_checked_spec
+from pct_objects.params import ObjectsParams
+from pct_objects.perception import ObjectsPerceiver, signals_for
+
+SPEC = """\
+name: t
+env:
+  id: ALE/Kaboom-v5
+  kwargs: {frameskip: 1, repeat_action_probability: 0.0}
+perception:
+  plugin: objects
+  params:
+    player: buckets
+    target: bomb
+    objects:
+      buckets: {not_colours: [[82, 126, 45]], rows: [146, 176], columns: [8, 152]}
+      bomb: {not_colours: [[82, 126, 45]], rows: [53, 146], columns: [8, 152], pick: nearest}
+units:
+  follow:
+    perception: distance
+    reference: 0
+    gain: 0.5
+    output: {function: limit, limit: [-2, 2]}
+  press:
+    perception: press_rate
+    reference: {unit: follow}
+actuator: {positive: RIGHT, negative: LEFT, launch: {action: FIRE, when: bomb_absent}}
+"""
+
+
+def test_signal_names_come_from_the_objects_in_the_yaml():
+    params = ObjectsParams.model_validate({
+        "player": "paddle", "target": "ball",
+        "objects": {"paddle": {"colours": [[1, 2, 3]]}, "ball": {"colours": [[4, 5, 6]]}}})
+    names = list(signals_for(params))
+    assert names[:6] == ["paddle_x", "paddle_y", "paddle_vx", "paddle_vy", "paddle_present",
+                         "paddle_absent"]
+    assert {"ball_x", "player_pos", "player_v", "target_pos", "target_steps", "distance"} <= set(names)
+
+
+def test_validate_accepts_the_declared_objects_signals_and_rejects_others(write_yaml, capsys):
+    assert main(["validate", str(write_yaml(SPEC))]) == 0
+    bad = write_yaml(SPEC.replace("    perception: distance", "    perception: bucket_x"))
+    assert main(["validate", str(bad)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1
+    assert ":15: units.follow.perception.signals.bucket_x: unknown signal 'bucket_x' of " \
+           "perception 'objects' (allowed: " in err[0] and "buckets_x" in err[0]
+
+
+def test_bad_params_are_one_line_with_the_allowed_names(write_yaml, capsys):
+    bad = write_yaml(SPEC.replace("    player: buckets", "    player: bucket"))
+    assert main(["validate", str(bad)]) == 2
+    err = capsys.readouterr().err
+    assert "perception.params" in err and "player 'bucket' is not an object (allowed: bomb, " \
+           "buckets)" in err
+    both = write_yaml(SPEC.replace("{not_colours: [[82, 126, 45]], rows: [146, 176]",
+                                   "{colours: [[1, 2, 3]], not_colours: [[1, 2, 3]], rows: [146, 176]"))
+    assert main(["validate", str(both)]) == 2
+    assert "give exactly one of colours, not_colours" in capsys.readouterr().err
+
+
+def test_a_plugin_without_launch_helpers_plays_without_launching(write_yaml, capsys):
+    no_launch = write_yaml(SPEC.replace(", launch: {action: FIRE, when: bomb_absent}", ""))
+    assert main(["validate", str(no_launch)]) == 0
+    checked = load_checked_spec(no_launch)
+    assert Agent(checked).hierarchy.actuator.launch_signal is None
+    half = write_yaml(SPEC.replace("launch: {action: FIRE, when: bomb_absent}",
+                                   "launch: {when: bomb_absent}"))
+    assert main(["validate", str(half)]) == 2
+    assert "has no launch action: set launch.action (e.g. FIRE), or launch.enabled: false" in \
+        capsys.readouterr().err
+
+
+def test_real_kaboom_frames_give_buckets_bomb_and_its_crossing(write_yaml):
+    checked = load_checked_spec(write_yaml(SPEC))
+    env = make_env(checked.spec.env)
+    agent = Agent(checked)
+    frame, _ = env.reset(seed=0)
+    agent.reset(frame)
+    seen_bomb = False
+    for _ in range(400):
+        frame, *_ = env.step(agent.act(frame))
+        s = agent.signals
+        assert 146 <= s["buckets_y"] <= 176 and 8 <= s["buckets_x"] <= 152
+        if s["bomb_present"]:
+            seen_bomb = True
+            assert 53 <= s["bomb_y"] < 146
+            assert s["distance"] == s["player_pos"] - s["target_pos"]
+    env.close()
+    assert seen_bomb  # FIRE (launch while bomb_absent) started a wave
+
+
+def test_flash_and_absence_keep_the_last_position():
+    info = EnvInfo("test", (20, 20, 3), "rgb", 1, ("NOOP", "RIGHT", "LEFT"))
+    params = ObjectsParams.model_validate({
+        "player": "p", "target": "t",
+        "objects": {"p": {"colours": [[9, 9, 9]], "rows": [15, 20]},
+                    "t": {"colours": [[7, 7, 7]], "rows": [0, 15], "max_size": 5}}})
+    perceiver = ObjectsPerceiver(params, info)
+    frame = np.zeros((20, 20, 3), dtype=np.uint8)
+    frame[16:18, 4:8] = 9
+    frame[5:7, 10:12] = 7
+    perceiver.reset(frame)
+    s = dict(perceiver.perceive(frame))
+    assert (s["p_x"], s["t_x"], s["t_present"]) == (5.5, 10.5, 1.0)
+    assert s["target_pos"] == 10.5 and s["distance"] == -5.0
+    flash = frame.copy()
+    flash[0:15] = 7  # the whole target region lit: bigger than max_size, not the target
+    s = perceiver.perceive(flash)
+    assert s["t_present"] == 0.0 and s["t_x"] == 10.5 and s["target_pos"] == 10.5
+
+
+def test_shipped_objects_hierarchies_validate():
+    for name in ("kaboom-objects.yaml", "lostluggage-objects.yaml"):
+        checked = load_checked_spec(HIERARCHIES / name)
+        assert checked.provider.name == "objects"
