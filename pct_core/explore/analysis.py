@@ -27,6 +27,7 @@ import numpy as np
 
 from pct_core.explore.script import ScriptedRun, Window
 from pct_perception.colour import pack_rgb
+from pct_perception.objects import Box
 
 MAX_JUMP = 20.0
 """A component farther than this (px) from a track's last position starts a new track."""
@@ -70,26 +71,14 @@ def colour_table(run: ScriptedRun, every: int = 2) -> list[ColourInfo]:
     return table
 
 
-@dataclass(frozen=True)
-class Component:
-    """One connected blob of changing, non-background pixels in one frame."""
+@dataclass(frozen=True, slots=True)
+class Component(Box):
+    """One connected blob of changing, non-background pixels in one frame (a box, and more)."""
 
     frame: int
-    x: int
-    y: int
-    w: int
-    h: int
     pixels: int
     colours: tuple[tuple[int, int], ...]
     """``(packed colour, pixel count)`` of its pixels, most first."""
-
-    @property
-    def cx(self) -> float:
-        return self.x + (self.w - 1) / 2.0
-
-    @property
-    def cy(self) -> float:
-        return self.y + (self.h - 1) / 2.0
 
 
 @dataclass
@@ -181,7 +170,7 @@ def frame_components(packed: np.ndarray, frame: int, foreground: np.ndarray) -> 
         window = packed[y:y + h, x:x + w][labels[y:y + h, x:x + w] == i]
         values, counts = np.unique(window, return_counts=True)
         order = np.argsort(-counts)
-        parts.append(Component(frame, x, y, w, h, area,
+        parts.append(Component(x, y, w, h, frame, area,
                                tuple((int(values[j]), int(counts[j])) for j in order)))
     return parts
 
