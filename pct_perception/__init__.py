@@ -17,7 +17,7 @@ plugin can take them from YAML):
 """
 
 from pct_perception.anchored import AnchoredAxis
-from pct_perception.colour import ColourKey, colour_mask, pack_rgb
+from pct_perception.colour import ColourKey, colour_mask, pack_rgb, selection_box
 from pct_perception.grid import cell_fill, expand_cells, filled_cells
 from pct_perception.image import Region, binarise, byte_plane, crop, nonzero_rect, to_gray
 from pct_perception.objects import Box, SizeFilter, bounding_box, find_objects, nearest
@@ -58,6 +58,7 @@ __all__ = [
     "nonzero_rect",
     "pack_rgb",
     "reflect",
+    "selection_box",
     "steps_to_reach",
     "to_gray",
 ]

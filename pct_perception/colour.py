@@ -30,7 +30,7 @@ import numpy as np
 
 from pct_perception.objects import Box
 
-__all__ = ["Colour", "ColourKey", "colour_mask", "pack_rgb"]
+__all__ = ["Colour", "ColourKey", "colour_mask", "pack_rgb", "selection_box"]
 
 Colour = tuple[int, int, int] | int
 """An ``(r, g, b)`` triple (RGB frames) or a gray level (grayscale frames), each 0..255."""
@@ -62,7 +62,7 @@ class ColourKey:
     levels (for grayscale frames); a frame of the other kind is an error.
     """
 
-    __slots__ = ("colours", "invert", "channels", "_bounds", "_patterns")
+    __slots__ = ("colours", "invert", "channels", "_bounds", "_patterns", "_level", "_op", "_fast")
 
     def __init__(self, colours: Iterable[Colour | Sequence[int]], invert: bool = False) -> None:
         values = [_normalise(c) for c in colours]
@@ -76,6 +76,11 @@ class ColourKey:
         self.channels = sizes.pop()
         self._bounds = [np.array(v, dtype=np.uint8) for v in values]
         self._patterns: dict[tuple[int, int], np.ndarray] = {}
+        single = len(values) == 1
+        # fast paths: one gray level (a compare), or "not this one RGB colour" (bytes)
+        self._level = float(values[0][0]) if single and self.channels == 1 else None
+        self._op = cv2.CMP_NE if self.invert else cv2.CMP_EQ
+        self._fast = single and self.invert and self.channels == 3
 
     def _check(self, image: np.ndarray) -> None:
         channels = 1 if image.ndim == 2 else image.shape[2]
@@ -93,26 +98,26 @@ class ColourKey:
         assert mask is not None
         return cv2.bitwise_not(mask) if self.invert else mask
 
-    def box(self, image: np.ndarray, offset: tuple[int, int] = (0, 0)) -> Box | None:
-        """Bounding box of the selected pixels (frame coordinates with ``offset``), or ``None``."""
-        if len(self._bounds) == 1 and image.ndim == 2:
-            level = float(self.colours[0][0])
-            mask = cv2.compare(image, level, cv2.CMP_NE if self.invert else cv2.CMP_EQ)
-        elif self.invert and len(self._bounds) == 1:
-            self._check(image)
+    def select(self, image: np.ndarray) -> tuple[np.ndarray, int]:
+        """The cheapest 2-D ``uint8`` image that is non-zero exactly at the selected pixels.
+
+        Returns it with its bytes per pixel column: 1 (a pixel mask), or 3 for the
+        "not this one RGB colour" key, whose array is the per-byte difference from
+        the colour (pixel column ``x`` is array columns ``3x .. 3x+2``; slice rows
+        and scaled columns of it freely, then take :func:`selection_box`).
+        """
+        if self._level is not None and image.ndim == 2:
+            return cv2.compare(image, self._level, self._op), 1
+        if self._fast and image.ndim == 3 and image.shape[2] == 3:
             h, w, bpp = image.shape
             plane = image.reshape(h, w * bpp)  # a view of a frame's region: no copy
-            x, y, w, h = cv2.boundingRect(cv2.absdiff(plane, self._pattern(plane.shape)))
-            if w == 0:
-                return None
-            left, right = x // bpp, (x + w - 1) // bpp
-            return Box(left + offset[0], y + offset[1], right - left + 1, h)
-        else:
-            mask = self.mask(image)
-        x, y, w, h = cv2.boundingRect(mask)
-        if w == 0:
-            return None
-        return Box(x + offset[0], y + offset[1], w, h)
+            return cv2.absdiff(plane, self._pattern(plane.shape)), bpp
+        return self.mask(image), 1
+
+    def box(self, image: np.ndarray, offset: tuple[int, int] = (0, 0)) -> Box | None:
+        """Bounding box of the selected pixels (frame coordinates with ``offset``), or ``None``."""
+        selection, bpp = self.select(image)
+        return selection_box(selection, bpp, offset)
 
     def _pattern(self, shape: tuple[int, int]) -> np.ndarray:
         """The one colour's bytes tiled to a byte plane of ``shape`` (cached per shape)."""
@@ -122,6 +127,18 @@ class ColourKey:
             pattern = np.ascontiguousarray(np.broadcast_to(row, shape))
             self._patterns[shape] = pattern
         return pattern
+
+
+def selection_box(selection: np.ndarray, bpp: int = 1,
+                  offset: tuple[int, int] = (0, 0)) -> Box | None:
+    """Box (pixels, frame coordinates with ``offset``) of the non-zero part of a :meth:`ColourKey.select` result."""
+    x, y, w, h = cv2.boundingRect(selection)
+    if w == 0:
+        return None
+    if bpp == 1:
+        return Box(x + offset[0], y + offset[1], w, h)
+    left, right = x // bpp, (x + w - 1) // bpp
+    return Box(left + offset[0], y + offset[1], right - left + 1, h)
 
 
 def colour_mask(image: np.ndarray, colours: Iterable[Colour | Sequence[int]],

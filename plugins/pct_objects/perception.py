@@ -21,9 +21,9 @@ from collections import deque
 
 import numpy as np
 
-from pct_core.api import Annotation, Box as ShapeBox, EnvInfo, Point
+from pct_core.api import LABEL_COLOURS, Annotation, Box as ShapeBox, EnvInfo, Point
 from pct_objects.params import ObjectParams, ObjectsParams
-from pct_perception import Box, ColourKey, find_objects, line_crossing
+from pct_perception import Box, ColourKey, find_objects, line_crossing, selection_box
 
 PER_OBJECT = {
     "x": "centre column of {name} (px; the last seen value while absent)",
@@ -88,7 +88,9 @@ class Detector:
     def find(self, frame: np.ndarray) -> Box | None:
         """The object's box in ``frame`` (frame coordinates), or ``None`` if not seen."""
         top, left = self.top, self.left
-        box = self.key.box(frame[top:self.bottom, left:self.right], (left, top))
+        region = frame[top:self.bottom, left:self.right]
+        selection, bpp = self.key.select(region)
+        box = selection_box(selection, bpp, (left, top))
         if box is None:
             return None
         pick = self.pick
@@ -102,13 +104,14 @@ class Detector:
                 r0, r1, c0, c1 = box.y, box.y + box.h, max(box.x, box.right + 1 - band), box.right + 1
             else:  # leftmost
                 r0, r1, c0, c1 = box.y, box.y + box.h, box.x, min(box.right + 1, box.x + band)
-            part = frame[r0:r1, c0:c1]
-            box = self.key.box(part, (c0, r0))
+            # the band, cut from the same selection (no second colour test)
+            part = selection[r0 - top:r1 - top, (c0 - left) * bpp:(c1 - left) * bpp]
+            box = selection_box(part, bpp, (c0, r0))
             if box is None:
                 return None
             wide = self.split_wider
             if wide is not None and (box.w if self.along_x else box.h) > wide:
-                box = self._nearest_part(part, (c0, r0)) or box
+                box = self._nearest_part(frame[r0:r1, c0:c1], (c0, r0)) or box
         size = self.max_size
         if size is not None and (box.w > size or box.h > size):
             return None
@@ -268,15 +271,16 @@ class ObjectsPerceiver:
         return s
 
     def annotations(self) -> list[Annotation]:
-        """Boxes of the objects seen (the player as ``paddle``, the target as ``ball``) and the crossing."""
+        """Boxes of the objects seen, labelled with their names (the player in the paddle's
+        colour, the target in the ball's), and the predicted crossing."""
         shapes: list[Annotation] = []
         for track in self.tracks:
             box = track.box
             if box is None:
                 continue
-            label = ("paddle" if track is self.player else "ball" if track is self.target
-                     else track.name)
-            shapes.append(ShapeBox(box.x, box.y, box.w, box.h, label))
+            role = "paddle" if track is self.player else "ball" if track is self.target else ""
+            shapes.append(ShapeBox(box.x, box.y, box.w, box.h, track.name,
+                                   LABEL_COLOURS.get(role)))
         if self.crossing is not None:
             shapes.append(Point(self.crossing[0], self.crossing[1], "crossing"))
         return shapes
