@@ -46,7 +46,7 @@ class RandomAgent:
     def start(self, episode_seed: int) -> None:
         self.rng = np.random.default_rng([self.random_seed, episode_seed])
 
-    def reset(self, frame: np.ndarray) -> None:
+    def reset(self, frame: np.ndarray, seed: int | None = None) -> None:
         pass
 
     def act(self, frame: np.ndarray) -> int:

@@ -12,6 +12,9 @@ def test_new_plugin_installs_validates_and_plays(tmp_path):
     assert made.returncode == 0, made.stderr
     plugin = (project / "pct_catcher" / "plugin.py").read_text()
     assert "from pct_core.api import EnvInfo, PerceptionProvider, hookimpl" in plugin
+    imports = [line for line in plugin.splitlines() if line.startswith(("import ", "from "))]
+    assert all(line.split()[1].split(".")[0] in {"__future__", "numpy", "pydantic", "pct_core"}
+               for line in imports), imports  # the plugin API only (besides numpy, pydantic)
     site = pip_install(tmp_path / "site", project)
     env = {"PYTHONPATH": str(site)}
     listed = run_pct("plugins", env=env)
