@@ -4,7 +4,7 @@
 # whatever is not 104 in their rows, the bombs whatever is not 104 above them (rows 53-145,
 # below the bomber); the bomb picked is the one nearest the buckets (the lowest), a band of 8
 # rows. A screen flash (a bomb hit the ground) makes a box wider than 40 px: ignored. Why gray:
-# the buckets' blue rim (84, 92, 214), drawn on rows 141-145 above them, has the field's gray
+# a blue (84, 92, 214) band that moves with the buckets on rows 141-145 has the field's gray
 # level, so in grayscale it cannot be mistaken for the lowest bomb (in RGB the bomb region must
 # stop at row 140, and the bombs are then seen 6 rows later: 1701 points instead of 2672 with
 # the two-level tree). `pct explore ALE/Kaboom-v5` found the colours, their gray levels and the

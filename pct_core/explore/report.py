@@ -136,7 +136,7 @@ def write_report(exploration: Exploration, out: Path, name: str) -> Suggestion:
         md += ["| # | colours | size (w x h) | rows | columns | frames seen | px/frame | "
                "appeared while |", "|---|---|---|---|---|---|---|---|"]
         for m in exploration.movers[:12]:
-            md.append(_track_row(m.track)[:-1] + f" {m.speed:g} | {m.appeared_after or '-'} |")
+            md.append(_track_row(m.track) + f" {m.speed:g} | {m.appeared_after or '-'} |")
     else:
         md.append("None.")
     md += ["", "## Pictures", "",
