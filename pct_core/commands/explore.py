@@ -6,7 +6,7 @@ import argparse
 import re
 from pathlib import Path
 
-from pct_core.commands.options import non_negative_int, positive_int
+from pct_core.commands.options import whole_number
 from pct_core.errors import UsageError
 
 
@@ -24,15 +24,15 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("env_id", metavar="ENV_ID", help="a gymnasium id, e.g. ALE/Kaboom-v5")
     p.add_argument("--out", type=Path, metavar="DIR",
                    help="output directory (default: explore-<game>)")
-    p.add_argument("--noops", type=non_negative_int, default=60, metavar="N",
-                   help="NOOP frames before the first press (default 60)")
-    p.add_argument("--press", type=positive_int, default=12, metavar="N",
-                   help="frames each action is pressed (default 12)")
-    p.add_argument("--release", type=positive_int, default=24, metavar="N",
-                   help="frames released after each press (default 24)")
-    p.add_argument("--frameskip", type=positive_int, default=1, metavar="K",
-                   help="emulator frames per step (default 1: per-frame dynamics)")
-    p.add_argument("--seed", type=non_negative_int, default=0, metavar="S")
+    p.add_argument("--noops", type=whole_number(0, 5000), default=60, metavar="N",
+                   help="NOOP frames before the first press (0-5000, default 60)")
+    p.add_argument("--press", type=whole_number(1, 500), default=12, metavar="N",
+                   help="frames each action is pressed (1-500, default 12)")
+    p.add_argument("--release", type=whole_number(1, 500), default=24, metavar="N",
+                   help="frames released after each press (1-500, default 24)")
+    p.add_argument("--frameskip", type=whole_number(1, 16), default=1, metavar="K",
+                   help="emulator frames per step (1-16, default 1: per-frame dynamics)")
+    p.add_argument("--seed", type=whole_number(0, 2**31 - 1), default=0, metavar="S")
     p.set_defaults(handler=main)
 
 

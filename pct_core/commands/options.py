@@ -29,6 +29,14 @@ def positive_int(text: str) -> int:
     return _whole_number_in(text, 1)
 
 
+def whole_number(minimum: int, maximum: int | None = None) -> Callable[[str], int]:
+    """An argparse type: a whole number from ``minimum`` to ``maximum`` (None: no maximum)."""
+    def parse(text: str) -> int:
+        return _whole_number_in(text, minimum, maximum)
+    parse.__name__ = "whole number"
+    return parse
+
+
 def run_field_bounds(name: str) -> tuple[int, int | None]:
     """The (minimum, maximum or None) the spec allows for ``run.<name>``, read from the model."""
     low, high = 0, None

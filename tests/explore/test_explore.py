@@ -76,3 +76,10 @@ def test_pct_explore_rejects_an_unknown_env_in_one_line(tmp_path):
     result = run_pct("explore", "ALE/NoSuchGame-v5", "--out", str(tmp_path / "x"))
     assert result.returncode == 2
     assert len(result.stderr.strip().splitlines()) == 1 and "unknown environment id" in result.stderr
+
+
+def test_pct_explore_rejects_a_bad_option_value_in_one_line(tmp_path):
+    result = run_pct("explore", "ALE/Kaboom-v5", "--press", "0", "--out", str(tmp_path / "x"))
+    assert result.returncode == 2
+    assert len(result.stderr.strip().splitlines()) == 1 and "expected a whole number from 1 to 500, got 0" in result.stderr
+    assert not (tmp_path / "x").exists()
