@@ -17,6 +17,7 @@ from pct_core.evaluation.plan import make_plan
 from pct_core.evaluation.protocols import PROTOCOLS
 from pct_core.evaluation.runner import evaluate, replay_command
 from pct_core.evaluation.store import EPISODES, HISTOGRAM, SUMMARY
+from pct_core.play.runner import describe_end
 from pct_core.plugins.registry import load_plugins
 
 
@@ -81,6 +82,13 @@ def main(args: argparse.Namespace) -> int:
         print(f"summary: {s['n']} episode(s)  mean {s['mean']:.2f}  std {s['std']:.2f}  "
               f"median {s['median']:g}  min {s['min']:g}  max {s['max']:g}  95% CI "
               f"[{s['ci95'][0]:.2f}, {s['ci95'][1]:.2f}]{perfect}", flush=True)
+        ends = ", ".join(f"{describe_end(reason)} {count}"
+                         for reason, count in s["end_reasons"].items() if count)
+        print(f"ended by: {ends}", flush=True)
+        if s["frozen"]:
+            print(f"{s['frozen']} episode(s) froze (the emulator stopped playing the game): each "
+                  "is scored as the screen showed it before the freeze; see the end_reason "
+                  f"column of {outcome.results.path / EPISODES}", flush=True)
     files = [EPISODES, SUMMARY] + ([HISTOGRAM] if outcome.histogram else [])
     print(f"results: {', '.join(str(outcome.results.path / f) for f in files)}")
     latest = [r for r in outcome.results.latest().values() if r.ok]

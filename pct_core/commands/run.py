@@ -15,7 +15,7 @@ from pct_core.commands.options import (
 from pct_core.control.agent import Agent
 from pct_core.errors import UsageError
 from pct_core.play.envs import make_env
-from pct_core.play.runner import EpisodeResult, run_episode
+from pct_core.play.runner import EpisodeResult, describe_end, run_episode
 from pct_core.spec.check import load_checked_spec
 
 
@@ -40,7 +40,11 @@ def display_available() -> bool:
 
 
 def format_episode(index: int, result: EpisodeResult) -> str:
-    end = "game over" if result.terminated else "truncated" if result.truncated else "frame limit"
+    end = describe_end(result.end_reason)
+    if result.frozen:
+        end += (f" at frame {result.frames}: the emulator stopped playing the game; the score is "
+                f"the one on screen before it, the freeze's reward {result.freeze_reward:+g} "
+                "is not counted")
     return (f"episode {index + 1}: seed {result.seed}  score {result.score:g}  "
             f"frames {result.frames}  lives lost {result.lives_lost}  "
             f"{result.wall_seconds:.2f} s  ({end})")

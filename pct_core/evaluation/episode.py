@@ -20,7 +20,7 @@ from pct_core.control.agent import Agent
 from pct_core.errors import EnvError
 from pct_core.evaluation.plan import EvalPlan, check_plan
 from pct_core.play.envs import make_env
-from pct_core.play.runner import run_episode
+from pct_core.play.runner import ERROR, run_episode
 from pct_core.plugins.registry import PluginRegistry, load_plugins
 from pct_core.spec.check import CheckedSpec
 
@@ -90,7 +90,8 @@ class EpisodePlayer:
                 "lives_lost": result.lives_lost, "terminated": result.terminated,
                 "truncated": result.truncated, "wall_seconds": round(result.wall_seconds, 4),
                 "error": "", "spec_hash": self.plan.spec_hash, "versions": self.versions,
-                "worker": self.worker, "peak_rss_mb": peak_rss_mb()}
+                "worker": self.worker, "peak_rss_mb": peak_rss_mb(),
+                "end_reason": result.end_reason}
 
     def close(self) -> None:
         if self.env is not None:
@@ -109,7 +110,7 @@ def error_row(plan: EvalPlan, index: int, seed: int, message: str, *, versions: 
             "frames": "", "steps": "", "lives_lost": "", "terminated": "", "truncated": "",
             "wall_seconds": round(wall_seconds, 4), "error": message,
             "spec_hash": plan.spec_hash, "versions": versions, "worker": worker,
-            "peak_rss_mb": peak_rss}
+            "peak_rss_mb": peak_rss, "end_reason": ERROR}
 
 
 def peak_rss_mb() -> float | str:

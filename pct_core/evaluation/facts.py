@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from functools import lru_cache
 from importlib import resources
@@ -23,18 +24,33 @@ class GameFacts:
     max_score: float | None = None
     """The highest score the game allows (a "perfect game"); None when unknown."""
     min_score: float | None = None
+    max_step_reward: float | None = None
+    """The largest |reward| one step can give in real play; more means the emulator froze."""
+    freeze_frame: int | None = None
+    """The episode frame at which the game stops being playable (an emulator freeze)."""
 
 
 @lru_cache(maxsize=None)
 def _games() -> dict[str, GameFacts]:
     data = _read("games.yaml")["games"]
-    return {name: GameFacts(name, facts.get("max_score"), facts.get("min_score"))
+    return {name: GameFacts(name, facts.get("max_score"), facts.get("min_score"),
+                            facts.get("max_step_reward"), facts.get("freeze_frame"))
             for name, facts in data.items()}
 
 
 def game_facts(game: str) -> GameFacts:
     """Facts about ``game`` (an empty record for a game the data file does not know)."""
     return _games().get(game, GameFacts(game))
+
+
+_ENV_ID = re.compile(r"^(?:ALE/)?(?P<game>[A-Z][A-Za-z0-9]*?)(?:NoFrameskip|Deterministic)?"
+                     r"-v(?P<version>\d+)$")
+
+
+def game_name(env_id: str) -> str | None:
+    """The game an env id plays (``ALE/Pong-v5``, ``PongNoFrameskip-v4`` -> ``Pong``), or None."""
+    match = _ENV_ID.match(env_id)
+    return match.group("game") if match else None
 
 
 @dataclass(frozen=True)

@@ -8,21 +8,18 @@ docs/protocols.md.
 
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass
 from typing import Any
 
 import gymnasium as gym
 
 from pct_core.errors import UsageError
+from pct_core.evaluation.facts import game_name
 from pct_core.play.envs import register_ale
 from pct_core.spec.model import EnvKwargs, EnvSpec, HierarchySpec
 
 FRAME_CAP = 108_000
 """Emulator frames per episode (30 minutes of play at 60 Hz), in every protocol's environment."""
-
-_ENV_ID = re.compile(r"^(?:ALE/)?(?P<game>[A-Z][A-Za-z0-9]*?)(?:NoFrameskip|Deterministic)?"
-                     r"-v(?P<version>\d+)$")
 
 
 @dataclass(frozen=True)
@@ -60,11 +57,11 @@ PROTOCOLS: dict[str, Protocol] = {
 
 def game_of(env_id: str) -> str:
     """The game an env id plays: ``ALE/Breakout-v5`` and ``BreakoutNoFrameskip-v4`` -> ``Breakout``."""
-    match = _ENV_ID.match(env_id)
-    if match is None:
+    game = game_name(env_id)
+    if game is None:
         raise UsageError(f"cannot tell the game from env id {env_id!r} (expected ALE/<Game>-v5 or "
                          "<Game>NoFrameskip-v4); use --protocol spec")
-    return match.group("game")
+    return game
 
 
 def _registered(env_id: str) -> bool:

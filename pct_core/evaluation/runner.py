@@ -25,6 +25,7 @@ from pct_core.evaluation.store import (
     ResultsDir,
     write_atomic,
 )
+from pct_core.play.runner import describe_end
 from pct_core.spec.check import CheckedSpec
 
 SUMMARY_EVERY_SECONDS = 2.0
@@ -34,18 +35,12 @@ def replay_command(results_path: Path, seed: int) -> str:
     return f"pct run {results_path / SPEC_COPY} --seed {seed}"
 
 
-def describe_end(row: Episode) -> str:
-    if row.terminated:
-        return "game over"
-    return "truncated" if row.truncated else "frame limit"
-
-
 def format_row(row: Episode) -> str:
     head = f"episode {row.episode} (seed {row.seed}):"
     if not row.ok:
         return f"{head} ERROR {row.error}"
     return (f"{head} score {row.score:g}  frames {row.frames}  lives lost {row.lives_lost}  "
-            f"{row.wall_seconds:.2f} s  ({describe_end(row)})")
+            f"{row.wall_seconds:.2f} s  ({describe_end(row.end_reason)})")
 
 
 class Progress:

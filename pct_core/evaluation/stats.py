@@ -9,6 +9,7 @@ import numpy as np
 
 from pct_core.evaluation.facts import game_facts
 from pct_core.evaluation.store import Episode
+from pct_core.play.runner import END_REASONS, FROZEN, MAX_FRAMES
 
 BOOTSTRAP_RESAMPLES = 10_000
 BOOTSTRAP_SEED = 0
@@ -68,7 +69,11 @@ def summarize(episodes: Sequence[Episode], game: str) -> dict[str, Any]:
                                    if facts.max_score is not None and scores.size else None)
     summary["terminated"] = sum(1 for e in ok if e.terminated)
     summary["truncated"] = sum(1 for e in ok if e.truncated)
-    summary["stopped_at_max_frames"] = sum(1 for e in ok if not e.terminated and not e.truncated)
+    summary["stopped_at_max_frames"] = sum(1 for e in ok if e.end_reason == MAX_FRAMES)
+    summary["frozen"] = sum(1 for e in ok if e.end_reason == FROZEN)
+    summary["frozen_episodes"] = [e.episode for e in ok if e.end_reason == FROZEN]
+    summary["end_reasons"] = {reason: sum(1 for e in episodes if e.end_reason == reason)
+                              for reason in END_REASONS}
     summary["frames_total"] = int(sum(e.frames or 0 for e in ok))
     summary["episode_seconds_total"] = float(sum(e.wall_seconds for e in episodes))
     return summary

@@ -17,7 +17,7 @@ import socket
 import sys
 import time
 import weakref
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -25,6 +25,7 @@ from pct_core import __version__
 from pct_core.errors import UsageError
 from pct_core.evaluation.plan import EvalPlan
 from pct_core.paths import PROBE_PREFIX, check_output_dir
+from pct_core.play.runner import END_REASONS, ERROR, end_reason
 
 FORMAT = "pctagent-eval/1"
 MANIFEST = "run.json"
@@ -37,7 +38,9 @@ TEMP_SUFFIX = ".tmp"
 
 FIELDS = ("episode", "seed", "status", "score", "noops", "frames", "steps", "lives_lost",
           "terminated", "truncated", "wall_seconds", "error", "spec_hash", "versions", "worker",
-          "peak_rss_mb")
+          "peak_rss_mb", "end_reason")
+LEGACY_FIELDS = FIELDS[:-1]
+"""The header before ``end_reason`` was added (pctagent 0.1.0): still read, upgraded on resume."""
 _INT_FIELDS = ("noops", "frames", "steps", "lives_lost")
 _BOOL = {"True": True, "False": False}
 
@@ -63,6 +66,8 @@ class Episode:
     worker: str
     peak_rss_mb: float | None
     """The worker process's peak resident memory after this episode (MB); None if unknown."""
+    end_reason: str = ""
+    """Why the episode ended: one of :data:`pct_core.play.runner.END_REASONS`."""
 
     @property
     def ok(self) -> bool:
@@ -95,14 +100,18 @@ def parse_row(row: dict[str, str]) -> Episode:
     if status not in ("ok", "error"):
         raise ValueError(f"status is {status!r}, not ok/error")
     loose = status == "error"
+    terminated, truncated = flag("terminated", loose), flag("truncated", loose)
+    reason = row.get("end_reason") or (ERROR if loose else end_reason(terminated, truncated))
+    if reason not in END_REASONS:
+        raise ValueError(f"end_reason is {reason!r}, not one of {'/'.join(END_REASONS)}")
     return Episode(
         episode=number("episode", int, False), seed=number("seed", int, False), status=status,
         score=number("score", float, loose),
         **{name: number(name, int, loose) for name in _INT_FIELDS},
-        terminated=flag("terminated", loose), truncated=flag("truncated", loose),
+        terminated=terminated, truncated=truncated,
         wall_seconds=number("wall_seconds", float, False), error=row["error"],
         spec_hash=row["spec_hash"], versions=row["versions"], worker=row["worker"],
-        peak_rss_mb=number("peak_rss_mb", float, True))
+        peak_rss_mb=number("peak_rss_mb", float, True), end_reason=reason)
 
 
 def _describe_difference(recorded: dict[str, Any], current: dict[str, Any]) -> str:
@@ -294,8 +303,9 @@ def _read_rows(file: Path, manifest: dict[str, Any], *, repair: bool) -> list[Ep
     reader = csv.DictReader(io.StringIO(text, newline=""))
     rows = []
     seed0 = manifest["seed"]
+    legacy = bool(text) and tuple(reader.fieldnames or ()) == LEGACY_FIELDS
     try:
-        if text and tuple(reader.fieldnames or ()) != FIELDS:
+        if text and not legacy and tuple(reader.fieldnames or ()) != FIELDS:
             raise UsageError(f"{file}: corrupt: the header is not {','.join(FIELDS)}; fix or "
                              "remove the file, or choose another --out")
         for raw in reader:
@@ -315,7 +325,19 @@ def _read_rows(file: Path, manifest: dict[str, Any], *, repair: bool) -> list[Ep
         line = reader.reader.line_num  # DictReader's own count is of the rows read whole
         raise UsageError(f"{file}:{line}: corrupt row ({exc}); fix or remove the "
                          "row, or choose another --out") from None
+    if legacy and repair:
+        _upgrade(file, rows)
     return rows
+
+
+def _upgrade(file: Path, rows: list[Episode]) -> None:
+    """Rewrite a file with the legacy header as the current one (its end reasons derived)."""
+    out = io.StringIO()
+    writer = csv.DictWriter(out, fieldnames=FIELDS, lineterminator="\n")
+    writer.writeheader()
+    for row in rows:
+        writer.writerow({k: "" if v is None else v for k, v in asdict(row).items()})
+    write_atomic(file, out.getvalue())
 
 
 MAX_ERROR_CHARS = 2000

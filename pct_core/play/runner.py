@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Callable
 from dataclasses import asdict, dataclass
@@ -12,10 +13,31 @@ import numpy as np
 
 from pct_core.control.agent import Agent
 from pct_core.errors import EnvError, EpisodeError
+from pct_core.play.freeze import FreezeRule
 from pct_core.spec.model import RunSpec
 
 StepObserver = Callable[[int, np.ndarray, int, float, dict[str, Any], Agent], None]
 """Called after every agent step with (step, frame acted on, action, reward, info, agent)."""
+
+GAME_OVER, FRAME_CAP, MAX_FRAMES, FROZEN, ERROR = (
+    "game_over", "frame_cap", "max_frames", "frozen", "error")
+END_REASONS = (GAME_OVER, FRAME_CAP, MAX_FRAMES, FROZEN, ERROR)
+"""Why an episode ended: the game ended; the environment's frame cap truncated it; our own
+``max_frames`` stopped it; the emulator froze (see :mod:`pct_core.play.freeze`); it failed."""
+
+
+def end_reason(terminated: bool, truncated: bool, frozen: bool = False) -> str:
+    """The end reason of an episode that did not fail."""
+    if frozen:
+        return FROZEN
+    if terminated:
+        return GAME_OVER
+    return FRAME_CAP if truncated else MAX_FRAMES
+
+
+def describe_end(reason: str) -> str:
+    """An end reason for people: ``frame_cap`` -> ``frame cap``."""
+    return reason.replace("_", " ")
 
 
 @dataclass(frozen=True)
@@ -33,9 +55,17 @@ class EpisodeResult:
     terminated: bool
     truncated: bool
     wall_seconds: float
+    frozen: bool = False
+    """The emulator froze: the episode ended at the freeze, whose reward is not in ``score``."""
+    freeze_reward: float = 0.0
+    """The reward the freezing step paid (not counted)."""
+
+    @property
+    def end_reason(self) -> str:
+        return end_reason(self.terminated, self.truncated, self.frozen)
 
     def as_dict(self) -> dict[str, Any]:
-        return asdict(self)
+        return {**asdict(self), "end_reason": self.end_reason}
 
 
 @dataclass(frozen=True)
@@ -73,20 +103,30 @@ class PlayState:
     steps: int = 0
     terminated: bool = False
     truncated: bool = False
+    frozen: bool = False
+    freeze_reward: float = 0.0
 
 
 def play(env: gym.Env, agent: Agent, state: PlayState, frame_cap: int = -1,
-         observer: StepObserver | None = None) -> None:
+         observer: StepObserver | None = None, freeze: FreezeRule | None = None) -> None:
     """The per-step loop: act on the frame, step the emulator, count reward and lives.
 
-    Runs until game over, truncation, or (with ``frame_cap > 0``) the episode's
-    emulator frame number reaching ``frame_cap``; updates ``state`` in place,
-    also when a step raises. With an ``observer`` every step is reported to it;
-    without one the loop does no extra work per step.
+    Runs until game over, truncation, (with ``frame_cap > 0``) the episode's
+    emulator frame number reaching ``frame_cap``, or a freeze of the emulator
+    (``freeze``, by default the rule for the env's game: see
+    :mod:`pct_core.play.freeze`); updates ``state`` in place, also when a step
+    raises. The step that shows a freeze ends the episode: its reward is kept
+    apart in ``state.freeze_reward``, not counted, and it is not reported to the
+    observer. With an ``observer`` every other step is reported to it; without
+    one the loop does no extra work per step.
     """
     frame, lives, score, lives_lost, steps = (state.frame, state.lives, state.score,
                                               state.lives_lost, state.steps)
     terminated, truncated = state.terminated, state.truncated
+    rule = FreezeRule.for_env(env) if freeze is None else freeze
+    max_reward, freeze_frame = rule.max_step_reward, rule.freeze_frame
+    cap = frame_cap if frame_cap > 0 else math.inf
+    stop_frame = min(cap, freeze_frame)  # one comparison per step for both
     info = None
     step_env = env.step
     act = agent.act
@@ -96,27 +136,37 @@ def play(env: gym.Env, agent: Agent, state: PlayState, frame_cap: int = -1,
             acted_on = frame
             frame, reward, terminated, truncated, info = step_env(action)
             steps += 1
+            frame_number = info["episode_frame_number"]
             if reward:
+                if abs(reward) > max_reward or frame_number >= freeze_frame:
+                    state.frozen, state.freeze_reward = True, float(reward)
+                    break
                 score += float(reward)
+            elif frame_number >= freeze_frame:
+                state.frozen = True
+                break
             new_lives = info["lives"]
             if new_lives < lives:
                 lives_lost += lives - new_lives
             lives = new_lives
             if observer is not None:
                 observer(steps, acted_on, action, float(reward), info, agent)
-            if frame_cap > 0 and info["episode_frame_number"] >= frame_cap:
+            if frame_number >= stop_frame:
                 break
     finally:
         state.frame, state.lives, state.score, state.lives_lost, state.steps = (
             frame, lives, score, lives_lost, steps)
+        if state.frozen:  # the freeze ends the episode, whatever the environment said
+            terminated = truncated = False
         state.terminated, state.truncated = bool(terminated), bool(truncated)
         if info is not None:
             state.frame_number = int(info["episode_frame_number"])
 
 
 def run_episode(env: gym.Env, agent: Agent, seed: int, *, noop_max: int = 0,
-                max_frames: int | None = None, observer: StepObserver | None = None) -> EpisodeResult:
-    """Play one episode with ``seed``; stop at game over, truncation or ``max_frames``.
+                max_frames: int | None = None, observer: StepObserver | None = None,
+                freeze: FreezeRule | None = None) -> EpisodeResult:
+    """Play one episode with ``seed``; stop at game over, truncation, ``max_frames`` or a freeze.
 
     The same env spec, agent spec and seed give the same result. With an
     ``observer`` every step is reported to it; without one the loop does no
@@ -145,7 +195,8 @@ def run_episode(env: gym.Env, agent: Agent, seed: int, *, noop_max: int = 0,
     agent.reset(frame, seed)
     try:
         if not (max_frames is not None and state.frame_number >= max_frames):
-            play(env, agent, state, max_frames if max_frames is not None else -1, observer)
+            play(env, agent, state, max_frames if max_frames is not None else -1, observer,
+                 freeze)
     except BrokenPipeError:  # the observer's reader has gone (``| head``): not the episode's fault
         raise
     except Exception as exc:  # the emulator, a plugin or an observer: report it in one line
@@ -155,4 +206,5 @@ def run_episode(env: gym.Env, agent: Agent, seed: int, *, noop_max: int = 0,
         seed=seed, noops=noops, score=state.score, frames=state.frame_number,
         steps=state.steps, lives_lost=state.lives_lost, terminated=state.terminated,
         truncated=state.truncated, wall_seconds=time.perf_counter() - start,
+        frozen=state.frozen, freeze_reward=state.freeze_reward,
     )
