@@ -13,12 +13,14 @@ from pct_core.commands.options import (
     run_option,
 )
 from pct_core.evaluation.episode import versions_of
+from pct_core.evaluation.fit import check_fit
 from pct_core.evaluation.plan import make_plan
 from pct_core.evaluation.protocols import PROTOCOLS
 from pct_core.evaluation.runner import evaluate, replay_command
 from pct_core.evaluation.store import EPISODES, HISTOGRAM, SUMMARY
 from pct_core.play.runner import describe_end
 from pct_core.plugins.registry import load_plugins
+from pct_core.spec.load import load_spec
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -44,6 +46,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--max-frames", type=run_option("max_frames"), metavar="F",
                    help="stop each episode after F emulator frames (for quick checks; default: "
                    "play to game over or the 108,000-frame cap)")
+    p.add_argument("--force", action="store_true",
+                   help="play the spec even if the protocol's frameskip is not the one it is "
+                   "written for (its env's frameskip); without it such a run is refused and the "
+                   "fitting spec named")
     p.add_argument("--no-plot", action="store_true",
                    help="do not draw the score histogram (scores.png)")
     p.set_defaults(handler=main)
@@ -58,6 +64,8 @@ def _format_env(plan) -> str:
 
 def main(args: argparse.Namespace) -> int:
     workers = backend_workers(args)
+    if not args.force:
+        check_fit(args.spec, load_spec(args.spec).spec.env, PROTOCOLS[args.protocol])
     registry = load_plugins()
     plan, checked = make_plan(args.spec, args.protocol, seed=args.seed,
                               max_frames=args.max_frames, registry=registry)

@@ -71,6 +71,11 @@ class PublishedScore:
     approx: frozenset[str] = field(default_factory=frozenset)
     """Which of mean/median/max are approximate (as commonly tabulated)."""
     note: str = ""
+    protocol_id: str = "none"
+    """Which protocol family the figure was measured under: ``noop_starts``,
+    ``sticky_actions``, ``pct_paper`` or ``none`` (see published.yaml)."""
+    mean_range: tuple[float, float] | None = None
+    """(low, high) where the source gives several means (variants of one agent), no single one."""
 
 
 @lru_cache(maxsize=None)
@@ -91,7 +96,9 @@ def published_scores() -> tuple[PublishedScore, ...]:
                 training_frames_approx=bool(agent.get("training_frames_approx", False)),
                 source=source["cite"], url=source.get("url"),
                 mean=figures.get("mean"), median=figures.get("median"), max=figures.get("max"),
-                approx=frozenset(approx or ()), note=figures.get("note", "")))
+                approx=frozenset(approx or ()), note=figures.get("note", ""),
+                protocol_id=agent.get("protocol_id", "none"),
+                mean_range=tuple(figures["mean_range"]) if "mean_range" in figures else None))
     return tuple(rows)
 
 

@@ -34,19 +34,22 @@ class Protocol:
     """Environment settings the protocol fixes; None: the spec's environment unchanged."""
     prefer_v4: bool = False
     """Use ``<Game>NoFrameskip-v4`` when the game has one, else ``ALE/<Game>-v5``."""
+    published_as: tuple[str, ...] = ()
+    """The ``protocol_id`` values of published figures measured like this (published.yaml):
+    the rows ``pct report`` puts first, beside a run of this protocol."""
 
 
 PROTOCOLS: dict[str, Protocol] = {
     "paper": Protocol(
         "paper", "Gulrez & Mansell 2021: <Game>NoFrameskip-v4 (frameskip 1, no sticky actions, "
         "minimal action set), 0-30 random no-op frames at each start",
-        noop_max=30, prefer_v4=True,
+        noop_max=30, prefer_v4=True, published_as=("pct_paper",),
         kwargs={"frameskip": 1, "repeat_action_probability": 0.0, "full_action_space": False,
                 "max_num_frames_per_episode": FRAME_CAP}),
     "machado": Protocol(
         "machado", "Machado et al. 2018: ALE/<Game>-v5 (frameskip 4, sticky actions 0.25, all 18 "
         "actions), episodes end at game over or 108,000 frames, no no-op starts",
-        noop_max=0,
+        noop_max=0, published_as=("sticky_actions",),
         kwargs={"frameskip": 4, "repeat_action_probability": 0.25, "full_action_space": True,
                 "max_num_frames_per_episode": FRAME_CAP}),
     "spec": Protocol(

@@ -54,7 +54,12 @@ class EnvKwargs(StrictModel):
 
 
 class EnvSpec(StrictModel):
-    """The game environment."""
+    """The game environment the hierarchy is written for.
+
+    Its frameskip (``kwargs.frameskip``, else the id's default: 1 for ``*NoFrameskip-v4``, 4 for
+    ``ALE/*-v5``) is the one `pct eval` expects: a protocol that plays another frameskip is
+    refused, naming the spec beside this one that fits, unless ``--force``.
+    """
 
     id: str = Field(description="A registered gymnasium id, e.g. `BreakoutNoFrameskip-v4` or "
                     "`ALE/Pong-v5`.")

@@ -215,8 +215,9 @@ def test_a_missing_spec_is_a_one_line_error(tmp_path):
 
 
 def test_machado_protocol_plays_the_v5_env_with_all_18_actions(tmp_path):
-    out = tmp_path / "results"
-    result = pct_eval(BREAKOUT, out, "--backend", "serial", protocol="machado", episodes=2)
+    out = tmp_path / "results"  # breakout.yaml is written for frameskip 1: --force plays it
+    result = pct_eval(BREAKOUT, out, "--backend", "serial", "--force", protocol="machado",
+                      episodes=2)
     assert result.returncode == 0, result.stderr
     assert "ALE/Breakout-v5 (frameskip 4, repeat_action_probability 0.25, full_action_space " \
            "True), 18 actions, no no-op starts" in result.stdout

@@ -137,7 +137,8 @@ def test_every_published_figure_is_cited_with_a_protocol():
     assert any(a.startswith("human") for a in agents)
     for p in published_scores():
         assert p.source and p.protocol and p.training_frames
-        assert p.mean is not None or p.max is not None
+        assert p.mean is not None or p.max is not None or p.mean_range is not None
+        assert p.protocol_id in ("noop_starts", "sticky_actions", "pct_paper", "none")
     for game in ("Breakout", "Pong"):
         by_agent = {p.agent: p for p in published_for(game)}
         assert by_agent["DQN (Nature)"].training_frames == "50M"

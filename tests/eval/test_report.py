@@ -34,3 +34,50 @@ def test_report_of_a_directory_that_is_not_a_results_directory(tmp_path):
                                      "directory (no run.json)")
     missing = run_pct("report", str(tmp_path / "nothing"))
     assert missing.returncode == 2 and "no such results directory" in missing.stderr
+
+
+def _table_rows(text: str, heading: str) -> list[str]:
+    lines = text.splitlines()
+    start = lines.index(heading)
+    table = []
+    for line in lines[start + 2:]:
+        if not line.startswith("|"):
+            break
+        table.append(line)
+    return table[2:]  # past the header and the rule
+
+
+def test_a_machado_run_is_listed_with_the_sticky_action_anchors_first(tmp_path):
+    out = tmp_path / "machado"
+    result = pct_eval(BREAKOUT, out, "--backend", "serial", "--force", protocol="machado",
+                      episodes=1)
+    assert result.returncode == 0, result.stderr
+    report = run_pct("report", str(out))
+    assert report.returncode == 0, report.stderr
+    table = _table_rows(report.stdout, "### Breakout, machado protocol")
+    agents = [line.split(" | ")[0].lstrip("| ") for line in table]
+    protocols = [line.split(" | ")[1] for line in table]
+    assert "(this run)" in agents[0] and protocols[0].startswith("machado: ALE/Breakout-v5")
+    sticky = [i for i, p in enumerate(protocols[1:], start=1) if "different protocol" not in p
+              and p != "-"]
+    different = [i for i, p in enumerate(protocols) if p.startswith("different protocol: ")]
+    assert sticky and different and max(sticky) < min(different)
+    sticky_agents = {agents[i].split(" [")[0] for i in sticky}
+    assert {"DQN (Machado et al. 2018)", "Dopamine Rainbow", "Cleanba IMPALA", "DreamerV3",
+            "PPO (DreamerV3's baseline)"} <= sticky_agents
+    rainbow = table[agents.index("Dopamine Rainbow [5]" if "Dopamine Rainbow [5]" in agents
+                                 else "Dopamine Rainbow")]
+    assert "| ≈120 |" in rainbow and "| 200M |" in rainbow
+    nature = table[agents.index("DQN (Nature)")]
+    assert "different protocol: no-op starts" in nature and "| 401.2 |" in nature
+    assert "≈422-460" in table[agents.index(next(a for a in agents if a.startswith("Cleanba PPO")))]
+
+
+def test_a_paper_run_has_the_paper_row_first_and_no_sticky_rows_as_like_for_like(tmp_path):
+    out = tmp_path / "paper"
+    assert pct_eval(BREAKOUT, out, "--backend", "serial", episodes=1).returncode == 0
+    report = run_pct("report", str(out))
+    table = _table_rows(report.stdout, "### Breakout, paper protocol")
+    assert table[1].startswith("| PCT agent (the paper)")
+    dreamer = next(line for line in table if line.startswith("| DreamerV3"))
+    assert "| different protocol: sticky actions 0.25" in dreamer

@@ -1,0 +1,78 @@
+"""Protocol fit: is a hierarchy written for the frameskip a protocol plays?
+
+A hierarchy's numbers (gains, dead bands, perception time constants) are
+tuned for the environment its spec names: ``BreakoutNoFrameskip-v4`` steps one
+frame per action, ``ALE/Breakout-v5`` four. Played at another frameskip the
+same numbers make another, usually much worse, controller (``breakout.yaml``
+under the machado protocol scores about 78; ``breakout-v5.yaml``, written for
+frameskip 4, about 480). So ``pct eval`` refuses a protocol whose frameskip is
+not the one the spec's own environment has, names the shipped specs beside it
+that fit, and plays anyway with ``--force``.
+
+The frameskip a spec is written for is its ``env.kwargs.frameskip`` if set,
+else the default of its ``env.id`` (1 for ``*NoFrameskip-v4``, 4 for
+``ALE/*-v5``).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import gymnasium as gym
+import yaml
+
+from pct_core.errors import UsageError
+from pct_core.evaluation.facts import game_name
+from pct_core.evaluation.protocols import Protocol
+from pct_core.play.envs import register_ale
+from pct_core.spec.model import EnvSpec
+
+
+def written_for_frameskip(env_id: str, kwargs: dict[str, Any]) -> int | None:
+    """The fixed frameskip an environment plays (None: unknown id, or a random frameskip)."""
+    if kwargs.get("frameskip") is not None:
+        value = kwargs["frameskip"]
+    else:
+        register_ale()
+        if env_id not in gym.registry:
+            return None
+        value = gym.spec(env_id).kwargs.get("frameskip")
+    return value if isinstance(value, int) else None
+
+
+def _env_of(path: Path) -> tuple[str, dict[str, Any]] | None:
+    """(env id, env kwargs) of a YAML spec file, or None if it is not one."""
+    try:
+        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+        env = data["env"]
+        return str(env["id"]), dict(env.get("kwargs") or {})
+    except Exception:  # not a spec: not a candidate
+        return None
+
+
+def fitting_specs(spec_path: Path, game: str, frameskip: int) -> list[Path]:
+    """The specs beside ``spec_path`` (same directory) for ``game`` written for ``frameskip``."""
+    found = []
+    for path in sorted(spec_path.parent.glob("*.yaml")):
+        env = _env_of(path)
+        if (path.resolve() != spec_path.resolve() and env is not None
+                and game_name(env[0]) == game and written_for_frameskip(*env) == frameskip):
+            found.append(path)
+    return found
+
+
+def check_fit(spec_path: str, env: EnvSpec, protocol: Protocol) -> None:
+    """Raise a one-line :class:`UsageError` if ``protocol`` plays another frameskip than ``env``'s."""
+    if protocol.kwargs is None or protocol.kwargs.get("frameskip") is None:
+        return
+    wanted = protocol.kwargs["frameskip"]
+    own = written_for_frameskip(env.id, env.kwargs.model_dump(exclude_none=True))
+    if own is None or own == wanted:
+        return
+    game = game_name(env.id)
+    others = fitting_specs(Path(spec_path), game, wanted) if game else []
+    advice = (f"use {' or '.join(str(p) for p in others)}, or --force to play it anyway"
+              if others else "no spec beside it is; --force plays it anyway")
+    raise UsageError(f"{spec_path} is written for frameskip {own} ({env.id}); the "
+                     f"{protocol.name} protocol plays frameskip {wanted}: {advice}")
