@@ -1,0 +1,70 @@
+"""The Breakout freeze of ale-py 0.12: at episode frame 65,536 the ball vanishes for good.
+
+After it FIRE no longer serves, so an episode would run on to the 108,000-frame
+cap scoring nothing; the episode loop ends it there as ``frozen``. The scripted
+player (it reads the RAM, which only tests may do) waits without serving until
+frame 64,000, then serves and follows the ball, so bricks fall shortly before
+the freeze; the score recorded must be the one the game holds (the BCD score in
+RAM[76], RAM[77]) at the last step before the freeze.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from pct_core.evaluation.facts import game_facts
+from pct_core.play.envs import make_env
+from pct_core.play.runner import FROZEN, run_episode
+from pct_core.spec.model import EnvSpec
+
+NOOP, FIRE, RIGHT, LEFT = 0, 1, 2, 3
+SERVE_FROM = 64_000
+
+
+def bcd(byte: int) -> int:
+    return (byte >> 4) * 10 + (byte & 0x0F)
+
+
+def ram_score(ram: np.ndarray) -> int:
+    return bcd(int(ram[76])) * 100 + bcd(int(ram[77]))
+
+
+class LateServer:
+    """NOOP until SERVE_FROM, then serve whenever the ball is gone and follow it."""
+
+    def __init__(self, env) -> None:
+        self.ale = env.unwrapped.ale
+        self.step = 0
+
+    def reset(self, frame: np.ndarray) -> None:
+        self.step = 0
+
+    def act(self, frame: np.ndarray) -> int:
+        if self.ale.getEpisodeFrameNumber() < SERVE_FROM:
+            return NOOP
+        ram = self.ale.getRAM()
+        self.step += 1
+        if ram[101] == 0:
+            return FIRE if self.step % 2 else NOOP
+        ball_x, paddle_centre = int(ram[99]) - 49, int(ram[72]) - 47 + 8
+        if ball_x < paddle_centre - 2:
+            return LEFT
+        return RIGHT if ball_x > paddle_centre + 2 else NOOP
+
+
+def test_breakout_ends_frozen_at_frame_65536_with_the_score_the_game_holds():
+    env = make_env(EnvSpec(id="BreakoutNoFrameskip-v4", kwargs={"obs_type": "grayscale"}))
+    ale = env.unwrapped.ale
+    last = {}
+
+    def watch(step, frame, action, reward, info, agent) -> None:
+        last["score"], last["frame"] = ram_score(ale.getRAM()), info["episode_frame_number"]
+
+    try:
+        result = run_episode(env, LateServer(env), seed=0, observer=watch)
+    finally:
+        env.close()
+    assert result.end_reason == FROZEN and result.frozen
+    assert result.frames == game_facts("Breakout").freeze_frame == 65_536
+    assert last["frame"] == 65_535
+    assert result.score == last["score"] > 0
