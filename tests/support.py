@@ -41,3 +41,23 @@ def one_line_error(result: subprocess.CompletedProcess[str], code: int = 2) -> s
     assert len(lines) == 1, result.stderr
     assert "Traceback" not in result.stderr
     return lines[0]
+
+
+class RamPlayer:
+    """A scripted player for the emulator tests: it decides from the RAM (which only tests may
+    read), through :meth:`choose`; it has the ``reset``/``act`` of an agent, so the episode loop
+    plays it like one."""
+
+    def __init__(self, env) -> None:
+        self.ale = env.unwrapped.ale
+        self.step = 0
+
+    def reset(self, frame, seed=None) -> None:
+        self.step = 0
+
+    def act(self, frame) -> int:
+        self.step += 1
+        return self.choose(self.ale.getRAM())
+
+    def choose(self, ram) -> int:
+        raise NotImplementedError

@@ -11,6 +11,7 @@ RAM[76], RAM[77]) at the last step before the freeze.
 from __future__ import annotations
 
 import numpy as np
+from support import RamPlayer
 
 from pct_core.evaluation.facts import game_facts
 from pct_core.play.envs import make_env
@@ -29,21 +30,12 @@ def ram_score(ram: np.ndarray) -> int:
     return bcd(int(ram[76])) * 100 + bcd(int(ram[77]))
 
 
-class LateServer:
+class LateServer(RamPlayer):
     """NOOP until SERVE_FROM, then serve whenever the ball is gone and follow it."""
 
-    def __init__(self, env) -> None:
-        self.ale = env.unwrapped.ale
-        self.step = 0
-
-    def reset(self, frame: np.ndarray) -> None:
-        self.step = 0
-
-    def act(self, frame: np.ndarray) -> int:
+    def choose(self, ram: np.ndarray) -> int:
         if self.ale.getEpisodeFrameNumber() < SERVE_FROM:
             return NOOP
-        ram = self.ale.getRAM()
-        self.step += 1
         if ram[101] == 0:
             return FIRE if self.step % 2 else NOOP
         ball_x, paddle_centre = int(ram[99]) - 49, int(ram[72]) - 47 + 8

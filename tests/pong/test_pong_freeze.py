@@ -18,6 +18,7 @@ import math
 
 import numpy as np
 import pytest
+from support import RamPlayer
 
 from pct_core.evaluation.facts import game_facts
 from pct_core.play.envs import make_env
@@ -28,19 +29,10 @@ from pct_core.spec.model import EnvSpec
 UP, DOWN, NOOP = 2, 3, 0  # PongNoFrameskip-v4's minimal action set: RIGHT moves up, LEFT down
 
 
-class ClosePlayer:
+class ClosePlayer(RamPlayer):
     """Returns the ball while the score is level or behind; concedes while ahead."""
 
-    def __init__(self, env) -> None:
-        self.ale = env.unwrapped.ale
-        self.step = 0
-
-    def reset(self, frame: np.ndarray) -> None:
-        self.step = 0
-
-    def act(self, frame: np.ndarray) -> int:
-        ram = self.ale.getRAM()
-        self.step += 1
+    def choose(self, ram: np.ndarray) -> int:
         if ram[14] > ram[13]:  # ahead: wiggle and let the point go
             return DOWN if self.step % 2 else UP
         ball_y, paddle_centre = int(ram[54]) - 14, int(ram[51]) - 13 + 7
