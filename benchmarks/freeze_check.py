@@ -90,7 +90,7 @@ def main(argv: list[str] | None = None) -> int:
     env.close()
     out = args.out or RESULTS / f"freeze-check-{args.dir.name}.json"
     out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps({"dir": str(args.dir), "game": game, "checks": checks}, indent=2)
+    out.write_text(json.dumps({"dir": args.dir.name, "game": game, "checks": checks}, indent=2)
                    + "\n", encoding="utf-8")
     print(f"{sum(c['agree'] for c in checks)}/{len(checks)} agree; wrote {out}")
     return 0 if all(c["agree"] for c in checks) else 1
