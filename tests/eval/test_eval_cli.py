@@ -112,7 +112,8 @@ def test_a_torn_last_row_is_dropped_and_replayed(tmp_path):
 
 
 @pytest.mark.parametrize("args, message", [
-    (["--protocol", "machado"], "holds another evaluation (protocol 'paper' here, 'machado' now"),
+    (["--protocol", "machado", "--force"],
+     "holds another evaluation (protocol 'paper' here, 'machado' now"),
     (["--seed", "5"], "holds another evaluation (seed 0 here, 5 now)"),
 ])
 def test_a_foreign_directory_is_refused(serial_run, args, message):
