@@ -31,7 +31,8 @@ EPISODES = 6
 
 def eval_args(out: Path, episodes: int = EPISODES) -> list[str]:
     return ["eval", str(BREAKOUT), "--episodes", str(episodes), "--protocol", "machado",
-            "--out", str(out), "--workers", "2", "--max-frames", "5000", "--no-plot"]
+            "--out", str(out), "--workers", "2", "--max-frames", "5000", "--no-plot",
+            "--force"]  # breakout.yaml is written for frameskip 1: played at 4 on purpose
 
 
 @pytest.fixture(scope="module")
