@@ -121,6 +121,11 @@ class PerceptionProvider:
     the game starts. Signal names ``press_rate`` and ``press_rate_*`` are
     reserved for the core (the actuator's press rates) and refused likewise.
     """
+    games: tuple[str, ...] = ()
+    """The games this perception is written for, as ALE game names (``"breakout"``,
+    ``"space_invaders"``; case, ``_`` and ``-`` do not matter) or exact env ids;
+    ``pct validate`` refuses a spec that uses it on another game. Empty (the 0.1
+    default): any game."""
     signals_for: Callable[[Any], Mapping[str, str]] | None = None
     """Optional: the signals for given validated parameters, when they depend on them.
 

@@ -15,14 +15,32 @@ Path = tuple[str | int, ...]
 
 
 def format_path(path: Path) -> str:
-    """``("units", "distance", "limit", 1)`` -> ``units.distance.limit[1]``."""
+    """``("units", "distance", "limit", 1)`` -> ``units.distance.limit[1]``.
+
+    A key that is not a plain word (spaces, line breaks, unprintable or empty) is
+    shown quoted, ``units.'my unit'``, so the path stays one unambiguous word.
+    """
     text = ""
     for part in path:
-        if isinstance(part, int):
+        if isinstance(part, int) and not isinstance(part, bool):
             text += f"[{part}]"
-        else:
-            text += f".{part}" if text else str(part)
+            continue
+        name = str(part)
+        if not name or not name.isprintable() or any(c.isspace() or c == ":" for c in name):
+            name = repr(name)
+        text += f".{name}" if text else name
     return text or "(top level)"
+
+
+def one_line(text: str) -> str:
+    """``text`` with its line breaks (any of them, ``\\r`` and U+2028 too) turned into spaces."""
+    return " ".join(part.strip() for part in text.splitlines() if part.strip())
+
+
+def exception_line(exc: BaseException) -> str:
+    """``Type: message`` of an exception raised by code we do not own (a plugin), on one line."""
+    text = " ".join(str(exc).split())
+    return f"{type(exc).__name__}: {text}" if text else type(exc).__name__
 
 
 def allowed(values: Iterable[object]) -> str:
@@ -42,7 +60,7 @@ class Problem:
 
     def __str__(self) -> str:
         where = f"{self.file}:{self.line}" if self.line else self.file
-        return f"{where}: {format_path(self.path)}: {self.message}"
+        return f"{where}: {format_path(self.path)}: {one_line(self.message)}"
 
 
 class SpecError(Exception):
@@ -59,6 +77,14 @@ class UsageError(Exception):
 
 class EnvError(Exception):
     """The environment could not be created or stepped (one-line message)."""
+
+
+class EnvIdError(EnvError):
+    """The environment id is unknown, or not an ALE Atari game (a spec's ``env.id`` is wrong)."""
+
+
+class PerceptionError(EnvError):
+    """A perception plugin failed: building its perceiver, or a value it returned (one line)."""
 
 
 class EpisodeError(EnvError):

@@ -32,6 +32,7 @@ from pydantic import (
     BaseModel,
     ConfigDict,
     Field,
+    Strict,
     field_validator,
     model_validator,
 )
@@ -75,7 +76,8 @@ def _low_below_high(limit: tuple[float, float]) -> tuple[float, float]:
     return limit
 
 
-LimitPair = Annotated[tuple[float, float], AfterValidator(_low_below_high)]
+LimitPair = Annotated[tuple[float, float], Strict(False), AfterValidator(_low_below_high)]
+"""``[low, high]``: a YAML list is the pair (``Strict(False)``); its numbers stay strict."""
 
 
 Source = str | ReferenceInput
@@ -116,6 +118,12 @@ class FunctionParams(BaseModel):
 def read_source(context: FunctionContext, source: Source) -> Getter:
     """A getter of a :data:`Source`: a signal by name, or a reference-like source."""
     return context.signal(source) if isinstance(source, str) else context.source(source)
+
+
+class _BuiltinParams(FunctionParams):
+    """The built-in functions' parameters are strict like the rest of the format: no coercion."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True, strict=True, allow_inf_nan=False)
 
 
 @dataclass(frozen=True)
@@ -182,25 +190,25 @@ def _bounds(limit: tuple[float, float] | None) -> tuple[float, float]:
     return limit if limit is not None else (-math.inf, math.inf)
 
 
-class ProportionalParams(FunctionParams):
+class ProportionalParams(_BuiltinParams):
     limit: LimitPair | None = Field(None, description="[low, high] clip of the output.")
 
 
-class LimitParams(FunctionParams):
+class LimitParams(_BuiltinParams):
     limit: LimitPair = Field(description="[low, high] clip of the output.")
 
 
-class IntegratorParams(FunctionParams):
+class IntegratorParams(_BuiltinParams):
     limit: LimitPair | None = Field(None, description="[low, high] clip of the stored value "
                                     "(also its anti-windup).")
 
 
-class LeakyIntegratorParams(FunctionParams):
+class LeakyIntegratorParams(_BuiltinParams):
     slow: float = Field(ge=1.0, description="Time constant in steps (the slowing factor).")
     limit: LimitPair | None = Field(None, description="[low, high] clip of the output.")
 
 
-class SignParams(FunctionParams):
+class SignParams(_BuiltinParams):
     dead_band: Annotated[float, Field(ge=0.0)] | Source = Field(
         0.0, description="|gain*error| at or below this gives 0: a number, or a signal name "
         "(or a source written like a reference) for a dead band that changes with the game.")
@@ -274,7 +282,7 @@ class Latch:
         self.was_high = False
 
 
-class LatchParams(FunctionParams):
+class LatchParams(_BuiltinParams):
     trigger: Source = Field(description="Signal name (or a source written like a reference, "
                             "e.g. `{unit: NAME}`) whose rise above `threshold` takes a new "
                             "sample of gain*error.")
@@ -306,7 +314,7 @@ class Selector:
         pass
 
 
-class SelectorParams(FunctionParams):
+class SelectorParams(_BuiltinParams):
     by: Source = Field(description="Signal name (or a source written like a reference, e.g. "
                        "`{unit: NAME}`) that chooses: input number round(by), counted from 0; "
                        "below 0 the first, beyond the end the last.")
@@ -368,7 +376,7 @@ class EColi:
         self.stalled = 0
 
 
-class EColiParams(FunctionParams):
+class EColiParams(_BuiltinParams):
     low: float = Field(description="Lowest output a jump can draw.")
     high: float = Field(description="Highest output a jump can draw.")
     patience: int = Field(10, ge=1, description="Steps in a row without |error| falling "

@@ -8,7 +8,7 @@ from typing import Any
 import gymnasium as gym
 
 from pct_core.api import EnvInfo
-from pct_core.errors import EnvError
+from pct_core.errors import EnvError, EnvIdError
 from pct_core.spec.model import EnvSpec
 
 
@@ -36,6 +36,23 @@ def suggest_env_ids(env_id: str, limit: int = 3) -> list[str]:
     return close or [i for i in ids if i.startswith("ALE/")][:limit]
 
 
+def _is_ale(env_id: str) -> bool:
+    entry = gym.registry[env_id].entry_point
+    if isinstance(entry, str):
+        return entry.split(":")[0].split(".")[0] == "ale_py"
+    return getattr(entry, "__module__", "").split(".")[0] == "ale_py"
+
+
+def ale_game(env_id: str) -> str | None:
+    """The ALE game an id plays (``"breakout"`` for ``BreakoutNoFrameskip-v4``), if known."""
+    register_ale()
+    spec = gym.registry.get(env_id)
+    if spec is None or not _is_ale(env_id):
+        return None
+    game = spec.kwargs.get("game")
+    return str(game) if game is not None else None
+
+
 def env_kwargs(spec: EnvSpec) -> dict[str, Any]:
     """The keyword arguments the spec sets (unset ones keep the id's defaults)."""
     return spec.kwargs.model_dump(exclude_none=True)
@@ -45,8 +62,11 @@ def make_env(spec: EnvSpec, render_mode: str | None = None) -> gym.Env:
     """Create the environment described by ``spec``; raise :class:`EnvError` on failure."""
     register_ale()
     if spec.id not in gym.registry:
-        raise EnvError(f"unknown environment id {spec.id!r} (did you mean: "
-                       f"{', '.join(suggest_env_ids(spec.id))}?)")
+        raise EnvIdError(f"unknown environment id {spec.id!r} (did you mean: "
+                         f"{', '.join(suggest_env_ids(spec.id))}?)")
+    if not _is_ale(spec.id):
+        raise EnvIdError(f"{spec.id!r} is not an ALE Atari environment: only ALE Atari games "
+                         "are supported (e.g. BreakoutNoFrameskip-v4, ALE/Pong-v5)")
     kwargs = env_kwargs(spec)
     if render_mode is not None:
         kwargs["render_mode"] = render_mode

@@ -192,14 +192,14 @@ def run_episode(env: gym.Env, agent: Agent, seed: int, *, noop_max: int = 0,
             break  # the frame cap holds for the no-op start too
     state = PlayState(frame, info.get("lives", 0), int(info.get("episode_frame_number", 0)),
                       score, terminated=terminated, truncated=truncated)
-    agent.reset(frame, seed)
     try:
+        agent.reset(frame, seed)
         if not (max_frames is not None and state.frame_number >= max_frames):
             play(env, agent, state, max_frames if max_frames is not None else -1, observer,
                  freeze)
     except BrokenPipeError:  # the observer's reader has gone (``| head``): not the episode's fault
         raise
-    except Exception as exc:  # the emulator, a plugin or an observer: report it in one line
+    except (Exception, SystemExit) as exc:  # the emulator, a plugin or an observer: one line
         raise EpisodeError(f"episode with seed {seed} failed at step {state.steps}: "
                            f"{type(exc).__name__}: {' '.join(str(exc).split())}") from exc
     return EpisodeResult(

@@ -2,9 +2,17 @@
 
 Every plugin, built-in or third-party, is found the same way: an entry point
 in the ``pctagent`` group whose value is a module (or object) implementing the
-hooks in :mod:`pct_core.api`. A plugin that fails to import, or that
+hooks in :mod:`pct_core.api`. A plugin that fails to import (any exception, or
+``SystemExit``, e.g. a module that calls ``parse_args()`` at import), or that
 implements a hook name that does not exist (``check_pending``), is recorded as
-a :class:`PluginFailure` and left out; the other plugins keep working.
+a :class:`PluginFailure` and left out; the other plugins keep working. What a
+plugin prints while it is imported is held back, and shown only if it loads.
+
+Names are first come, first served, in a fixed order: the pctagent
+distribution's own plugins first, then the others by entry-point name and
+distribution. A plugin whose entry-point name, or one of whose perception
+names, is already taken is a failure ("already provided by ..."), so a third
+party can never displace a built-in perception.
 
 ``PCTAGENT_DISABLE_PLUGIN_AUTOLOAD=1`` loads only the plugins of the pctagent
 distribution itself; ``PCTAGENT_PLUGINS=name,...`` then enables chosen
@@ -13,8 +21,11 @@ third-party entry points by name.
 
 from __future__ import annotations
 
+import contextlib
 import importlib.metadata as metadata
+import io
 import os
+import sys
 from dataclasses import dataclass, field
 
 import pluggy
@@ -22,6 +33,7 @@ import pluggy
 from pct_core import api
 from pct_core.api import PerceptionProvider
 from pct_core.control.functions import FunctionRegistry, OutputFunctionEntry, builtin_functions
+from pct_core.errors import exception_line
 
 ENTRY_POINT_GROUP = "pctagent"
 OWN_DISTRIBUTION = "pctagent"
@@ -87,26 +99,37 @@ def _explicitly_enabled() -> set[str]:
     return {n.strip() for n in os.environ.get(ENABLE_ENV, "").split(",") if n.strip()}
 
 
-def _one_line(exc: BaseException) -> str:
-    text = " ".join(str(exc).split())
-    return f"{type(exc).__name__}: {text}" if text else type(exc).__name__
+def _distribution(ep: metadata.EntryPoint) -> tuple[str, str]:
+    dist = ep.dist
+    return (dist.name, dist.version) if dist is not None else ("?", "?")
+
+
+def load_order(entry_points: list[metadata.EntryPoint]) -> list[metadata.EntryPoint]:
+    """The pctagent distribution's entry points first, then the others; each by name."""
+    def key(ep: metadata.EntryPoint) -> tuple[bool, str, str, str]:
+        dist_name = _distribution(ep)[0]
+        return dist_name != OWN_DISTRIBUTION, ep.name, dist_name, ep.value
+    return sorted(entry_points, key=key)
 
 
 def load_plugins(entry_points: list[metadata.EntryPoint] | None = None) -> PluginRegistry:
     """Load every plugin registered in the entry-point group (or the given entry points)."""
     registry = PluginRegistry()
     if entry_points is None:
-        entry_points = sorted(metadata.entry_points(group=ENTRY_POINT_GROUP),
-                              key=lambda ep: ep.name)
+        entry_points = list(metadata.entry_points(group=ENTRY_POINT_GROUP))
     no_autoload = _autoload_disabled()
     enabled = _explicitly_enabled()
-    seen: set[str] = set()
-    for ep in entry_points:
-        dist_name = ep.dist.name if ep.dist is not None else "?"
-        version = ep.dist.version if ep.dist is not None else "?"
+    seen: dict[str, tuple[str, str]] = {}
+    for ep in load_order(entry_points):
+        dist_name, version = _distribution(ep)
         if ep.name in seen:
+            if seen[ep.name] != (dist_name, ep.value):  # not just the same one listed twice
+                first = seen[ep.name][0]
+                registry.failures.append(PluginFailure(ep.name, dist_name, f"plugin name "
+                                         f"'{ep.name}' is already provided by distribution "
+                                         f"{first}; this one is left out"))
             continue
-        seen.add(ep.name)
+        seen[ep.name] = (dist_name, ep.value)
         if no_autoload and dist_name != OWN_DISTRIBUTION and ep.name not in enabled:
             registry.skipped.append(ep.name)
             continue
@@ -130,7 +153,7 @@ def _manager(plugin: object, name: str) -> pluggy.PluginManager:
         manager.register(plugin, name=name)
         manager.check_pending()
     except (pluggy.PluginValidationError, ValueError) as exc:
-        raise PluginError(_one_line(exc)) from None
+        raise PluginError(exception_line(exc)) from None
     return manager
 
 
@@ -145,8 +168,8 @@ def _collect(manager: pluggy.PluginManager, hook: str, kind: type) -> tuple:
 
     try:
         getattr(manager.hook, hook)(register=register)
-    except Exception as exc:  # the plugin's own code failed
-        raise PluginError(f"{hook} failed: {_one_line(exc)}") from None
+    except (Exception, SystemExit) as exc:  # the plugin's own code failed
+        raise PluginError(f"{hook} failed: {exception_line(exc)}") from None
     return tuple(items)
 
 
@@ -166,10 +189,18 @@ def functions_of(plugin: object, name: str) -> tuple[OutputFunctionEntry, ...]:
 
 def _load_one(ep: metadata.EntryPoint, dist_name: str, version: str,
               registry: PluginRegistry) -> PluginInfo | PluginFailure:
+    out, err = io.StringIO(), io.StringIO()
     try:
-        plugin = ep.load()
-    except Exception as exc:  # any import-time failure is that plugin's, not ours
-        return PluginFailure(ep.name, dist_name, f"failed to import {ep.value}: {_one_line(exc)}")
+        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+            plugin = ep.load()
+    except (Exception, SystemExit) as exc:  # any import-time failure is that plugin's, not ours
+        said = err.getvalue().strip().splitlines() or out.getvalue().strip().splitlines()
+        said_text = f" (it printed: {' '.join(said[-1].split())[:120]!r})" if said else ""
+        what = (f"it called sys.exit({exc.code!r})" if isinstance(exc, SystemExit)
+                else exception_line(exc))
+        return PluginFailure(ep.name, dist_name, f"failed to import {ep.value}: {what}{said_text}")
+    sys.stdout.write(out.getvalue())
+    sys.stderr.write(err.getvalue())
     try:
         providers = providers_of(plugin, ep.name)
         functions = functions_of(plugin, ep.name)
@@ -185,6 +216,7 @@ def _load_one(ep: metadata.EntryPoint, dist_name: str, version: str,
     for provider in providers:
         if provider.name in taken:
             owner = registry.provider_owner(provider.name)
+            by = f"plugin '{owner.name}' ({owner.distribution})" if owner else "another plugin"
             return PluginFailure(ep.name, dist_name, f"perception '{provider.name}' is already "
-                                 f"provided by plugin '{owner.name if owner else '?'}'")
+                                 f"provided by {by}; this plugin is left out")
     return PluginInfo(ep.name, dist_name, version, providers, functions)

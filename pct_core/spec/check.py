@@ -20,8 +20,8 @@ from pydantic import BaseModel, ValidationError
 from pct_core.api import EnvInfo, PerceptionProvider
 from pct_core.control.actuator import missing_combinations, parts_of
 from pct_core.control.functions import FunctionParams, FunctionRegistry, OutputFunctionEntry
-from pct_core.errors import EnvError, Problem, SpecError, allowed
-from pct_core.play.envs import describe_env, make_env
+from pct_core.errors import EnvError, EnvIdError, Problem, SpecError, allowed
+from pct_core.play.envs import ale_game, describe_env, make_env
 from pct_core.plugins.registry import PluginRegistry, load_plugins
 from pct_core.spec.load import LoadedSpec, load_spec, pydantic_problems
 from pct_core.spec.model import ActuatorSpec, HierarchySpec, LaunchSpec, ReferenceInput
@@ -87,6 +87,7 @@ def check_spec(loaded: LoadedSpec, registry: PluginRegistry) -> CheckedSpec:
     env_info = _check_env(loaded, provider, problems)
     if provider is not None and env_info is not None:
         _check_requirements(loaded, registry, provider, env_info, problems)
+        _check_game(loaded, provider, problems)
     if problems or provider is None or env_info is None:
         raise SpecError(problems)
     return CheckedSpec(spec, located.file, provider, params, env_info, order, levels, outputs,
@@ -299,7 +300,7 @@ def _check_env(loaded: LoadedSpec, provider: PerceptionProvider | None,
     try:
         env = make_env(spec.env)
     except EnvError as exc:
-        key = ("env", "id") if "unknown environment id" in str(exc) else ("env", "kwargs")
+        key = ("env", "id") if isinstance(exc, EnvIdError) else ("env", "kwargs")
         problems.append(located.problem(key, str(exc)))
         return None
     try:
@@ -383,6 +384,22 @@ def _check_requirements(loaded: LoadedSpec, registry: PluginRegistry,
     problems.append(located.problem(path, f"{_plugin_label(registry, provider)} needs "
                     f"obs_type {needed!r} frames, not {env_info.obs_type!r}{source}; set "
                     f"env.kwargs.obs_type: {needed}"))
+def _game_key(name: str) -> str:
+    return name.lower().replace("_", "").replace("-", "")
+
+
+def _check_game(loaded: LoadedSpec, provider: PerceptionProvider,
+                problems: list[Problem]) -> None:
+    """Refuse a perception written for other games (its ``games``; empty: any game)."""
+    games = tuple(provider.games)
+    env_id = loaded.spec.env.id
+    game = ale_game(env_id)
+    if not games or env_id in games or (game is not None and _game_key(game) in
+                                        {_game_key(g) for g in games}):
+        return
+    problems.append(loaded.located.problem(("perception", "plugin"), f"perception "
+                    f"'{provider.name}' is written for other games, not "
+                    f"{f'{game} ({env_id})' if game else env_id}" + allowed(games)))
 
 
 def load_checked_spec(path: str | Path, registry: PluginRegistry | None = None) -> CheckedSpec:

@@ -15,6 +15,7 @@ from pydantic_core import PydanticUndefined
 
 from pct_core.control.functions import FunctionRegistry, builtin_functions
 from pct_core.spec.model import SHORT_FORMS, HierarchySpec
+from pct_core.spec.yaml_lines import MAX_DEPTH, MAX_VALUES
 
 SCHEMA_ID = "https://pctagent.invalid/schema/hierarchy.json"
 
@@ -117,6 +118,17 @@ def _default(field: Any) -> str:
     return f"`{value}`"
 
 
+def _bounds(field: Any) -> str:
+    """`` (>= 1, <= 64)`` for a field with numeric bounds; empty without."""
+    bounds = []
+    for item in field.metadata:
+        for attr, sign in (("ge", ">="), ("gt", ">"), ("le", "<="), ("lt", "<")):
+            value = getattr(item, attr, None)
+            if value is not None:
+                bounds.append(f"{sign} {value:,}" if isinstance(value, int) else f"{sign} {value}")
+    return f" ({', '.join(bounds)})" if bounds else ""
+
+
 def _models(root: type[BaseModel]) -> list[type[BaseModel]]:
     """``root`` and every model reachable from its fields, in first-seen order."""
     seen: list[type[BaseModel]] = []
@@ -155,6 +167,17 @@ def markdown_reference() -> str:
         "duplicate keys are errors. How units connect (fan-in references, the perceptual "
         "hierarchy, levels, the order of one step) is explained in [graph.md](graph.md).",
         "",
+        "The format is **strict**: values are never coerced. A number is written as a number "
+        "(`0.5`, `1e-3`; an integer is accepted where a number is expected), never as a string "
+        "(`\"0.5\"` is refused) or a boolean; an integer (seeds, counts) as an integer; a "
+        "boolean as `true` or `false`. NaN and infinities (`.nan`, `.inf`, `1e309`) are "
+        "refused everywhere, perception parameters included (their types are checked by the "
+        "plugin's own model, see `pct plugins --params`; the built-in ones are strict too). "
+        "YAML anchors, aliases and merge keys (`<<: *base`, the mapping's own keys win) may be used; tags other than the "
+        "standard `!!str`, `!!int`, `!!float`, `!!bool`, `!!null`, complex keys (`? [a, b]`), "
+        f"nesting deeper than {MAX_DEPTH} levels and more than {MAX_VALUES:,} values (aliases "
+        "counted at every use) are refused.",
+        "",
     ]
     for model in _models(HierarchySpec):
         doc = " ".join((model.__doc__ or "").split())
@@ -180,6 +203,6 @@ def _table(model: type[BaseModel]) -> list[str]:
     for name, field in model.model_fields.items():
         meaning = " ".join((field.description or _model_summary(field.annotation)).split())
         meaning = meaning.replace("|", "\\|")
-        lines.append(f"| `{name}` | {_type_name(field.annotation)} | {_default(field)} | "
-                     f"{meaning} |")
+        lines.append(f"| `{name}` | {_type_name(field.annotation)}{_bounds(field)} | "
+                     f"{_default(field)} | {meaning} |")
     return lines

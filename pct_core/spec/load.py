@@ -7,8 +7,10 @@ dotted key, and, where the fix is a choice, the allowed values.
 
 from __future__ import annotations
 
+import math
 import types
 import typing
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path as FilePath
 from typing import Any
@@ -17,7 +19,7 @@ from pydantic import BaseModel, ValidationError
 
 from pct_core.errors import Path, Problem, SpecError, allowed
 from pct_core.paths import InputFileError, read_text_file
-from pct_core.spec.model import SHORT_FORMS, HierarchySpec
+from pct_core.spec.model import PATTERN_MEANINGS, SHORT_FORMS, HierarchySpec
 from pct_core.spec.yaml_lines import LocatedData, load_yaml
 
 
@@ -53,11 +55,28 @@ def parse_spec(located: LocatedData) -> LoadedSpec:
     if not isinstance(located.data, dict):
         raise SpecError([located.problem((), "the file must be a mapping of keys "
                                          "(name, env, perception, units, actuator, run)")])
+    non_finite = [located.problem(path, f"expected a finite number, got {value!r}")
+                  for path, value in non_finite_paths(located.data)]
+    if non_finite:  # anywhere: the models', the output functions' and the plugins' parameters
+        raise SpecError(non_finite)
     try:
         spec = HierarchySpec.model_validate(located.data)
     except ValidationError as exc:
         raise SpecError(pydantic_problems(exc, located, HierarchySpec)) from None
     return LoadedSpec(spec, located)
+
+
+def non_finite_paths(data: Any) -> Iterator[tuple[Path, float]]:
+    """The key path and value of every NaN or infinite number in parsed YAML data."""
+    stack: list[tuple[Path, Any]] = [((), data)]
+    while stack:
+        path, value = stack.pop()
+        if isinstance(value, float) and not math.isfinite(value):
+            yield path, value
+        elif isinstance(value, dict):
+            stack.extend(((*path, k), v) for k, v in reversed(list(value.items())))
+        elif isinstance(value, list):
+            stack.extend(((*path, i), v) for i, v in reversed(list(enumerate(value))))
 
 
 def pydantic_problems(exc: ValidationError, located: LocatedData, root: type[BaseModel],
@@ -71,16 +90,53 @@ def pydantic_problems(exc: ValidationError, located: LocatedData, root: type[Bas
     return problems
 
 
+_EXPECTED = {"float_type": "a number", "int_type": "an integer", "bool_type": "true or false",
+             "string_type": "a string", "tuple_type": "a list", "list_type": "a list"}
+"""What a strict type error expected, by pydantic error type."""
+
+
+def describe_value(value: Any) -> str:
+    """A YAML value as an error message names it: ``the string '0.5'``, ``the boolean true``."""
+    if value is None:
+        return "null (no value)"
+    if isinstance(value, bool):
+        return f"the boolean {str(value).lower()}"
+    if isinstance(value, str):
+        return f"the string {short_repr(value)}"
+    if isinstance(value, int):
+        digits = len(str(abs(value))) if value.bit_length() < 10_000 else None
+        if digits is not None and digits <= 20:
+            return f"the integer {value}"
+        return f"an integer of {digits or 'thousands of'} digits"
+    if isinstance(value, float):
+        return f"the number {value!r}"
+    if isinstance(value, dict):
+        return "a mapping"
+    if isinstance(value, (list, tuple)):
+        return "a list"
+    return f"a {type(value).__name__} ({short_repr(value)})"
+
+
+def short_repr(value: Any, limit: int = 60) -> str:
+    """``repr(value)``, cut to about ``limit`` characters for a one-line message."""
+    try:
+        text = repr(value)
+    except ValueError:  # an int too long to print
+        text = f"<{type(value).__name__}>"
+    return text if len(text) <= limit else text[:limit] + "..."
+
+
 def _message(error: dict[str, Any], root: type[BaseModel], loc: tuple) -> str:
     kind = error["type"]
     ctx = error.get("ctx") or {}
+    given = error.get("input")
     if kind == "extra_forbidden":
         return "unknown key" + allowed(_fields_at(root, loc[:-1]))
     if kind == "missing":
         return "missing required key"
     if kind == "literal_error":
         options = [o.strip().strip("'") for o in str(ctx.get("expected", "")).replace(" or ", ", ").split(",")]
-        return f"invalid value {error.get('input')!r}" + allowed(o for o in options if o)
+        return f"invalid value {short_repr(given)}" + allowed(o for o in options if o)
     if kind == "value_error":
         return str(ctx.get("error", error["msg"]))
     if kind in ("model_type", "model_attributes_type", "dict_type"):
@@ -88,12 +144,19 @@ def _message(error: dict[str, Any], root: type[BaseModel], loc: tuple) -> str:
         short = SHORT_FORMS.get(model.__name__) if model is not None else None
         fields = _fields_at(root, loc)
         what = f"expected {short} or a mapping" if short else "expected a mapping"
-        return f"{what}, got {error.get('input')!r}" + (allowed(fields) if fields else "")
+        return f"{what}, got {describe_value(given)}" + (allowed(fields) if fields else "")
+    if kind in _EXPECTED:
+        if kind == "float_type" and isinstance(given, int) and not isinstance(given, bool):
+            return f"expected a number, got {describe_value(given)}, too large for a number"
+        return f"expected {_EXPECTED[kind]}, got {describe_value(given)}"
+    if kind == "finite_number":
+        return f"expected a finite number, got {given!r}"
     if kind == "string_pattern_mismatch":
-        return f"invalid name {error.get('input')!r} (allowed: letters, digits and _, not starting with a digit)"
+        meaning = PATTERN_MEANINGS.get(str(ctx.get("pattern")), f"the pattern {ctx.get('pattern')}")
+        return f"invalid name {short_repr(given)} (allowed: {meaning})"
     message = error["msg"]
-    if "input" in error and not isinstance(error["input"], (dict, list)):
-        message += f" (got {error['input']!r})"
+    if "input" in error and not isinstance(given, (dict, list)):
+        message += f" (got {short_repr(given)})"
     return message[0].lower() + message[1:] if message else message
 
 

@@ -19,6 +19,26 @@ from pydantic_core import InitErrorDetails
 NAME_PATTERN = r"^[A-Za-z_][A-Za-z0-9_]*$"
 UnitName = Annotated[str, Field(pattern=NAME_PATTERN)]
 
+SPEC_NAME_PATTERN = r"^[A-Za-z0-9_-][A-Za-z0-9_.-]{0,63}$"
+"""A spec's ``name``: it names files and directories (the default ``pct eval --out``)."""
+
+PATTERN_MEANINGS = {
+    NAME_PATTERN: "letters, digits and _, not starting with a digit",
+    SPEC_NAME_PATTERN: "1 to 64 letters, digits, -, _ and ., not starting with .",
+}
+"""What each name pattern allows, in words, for error messages."""
+
+MAX_FRAMESKIP = 64
+"""Most emulator frames per step: a step of 64 frames is already over a second of game time."""
+MAX_EPISODE_FRAMES = 10_000_000
+"""Most emulator frames an episode may be capped at: about 46 hours of game time at 60 frames/s
+(the usual cap is 108,000: 30 minutes); ALE's own frame counter is a 32-bit int."""
+MAX_EPISODES = 100_000
+MAX_SEED = 2**32 - 1
+"""Seeds are 0..2^32-1, the range every random generator (numpy's included) accepts."""
+MAX_GAME_SETTING = 255
+"""Largest game mode or difficulty number (ALE checks which ones the game has)."""
+
 TransformName = Literal["none", "abs", "sign"]
 
 SHORT_FORMS = {
@@ -30,9 +50,14 @@ SHORT_FORMS = {
 
 
 class StrictModel(BaseModel):
-    """Unknown keys are errors; a spec, once validated, cannot be changed."""
+    """Unknown keys are errors; values are not coerced; a spec, once validated, cannot change.
 
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    Strict: a number must be written as a number (an integer is accepted where a
+    number is expected), a boolean as ``true``/``false``, a string as a string; the
+    string ``"0.5"`` is not a number. NaN and infinities are refused.
+    """
+
+    model_config = ConfigDict(extra="forbid", frozen=True, strict=True, allow_inf_nan=False)
 
 
 class EnvKwargs(StrictModel):
@@ -41,16 +66,20 @@ class EnvKwargs(StrictModel):
     obs_type: Literal["rgb", "grayscale"] | None = Field(
         None, description="Observation the perception receives: an RGB (210, 160, 3) or grayscale "
         "(210, 160) frame. RAM observations are not offered: agents perceive pixels.")
-    frameskip: int | None = Field(None, ge=1, description="Emulator frames per step.")
+    frameskip: int | None = Field(None, ge=1, le=MAX_FRAMESKIP,
+                                  description="Emulator frames per step (64 frames are over a "
+                                  "second of game time).")
     repeat_action_probability: float | None = Field(
         None, ge=0.0, le=1.0, description="Sticky actions: probability that the previous action "
         "repeats instead of the chosen one (0.25 in Machado et al. 2018).")
     full_action_space: bool | None = Field(
         None, description="Use all 18 Atari actions instead of the game's minimal set.")
     max_num_frames_per_episode: int | None = Field(
-        None, ge=1, description="Emulator frame cap per episode; reaching it truncates the episode.")
-    mode: int | None = Field(None, ge=0, description="Game mode (ALE).")
-    difficulty: int | None = Field(None, ge=0, description="Game difficulty switch (ALE).")
+        None, ge=1, le=MAX_EPISODE_FRAMES, description="Emulator frame cap per episode; "
+        "reaching it truncates the episode.")
+    mode: int | None = Field(None, ge=0, le=MAX_GAME_SETTING, description="Game mode (ALE).")
+    difficulty: int | None = Field(None, ge=0, le=MAX_GAME_SETTING,
+                                   description="Game difficulty switch (ALE).")
 
 
 class EnvSpec(StrictModel):
@@ -175,7 +204,7 @@ class OutputSpec(BaseModel):
     checked with the installed plugins, like signal names.
     """
 
-    model_config = ConfigDict(extra="allow", frozen=True)
+    model_config = ConfigDict(extra="allow", frozen=True, strict=True, allow_inf_nan=False)
 
     function: str = Field("proportional", description="The output function's name; its "
                           "parameters sit beside it (see Output functions).")
@@ -377,10 +406,12 @@ ONE_AXIS_NAME = "press"
 class RunSpec(StrictModel):
     """Defaults for `pct run`; command-line options override them."""
 
-    episodes: int = Field(1, ge=1, description="Episodes to play.")
-    seed: int = Field(0, ge=0, description="Seed of the first episode; episode i uses seed + i.")
-    max_frames: int | None = Field(None, ge=1, description="Stop an episode after this many "
-                                   "emulator frames (none: play to game over or the env's cap).")
+    episodes: int = Field(1, ge=1, le=MAX_EPISODES, description="Episodes to play.")
+    seed: int = Field(0, ge=0, le=MAX_SEED, description="Seed of the first episode; episode i "
+                      "uses seed + i.")
+    max_frames: int | None = Field(None, ge=1, le=MAX_EPISODE_FRAMES, description="Stop an "
+                                   "episode after this many emulator frames (none: play to game "
+                                   "over or the env's cap).")
     noop_max: int = Field(0, ge=0, le=1000, description="Up to this many random no-op steps at "
                           "the start of each episode, drawn from the episode's seed (30 in the "
                           "DQN/paper protocol).")
@@ -406,7 +437,9 @@ class TuneRange(StrictModel):
 class HierarchySpec(StrictModel):
     """A complete PCT agent: environment, perception, control units, actuator, run options."""
 
-    name: str = Field(description="Short name of this agent.")
+    name: str = Field(pattern=SPEC_NAME_PATTERN, description="Short name of this agent; it "
+                      "names output files, so: letters, digits, `-`, `_` and `.`, not starting "
+                      "with `.`.")
     description: str = Field("", description="What this hierarchy does.")
     env: EnvSpec
     perception: PerceptionPluginSpec

@@ -120,7 +120,7 @@ class BreakoutParams(BaseModel):
     (``field_right`` is the first column of the right wall).
     """
 
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, strict=True, allow_inf_nan=False)
 
     field_left: int = Field(8, ge=0, description="first column right of the left wall")
     field_right: int = Field(152, description="first column of the right wall")
@@ -133,7 +133,7 @@ class BreakoutParams(BaseModel):
     paddle_row: int = Field(192, description="the row scanned for the paddle")
     below_paddle_bottom: int = Field(196, description="rows paddle_row+1 .. this-1 are searched "
                                      "for a ball that missed the paddle")
-    paddle_widths: tuple[int, ...] = Field((16, 12), min_length=1,
+    paddle_widths: tuple[int, ...] = Field((16, 12), min_length=1, strict=False,
                                            description="possible paddle widths, the first at a new life")
     ball_width: int = Field(2, ge=1)
     ball_height: int = Field(4, ge=1)

@@ -17,6 +17,7 @@ PROVIDER = PerceptionProvider(
                 "target where the paddle meets it (with the loop breaker's contact offset).",
     launch_action="FIRE",
     launch_signal="ball_absent",
+    games=("breakout",),
 )
 
 

@@ -56,7 +56,7 @@ Axis = Literal["x", "y"]
 class DeadBand(BaseModel):
     """A dead band of ``px + paddle_fraction * paddle size`` (px)."""
 
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, strict=True, allow_inf_nan=False)
 
     px: float = Field(0.0, description="constant part (px)")
     paddle_fraction: float = Field(0.0, ge=0.0, description="times the paddle's measured size "
@@ -66,11 +66,11 @@ class DeadBand(BaseModel):
 class PaperParams(BaseModel):
     """Parameters common to both games (defaults: Breakout's, the paper's own numbers)."""
 
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, strict=True, allow_inf_nan=False)
 
     crop: tuple[int, int, int, int] = Field(
-        (94, 194, 9, 150), description="[top, bottom, left, right] of the searched area, "
-        "half-open, full-frame px (the paper: rows 94-193, columns 9-149)")
+        (94, 194, 9, 150), strict=False, description="[top, bottom, left, right] of the "
+        "searched area, half-open, full-frame px (the paper: rows 94-193, columns 9-149)")
     contact_line: float = Field(188.0, description="row (Breakout) or column (Pong) of the "
                                 "paddle's line, in the ball-position convention, at which the "
                                 "landing point is taken (the paper: row 94 of its crop)")
@@ -111,8 +111,9 @@ class PongPaperParams(PaperParams):
     """Pong, transposed: the paddle moves along y; the crop leaves out the opponent."""
 
     crop: tuple[int, int, int, int] = Field(
-        (34, 194, 20, 144), description="[top, bottom, left, right] of the searched area, "
-        "half-open: the field's rows, from right of the opponent's paddle to our paddle")
+        (34, 194, 20, 144), strict=False, description="[top, bottom, left, right] of the "
+        "searched area, half-open: the field's rows, from right of the opponent's paddle to "
+        "our paddle")
     contact_line: float = Field(139.0, description="column of the ball's left edge where the "
                                 "landing point is taken: one column before our paddle's face")
     centre: float = Field(114.0, description="target while the ball recedes: the middle of the "

@@ -23,6 +23,7 @@ BREAKOUT = PerceptionProvider(
                 "contours; straight-line landing point; target and dead band by ball phase.",
     launch_action="FIRE",
     launch_signal="one_object",
+    games=("breakout",),
 )
 
 PONG = PerceptionProvider(
@@ -34,6 +35,7 @@ PONG = PerceptionProvider(
                 "crop without the opponent, Otsu, contours, straight-line crossing point.",
     launch_action="FIRE",
     launch_signal="one_object",
+    games=("pong",),
 )
 
 

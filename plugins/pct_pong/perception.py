@@ -55,17 +55,17 @@ The perceiver never reads RAM; the tests use RAM as an independent oracle.
 from __future__ import annotations
 
 import math
-from typing import Literal
+from typing import Annotated, Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, Strict, model_validator
 
 from pct_core.api import Annotation, BoxMark, EnvInfo, LineMark, PointMark
 from pct_perception.anchored import AnchoredAxis
 from pct_perception.image import Region, byte_plane
 from pct_pong.strategy import OpponentModel, Shot, ShotTable
 
-Colour = tuple[int, int, int]
+Colour = Annotated[tuple[int, int, int], Strict(False)]
 
 SIGNALS: dict[str, str] = {
     "paddle_y": "our (right, green) paddle's centre y (px, + is down)",
@@ -95,7 +95,7 @@ SIGNALS: dict[str, str] = {
 class ShotParams(BaseModel):
     """A way of hitting the ball: aim at this contact offset, it leaves at this speed."""
 
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, strict=True, allow_inf_nan=False)
 
     name: str
     offset: float = Field(description="ball top - paddle top at contact (px)")
@@ -115,7 +115,7 @@ class PongParams(BaseModel):
     ``x``); ranges are half-open. Colours are RGB.
     """
 
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, strict=True, allow_inf_nan=False)
 
     field_top: int = Field(34, ge=0, description="first row below the top border")
     field_bottom: int = Field(194, description="first row of the bottom border")
@@ -132,7 +132,7 @@ class PongParams(BaseModel):
     wall_bottom: float = Field(192.0, description="reflection line of the ball's top row, "
                                "bottom wall")
     ball_speed_x: float = Field(1.0, gt=0, description="the ball's horizontal speed, px per frame")
-    ball_speeds_y: tuple[float, ...] = Field((0.0, 1.0, 2.0, 3.0), min_length=1,
+    ball_speeds_y: tuple[float, ...] = Field((0.0, 1.0, 2.0, 3.0), min_length=1, strict=False,
                                              description="the ball's possible vertical speeds "
                                              "(px per frame), for re-fitting its velocity")
     refit_tolerance: float = Field(1.5, ge=0, description="px a measurement may differ from "
@@ -153,8 +153,9 @@ class PongParams(BaseModel):
                                    "before the ball counts as absent")
     serve_wait_frames: int = Field(240, ge=1, description="frames of absence after which a "
                                    "serve is needed (serve_needed = 1)")
-    paddle_top_range: tuple[float, float] = Field((24.0, 190.0), description="lowest and "
-                                                  "highest top row our paddle can reach")
+    paddle_top_range: tuple[float, float] = Field((24.0, 190.0), strict=False,
+                                                  description="lowest and highest top row our "
+                                                  "paddle can reach")
     shots: list[ShotParams] = Field(default_factory=_default_shots, min_length=1,
                                     description="shots to choose from; the first is the safe "
                                                 "one, used when no other beats the opponent")
@@ -167,8 +168,9 @@ class PongParams(BaseModel):
                                                      "mirrored crossing, or at the field's "
                                                      "centre (every return then starts with a "
                                                      "move, which sticky actions randomise)")
-    safe_variation: tuple[float, ...] = Field((0.0, 3.0, -3.0), description="px added to the "
-                                              "safe shot's offset at successive returns of a "
+    safe_variation: tuple[float, ...] = Field((0.0, 3.0, -3.0), strict=False,
+                                              description="px added to the safe shot's "
+                                              "offset at successive returns of a "
                                               "rally (cycled), so that a rally the opponent "
                                               "keeps returning does not repeat itself forever")
     opponent_speed: float = Field(1.75, gt=0, description="opponent paddle's mean speed, px/frame")

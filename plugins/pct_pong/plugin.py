@@ -17,6 +17,7 @@ PROVIDER = PerceptionProvider(
                 "from the opponent.",
     launch_action="FIRE",
     launch_signal="serve_needed",
+    games=("pong",),
 )
 
 

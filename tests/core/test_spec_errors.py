@@ -43,7 +43,7 @@ CASES = {
     "unknown key": (case("    gain: -0.5\n", "    gian: -0.5  # <-\n"), "units.distance.gian",
                     "unknown key (allowed: description, perception, reference, gain, output)"),
     "wrong type": (case("    gain: -0.5\n", "    gain: fast  # <-\n"), "units.distance.gain",
-                   "valid number"),
+                   "expected a number, got the string 'fast'"),
     "missing field": (case("  negative: LEFT\n", ""), "actuator.negative", "missing required key"),
     "bad output function": (case("{function: proportional, limit: [-1, 1]}",
                                  "{function: proportionl}  # <-"),

@@ -66,4 +66,5 @@ def pct_register_perceptions(register):
         launch_action="FIRE",
         launch_signal="bomb_absent",
         requires_obs_type="rgb",  # `pct validate` refuses a grayscale spec before the game starts
+        games=("kaboom",),
     ))
