@@ -59,8 +59,8 @@ def test_missing_spec_file_is_a_one_line_error():
 
 
 @pytest.mark.parametrize("args, message", [
-    (["--episodes", "0"], "argument --episodes: expected a whole number >= 1, got 0"),
-    (["--seed", "x"], "argument --seed: expected a whole number >= 0, got 'x'"),
+    (["--episodes", "0"], "argument --episodes: expected a whole number from 1 to 100000, got 0"),
+    (["--seed", "x"], "argument --seed: expected a whole number from 0 to 4294967295, got 'x'"),
 ])
 def test_bad_arguments_name_the_option_and_value(args, message):
     result = run_pct("run", str(HIERARCHIES / "breakout.yaml"), *args)
