@@ -10,7 +10,8 @@ same seed gives the same score, and ``pct eval`` episode i with ``--seed 0`` is 
 keeps the last 80 steps of signals. When the lives counter drops, the life is classified from
 the perceiver's own signals (no RAM):
 
-* **drop** - the loop breaker let the ball go (``|contact_offset| >= 10``);
+* **drop** - the loop breaker let the ball go (the ``aim`` unit's output, the contact offset,
+  ``|aim| >= 10``);
 * **prediction error** - 10 steps before, the predicted landing point was more than 8 px from
   where the ball really crossed the paddle's row (a bounce off bricks, a speed-up, a misread
   velocity);
@@ -37,7 +38,9 @@ from pct_core.play.runner import run_episode
 from pct_core.spec.check import load_checked_spec
 
 KEYS = ("paddle_x", "paddle_width", "ball_x", "ball_y", "ball_vx", "ball_vy", "landing_x",
-        "contact_offset", "ball_present", "steps_since_brick", "bricks_remaining")
+        "ball_present", "steps_since_brick", "bricks_remaining")
+AIM_UNIT = "aim"
+"""The unit whose output is the contact offset (hierarchies/breakout.yaml); 0 without one."""
 LANDING_Y = 187.5
 
 
@@ -96,7 +99,9 @@ def main(argv: list[str] | None = None) -> int:
 
         def observe(step, frame, action, reward, info, ag, buffer=buffer, state=state,
                     losses=losses):
-            buffer.append((step, action, {k: ag.signals[k] for k in KEYS}))
+            aim = ag.hierarchy.units.get(AIM_UNIT)
+            buffer.append((step, action, {**{k: ag.signals[k] for k in KEYS},
+                                          "contact_offset": aim.output if aim else 0.0}))
             state["score"] += reward
             frames = info["episode_frame_number"]
             for wall in (432, 864):

@@ -21,7 +21,7 @@ def _episode_line(spec: Path) -> str:
     return "  ".join(line.split("  ")[1:4])  # score, frames, lives: not the wall time
 
 
-def test_the_perceptual_example_plays_exactly_like_breakout_yaml():
+def test_the_perceptual_example_plays_like_breakout_yaml_until_the_aim_acts():
     example = ROOT / "docs" / "examples" / "graph" / "breakout-graph.yaml"
     assert _episode_line(example) == _episode_line(ROOT / "hierarchies" / "breakout.yaml")
 

@@ -260,20 +260,29 @@ class Latch:
 
     The trigger *rises* on a step where it is above ``threshold`` and was not on
     the step before (at the first step of an episode it counts as not above).
+    With ``sample`` the value taken is that getter's (another unit's output, a
+    signal) instead of the drive; with ``release`` the value goes back to
+    ``initial`` whenever the trigger is low, so it is held only while the
+    trigger stays high (a choice made once per event, forgotten after it).
     """
 
-    __slots__ = ("trigger", "threshold", "initial", "low", "high", "value", "was_high")
+    __slots__ = ("trigger", "threshold", "initial", "low", "high", "sample", "release", "value",
+                 "was_high")
 
     def __init__(self, trigger: Getter, threshold: float, initial: float,
-                 low: float = -math.inf, high: float = math.inf) -> None:
+                 low: float = -math.inf, high: float = math.inf, sample: Getter | None = None,
+                 release: bool = False) -> None:
         self.trigger, self.threshold, self.initial = trigger, threshold, initial
-        self.low, self.high = low, high
+        self.low, self.high, self.sample, self.release = low, high, sample, release
         self.reset()
 
     def __call__(self, drive: float) -> float:
         high = self.trigger() > self.threshold
         if high and not self.was_high:
-            self.value = min(max(drive, self.low), self.high)
+            value = drive if self.sample is None else self.sample()
+            self.value = min(max(value, self.low), self.high)
+        elif not high and self.release:
+            self.value = self.initial
         self.was_high = high
         return self.value
 
@@ -289,12 +298,52 @@ class LatchParams(_BuiltinParams):
     threshold: float = Field(0.5, description="The trigger is high above this.")
     initial: float = Field(0.0, description="The held value until the first rise.")
     limit: LimitPair | None = Field(None, description="[low, high] clip of a sample.")
+    sample: Source | None = Field(None, description="What is sampled: a signal name or a source "
+                                  "written like a reference (e.g. `{unit: NAME}`); null: this "
+                                  "unit's gain*error.")
+    release: bool = Field(False, description="Go back to `initial` whenever the trigger is low "
+                          "(hold only while it stays high).")
 
     def signals(self) -> Iterator[tuple[KeyPath, str]]:
-        return self._named("trigger")
+        yield from self._named("trigger")
+        yield from self._named("sample")
 
     def references(self) -> Iterator[tuple[KeyPath, ReferenceInput]]:
-        return self._sourced("trigger")
+        yield from self._sourced("trigger")
+        yield from self._sourced("sample")
+
+
+def _latch(params: LatchParams, context: FunctionContext) -> Latch:
+    sample = None if params.sample is None else read_source(context, params.sample)
+    return Latch(read_source(context, params.trigger), params.threshold, params.initial,
+                 *_bounds(params.limit), sample=sample, release=params.release)
+
+
+class SquareWave:
+    """``high`` while ``floor(drive / period)`` is even, ``low`` while it is odd.
+
+    Fed a time (e.g. a unit perceiving frames since an event, its reference the
+    moment the wave starts, gain -1), it alternates between two values every
+    ``period``: a fixed schedule of switching that a higher unit can gate.
+    """
+
+    __slots__ = ("period", "high", "low")
+
+    def __init__(self, period: float, high: float, low: float) -> None:
+        self.period, self.high, self.low = period, high, low
+
+    def __call__(self, drive: float) -> float:
+        return self.high if int(drive // self.period) % 2 == 0 else self.low
+
+    def reset(self) -> None:
+        pass
+
+
+class SquareWaveParams(FunctionParams):
+    period: float = Field(gt=0, description="Length of each half of the wave, in units of "
+                          "gain*error.")
+    high: float = Field(1.0, description="Output while floor(gain*error / period) is even.")
+    low: float = Field(-1.0, description="Output while it is odd.")
 
 
 class Selector:
@@ -407,9 +456,11 @@ def builtin_functions() -> FunctionRegistry:
         OutputFunctionEntry("sign", "-1, 0 or +1 of gain*error, 0 inside the dead band.",
                             SignParams, _sign),
         OutputFunctionEntry("latch", "sample-and-hold: keeps a value, takes gain*error as the "
-                            "new one when the `trigger` signal rises.", LatchParams,
-                            lambda p, c: Latch(read_source(c, p.trigger), p.threshold, p.initial,
-                                               *_bounds(p.limit))),
+                            "new one (or `sample`'s value) when the `trigger` signal rises.",
+                            LatchParams, _latch),
+        OutputFunctionEntry("square_wave", "`high` while floor(gain*error / period) is even, "
+                            "else `low`: alternates every `period`.", SquareWaveParams,
+                            lambda p, c: SquareWave(p.period, p.high, p.low)),
         OutputFunctionEntry("selector", "passes input number round(`by`) of `inputs`.",
                             SelectorParams, _selector),
         OutputFunctionEntry("ecoli", "Powers' E. coli reorganisation: keeps the output while "

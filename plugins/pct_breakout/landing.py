@@ -18,7 +18,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-__all__ = ["BrickField", "march"]
+__all__ = ["BrickField", "march", "path_hits"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -131,3 +131,23 @@ def _walls(points: list[tuple[float, float]], x: float, y: float, vx: float, vy:
         x, y = wall, y + vy * step
         points.append((x, y))
         vx = -vx
+
+
+def path_hits(x: float, y: float, vx: float, vy: float, cells: Sequence[Sequence[bool]],
+              field: BrickField, max_bounces: int, spread: float = 0.0) -> int:
+    """Bricks the ball surely hits from ``(x, y)`` (moving up) until it is back down.
+
+    The path is followed from every start ``x + k`` for whole ``k`` within
+    ``+-spread`` px and the least number of bricks hit is returned: a path that
+    only grazes a brick corner, where a pixel of error decides, counts as none.
+    """
+    least = None
+    k = -int(spread)
+    while k <= spread:
+        hits: set[tuple[int, int]] = set()
+        march(x + k, y, vx, vy, cells, field, max_bounces, hits=hits)
+        least = len(hits) if least is None or len(hits) < least else least
+        if least == 0:
+            return 0
+        k += 1
+    return least or 0

@@ -43,12 +43,22 @@ through the same code. The workhorse is ``cv2.boundingRect`` of a region
   bricks and bounces off the top wall only; ``"ball_x"`` reports the ball's x
   while it rises. Unknown speed changes (the ball speeds up after some hits)
   and paddle bounces are not modelled.
-* **Target** - ``target_x = landing_x - contact_offset``: where the paddle's
-  centre must be for the ball to meet it at the wanted contact offset. The
-  offset is chosen once per descent, when the ball is below the bricks (see
-  :mod:`pct_breakout.aim`): ``centre_offset`` while bricks keep falling, and
-  the loop breaker's ``+-aim_offset`` (or ``drop_offset``) after
-  ``aim_after_frames`` (``drop_after_frames``) frames without a brick.
+* **What each side would achieve** - Breakout's paddle assigns the ball's
+  outgoing direction from where the ball meets it: left of the paddle's centre
+  it leaves to the left, right of it to the right, at the incoming speed. When
+  the descending ball passes below the bricks (``final_descent`` rises: from
+  here its path to the paddle is straight), the outgoing path of each side is
+  followed from the landing point through the brick grid, and the bricks it
+  surely hits (:func:`pct_breakout.landing.path_hits`, from every start within
+  ``+-aim_spread`` px) are reported as ``left_path_bricks`` and
+  ``right_path_bricks``, held for the rest of the descent.
+
+The perceiver reports what *is* and what *would be*; it chooses nothing.
+Where on the paddle to meet the ball (the contact offset, the loop breaker
+that aims when no brick has fallen for a while, the deliberate drop) is
+chosen by units of the hierarchy (``hierarchies/breakout.yaml``: ``loop``,
+``side``, ``aim``, ``contact``, ...), summed with ``landing_x`` into the
+tree's reference.
 
 Conventions
 -----------
@@ -77,8 +87,7 @@ import cv2
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from pct_breakout.aim import choose_side, contact_offset
-from pct_breakout.landing import BrickField, march
+from pct_breakout.landing import BrickField, march, path_hits
 from pct_core.api import CYAN, Annotation, BoxMark, EnvInfo, LineMark, PointMark
 from pct_perception.grid import expand_cells, filled_cells
 from pct_perception.image import byte_plane
@@ -105,12 +114,18 @@ SIGNALS: dict[str, str] = {
     "landing_dx": "landing_x - paddle_x (px)",
     "bricks_remaining": "number of bricks on the wall",
     "steps_since_brick": "steps since a brick was last destroyed (or a new ball was served)",
-    "contact_offset": "wanted ball centre - paddle centre at contact (px): centre_offset, "
-                      "+-aim_offset once the loop breaker aims, +-drop_offset when it lets the "
-                      "ball go (see pct_breakout.aim)",
-    "target_x": "paddle centre x wanted at contact: landing_x - contact_offset (px)",
-    "target_dx": "target_x - paddle_x (px)",
+    "final_descent": "1 from the step the descending ball is below the bricks (its path to "
+                     "the paddle is straight) until it rises or is lost, else 0",
+    "left_path_bricks": "bricks the ball's outgoing path surely hits if it meets the paddle left "
+                        "of its centre (leaves to the left), predicted as final_descent rises",
+    "right_path_bricks": "bricks the outgoing path surely hits if the ball meets the paddle "
+                         "right of its centre, predicted as final_descent rises",
 }
+
+MOVED_TO_HIERARCHY = ("centre_offset", "aim_offset", "aim_after_frames", "aim_switch_frames",
+                      "drop_after_frames", "drop_offset")
+"""Parameters of the 0.1 perceiver that chose the contact offset (now units of the hierarchy)."""
+
 
 
 class BreakoutParams(BaseModel):
@@ -164,24 +179,21 @@ class BreakoutParams(BaseModel):
                                   "ball's y and vy do not jump at ball_drawn_high_above")
     brick_check_every: int = Field(32, ge=1, description="frames between two brick counts "
                                    "(also counted whenever the ball is searched near the bricks)")
-    centre_offset: float = Field(0.0, description="ball centre - paddle centre wanted at contact "
-                                 "while the loop breaker is idle (px)")
-    aim_offset: float = Field(3.0, ge=0, description="|ball centre - paddle centre| wanted at "
-                              "contact while the loop breaker aims: the ball leaves towards "
-                              "the side of the paddle it meets (px)")
-    aim_after_frames: float = Field(1500.0, ge=0, description="frames without a brick hit "
-                                    "before the loop breaker aims (0: always aim)")
-    aim_switch_frames: float = Field(600.0, gt=0, description="while aiming and no side's "
-                                     "path hits a brick, the side alternates every this many "
-                                     "frames")
-    drop_after_frames: float = Field(0.0, ge=0, description="frames without a brick hit after "
-                                     "which the paddle lets the ball go, for a new serve on a new "
-                                     "path (0: never)")
-    drop_offset: float = Field(30.0, ge=0, description="ball centre - paddle centre wanted "
-                               "while letting the ball go (px)")
     aim_spread: float = Field(2.0, ge=0, description="a side's path counts a brick only if it "
                               "hits it from every start within +-this many px of the landing "
                               "point (prediction error)")
+
+    @model_validator(mode="before")
+    @classmethod
+    def _refuse_moved(cls, value: object) -> object:
+        if isinstance(value, dict):
+            moved = [key for key in MOVED_TO_HIERARCHY if key in value]
+            if moved:
+                raise ValueError(f"{moved[0]} is no longer a perception parameter: the contact "
+                                 "offset and the loop breaker are units of the hierarchy now "
+                                 "(see the units loop, side, choice and aim in "
+                                 "hierarchies/breakout.yaml)")
+        return value
 
     @model_validator(mode="after")
     def _consistent(self) -> BreakoutParams:
@@ -236,8 +248,6 @@ class BreakoutPerceiver:
         self._margin_y = p.search_margin + p.ball_height
         self._landing_y, self._max_steps = p.landing_y, p.max_prediction_steps
         self._missed_y = p.missed_y
-        self._centre_offset = p.centre_offset
-        self._field_centre = (p.ball_x_min + p.ball_x_max) / 2.0
         self._bpp = 0
         self._bg = np.zeros((0, 0), dtype=np.uint8)  # the brick model, allocated by _setup
         self._bl = self._br = 0  # the field's byte columns
@@ -269,10 +279,8 @@ class BreakoutPerceiver:
         self._was_absent = True
         self._absent_since = -(10 ** 9)
         self._checked_this_step = False
-        self.aim_side = 0
-        self._aim_latched = False
-        self.contact_offset = p.centre_offset
-        self.target_x = self.landing_x = (p.field_left + p.field_right) / 2.0
+        self.final_descent = False
+        self.left_path_bricks = self.right_path_bricks = 0
         self._absent = True
         self.last_box: tuple[int, int, int, int] | None = None
         self.landing_x = (p.field_left + p.field_right) / 2.0
@@ -566,15 +574,12 @@ class BreakoutPerceiver:
                     self._t_brick = t  # a new serve (not a ball hidden for a moment)
             vx, vy = tracker.vx, tracker.vy
             self.landing_x, self.steps_to_landing = self._predict_landing(bx, by, vx, vy)
-        if vy <= 0.0:  # rising, or no ball: meet it centred until the next descent is planned
-            if self._aim_latched:
-                self._aim_latched = False
-                self.aim_side = 0
-                self.contact_offset = self._centre_offset
-        elif not self._aim_latched and by >= self._below_bricks_y:
-            self._aim(vx, vy)  # once per descent, on the straight path to the paddle
+        if vy <= 0.0:  # rising, or no ball
+            self.final_descent = False
+        elif not self.final_descent and by >= self._below_bricks_y:
+            self.final_descent = True  # once per descent, on the straight path to the paddle
+            self._predict_sides(vx, vy)
         px, lx = self.paddle_x, self.landing_x
-        self.target_x = target = lx - self.contact_offset
         self._absent = absent
         return {
             "paddle_x": px,
@@ -593,13 +598,13 @@ class BreakoutPerceiver:
             "landing_dx": lx - px,
             "bricks_remaining": float(self.bricks_remaining),
             "steps_since_brick": float(t - self._t_brick),
-            "contact_offset": self.contact_offset,
-            "target_x": target,
-            "target_dx": target - px,
+            "final_descent": 1.0 if self.final_descent else 0.0,
+            "left_path_bricks": float(self.left_path_bricks),
+            "right_path_bricks": float(self.right_path_bricks),
         }
 
     def annotations(self) -> list[Annotation]:
-        """What the last :meth:`perceive` saw: paddle, ball, predicted path, landing, target.
+        """What the last :meth:`perceive` saw: paddle, ball, predicted path, landing point.
 
         For ``pct record`` only (allocates; never called on the hot path).
         """
@@ -618,20 +623,16 @@ class BreakoutPerceiver:
             shapes.extend(LineMark(x0, y0, x1, y1, "" if i else "path", CYAN, dashed=True)
                           for i, ((x0, y0), (x1, y1)) in enumerate(zip(points, points[1:])))
         shapes.append(PointMark(self.landing_x, p.landing_y, "landing"))
-        if self.contact_offset != 0.0:
-            shapes.append(PointMark(self.target_x, p.paddle_top + 1.5, "target", marker="diamond"))
         return shapes
 
-    def _aim(self, vx: float, vy: float) -> None:
-        """Choose the side of the paddle to meet the descending ball on (the loop breaker)."""
-        p = self.params
-        self._aim_latched = True
-        frames = (self.t - self._t_brick) * self.frameskip
-        self.aim_side = side = choose_side(
-            frames, p.aim_after_frames, p.aim_switch_frames, self.landing_x, abs(vx), abs(vy),
-            self._cells_list, self._field, p.max_bounces, p.aim_spread, p.drop_after_frames)
-        self.contact_offset = contact_offset(side, p.centre_offset, p.aim_offset, p.drop_offset,
-                                             self.landing_x, self._field_centre)
+    def _predict_sides(self, vx: float, vy: float) -> None:
+        """Bricks each side's outgoing path would hit (the game keeps the speed, sets the side)."""
+        p, y, sx, sy = self.params, self._field.landing_y, abs(vx), abs(vy)
+        cells, field, bounces, spread = self._cells_list, self._field, p.max_bounces, p.aim_spread
+        self.right_path_bricks = path_hits(self.landing_x, y, sx, -sy, cells, field, bounces,
+                                           spread)
+        self.left_path_bricks = path_hits(self.landing_x, y, -sx, -sy, cells, field, bounces,
+                                          spread)
 
 
 def make_perceiver(params: BreakoutParams | None, env: EnvInfo) -> BreakoutPerceiver:

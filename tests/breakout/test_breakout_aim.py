@@ -1,12 +1,19 @@
-"""The contact offset and the loop breaker (pct_breakout.aim), and their signals."""
+"""What the perceiver offers the aim (paths, the final descent) and the aim units of the YAML."""
 
 import numpy as np
 import pytest
-from pct_breakout.aim import DROP, choose_side, contact_offset, path_hits, schedule_side
-from pct_breakout.landing import BrickField, march
+from pathlib import Path
+
+from pct_breakout.landing import BrickField, march, path_hits
 from pct_breakout.perception import BreakoutParams, BreakoutPerceiver
 
 from pct_core.api import EnvInfo
+from pct_core.control.hierarchy import Hierarchy
+from pct_core.plugins.registry import load_plugins
+from pct_core.spec.check import check_spec
+from pct_core.spec.load import load_spec
+
+HIERARCHIES = Path(__file__).resolve().parents[2] / "hierarchies"
 
 # The game's geometry (see BreakoutParams): 18 columns of 8 px from x 8, rows of 6 px from y 57.
 FIELD = BrickField(x_min=7.5, x_max=151.5, y_min=33.5, landing_y=187.5,
@@ -20,32 +27,6 @@ def one_brick(row: int, col: int) -> list[list[bool]]:
     cells = [r[:] for r in EMPTY]
     cells[row][col] = True
     return cells
-
-
-def test_schedule_centre_then_alternating_sides_then_drop():
-    after, switch, drop = 1500, 600, 6000
-    assert [schedule_side(f, after, switch, drop) for f in (0, 1499)] == [0, 0]
-    assert [schedule_side(f, after, switch, drop) for f in (1500, 2099)] == [1, 1]
-    assert [schedule_side(f, after, switch, drop) for f in (2100, 2699)] == [-1, -1]
-    assert schedule_side(2700, after, switch, drop) == 1
-    assert schedule_side(5999, after, switch, drop) in (1, -1)
-    assert schedule_side(6000, after, switch, drop) == DROP
-    assert schedule_side(10**6, after, switch, 0) in (1, -1)  # drop_after 0: never drop
-    assert schedule_side(0, 0, switch, drop) == 1  # aim_after 0: always aim
-
-
-def test_every_side_switch_period_is_visited():
-    sides = {schedule_side(f, 1500, 600, 0) for f in range(1500, 4000, 50)}
-    assert sides == {1, -1}
-
-
-def test_contact_offset_per_side():
-    assert contact_offset(0, 0.5, 3.0) == 0.5
-    assert contact_offset(1, 0.5, 3.0) == 3.0
-    assert contact_offset(-1, 0.5, 3.0) == -3.0
-    # Letting the ball go: the paddle stays between the ball and the field's centre.
-    assert contact_offset(DROP, 0.0, 3.0, 30.0, landing_x=120.0, field_centre=79.5) == 30.0
-    assert contact_offset(DROP, 0.0, 3.0, 30.0, landing_x=20.0, field_centre=79.5) == -30.0
 
 
 def test_path_hits_counts_the_bricks_hit_surely():
@@ -63,26 +44,87 @@ def test_path_hits_counts_the_bricks_hit_surely():
     assert path_hits(x, FIELD.landing_y, vx, vy, row, FIELD, 12, spread=2.0) == 1
 
 
-def test_choose_side_prefers_the_side_whose_path_hits_a_brick():
-    x, sx, sy = 80.0, 2.0, 3.4
-    # Going right from x 80 the ball rises under column 13 or so; going left under column 6.
-    right_cells, left_cells = [], []
-    for cells, side in ((right_cells, 1), (left_cells, -1)):
-        hits: set = set()
-        full = [[True] * 18 for _ in range(6)]
-        march(x, FIELD.landing_y, side * sx, -sy, full, FIELD, hits=hits)
-        (r, c), = hits
-        cells.extend(one_brick(r, c))
-    # With the loop breaker idle the bricks do not matter.
-    assert choose_side(0, 1500, 600, x, sx, sy, left_cells, FIELD, 12) == 0
-    # Aiming: the side that hits the only brick wins over the schedule (which says +1 first).
-    assert choose_side(1500, 1500, 600, x, sx, sy, left_cells, FIELD, 12) == -1
-    assert choose_side(2100, 1500, 600, x, sx, sy, right_cells, FIELD, 12) == 1
-    # No brick anywhere: the schedule.
-    assert choose_side(1500, 1500, 600, x, sx, sy, EMPTY, FIELD, 12) == 1
-    assert choose_side(2100, 1500, 600, x, sx, sy, EMPTY, FIELD, 12) == -1
-    # Past drop_after: let it go.
-    assert choose_side(7000, 1500, 600, x, sx, sy, left_cells, FIELD, 12, drop_after=6000) == DROP
+def test_the_perceiver_reports_what_each_side_would_hit_as_the_final_descent_starts():
+    """left/right_path_bricks: the outgoing paths from the landing point, predicted once."""
+    perceiver = _perceiver(1, brick_rows=6)
+    frame = np.zeros((210, 160), np.uint8)
+    frame[189:193, 72:88] = 200  # the paddle
+    frame[57 + 5 * 6:57 + 6 * 6, 8:16] = 180  # one brick, bottom row, far left column
+    perceiver.reset(frame)
+    seen = []
+    for y in range(100, 184, 3):
+        f = frame.copy()
+        f[y:y + 4, 30:32] = 200  # the ball falling straight down at x 30.5
+        s = perceiver.perceive(f)
+        seen.append((s["final_descent"], s["left_path_bricks"], s["right_path_bricks"]))
+    assert seen[0][0] == 0.0  # no velocity yet
+    assert all(d == 1.0 for d, _, _ in seen[2:])
+    # Straight down the speed is (0, 3): both outgoing paths go straight up under x 30.5, not
+    # under the brick at x 8-15; the counts are those of path_hits for that speed.
+    cells = perceiver._cells_list
+    field = perceiver._field
+    _, left, right = seen[-1]
+    assert left == path_hits(30.5, field.landing_y, -0.0, -3.0, cells, field, 12, 2.0) == 0
+    assert right == 0
+
+
+def _perceiver(frameskip: int, **params) -> BreakoutPerceiver:
+    return BreakoutPerceiver(BreakoutParams(**params),
+                             EnvInfo("BreakoutNoFrameskip-v4", (210, 160), "grayscale", frameskip,
+                                     ("NOOP", "FIRE", "RIGHT", "LEFT")))
+
+
+def _aim_units(name: str) -> Hierarchy:
+    return Hierarchy(check_spec(load_spec(HIERARCHIES / name), load_plugins()))
+
+
+@pytest.mark.parametrize("name, frameskip", [("breakout.yaml", 1), ("breakout-v5.yaml", 4)])
+def test_the_aim_units_break_a_loop_after_1500_frames_and_let_go_after_4000(name, frameskip):
+    """A ball that falls forever without a brick: offset 0, then +-3 (aim), then 30 (let go)."""
+    h = _aim_units(name)
+    h.reset(0)
+    perceiver = _perceiver(frameskip, brick_rows=0)
+    frame = np.zeros((210, 160), np.uint8)
+    frame[189:193, 72:88] = 200  # the paddle
+    perceiver.reset(frame)
+    offsets = []
+    y, vy = 100.0, 4.0
+    for _ in range(6000 // frameskip):
+        f = frame.copy()
+        top = int(y)
+        f[top:top + 4, 60:62] = 200  # the ball, bouncing between y 100 and the paddle
+        s = perceiver.perceive(f)
+        h.step({**s, "press_rate": 0.0})
+        aim = h.units["aim"].output
+        offsets.append((s["steps_since_brick"] * frameskip, aim, s["final_descent"]))
+        distance = h.units["distance"]
+        assert distance.reference == pytest.approx(s["landing_x"] - aim)  # the target
+        y += vy
+        if y >= 184 or y <= 100:
+            vy = -vy
+    assert all(o == 0 for f, o, d in offsets if f < 1500 or not d)
+    aiming = {o for f, o, d in offsets if 1500 <= f < 4000 and d}
+    assert aiming == {3.0, -3.0}  # no brick: the schedule alternates the sides
+    first = [o for f, o, d in offsets if 1500 <= f < 2100 and d]
+    assert set(first) == {3.0} or set(first) == {3.0, 0.0}  # the schedule starts on the right
+    # The ball lands left of the centre (x 60.5): let it go with the paddle to its right.
+    assert {o for f, o, d in offsets if f >= 4000 + 200 and d} == {-30.0}
+
+
+def test_the_side_whose_path_hits_more_bricks_overrules_the_schedule():
+    """prefer/side: more bricks on one side's path win, whatever the schedule says."""
+    h = _aim_units("breakout.yaml")
+    h.reset(0)
+    signals = {name: 0.0 for name in load_plugins().providers["breakout"].signals}
+    base = {**signals, "press_rate": 0.0, "landing_x": 80.0, "steps_since_brick": 2200.0}
+    got = []
+    for left, right in ((0.0, 0.0), (2.0, 1.0), (1.0, 2.0)):
+        h.reset(0)
+        h.step({**base, "final_descent": 0.0})
+        h.step({**base, "final_descent": 1.0, "left_path_bricks": left,
+                "right_path_bricks": right})
+        got.append(h.units["aim"].output)
+    assert got == [-3.0, -3.0, 3.0]  # 2200 frames: the schedule's second half (left)
 
 
 def test_march_records_the_path_for_drawing():
@@ -95,29 +137,3 @@ def test_march_records_the_path_for_drawing():
     assert any(p[1] == FIELD.y_min for p in points)  # the top wall bounce
 
 
-@pytest.mark.parametrize("frameskip", [1, 4])
-def test_the_perceiver_engages_the_loop_breaker_after_aim_after_frames(frameskip):
-    """A ball that falls forever without a brick: offset 0, then +-aim_offset, then the drop."""
-    params = BreakoutParams(aim_after_frames=400, aim_switch_frames=200, drop_after_frames=1200,
-                            brick_rows=0, aim_offset=3.0, drop_offset=30.0)
-    perceiver = BreakoutPerceiver(params, EnvInfo("BreakoutNoFrameskip-v4", (210, 160), "grayscale",
-                                                  frameskip, ("NOOP", "FIRE", "RIGHT", "LEFT")))
-    frame = np.zeros((210, 160), np.uint8)
-    frame[189:193, 72:88] = 200  # the paddle
-    perceiver.reset(frame)
-    offsets = []
-    y, vy = 100.0, 4.0
-    for _ in range(3000 // frameskip):
-        f = frame.copy()
-        top = int(y)
-        f[top:top + 4, 60:62] = 200  # the ball, bouncing between y 100 and the paddle
-        s = perceiver.perceive(f)
-        offsets.append((s["steps_since_brick"] * frameskip, s["contact_offset"], s["ball_descending"]))
-        assert s["target_x"] == pytest.approx(s["landing_x"] - s["contact_offset"])
-        y += vy
-        if y >= 184 or y <= 100:
-            vy = -vy
-    seen = {round(o) for f, o, d in offsets}
-    assert {0, 3, -3, 30} <= seen or {0, 3, -3, -30} <= seen
-    assert all(o == 0 for f, o, d in offsets if f < 400)
-    assert all(abs(o) == 30 for f, o, d in offsets if f > 1200 + 100 and d)

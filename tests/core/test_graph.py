@@ -10,6 +10,7 @@ from pct_core.control.functions import (
     Latch,
     OutputFunctionEntry,
     Selector,
+    SquareWave,
     builtin_functions,
 )
 from pct_core.control.units import Proportional
@@ -138,6 +139,42 @@ def test_latch_takes_a_new_sample_only_when_the_trigger_rises():
     assert f(2.0) == 2.0  # high on the first step counts as a rise
 
 
+def test_latch_can_sample_another_source_and_release_when_the_trigger_falls():
+    trigger, other = {"v": 0.0}, {"v": 2.0}
+    f = Latch(lambda: trigger["v"], threshold=0.5, initial=0.0, sample=lambda: other["v"],
+              release=True)
+    got = []
+    for t, o in ((0.0, 2.0), (1.0, 3.0), (1.0, 8.0), (0.0, 8.0), (1.0, -4.0)):
+        trigger["v"], other["v"] = t, o
+        got.append(f(100.0))  # the drive is not what is sampled
+    assert got == [0.0, 3.0, 3.0, 0.0, -4.0]
+
+
+def test_square_wave_alternates_every_period_of_the_drive():
+    f = SquareWave(period=600.0, high=1.0, low=-1.0)
+    assert [f(d) for d in (0.0, 599.0, 600.0, 1199.0, 1200.0)] == [1.0, 1.0, -1.0, -1.0, 1.0]
+    assert f(-1.0) == -1.0  # floor(-1/600) = -1: odd
+    g = SquareWave(period=2.0, high=5.0, low=3.0)
+    assert [g(d) for d in (0.5, 2.5, 4.0)] == [5.0, 3.0, 5.0]
+
+
+def test_square_wave_and_a_sampling_latch_in_a_hierarchy(tmp_path):
+    h = hierarchy(tmp_path, """
+units:
+  wave: {perception: a, reference: 0, gain: -1, output: {function: square_wave, period: 2}}
+  low:
+    perception: b
+    reference: {unit: wave}
+    output: {function: latch, trigger: go, sample: {unit: wave, scale: 10}, release: true}
+""" + ACTUATOR)
+    assert h.levels == {"wave": 1, "low": 2}
+    got = []
+    for a, go in ((0.0, 0.0), (1.0, 1.0), (3.0, 1.0), (3.0, 0.0), (3.0, 1.0)):
+        h.step({"a": a, "b": 0.0, "go": go})
+        got.append((h.units["wave"].output, h.units["low"].output))
+    assert got == [(1.0, 0.0), (1.0, 10.0), (-1.0, 10.0), (-1.0, 0.0), (-1.0, -10.0)]
+
+
 def test_selector_passes_the_input_chosen_by_rounding_and_clipping():
     by = {"v": 0.0}
     f = Selector(lambda: by["v"], [lambda: 10.0, None, lambda: 30.0])
@@ -217,6 +254,7 @@ def test_builtin_labels_are_the_name_and_non_default_parameters():
     assert label("leaky_integrator", slow=4) == "leaky_integrator slow 4"
     assert label("sign", dead_band=0.1) == "sign dead band 0.1"
     assert label("latch", trigger="go") == "latch trigger go"
+    assert label("square_wave", period=600) == "square_wave period 600"
     assert label("ecoli", low=-1, high=1, patience=5) == "ecoli low -1 high 1 patience 5"
 
 

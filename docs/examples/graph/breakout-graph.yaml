@@ -1,6 +1,7 @@
-# breakout.yaml's tree written with the control graph's new forms (see docs/graph.md):
+# breakout.yaml's four-level tree written with the control graph's new forms (see docs/graph.md),
+# without breakout.yaml's aim units (its contact offset is 0 here: the ball is met centred):
 #
-# - `gap` is a perceptual unit: it perceives paddle_x - target_x once, and `distance` and
+# - `gap` is a perceptual unit: it perceives paddle_x - landing_x once, and `distance` and
 #   `position` perceive gap's perception (`perception: {units: {gap: 1.0}}`). Perceptions are
 #   computed bottom-up before any comparator, so they are this step's. gap's gain is 0: it
 #   controls nothing, so its output (0) sets no reference.
@@ -8,7 +9,9 @@
 # - position's reference is a fan-in sum (`{units: {direction: 1.0}, value: 0.0}`), here of one
 #   unit, which is the same number as `{unit: direction}`.
 #
-# Every number is the same as breakout.yaml's, so it plays the same game (a test checks it).
+# Every number of the tree is the same as breakout.yaml's, so it plays the same game until
+# breakout.yaml's aim would first meet the ball off-centre (1500 frames without a brick; a test
+# checks the first 3000 frames of seed 3).
 name: breakout-graph
 description: breakout.yaml with a perceptual unit, two units on level 1 and a fan-in reference.
 env:
@@ -17,17 +20,11 @@ env:
 perception:
   plugin: breakout
   params:
-    centre_offset: 0.0         # ball - paddle centre at contact while bricks keep falling (px)
-    aim_offset: 3.0            # |ball - paddle centre| when aiming: the side sets the direction
-    aim_after_frames: 1500     # frames without a brick before the loop breaker aims
-    aim_switch_frames: 600     # aiming and no side's path hits a brick: switch sides this often
     aim_spread: 2.0            # a path hits a brick only if it does from every start +-2 px
-    drop_after_frames: 4000    # frames without a brick before the paddle lets the ball go
-    drop_offset: 30.0          # ball - paddle centre while letting it go (px)
 units:
   gap:
-    description: the paddle's offset from the target, px; a perception the units below share
-    perception: {signals: {paddle_x: 1.0, target_x: -1.0}}
+    description: the paddle's offset from the landing point, px; a perception the units below share
+    perception: {signals: {paddle_x: 1.0, landing_x: -1.0}}
     gain: 0.0
   distance:
     description: paddle-to-target distance at the paddle's row; kept at 0
