@@ -57,7 +57,7 @@ units:
     perception: {signals: {steps_since_brick: 1.0}}
     reference: 1500.0
     gain: -1.0
-    output: {function: square_wave, period: 600.0}
+    output: {function: cycle, period: 600.0, values: [1.0, -1.0]}
   prefer:
     description: the side whose outgoing path hits more bricks; +1 right, -1 left, 0 neither
     perception: {signals: {right_path_bricks: 1.0, left_path_bricks: -1.0}}

@@ -5,9 +5,20 @@
 #   position  (paddle position relative to the target)         -> wanted press rate
 #   press     (the actuator's own signed press rate)           -> LEFT (down) / RIGHT (up) / NOOP
 #
-# The target is where our paddle's centre must be for the ball to meet it at the contact offset
-# that sends the ball past the opponent: the perception plugin predicts where the ball crosses
-# our paddle's column (with wall reflections) and picks the shot (see pct_pong.strategy).
+# Above the tree, the shot: where on the paddle to meet the ball. The perception plugin predicts
+# where the ball crosses our paddle's column (with wall reflections) and, for each shot of
+# `shots`, by how many px the opponent would miss it (shot_margin_i, see pct_pong.strategy);
+# it chooses nothing. The units choose:
+#   shot      the shot the opponent misses by most, if by >= 1 px (else 0, the safe middle); a
+#             chosen edge shot is kept while it still beats the opponent and, whatever the
+#             prediction, in the last 6 steps before contact (lock); the safe shot while the
+#             ball moves away;
+#   variation the safe shot's offset varied by 0, +3, -3 px from one return of a rally to the
+#             next, so that a deterministic game cannot settle into a rally that never ends;
+#   offset    the chosen shot's contact offset (ball top - paddle top), 6 + variation, 0 or 12;
+#   contact   the paddle top that meets the ball there: crossing - 1.5 (half the ball) - offset,
+#             within the paddle's reach; distance and position add 7.5 (half the paddle) to
+#             get the paddle centre their reference is.
 # Pong moves the paddle up with RIGHT, so a positive drive (target below the paddle; + y is
 # down) presses LEFT.
 #
@@ -30,10 +41,45 @@ perception:
       - {name: top_edge, offset: 0, vy: -2}      # steep up (the paddle's top 3 px)
       - {name: bottom_edge, offset: 12, vy: 2}   # steep down (its bottom 4 px)
 units:
-  distance:
-    description: paddle-to-target distance at our paddle's column; kept at 0
-    perception: {signals: {paddle_y: 1.0, target_y: -1.0}}
+  # --- the shot: where on the paddle to meet the ball (game-specific, above the shared tree) ----
+  lock:
+    description: steps until the ball reaches our paddle against 6.0; +1 near contact
+    perception: steps_to_crossing
+    reference: 6.0
+    output: sign
+  shot:
+    description: the shot to play (0 safe); the one the opponent misses most, kept near contact
+    perception: 0
+    output:
+      function: choose
+      scores: [{signal: shot_margin_0}, {signal: shot_margin_1}, {signal: shot_margin_2}]
+      minimum: 1.0                # px an edge shot must beat the opponent by
+      keep_above: 1.0             # a chosen edge shot is kept while it still does
+      keep_while: {unit: lock}    # ... and near contact whatever the prediction says
+      enable: ball_approaching    # the safe shot while the ball moves away
+  variation:
+    description: px added to the safe shot's offset, cycled over the returns of a rally
+    perception: rally_hits
     reference: 0
+    gain: -1.0
+    output: {function: cycle, values: [0.0, 3.0, -3.0]}
+  offset:
+    description: ball top - paddle top wanted at contact for the chosen shot, px
+    perception: 0
+    output:
+      function: selector
+      by: {unit: shot}
+      inputs: [{unit: variation, offset: 6.0}, 0.0, 12.0]
+  contact:
+    description: our paddle's top wanted at contact, px, within its reach (24-190)
+    perception: 0
+    reference: {signals: {crossing_y: 1.0}, units: {offset: -1.0}, value: -1.5}
+    output: {function: proportional, limit: [24.0, 190.0]}
+  # --- the paper's four-level tree, shared with Breakout ------------------------------------------
+  distance:
+    description: paddle-to-target distance at our paddle's column; its reference the target
+    perception: paddle_y
+    reference: {units: {contact: 1.0}, value: 7.5}
     gain: 0.1
     output: {function: proportional, limit: [-6.0, 6.0]}
   direction:
@@ -44,8 +90,8 @@ units:
     output: {function: proportional, limit: [-24.0, 24.0]}
   position:
     description: paddle position relative to the target, px
-    perception: {signals: {paddle_y: 1.0, target_y: -1.0}}
-    reference: {unit: direction}
+    perception: paddle_y
+    reference: {units: {direction: 1.0, contact: 1.0}, value: 7.5}
     gain: 0.1
     output: {function: proportional, limit: [-2.0, 2.0]}
   press:

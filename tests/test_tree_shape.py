@@ -101,7 +101,8 @@ def test_breakouts_aim_sits_above_the_tree_and_feeds_its_references():
 def test_tree_shape_sees_a_different_wiring():
     spec = load("pong.yaml")
     data = spec.model_dump()
-    data["units"]["position"]["reference"]["unit"] = "distance"  # skip the direction level
+    data["units"]["position"]["reference"]["units"] = {"distance": 1.0, "contact": 1.0}  # skip
+    # the direction level
     assert tree_shape(HierarchySpec.model_validate(data)) != tree_shape(spec)
     data = spec.model_dump()
     data["units"]["direction"]["output"] = {"function": "integrator"}

@@ -319,31 +319,116 @@ def _latch(params: LatchParams, context: FunctionContext) -> Latch:
                  *_bounds(params.limit), sample=sample, release=params.release)
 
 
-class SquareWave:
-    """``high`` while ``floor(drive / period)`` is even, ``low`` while it is odd.
+class Cycle:
+    """Step through ``values``: ``values[floor(drive / period) mod len(values)]``.
 
-    Fed a time (e.g. a unit perceiving frames since an event, its reference the
-    moment the wave starts, gain -1), it alternates between two values every
-    ``period``: a fixed schedule of switching that a higher unit can gate.
+    Fed a count (frames since an event, returns in a rally) it gives a fixed
+    schedule that a higher unit can gate: ``values: [1, -1]`` alternates every
+    ``period``; ``values: [0, 3, -3], period: 1`` varies something from one
+    event to the next.
     """
 
-    __slots__ = ("period", "high", "low")
+    __slots__ = ("period", "values", "count")
 
-    def __init__(self, period: float, high: float, low: float) -> None:
-        self.period, self.high, self.low = period, high, low
+    def __init__(self, period: float, values: list[float]) -> None:
+        self.period, self.values, self.count = period, list(values), len(values)
 
     def __call__(self, drive: float) -> float:
-        return self.high if int(drive // self.period) % 2 == 0 else self.low
+        return self.values[int(drive // self.period) % self.count]
 
     def reset(self) -> None:
         pass
 
 
-class SquareWaveParams(FunctionParams):
-    period: float = Field(gt=0, description="Length of each half of the wave, in units of "
-                          "gain*error.")
-    high: float = Field(1.0, description="Output while floor(gain*error / period) is even.")
-    low: float = Field(-1.0, description="Output while it is odd.")
+class CycleParams(FunctionParams):
+    values: list[float] = Field(min_length=1, description="The values, in order.")
+    period: float = Field(1.0, gt=0, description="gain*error per value: the output moves to "
+                          "the next value each time gain*error grows by this much.")
+
+
+class Choose:
+    """Choose among options by their scores, with hysteresis: the output is an option's index.
+
+    Each step, while ``enable`` is high (or always, without it): the option
+    whose score is highest (the lowest index on a tie) is the candidate; a
+    candidate other than ``default`` needs a score of at least ``minimum``, else
+    ``default`` is chosen. The current choice, unless it is ``default``, is kept
+    instead while ``keep_while`` is high or while its own score is at least
+    ``keep_above``: a plan is not dropped while it still works (or close to the
+    moment it is carried out). While ``enable`` is low the choice is ``default``.
+    High means above 0.5.
+    """
+
+    __slots__ = ("scores", "minimum", "default", "enable", "keep_while", "keep_above", "current")
+
+    def __init__(self, scores: list[Getter], minimum: float = -math.inf, default: int = 0,
+                 enable: Getter | None = None, keep_while: Getter | None = None,
+                 keep_above: float = math.inf) -> None:
+        self.scores, self.minimum, self.default = scores, minimum, default
+        self.enable, self.keep_while, self.keep_above = enable, keep_while, keep_above
+        self.reset()
+
+    def __call__(self, drive: float) -> float:
+        default = self.default
+        if self.enable is not None and not self.enable() > 0.5:
+            self.current = default
+            return float(default)
+        values = [score() for score in self.scores]
+        current = self.current
+        if current != default and (
+                (self.keep_while is not None and self.keep_while() > 0.5)
+                or values[current] >= self.keep_above):
+            return float(current)
+        best = max(range(len(values)), key=lambda i: (values[i], -i))
+        self.current = best if best == default or values[best] >= self.minimum else default
+        return float(self.current)
+
+    def reset(self) -> None:
+        self.current = self.default
+
+
+class ChooseParams(FunctionParams):
+    scores: list[ReferenceInput] = Field(min_length=1, description="One score per option, each "
+                                         "written like a reference (`{signal: NAME}`, "
+                                         "`{unit: NAME}`, a sum); the output is the chosen "
+                                         "option's index, from 0.")
+    minimum: float | None = Field(None, description="Least score for an option other than "
+                                  "`default` to be chosen (null: any).")
+    default: int = Field(0, ge=0, description="The option chosen when no other qualifies, and "
+                         "while `enable` is low.")
+    enable: Source | None = Field(None, description="Signal name or source: while it is not "
+                                  "above 0.5 the choice is `default` (null: always enabled).")
+    keep_while: Source | None = Field(None, description="Signal name or source: while it is "
+                                      "above 0.5 the current choice (unless `default`) is kept.")
+    keep_above: float | None = Field(None, description="The current choice (unless `default`) "
+                                     "is kept while its score is at least this (null: never "
+                                     "for its score).")
+
+    @model_validator(mode="after")
+    def _default_is_an_option(self) -> ChooseParams:
+        if self.default >= len(self.scores):
+            raise ValueError(f"default {self.default} is not an option: give it a score "
+                             f"({len(self.scores)} given)")
+        return self
+
+    def signals(self) -> Iterator[tuple[KeyPath, str]]:
+        yield from self._named("enable")
+        yield from self._named("keep_while")
+
+    def references(self) -> Iterator[tuple[KeyPath, ReferenceInput]]:
+        for index, item in enumerate(self.scores):
+            yield ("scores", index), item
+        yield from self._sourced("enable")
+        yield from self._sourced("keep_while")
+
+
+def _choose(params: ChooseParams, context: FunctionContext) -> Choose:
+    def optional(source: Source | None) -> Getter | None:
+        return None if source is None else read_source(context, source)
+    return Choose([context.source(item) for item in params.scores],
+                  -math.inf if params.minimum is None else params.minimum, params.default,
+                  optional(params.enable), optional(params.keep_while),
+                  math.inf if params.keep_above is None else params.keep_above)
 
 
 class Selector:
@@ -458,9 +543,12 @@ def builtin_functions() -> FunctionRegistry:
         OutputFunctionEntry("latch", "sample-and-hold: keeps a value, takes gain*error as the "
                             "new one (or `sample`'s value) when the `trigger` signal rises.",
                             LatchParams, _latch),
-        OutputFunctionEntry("square_wave", "`high` while floor(gain*error / period) is even, "
-                            "else `low`: alternates every `period`.", SquareWaveParams,
-                            lambda p, c: SquareWave(p.period, p.high, p.low)),
+        OutputFunctionEntry("cycle", "steps through `values`, one per `period` of gain*error "
+                            "(wrapping round): a schedule.", CycleParams,
+                            lambda p, c: Cycle(p.period, p.values)),
+        OutputFunctionEntry("choose", "the index of the option with the best score (at least "
+                            "`minimum`, else `default`), kept while `keep_while` or its score "
+                            "holds.", ChooseParams, _choose),
         OutputFunctionEntry("selector", "passes input number round(`by`) of `inputs`.",
                             SelectorParams, _selector),
         OutputFunctionEntry("ecoli", "Powers' E. coli reorganisation: keeps the output while "

@@ -107,10 +107,12 @@ class PerceptionPluginSpec(StrictModel):
 class PerceptionInput(StrictModel):
     """A unit's input function: ``transform(sum(weight * signal) + sum(weight * perception) + bias)``.
 
-    Written either as a signal name (``perception: paddle_x``) or as a mapping.
-    ``units`` makes a perceptual hierarchy: the unit perceives a weighted sum of
-    other units' perceptions of this step (perceptions are computed bottom-up,
-    before any comparator; see docs/graph.md).
+    Written as a signal name (``perception: paddle_x``), as a mapping, or as a
+    number (a constant perception: the unit's error is then its reference minus
+    that number, for a unit that only shapes a reference for the units below,
+    e.g. clips or holds it). ``units`` makes a perceptual hierarchy: the unit
+    perceives a weighted sum of other units' perceptions of this step
+    (perceptions are computed bottom-up, before any comparator; see docs/graph.md).
     """
 
     signals: dict[str, float] = Field(
@@ -128,12 +130,15 @@ class PerceptionInput(StrictModel):
     def _from_signal_name(cls, value: Any) -> Any:
         if isinstance(value, str):
             return {"signals": {value: 1.0}}
+        if isinstance(value, (int, float)) and not isinstance(value, bool):
+            return {"bias": value}
         return value
 
     @model_validator(mode="after")
     def _something_perceived(self) -> PerceptionInput:
-        if not self.signals and not self.units:
-            raise ValueError("give signals or units (or both) to perceive")
+        if not self.signals and not self.units and "bias" not in self.model_fields_set:
+            raise ValueError("give signals or units (or both) to perceive, or a number (a "
+                             "constant perception)")
         return self
 
 

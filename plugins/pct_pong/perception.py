@@ -1,4 +1,4 @@
-"""Pong perception from raw pixels: both paddles, the ball, its crossing and where to hit it.
+"""Pong perception from raw pixels: both paddles, the ball, its crossing and what each shot does.
 
 How it works (every number is a parameter of :class:`PongParams`)
 ------------------------------------------------------------------
@@ -35,16 +35,19 @@ no other colour of the game has in that channel.
   ``contact_x``), with wall reflections, in closed form. A ball moving away is
   assumed to come back from the opponent's column with the same vertical
   velocity (a mirror); the prediction is refined when it is actually returned.
-* **Target** - the paddle centre wanted at contact. The contact offset (ball
-  top - paddle top) sets the ball's outgoing angle; :mod:`pct_pong.strategy`
-  models the opponent (it follows the ball at a limited speed) and tabulates,
-  for every contact row, which shot (``shots``: offset and outgoing speed)
-  beats it by at least ``min_margin`` px, the best first. ``target_y`` places
-  the paddle so that the ball meets it at that shot's offset; otherwise, and
-  while the ball moves away, the safe shot (``shots[0]``, the paddle's
-  middle) is used, its offset varied from return to return of a rally
-  (``safe_variation``) so that a deterministic game cannot settle into a
-  rally that repeats forever.
+* **What each shot would achieve** - the contact offset (ball top - paddle
+  top) sets the ball's outgoing angle; :mod:`pct_pong.strategy` models the
+  opponent (it follows the ball at a limited speed) and tabulates, for every
+  contact row and each shot (``shots``: offset and outgoing speed), by how many
+  px the opponent would miss it. ``shot_margin_<i>`` is that margin for shot
+  ``i`` at the predicted crossing (-1000 for a shot our paddle cannot reach,
+  or that is not given).
+
+The perceiver chooses nothing: which shot to play, keeping it near contact,
+and varying the safe shot from return to return are units of the hierarchy
+(``hierarchies/pong.yaml``: ``lock``, ``shot``, ``variation``, ``offset``,
+``contact``); ``contact``'s output, the paddle top wanted at contact, sets the
+tree's references.
 
 Frame counts in parameters are emulator frames; the perceiver converts them
 to steps with the environment's frameskip. Signals are in steps.
@@ -63,7 +66,7 @@ from pydantic import BaseModel, ConfigDict, Field, Strict, model_validator
 from pct_core.api import Annotation, BoxMark, EnvInfo, LineMark, PointMark
 from pct_perception.anchored import AnchoredAxis
 from pct_perception.image import Region, byte_plane
-from pct_pong.strategy import OpponentModel, Shot, ShotTable
+from pct_pong.strategy import INFEASIBLE, OpponentModel, Shot, ShotTable
 
 Colour = Annotated[tuple[int, int, int], Strict(False)]
 
@@ -83,13 +86,17 @@ SIGNALS: dict[str, str] = {
                   "reflections; a ball moving away is mirrored at the opponent's column",
     "steps_to_crossing": "steps until the ball reaches our paddle's column (0 when absent)",
     "opponent_y": "the opponent's (left, orange) paddle centre y (px)",
-    "target_y": "paddle centre y that makes the ball meet our paddle at the chosen contact "
-                "offset (px): the shot that beats the opponent, else the paddle's middle",
-    "target_dy": "target_y - paddle_y (px)",
-    "shot": "index of the chosen shot in the shots parameter (0 = safe)",
-    "shot_margin": "predicted px by which the opponent misses the chosen shot (< 0: it returns it)",
+    "ball_approaching": "1 while the ball moves towards our paddle, else 0",
+    **{f"shot_margin_{i}": f"predicted px by which the opponent misses shot {i} of the shots "
+       "parameter played at the predicted crossing (< 0: it returns it; -1000: our paddle "
+       "cannot reach it, or no such shot)" for i in range(4)},
     "rally_hits": "returns by our paddle since the ball was served",
 }
+
+MAX_SHOTS = 4
+"""Shots whose margins are signals (``shot_margin_0`` .. ``shot_margin_3``)."""
+MOVED_TO_HIERARCHY = ("min_margin", "lock_frames", "safe_variation")
+"""Parameters of the 0.1 perceiver that chose the shot (now units of the hierarchy)."""
 
 
 class ShotParams(BaseModel):
@@ -157,25 +164,28 @@ class PongParams(BaseModel):
                                                   description="lowest and highest top row our "
                                                   "paddle can reach")
     shots: list[ShotParams] = Field(default_factory=_default_shots, min_length=1,
-                                    description="shots to choose from; the first is the safe "
-                                                "one, used when no other beats the opponent")
-    min_margin: float = Field(1.0, description="px an edge shot must beat the opponent by "
-                              "(predicted) to be chosen over the safe shot")
-    lock_frames: int = Field(6, ge=0, description="frames before contact after which the chosen "
-                             "shot is kept")
+                                    max_length=4, description="the shots whose opponent "
+                                    "margins are reported (shot_margin_0 ..); the hierarchy "
+                                    "chooses among them")
     away_target: Literal["mirror", "centre"] = Field("mirror", description="where the paddle "
                                                      "waits while the ball moves away: at the "
                                                      "mirrored crossing, or at the field's "
                                                      "centre (every return then starts with a "
                                                      "move, which sticky actions randomise)")
-    safe_variation: tuple[float, ...] = Field((0.0, 3.0, -3.0), strict=False,
-                                              description="px added to the safe shot's "
-                                              "offset at successive returns of a "
-                                              "rally (cycled), so that a rally the opponent "
-                                              "keeps returning does not repeat itself forever")
     opponent_speed: float = Field(1.75, gt=0, description="opponent paddle's mean speed, px/frame")
     opponent_aim: float = Field(-1.0, description="opponent paddle top - ball top once it has "
                                 "caught up with the ball (px)")
+
+    @model_validator(mode="before")
+    @classmethod
+    def _refuse_moved(cls, value: object) -> object:
+        if isinstance(value, dict):
+            moved = [key for key in MOVED_TO_HIERARCHY if key in value]
+            if moved:
+                raise ValueError(f"{moved[0]} is no longer a perception parameter: the shot is "
+                                 "chosen by units of the hierarchy now (see the units lock, "
+                                 "shot, variation, offset and contact in hierarchies/pong.yaml)")
+        return value
 
     @model_validator(mode="after")
     def _consistent(self) -> PongParams:
@@ -249,7 +259,6 @@ class PongPerceiver:
         self._vel_steps = max(1, math.ceil(p.paddle_velocity_frames / fs))
         self._lost_after = max(1, math.ceil(p.lost_after_frames / fs))
         self._serve_wait = max(1, math.ceil(p.serve_wait_frames / fs))
-        self._lock_steps = p.lock_frames / fs
         # The shots and the opponent model, tabulated once.
         self.shots = [Shot(s.name, s.offset, s.vy) for s in p.shots]
         frames = int(round(p.contact_x - p.opponent_contact_x) / p.ball_speed_x)
@@ -257,12 +266,11 @@ class PongPerceiver:
                               paddle_height=p.paddle_height, ball_height=p.ball_height,
                               wall_top=p.wall_top, wall_bottom=p.wall_bottom, frames=frames)
         self.table = ShotTable(self.shots, model, math.floor(p.wall_top),
-                               math.ceil(p.wall_bottom), p.min_margin,
-                               paddle_top_range=p.paddle_top_range)
+                               math.ceil(p.wall_bottom), paddle_top_range=p.paddle_top_range)
+        self._missing_shots = [INFEASIBLE] * (MAX_SHOTS - len(self.shots))
         self._half_paddle = (p.paddle_height - 1) / 2.0
         self._half_ball = (p.ball_height - 1) / 2.0
         self._centre_y = (p.field_top + p.field_bottom - 1) / 2.0
-        self._variation = p.safe_variation or (0.0,)
         self._away_centre = p.away_target == "centre"
         self._field_rows = slice(p.field_top, p.field_bottom)
         self._paddle_height = p.paddle_height
@@ -286,11 +294,9 @@ class PongPerceiver:
         self._turn = (0, self.ball_x, self.ball_top)
         self._tracking = False
         self._absent_since = 0
-        self.shot = 0
         self.crossing_top = self.ball_top
         self.steps_to_crossing = 0.0
         self.rally_hits = 0
-        self.target_y = self._centre_y
         """Returns by our paddle since the ball was served."""
         if frame is not None:
             plane = self._plane(frame)
@@ -378,9 +384,7 @@ class PongPerceiver:
         absent = not self._tracking
         serve_needed = absent and t - self._absent_since >= self._serve_wait
 
-        # The ball's modelled state now, its crossing of our paddle's column, the target.
-        shot = 0
-        table = self.table
+        # The ball's modelled state now, its crossing of our paddle's column.
         if absent:
             crossing = self._centre_y - self._half_ball
             steps = 0.0
@@ -393,11 +397,6 @@ class PongPerceiver:
                 if steps < 0.0:
                     steps = 0.0
                 crossing = self.ball_y_axis.position(t + steps)
-                shot = table.choose(crossing)
-                if shot != self.shot and self.shot and (
-                        steps < self._lock_steps
-                        or table.margin(crossing, self.shot) >= table.min_margin):
-                    shot = self.shot  # keep the plan while it still works, and near contact
             elif vx < 0.0:  # moving away: mirrored at the opponent's column
                 steps = ((self.ball_x - p.opponent_contact_x)
                          + (p.contact_x - p.opponent_contact_x)) / -vx
@@ -407,12 +406,10 @@ class PongPerceiver:
                 steps = 0.0
                 crossing = self.ball_top
         self.ball_vx, self.ball_vy = vx, vy
-        self.shot = shot
         self.crossing_top = crossing
         self.steps_to_crossing = steps
-        shift = self._variation[self.rally_hits % len(self._variation)] if shot == 0 else 0.0
-        self.target_y = target = table.target(crossing, shot, shift) + self._half_paddle
-        return {
+        margins = self.table.row_margins(crossing)
+        signals = {
             "paddle_y": paddle_y,
             "paddle_vy": self.paddle_vy,
             "ball_x": self.ball_x + 0.5,
@@ -425,12 +422,12 @@ class PongPerceiver:
             "crossing_y": crossing + self._half_ball,
             "steps_to_crossing": steps,
             "opponent_y": self.opponent_y,
-            "target_y": target,
-            "target_dy": target - paddle_y,
-            "shot": float(shot),
-            "shot_margin": table.margin(crossing, shot),
+            "ball_approaching": 1.0 if vx > 0.0 else 0.0,
             "rally_hits": float(self.rally_hits),
         }
+        for i, margin in enumerate(margins + self._missing_shots):
+            signals[f"shot_margin_{i}"] = margin
+        return signals
 
     def annotations(self) -> list[Annotation]:
         """What the last frame showed, for ``pct record`` (never called on the hot path)."""
@@ -450,7 +447,6 @@ class PongPerceiver:
                 shapes.append(LineMark(self.ball_x + 1.0, ball_y, p.contact_x, crossing_y, "path",
                                    dashed=True))
             shapes.append(PointMark(p.contact_x, crossing_y, "crossing"))
-            shapes.append(PointMark(paddle_x + 1.5, self.target_y, "target", marker="diamond"))
         return shapes
 
     def _track(self, t: int, x: float, top: float) -> None:

@@ -13,7 +13,9 @@ whether a steep shot wins depends on where it is hit from.
 frame, from our contact to the opponent's column and returns by how many
 pixels the opponent misses (negative: it reaches the ball). :class:`ShotTable`
 evaluates that once, when the perceiver is built, for every contact row and
-each candidate shot, so that choosing a shot costs a list look-up per step.
+each candidate shot, so that the perceiver reports every shot's margin with a
+list look-up per step. Which shot to play is not chosen here: that is the
+hierarchy's ``shot`` unit.
 
 Everything is in pixels and emulator frames of the full 210x160 frame; the
 numbers come from the perceiver's parameters.
@@ -85,14 +87,13 @@ class Shot:
 
 
 class ShotTable:
-    """For each contact row of the ball's top: the shot that beats the opponent by most.
+    """For each contact row of the ball's top: by how much the opponent misses each shot.
 
-    ``shots[0]`` is the safe shot, used where no other shot beats the
-    opponent by at least ``min_margin`` pixels (or where none is offered).
+    A table of predictions, not a choice: which shot to play is chosen by the
+    hierarchy (a ``choose`` unit fed the margins, see ``hierarchies/pong.yaml``).
     """
 
     def __init__(self, shots: list[Shot], model: OpponentModel, lo: int, hi: int,
-                 min_margin: float,
                  paddle_top_range: tuple[float, float] = (-math.inf, math.inf)) -> None:
         if not shots:
             raise ValueError("need at least one shot")
@@ -100,35 +101,19 @@ class ShotTable:
             raise ValueError("need lo <= hi")
         self.shots = shots
         self.lo, self.hi = lo, hi
-        self.min_margin = min_margin
-        self.paddle_top_range = paddle_top_range
         low, high = paddle_top_range
-        self.margins: list[list[float]] = []
+        self.margins: list[list[float]] = [
+            [opponent_margin(float(row), s.vy, model)
+             if low <= row - s.offset <= high else INFEASIBLE for s in shots]
+            for row in range(lo, hi + 1)]
         """``margins[row - lo][i]``: the opponent's miss margin for ``shots[i]``."""
-        self.best: list[int] = []
-        """``best[row - lo]``: index into ``shots`` of the shot chosen at that row."""
-        for row in range(lo, hi + 1):
-            margins = [opponent_margin(float(row), s.vy, model)
-                       if low <= row - s.offset <= high else INFEASIBLE for s in shots]
-            self.margins.append(margins)
-            choice = max(range(len(shots)), key=lambda i: (margins[i], -i))
-            self.best.append(choice if margins[choice] >= min_margin and choice else 0)
 
-    def choose(self, ball_top: float) -> int:
-        """Index of the shot for a contact with the ball's top at ``ball_top``."""
+    def row_margins(self, ball_top: float) -> list[float]:
+        """Every shot's margin for a contact with the ball's top at ``ball_top``."""
         row = math.floor(ball_top + 0.5)
         row = self.lo if row < self.lo else self.hi if row > self.hi else row
-        return self.best[row - self.lo]
-
-    def target(self, ball_top: float, shot: int, shift: float = 0.0) -> float:
-        """Paddle top that meets a ball with its top at ``ball_top`` at ``shot``'s offset.
-
-        ``shift`` is added to the offset (a variation of the shot)."""
-        low, high = self.paddle_top_range
-        top = ball_top - self.shots[shot].offset - shift
-        return low if top < low else high if top > high else top
+        return self.margins[row - self.lo]
 
     def margin(self, ball_top: float, shot: int) -> float:
-        row = math.floor(ball_top + 0.5)
-        row = self.lo if row < self.lo else self.hi if row > self.hi else row
-        return self.margins[row - self.lo][shot]
+        """The opponent's miss margin for ``shot`` at a contact with the ball's top at ``ball_top``."""
+        return self.row_margins(ball_top)[shot]

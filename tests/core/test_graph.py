@@ -9,8 +9,9 @@ from pct_core.control.functions import (
     FunctionParams,
     Latch,
     OutputFunctionEntry,
+    Choose,
+    Cycle,
     Selector,
-    SquareWave,
     builtin_functions,
 )
 from pct_core.control.units import Proportional
@@ -150,18 +151,56 @@ def test_latch_can_sample_another_source_and_release_when_the_trigger_falls():
     assert got == [0.0, 3.0, 3.0, 0.0, -4.0]
 
 
-def test_square_wave_alternates_every_period_of_the_drive():
-    f = SquareWave(period=600.0, high=1.0, low=-1.0)
+def test_cycle_steps_through_its_values_once_per_period():
+    f = Cycle(period=600.0, values=[1.0, -1.0])
     assert [f(d) for d in (0.0, 599.0, 600.0, 1199.0, 1200.0)] == [1.0, 1.0, -1.0, -1.0, 1.0]
-    assert f(-1.0) == -1.0  # floor(-1/600) = -1: odd
-    g = SquareWave(period=2.0, high=5.0, low=3.0)
-    assert [g(d) for d in (0.5, 2.5, 4.0)] == [5.0, 3.0, 5.0]
+    assert f(-1.0) == -1.0  # floor(-1/600) = -1: the last value
+    g = Cycle(period=1.0, values=[0.0, 3.0, -3.0])
+    assert [g(d) for d in (0.0, 1.0, 2.0, 3.0, 4.5)] == [0.0, 3.0, -3.0, 0.0, 3.0]
 
 
-def test_square_wave_and_a_sampling_latch_in_a_hierarchy(tmp_path):
+def test_choose_takes_the_best_score_above_the_minimum_and_keeps_a_working_plan():
+    scores, gate, hold = [0.0, 0.0, 0.0], {"v": 1.0}, {"v": 0.0}
+    f = Choose([lambda i=i: scores[i] for i in range(3)], minimum=1.0, default=0,
+               enable=lambda: gate["v"], keep_while=lambda: hold["v"], keep_above=1.0)
+    def step(s, enable=1.0, keep=0.0):
+        scores[:], gate["v"], hold["v"] = s, enable, keep
+        return f(123.0)
+    assert step([0.0, 0.5, 0.2]) == 0.0  # the best other option is below the minimum
+    assert step([0.0, 2.0, 2.0]) == 1.0  # a tie: the lowest index
+    assert step([0.0, 1.0, 5.0]) == 1.0  # option 1 still scores >= keep_above: kept
+    assert step([0.0, 0.5, 5.0]) == 2.0  # it no longer does: the best
+    assert step([0.0, 9.0, -1.0], keep=1.0) == 2.0  # keep_while high: kept whatever its score
+    assert step([0.0, 9.0, 0.0], enable=0.0) == 0.0  # disabled: the default, and forgotten
+    assert step([3.0, 2.0, 0.0], keep=1.0) == 0.0  # the default is never "kept"
+    assert step([0.0, 2.0, 0.0]) == 1.0
+
+
+def test_choose_checks_its_default_and_reads_its_sources_in_a_hierarchy(tmp_path):
+    with pytest.raises(Exception, match="default 3 is not an option"):
+        builtin_functions()["choose"].params.model_validate({"scores": [1, 2], "default": 3})
     h = hierarchy(tmp_path, """
 units:
-  wave: {perception: a, reference: 0, gain: -1, output: {function: square_wave, period: 2}}
+  better: {perception: a, reference: 0, gain: -1}
+  low:
+    perception: b
+    output: {function: choose, scores: [{signal: b}, {unit: better}], enable: go}
+""" + ACTUATOR)
+    assert h.levels == {"better": 1, "low": 2}
+    h.step({"a": 4.0, "b": 1.0, "go": 1.0})
+    assert h.units["low"].output == 1.0
+    h.step({"a": 4.0, "b": 1.0, "go": 0.0})
+    assert h.units["low"].output == 0.0
+
+
+def test_cycle_and_a_sampling_latch_in_a_hierarchy(tmp_path):
+    h = hierarchy(tmp_path, """
+units:
+  wave:
+    perception: a
+    reference: 0
+    gain: -1
+    output: {function: cycle, period: 2, values: [1, -1]}
   low:
     perception: b
     reference: {unit: wave}
@@ -254,7 +293,7 @@ def test_builtin_labels_are_the_name_and_non_default_parameters():
     assert label("leaky_integrator", slow=4) == "leaky_integrator slow 4"
     assert label("sign", dead_band=0.1) == "sign dead band 0.1"
     assert label("latch", trigger="go") == "latch trigger go"
-    assert label("square_wave", period=600) == "square_wave period 600"
+    assert label("cycle", values=[1, -1], period=600) == "cycle values 2 period 600"
     assert label("ecoli", low=-1, high=1, patience=5) == "ecoli low -1 high 1 patience 5"
 
 

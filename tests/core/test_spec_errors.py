@@ -49,7 +49,7 @@ CASES = {
                                  "{function: proportionl}  # <-"),
                             "units.distance.output.function",
                             "invalid value 'proportionl' (allowed: proportional, limit, "
-                            "integrator, leaky_integrator, sign, latch, selector, ecoli)"),
+                            "integrator, leaky_integrator, sign, latch, cycle, choose, selector, ecoli)"),
     "bad limit": (case("limit: [-1, 1]}", "limit: [1, -1]}  # <-"), "units.distance.output",
                   "low < high"),
     "unknown plugin": (case("  plugin: breakout\n", "  plugin: brekout  # <-\n"),
@@ -100,7 +100,7 @@ CASES = {
             "{signals: {paddle_x: 1.0}, units: {press: -1.0}}  # <-"),
         "units.distance.perception.units.press",
         "perceptions form a cycle: distance -> press -> distance"),
-    "perceives nothing": (case("perception: press_rate", "perception: {bias: 1}  # <-"),
+    "perceives nothing": (case("perception: press_rate", "perception: {signals: {}}  # <-"),
                           "units.press.perception", "give signals or units (or both)"),
     # output functions from the registry
     "function parameter out of range": (case("{function: proportional, limit: [-1, 1]}",

@@ -1,12 +1,13 @@
 """The Pong plugin: registration through pluggy, parameters, the signal contract, the shots."""
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
 from pct_pong import plugin
 from pct_pong.perception import SIGNALS, PongParams, PongPerceiver, key_bytes
-from pct_pong.strategy import OpponentModel, Shot, ShotTable, opponent_margin
+from pct_pong.strategy import INFEASIBLE, OpponentModel, Shot, ShotTable, opponent_margin
 from pydantic import ValidationError
 
 from pct_core.api import EnvInfo, Perceiver, PerceptionProvider
@@ -28,7 +29,8 @@ def test_the_hook_registers_the_pong_provider():
     assert provider.launch_action == "FIRE"
     assert provider.launch_signal in provider.signals
     required = {"paddle_y", "paddle_vy", "ball_x", "ball_y", "ball_vx", "ball_vy", "ball_present",
-                "ball_absent", "crossing_y", "steps_to_crossing", "opponent_y", "target_y"}
+                "ball_absent", "crossing_y", "steps_to_crossing", "opponent_y", "ball_approaching",
+                "shot_margin_0", "shot_margin_1", "shot_margin_2", "rally_hits"}
     assert required <= set(provider.signals)
     assert all(isinstance(d, str) and d for d in provider.signals.values())
 
@@ -46,6 +48,8 @@ def test_params_have_game_defaults_and_reject_unknown_or_inconsistent_ones():
         PongParams(contact_x=10.0)  # our paddle is on the right
     with pytest.raises(ValidationError):
         PongParams.model_validate({"shots": []})
+    with pytest.raises(ValidationError, match="min_margin is no longer a perception parameter"):
+        PongParams.model_validate({"min_margin": 4})  # the shot choice is in the hierarchy now
 
 
 def test_key_bytes_tell_the_colours_apart_in_both_observation_types():
@@ -125,9 +129,38 @@ def test_the_opponent_misses_fast_shots_that_do_not_bounce_near_it():
     assert opponent_margin(100.0, 1.0, model) < 0  # so is a slow one
     assert opponent_margin(60.0, 2.0, model) > 0  # steep down from high up: it cannot keep up
     shots = [Shot("middle", 6.0, 0.0), Shot("top_edge", 0.0, -2.0), Shot("bottom_edge", 12.0, 2.0)]
-    table = ShotTable(shots, model, 31, 192, min_margin=1.0, paddle_top_range=(24.0, 190.0))
-    assert table.choose(60.0) == 2
-    assert table.target(60.0, 2) == 48.0
-    assert table.choose(188.0) == 0  # nothing beats it from the bottom corner: play safe
-    assert table.target(191.0, 0) == 185.0
-    assert table.target(40.0, 2) == 28.0 and table.target(30.0, 2) == 24.0  # clipped to reach
+    table = ShotTable(shots, model, 31, 192, paddle_top_range=(24.0, 190.0))
+    high = table.row_margins(60.0)
+    assert high[2] >= 1.0 and high[2] > max(high[:2])  # steep down from high up beats it
+    assert max(table.row_margins(188.0)) < 1.0  # nothing beats it from the bottom corner
+    assert table.margin(30.0, 2) == INFEASIBLE  # the paddle top would be 18: out of reach
+    assert table.margin(60.4, 2) == high[2]  # rows are rounded
+
+
+def test_the_shot_units_choose_the_best_margin_keep_it_near_contact_and_vary_the_safe_shot():
+    """pong.yaml's shot level: lock, shot, variation, offset, contact."""
+    from pct_core.control.hierarchy import Hierarchy
+    from pct_core.plugins.registry import load_plugins
+    from pct_core.spec.check import check_spec
+    from pct_core.spec.load import load_spec
+    root = Path(__file__).resolve().parents[2]
+    h = Hierarchy(check_spec(load_spec(root / "hierarchies" / "pong.yaml"), load_plugins()))
+    h.reset(0)
+    base = {name: 0.0 for name in SIGNALS} | {"press_rate": 0.0, "crossing_y": 61.5,
+                                               "ball_approaching": 1.0}
+    def step(**values):
+        h.step(base | values)
+        return h.units["shot"].output, h.units["contact"].output
+    far = {"steps_to_crossing": 50.0}
+    assert step(shot_margin_0=-5.0, shot_margin_1=-3.0, shot_margin_2=4.0, **far) == (2.0, 48.0)
+    # Still beating the opponent (>= 1 px): kept, though another shot now looks better.
+    assert step(shot_margin_0=-5.0, shot_margin_1=9.0, shot_margin_2=1.0, **far)[0] == 2.0
+    # No longer: the best one.
+    assert step(shot_margin_0=-5.0, shot_margin_1=9.0, shot_margin_2=0.0, **far)[0] == 1.0
+    # Within 6 steps of contact the shot is kept whatever the prediction says.
+    assert step(shot_margin_0=-5.0, shot_margin_1=-9.0, shot_margin_2=7.0,
+                steps_to_crossing=5.0)[0] == 1.0
+    # Moving away: the safe shot, its offset 6 varied by 0, +3, -3 over the rally's returns.
+    got = [step(ball_approaching=0.0, rally_hits=float(n)) for n in range(4)]
+    assert got == [(0.0, 54.0), (0.0, 51.0), (0.0, 57.0), (0.0, 54.0)]
+    assert step(ball_approaching=0.0, crossing_y=20.0)[1] == 24.0  # within the paddle's reach
