@@ -26,21 +26,54 @@ perception:
   params:
     crop: [94, 194, 9, 150]              # rows 94-193, columns 9-149
     contact_line: 188                    # the paddle's row (row 94 of the crop)
-    centre: 79                           # x = 70 of the crop: re-centre while the ball ascends
-    approach_dead_band: {px: 6}          # descending: stop within 6 px of the landing point
-    receding_dead_band: {paddle_fraction: 0.5}   # ascending: within half the paddle width
-    positive_stop: 145                   # no RIGHT press past x = 136 of the crop
 units:
+  # --- the paper's control of where to be (game-specific, above the shared tree) --------------
+  target:
+    description: the multi-mode reference; the landing_x point while the ball descends, the field's middle (79.0) otherwise
+    perception: 0
+    output: {function: selector, by: ball_descending, inputs: [79.0, {signal: landing_x}]}
+  band:
+    description: the dead band; 6 px while the ball descends, half the paddle's width otherwise
+    perception: 0
+    output: {function: selector, by: ball_descending, inputs: [{signal: paddle_width, scale: 0.5}, 6.0]}
+  toward:
+    description: the paper's move-direction comparator; sign(target - paddle), 0 inside the dead band
+    perception: paddle_x
+    reference: {unit: target}
+    output: {function: sign, dead_band: {unit: band}, band_edge: outside}
+  wall:
+    description: +1 once the paddle is past the right wall (x 136 of the paper's crop = 145.0)
+    perception: paddle_x
+    reference: 145.0
+    gain: -1.0
+    output: sign
+  left_only:
+    description: the move direction without its + (RIGHT) value; -1 or 0
+    perception: 0
+    reference: {unit: toward}
+    output: {function: limit, limit: [-1.0, 0.0]}
+  move:
+    description: the move direction after the wall rule (no RIGHT press past the wall)
+    perception: 0
+    output:
+      function: selector
+      by: {unit: wall, scale: 0.5, offset: 0.5}
+      inputs: [{unit: toward}, {unit: left_only}]
+  md:
+    description: the paper's MD, taken only in frames where the ball moved (in the others the paper's loop does nothing)
+    perception: 0
+    output: {function: latch, trigger: ball_moved, sample: {unit: move}, track: true}
+  # --- the paper's four levels, the shared tree -------------------------------------------------
   distance:
     description: the paper's D = |bx - fx| + 5 (signed by MD), kept at R1 = 0
-    perception: {signals: {target_dx: 1.0, move_direction: 5.0}}
-    reference: 0
+    perception: {signals: {paddle_x: -1.0}}
+    reference: {units: {target: -1.0, md: -5.0}}
     gain: -1.0                           # k1
     output: {function: proportional, limit: [-10000.0, 10000.0]}
   direction:
     description: the paper's MD, sign of bx - fx (0 inside the dead band)
-    perception: move_direction
-    reference: {unit: distance}
+    perception: 0
+    reference: {units: {distance: 1.0, md: -1.0}}
     gain: 1.0                            # k2
     output: {function: proportional, limit: [-10000.0, 10000.0]}
   position:
@@ -51,8 +84,8 @@ units:
     output: {function: proportional, limit: [-10000.0, 10000.0]}
   press:
     description: the button press BP (e4 = R4 - MD bx, signed form); output 4 MD
-    perception: target_x
-    reference: {unit: position}
+    perception: 0
+    reference: {units: {position: 1.0, target: -1.0}}
     gain: 1.0                            # k4
     output: {function: proportional}
 actuator:

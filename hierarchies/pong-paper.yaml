@@ -19,21 +19,36 @@ perception:
   params:
     crop: [34, 194, 20, 144]             # the field's rows, right of the opponent's paddle
     contact_line: 139                    # one column before our paddle's face (x 140)
-    centre: 114                          # the middle of the field's rows
-    approach_dead_band: {px: 6}
-    receding_dead_band: {paddle_fraction: 0.5}
-    positive_stop: null                  # Pong's paddle stops at the border by itself
 units:
+  # --- the paper's control of where to be (game-specific, above the shared tree) --------------
+  target:
+    description: the multi-mode reference; the crossing_y point while the ball approaches, the field's middle (114.0) otherwise
+    perception: 0
+    output: {function: selector, by: ball_approaching, inputs: [114.0, {signal: crossing_y}]}
+  band:
+    description: the dead band; 6 px while the ball approaches, half the paddle's height otherwise
+    perception: 0
+    output: {function: selector, by: ball_approaching, inputs: [{signal: paddle_height, scale: 0.5}, 6.0]}
+  toward:
+    description: the paper's move-direction comparator; sign(target - paddle), 0 inside the dead band
+    perception: paddle_y
+    reference: {unit: target}
+    output: {function: sign, dead_band: {unit: band}, band_edge: outside}
+  md:
+    description: the paper's MD, taken only in frames where the ball moved (in the others the paper's loop does nothing)
+    perception: 0
+    output: {function: latch, trigger: ball_moved, sample: {unit: toward}, track: true}
+  # --- the paper's four levels, the shared tree -------------------------------------------------
   distance:
     description: the paper's D = |by - fy| + 5 (signed by MD), kept at R1 = 0
-    perception: {signals: {target_dy: 1.0, move_direction: 5.0}}
-    reference: 0
+    perception: {signals: {paddle_y: -1.0}}
+    reference: {units: {target: -1.0, md: -5.0}}
     gain: -1.0                           # k1
     output: {function: proportional, limit: [-10000.0, 10000.0]}
   direction:
     description: the paper's MD, sign of by - fy (0 inside the dead band)
-    perception: move_direction
-    reference: {unit: distance}
+    perception: 0
+    reference: {units: {distance: 1.0, md: -1.0}}
     gain: 1.0                            # k2
     output: {function: proportional, limit: [-10000.0, 10000.0]}
   position:
@@ -44,8 +59,8 @@ units:
     output: {function: proportional, limit: [-10000.0, 10000.0]}
   press:
     description: the button press BP (e4 = R4 - MD by, signed form); output 4 MD
-    perception: target_y
-    reference: {unit: position}
+    perception: 0
+    reference: {units: {position: 1.0, target: -1.0}}
     gain: 1.0                            # k4
     output: {function: proportional}
 actuator:

@@ -220,6 +220,10 @@ class SignParams(_BuiltinParams):
             raise ValueError(f"dead_band must be >= 0, got {value!r}")
         return value
 
+    band_edge: Literal["inside", "outside"] = Field(
+        "inside", description="Where |gain*error| equal to the dead band falls: `inside` (0) or "
+        "`outside` (-1 or +1); a drive of 0 always gives 0.")
+
     def signals(self) -> Iterator[tuple[KeyPath, str]]:
         return self._named("dead_band")
 
@@ -228,15 +232,23 @@ class SignParams(_BuiltinParams):
 
 
 class VariableSign:
-    """:class:`~pct_core.control.units.Sign` whose dead band is read each step (a signal)."""
+    """:class:`~pct_core.control.units.Sign` whose dead band is read each step (a signal).
 
-    __slots__ = ("dead_band",)
+    With ``edge_outside`` a drive exactly at the band's edge gives -1 or +1 (the
+    band is the open interval), except a drive of 0.
+    """
 
-    def __init__(self, dead_band: Getter) -> None:
-        self.dead_band = dead_band
+    __slots__ = ("dead_band", "edge_outside")
+
+    def __init__(self, dead_band: Getter, edge_outside: bool = False) -> None:
+        self.dead_band, self.edge_outside = dead_band, edge_outside
 
     def __call__(self, drive: float) -> float:
         band = self.dead_band()
+        if self.edge_outside:
+            if drive == 0.0 or -band < drive < band:
+                return 0.0
+            return 1.0 if drive > 0.0 else -1.0
         if drive > band:
             return 1.0
         if drive < -band:
@@ -248,9 +260,13 @@ class VariableSign:
 
 
 def _sign(params: SignParams, context: FunctionContext) -> OutputFunction:
+    outside = params.band_edge == "outside"
     if isinstance(params.dead_band, (int, float)):
-        return Sign(params.dead_band)
-    return VariableSign(read_source(context, params.dead_band))
+        if not outside:
+            return Sign(params.dead_band)
+        band = float(params.dead_band)
+        return VariableSign(lambda: band, True)
+    return VariableSign(read_source(context, params.dead_band), outside)
 
 
 # --- sample-and-hold, selector, E. coli ---------------------------------------
@@ -260,25 +276,27 @@ class Latch:
 
     The trigger *rises* on a step where it is above ``threshold`` and was not on
     the step before (at the first step of an episode it counts as not above).
-    With ``sample`` the value taken is that getter's (another unit's output, a
+    With ``track`` a new sample is taken on every step the trigger is high
+    (track-and-hold), not only when it rises. With ``sample`` the value taken is that getter's (another unit's output, a
     signal) instead of the drive; with ``release`` the value goes back to
     ``initial`` whenever the trigger is low, so it is held only while the
     trigger stays high (a choice made once per event, forgotten after it).
     """
 
-    __slots__ = ("trigger", "threshold", "initial", "low", "high", "sample", "release", "value",
-                 "was_high")
+    __slots__ = ("trigger", "threshold", "initial", "low", "high", "sample", "release", "track",
+                 "value", "was_high")
 
     def __init__(self, trigger: Getter, threshold: float, initial: float,
                  low: float = -math.inf, high: float = math.inf, sample: Getter | None = None,
-                 release: bool = False) -> None:
+                 release: bool = False, track: bool = False) -> None:
         self.trigger, self.threshold, self.initial = trigger, threshold, initial
         self.low, self.high, self.sample, self.release = low, high, sample, release
+        self.track = track
         self.reset()
 
     def __call__(self, drive: float) -> float:
         high = self.trigger() > self.threshold
-        if high and not self.was_high:
+        if high and (self.track or not self.was_high):
             value = drive if self.sample is None else self.sample()
             self.value = min(max(value, self.low), self.high)
         elif not high and self.release:
@@ -303,6 +321,8 @@ class LatchParams(_BuiltinParams):
                                   "unit's gain*error.")
     release: bool = Field(False, description="Go back to `initial` whenever the trigger is low "
                           "(hold only while it stays high).")
+    track: bool = Field(False, description="Take a new sample on every step the trigger is high "
+                        "(track-and-hold), not only when it rises.")
 
     def signals(self) -> Iterator[tuple[KeyPath, str]]:
         yield from self._named("trigger")
@@ -316,7 +336,8 @@ class LatchParams(_BuiltinParams):
 def _latch(params: LatchParams, context: FunctionContext) -> Latch:
     sample = None if params.sample is None else read_source(context, params.sample)
     return Latch(read_source(context, params.trigger), params.threshold, params.initial,
-                 *_bounds(params.limit), sample=sample, release=params.release)
+                 *_bounds(params.limit), sample=sample, release=params.release,
+                 track=params.track)
 
 
 class Cycle:

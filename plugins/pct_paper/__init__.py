@@ -10,11 +10,10 @@ from pct_paper.perception import (
                                   BREAKOUT_SIGNALS,
                                   PONG_SIGNALS,
                                   BreakoutPaperParams,
-                                  DeadBand,
                                   PaperPerceiver,
                                   PongPaperParams,
                                   line_landing,
 )
 
-__all__ = ["BREAKOUT_SIGNALS", "PONG_SIGNALS", "BreakoutPaperParams", "DeadBand",
+__all__ = ["BREAKOUT_SIGNALS", "PONG_SIGNALS", "BreakoutPaperParams",
            "PaperPerceiver", "PongPaperParams", "line_landing"]

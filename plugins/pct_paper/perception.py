@@ -21,21 +21,16 @@ What the paper's agent perceives, and how (every number is a parameter)
   to the paddle's motion and the answer is the ball's own position.
 * **Phase** - the ball approaches the paddle (Breakout: descends) when its
   across-axis coordinate grew since the last detection, recedes (ascends) when
-  it shrank; when it did not change the phase and the control signals of the
-  last frame are kept (the paper's loop does nothing then).
-* **Target and dead band** - approaching, the target is the landing point and
-  the dead band ``approach_dead_band`` (6 px); receding, the target is the
-  middle of the field (``centre``: the paper's x = 70 of its crop) and the dead
-  band ``receding_dead_band`` (half the paddle). A dead band is ``px +
-  paddle_fraction * paddle size``, so the paper's "multi" mode rule (stop when
-  ``|bx - fx| + 5 < w/2 - 0.25``) is ``{px: -5.25, paddle_fraction: 0.5}``.
-* **Direction (the paper's MD)** - ``sign(target - paddle)``, 0 inside the dead
-  band (``|target - paddle| < band``: the paper's "the press stops" rule) and
-  0 instead of +1 once the paddle is past ``positive_stop`` (the paper's right
-  wall, x > 136 of its crop).
+  it shrank; when it did not change, the phase and the landing point of the
+  last such frame are kept and ``ball_moved`` is 0 (the paper's loop does
+  nothing then: the hierarchy holds its move direction).
 
-Coordinates are those of the full frame (the paper worked in its crop: its
-x = 70 and 136 are ``centre = 79`` and ``positive_stop = 145`` here, its
+The perceiver stops there: the paper's control (the target by phase, the
+dead bands, the move direction MD with its wall rule) is units of the
+hierarchy (``hierarchies/breakout-paper.yaml``: ``target``, ``band``,
+``toward``, ``wall``, ``left_only``, ``move``, ``md``; see docs/paper.md).
+
+Coordinates are those of the full frame (the paper worked in its crop; its
 paddle row y = 94 is ``contact_line = 188``). The perceiver never reads RAM.
 """
 
@@ -53,14 +48,8 @@ from pct_perception.objects import Box, find_objects
 Axis = Literal["x", "y"]
 
 
-class DeadBand(BaseModel):
-    """A dead band of ``px + paddle_fraction * paddle size`` (px)."""
-
-    model_config = ConfigDict(extra="forbid", frozen=True, strict=True, allow_inf_nan=False)
-
-    px: float = Field(0.0, description="constant part (px)")
-    paddle_fraction: float = Field(0.0, ge=0.0, description="times the paddle's measured size "
-                                   "along its axis (width in Breakout, height in Pong)")
+MOVED_TO_HIERARCHY = ("centre", "approach_dead_band", "receding_dead_band", "positive_stop")
+"""Parameters of the 0.1 perceiver that were the paper's control (now units of the hierarchy)."""
 
 
 class PaperParams(BaseModel):
@@ -74,17 +63,6 @@ class PaperParams(BaseModel):
     contact_line: float = Field(188.0, description="row (Breakout) or column (Pong) of the "
                                 "paddle's line, in the ball-position convention, at which the "
                                 "landing point is taken (the paper: row 94 of its crop)")
-    centre: float = Field(79.0, description="target while the ball recedes: the middle of the "
-                          "field (the paper: x = 70 of its crop)")
-    approach_dead_band: DeadBand = Field(
-        default_factory=lambda: DeadBand(px=6.0), description="dead band while the ball "
-        "approaches (the paper: 6 px)")
-    receding_dead_band: DeadBand = Field(
-        default_factory=lambda: DeadBand(paddle_fraction=0.5), description="dead band while the "
-        "ball recedes (the paper: half the paddle width)")
-    positive_stop: float | None = Field(
-        145.0, description="no press in the + direction once the paddle's centre is beyond this "
-        "(the paper's right wall: x > 136 of its crop); null: no such rule")
     degenerate_landing: float | None = Field(
         None, description="landing point reported when the ball did not move along the paddle's "
         "axis between its two positions (a path square to the paddle's line). null: the true "
@@ -93,6 +71,18 @@ class PaperParams(BaseModel):
     landing_limit: float = Field(1000.0, gt=0, description="landing points farther than this "
                                  "(px, absolute) are clipped: a nearly flat path; the direction "
                                  "of the press does not change")
+
+    @model_validator(mode="before")
+    @classmethod
+    def _refuse_moved(cls, value: object) -> object:
+        if isinstance(value, dict):
+            moved = [key for key in MOVED_TO_HIERARCHY if key in value]
+            if moved:
+                raise ValueError(f"{moved[0]} is no longer a perception parameter: the paper's "
+                                 "target, dead bands and move direction are units of the "
+                                 "hierarchy now (see hierarchies/breakout-paper.yaml and "
+                                 "docs/paper.md)")
+        return value
 
     @model_validator(mode="after")
     def _consistent(self) -> PaperParams:
@@ -116,13 +106,6 @@ class PongPaperParams(PaperParams):
         "our paddle")
     contact_line: float = Field(139.0, description="column of the ball's left edge where the "
                                 "landing point is taken: one column before our paddle's face")
-    centre: float = Field(114.0, description="target while the ball recedes: the middle of the "
-                          "field's rows")
-    receding_dead_band: DeadBand = Field(
-        default_factory=lambda: DeadBand(paddle_fraction=0.5), description="dead band while the "
-        "ball recedes (half the paddle height)")
-    positive_stop: float | None = Field(None, description="no press in the + (down) direction "
-                                        "once the paddle's centre is below this; null: none")
 
 
 def _signals(axis: Axis) -> dict[str, str]:
@@ -131,7 +114,6 @@ def _signals(axis: Axis) -> dict[str, str]:
     size = "width" if axis == "x" else "height"
     line = "landing_x" if axis == "x" else "crossing_y"
     phase = "ball_descending" if axis == "x" else "ball_approaching"
-    plus = "right" if axis == "x" else "down"
     return {
         f"paddle_{a}": f"paddle centre {a}, box {a} + {size}/2 (px, full frame)",
         f"paddle_{c}": f"paddle box's first {'row' if c == 'y' else 'column'} (px)",
@@ -145,13 +127,10 @@ def _signals(axis: Axis) -> dict[str, str]:
         "one_object": "1 if only one object (the paddle) is seen: press FIRE, else 0",
         line: f"where the straight line through the ball's last two positions meets the "
               f"paddle's line ({a}, px, no wall reflections)",
-        phase: "1 while the ball moves towards the paddle, 0 while it moves away",
-        f"target_{a}": f"the reference position: {line} while the ball approaches, centre while "
-                       "it recedes (px)",
-        f"target_d{a}": f"target_{a} - paddle_{a} (px)",
-        "dead_band": "the current dead band (px)",
-        "move_direction": f"the paper's MD: sign(target_d{a}) (+1 is {plus}), 0 inside the dead "
-                          "band and, for +1, beyond positive_stop",
+        phase: "1 while the ball moves towards the paddle, 0 while it moves away (kept from "
+               "the last frame the ball moved across the paddle's axis)",
+        "ball_moved": "1 in a frame where the ball was seen and moved across the paddle's axis "
+                      "since its last detection (phase and landing point were updated), else 0",
     }
 
 
@@ -185,8 +164,7 @@ class PaperPerceiver:
         size = "width" if axis == "x" else "height"
         self._names = (f"paddle_{a}", f"paddle_{c}", f"paddle_{size}",
                        "landing_x" if axis == "x" else "crossing_y",
-                       "ball_descending" if axis == "x" else "ball_approaching",
-                       f"target_{a}", f"target_d{a}")
+                       "ball_descending" if axis == "x" else "ball_approaching")
         self.reset(None)
 
     # The paper's positions: the box's centre along the axis, its first row/column across it.
@@ -212,20 +190,15 @@ class PaperPerceiver:
         self.seen_before = False  # a ball position to draw the line from
         self.landing = self.paddle_along
         self.approaching = 0.0
-        self.target = self.params.centre
-        self.band = 0.0
-        self.direction = 0.0
+        self.moved = 0.0
         self.objects = 0
         self.present = 0.0
         self.one = 0.0
 
-    def _band(self, band: DeadBand) -> float:
-        return band.px + band.paddle_fraction * self.paddle_size
-
     def perceive(self, frame: np.ndarray) -> dict[str, float]:
         boxes = find_objects(binarise(crop(frame, self.region), None), None, self._offset)
         n = self.objects = len(boxes)
-        self.present = 0.0
+        self.present = self.moved = 0.0
         if n == 1 or n == 2:
             if n == 2:
                 paddle, ball = sorted(boxes, key=lambda b: (b.w * b.h, b.w), reverse=True)
@@ -239,17 +212,18 @@ class PaperPerceiver:
             if ball is not None:
                 self.ball = ball
                 self.present = 1.0
-                self._control(self._along(ball), self._across(ball))
+                self._follow(self._along(ball), self._across(ball))
         return self._emit()
 
-    def _control(self, a1: float, c1: float) -> None:
-        """The paper's control variables from the ball's new position ``(a1, c1)``."""
+    def _follow(self, a1: float, c1: float) -> None:
+        """Phase and landing point from the ball's new position ``(a1, c1)``."""
         p = self.params
         a0, c0 = self.ball_along, self.ball_across
         known = self.seen_before
         self.ball_along, self.ball_across, self.seen_before = a1, c1, True
         if not known or c1 == c0:
-            return  # no direction of motion: keep the last target, band and direction
+            return  # no direction of motion: keep the last phase and landing point
+        self.moved = 1.0
         if c1 > c0:  # towards the paddle
             lim = p.landing_limit
             if a1 == a0 and p.degenerate_landing is not None:
@@ -258,23 +232,11 @@ class PaperPerceiver:
                 landing = line_landing(a0, c0, a1, c1, p.contact_line)
             self.landing = -lim if landing < -lim else lim if landing > lim else landing
             self.approaching = 1.0
-            self.target = self.landing
-            self.band = self._band(p.approach_dead_band)
         else:
             self.approaching = 0.0
-            self.target = self.params.centre
-            self.band = self._band(p.receding_dead_band)
-        d = self.target - self.paddle_along
-        if -self.band < d < self.band or d == 0.0:
-            self.direction = 0.0
-        elif d > 0:
-            stop = p.positive_stop
-            self.direction = 0.0 if stop is not None and self.paddle_along > stop else 1.0
-        else:
-            self.direction = -1.0
 
     def _emit(self) -> dict[str, float]:
-        pa, pc, ps, line, phase, target, dtarget = self._names
+        pa, pc, ps, line, phase = self._names
         if self.axis == "x":
             ball_x, ball_y = self.ball_along, self.ball_across
         else:
@@ -290,14 +252,11 @@ class PaperPerceiver:
             "one_object": self.one,
             line: self.landing,
             phase: self.approaching,
-            target: self.target,
-            dtarget: self.target - self.paddle_along,
-            "dead_band": self.band,
-            "move_direction": self.direction,
+            "ball_moved": self.moved,
         }
 
     def annotations(self) -> list[Annotation]:
-        """The boxes found in the last frame and the landing point (for ``pct record``)."""
+        """The boxes found in the last frame and the last landing point (for ``pct record``)."""
         shapes: list[Annotation] = []
         if self.paddle is not None:
             b = self.paddle
@@ -306,8 +265,8 @@ class PaperPerceiver:
             b = self.ball
             shapes.append(BoxMark(b.x, b.y, b.w, b.h, "ball"))
         line = self.params.contact_line
-        label = ("landing" if self.axis == "x" else "crossing") if self.approaching else "target"
-        point = (self.target, line) if self.axis == "x" else (line, self.target)
+        label = "landing" if self.axis == "x" else "crossing"
+        point = (self.landing, line) if self.axis == "x" else (line, self.landing)
         shapes.append(PointMark(*point, label, MAGENTA))
         return shapes
 

@@ -1,7 +1,11 @@
-"""The paper's agent as YAML: the same tree as ours, the paper's equations, and it runs.
+"""The paper's agent as YAML: the same tree as ours, the paper's control above it, and it runs.
 
 ``tree_shape`` is the shape function of ``tests/test_tree_shape.py`` (loaded from that file):
-the paper's hierarchies must differ from the improved ones only in parameters and perception.
+below their game-specific tops the paper's hierarchies have the improved ones' tree. Above it
+sit the paper's own rules as units: the multi-mode reference (``target``, ``band``), the
+move-direction comparator with its dead band (``toward``), Breakout's wall rule (``wall``,
+``left_only``, ``move``) and the MD that the paper's loop only updates when the ball moved
+(``md``).
 """
 
 from __future__ import annotations
@@ -41,10 +45,38 @@ def test_the_paper_yaml_has_the_improved_hierarchys_tree(paper, ours):
 @pytest.mark.parametrize("paper, ours", PAIRS)
 def test_the_paper_yaml_uses_the_papers_gains_and_its_button_integrator(paper, ours):
     spec = load_spec(HIERARCHIES / paper).spec
-    assert [u.gain for u in spec.units.values()] == [-1.0, 1.0, 1.0, 1.0]  # k1..k4
-    assert spec.units["distance"].reference.value == 0.0  # R1
+    tree = ["distance", "direction", "position", "press"]
+    assert [spec.units[name].gain for name in tree] == [-1.0, 1.0, 1.0, 1.0]  # k1..k4
+    # e1 = R1 - D with R1 = 0 and D = (target - paddle) + 5 MD: the target and MD come from the
+    # units above, through the reference (an input function reads perceptions, not outputs).
+    assert spec.units["distance"].reference.unit_weights() == {"target": -1.0, "md": -5.0}
+    assert spec.units["direction"].reference.unit_weights() == {"distance": 1.0, "md": -1.0}
+    assert spec.units["press"].reference.unit_weights() == {"position": 1.0, "target": -1.0}
     assert spec.actuator.press_limit == 2  # release every second frame
     assert spec.perception.plugin.endswith("_paper")
+
+
+@pytest.mark.parametrize("paper, phase, line, size, centre, wall", [
+    ("breakout-paper.yaml", "ball_descending", "landing_x", "paddle_width", 79.0, True),
+    ("pong-paper.yaml", "ball_approaching", "crossing_y", "paddle_height", 114.0, False)])
+def test_the_papers_control_is_units_above_the_tree(paper, phase, line, size, centre, wall):
+    """Not one signal scaled four times: the comparator, dead band and modes are units."""
+    units = load_spec(HIERARCHIES / paper).spec.units
+    target = units["target"].output
+    assert target.function == "selector" and target.params["by"] == phase
+    assert target.params["inputs"][0] == {"value": centre} or target.params["inputs"][0] == centre
+    band = units["band"].output
+    assert band.function == "selector" and band.params["by"] == phase
+    toward = units["toward"]
+    assert toward.output.function == "sign" and toward.output.params["dead_band"] == {"unit": "band"}
+    assert toward.reference.unit_weights() == {"target": 1.0}
+    md = units["md"].output
+    assert md.function == "latch" and md.params["trigger"] == "ball_moved" and md.params["track"]
+    assert md.params["sample"] == {"unit": "move" if wall else "toward"}
+    assert ("wall" in units) == wall
+    signals = load_checked_spec(HIERARCHIES / paper).provider.signals
+    assert not {"target_x", "target_y", "move_direction", "dead_band"} & set(signals)
+    assert {phase, line, size, "ball_moved"} <= set(signals)
 
 
 @pytest.mark.parametrize("paper, axis, positive, negative",
@@ -57,11 +89,14 @@ def test_the_bottom_output_is_four_times_md_and_drives_the_buttons(paper, axis, 
     meanings = checked.env_info.action_meanings
     rng = random.Random(7)
 
+    line, phase, size = (("landing_x", "ball_descending", "paddle_width") if axis == "x"
+                         else ("crossing_y", "ball_approaching", "paddle_height"))
+
     def signals(md: float, one: float = 0.0) -> dict[str, float]:
-        paddle = rng.uniform(10, 150)
+        paddle = rng.uniform(10, 140)  # left of Breakout's wall rule (145)
         target = paddle + md * rng.uniform(6, 900) if md else paddle + rng.uniform(-5.9, 5.9)
-        return {f"paddle_{axis}": paddle, f"target_{axis}": target,
-                f"target_d{axis}": target - paddle, "move_direction": md, "one_object": one}
+        return {f"paddle_{axis}": paddle, line: target, phase: 1.0, size: 16.0,
+                "ball_moved": 1.0, "one_object": one}
 
     for md in (1.0, -1.0, 0.0) * 20:
         hierarchy.reset()

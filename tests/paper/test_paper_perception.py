@@ -1,26 +1,33 @@
 """The paper's perception (plugin pct_paper) on synthetic frames and on the real emulator.
 
-Synthetic frames check the control signals exactly (the landing point, the phase, the target
-and dead band, the paper's MD); the emulator runs check that paddle and ball are found where
+Synthetic frames check the perceptions exactly (the landing point, the phase) and, fed
+through the units of ``hierarchies/breakout-paper.yaml``, the paper's control (the target and
+dead band by phase, the MD comparator and its wall rule); the emulator runs check that paddle and ball are found where
 an independent oracle, the RAM (allowed in tests only; addresses annotated by OCAtari and AtariARI), puts them.
 """
 
 from __future__ import annotations
 
 from collections import Counter
+from pathlib import Path
 
 import gymnasium as gym
 import numpy as np
 import pytest
 from pct_paper.perception import (
     BreakoutPaperParams,
-    DeadBand,
     PaperPerceiver,
     PongPaperParams,
     line_landing,
 )
 
+from pct_core.control.hierarchy import Hierarchy
 from pct_core.play.envs import register_ale
+from pct_core.plugins.registry import load_plugins
+from pct_core.spec.check import check_spec
+from pct_core.spec.load import load_spec
+
+PAPER_YAML = Path(__file__).resolve().parents[2] / "hierarchies" / "breakout-paper.yaml"
 
 RED = (200, 72, 72)
 
@@ -42,6 +49,27 @@ def perceiver(**params) -> PaperPerceiver:
     return p
 
 
+class Controlled:
+    """The perceiver with breakout-paper.yaml's units: signals plus the paper's control values."""
+
+    def __init__(self, yaml_text: str | None = None, tmp_path: Path | None = None) -> None:
+        path = PAPER_YAML
+        if yaml_text is not None:
+            path = tmp_path / "paper.yaml"
+            path.write_text(yaml_text, encoding="utf-8")
+        self.hierarchy = Hierarchy(check_spec(load_spec(path), load_plugins()))
+        self.hierarchy.reset(0)
+        self.perceiver = perceiver()
+
+    def perceive(self, frame: np.ndarray) -> dict[str, float]:
+        s = self.perceiver.perceive(frame)
+        self.hierarchy.step({**s, "press_rate": 0.0})
+        units = self.hierarchy.units
+        target = units["target"].output
+        return {**s, "target_x": target, "target_dx": target - s["paddle_x"],
+                "dead_band": units["band"].output, "move_direction": units["md"].output}
+
+
 def test_line_landing_is_the_straight_line_without_reflections():
     assert line_landing(10.0, 100.0, 12.0, 104.0, 188.0) == pytest.approx(12.0 + 84 * 0.5)
     assert line_landing(10.0, 100.0, 6.0, 104.0, 188.0) == pytest.approx(6.0 - 84.0)  # off-field
@@ -59,7 +87,7 @@ def test_one_object_means_press_fire_and_two_are_paddle_and_ball():
 
 
 def test_descending_targets_the_landing_point_with_a_6px_dead_band():
-    p = perceiver()
+    p = Controlled()
     p.perceive(breakout_frame(40, (100, 120)))
     s = p.perceive(breakout_frame(40, (102, 124)))  # down and right, 2 px per 4 rows
     assert s["ball_descending"] == 1
@@ -68,7 +96,7 @@ def test_descending_targets_the_landing_point_with_a_6px_dead_band():
     assert s["target_dx"] == pytest.approx(s["landing_x"] - 48.0)
     assert s["move_direction"] == 1.0
     # within 6 px of the landing point: no press
-    p = perceiver()
+    p = Controlled()
     p.perceive(breakout_frame(40, (50, 120)))
     s = p.perceive(breakout_frame(40, (50, 124)))
     assert s["landing_x"] == 51.0 and abs(s["target_dx"]) < 6 and s["move_direction"] == 0.0
@@ -85,7 +113,7 @@ def test_the_papers_division_by_zero_landing_is_an_option():
 
 
 def test_ascending_recentres_with_half_the_paddle_as_dead_band():
-    p = perceiver()
+    p = Controlled()
     p.perceive(breakout_frame(100, (30, 150)))
     s = p.perceive(breakout_frame(100, (32, 146)))
     assert s["ball_descending"] == 0 and s["target_x"] == 79.0 and s["dead_band"] == 8.0
@@ -97,8 +125,8 @@ def test_ascending_recentres_with_half_the_paddle_as_dead_band():
     assert s["dead_band"] == 6.0 and s["target_dx"] == 10.0 and s["move_direction"] == 1.0
 
 
-def test_no_right_press_at_the_right_wall_and_the_multi_mode_band():
-    p = perceiver()
+def test_no_right_press_at_the_right_wall_and_the_multi_mode_band(tmp_path):
+    p = Controlled()
     p.perceive(breakout_frame(136, (100, 120)))  # paddle centre 144
     s = p.perceive(breakout_frame(136, (110, 124)))
     assert s["target_dx"] > 6 and s["move_direction"] == 1.0
@@ -107,19 +135,25 @@ def test_no_right_press_at_the_right_wall_and_the_multi_mode_band():
     assert s["paddle_width"] == 8 and s["paddle_x"] == 146.0
     assert s["target_dx"] > 6 and s["move_direction"] == 0.0
     # the paper's "multi" rule: stop when |bx - fx| + 5 < w/2 - 0.25, i.e. |d| < 2.75 px
-    p = perceiver(approach_dead_band=DeadBand(px=-5.25, paddle_fraction=0.5))
+    text = PAPER_YAML.read_text(encoding="utf-8")
+    approach = "inputs: [{signal: paddle_width, scale: 0.5}, 6.0]"
+    assert approach in text
+    p = Controlled(text.replace(approach, "inputs: [{signal: paddle_width, scale: 0.5}, "
+                                          "{signal: paddle_width, scale: 0.5, offset: -5.25}]"),
+                   tmp_path)
     p.perceive(breakout_frame(40, (51, 120)))
     s = p.perceive(breakout_frame(40, (51, 124)))
     assert s["dead_band"] == 2.75 and s["target_dx"] == 4.0 and s["move_direction"] == 1.0
 
 
 def test_unchanged_height_zero_or_many_objects_keep_the_last_control_signals():
-    p = perceiver()
+    p = Controlled()
     p.perceive(breakout_frame(40, (100, 120)))
     before = p.perceive(breakout_frame(40, (102, 124)))
     same_row = p.perceive(breakout_frame(44, (104, 124)))  # the ball did not move vertically
-    for name in ("target_x", "dead_band", "move_direction", "ball_descending", "landing_x"):
+    for name in ("target_x", "move_direction", "ball_descending", "landing_x"):
         assert same_row[name] == before[name], name
+    assert before["ball_moved"] == 1.0 and same_row["ball_moved"] == 0.0
     assert same_row["paddle_x"] == 52.0 and same_row["ball_x"] == 105.0
     empty = p.perceive(np.zeros((210, 160, 3), np.uint8))
     assert empty["objects"] == 0 and empty["paddle_x"] == 52.0 and empty["ball_present"] == 0
