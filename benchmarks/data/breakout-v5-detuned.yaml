@@ -35,18 +35,62 @@ env:
 perception:
   plugin: breakout
   params:
-    centre_offset: 0.0         # ball - paddle centre at contact while bricks keep falling (px)
-    aim_offset: 3.0            # |ball - paddle centre| when aiming: the side sets the direction
-    aim_after_frames: 1500     # frames without a brick before the loop breaker aims
-    aim_switch_frames: 600     # aiming and no side's path hits a brick: switch sides this often
     aim_spread: 2.0            # a path hits a brick only if it does from every start +-2 px
-    drop_after_frames: 4000    # frames without a brick before the paddle lets the ball go
-    drop_offset: 30.0          # ball - paddle centre while letting it go (px)
 units:
-  distance:
-    description: paddle-to-target distance at the paddle's row; kept at 0
-    perception: {signals: {paddle_x: 1.0, target_x: -1.0}}
+  # --- the aim: where on the paddle to meet the ball (game-specific, above the shared tree) ----
+  loop:
+    description: frames since a brick fell against 1500; +1 once the ball is in a loop
+    perception: {signals: {steps_since_brick: 4.0}}
+    reference: 1499.5
+    gain: -1.0
+    output: sign
+  give_up:
+    description: frames since a brick fell against 4000; +1 once aiming has not helped either
+    perception: {signals: {steps_since_brick: 4.0}}
+    reference: 3999.5
+    gain: -1.0
+    output: sign
+  alternate:
+    description: the loop breaker's schedule, from 1500 frames without a brick; +1 right, -1 left
+    perception: {signals: {steps_since_brick: 4.0}}
+    reference: 1500.0
+    gain: -1.0
+    output: {function: cycle, period: 600.0, values: [1.0, -1.0]}
+  prefer:
+    description: the side whose outgoing path hits more bricks; +1 right, -1 left, 0 neither
+    perception: {signals: {right_path_bricks: 1.0, left_path_bricks: -1.0}}
     reference: 0
+    gain: -1.0
+    output: sign
+  side:
+    description: the side to meet the ball on; the bricks' preference, else the schedule
+    perception: {signals: {right_path_bricks: 1.0, left_path_bricks: -1.0}}
+    reference: 0
+    output: {function: selector, by: {unit: prefer, offset: 1}, inputs: [-1, {unit: alternate}, 1]}
+  away:
+    description: landing point right (+1) or left (-1) of the field's centre, 79.5
+    perception: landing_x
+    reference: 79.4999
+    gain: -1.0
+    output: sign
+  choice:
+    description: the contact offset wanted now, px; 0, +-3 on the chosen side, or 30 to let go
+    perception: steps_since_brick
+    reference: 0
+    output:
+      function: selector
+      by: {units: {loop: 0.5, give_up: 0.5}, value: 1}
+      inputs: [0.0, {unit: side, scale: 3.0}, {unit: away, scale: 30.0}]
+  aim:
+    description: ball centre - paddle centre wanted at contact, chosen once per descent, px
+    perception: ball_dx
+    reference: {unit: choice}
+    output: {function: latch, trigger: final_descent, sample: {unit: choice}, release: true}
+  # --- the paper's four-level tree, shared with Pong ------------------------------------------
+  distance:
+    description: paddle-to-target distance at the paddle's row; its reference the target
+    perception: paddle_x
+    reference: {signals: {landing_x: 1.0}, units: {aim: -1.0}}
     gain: 0.15   # hand-tuned 0.5 x 0.3
     output: {function: proportional, limit: [-12.0, 12.0]}
   direction:
@@ -57,8 +101,8 @@ units:
     output: {function: proportional, limit: [-24.0, 24.0]}
   position:
     description: paddle position relative to the target, px
-    perception: {signals: {paddle_x: 1.0, target_x: -1.0}}
-    reference: {unit: direction}
+    perception: paddle_x
+    reference: {units: {direction: 1.0, aim: -1.0}, signals: {landing_x: 1.0}}
     gain: 0.02895   # hand-tuned 0.0965 x 0.3
     output: {function: proportional, limit: [-3.0, 3.0]}
   press:

@@ -456,5 +456,5 @@ class HierarchySpec(StrictModel):
     run: RunSpec = Field(default_factory=RunSpec)
     tune: dict[str, TuneRange] | None = Field(
         None, description="Parameters `pct tune` may change, by dotted path (e.g. "
-        "`units.distance.gain`, `perception.params.aim_offset`, `actuator.dead_band`) -> range. "
+        "`units.distance.gain`, `perception.params.aim_spread`, `actuator.dead_band`) -> range. "
         "Ignored by every other command.")

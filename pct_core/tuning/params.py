@@ -1,7 +1,7 @@
 """The numeric parameters `pct tune` searches: their paths in a spec, ranges and scales.
 
 A parameter is named by its dotted path in the YAML (``units.distance.gain``,
-``perception.params.aim_offset``, ``actuator.dead_band``, ``units.x.output.limit.1``).
+``perception.params.aim_spread``, ``actuator.dead_band``, ``units.x.output.limit.1``).
 Ranges come from the spec's ``tune:`` section (checked with file:line messages)
 or from ``--param PATH=LOW:HIGH[:log]`` (checked with messages naming the option).
 Search methods see every parameter in a normalised coordinate ``u`` in [0, 1],
@@ -32,7 +32,7 @@ class TunableParam:
     high: float
     log: bool
     integer: bool
-    """The field holds a whole number (e.g. ``aim_after_frames``): values are rounded."""
+    """The field holds a whole number (e.g. ``max_bounces``): values are rounded."""
     start: float
     """The value in the spec being tuned (clipped into the range for the search)."""
 

@@ -34,7 +34,7 @@ def _tune(capsys, *args: str) -> tuple[int, list[str]]:
 
 
 @pytest.mark.parametrize("entry, message", [
-    ("units.nowhere.gain: {low: 0.1, high: 1.0}", "no key 'nowhere' in units (allowed: distance"),
+    ("units.nowhere.gain: {low: 0.1, high: 1.0}", "no key 'nowhere' in units (allowed: loop, give_up"),
     ("units.distance.description: {low: 0.1, high: 1.0}", "not a numeric field"),
     ("units.distance.gain: {low: 1.0, high: 0.5}", "low must be < high"),
     ("units.distance.gain: {low: 0.0, high: 1.0, log: true}", "log needs low > 0"),
@@ -86,7 +86,10 @@ def test_the_tune_section_is_ignored_by_the_other_commands(tmp_path):
 
 def test_paths_ranges_and_normalised_coordinates(tmp_path):
     spec = _spec_with_tune(tmp_path, "  units.distance.gain: {low: 0.1, high: 10.0, log: true}\n"
-                           "  perception.params.aim_after_frames: {low: 1000, high: 2000}\n")
+                           "  perception.params.max_bounces: {low: 6, high: 18}\n")
+    text = spec.read_text(encoding="utf-8")  # a whole-number plugin parameter, written out
+    spec.write_text(text.replace("    aim_spread: 2.0", "    max_bounces: 12\n    aim_spread: 2.0"),
+                    encoding="utf-8")
     params = tunable_params(load_spec(spec), ["actuator.dead_band=0.2:1.2",
                                               "units.distance.output.limit[1]=5:20"])
     by_name = {p.name: p for p in params}
@@ -95,8 +98,8 @@ def test_paths_ranges_and_normalised_coordinates(tmp_path):
     assert gain.to_unit(1.0) == pytest.approx(0.5)
     assert gain.from_unit(0.5) == pytest.approx(1.0)
     assert gain.from_unit(2.0) == pytest.approx(10.0)  # clipped
-    frames = by_name["perception.params.aim_after_frames"]
-    assert frames.integer and frames.from_unit(0.3333) == 1333.0
+    bounces = by_name["perception.params.max_bounces"]
+    assert bounces.integer and bounces.from_unit(0.2) == 8.0
     assert by_name["actuator.dead_band"].start == 0.7
     assert by_name["units.distance.output.limit[1]"].path == ("units", "distance", "output",
                                                               "limit", 1)
@@ -112,12 +115,12 @@ def test_values_are_replaced_in_place_and_comments_kept():
     data = load_spec(V5).located.data
     new = replace_values(text, data, {("units", "distance", "gain"): "0.123",
                                       ("units", "distance", "output", "limit", 1): "9.5",
-                                      ("perception", "params", "aim_offset"): "2.5"})
+                                      ("perception", "params", "aim_spread"): "2.5"})
     assert new.count("\n") == text.count("\n")
     assert "# Why these numbers" in new
     assert "    gain: 0.123\n" in new
     assert "limit: [-12.0, 9.5]" in new
-    assert "aim_offset: 2.5            # |ball" in new
+    assert "aim_spread: 2.5            # a path" in new
     # a field left at its default cannot be replaced in place: the spec is written out again
     dumped = replace_values(text, data, {("actuator", "launch", "every"): "3",
                                          ("units", "press", "output", "limit"): "[-1.0, 1.0]"})
