@@ -230,6 +230,20 @@ def colour_of(shape: Annotation) -> Colour:
     return LABEL_COLOURS.get(shape.label, WHITE)
 
 
+def refuse_moved_params(value: Any, moved: tuple[str, ...], where: str) -> Any:
+    """For a ``model_validator(mode="before")`` of a provider's parameter model.
+
+    Parameters that a later version took out of the perceiver (because they were
+    choices, now made by units of the hierarchy) fail with one line that says so
+    and where they went, instead of pydantic's "extra inputs are not permitted".
+    """
+    if isinstance(value, dict):
+        gone = [key for key in moved if key in value]
+        if gone:
+            raise ValueError(f"{gone[0]} is no longer a perception parameter: {where}")
+    return value
+
+
 # --- hooks ----------------------------------------------------------------
 
 # What a plugin's pct_register_functions needs (the function registry's types).

@@ -88,7 +88,15 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from pct_breakout.landing import BrickField, march, path_hits
-from pct_core.api import CYAN, Annotation, BoxMark, EnvInfo, LineMark, PointMark
+from pct_core.api import (
+    CYAN,
+    Annotation,
+    BoxMark,
+    EnvInfo,
+    LineMark,
+    PointMark,
+    refuse_moved_params,
+)
 from pct_perception.grid import expand_cells, filled_cells
 from pct_perception.image import byte_plane
 from pct_perception.objects import SizeFilter, find_objects, nearest
@@ -125,7 +133,8 @@ SIGNALS: dict[str, str] = {
 MOVED_TO_HIERARCHY = ("centre_offset", "aim_offset", "aim_after_frames", "aim_switch_frames",
                       "drop_after_frames", "drop_offset")
 """Parameters of the 0.1 perceiver that chose the contact offset (now units of the hierarchy)."""
-
+WHERE_THEY_WENT = ("the contact offset and the loop breaker are units of the hierarchy now (see "
+                   "the units loop, side, choice and aim in hierarchies/breakout.yaml)")
 
 
 class BreakoutParams(BaseModel):
@@ -186,14 +195,7 @@ class BreakoutParams(BaseModel):
     @model_validator(mode="before")
     @classmethod
     def _refuse_moved(cls, value: object) -> object:
-        if isinstance(value, dict):
-            moved = [key for key in MOVED_TO_HIERARCHY if key in value]
-            if moved:
-                raise ValueError(f"{moved[0]} is no longer a perception parameter: the contact "
-                                 "offset and the loop breaker are units of the hierarchy now "
-                                 "(see the units loop, side, choice and aim in "
-                                 "hierarchies/breakout.yaml)")
-        return value
+        return refuse_moved_params(value, MOVED_TO_HIERARCHY, WHERE_THEY_WENT)
 
     @model_validator(mode="after")
     def _consistent(self) -> BreakoutParams:

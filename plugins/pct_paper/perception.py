@@ -41,7 +41,14 @@ from typing import Literal
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from pct_core.api import MAGENTA, Annotation, BoxMark, EnvInfo, PointMark
+from pct_core.api import (
+    MAGENTA,
+    Annotation,
+    BoxMark,
+    EnvInfo,
+    PointMark,
+    refuse_moved_params,
+)
 from pct_perception.image import Region, binarise, crop
 from pct_perception.objects import Box, find_objects
 
@@ -50,6 +57,8 @@ Axis = Literal["x", "y"]
 
 MOVED_TO_HIERARCHY = ("centre", "approach_dead_band", "receding_dead_band", "positive_stop")
 """Parameters of the 0.1 perceiver that were the paper's control (now units of the hierarchy)."""
+WHERE_THEY_WENT = ("the paper's target, dead bands and move direction are units of the hierarchy "
+                   "now (see hierarchies/breakout-paper.yaml and docs/paper.md)")
 
 
 class PaperParams(BaseModel):
@@ -75,14 +84,7 @@ class PaperParams(BaseModel):
     @model_validator(mode="before")
     @classmethod
     def _refuse_moved(cls, value: object) -> object:
-        if isinstance(value, dict):
-            moved = [key for key in MOVED_TO_HIERARCHY if key in value]
-            if moved:
-                raise ValueError(f"{moved[0]} is no longer a perception parameter: the paper's "
-                                 "target, dead bands and move direction are units of the "
-                                 "hierarchy now (see hierarchies/breakout-paper.yaml and "
-                                 "docs/paper.md)")
-        return value
+        return refuse_moved_params(value, MOVED_TO_HIERARCHY, WHERE_THEY_WENT)
 
     @model_validator(mode="after")
     def _consistent(self) -> PaperParams:

@@ -63,7 +63,14 @@ from typing import Annotated, Literal
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, Strict, model_validator
 
-from pct_core.api import Annotation, BoxMark, EnvInfo, LineMark, PointMark
+from pct_core.api import (
+    Annotation,
+    BoxMark,
+    EnvInfo,
+    LineMark,
+    PointMark,
+    refuse_moved_params,
+)
 from pct_perception.anchored import AnchoredAxis
 from pct_perception.image import Region, byte_plane
 from pct_pong.strategy import INFEASIBLE, OpponentModel, Shot, ShotTable
@@ -97,6 +104,8 @@ MAX_SHOTS = 4
 """Shots whose margins are signals (``shot_margin_0`` .. ``shot_margin_3``)."""
 MOVED_TO_HIERARCHY = ("min_margin", "lock_frames", "safe_variation")
 """Parameters of the 0.1 perceiver that chose the shot (now units of the hierarchy)."""
+WHERE_THEY_WENT = ("the shot is chosen by units of the hierarchy now (see the units lock, shot, "
+                   "variation, offset and contact in hierarchies/pong.yaml)")
 
 
 class ShotParams(BaseModel):
@@ -179,13 +188,7 @@ class PongParams(BaseModel):
     @model_validator(mode="before")
     @classmethod
     def _refuse_moved(cls, value: object) -> object:
-        if isinstance(value, dict):
-            moved = [key for key in MOVED_TO_HIERARCHY if key in value]
-            if moved:
-                raise ValueError(f"{moved[0]} is no longer a perception parameter: the shot is "
-                                 "chosen by units of the hierarchy now (see the units lock, "
-                                 "shot, variation, offset and contact in hierarchies/pong.yaml)")
-        return value
+        return refuse_moved_params(value, MOVED_TO_HIERARCHY, WHERE_THEY_WENT)
 
     @model_validator(mode="after")
     def _consistent(self) -> PongParams:
