@@ -1,8 +1,8 @@
 # Breakout at frameskip 4 with sticky actions (ALE/Breakout-v5, the Machado et al. 2018 protocol):
-# the same four-level tree, perception and loop breaker as breakout.yaml; only the numbers that
-# depend on the frameskip differ (the perception's time parameters are in frames and converted).
+# the same four-level tree, perception and aim units as breakout.yaml (see there); only the
+# numbers that depend on the frameskip differ (the aim units count frames: steps_since_brick x 4).
 #
-#   distance  (paddle - target, reference 0)                   -> wanted paddle velocity
+#   distance  (paddle position; reference: the target)        -> wanted paddle velocity
 #   direction (paddle velocity: direction and speed of motion)  -> velocity shortfall
 #   position  (paddle position relative to the target)          -> wanted press rate
 #   press     (the actuator's own signed press rate)            -> RIGHT / LEFT / NOOP

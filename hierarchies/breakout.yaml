@@ -1,21 +1,30 @@
 # Breakout: the four-level PCT tree of the paper, from raw pixels, no training.
 #
-#   distance  (paddle - target, reference 0)                   -> wanted paddle velocity
+#   distance  (paddle position; reference: the target)        -> wanted paddle velocity
 #   direction (paddle velocity: direction and speed of motion)  -> velocity shortfall
 #   position  (paddle position relative to the target)          -> wanted press rate
 #   press     (the actuator's own signed press rate)            -> RIGHT / LEFT / NOOP
 #
-# The target is where the paddle's centre must be for the ball to meet it at the chosen contact
-# offset: the perception plugin predicts where the ball reaches the paddle's row (through the
-# brick wall and off the side walls) and subtracts the offset (see pct_breakout.aim). The offset
-# is 0 while bricks keep falling. After aim_after_frames without a brick (the ball in a loop
-# near the end of a wall) it is +-aim_offset: the paddle's side sets the ball's direction, and
-# the side is the one whose predicted path hits a brick, else it alternates every
-# aim_switch_frames. Once the ball is fast its paths lie on a lattice that can miss the last
-# bricks altogether; after drop_after_frames without a brick the paddle lets the ball go, and
-# the next ball, served slow, speeds up along another lattice (a life for no points). Once both
-# walls are gone (864) no brick is left, so the remaining balls go the same way and the game
-# ends; the emulator's Breakout stops responding at frame 65536 anyway.
+# Above the tree, the aim: where on the paddle to meet the ball. Breakout's paddle sets the
+# ball's outgoing direction from where the ball meets it, so the contact offset (ball centre -
+# paddle centre) is the player's one choice. The perception plugin predicts where the ball
+# reaches the paddle's row (landing_x, through the brick wall and off the side walls) and, as
+# the descending ball passes below the bricks (final_descent), which bricks each side's
+# outgoing path would hit; it chooses nothing. The units choose:
+#   loop, give_up  frames without a brick past 1500 (the ball in a loop near the end of a wall)
+#                  and past 4000 (aiming has not helped);
+#   alternate      the loop breaker's schedule: the right side for 600 frames, then the left, ...;
+#   prefer, side   the side whose path hits more bricks, else the schedule's;
+#   away           which side of the field's centre the ball lands on;
+#   choice         the offset wanted now: 0 while bricks keep falling, +-3 px on the chosen side
+#                  once in a loop, 30 px (the paddle between the ball and the centre: a life
+#                  for no points, and the next ball, served slow, speeds up along another
+#                  lattice of paths) once aiming has not helped either;
+#   aim            that offset, taken once per descent (when final_descent rises) and held
+#                  until the ball rises; distance's and position's references are
+#                  landing_x - aim, the target.
+# Once both walls are gone (864) no brick is left, so the remaining balls go the same way and
+# the game ends; the emulator's Breakout stops responding at frame 65536 anyway.
 #
 # Why these numbers: one step of RIGHT moves the paddle's set-point 6 px (frameskip 1), and the
 # drawn paddle follows its set-point with a lag, halving the gap each frame, so the set-point is

@@ -1,7 +1,7 @@
 # Pong under sticky actions and frameskip 4 (ALE/Pong-v5, the Machado et al. 2018 protocol):
 # the same four-level tree as hierarchies/pong.yaml and breakout.yaml, other numbers.
 #
-#   distance  (paddle - target, reference 0)                  -> wanted paddle velocity
+#   distance  (paddle position; reference: the target)       -> wanted paddle velocity
 #   direction (paddle velocity: direction and speed of motion) -> velocity shortfall
 #   position  (paddle position relative to the target)         -> wanted press rate
 #   press     (the actuator's own signed press rate)           -> LEFT (down) / RIGHT (up) / NOOP

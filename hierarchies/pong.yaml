@@ -1,6 +1,6 @@
 # Pong: the same four-level PCT tree as Breakout, from raw pixels, no training.
 #
-#   distance  (paddle - target, reference 0)                  -> wanted paddle velocity
+#   distance  (paddle position; reference: the target)       -> wanted paddle velocity
 #   direction (paddle velocity: direction and speed of motion) -> velocity shortfall
 #   position  (paddle position relative to the target)         -> wanted press rate
 #   press     (the actuator's own signed press rate)           -> LEFT (down) / RIGHT (up) / NOOP

@@ -7,7 +7,7 @@
 # the same four-level tree, perception and loop breaker as breakout.yaml; only the numbers that
 # depend on the frameskip differ (the perception's time parameters are in frames and converted).
 #
-#   distance  (paddle - target, reference 0)                   -> wanted paddle velocity
+#   distance  (paddle position; reference: the target)        -> wanted paddle velocity
 #   direction (paddle velocity: direction and speed of motion)  -> velocity shortfall
 #   position  (paddle position relative to the target)          -> wanted press rate
 #   press     (the actuator's own signed press rate)            -> RIGHT / LEFT / NOOP
