@@ -113,7 +113,7 @@ CASES = {
     "parameter of another function": (case("{function: proportional, limit: [-1, 1]}",
                                            "{function: sign, limit: [-1, 1]}  # <-"),
                                       "units.distance.output.limit",
-                                      "unknown key (allowed: dead_band)"),
+                                      "unknown key (allowed: dead_band, band_edge)"),
     "negative dead band": (case("{function: proportional, limit: [-1, 1]}",
                                 "{function: sign, dead_band: -1}  # <-"),
                            "units.distance.output.dead_band", "dead_band must be >= 0, got -1"),
