@@ -235,7 +235,7 @@ def test_plot_writes_a_png_with_one_panel_per_level(traced, tmp_path):
     image = cv2.imread(str(out))
     assert image is not None and image.shape[0] > 400 and image.shape[1] > 800
     assert image.std() > 10  # not a blank picture
-    assert f"{FRAMES} steps, 4 level(s)" in result.stdout
+    assert f"{FRAMES} steps, 8 level(s)" in result.stdout  # the aim or shot units, then the tree
 
 
 @needs_matplotlib
