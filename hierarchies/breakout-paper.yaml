@@ -27,7 +27,7 @@ perception:
     crop: [94, 194, 9, 150]              # rows 94-193, columns 9-149
     contact_line: 188                    # the paddle's row (row 94 of the crop)
 units:
-  # --- the paper's control of where to be (game-specific, above the shared tree) --------------
+  # the paper's control of where to be (game-specific, above the shared tree)
   target:
     description: the multi-mode reference; the landing_x point while the ball descends, the field's middle (79.0) otherwise
     perception: 0
@@ -63,7 +63,7 @@ units:
     description: the paper's MD, taken only in frames where the ball moved (in the others the paper's loop does nothing)
     perception: 0
     output: {function: latch, trigger: ball_moved, sample: {unit: move}, track: true}
-  # --- the paper's four levels, the shared tree -------------------------------------------------
+  # the paper's four levels, the shared tree
   distance:
     description: the paper's D = |bx - fx| + 5 (signed by MD), kept at R1 = 0
     perception: {signals: {paddle_x: -1.0}}

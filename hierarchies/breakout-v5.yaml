@@ -32,7 +32,7 @@ perception:
   params:
     aim_spread: 2.0            # a path hits a brick only if it does from every start +-2 px
 units:
-  # --- the aim: where on the paddle to meet the ball (game-specific, above the shared tree) ----
+  # the aim: where on the paddle to meet the ball (game-specific, above the shared tree)
   loop:
     description: frames since a brick fell against 1500; +1 once the ball is in a loop
     perception: {signals: {steps_since_brick: 4.0}}
@@ -81,7 +81,7 @@ units:
     perception: ball_dx
     reference: {unit: choice}
     output: {function: latch, trigger: final_descent, sample: {unit: choice}, release: true}
-  # --- the paper's four-level tree, shared with Pong ------------------------------------------
+  # the paper's four-level tree, shared with Pong
   distance:
     description: paddle-to-target distance at the paddle's row; its reference the target
     perception: paddle_x

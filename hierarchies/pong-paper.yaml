@@ -20,7 +20,7 @@ perception:
     crop: [34, 194, 20, 144]             # the field's rows, right of the opponent's paddle
     contact_line: 139                    # one column before our paddle's face (x 140)
 units:
-  # --- the paper's control of where to be (game-specific, above the shared tree) --------------
+  # the paper's control of where to be (game-specific, above the shared tree)
   target:
     description: the multi-mode reference; the crossing_y point while the ball approaches, the field's middle (114.0) otherwise
     perception: 0
@@ -38,7 +38,7 @@ units:
     description: the paper's MD, taken only in frames where the ball moved (in the others the paper's loop does nothing)
     perception: 0
     output: {function: latch, trigger: ball_moved, sample: {unit: toward}, track: true}
-  # --- the paper's four levels, the shared tree -------------------------------------------------
+  # the paper's four levels, the shared tree
   distance:
     description: the paper's D = |by - fy| + 5 (signed by MD), kept at R1 = 0
     perception: {signals: {paddle_y: -1.0}}

@@ -32,7 +32,7 @@ perception:
       - {name: bottom_edge, offset: 9, vy: 2}    # towards the bottom edge (steep down)
     away_target: centre
 units:
-  # --- the shot: where on the paddle to meet the ball (game-specific, above the shared tree) ----
+  # the shot: where on the paddle to meet the ball (game-specific, above the shared tree)
   lock:
     description: steps until the ball reaches our paddle against 1.5; +1 near contact
     perception: steps_to_crossing
@@ -66,7 +66,7 @@ units:
     perception: 0
     reference: {signals: {crossing_y: 1.0}, units: {offset: -1.0}, value: -1.5}
     output: {function: proportional, limit: [24.0, 190.0]}
-  # --- the paper's four-level tree, shared with Breakout ------------------------------------------
+  # the paper's four-level tree, shared with Breakout
   distance:
     description: paddle-to-target distance at our paddle's column; its reference the target
     perception: paddle_y

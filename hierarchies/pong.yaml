@@ -41,7 +41,7 @@ perception:
       - {name: top_edge, offset: 0, vy: -2}      # steep up (the paddle's top 3 px)
       - {name: bottom_edge, offset: 12, vy: 2}   # steep down (its bottom 4 px)
 units:
-  # --- the shot: where on the paddle to meet the ball (game-specific, above the shared tree) ----
+  # the shot: where on the paddle to meet the ball (game-specific, above the shared tree)
   lock:
     description: steps until the ball reaches our paddle against 6.0; +1 near contact
     perception: steps_to_crossing
@@ -75,7 +75,7 @@ units:
     perception: 0
     reference: {signals: {crossing_y: 1.0}, units: {offset: -1.0}, value: -1.5}
     output: {function: proportional, limit: [24.0, 190.0]}
-  # --- the paper's four-level tree, shared with Breakout ------------------------------------------
+  # the paper's four-level tree, shared with Breakout
   distance:
     description: paddle-to-target distance at our paddle's column; its reference the target
     perception: paddle_y
