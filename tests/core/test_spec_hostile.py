@@ -138,12 +138,14 @@ def test_a_local_key_overrides_a_merged_one(write_yaml):
 
 
 def test_merge_keys_take_anchored_mappings_and_lists_of_them(write_yaml):
-    text = edit("units:\n  distance:\n", "units:\n  distance: &base\n")
+    text = edit("  distance:\n", "  distance: &base\n")
     text = edit("  position:\n    description: paddle position relative to the target, px\n",
                 "  position:\n    <<: [*base, {gain: 3.0}]\n", text)
-    text = text.replace("    perception: {signals: {paddle_x: 1.0, target_x: -1.0}}\n"
-                        "    reference: {unit: direction}\n    gain: 0.0833333\n",
-                        "    reference: {unit: direction}\n    gain: 0.0833333\n")
+    own = ("    perception: paddle_x\n"
+           "    reference: {units: {direction: 1.0, aim: -1.0}, signals: {landing_x: 1.0}}\n"
+           "    gain: 0.0833333\n")
+    assert text.count(own) == 1
+    text = text.replace(own, "    reference: {unit: direction}\n    gain: 0.0833333\n")
     spec = load_spec(write_yaml(text)).spec
     position, distance = spec.units["position"], spec.units["distance"]
     assert position.gain == 0.0833333  # its own key wins over both merged mappings
@@ -163,13 +165,13 @@ def test_a_problem_in_a_merged_key_names_the_merge_line(write_yaml, capsys):
 
 FLOAT_PLACES = {
     "gain": ("    gain: 0.5\n", "    gain: {}\n"),
-    "reference value": ("    reference: 0\n", "    reference: {}\n"),
+    "reference value": ("    reference: 1499.5\n", "    reference: {}\n"),
     "reference scale": ("    reference: {unit: distance}\n",
                         "    reference: {{unit: distance, scale: {}}}\n"),
     "reference offset": ("    reference: {unit: distance}\n",
                          "    reference: {{unit: distance, offset: {}}}\n"),
-    "signal weight": ("{paddle_x: 1.0, target_x: -1.0}}\n    reference: 0",
-                      "{{paddle_x: {}, target_x: -1.0}}}}\n    reference: 0"),
+    "signal weight": ("left_path_bricks: -1.0}}\n    reference: 0\n    gain: -1.0",
+                      "left_path_bricks: {}}}}}\n    reference: 0\n    gain: -1.0"),
     "bias": ("    perception: paddle_vx\n",
              "    perception: {{signals: {{paddle_vx: 1.0}}, bias: {}}}\n"),
     "limit": ("limit: [-12.0, 12.0]", "limit: [-12.0, {}]"),
@@ -181,7 +183,7 @@ FLOAT_PLACES = {
                        "    output: {{function: sign, dead_band: {}}}\n"),
     "sticky actions": ("kwargs: {obs_type: grayscale}",
                        "kwargs: {{obs_type: grayscale, repeat_action_probability: {}}}"),
-    "plugin parameter": ("    aim_offset: 3.0 ", "    aim_offset: {} "),
+    "plugin parameter": ("    aim_spread: 2.0 ", "    aim_spread: {} "),
 }
 
 
@@ -225,11 +227,11 @@ STRICT = {
                             "expected a string, got the integer 0"),
     "no for a name": (("name: breakout", "name: no"), "name",
                       "expected a string, got the boolean false"),
-    "string for a plugin's number": (("    aim_offset: 3.0 ", '    aim_offset: "3.0" '),
-                                     "perception.params.aim_offset",
-                                     "expected a number, got the string '3.0'"),
-    "list for a plugin's integer": (("    aim_after_frames: 1500 ", "    aim_after_frames: [1] "),
-                                    "perception.params.aim_after_frames",
+    "string for a plugin's number": (("    aim_spread: 2.0 ", '    aim_spread: "2.0" '),
+                                     "perception.params.aim_spread",
+                                     "expected a number, got the string '2.0'"),
+    "list for a plugin's number": (("    aim_spread: 2.0 ", "    aim_spread: [1] "),
+                                   "perception.params.aim_spread",
                                     "expected a number, got a list"),
     "string in an output function's limit": (("limit: [-12.0, 12.0]", 'limit: ["-12", 12.0]'),
                                              "units.distance.output.limit[0]",
