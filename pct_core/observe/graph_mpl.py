@@ -33,38 +33,59 @@ ROW = 1.25
 SIGNAL_X = 3.4
 
 
-def _positions(graph: Graph) -> dict[str, tuple[float, float]]:
-    pos: dict[str, tuple[float, float]] = {}
-    rows: dict[int, list[Node]] = {}
+PER_ROW = 3
+"""Units drawn side by side at most; a level with more is wrapped onto further rows."""
+
+
+def _level_rows(graph: Graph) -> tuple[dict[int, list[Node]], dict[int, int]]:
+    """Units by level, and the first drawing row of each level (wide levels take several)."""
+    by_level: dict[int, list[Node]] = {}
     for node in graph.nodes.values():
         if node.kind == "unit":
-            rows.setdefault(node.level, []).append(node)
-    for level, nodes in rows.items():
-        n = len(nodes)
-        for i, node in enumerate(nodes):
-            x = 0.0 if n == 1 else -1.6 + 3.2 * i / (n - 1)
-            pos[node.id] = (x, -level * ROW)
-    bottom = graph.max_level
+            by_level.setdefault(node.level, []).append(node)
+    first_row: dict[int, int] = {}
+    row = 1
+    for level in sorted(by_level):
+        first_row[level] = row
+        row += -(-len(by_level[level]) // PER_ROW)
+    return by_level, first_row
+
+
+def _positions(graph: Graph) -> tuple[dict[str, tuple[float, float]], int]:
+    """Each node's centre, and the number of unit rows drawn."""
+    pos: dict[str, tuple[float, float]] = {}
+    by_level, first_row = _level_rows(graph)
+    unit_rows = 0
+    for level, nodes in by_level.items():
+        for start in range(0, len(nodes), PER_ROW):
+            chunk = nodes[start:start + PER_ROW]
+            row = first_row[level] + start // PER_ROW
+            unit_rows = max(unit_rows, row)
+            n = len(chunk)
+            for i, node in enumerate(chunk):
+                x = 0.0 if n == 1 else -1.6 + 3.2 * i / (n - 1)
+                pos[node.id] = (x, -row * ROW)
+    bottom = unit_rows
     pos["actuator"] = (0.0, -(bottom + 1) * ROW)
     pos["env"] = (0.0, -(bottom + 2) * ROW)
     pos["perception"] = (SIGNAL_X, -(bottom + 2) * ROW)
     signals: dict[int, list[Node]] = {}
     for node in graph.nodes.values():
         if node.kind == "signal":
-            level = node.level if node.level else bottom + 1
-            signals.setdefault(level, []).append(node)
-    for level, nodes in signals.items():
+            row = first_row.get(node.level, bottom + 1) if node.level else bottom + 1
+            signals.setdefault(row, []).append(node)
+    for row, nodes in signals.items():
         n = len(nodes)
         for i, node in enumerate(nodes):
-            pos[node.id] = (SIGNAL_X, -level * ROW + (0.38 * ((n - 1) / 2 - i)))
-    return pos
+            pos[node.id] = (SIGNAL_X, -row * ROW + (0.38 * ((n - 1) / 2 - i)))
+    return pos, unit_rows
 
 
 def draw_with_matplotlib(graph: Graph, out: Path) -> None:
     """Write the graph as a PNG or SVG picture to ``out``."""
     Figure = require_matplotlib("drawing a PNG or SVG")
-    pos = _positions(graph)
-    rows = graph.max_level + 2
+    pos, unit_rows = _positions(graph)
+    rows = unit_rows + 2
     wide = any(pos[n.id][0] != 0.0 for n in graph.nodes.values() if n.kind == "unit")
     left = -3.2 if wide else -2.2
     fig = Figure(figsize=(10, 1.55 * rows + (1.3 if wide else 0.9)), dpi=110)

@@ -115,6 +115,35 @@ class PerceptionInput(StrictModel):
     (perceptions are computed bottom-up, before any comparator; see docs/graph.md).
     """
 
+    doc_example: ClassVar[str] = """
+A perceptual hierarchy (from `docs/examples/graph/breakout-graph.yaml`): `gap` perceives the
+paddle's offset from the landing point, and `distance` and `position` perceive `gap`'s
+perception instead of repeating its input function:
+
+```yaml
+units:
+  gap:      {perception: {signals: {paddle_x: 1.0, landing_x: -1.0}}, gain: 0.0}
+  distance: {perception: {units: {gap: 1.0}}, reference: 0, gain: 0.5}
+  position: {perception: {units: {gap: 1.0}}, reference: {unit: direction}}
+```
+
+`pct draw` of it (trimmed; thin arrows carry perceptions, thick ones references):
+
+```mermaid
+flowchart TD
+  unit_gap("<b>gap</b><br/>level 1<br/>p = paddle_x - landing_x")
+  unit_distance("<b>distance</b><br/>level 1<br/>p = gap.p<br/>r = 0")
+  unit_direction("<b>direction</b><br/>level 2<br/>p = paddle_vx")
+  unit_position("<b>position</b><br/>level 3<br/>p = gap.p<br/>r = direction.out")
+  signal_paddle_x(["<b>paddle_x</b>"]) --> unit_gap
+  signal_landing_x(["<b>landing_x</b>"]) --> unit_gap
+  unit_gap -->|perception| unit_distance
+  unit_gap -->|perception| unit_position
+  unit_distance ==>|reference| unit_direction
+  unit_direction ==>|reference| unit_position
+```
+"""
+
     signals: dict[str, float] = Field(
         default_factory=dict, description="Signal name -> weight. Names come from the "
         "perception plugin, or `press_rate` (the actuator's own signed press rate, -1..1), or "
@@ -152,6 +181,30 @@ class ReferenceInput(StrictModel):
     {landing_x: 1.0}, value: 3}`` is ``3 + aim - 0.5*b + landing_x``; units'
     outputs are those of this step. ``scale`` and ``offset`` apply last, to any form.
     """
+
+    doc_example: ClassVar[str] = """
+Fan-in (from `hierarchies/breakout.yaml`): the top of the shared tree wants the paddle at the
+landing point minus the contact offset that the `aim` unit above it chose:
+
+```yaml
+  distance:
+    perception: paddle_x
+    reference: {signals: {landing_x: 1.0}, units: {aim: -1.0}}
+```
+
+`pct draw hierarchies/breakout.yaml` (trimmed to these units):
+
+```mermaid
+flowchart TD
+  unit_choice("<b>choice</b><br/>level 3<br/>out: selector inputs 3")
+  unit_aim("<b>aim</b><br/>level 4<br/>out: latch trigger final_descent")
+  unit_distance("<b>distance</b><br/>level 5<br/>p = paddle_x<br/>r = -aim.out + landing_x")
+  signal_landing_x(["<b>landing_x</b>"])
+  unit_choice ==>|reference| unit_aim
+  unit_aim ==>|reference x-1| unit_distance
+  signal_landing_x ==>|reference| unit_distance
+```
+"""
 
     value: float | None = Field(None, description="A constant reference, or the constant term "
                                 "of a sum.")
