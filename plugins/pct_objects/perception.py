@@ -19,11 +19,12 @@ from __future__ import annotations
 import math
 from collections import deque
 
+import cv2
 import numpy as np
 
 from pct_core.api import LABEL_COLOURS, Annotation, Box as ShapeBox, EnvInfo, Point
 from pct_objects.params import ObjectParams, ObjectsParams
-from pct_perception import Box, ColourKey, find_objects, line_crossing, selection_box
+from pct_perception import Box, ColourKey, find_objects, line_crossing
 
 PER_OBJECT = {
     "x": "centre column of {name} (px; the last seen value while absent)",
@@ -44,6 +45,10 @@ TARGET = {
     "target_present": "1 while the target is seen, else 0",
     "distance": "player_pos - target_pos (px): what the top unit keeps at 0",
 }
+
+WINDOW_MARGIN = 16
+"""A picked object is looked for first within this many px beyond its last edge (a speed-up
+only: the result is the same as a search of the whole region)."""
 
 
 def signals_for(params: ObjectsParams) -> dict[str, str]:
@@ -68,10 +73,20 @@ def documented_signals() -> dict[str, str]:
 
 
 class Detector:
-    """Finds one object's box in a frame: colour key, region, pick."""
+    """Finds one object's box in a frame: colour key, region, pick.
+
+    Speed (the agent must keep most of the emulator's frame rate): a picked
+    object (``lowest`` ...) is looked for first in a window from the picked
+    edge of the region to a little beyond where it was last seen
+    (:data:`WINDOW_MARGIN`), and in the rest of the region only if the window
+    holds nothing. The picked edge of the region's selection lies in the
+    window whenever the window holds anything, so the result is the same as a
+    search of the whole region, only cheaper. Boxes are built from
+    ``cv2.boundingRect`` tuples once, at the end.
+    """
 
     __slots__ = ("key", "top", "bottom", "left", "right", "pick", "band", "split_wider",
-                 "max_size", "along_x")
+                 "max_size", "along_x", "last_edge")
 
     def __init__(self, spec: ObjectParams, pick: str, along_x: bool, shape: tuple[int, ...]) -> None:
         colours = spec.colours if spec.colours is not None else spec.not_colours
@@ -84,38 +99,93 @@ class Detector:
         self.pick, self.band, self.split_wider = pick, spec.band, spec.split_wider
         self.max_size = spec.max_size
         self.along_x = along_x
+        self.last_edge: int | None = None
 
-    def find(self, frame: np.ndarray) -> Box | None:
-        """The object's box in ``frame`` (frame coordinates), or ``None`` if not seen."""
-        top, left = self.top, self.left
-        region = frame[top:self.bottom, left:self.right]
-        selection, bpp = self.key.select(region)
-        box = selection_box(selection, bpp, (left, top))
-        if box is None:
-            return None
+    def reset(self) -> None:
+        """Forget where the picked object was (the next search covers the region)."""
+        self.last_edge = None
+
+    def find(self, frame: np.ndarray) -> tuple[int, int, int, int] | None:
+        """The object's ``(x0, y0, x1, y1)`` (inclusive, frame coordinates), or ``None`` if not
+        seen (:attr:`Track.box` makes a :class:`Box` of it when one is wanted)."""
         pick = self.pick
-        if pick != "all":
-            band = self.band
-            if pick == "lowest":
-                r0, r1, c0, c1 = max(box.y, box.bottom + 1 - band), box.bottom + 1, box.x, box.x + box.w
-            elif pick == "highest":
-                r0, r1, c0, c1 = box.y, min(box.bottom + 1, box.y + band), box.x, box.x + box.w
-            elif pick == "rightmost":
-                r0, r1, c0, c1 = box.y, box.y + box.h, max(box.x, box.right + 1 - band), box.right + 1
-            else:  # leftmost
-                r0, r1, c0, c1 = box.y, box.y + box.h, box.x, min(box.right + 1, box.x + band)
-            # the band, cut from the same selection (no second colour test)
-            part = selection[r0 - top:r1 - top, (c0 - left) * bpp:(c1 - left) * bpp]
-            box = selection_box(part, bpp, (c0, r0))
-            if box is None:
-                return None
-            wide = self.split_wider
-            if wide is not None and (box.w if self.along_x else box.h) > wide:
-                box = self._nearest_part(frame[r0:r1, c0:c1], (c0, r0)) or box
-        size = self.max_size
-        if size is not None and (box.w > size or box.h > size):
+        if pick == "all":
+            top, left = self.top, self.left
+            selection, bpp = self.key.select(frame[top:self.bottom, left:self.right])
+            rect = _rect(selection, bpp, left, top)
+        elif pick == "lowest" or pick == "highest":
+            rect = self._pick_rows(frame, pick == "lowest")
+        else:
+            rect = self._pick_columns(frame, pick == "rightmost")
+        if rect is None:
             return None
-        return box
+        x0, y0, x1, y1 = rect
+        wide = self.split_wider
+        if pick != "all" and wide is not None and (x1 - x0 if self.along_x else y1 - y0) >= wide:
+            box = self._nearest_part(frame[y0:y1 + 1, x0:x1 + 1], (x0, y0))
+            if box is not None:
+                x0, y0, x1, y1 = box.x, box.y, box.right, box.bottom
+        size = self.max_size
+        if size is not None and (x1 - x0 >= size or y1 - y0 >= size):
+            return None
+        return x0, y0, x1, y1
+
+    def _pick_rows(self, frame: np.ndarray, lowest: bool) -> tuple[int, int, int, int] | None:
+        """The band of ``band`` rows at the lowest (or highest) selected row: its rect."""
+        top, bottom, left, right, band = self.top, self.bottom, self.left, self.right, self.band
+        select, last = self.key.select, self.last_edge
+        # the window: from the picked edge of the region to a margin beyond the last edge seen
+        if lowest:
+            start, stop = (top if last is None else max(top, last - WINDOW_MARGIN)), bottom
+        else:
+            start, stop = top, (bottom if last is None else min(bottom, last + WINDOW_MARGIN + 1))
+        selection, bpp = select(frame[start:stop, left:right])
+        x, y, w, h = cv2.boundingRect(selection)
+        if w == 0 and (start, stop) != (top, bottom):
+            start, stop = (top, start) if lowest else (stop, bottom)
+            selection, bpp = select(frame[start:stop, left:right])
+            x, y, w, h = cv2.boundingRect(selection)
+        if w == 0:
+            self.last_edge = None
+            return None
+        if lowest:
+            edge = start + y + h - 1
+            r0, r1 = max(top, edge + 1 - band), edge + 1
+        else:
+            edge = start + y
+            r0, r1 = edge, min(bottom, edge + band)
+        self.last_edge = edge
+        if r0 < start or r1 > stop:  # the band reaches beyond the window: select it anew
+            return _rect(select(frame[r0:r1, left:right])[0], bpp, left, r0)
+        return _rect(selection[r0 - start:r1 - start], bpp, left, r0)
+
+    def _pick_columns(self, frame: np.ndarray, rightmost: bool) -> tuple[int, int, int, int] | None:
+        """The band of ``band`` columns at the rightmost (or leftmost) selected column: its rect."""
+        top, bottom, left, right, band = self.top, self.bottom, self.left, self.right, self.band
+        select, last = self.key.select, self.last_edge
+        if rightmost:
+            start, stop = (left if last is None else max(left, last - WINDOW_MARGIN)), right
+        else:
+            start, stop = left, (right if last is None else min(right, last + WINDOW_MARGIN + 1))
+        selection, bpp = select(frame[top:bottom, start:stop])
+        rect = _rect(selection, bpp, start, top)
+        if rect is None and (start, stop) != (left, right):
+            start, stop = (left, start) if rightmost else (stop, right)
+            selection, bpp = select(frame[top:bottom, start:stop])
+            rect = _rect(selection, bpp, start, top)
+        if rect is None:
+            self.last_edge = None
+            return None
+        if rightmost:
+            edge = rect[2]
+            c0, c1 = max(left, edge + 1 - band), edge + 1
+        else:
+            edge = rect[0]
+            c0, c1 = edge, min(right, edge + band)
+        self.last_edge = edge
+        if c0 < start or c1 > stop:
+            return _rect(select(frame[top:bottom, c0:c1])[0], bpp, c0, top)
+        return _rect(selection[:, (c0 - start) * bpp:(c1 - start) * bpp], bpp, c0, top)
 
     def _nearest_part(self, part: np.ndarray, offset: tuple[int, int]) -> Box | None:
         """The connected object of a band nearest the picked edge."""
@@ -127,11 +197,22 @@ class Detector:
         return min(boxes, key=edge)
 
 
+def _rect(selection: np.ndarray, bpp: int, left: int, top: int) -> tuple[int, int, int, int] | None:
+    """``(x0, y0, x1, y1)`` (inclusive, frame coordinates) of a selection's non-zero pixels
+    (see :meth:`ColourKey.select`; its top-left pixel is ``(left, top)``), or ``None``."""
+    x, y, w, h = cv2.boundingRect(selection)
+    if w == 0:
+        return None
+    if bpp == 1:
+        return x + left, y + top, x + w - 1 + left, y + h - 1 + top
+    return x // bpp + left, y + top, (x + w - 1) // bpp + left, y + h - 1 + top
+
+
 class Track:
     """One object's position, velocity and presence, and its signal names."""
 
     __slots__ = ("name", "detector", "max_jump", "history", "steps", "x", "y", "vx", "vy",
-                 "box", "keys")
+                 "rect", "keys")
 
     def __init__(self, name: str, detector: Detector, max_jump: float, steps: int) -> None:
         self.name, self.detector, self.max_jump, self.steps = name, detector, max_jump, steps
@@ -142,19 +223,30 @@ class Track:
     def reset(self) -> None:
         self.history.clear()
         det = self.detector
+        det.reset()
         self.x = (det.left + det.right - 1) / 2.0
         self.y = (det.top + det.bottom - 1) / 2.0
         self.vx = self.vy = 0.0
-        self.box: Box | None = None
+        self.rect: tuple[int, int, int, int] | None = None
+
+    @property
+    def box(self) -> Box | None:
+        """The object's box in the last frame, or ``None`` if it was not seen."""
+        rect = self.rect
+        if rect is None:
+            return None
+        x0, y0, x1, y1 = rect
+        return Box(x0, y0, x1 - x0 + 1, y1 - y0 + 1)
 
     def update(self, frame: np.ndarray, signals: dict[str, float]) -> None:
-        self.box = box = self.detector.find(frame)
+        self.rect = rect = self.detector.find(frame)
         history = self.history
-        if box is None:
+        if rect is None:
             history.clear()
             self.vx = self.vy = 0.0
         else:
-            x, y = box.x + (box.w - 1) / 2.0, box.y + (box.h - 1) / 2.0
+            x0, y0, x1, y1 = rect
+            x, y = (x0 + x1) / 2.0, (y0 + y1) / 2.0
             if history:
                 px, py = history[-1]
                 if abs(x - px) > self.max_jump or abs(y - py) > self.max_jump:
@@ -169,7 +261,7 @@ class Track:
             self.x, self.y = x, y
         kx, ky, kvx, kvy, kp, ka = self.keys
         signals[kx], signals[ky], signals[kvx], signals[kvy] = self.x, self.y, self.vx, self.vy
-        seen = box is not None
+        seen = rect is not None
         signals[kp], signals[ka] = float(seen), float(not seen)
 
 
@@ -228,12 +320,12 @@ class ObjectsPerceiver:
         if line is not None:
             return line
         player = self.player
-        box = player.box
-        if box is None:
+        rect = player.rect
+        if rect is None:
             return player.y if self.axis_x else player.x
         if self.axis_x:
-            return float(box.y if self.target_before else box.bottom)
-        return float(box.x if self.target_before else box.right)
+            return float(rect[1] if self.target_before else rect[3])
+        return float(rect[0] if self.target_before else rect[2])
 
     def perceive(self, frame: np.ndarray) -> dict[str, float]:
         s = self.signals
@@ -246,7 +338,7 @@ class ObjectsPerceiver:
         s["player_v"] = player.vx if axis_x else player.vy
         target = self.target
         if target is not None:
-            if target.box is not None:
+            if target.rect is not None:
                 line = self._line()
                 lo, hi = self.walls
                 if axis_x:
