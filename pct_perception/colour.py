@@ -98,19 +98,27 @@ class ColourKey:
         assert mask is not None
         return cv2.bitwise_not(mask) if self.invert else mask
 
-    def select(self, image: np.ndarray) -> tuple[np.ndarray, int]:
+    def select(self, image: np.ndarray, out: np.ndarray | None = None) -> tuple[np.ndarray, int]:
         """The cheapest 2-D ``uint8`` image that is non-zero exactly at the selected pixels.
 
         Returns it with its bytes per pixel column: 1 (a pixel mask), or 3 for the
         "not this one RGB colour" key, whose array is the per-byte difference from
         the colour (pixel column ``x`` is array columns ``3x .. 3x+2``; slice rows
         and scaled columns of it freely, then take :func:`selection_box`).
+
+        ``out``, the result of an earlier call on an image of the same shape, is
+        written over instead of allocating a new array when the key allows it
+        (applying a key to every frame); otherwise it is ignored.
         """
         if self._level is not None and image.ndim == 2:
+            if out is not None and out.shape == image.shape:
+                return cv2.compare(image, self._level, self._op, out), 1
             return cv2.compare(image, self._level, self._op), 1
         if self._fast and image.ndim == 3 and image.shape[2] == 3:
             h, w, bpp = image.shape
             plane = image.reshape(h, w * bpp)  # a view of a frame's region: no copy
+            if out is not None and out.shape == plane.shape:
+                return cv2.absdiff(plane, self._pattern(plane.shape), out), bpp
             return cv2.absdiff(plane, self._pattern(plane.shape)), bpp
         return self.mask(image), 1
 

@@ -72,20 +72,38 @@ def documented_signals() -> dict[str, str]:
     return signals
 
 
+class Plane:
+    """One colour key's selection (:meth:`ColourKey.select`) over the union of the regions of
+    the objects that share the key, made once per frame: objects with the same key (Kaboom!'s
+    buckets and bombs: "not the field") pay for one colour test, not one each."""
+
+    __slots__ = ("key", "top", "bottom", "left", "right", "selection", "bpp")
+
+    def __init__(self, key: ColourKey, top: int, bottom: int, left: int, right: int) -> None:
+        self.key, self.top, self.bottom, self.left, self.right = key, top, bottom, left, right
+        self.selection: np.ndarray | None = None
+        self.bpp = 1
+
+    def update(self, frame: np.ndarray) -> None:
+        """Select this frame's pixels (into the last frame's array when the key allows it)."""
+        self.selection, self.bpp = self.key.select(
+            frame[self.top:self.bottom, self.left:self.right], out=self.selection)
+
+
 class Detector:
     """Finds one object's box in a frame: colour key, region, pick.
 
-    Speed (the agent must keep most of the emulator's frame rate): a picked
-    object (``lowest`` ...) is looked for first in a window from the picked
-    edge of the region to a little beyond where it was last seen
-    (:data:`WINDOW_MARGIN`), and in the rest of the region only if the window
-    holds nothing. The picked edge of the region's selection lies in the
-    window whenever the window holds anything, so the result is the same as a
-    search of the whole region, only cheaper. Boxes are built from
-    ``cv2.boundingRect`` tuples once, at the end.
+    The pixels come from the key's :class:`Plane` (one colour test per key and
+    frame); what costs per object is ``cv2.boundingRect`` over parts of it. A
+    picked object (``lowest`` ...) is looked for first in a window from the
+    picked edge of the region to :data:`WINDOW_MARGIN` px beyond where its edge
+    was last seen, and in the rest of the region only if the window holds
+    nothing. When the window holds anything, the region's picked edge is in
+    it, so the result is the same as a search of the whole region, only
+    cheaper.
     """
 
-    __slots__ = ("key", "top", "bottom", "left", "right", "pick", "band", "split_wider",
+    __slots__ = ("key", "plane", "top", "bottom", "left", "right", "pick", "band", "split_wider",
                  "max_size", "along_x", "last_edge")
 
     def __init__(self, spec: ObjectParams, pick: str, along_x: bool, shape: tuple[int, ...]) -> None:
@@ -99,93 +117,79 @@ class Detector:
         self.pick, self.band, self.split_wider = pick, spec.band, spec.split_wider
         self.max_size = spec.max_size
         self.along_x = along_x
+        self.plane = Plane(self.key, self.top, self.bottom, self.left, self.right)
         self.last_edge: int | None = None
 
     def reset(self) -> None:
         """Forget where the picked object was (the next search covers the region)."""
         self.last_edge = None
 
+    def _rect(self, r0: int, r1: int, c0: int, c1: int) -> tuple[int, int, int, int] | None:
+        """``(x0, y0, x1, y1)`` (inclusive, frame coordinates) of the selected pixels in rows
+        ``r0:r1`` and columns ``c0:c1`` of the frame (inside the plane), or ``None``."""
+        plane = self.plane
+        bpp, top, left = plane.bpp, plane.top, plane.left
+        x, y, w, h = cv2.boundingRect(
+            plane.selection[r0 - top:r1 - top, (c0 - left) * bpp:(c1 - left) * bpp])
+        if w == 0:
+            return None
+        if bpp == 1:
+            return x + c0, y + r0, x + w - 1 + c0, y + h - 1 + r0
+        return x // bpp + c0, y + r0, (x + w - 1) // bpp + c0, y + h - 1 + r0
+
     def find(self, frame: np.ndarray) -> tuple[int, int, int, int] | None:
         """The object's ``(x0, y0, x1, y1)`` (inclusive, frame coordinates), or ``None`` if not
-        seen (:attr:`Track.box` makes a :class:`Box` of it when one is wanted)."""
+        seen (:attr:`Track.box` makes a :class:`Box` of it). The plane must hold ``frame``'s
+        selection (:meth:`Plane.update`)."""
         pick = self.pick
         if pick == "all":
-            top, left = self.top, self.left
-            selection, bpp = self.key.select(frame[top:self.bottom, left:self.right])
-            rect = _rect(selection, bpp, left, top)
-        elif pick == "lowest" or pick == "highest":
-            rect = self._pick_rows(frame, pick == "lowest")
+            rect = self._rect(self.top, self.bottom, self.left, self.right)
         else:
-            rect = self._pick_columns(frame, pick == "rightmost")
-        if rect is None:
-            return None
-        x0, y0, x1, y1 = rect
-        wide = self.split_wider
-        if pick != "all" and wide is not None and (x1 - x0 if self.along_x else y1 - y0) >= wide:
-            box = self._nearest_part(frame[y0:y1 + 1, x0:x1 + 1], (x0, y0))
-            if box is not None:
-                x0, y0, x1, y1 = box.x, box.y, box.right, box.bottom
+            rect = self._pick(pick)
+            if rect is not None and self.split_wider is not None:
+                x0, y0, x1, y1 = rect
+                if (x1 - x0 if self.along_x else y1 - y0) >= self.split_wider:
+                    box = self._nearest_part(frame[y0:y1 + 1, x0:x1 + 1], (x0, y0))
+                    if box is not None:
+                        rect = box.x, box.y, box.right, box.bottom
         size = self.max_size
-        if size is not None and (x1 - x0 >= size or y1 - y0 >= size):
+        if rect is not None and size is not None and (rect[2] - rect[0] >= size
+                                                      or rect[3] - rect[1] >= size):
             return None
-        return x0, y0, x1, y1
+        return rect
 
-    def _pick_rows(self, frame: np.ndarray, lowest: bool) -> tuple[int, int, int, int] | None:
-        """The band of ``band`` rows at the lowest (or highest) selected row: its rect."""
+    def _pick(self, pick: str) -> tuple[int, int, int, int] | None:
+        """The rect of the band of ``band`` rows (columns) at the picked edge of the selection."""
         top, bottom, left, right, band = self.top, self.bottom, self.left, self.right, self.band
-        select, last = self.key.select, self.last_edge
-        # the window: from the picked edge of the region to a margin beyond the last edge seen
-        if lowest:
-            start, stop = (top if last is None else max(top, last - WINDOW_MARGIN)), bottom
+        last, rect_of = self.last_edge, self._rect
+        rows = pick == "lowest" or pick == "highest"
+        lo, hi = (top, bottom) if rows else (left, right)
+        # the window [a, b): from the picked edge to a margin beyond the last edge seen
+        if pick == "lowest" or pick == "rightmost":
+            far = True
+            a, b = (lo if last is None else max(lo, last - WINDOW_MARGIN)), hi
+            rest = lo, a
         else:
-            start, stop = top, (bottom if last is None else min(bottom, last + WINDOW_MARGIN + 1))
-        selection, bpp = select(frame[start:stop, left:right])
-        x, y, w, h = cv2.boundingRect(selection)
-        if w == 0 and (start, stop) != (top, bottom):
-            start, stop = (top, start) if lowest else (stop, bottom)
-            selection, bpp = select(frame[start:stop, left:right])
-            x, y, w, h = cv2.boundingRect(selection)
-        if w == 0:
-            self.last_edge = None
-            return None
-        if lowest:
-            edge = start + y + h - 1
-            r0, r1 = max(top, edge + 1 - band), edge + 1
-        else:
-            edge = start + y
-            r0, r1 = edge, min(bottom, edge + band)
-        self.last_edge = edge
-        if r0 < start or r1 > stop:  # the band reaches beyond the window: select it anew
-            return _rect(select(frame[r0:r1, left:right])[0], bpp, left, r0)
-        return _rect(selection[r0 - start:r1 - start], bpp, left, r0)
-
-    def _pick_columns(self, frame: np.ndarray, rightmost: bool) -> tuple[int, int, int, int] | None:
-        """The band of ``band`` columns at the rightmost (or leftmost) selected column: its rect."""
-        top, bottom, left, right, band = self.top, self.bottom, self.left, self.right, self.band
-        select, last = self.key.select, self.last_edge
-        if rightmost:
-            start, stop = (left if last is None else max(left, last - WINDOW_MARGIN)), right
-        else:
-            start, stop = left, (right if last is None else min(right, last + WINDOW_MARGIN + 1))
-        selection, bpp = select(frame[top:bottom, start:stop])
-        rect = _rect(selection, bpp, start, top)
-        if rect is None and (start, stop) != (left, right):
-            start, stop = (left, start) if rightmost else (stop, right)
-            selection, bpp = select(frame[top:bottom, start:stop])
-            rect = _rect(selection, bpp, start, top)
+            far = False
+            a, b = lo, (hi if last is None else min(hi, last + WINDOW_MARGIN + 1))
+            rest = b, hi
+        rect = rect_of(a, b, left, right) if rows else rect_of(top, bottom, a, b)
+        if rect is None and rest[0] < rest[1]:
+            a, b = rest
+            rect = rect_of(a, b, left, right) if rows else rect_of(top, bottom, a, b)
         if rect is None:
             self.last_edge = None
             return None
-        if rightmost:
-            edge = rect[2]
-            c0, c1 = max(left, edge + 1 - band), edge + 1
-        else:
-            edge = rect[0]
-            c0, c1 = edge, min(right, edge + band)
-        self.last_edge = edge
-        if c0 < start or c1 > stop:
-            return _rect(select(frame[top:bottom, c0:c1])[0], bpp, c0, top)
-        return _rect(selection[:, (c0 - start) * bpp:(c1 - start) * bpp], bpp, c0, top)
+        near, far_side = (rect[1], rect[3]) if rows else (rect[0], rect[2])
+        if far:  # the band [edge + 1 - band, edge]
+            self.last_edge = edge = far_side
+            b0, b1 = max(lo, edge + 1 - band), edge + 1
+        else:  # the band [edge, edge + band - 1]
+            self.last_edge = edge = near
+            b0, b1 = edge, min(hi, edge + band)
+        if a <= b0 and b1 <= b and b0 <= near and far_side < b1:
+            return rect  # the band lies in the part searched, and all it selected lies in the band
+        return rect_of(b0, b1, left, right) if rows else rect_of(top, bottom, b0, b1)
 
     def _nearest_part(self, part: np.ndarray, offset: tuple[int, int]) -> Box | None:
         """The connected object of a band nearest the picked edge."""
@@ -197,15 +201,20 @@ class Detector:
         return min(boxes, key=edge)
 
 
-def _rect(selection: np.ndarray, bpp: int, left: int, top: int) -> tuple[int, int, int, int] | None:
-    """``(x0, y0, x1, y1)`` (inclusive, frame coordinates) of a selection's non-zero pixels
-    (see :meth:`ColourKey.select`; its top-left pixel is ``(left, top)``), or ``None``."""
-    x, y, w, h = cv2.boundingRect(selection)
-    if w == 0:
-        return None
-    if bpp == 1:
-        return x + left, y + top, x + w - 1 + left, y + h - 1 + top
-    return x // bpp + left, y + top, (x + w - 1) // bpp + left, y + h - 1 + top
+def share_planes(detectors: list[Detector]) -> list[Plane]:
+    """Give detectors with the same colour key one :class:`Plane` over the box around their
+    regions; the planes to update each frame."""
+    groups: dict[tuple, list[Detector]] = {}
+    for det in detectors:
+        groups.setdefault((det.key.colours, det.key.invert), []).append(det)
+    planes = []
+    for group in groups.values():
+        plane = Plane(group[0].key, min(d.top for d in group), max(d.bottom for d in group),
+                      min(d.left for d in group), max(d.right for d in group))
+        for det in group:
+            det.plane = plane
+        planes.append(plane)
+    return planes
 
 
 class Track:
@@ -292,6 +301,7 @@ class ObjectsPerceiver:
                                             self.axis_x, env.obs_shape),
                              spec.max_jump, params.velocity_steps)
                        for name, spec in params.objects.items()]
+        self.planes = share_planes([t.detector for t in self.tracks])
         by_name = {t.name: t for t in self.tracks}
         self.player = by_name[params.player]
         self.target = by_name.get(params.target) if params.target is not None else None
@@ -329,6 +339,8 @@ class ObjectsPerceiver:
 
     def perceive(self, frame: np.ndarray) -> dict[str, float]:
         s = self.signals
+        for plane in self.planes:
+            plane.update(frame)
         for track in self.tracks:
             track.update(frame, s)
         player = self.player
