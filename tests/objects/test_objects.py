@@ -126,3 +126,49 @@ def test_shipped_objects_hierarchies_validate():
     for name in ("kaboom-objects.yaml", "lostluggage-objects.yaml"):
         checked = load_checked_spec(HIERARCHIES / name)
         assert checked.provider.name == "objects"
+
+
+def _whole_region_rect(frame, colour, rows, columns, pick, band):
+    """The picked object's (x0, y0, x1, y1) by the definition, over the whole region (numpy)."""
+    region = frame[rows[0]:rows[1], columns[0]:columns[1]]
+    selected = region != colour if region.ndim == 2 else np.any(region != colour, axis=2)
+    ys, xs = np.nonzero(selected)
+    if not len(ys):
+        return None
+    keep = {"lowest": ys > ys.max() - band, "highest": ys < ys.min() + band,
+            "rightmost": xs > xs.max() - band, "leftmost": xs < xs.min() + band}[pick]
+    ys, xs = ys[keep], xs[keep]
+    return (xs.min() + columns[0], ys.min() + rows[0], xs.max() + columns[0], ys.max() + rows[0])
+
+
+def test_windowed_search_finds_what_a_search_of_the_whole_region_finds():
+    # Blobs that drift, jump, vanish and reappear, so the search around the last edge misses,
+    # falls back to the rest of the region, and has bands reaching out of its window.
+    rng = np.random.default_rng(3)
+    for shape, colour in (((60, 64), 50), ((60, 64, 3), (50, 60, 70))):
+        for pick in ("lowest", "highest", "rightmost", "leftmost"):
+            info = EnvInfo("test", shape, "rgb" if len(shape) == 3 else "grayscale", 1,
+                           ("NOOP", "RIGHT", "LEFT"))
+            key = [list(colour)] if len(shape) == 3 else [colour]
+            params = ObjectsParams.model_validate({
+                "player": "p", "target": "t",
+                "objects": {"p": {"not_colours": key, "rows": [52, 60]},
+                            "t": {"not_colours": key, "rows": [3, 52], "columns": [2, 61],
+                                  "pick": pick, "band": 6}}})
+            perceiver = ObjectsPerceiver(params, info)
+            blobs = rng.integers(0, 64, size=(4, 2)).astype(float)
+            frame = np.empty(shape, dtype=np.uint8)
+            for step in range(150):
+                blobs += rng.normal(0, 3, size=blobs.shape)
+                if rng.random() < 0.1:
+                    blobs[rng.integers(4)] = rng.integers(0, 64, size=2)
+                frame[...] = colour
+                for y, x in blobs[: rng.integers(0, 5)]:
+                    y, x = int(y) % 60, int(x) % 64
+                    frame[y:y + 3, x:x + 2] = rng.integers(0, 40)
+                if step == 0:
+                    perceiver.reset(frame)
+                else:
+                    perceiver.perceive(frame)
+                assert perceiver.target.rect == _whole_region_rect(frame, colour, (3, 52), (2, 61), pick, 6), \
+                    (shape, pick, step)

@@ -64,3 +64,15 @@ def test_bad_colours_are_rejected_with_the_value(colours, message):
 def test_key_of_the_wrong_kind_for_the_image():
     with pytest.raises(ValueError, match="applied to an image of shape"):
         ColourKey([(1, 2, 3)]).mask(np.zeros((4, 4), dtype=np.uint8))
+
+
+def test_select_writes_over_an_earlier_result_of_the_same_shape():
+    rng = np.random.default_rng(0)
+    for key, shape in ((ColourKey([7], invert=True), (6, 9)), (ColourKey([7]), (6, 9)),
+                       (ColourKey([(1, 2, 3)], invert=True), (6, 9, 3))):
+        first, second = (rng.integers(0, 9, size=shape, dtype=np.uint8) for _ in range(2))
+        out, _ = key.select(first)
+        again, bpp = key.select(second, out=out)
+        assert again is out and np.array_equal(again, key.select(second)[0])
+        other, _ = key.select(second[:3], out=out)  # another shape: a new array
+        assert other is not out and np.array_equal(other, key.select(second[:3])[0])
