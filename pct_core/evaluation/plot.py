@@ -13,6 +13,17 @@ MATPLOTLIB_MISSING = ("matplotlib is not installed, so the score histogram was s
                       "(pip install 'pctagent[plot]' to get it)")
 
 
+def agg_figure_class() -> Any:
+    """matplotlib's ``Figure`` class on the non-interactive Agg backend; None without matplotlib."""
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        from matplotlib.figure import Figure
+    except ImportError:
+        return None
+    return Figure
+
+
 def matplotlib_available() -> bool:
     try:
         import matplotlib  # noqa: F401
@@ -27,13 +38,10 @@ def write_histogram(file: Path, scores: Sequence[float], summary: dict[str, Any]
 
     ``lowest`` is the game's lowest possible score, where the x axis starts.
     """
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        from matplotlib.figure import Figure
-        from matplotlib.ticker import MaxNLocator
-    except ImportError:
+    Figure = agg_figure_class()
+    if Figure is None:
         return False
+    from matplotlib.ticker import MaxNLocator
     figure = Figure(figsize=(7.0, 4.2), dpi=110)
     axes = figure.add_subplot()
     if scores:

@@ -6,6 +6,7 @@ import io
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
+from pct_core.evaluation.plot import agg_figure_class
 from pct_core.evaluation.store import write_atomic
 
 MATPLOTLIB_MISSING = ("matplotlib is not installed, so the tuning curve was skipped "
@@ -20,11 +21,8 @@ def write_curves(file: Path, curves: Mapping[str, Curve], title: str,
 
     ``lines`` are horizontal reference levels (e.g. the hand-tuned mean), by label.
     """
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        from matplotlib.figure import Figure
-    except ImportError:
+    Figure = agg_figure_class()
+    if Figure is None:
         return False
     figure = Figure(figsize=(7.0, 4.2), dpi=110)
     axes = figure.add_subplot()
