@@ -137,6 +137,13 @@ class PerceptionProvider:
     parameters.
     """
 
+    retired_signals: Mapping[str, str] = field(default_factory=dict)
+    """Signals an earlier version provided and this one does not, each with what replaced it.
+
+    A spec written for that version then fails with one line saying the signal
+    was retired and where its meaning went, instead of "unknown signal".
+    """
+
     def signals_of(self, params: Any) -> Mapping[str, str]:
         """The signals a perceiver built from ``params`` returns."""
         if self.signals_for is None:

@@ -175,7 +175,13 @@ def _check_signals(loaded: LoadedSpec, signals: dict[str, str], provider: Percep
     spec, located = loaded.spec, loaded.located
 
     def need(name: str | None, path: tuple) -> None:
-        if name is not None and name not in signals:
+        if name is None or name in signals:
+            return
+        if name in provider.retired_signals:
+            problems.append(located.problem(path, f"signal {name!r} of perception "
+                                            f"'{provider.name}' was retired: "
+                                            f"{provider.retired_signals[name]}"))
+        else:
             problems.append(located.problem(path, f"unknown signal {name!r} of perception "
                                             f"'{provider.name}'" + allowed(signals)))
 

@@ -135,6 +135,8 @@ MOVED_TO_HIERARCHY = ("centre_offset", "aim_offset", "aim_after_frames", "aim_sw
 """Parameters of the 0.1 perceiver that chose the contact offset (now units of the hierarchy)."""
 WHERE_THEY_WENT = ("the contact offset and the loop breaker are units of the hierarchy now (see "
                    "the units loop, side, choice and aim in hierarchies/breakout.yaml)")
+RETIRED_SIGNALS = {name: WHERE_THEY_WENT for name in ("target_x", "target_dx", "contact_offset")}
+"""0.1 signals that carried the perceiver's choice; a spec reading them is told where it went."""
 
 
 class BreakoutParams(BaseModel):

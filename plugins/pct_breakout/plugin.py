@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from pct_breakout.perception import SIGNALS, BreakoutParams, make_perceiver
+from pct_breakout.perception import RETIRED_SIGNALS, SIGNALS, BreakoutParams, make_perceiver
 from pct_core.api import PerceptionProvider, hookimpl
 
 PROVIDER = PerceptionProvider(
@@ -17,6 +17,7 @@ PROVIDER = PerceptionProvider(
                 "target where the paddle meets it (with the loop breaker's contact offset).",
     launch_action="FIRE",
     launch_signal="ball_absent",
+    retired_signals=RETIRED_SIGNALS,
     games=("breakout",),
 )
 

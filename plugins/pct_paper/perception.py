@@ -59,6 +59,9 @@ MOVED_TO_HIERARCHY = ("centre", "approach_dead_band", "receding_dead_band", "pos
 """Parameters of the 0.1 perceiver that were the paper's control (now units of the hierarchy)."""
 WHERE_THEY_WENT = ("the paper's target, dead bands and move direction are units of the hierarchy "
                    "now (see hierarchies/breakout-paper.yaml and docs/paper.md)")
+RETIRED_SIGNALS = {name: WHERE_THEY_WENT for name in ("target_x", "target_dx", "target_y",
+                                                       "target_dy", "dead_band", "move_direction")}
+"""0.1 signals that carried the paper's control; a spec reading them is told where it went."""
 
 
 class PaperParams(BaseModel):

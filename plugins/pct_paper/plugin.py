@@ -8,6 +8,7 @@ from pct_core.api import PerceptionProvider, hookimpl
 from pct_paper.perception import (
     BREAKOUT_SIGNALS,
     PONG_SIGNALS,
+    RETIRED_SIGNALS,
     BreakoutPaperParams,
     PongPaperParams,
     make_breakout_perceiver,
@@ -23,6 +24,7 @@ BREAKOUT = PerceptionProvider(
                 "contours; straight-line landing point; target and dead band by ball phase.",
     launch_action="FIRE",
     launch_signal="one_object",
+    retired_signals=RETIRED_SIGNALS,
     games=("breakout",),
 )
 
@@ -35,6 +37,7 @@ PONG = PerceptionProvider(
                 "crop without the opponent, Otsu, contours, straight-line crossing point.",
     launch_action="FIRE",
     launch_signal="one_object",
+    retired_signals=RETIRED_SIGNALS,
     games=("pong",),
 )
 

@@ -106,6 +106,9 @@ MOVED_TO_HIERARCHY = ("min_margin", "lock_frames", "safe_variation")
 """Parameters of the 0.1 perceiver that chose the shot (now units of the hierarchy)."""
 WHERE_THEY_WENT = ("the shot is chosen by units of the hierarchy now (see the units lock, shot, "
                    "variation, offset and contact in hierarchies/pong.yaml)")
+RETIRED_SIGNALS = {name: WHERE_THEY_WENT for name in ("target_y", "target_dy", "shot",
+                                                       "shot_margin")}
+"""0.1 signals that carried the perceiver's choice; a spec reading them is told where it went."""
 
 
 class ShotParams(BaseModel):

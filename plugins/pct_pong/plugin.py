@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from pct_core.api import PerceptionProvider, hookimpl
-from pct_pong.perception import SIGNALS, PongParams, make_perceiver
+from pct_pong.perception import RETIRED_SIGNALS, SIGNALS, PongParams, make_perceiver
 
 PROVIDER = PerceptionProvider(
     name="pong",
@@ -17,6 +17,7 @@ PROVIDER = PerceptionProvider(
                 "from the opponent.",
     launch_action="FIRE",
     launch_signal="serve_needed",
+    retired_signals=RETIRED_SIGNALS,
     games=("pong",),
 )
 

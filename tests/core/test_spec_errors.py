@@ -57,6 +57,11 @@ CASES = {
     "unknown plugin parameter": (case("  plugin: breakout\n",
                                       "  plugin: breakout\n  params: {no_such: 1}  # <-\n"),
                                  "perception.params.no_such", "unknown key (allowed: "),
+    "signal retired in 0.2": (case("{paddle_x: 1.0, landing_x: -1.0}}",
+                                   "{paddle_x: 1.0, target_x: -1.0}}  # <-"),
+                              "units.distance.perception.signals.target_x",
+                              "signal 'target_x' of perception 'breakout' was retired: the "
+                              "contact offset and the loop breaker are units"),
     "unknown signal": (case("{paddle_x: 1.0, landing_x", "{padle_x: 1.0, landing_x"),
                        "units.distance.perception.signals.padle_x",
                        "unknown signal 'padle_x' of perception 'breakout' (allowed: "),
