@@ -151,6 +151,8 @@ def _message(error: dict[str, Any], root: type[BaseModel], loc: tuple) -> str:
         return f"expected {_EXPECTED[kind]}, got {describe_value(given)}"
     if kind == "finite_number":
         return f"expected a finite number, got {given!r}"
+    if kind in _BOUND_KINDS:
+        return f"{short_repr(given)} is out of range (allowed: {_range_text(root, loc, kind, ctx)})"
     if kind == "string_pattern_mismatch":
         meaning = PATTERN_MEANINGS.get(str(ctx.get("pattern")), f"the pattern {ctx.get('pattern')}")
         return f"invalid name {short_repr(given)} (allowed: {meaning})"
@@ -158,6 +160,42 @@ def _message(error: dict[str, Any], root: type[BaseModel], loc: tuple) -> str:
     if "input" in error and not isinstance(given, (dict, list)):
         message += f" (got {short_repr(given)})"
     return message[0].lower() + message[1:] if message else message
+
+
+_BOUND_KINDS = {"greater_than_equal": "ge", "greater_than": "gt", "less_than_equal": "le",
+                "less_than": "lt"}
+"""Pydantic's error types for a number out of its field's bounds, by the bound they break."""
+
+
+def _range_text(root: type[BaseModel], loc: tuple, kind: str, ctx: dict[str, Any]) -> str:
+    """The allowed range of the number at ``loc``: ``1 to 64``, ``at least 0``, ``more than 0``.
+
+    Both bounds come from the field's constraints when the field can be found, so a value
+    that breaks one bound is told the other too; else only the broken bound (from pydantic's
+    error context) is named.
+    """
+    bounds = _field_bounds(root, loc)
+    bounds.setdefault(_BOUND_KINDS[kind], next(iter(ctx.values()), "?"))
+    low = ("ge", bounds["ge"]) if "ge" in bounds else ("gt", bounds["gt"]) if "gt" in bounds else None
+    high = ("le", bounds["le"]) if "le" in bounds else ("lt", bounds["lt"]) if "lt" in bounds else None
+    if low and high and low[0] == "ge" and high[0] == "le":
+        return f"{low[1]} to {high[1]}"
+    words = {"ge": "at least", "gt": "more than", "le": "at most", "lt": "less than"}
+    return " and ".join(f"{words[bound[0]]} {bound[1]}" for bound in (low, high) if bound)
+
+
+def _field_bounds(root: type[BaseModel], loc: tuple) -> dict[str, Any]:
+    """``{"ge": 1, "le": 64}``: the numeric bounds declared on the field at ``loc``, if found."""
+    model = _model_of_loc(root, loc[:-1]) if loc else None
+    if model is None or not isinstance(loc[-1], str) or loc[-1] not in model.model_fields:
+        return {}
+    bounds: dict[str, Any] = {}
+    for constraint in model.model_fields[loc[-1]].metadata:
+        for op in ("ge", "gt", "le", "lt"):
+            value = getattr(constraint, op, None)
+            if value is not None:
+                bounds[op] = value
+    return bounds
 
 
 def _fields_at(root: type[BaseModel], loc: tuple) -> list[str]:

@@ -69,8 +69,8 @@ def test_a_spec_uses_a_plugin_function_and_its_parameters_are_checked(site, tmp_
     result = run_pct("validate", str(bad), env=env(site))
     assert result.returncode == 2
     line = result.stderr.strip().splitlines()[0]
-    assert re.match(rf"{re.escape(str(bad))}:\d+: units\.position\.output\.width: .*greater than "
-                    r"or equal to 0", line), line
+    assert re.match(rf"{re.escape(str(bad))}:\d+: units\.position\.output\.width: -1 is out of "
+                    r"range \(allowed: at least 0", line), line
     assert "Traceback" not in result.stderr
     result = run_pct("validate", str(good))  # without the plugin: the name is unknown
     assert result.returncode == 2 and "invalid value 'dead_zone' (allowed: proportional" in \

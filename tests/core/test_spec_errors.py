@@ -111,7 +111,7 @@ CASES = {
     "function parameter out of range": (case("{function: proportional, limit: [-1, 1]}",
                                              "{function: leaky_integrator, slow: 0.5}  # <-"),
                                         "units.distance.output.slow",
-                                        "greater than or equal to 1"),
+                                        "0.5 is out of range (allowed: at least 1.0)"),
     "function parameter missing": (case("{function: proportional, limit: [-1, 1]}",
                                         "{function: leaky_integrator}  # <-"),
                                    "units.distance.output.slow", "missing required key"),
