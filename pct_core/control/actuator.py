@@ -254,8 +254,15 @@ class Actuator:
         return self.action
 
     def act_one(self, drive: float, signals: dict[str, float]) -> int:
-        """:meth:`act` for the first axis only: the one-axis actuator's per-step call."""
-        if self._launching(signals):
+        """:meth:`act` for the first axis only: the one-axis actuator's per-step call.
+
+        The test for a launch is written out here (it is :meth:`_launching`'s
+        first line), so a step that does not launch makes one call fewer.
+        """
+        launch_signal = self.launch_signal
+        if launch_signal is not None and signals[launch_signal] > 0.5 \
+                and self._launching(signals):
             return self.action
-        self.action = self._table[self._first.press(drive) + 1]
-        return self.action
+        self.launch_count = 0
+        self.action = action = self._table[self._first.press(drive) + 1]
+        return action

@@ -461,7 +461,11 @@ class Selector:
         self.by, self.inputs, self.last = by, inputs, len(inputs) - 1
 
     def __call__(self, drive: float) -> float:
-        index = min(max(int(round(self.by())), 0), self.last)
+        index = int(round(self.by()))
+        if index < 0:
+            index = 0
+        elif index > self.last:
+            index = self.last
         chosen = self.inputs[index]
         return drive if chosen is None else chosen()
 
