@@ -1,27 +1,35 @@
-"""One control unit compiled into one closure: reference, perception, comparator, output.
+"""One control unit compiled into one call per step: reference, perception, comparator, output.
 
 :meth:`ControlUnit.step <pct_core.control.units.ControlUnit.step>` is the
-definition of a unit's step; a hierarchy of 8-12 units calling it through its
-reference and perception closures and its output function's ``__call__``
-spends most of its time in those Python call layers, not in arithmetic.
-:func:`fuse_unit` builds, once per unit, a closure ``step(signals)`` that does
-the same work in one call, with the same operations in the same order, so its
-numbers are bit for bit those of ``ControlUnit.step``:
+definition of a unit's step. A hierarchy of 8-12 units stepping it through a
+reference closure, a perception closure and the output function's ``__call__``
+spends most of its time in those Python call layers (each one costlier still
+in a real run, where the emulator and the perceiver leave the caches cold
+between control steps), not in arithmetic. :func:`fuse_unit` builds, once per
+unit, a closure ``step(signals)`` that does the same work with as few calls as
+it can, computing the same operations in the same order, so its numbers are
+bit for bit those of ``ControlUnit.step``:
 
-* a constant reference is a number kept in the closure (no call);
-* the built-in proportional and limit functions (``clip(gain * error)``) and the
-  sign function with a fixed dead band are computed inline (the fast paths of
-  :data:`_FAST_PATHS`, chosen by the function's exact class);
+* the common shapes of a reference (a constant; one unit's output) and of an
+  input function (one signal, weight 1, no bias or transform) are read inline;
+  any other shape calls its reader (:mod:`pct_core.control.readers`);
+* the built-in ``proportional`` and ``limit`` (``clip(gain * error, low, high)``)
+  and ``sign`` with a fixed dead band are computed inline, chosen by the output
+  function's exact class (a subclass may change ``__call__``);
 * every other output function, built-in or from a plugin, is called through its
   ``__call__`` bound once at build time (the general path).
 
-The unit's ``reference``, ``perception``, ``error`` and ``output`` are written
-onto the :class:`~pct_core.control.units.ControlUnit` every step, as before, so
-tracing and everything else that reads them sees the same values.
+Every unit's closure is the same code body, its choices made from values bound
+when the unit is built, so a step runs one small piece of code whatever the
+mix of units. The unit's ``reference``, ``perception``, ``error``
+and ``output`` are written onto the :class:`~pct_core.control.units.ControlUnit`
+every step, as before, so tracing (and anything else reading them) sees the
+same values.
 """
 
 from __future__ import annotations
 
+import inspect
 import math
 import types
 from collections.abc import Callable
@@ -30,8 +38,9 @@ from pct_core.control.units import ControlUnit, Limit, OutputFunction, Proportio
 
 Signals = dict[str, float]
 SignalFunction = Callable[[Signals], float]
-UnitStep = Callable[[Signals], None]
-"""A fused unit: one call per step computes and stores the unit's four values."""
+
+_CLIPPED = (Proportional, Limit)
+"""Output functions whose ``__call__`` is ``clip(drive, low, high)``, computed inline."""
 
 
 def bound_call(function: OutputFunction) -> Callable[[float], float]:
@@ -42,86 +51,61 @@ def bound_call(function: OutputFunction) -> Callable[[float], float]:
     method is the same call without that lookup. Anything else (a plain
     function, a closure, a C callable) is returned as it is.
     """
-    method = getattr(type(function), "__call__", None)
+    method = inspect.getattr_static(type(function), "__call__", None)
     if isinstance(function, (types.FunctionType, types.MethodType)) \
-            or not isinstance(method, types.FunctionType):
+            or not isinstance(method, types.FunctionType):  # e.g. a staticmethod: as it is
         return function
     return types.MethodType(method, function)
 
 
-def _fuse_clip(unit: ControlUnit, constant: float, reference: SignalFunction | None,
-               perception: SignalFunction) -> UnitStep:
-    """Proportional and limit: ``output = clip(gain * error, low, high)`` inline."""
-    gain = unit.gain
-    low, high = unit.function.low, unit.function.high  # type: ignore[attr-defined]
-    if low == -math.inf and high == math.inf:  # no limit: the clip never changes the drive
-        def step(s: Signals) -> None:
-            unit.reference = r = constant if reference is None else reference(s)
-            unit.perception = p = perception(s)
-            unit.error = e = r - p
-            unit.output = gain * e
-        return step
-
-    def step_clipped(s: Signals) -> None:
-        unit.reference = r = constant if reference is None else reference(s)
-        unit.perception = p = perception(s)
-        unit.error = e = r - p
-        d = gain * e
-        unit.output = low if d < low else high if d > high else d
-    return step_clipped
+UnitStep = Callable[[Signals], None]
+"""A fused unit: one call per step computes and stores the unit's four values."""
 
 
-def _fuse_sign(unit: ControlUnit, constant: float, reference: SignalFunction | None,
-               perception: SignalFunction) -> UnitStep:
-    """Sign with a fixed dead band: ``+1 / -1 / 0`` of ``gain * error`` inline."""
-    gain = unit.gain
-    band = unit.function.dead_band  # type: ignore[attr-defined]
-    minus_band = -band
+def fuse_unit(unit: ControlUnit, reference: SignalFunction | float | ControlUnit,
+              perception: SignalFunction | str) -> UnitStep:
+    """``unit``'s step as one call: ``unit.step(reference(s), perception(s))``, fused.
 
-    def step(s: Signals) -> None:
-        unit.reference = r = constant if reference is None else reference(s)
-        unit.perception = p = perception(s)
-        unit.error = e = r - p
-        d = gain * e
-        unit.output = 1.0 if d > band else -1.0 if d < minus_band else 0.0
-    return step
-
-
-def _fuse_general(unit: ControlUnit, constant: float, reference: SignalFunction | None,
-                  perception: SignalFunction) -> UnitStep:
-    """Any output function: called once per step through its bound ``__call__``."""
-    gain = unit.gain
-    call = bound_call(unit.function)
-
-    def step(s: Signals) -> None:
-        unit.reference = r = constant if reference is None else reference(s)
-        unit.perception = p = perception(s)
-        unit.error = e = r - p
-        unit.output = call(gain * e)
-    return step
-
-
-_FAST_PATHS: dict[type, Callable[[ControlUnit, float, SignalFunction | None, SignalFunction],
-                                 UnitStep]] = {
-    Proportional: _fuse_clip,
-    Limit: _fuse_clip,
-    Sign: _fuse_sign,
-}
-"""Output functions computed inline, by exact class (a subclass may change ``__call__``,
-so it takes the general path). Each must give exactly what the class's ``__call__`` gives."""
-
-
-def fuse_unit(unit: ControlUnit, reference: SignalFunction | float,
-              perception: SignalFunction) -> UnitStep:
-    """``unit``'s step as one closure: ``unit.step(reference(s), perception(s))``, fused.
-
-    ``reference`` is the unit's reference function, or a number for a constant
-    reference. The closure writes the same four values on ``unit`` as
-    :meth:`ControlUnit.step` and advances the output function's state the same way.
+    ``reference`` is the unit's reference function, a number (a constant
+    reference) or a :class:`ControlUnit` (whose output this step is the
+    reference); ``perception`` is its input function, or a signal name (the
+    input function that reads that one signal as it is). The closure writes
+    the same four values on ``unit`` as :meth:`ControlUnit.step` and advances
+    the output function's state the same way.
     """
-    if callable(reference):
-        constant, read = 0.0, reference
+    source = reference if isinstance(reference, ControlUnit) else None
+    read = reference if source is None and callable(reference) else None
+    constant = 0.0 if source is not None or read is not None else float(reference)  # type: ignore[arg-type]
+    name = perception if isinstance(perception, str) else None
+    gain = unit.gain
+    function = unit.function
+    call: Callable[[float], float] | None = None
+    sign, low, high = False, -math.inf, math.inf
+    if type(function) in _CLIPPED:
+        low, high = function.low, function.high  # type: ignore[attr-defined]
+    elif type(function) is Sign:
+        sign, high = True, function.dead_band  # type: ignore[attr-defined]
+        low = -high  # Sign compares with -dead_band: the same number
     else:
-        constant, read = float(reference), None
-    fuse = _FAST_PATHS.get(type(unit.function), _fuse_general)
-    return fuse(unit, constant, read, perception)
+        call = bound_call(function)
+
+    def step(s: Signals) -> None:
+        """The unit's step: the same code for every unit, its choices made above."""
+        if source is not None:
+            r = source.output
+        elif read is None:
+            r = constant
+        else:
+            r = read(s)
+        p = s[name] if name is not None else perception(s)  # type: ignore[index, operator]
+        unit.reference = r
+        unit.perception = p
+        unit.error = e = r - p
+        d = gain * e
+        if call is not None:
+            unit.output = call(d)
+        elif sign:  # Sign: +1 above the dead band (high), -1 below -dead_band (low), else 0
+            unit.output = 1.0 if d > high else -1.0 if d < low else 0.0
+        else:  # clip(drive, low, high); no limit is low -inf, high +inf: the drive itself
+            unit.output = low if d < low else high if d > high else d
+    return step

@@ -37,6 +37,8 @@ from pct_core.control.functions import Getter
 from pct_core.control.fused import UnitStep, fuse_unit
 from pct_core.control.readers import (
     SignalFunction,
+    compiled_input,
+    compiled_reference,
     constant_reference,
     make_input_function,
     make_reference_function,
@@ -111,16 +113,15 @@ class Hierarchy:
         self.order = checked.order
         self.perception_order = checked.perception_order or self.order
         perceives_units = any(u.perception.units for u in spec.units.values())
-        perceptions = {name: make_input_function(spec.units[name].perception, self.units)
+        perceptions = {name: compiled_input(spec.units[name].perception, self.units)
                        for name in spec.units}
-        references: dict[str, SignalFunction | float] = {}
-        for name, unit_spec in spec.units.items():
-            constant = constant_reference(unit_spec.reference)
-            references[name] = (constant if constant is not None
-                                else make_reference_function(unit_spec.reference, self.units))
+        references = {name: compiled_reference(spec.units[name].reference, self.units)
+                      for name in spec.units}
         self._perceive: list[tuple[ControlUnit, SignalFunction]] = []
         if perceives_units:  # two passes: perceptions bottom-up, then control top-down
-            self._perceive = [(self.units[n], perceptions[n]) for n in self.perception_order]
+            self._perceive = [(self.units[n], make_input_function(spec.units[n].perception,
+                                                                  self.units))
+                              for n in self.perception_order]
             perceptions = {n: perception_of(self.units[n]) for n in self.order}
         # else one fused pass (see the module docstring)
         self._plan: list[UnitStep] = [fuse_unit(self.units[n], references[n], perceptions[n])

@@ -154,3 +154,30 @@ def make_reference_function(spec: ReferenceInput, units: dict[str, ControlUnit])
     if scale == 1.0 and offset == 0.0:
         return lambda s: source.output
     return lambda s: source.output * scale + offset
+
+
+def single_signal(spec: PerceptionInput) -> str | None:
+    """The signal an input function reads as it is (weight 1, no bias or transform), else ``None``."""
+    if spec.units or spec.transform != "none" or spec.bias != 0.0 or len(spec.signals) != 1:
+        return None
+    (name, weight), = spec.signals.items()
+    return name if weight == 1.0 else None
+
+
+def compiled_input(spec: PerceptionInput, units: dict[str, ControlUnit]) -> SignalFunction | str:
+    """An input function as :func:`~pct_core.control.fused.fuse_unit` takes it: the name of
+    the one signal it reads as it is, or its closure."""
+    name = single_signal(spec)
+    return name if name is not None else make_input_function(spec, units)
+
+
+def compiled_reference(spec: ReferenceInput, units: dict[str, ControlUnit]
+                       ) -> SignalFunction | float | ControlUnit:
+    """A reference as :func:`~pct_core.control.fused.fuse_unit` takes it: the number of a
+    constant, the unit whose output it is as it is, or its closure."""
+    constant = constant_reference(spec)
+    if constant is not None:
+        return constant
+    if spec.unit is not None and spec.scale == 1.0 and spec.offset == 0.0:
+        return units[spec.unit]
+    return make_reference_function(spec, units)
