@@ -400,7 +400,10 @@ class Choose:
                 (self.keep_while is not None and self.keep_while() > 0.5)
                 or values[current] >= self.keep_above):
             return float(current)
-        best = max(range(len(values)), key=lambda i: (values[i], -i))
+        best, top = 0, values[0]  # the highest score, the lowest index on a tie
+        for index in range(1, len(values)):
+            if values[index] > top:
+                best, top = index, values[index]
         self.current = best if best == default or values[best] >= self.minimum else default
         return float(self.current)
 

@@ -19,10 +19,15 @@ and 3 are fused into one pass in control order, each unit computing its
 perception just before its comparator; as perceptions then read only signals,
 the numbers are the same as the two passes would give.
 
-The spec is compiled once into a flat plan of small closures, so the per-step
-work is a handful of float operations per unit. Every unit's last reference,
-perception, error and output stay readable on the :class:`ControlUnit`
-objects for tracing.
+The spec is compiled once into a flat plan: each unit one closure
+(:func:`~pct_core.control.fused.fuse_unit`) that reads its reference and
+perception (:mod:`pct_core.control.readers`), compares and computes its output
+in one call, the built-in ``proportional``, ``limit`` and ``sign`` inline and
+any other output function through its ``__call__``; the output functions'
+getters read constants and units' outputs directly. So the per-step work is a
+handful of float operations and about one call per unit, plus one per output
+function that is not inline. Every unit's last reference, perception, error
+and output stay readable on the :class:`ControlUnit` objects for tracing.
 """
 
 from __future__ import annotations
@@ -65,17 +70,23 @@ def _source_getter(reference: ReferenceInput, units: dict[str, ControlUnit], ste
                    ) -> Getter:
     """A getter of a reference-like source this step: what ``make_reference_function`` reads.
 
-    A constant or one unit's output is read directly (one call per read); a
-    source that reads signals reads this step's through ``step``.
+    A constant, one unit's output or one signal is read directly (one call per
+    read); a sum reads this step's signals through ``step``.
     """
     constant = constant_reference(reference)
     if constant is not None:
         return lambda: constant
+    scale, offset = reference.scale, reference.offset
     if reference.unit is not None:
-        source, scale, offset = units[reference.unit], reference.scale, reference.offset
+        source = units[reference.unit]
         if scale == 1.0 and offset == 0.0:
             return lambda: source.output
         return lambda: source.output * scale + offset
+    if reference.signal is not None:
+        name = reference.signal
+        if scale == 1.0 and offset == 0.0:
+            return lambda: step.signals[name]
+        return lambda: step.signals[name] * scale + offset
     read = make_reference_function(reference, units)
     return lambda: read(step.signals)
 

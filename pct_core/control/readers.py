@@ -81,6 +81,15 @@ def _output_sum(units: list[tuple[ControlUnit, float]], signals: list[tuple[str,
         (unit, weight_a), = units
         (name, weight_b), = signals
         return lambda s: weight_a * unit.output + weight_b * s[name] + bias
+    if len(units) + len(signals) == 3 and len(units) >= 2:  # e.g. breakout's position
+        if len(units) == 3:
+            (unit_a, weight_a), (unit_b, weight_b), (unit_c, weight_c) = units
+            return lambda s: (0.0 + weight_a * unit_a.output + weight_b * unit_b.output
+                              + weight_c * unit_c.output + bias)
+        (unit_a, weight_a), (unit_b, weight_b) = units
+        (name, weight_c), = signals
+        return lambda s: (0.0 + weight_a * unit_a.output + weight_b * unit_b.output
+                          + weight_c * s[name] + bias)
 
     def total(s: Signals) -> float:
         value = 0.0

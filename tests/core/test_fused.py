@@ -21,6 +21,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from support import ROOT
 
+from pct_core.control.functions import Choose
 from pct_core.control.fused import bound_call, fuse_unit
 from pct_core.control.hierarchy import Hierarchy
 from pct_core.control.readers import (
@@ -231,3 +232,13 @@ def test_a_shipped_hierarchy_steps_as_the_general_path_on_random_signals(path):
         assert action == general.actuator.act_one(general.input_unit.output, general_signals)
         for unit_name in spec.units:
             assert values_of(fast.units[unit_name]) == values_of(general.units[unit_name])
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(st.one_of(st.sampled_from([0.0, -0.0, 1.0, 1.0, math.nan, -math.inf]),
+                          st.floats(-10, 10)), min_size=1, max_size=6))
+def test_choose_picks_the_option_max_with_a_key_picked(scores):
+    """``choose``'s best option, found by a loop, is ``max(..., key=(score, -index))``'s."""
+    expected = max(range(len(scores)), key=lambda i: (scores[i], -i))
+    choose = Choose([functools.partial(float, score) for score in scores])
+    assert choose(0.0) == float(expected)
