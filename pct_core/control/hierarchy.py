@@ -33,7 +33,6 @@ and output stay readable on the :class:`ControlUnit` objects for tracing.
 from __future__ import annotations
 
 import zlib
-from collections.abc import Callable
 
 import numpy as np
 

@@ -166,7 +166,7 @@ def make_reference_function(spec: ReferenceInput, units: dict[str, ControlUnit])
 
 
 def single_signal(spec: PerceptionInput) -> str | None:
-    """The signal an input function reads as it is (weight 1, no bias or transform), else ``None``."""
+    """The one signal an input function reads as it is (weight 1, no bias or transform), or None."""
     if spec.units or spec.transform != "none" or spec.bias != 0.0 or len(spec.signals) != 1:
         return None
     (name, weight), = spec.signals.items()
