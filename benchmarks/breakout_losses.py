@@ -20,7 +20,11 @@ the perceiver's own signals (no RAM):
 * **paddle at the edge** - the prediction was right and the paddle near, but not near enough;
   ``pressing`` when it was still being moved at the moment of contact.
 
-Also printed per episode: the frame at which 432 (one wall) and 864 (both) were reached.
+Also printed per episode: the frame at which 432 (one wall) and 864 (both) were reached, and the
+paddle contacts (the ball turning up below row 160) and points after 432, whose ratio says how
+much each return scores once the first wall is gone. Each loss also records the life it ended
+(1-5), the paddle width and the ball's vertical speed (px per frame) when it was last seen, the
+contacts and points of that life; the summary counts the causes by paddle width and by speed.
 """
 
 from __future__ import annotations
@@ -42,6 +46,8 @@ KEYS = ("paddle_x", "paddle_width", "ball_x", "ball_y", "ball_vx", "ball_vy", "l
 AIM_UNIT = "aim"
 """The unit whose output is the contact offset (hierarchies/breakout.yaml); 0 without one."""
 LANDING_Y = 187.5
+CONTACT_BELOW_Y = 160.0
+"""A ball turning from down to up below this centre y was returned by the paddle."""
 
 
 def seeds_arg(text: str) -> list[int]:
@@ -50,6 +56,14 @@ def seeds_arg(text: str) -> list[int]:
         low, high = text.split("-")
         return list(range(int(low), int(high) + 1))
     return [int(s) for s in text.split(",")]
+
+
+def crossing(signals: dict[str, float]) -> float:
+    """Where the ball crosses the paddle's row, extrapolated straight from ``signals``."""
+    if signals["ball_vy"] <= 0:
+        return signals["ball_x"]
+    return signals["ball_x"] + (signals["ball_vx"] / signals["ball_vy"]) * (
+        LANDING_Y - signals["ball_y"])
 
 
 def classify(rows: list[tuple[int, int, dict[str, float]]], quiet_actions: set[int]) -> str:
@@ -62,8 +76,7 @@ def classify(rows: list[tuple[int, int, dict[str, float]]], quiet_actions: set[i
         return "drop"
     near = [r for r in seen if r[2]["ball_y"] >= 170] or seen[-1:]
     n = near[-1][2]
-    cross = n["ball_x"] + (n["ball_vx"] / n["ball_vy"]) * (LANDING_Y - n["ball_y"]) \
-        if n["ball_vy"] > 0 else n["ball_x"]
+    cross = crossing(n)
     early = [r for r in seen if r[0] <= seen[-1][0] - 10]
     predicted = early[-1][2]["landing_x"] if early else last["landing_x"]
     if abs(predicted - cross) > 8:
@@ -75,6 +88,28 @@ def classify(rows: list[tuple[int, int, dict[str, float]]], quiet_actions: set[i
     k = rows.index(near[-1])
     pressing = any(r[1] not in quiet_actions for r in rows[max(0, k - 1):k + 2])
     return "paddle at the edge, " + ("pressing" if pressing else "at rest")
+
+
+def summarise(episodes: list[dict]) -> None:
+    """Losses by paddle width and ball speed; points per contact after the first wall."""
+    losses = [loss for e in episodes for loss in e["losses"]]
+    for key, label in (("paddle_width", "paddle"), ("ball_speed", "ball vy px/frame (rounded)"),
+                       ("life", "life")):
+        groups = collections.defaultdict(list)
+        for loss in losses:
+            groups[loss[key]].append(loss)
+        for value in sorted(groups):
+            group = groups[value]
+            contacts = sum(loss["contacts"] for loss in group)
+            print(f"  {label} {value:g}: {len(group)} lost, {contacts} contacts "
+                  f"({len(group) / max(1, contacts + len(group)):.1%} of balls lost), causes "
+                  + ", ".join(f"{c} {n}" for c, n in
+                              collections.Counter(x["cause"] for x in group).most_common()))
+    late = [e for e in episodes if e["t432"] is not None]
+    points = sum(e["score"] - 432 for e in late)
+    contacts = sum(e["contacts_after_432"] for e in late)
+    print(f"after 432 ({len(late)} episodes): {points:g} points, {contacts} contacts, "
+          f"{points / max(1, contacts):.2f} points per contact")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -91,10 +126,12 @@ def main(argv: list[str] | None = None) -> int:
     agent = Agent(checked)
     meanings = env.unwrapped.get_action_meanings()
     quiet = {meanings.index("NOOP"), meanings.index("FIRE")}
+    frameskip = env.unwrapped._frameskip if isinstance(env.unwrapped._frameskip, int) else 1
     episodes, causes = [], collections.Counter()
     for seed in args.seeds:
         buffer: collections.deque = collections.deque(maxlen=80)
-        state = {"score": 0.0, "lives": None, "t432": None, "t864": None}
+        state = {"score": 0.0, "lives": None, "t432": None, "t864": None, "vy": 0.0,
+                 "contacts": 0, "life_contacts": 0, "life_start": 0.0, "late_contacts": 0}
         losses: list[dict] = []
 
         def observe(step, frame, action, reward, info, ag, buffer=buffer, state=state,
@@ -103,13 +140,27 @@ def main(argv: list[str] | None = None) -> int:
             buffer.append((step, action, {**{k: ag.signals[k] for k in KEYS},
                                           "contact_offset": aim.output if aim else 0.0}))
             state["score"] += reward
+            vy = ag.signals["ball_vy"]
+            if state["vy"] > 0 > vy and ag.signals["ball_y"] > CONTACT_BELOW_Y:
+                state["contacts"] += 1
+                state["life_contacts"] += 1
+                state["late_contacts"] += state["score"] >= 432
+            state["vy"] = vy
             frames = info["episode_frame_number"]
             for wall in (432, 864):
                 if state[f"t{wall}"] is None and state["score"] >= wall:
                     state[f"t{wall}"] = frames
             if state["lives"] is not None and info["lives"] < state["lives"]:
+                seen = [r[2] for r in buffer if r[2]["ball_present"] == 1.0] or [buffer[-1][2]]
                 losses.append({"frame": frames, "score": state["score"],
-                               "cause": classify(list(buffer), quiet)})
+                               "cause": classify(list(buffer), quiet),
+                               "life": len(losses) + 1,
+                               "paddle_width": seen[-1]["paddle_width"],
+                               "ball_speed": round(abs(seen[-1]["ball_vy"]) / frameskip),
+                               "cross_x": round(crossing(seen[-1]), 1),
+                               "contacts": state["life_contacts"],
+                               "points": state["score"] - state["life_start"]})
+                state["life_contacts"], state["life_start"] = 0, state["score"]
             state["lives"] = info["lives"]
 
         result = run_episode(env, agent, seed, noop_max=args.noop_max,
@@ -117,12 +168,16 @@ def main(argv: list[str] | None = None) -> int:
         causes.update(loss["cause"] for loss in losses)
         episodes.append({"seed": seed, "score": result.score, "frames": result.frames,
                          "lives_lost": result.lives_lost, "t432": state["t432"],
-                         "t864": state["t864"], "losses": losses})
+                         "t864": state["t864"], "contacts": state["contacts"],
+                         "contacts_after_432": state["late_contacts"], "losses": losses})
         print(f"seed {seed}: score {result.score:g}  frames {result.frames}  lives lost "
-              f"{result.lives_lost}  432 at frame {state['t432']}  864 at frame {state['t864']}",
-              flush=True)
+              f"{result.lives_lost}  432 at frame {state['t432']}  864 at frame {state['t864']}"
+              f"  contacts {state['contacts']} ({state['late_contacts']} after 432)", flush=True)
         for loss in losses:
-            print(f"    frame {loss['frame']:6d}  score {loss['score']:4.0f}  {loss['cause']}",
+            print(f"    frame {loss['frame']:6d}  score {loss['score']:4.0f}  life {loss['life']}  "
+                  f"paddle {loss['paddle_width']:g}  ball vy {loss['ball_speed']:g}/frame  "
+                  f"at x {loss['cross_x']:g}  "
+                  f"{loss['contacts']} contacts {loss['points']:g} points  {loss['cause']}",
                   flush=True)
     env.close()
     scores = [e["score"] for e in episodes]
@@ -130,6 +185,7 @@ def main(argv: list[str] | None = None) -> int:
           f"{statistics.median(scores):g}  min {min(scores):g}  max {max(scores):g}  "
           f"864: {sum(s >= 864 for s in scores)}")
     print("lives lost by cause:", ", ".join(f"{c} {n}" for c, n in causes.most_common()))
+    summarise(episodes)
     if args.json:
         args.json.write_text(json.dumps(episodes, indent=1) + "\n", encoding="utf-8")
     return 0

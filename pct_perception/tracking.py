@@ -24,6 +24,14 @@ one after being lost, resets the velocity to zero. Each of these increments
 ``segment``, so that a consumer can cache anything computed from one
 straight path.
 
+With ``keep_speed`` (for games whose walls and bounces keep the speed, as
+Breakout's do) two of those discontinuities keep the speed instead of
+re-estimating it from the next sample or two: a move shorter than expected is
+taken as a bounce inside the step (the velocity reverses at once, and the
+next sample checks it); and a sample inconsistent with the speed just after a
+wall bounce is taken as a wall that reflected a pixel early or late (the
+segment is re-anchored at the sample, its speed interval kept).
+
 All units are steps of the caller (environment steps): with frameskip 4 one
 step is four emulator frames and velocities are 4x larger.
 """
@@ -51,15 +59,20 @@ class AxisVelocity:
     the estimate stays exact across it. The unfolded coordinate is kept as an
     affine map ``u = s * p + c`` of the real one (``s = +-1``); the reported
     ``velocity`` has the sign of the real motion.
+
+    ``keep_speed``: bounces keep the speed (see the module docstring).
     """
 
-    __slots__ = ("tolerance", "velocity", "_wall_lo", "_wall_hi", "_t0", "_u0", "_lo", "_hi",
-                 "_t", "_u", "_p", "_sign", "_v", "_pending", "_s", "_c")
+    __slots__ = ("tolerance", "velocity", "keep_speed", "_wall_lo", "_wall_hi", "_t0", "_u0",
+                 "_lo", "_hi", "_t", "_u", "_p", "_sign", "_v", "_pending", "_s", "_c",
+                 "_mirrored_at")
 
-    def __init__(self, tolerance: float = 1.0, bounds: tuple[float, float] | None = None) -> None:
+    def __init__(self, tolerance: float = 1.0, bounds: tuple[float, float] | None = None,
+                 keep_speed: bool = False) -> None:
         if tolerance < 0:
             raise ValueError("tolerance must be >= 0")
         self.tolerance = float(tolerance)
+        self.keep_speed = bool(keep_speed)
         if bounds is not None and not bounds[0] < bounds[1]:
             raise ValueError(f"bounds must satisfy lo < hi, got {bounds}")
         self._wall_lo, self._wall_hi = (float(bounds[0]), float(bounds[1])) if bounds else (None, None)
@@ -72,6 +85,7 @@ class AxisVelocity:
         self._pending: float | None = None  # velocity before a suspiciously short move
         self._sign = 0
         self._s, self._c = 1.0, 0.0  # unfolded = s * real + c
+        self._mirrored_at: int | None = None  # step of the last wall bounce
         self._t, self._p, self._u = t, p, p
         self._start(t, p)
 
@@ -79,7 +93,7 @@ class AxisVelocity:
         self._t0, self._u0 = t, u
         self._lo, self._hi = -math.inf, math.inf
 
-    def _unfold(self, p: float, dt: int) -> float:
+    def _unfold(self, p: float, t: int, dt: int) -> float:
         """Unfolded coordinate of ``p``; mirror the field if the object went through a wall."""
         u = self._s * p + self._c
         reach = abs(self._v) * dt + self.tolerance + 1.0
@@ -94,6 +108,7 @@ class AxisVelocity:
             mirrored = 2.0 * u_wall - u
             if abs(mirrored - u_pred) < abs(u - u_pred):
                 self._s, self._c = -self._s, 2.0 * u_wall - self._c
+                self._mirrored_at = t
                 u = mirrored
         return u
 
@@ -103,7 +118,7 @@ class AxisVelocity:
         if t_last is None or u_last is None or self._t0 is None:
             self.reset(t, p)
             return False
-        u = p if self._wall_lo is None else self._unfold(p, t - t_last)
+        u = p if self._wall_lo is None else self._unfold(p, t, t - t_last)
         d = u - u_last
         sign = (d > 0) - (d < 0)
         old_sign = self._sign
@@ -125,6 +140,8 @@ class AxisVelocity:
                 lo = self._lo
             if hi > self._hi:
                 hi = self._hi
+            if lo > hi and self.keep_speed and self._kept(t, u, d, sign):
+                return True
             if lo > hi:
                 # The speed changed: the new segment runs from the previous sample.
                 # A move shorter than expected may also be a bounce inside the
@@ -143,6 +160,27 @@ class AxisVelocity:
         self.velocity = v * self._s
         return new_segment
 
+    def _kept(self, t: int, u: float, d: float, sign: int) -> bool:
+        """``keep_speed``: explain a sample off the segment's speed by a bounce; ``True`` if so.
+
+        Just after a wall bounce, the wall reflected a pixel early or late: the segment
+        restarts at this sample with its speed interval. A move shorter than expected is a
+        bounce inside the step: the velocity (and its interval) reverses from this sample.
+        """
+        k = t - self._t
+        if self._mirrored_at is not None and t - self._mirrored_at <= 1:
+            self._t0, self._u0 = t, u
+        elif sign and abs(d) < abs(self._v) * k:
+            self._t0, self._u0 = t, u
+            self._lo, self._hi = -self._hi, -self._lo
+            self._v = -self._v
+            self._sign = -sign
+        else:
+            return False
+        self._t, self._p, self._u = t, self._s * (u - self._c), u
+        self.velocity = self._v * self._s
+        return True
+
 
 class ObjectTracker:
     """Position and velocity of one object from per-step measurements.
@@ -160,17 +198,19 @@ class ObjectTracker:
     x_bounds, y_bounds:
         Optional reflecting walls ``(lo, hi)`` per axis (see :class:`AxisVelocity`).
         Extrapolated positions (:meth:`predict`, short misses) reflect off them too.
+    keep_speed:
+        Bounces keep the speed on both axes (see the module docstring).
     """
 
     def __init__(self, max_jump: float = 20.0, lost_after: int = 3, tolerance: float = 1.0,
                  x_bounds: tuple[float, float] | None = None,
-                 y_bounds: tuple[float, float] | None = None) -> None:
+                 y_bounds: tuple[float, float] | None = None, keep_speed: bool = False) -> None:
         if max_jump <= 0 or lost_after < 0:
             raise ValueError("max_jump must be > 0 and lost_after >= 0")
         self.max_jump = float(max_jump)
         self.lost_after = int(lost_after)
-        self._vx = AxisVelocity(tolerance, x_bounds)
-        self._vy = AxisVelocity(tolerance, y_bounds)
+        self._vx = AxisVelocity(tolerance, x_bounds, keep_speed)
+        self._vy = AxisVelocity(tolerance, y_bounds, keep_speed)
         self.x_bounds, self.y_bounds = x_bounds, y_bounds
         self.reset()
 

@@ -193,6 +193,12 @@ class BreakoutParams(BaseModel):
     aim_spread: float = Field(2.0, ge=0, description="a side's path counts a brick only if it "
                               "hits it from every start within +-this many px of the landing "
                               "point (prediction error)")
+    bounces_keep_speed: bool = Field(False, description="the ball tracker keeps the speed across "
+                                     "bounces (the game does): a move shorter than expected "
+                                     "is a bounce inside the step, a sample off the speed just "
+                                     "after a side-wall bounce a wall that reflected a pixel "
+                                     "early; otherwise the speed is re-estimated from the next "
+                                     "samples")
 
     @model_validator(mode="before")
     @classmethod
@@ -229,6 +235,7 @@ class BreakoutPerceiver:
             lost_after=max(1, math.ceil(p.lost_after_frames / fs)),
             tolerance=p.position_tolerance,
             x_bounds=(p.ball_x_min, p.ball_x_max),
+            keep_speed=p.bounces_keep_speed,
         )
         self._check_every = max(1, math.ceil(p.brick_check_every / fs))
         # Brick geometry.
