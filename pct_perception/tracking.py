@@ -170,11 +170,11 @@ class AxisVelocity:
         k = t - self._t
         if self._mirrored_at is not None and t - self._mirrored_at <= 1:
             self._t0, self._u0 = t, u
-        elif sign and abs(d) < abs(self._v) * k:
+        elif self._v and abs(d) < abs(self._v) * k - 2.0 * self.tolerance:  # or no move at all
             self._t0, self._u0 = t, u
             self._lo, self._hi = -self._hi, -self._lo
+            self._sign = -1 if self._v > 0 else 1
             self._v = -self._v
-            self._sign = -sign
         else:
             return False
         self._t, self._p, self._u = t, self._s * (u - self._c), u

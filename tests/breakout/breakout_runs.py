@@ -108,12 +108,12 @@ class CheatPolicy:
 
 
 def record_run(env_id: str, steps: int, seed: int = 0, start_state=None, save_state_at: int | None = None,
-               policy: CheatPolicy | None = None) -> Record:
+               policy: CheatPolicy | None = None, params: BreakoutParams | None = None) -> Record:
     """Play ``steps`` steps with the cheat policy; perceive every frame as RGB and as grayscale.
 
     ``start_state`` (an ``ALEState``) starts mid-game, e.g. from a frameskip-1
     run; ``save_state_at`` stores the emulator state after that many steps in
-    ``Record.state``.
+    ``Record.state``; ``params`` are the perceivers' (the defaults if not given).
     """
     import ale_py
 
@@ -128,7 +128,7 @@ def record_run(env_id: str, steps: int, seed: int = 0, start_state=None, save_st
         obs, *_ = env.step(meanings.index("NOOP"))
     info = {k: EnvInfo(env_id, shape, k, fs, tuple(meanings))
             for k, shape in (("rgb", (210, 160, 3)), ("grayscale", (210, 160)))}
-    perceivers = {k: BreakoutPerceiver(BreakoutParams(), v) for k, v in info.items()}
+    perceivers = {k: BreakoutPerceiver(params or BreakoutParams(), v) for k, v in info.items()}
     perceivers["rgb"].reset(obs)
     perceivers["grayscale"].reset(ale.getScreenGrayscale())
     rec = Record(env_id, fs, signals={k: [] for k in perceivers})
@@ -165,3 +165,11 @@ def fs4_run(fs1_run: Record) -> Record:
     """ALE/Breakout-v5 (frameskip 4, sticky actions) from a late state of the frameskip-1 run."""
     return record_run("ALE/Breakout-v5", 600, start_state=fs1_run.state,
                       policy=CheatPolicy(offset=0.0, deadband=6.0))
+
+
+@pytest.fixture(scope="module")
+def fs4_keep_run(fs1_run: Record) -> Record:
+    """The same game as :func:`fs4_run`, perceived with ``bounces_keep_speed`` (breakout-v5.yaml)."""
+    return record_run("ALE/Breakout-v5", 600, start_state=fs1_run.state,
+                      policy=CheatPolicy(offset=0.0, deadband=6.0),
+                      params=BreakoutParams(bounces_keep_speed=True))

@@ -11,7 +11,8 @@ from __future__ import annotations
 import gymnasium as gym
 import numpy as np
 import pytest
-from breakout_runs import BALL_TOL, Record, fs1_run, fs4_run, oracle  # noqa: F401 (fixtures)
+from breakout_runs import (  # noqa: F401 (fixtures)
+    BALL_TOL, Record, fs1_run, fs4_keep_run, fs4_run, oracle)
 from pct_breakout.perception import BreakoutParams, BreakoutPerceiver
 
 from pct_core.api import EnvInfo
@@ -163,6 +164,23 @@ def test_landing_prediction_matches_the_observed_landing(run, descending_ok, req
     assert np.mean(err["steps"] <= 2.0) >= descending_ok
     # Rising balls bounce off bricks first (and may speed up): a looser check.
     assert np.median(err["ascending"]) <= (4.0 if rec.frameskip == 1 else 10.0)
+
+
+def one_step_jumps(rec: Record) -> int:
+    """Steps whose landing_x is > 20 px from the step before, the steps on either side agreeing."""
+    lx = [s["landing_x"] for s in rec.signals["grayscale"]]
+    return sum(1 for a, b, c in zip(lx, lx[1:], lx[2:]) if abs(a - c) < 6 and abs(b - a) > 20)
+
+
+def test_bounces_keep_speed_removes_one_step_jumps_of_the_landing_point(fs4_run, fs4_keep_run):
+    """A bounce inside a step (the ball moved less than its speed, or not at all) reported as
+    a slow or still ball makes the landing point jump for a step; keeping the speed does not."""
+    plain, kept = one_step_jumps(fs4_run), one_step_jumps(fs4_keep_run)
+    assert plain >= 10
+    assert kept <= plain // 4
+    err_plain = landing_errors(fs4_run, "grayscale")["descending"]
+    err_kept = landing_errors(fs4_keep_run, "grayscale")["descending"]
+    assert np.mean(err_kept <= 3.0) >= max(0.97, np.mean(err_plain <= 3.0))
 
 
 def test_ball_absent_after_a_miss():

@@ -61,6 +61,36 @@ def test_axis_velocity_bounce_inside_a_step_keeps_the_speed():
     assert est.velocity == pytest.approx(14.0, abs=1.0)
 
 
+def test_keep_speed_reverses_at_once_on_a_short_move():
+    # As above; without keep_speed the short sample reports the short move (-8 px/step).
+    plain, kept = AxisVelocity(), AxisVelocity(keep_speed=True)
+    for est in (plain, kept):
+        for t, p in enumerate([150.0, 136.0, 122.0, 108.0, 94.0]):
+            est.add(t, p)
+        assert est.add(5, 86.0) is True
+    assert plain.velocity == pytest.approx(-8.0, abs=1.0)
+    assert kept.velocity == pytest.approx(14.0, abs=0.5)  # bounced inside the step
+    assert kept.add(6, 100.0) is False  # the next sample confirms the bounce
+    assert kept.velocity == pytest.approx(14.0, abs=0.5)
+
+
+def test_keep_speed_a_wall_that_reflects_a_pixel_late_keeps_the_speed():
+    # Walls at 7.5 and 151.5, 8 px/step to the right (a sequence seen in Breakout-v5): the ball
+    # is drawn at 148.5 twice and turns a pixel beyond the wall, so after the bounce every
+    # position is 2 px right of the unfolded prediction.
+    seq = [84.5, 92.5, 100.5, 108.5, 116.5, 124.5, 132.5, 140.5, 148.5, 148.5, 142.5, 134.5,
+           126.5]
+    plain = AxisVelocity(bounds=(7.5, 151.5))
+    kept = AxisVelocity(bounds=(7.5, 151.5), keep_speed=True)
+    speeds: dict[bool, list[float]] = {False: [], True: []}
+    for est in (plain, kept):
+        for t, p in enumerate(seq):
+            est.add(t, p)
+            speeds[est.keep_speed].append(est.velocity)
+    assert max(abs(v + 8.0) for v in speeds[True][9:]) <= 0.2
+    assert max(abs(v + 8.0) for v in speeds[False][9:]) >= 1.0  # re-estimated from one sample
+
+
 def test_tracker_position_velocity_and_found():
     tr = ObjectTracker(max_jump=10, lost_after=2)
     assert tr.lost and tr.predict() is None
