@@ -22,6 +22,14 @@
 # where the 12-px paddle still meets the ball. A dead band of half a press (12 px) rests the
 # paddle on a fixed 24-px grid and misses the landing points in between (mean ~200 instead of
 # ~500 over 10 episodes, seeds 100-109).
+#
+# The perception differs in one parameter, bounces_keep_speed: at frameskip 4 the ball often
+# bounces inside a step (off a brick, the top wall, the paddle), so it is seen to move less than
+# its speed, or not at all, and the tracker used to report that as its velocity for a step (a
+# landing point tens of px off, which the tree chased with a press it then had to undo); near
+# a side wall the ball turns a pixel early or late and the velocity was re-estimated from one
+# sample. Breakout keeps the ball's speed at every bounce, so the tracker keeps it too (mean
+# 552 instead of 481 over the same 100 episodes; docs/results.md).
 name: breakout-v5
 description: Meet the ball where the paddle sends it towards the bricks.
 env:
@@ -31,6 +39,7 @@ perception:
   plugin: breakout
   params:
     aim_spread: 2.0            # a path hits a brick only if it does from every start +-2 px
+    bounces_keep_speed: true   # a bounce inside a step keeps the ball's speed (see above)
 units:
   # the aim: where on the paddle to meet the ball (game-specific, above the shared tree)
   loop:
