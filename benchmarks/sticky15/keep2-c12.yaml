@@ -1,3 +1,7 @@
+# Issue 15 screening design 'keep2-c12' (not shipped unless docs/results.md says so; see "Sticky actions:
+# the ball's speed kept across bounces" there for what it changes and what it scored). Below: the
+# header of breakout-v5.yaml as it was copied.
+#
 # Breakout at frameskip 4 with sticky actions (ALE/Breakout-v5, the Machado et al. 2018 protocol):
 # the same four-level tree, perception and aim units as breakout.yaml (see there); only the
 # numbers that depend on the frameskip differ (the aim units count frames: steps_since_brick x 4).
