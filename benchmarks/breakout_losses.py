@@ -24,7 +24,8 @@ Also printed per episode: the frame at which 432 (one wall) and 864 (both) were 
 paddle contacts (the ball turning up below row 160) and points after 432, whose ratio says how
 much each return scores once the first wall is gone. Each loss also records the life it ended
 (1-5), the paddle width and the ball's vertical speed (px per frame) when it was last seen, the
-contacts and points of that life; the summary counts the causes by paddle width and by speed.
+contacts and points of that life; the summary counts the causes by paddle width, by speed and
+by life (with the share of balls lost in each life).
 """
 
 from __future__ import annotations
@@ -100,9 +101,12 @@ def summarise(episodes: list[dict]) -> None:
             groups[loss[key]].append(loss)
         for value in sorted(groups):
             group = groups[value]
-            contacts = sum(loss["contacts"] for loss in group)
-            print(f"  {label} {value:g}: {len(group)} lost, {contacts} contacts "
-                  f"({len(group) / max(1, contacts + len(group)):.1%} of balls lost), causes "
+            rate = ""
+            if key == "life":  # a life's contacts are all played in that life
+                contacts = sum(loss["contacts"] for loss in group)
+                rate = (f", {contacts} contacts ({len(group) / max(1, contacts + len(group)):.1%}"
+                        " of balls lost)")
+            print(f"  {label} {value:g}: {len(group)} lost{rate}, causes "
                   + ", ".join(f"{c} {n}" for c, n in
                               collections.Counter(x["cause"] for x in group).most_common()))
     late = [e for e in episodes if e["t432"] is not None]
