@@ -1,23 +1,31 @@
 # Pong under sticky actions and frameskip 4 (ALE/Pong-v5, the Machado et al. 2018 protocol):
 # the same four-level tree as hierarchies/pong.yaml and breakout.yaml, other numbers.
 #
-#   distance  (paddle position; reference: the target)       -> wanted paddle velocity
-#   direction (paddle velocity: direction and speed of motion) -> velocity shortfall
-#   position  (paddle position relative to the target)         -> wanted press rate
-#   press     (the actuator's own signed press rate)           -> LEFT (down) / RIGHT (up) / NOOP
+#   distance  (paddle position; reference: the target)         -> wanted paddle velocity (0 here)
+#   direction (paddle velocity)                                 -> how far the paddle still coasts
+#   position  (paddle position, against the target less coast) -> wanted press drive
+#   press     (the last step's press, in px of rest position)   -> LEFT (down) / RIGHT (up) / NOOP
 #
-# Why other numbers: one step is 4 frames, so one press step moves the paddle's set-point by
-# about 23 px (4 presses of ~5.7 px), or 17, 29 or 35 px when a sticky action shortens or
-# lengthens it, and the paddle gets there over about two steps. The paddle cannot be placed
-# more finely than that, so the tree is tuned to rest within about +-8 px of the target
-# (position gain against the dead band) instead of hunting around it, braking for half the
-# paddle's last step of motion (direction.gain / (1 + distance.gain * direction.gain) = 0.5).
-# With +-8 px of placement the paddle's edges cannot be aimed at safely: the edge shots aim
-# 3 px in from the middle and are only played when the opponent is predicted to miss them
-# by 4 px or more (the shot unit's minimum; the shot units are pong.yaml's, see there, with
-# a lock of 1.5 steps = 6 frames). While the ball moves away the paddle waits at the field's
-# centre: a paddle that never has to move is never disturbed by sticky actions, and a rally of
-# straight shots could then repeat for the rest of the episode.
+# Why these numbers: one step is 4 frames, so one press step moves the paddle's rest position
+# by about 21 px (17-27 px when a sticky action shortens or lengthens it), and after a release
+# the paddle coasts on for about 3 steps. A tree that compares the paddle's *current* position
+# with the target presses again before the last press has shown its effect and hunts around the
+# target (10-15 px either side, to the moment of contact): the old pong-v5 tree lost most of its
+# points that way. This one controls where the paddle will *come to rest* if nothing more is
+# pressed: paddle_y + 0.33 * paddle_vy (the coast) + 10.6 * the last step's press (what that
+# press still adds), a least-squares fit under sticky actions (rms 2.2 px; emulator RAM as the
+# oracle, docs/results.md "Pong, machado protocol"). So distance's gain is 0 (no velocity is
+# wanted), direction's output is -0.33 * paddle_vy, position's reference is the target less
+# that coast, and press perceives the actuator's last press (press_rate_slow: 1) at 10.6 px times
+# position's gain (0.15: the paddle rests within about +-6.7 px, the actuator's dead band 1.0
+# over that gain). Above the tree, hold stops the presses in the last 6 steps before contact
+# while the paddle, left alone, rests where it meets the ball (|crossing - rest| < 8 px): it
+# offsets position's reference so that press's error is 0, and a move that would only improve
+# the shot cannot be spoilt by a sticky action at the last moment.
+# The edge shots aim 3 px in from the middle and are only played when the opponent is
+# predicted to miss them by 4 px or more (the shot unit's minimum; the shot units are
+# pong.yaml's, see there, with a lock of 1.5 steps = 6 frames). While the ball moves away the
+# paddle waits at the field's centre.
 name: pong-v5
 description: Pong under sticky actions (frameskip 4), the same tree as pong.yaml.
 env:
@@ -66,28 +74,47 @@ units:
     perception: 0
     reference: {signals: {crossing_y: 1.0}, units: {offset: -1.0}, value: -1.5}
     output: {function: proportional, limit: [24.0, 190.0]}
+  near:
+    description: steps until the ball reaches our paddle against 6; +1 in the last 6 steps
+    perception: steps_to_crossing
+    reference: 6
+    output: sign
+  safe:
+    description: +1 while the paddle, left alone, comes to rest where it meets the ball
+    perception: {signals: {crossing_y: 1.0, paddle_y: -1.0, paddle_vy: -0.33, press_rate: -10.6}, transform: abs}
+    reference: 8.0
+    output: sign
+  hold:
+    description: near contact with a paddle that will meet the ball, the offset that stops the presses
+    perception: 0
+    output:
+      function: selector
+      by: {units: {near: 0.5, safe: 0.5}}
+      inputs:
+        - 0.0
+        - {signals: {paddle_y: 1.0, paddle_vy: 0.33, press_rate: 10.6}, units: {contact: -1.0}, value: -7.5}
   # the paper's four-level tree, shared with Breakout
   distance:
     description: paddle-to-target distance at our paddle's column; its reference the target
     perception: paddle_y
     reference: {units: {contact: 1.0}, value: 7.5}
-    gain: 0.1
+    gain: 0.0
     output: {function: proportional, limit: [-24.0, 24.0]}
   direction:
     description: direction (and speed) of paddle motion, px per step
     perception: paddle_vy
     reference: {unit: distance}
-    gain: 0.526
+    gain: 0.33
     output: {function: proportional, limit: [-96.0, 96.0]}
   position:
-    description: paddle position relative to the target, px
+    description: where the paddle comes to rest if it is released now, relative to the target
     perception: paddle_y
-    reference: {units: {direction: 1.0, contact: 1.0}, value: 7.5}
-    gain: 0.12
+    reference: {units: {direction: 1.0, contact: 1.0, hold: 1.0}, value: 7.5}
+    gain: 0.15
     output: {function: proportional, limit: [-3.0, 3.0]}
   press:
-    description: signed button-press rate (-1 full RIGHT/up .. +1 full LEFT/down)
-    perception: press_rate
+    description: signed button-press drive, less what the last press still adds to the rest position
+    perception: {signals: {press_rate: 1.59}}
     reference: {unit: position}
     gain: 1.0
     output: {function: proportional}
@@ -98,7 +125,7 @@ actuator:
   neutral: NOOP
   dead_band: 1.0
   press_limit: 0
-  press_rate_slow: 3
+  press_rate_slow: 1
   launch: {action: FIRE, when: serve_needed, every: 2}
 run:
   episodes: 1
