@@ -7,25 +7,29 @@
 #   press     (the last step's press, in px of rest position)   -> LEFT (down) / RIGHT (up) / NOOP
 #
 # Why these numbers: one step is 4 frames, so one press step moves the paddle's rest position
-# by about 21 px (17-27 px when a sticky action shortens or lengthens it), and after a release
+# by about 21 px (15-27 px when a sticky action shortens or lengthens it), and after a release
 # the paddle coasts on for about 3 steps. A tree that compares the paddle's *current* position
 # with the target presses again before the last press has shown its effect and hunts around the
-# target (10-15 px either side, to the moment of contact): the old pong-v5 tree lost most of its
-# points that way. This one controls where the paddle will *come to rest* if nothing more is
-# pressed: paddle_y + 0.33 * paddle_vy (the coast) + 10.6 * the last step's press (what that
-# press still adds), a least-squares fit under sticky actions (rms 2.2 px; emulator RAM as the
-# oracle, docs/results.md "Pong, machado protocol"). So distance's gain is 0 (no velocity is
-# wanted), direction's output is -0.33 * paddle_vy, position's reference is the target less
-# that coast, and press perceives the actuator's last press (press_rate_slow: 1) at 10.6 px times
-# position's gain (0.15: the paddle rests within about +-6.7 px, the actuator's dead band 1.0
-# over that gain). Above the tree, hold stops the presses in the last 6 steps before contact
-# while the paddle, left alone, rests where it meets the ball (|crossing - rest| < 8 px): it
-# offsets position's reference so that press's error is 0, and a move that would only improve
-# the shot cannot be spoilt by a sticky action at the last moment.
-# The edge shots aim 3 px in from the middle and are only played when the opponent is
-# predicted to miss them by 4 px or more (the shot unit's minimum; the shot units are
-# pong.yaml's, see there, with a lock of 1.5 steps = 6 frames). While the ball moves away the
-# paddle waits at the field's centre.
+# target (10-15 px either side, up to the moment of contact): the tree before this one lost most
+# of its points that way. This one controls where the paddle will *come to rest* if nothing
+# more is pressed: paddle_y + 0.33 * paddle_vy (the coast) + 10.6 * the last step's press (what
+# that press still adds), a least-squares fit under sticky actions (rms about 2.5 px; emulator
+# RAM as the oracle, see docs/results.md, "Pong, machado protocol: where the points go"). So
+# distance's gain is 0 (no velocity is wanted), direction's output is -0.33 * paddle_vy,
+# position's reference is the target less that coast, and press perceives the actuator's last
+# press (press_rate_slow: 1) at 10.6 px times position's gain, 0.18: the paddle rests within
+# about +-5.6 px of the target (the actuator's dead band 1.0 over that gain); a narrower band
+# hunts again (0.2: +14.3, 0.22: +10.0 on seeds 0-9), a wider one misses (0.12: +11.0).
+# Above the tree, hold stops the presses in the last 6 steps before contact while the paddle,
+# left alone, rests where it meets the ball (|crossing - rest| < 8 px): it offsets position's
+# reference so that press's error is 0, so a move that would only improve the shot cannot be
+# spoilt by a sticky action at the last moment.
+# The shot units are pong.yaml's (see there; lock 1.5 steps = 6 frames). Only the steep edge
+# shots (vy +-2, the paddle's end 4 px) win points against the built-in opponent, so the edge
+# shots aim close to the ends (offsets 2 and 9.5; the +-5.6 px band then reaches the steep
+# zone often and the paddle's end rarely) and are played when the opponent is predicted to
+# miss them by 4 px or more (the shot unit's minimum; 2 px was worse). While the ball moves away
+# the paddle waits at the field's centre.
 name: pong-v5
 description: Pong under sticky actions (frameskip 4), the same tree as pong.yaml.
 env:
@@ -36,8 +40,8 @@ perception:
   params:
     shots:                       # aimed contact offset (ball top - paddle top, px) -> speed out
       - {name: middle, offset: 6, vy: 0}         # the safe return
-      - {name: top_edge, offset: 3, vy: -2}      # towards the top edge (steep up)
-      - {name: bottom_edge, offset: 9, vy: 2}    # towards the bottom edge (steep down)
+      - {name: top_edge, offset: 2, vy: -2}      # towards the top edge (steep up)
+      - {name: bottom_edge, offset: 9.5, vy: 2}  # towards the bottom edge (steep down)
     away_target: centre
 units:
   # the shot: where on the paddle to meet the ball (game-specific, above the shared tree)
@@ -68,7 +72,7 @@ units:
     output:
       function: selector
       by: {unit: shot}
-      inputs: [{unit: variation, offset: 6.0}, 3.0, 9.0]
+      inputs: [{unit: variation, offset: 6.0}, 2.0, 9.5]
   contact:
     description: our paddle's top wanted at contact, px, within its reach (24-190)
     perception: 0
@@ -110,11 +114,11 @@ units:
     description: where the paddle comes to rest if it is released now, relative to the target
     perception: paddle_y
     reference: {units: {direction: 1.0, contact: 1.0, hold: 1.0}, value: 7.5}
-    gain: 0.15
+    gain: 0.18
     output: {function: proportional, limit: [-3.0, 3.0]}
   press:
     description: signed button-press drive, less what the last press still adds to the rest position
-    perception: {signals: {press_rate: 1.59}}
+    perception: {signals: {press_rate: 1.908}}
     reference: {unit: position}
     gain: 1.0
     output: {function: proportional}
