@@ -133,6 +133,8 @@ def main(argv: list[str] | None = None) -> int:
 
         result = run_episode(env, agent, seed, noop_max=plan.noop_max,
                              max_frames=plan.max_frames, observer=observe)
+        if result.frozen:  # the freezing step's reward is not the game's (pct_core.play.freeze)
+            frames = [e for e in frames if e[0] <= result.frames - checked.env_info.frameskip]
         points = points_of(frames, shots)
         won = [p for p in points if p["won"]]
         lost = [p for p in points if not p["won"]]

@@ -78,6 +78,7 @@ units:
     perception: 0
     reference: {signals: {crossing_y: 1.0}, units: {offset: -1.0}, value: -1.5}
     output: {function: proportional, limit: [24.0, 190.0]}
+  # near contact, hold still while the paddle, left alone, meets the ball (above the tree)
   near:
     description: steps until the ball reaches our paddle against 6; +1 in the last 6 steps
     perception: steps_to_crossing
@@ -86,7 +87,7 @@ units:
   safe:
     description: +1 while the paddle, left alone, comes to rest where it meets the ball
     perception: {signals: {crossing_y: 1.0, paddle_y: -1.0, paddle_vy: -0.33, press_rate: -10.6}, transform: abs}
-    reference: 8.0
+    reference: 8.0              # it meets the ball for |ball centre - paddle centre| <= 9 px
     output: sign
   hold:
     description: near contact with a paddle that will meet the ball, the offset that stops the presses
