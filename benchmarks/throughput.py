@@ -1,4 +1,4 @@
-"""Throughput of a whole agent against the bare emulator, for any hierarchy spec.
+"""Throughput of a whole agent against the bare emulator playing the same game, for any spec.
 
 Usage::
 
@@ -6,19 +6,31 @@ Usage::
 
 In one run, for the environment the spec describes (same id and kwargs):
 
-* **bare** - the emulator alone: ``env.step`` with uniformly random actions
-  from the env's action space, no perception and no control;
 * **agent** - the whole agent: the per-step loop of
   :func:`pct_core.play.runner.run_episode` (perceive, control, act, step, reward and
   lives bookkeeping, frame-cap check), run here chunk by chunk on a
-  continuing episode.
+  continuing episode; the actions it chooses are recorded;
+* **same game** (the honest baseline) - the emulator alone replaying, in its
+  own environment (same configuration, same reset seeds), exactly the actions
+  the agent chose in that round: the same frames are emulated, no perception
+  and no control. After each replayed stretch the replay is checked against
+  the agent's game (same reward, same final frame, same RAM) and the number of
+  stretches that matched is printed and written: a ratio against a replay that
+  drifted would not be the same game;
+* **random actions** (the older baseline, kept for comparison) - the emulator
+  alone stepped with uniformly random actions from the env's action space. In
+  games that a random player loses at once (Kaboom!) it emulates a quieter
+  game than the agent plays, so its frames are cheaper and its ratio lower.
 
-Both count emulator frames (``frameskip`` per step). Resets are left out of
-both timings (a seeded ALE reset reloads the ROM, ~0.1 s, which would swamp
-short chunks); an episode that ends is reset between chunks. The two
-alternate in many short chunks (their order swapped every round), so the load
-of a noisy, shared machine falls on both alike; the reported ratio is the
-median of the per-round ratios, the rates are medians.
+All three count emulator frames (``frameskip`` per step). Resets are left out
+of the timings (a seeded ALE reset reloads the ROM, ~0.1 s, which would swamp
+short chunks); an episode that ends is reset between chunks. They alternate in
+many short chunks (the random baseline first or last, alternately; the replay
+always right after the agent stretch it replays), so the load of a noisy,
+shared machine falls on all alike; the reported ratios are the medians of the
+per-round ratios, the rates are medians. Recording the agent's actions adds
+one Python call per step (about 0.1 us) to the agent's time: it can only
+lower the ratios.
 
 The result is printed and written as JSON to
 ``benchmarks/results/throughput-<spec name>.json`` (or ``--out``).
@@ -28,10 +40,12 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import platform
 import statistics
 import sys
 import time
+from dataclasses import dataclass
 from datetime import datetime, timezone
 from pathlib import Path
 
@@ -75,11 +89,41 @@ class Bare:
         return steps * self.frameskip / seconds
 
 
+@dataclass
+class Stretch:
+    """A stretch of the agent's play without a reset: what the replay must reproduce."""
+
+    actions: list[int]
+    reward: float
+    frame: np.ndarray
+    """The last observation of the stretch."""
+    ram: np.ndarray
+    next_seed: int | None
+    """The reset seed of the episode that follows, if the stretch ended its episode."""
+
+
+class Recording:
+    """An agent whose ``act`` also records each action (what :func:`play` calls)."""
+
+    def __init__(self, agent: Agent) -> None:
+        self.actions: list[int] = []
+        act, append = agent.act, self.actions.append
+
+        def act_and_record(frame: np.ndarray) -> int:
+            action = act(frame)
+            append(action)
+            return action
+
+        self.act = act_and_record
+
+
 class Looped:
     """The agent, stepped exactly as :func:`pct_core.play.runner.run_episode` steps it."""
 
     def __init__(self, env, agent: Agent, seed: int) -> None:
         self.env, self.agent, self.seed = env, agent, seed
+        self.recording = Recording(agent)
+        self.stretches: list[Stretch] = []
         self._new_episode()
 
     def _new_episode(self) -> None:
@@ -89,7 +133,9 @@ class Looped:
         self.seed += 1
 
     def rate(self, frames: int) -> float:
-        """Emulator frames per second over ``frames`` frames of play (resets not timed)."""
+        """Emulator frames per second over ``frames`` frames of play (resets not timed); the
+        stretches played are in :attr:`stretches` (replaced at each call)."""
+        self.stretches = []
         done, seconds = 0, 0.0
         while done < frames:
             d, s = self._chunk(frames - done)
@@ -99,13 +145,50 @@ class Looped:
     def _chunk(self, frames: int) -> tuple[int, float]:
         first = self.env.unwrapped.ale.getEpisodeFrameNumber()
         state = PlayState(self.frame, self.lives, first)
+        actions = self.recording.actions
+        actions.clear()
         start = time.perf_counter()
-        play(self.env, self.agent, state, frame_cap=first + frames)  # run_episode's own loop
+        play(self.env, self.recording, state, frame_cap=first + frames)  # run_episode's own loop
         seconds = time.perf_counter() - start
         self.frame, self.lives = state.frame, state.lives
-        if state.terminated or state.truncated:
+        ended = state.terminated or state.truncated
+        self.stretches.append(Stretch(list(actions), state.score + state.freeze_reward,
+                                      state.frame.copy(), self.env.unwrapped.ale.getRAM().copy(),
+                                      self.seed if ended else None))
+        if ended:
             self._new_episode()
         return state.frame_number - first, seconds
+
+
+class Replay:
+    """The emulator alone replaying the agent's actions: the same game, frame for frame."""
+
+    def __init__(self, env, frameskip: int, seed: int) -> None:
+        self.env, self.frameskip = env, frameskip
+        env.reset(seed=seed)
+        self.stretches = self.identical = 0
+
+    def rate(self, stretches: list[Stretch]) -> float:
+        """Emulator frames per second replaying ``stretches`` (resets and checks not timed);
+        counts the stretches whose reward, last frame and RAM match the agent's."""
+        env, step = self.env, self.env.step
+        seconds, steps = 0.0, 0
+        for stretch in stretches:
+            actions = stretch.actions
+            reward, frame = 0.0, None
+            start = time.perf_counter()
+            for action in actions:
+                frame, r, _, _, _ = step(action)
+                reward += r
+            seconds += time.perf_counter() - start
+            steps += len(actions)
+            self.stretches += 1
+            self.identical += (reward == stretch.reward and frame is not None
+                               and np.array_equal(frame, stretch.frame)
+                               and np.array_equal(env.unwrapped.ale.getRAM(), stretch.ram))
+            if stretch.next_seed is not None:
+                env.reset(seed=stretch.next_seed)
+        return steps * self.frameskip / seconds
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -126,25 +209,34 @@ def main(argv: list[str] | None = None) -> int:
     frameskip = describe_env(env, spec.env.id).frameskip
     agent = Agent(checked)
     # Separate environments (same spec) so that each keeps its own episode going.
-    bare_env = make_env(spec.env)
+    bare_env, replay_env = make_env(spec.env), make_env(spec.env)
     bare_runner, agent_runner = Bare(bare_env, frameskip, args.seed), Looped(env, agent, args.seed)
+    replay_runner = Replay(replay_env, frameskip, args.seed)
     bare_runner.rate(2000)  # warm-up: caches, the perceiver's first frames
     agent_runner.rate(2000)
-    bare, full, ratios = [], [], []
+    replay_runner.rate(agent_runner.stretches)  # keeps the replay in step with the agent
+    bare, full, same, ratios, same_ratios = [], [], [], [], []
     for r in range(args.rounds):
         if r % 2:
             a = agent_runner.rate(args.frames)
+            g = replay_runner.rate(agent_runner.stretches)
             b = bare_runner.rate(args.frames)
         else:
             b = bare_runner.rate(args.frames)
             a = agent_runner.rate(args.frames)
+            g = replay_runner.rate(agent_runner.stretches)
         bare.append(b)
         full.append(a)
+        same.append(g)
         ratios.append(a / b)
-        print(f"round {r + 1}: bare {b:8.0f} frames/s  agent {a:8.0f} frames/s  "
-              f"ratio {a / b:.3f}", flush=True)
+        same_ratios.append(a / g)
+        print(f"round {r + 1}: agent {a:8.0f} frames/s  same game {g:8.0f} frames/s "
+              f"(ratio {a / g:.3f})  random actions {b:8.0f} frames/s (ratio {a / b:.3f})",
+              flush=True)
     env.close()
     bare_env.close()
+    replay_env.close()
+    identical, stretches = replay_runner.identical, replay_runner.stretches
     result = {
         "spec": str(args.spec),
         "name": spec.name,
@@ -153,19 +245,33 @@ def main(argv: list[str] | None = None) -> int:
         "frameskip": frameskip,
         "frames_per_measurement": args.frames,
         "rounds": args.rounds,
-        "bare_frames_per_s": round(statistics.median(bare), 1),
         "agent_frames_per_s": round(statistics.median(full), 1),
-        "ratio": round(statistics.median(ratios), 4),
-        "ratios": [round(x, 4) for x in ratios],
-        "bare_us_per_frame": round(1e6 / statistics.median(bare), 2),
         "agent_us_per_frame": round(1e6 / statistics.median(full), 2),
+        "same_game_frames_per_s": round(statistics.median(same), 1),
+        "same_game_us_per_frame": round(1e6 / statistics.median(same), 2),
+        "ratio_same_game": round(statistics.median(same_ratios), 4),
+        "ratios_same_game": [round(x, 4) for x in same_ratios],
+        "same_game_stretches": stretches,
+        "same_game_stretches_identical": identical,
+        "random_actions_frames_per_s": round(statistics.median(bare), 1),
+        "random_actions_us_per_frame": round(1e6 / statistics.median(bare), 2),
+        "ratio_random_actions": round(statistics.median(ratios), 4),
+        "ratios_random_actions": [round(x, 4) for x in ratios],
         "python": sys.version.split()[0],
         "machine": platform.machine(),
+        "load_average": [round(x, 2) for x in os.getloadavg()],
         "when": datetime.now(timezone.utc).isoformat(timespec="seconds"),
     }
-    print(f"{spec.name}: bare {result['bare_frames_per_s']:.0f} frames/s "
-          f"({result['bare_us_per_frame']} us/frame), agent {result['agent_frames_per_s']:.0f} "
-          f"frames/s ({result['agent_us_per_frame']} us/frame), ratio {result['ratio']:.3f}")
+    print(f"{spec.name}: agent {result['agent_frames_per_s']:.0f} frames/s "
+          f"({result['agent_us_per_frame']} us/frame); same game replayed "
+          f"{result['same_game_frames_per_s']:.0f} frames/s ({result['same_game_us_per_frame']} "
+          f"us/frame), ratio {result['ratio_same_game']:.3f}; random actions "
+          f"{result['random_actions_frames_per_s']:.0f} frames/s "
+          f"({result['random_actions_us_per_frame']} us/frame), ratio "
+          f"{result['ratio_random_actions']:.3f}")
+    verdict = "the same game" if identical == stretches else "NOT the same game"
+    print(f"replay check: {identical} of {stretches} replayed stretches gave the agent's reward, "
+          f"last frame and RAM ({verdict}); load average {result['load_average']}")
     out = args.out or RESULTS / f"throughput-{spec.name}.json"
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(result, indent=2) + "\n", encoding="utf-8")

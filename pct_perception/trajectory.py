@@ -18,7 +18,7 @@ arguments.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from typing import NamedTuple
 
 __all__ = [
     "Crossing",
@@ -31,9 +31,12 @@ __all__ = [
 ]
 
 
-@dataclass(frozen=True, slots=True)
-class Crossing:
-    """Where and when a moving point reaches a line."""
+class Crossing(NamedTuple):
+    """Where and when a moving point reaches a line.
+
+    Immutable; a named tuple rather than a frozen dataclass because it is made
+    every frame (a frozen dataclass costs about 1 us to build, this a fifth of it).
+    """
 
     position: float
     """Coordinate along the line (x for a horizontal line, y for a vertical one)."""
@@ -65,15 +68,17 @@ def advance(p: float, v: float, steps: float, lo: float, hi: float) -> tuple[flo
     ``p`` should lie in ``[lo, hi]``; a point exactly on a wall keeps its
     velocity (it reflects on the next movement).
     """
-    span = _check_walls(lo, hi)
+    span = hi - lo
+    if not span > 0:  # _check_walls inline: this runs every frame
+        _check_walls(lo, hi)
     u = p - lo + v * steps  # free (unfolded) position, relative to lo
     q = u % (2.0 * span)
     if q <= span:
         pos, vel = lo + q, v
     else:
         pos, vel = lo + 2.0 * span - q, -v
-    bounces = math.floor(u / span) if u >= 0 else math.ceil(-u / span)
-    return pos, vel, int(bounces)
+    bounces = math.floor(u / span) if u >= 0 else math.ceil(-u / span)  # ints already
+    return pos, vel, bounces
 
 
 def steps_to_reach(p: float, v: float, target: float) -> float | None:

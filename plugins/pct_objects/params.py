@@ -70,6 +70,10 @@ class ObjectsParams(BaseModel):
                                               "region along the axis)")
     velocity_steps: int = Field(2, ge=1, le=16, description="velocities are displacements over "
                                 "this many steps, per step")
+    detector: Literal["numpy", "numba"] = Field(
+        "numpy", description="numpy: OpenCV/numpy calls (no extra dependency); numba: the same "
+        "boxes from one compiled call per frame, several times cheaper at frameskip 1 "
+        "(pip install 'pctagent[fast]')")
 
     @model_validator(mode="after")
     def _names_exist(self) -> ObjectsParams:

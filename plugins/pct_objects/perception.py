@@ -146,12 +146,17 @@ class Detector:
             rect = self._rect(self.top, self.bottom, self.left, self.right)
         else:
             rect = self._pick(pick)
-            if rect is not None and self.split_wider is not None:
-                x0, y0, x1, y1 = rect
-                if (x1 - x0 if self.along_x else y1 - y0) >= self.split_wider:
-                    box = self._nearest_part(frame[y0:y1 + 1, x0:x1 + 1], (x0, y0))
-                    if box is not None:
-                        rect = box.x, box.y, box.right, box.bottom
+        return self.finish(rect, frame)
+
+    def finish(self, rect: tuple[int, int, int, int] | None,
+               frame: np.ndarray) -> tuple[int, int, int, int] | None:
+        """``split_wider`` and ``max_size`` applied to the box of the picked band."""
+        if rect is not None and self.split_wider is not None:
+            x0, y0, x1, y1 = rect
+            if (x1 - x0 if self.along_x else y1 - y0) >= self.split_wider:
+                box = self._nearest_part(frame[y0:y1 + 1, x0:x1 + 1], (x0, y0))
+                if box is not None:
+                    rect = box.x, box.y, box.right, box.bottom
         size = self.max_size
         if rect is not None and size is not None and (rect[2] - rect[0] >= size
                                                       or rect[3] - rect[1] >= size):
@@ -247,31 +252,33 @@ class Track:
         x0, y0, x1, y1 = rect
         return Box(x0, y0, x1 - x0 + 1, y1 - y0 + 1)
 
-    def update(self, frame: np.ndarray, signals: dict[str, float]) -> None:
-        self.rect = rect = self.detector.find(frame)
+    def see(self, rect: tuple[int, int, int, int] | None, signals: dict[str, float]) -> None:
+        """Take this frame's box (``None``: not seen) and write the object's signals."""
+        self.rect = rect
         history = self.history
+        kx, ky, kvx, kvy, kp, ka = self.keys
         if rect is None:
             history.clear()
             self.vx = self.vy = 0.0
+            signals[kx], signals[ky], signals[kvx], signals[kvy] = self.x, self.y, 0.0, 0.0
+            signals[kp], signals[ka] = 0.0, 1.0
+            return
+        x0, y0, x1, y1 = rect
+        x, y = (x0 + x1) / 2.0, (y0 + y1) / 2.0
+        if history:
+            px, py = history[-1]
+            if abs(x - px) > self.max_jump or abs(y - py) > self.max_jump:
+                history.clear()
+        history.append((x, y))
+        n = len(history) - 1
+        if n:
+            hx, hy = history[0]
+            self.vx, self.vy = vx, vy = (x - hx) / n, (y - hy) / n
         else:
-            x0, y0, x1, y1 = rect
-            x, y = (x0 + x1) / 2.0, (y0 + y1) / 2.0
-            if history:
-                px, py = history[-1]
-                if abs(x - px) > self.max_jump or abs(y - py) > self.max_jump:
-                    history.clear()
-            history.append((x, y))
-            n = len(history) - 1
-            if n:
-                x0, y0 = history[0]
-                self.vx, self.vy = (x - x0) / n, (y - y0) / n
-            else:
-                self.vx = self.vy = 0.0
-            self.x, self.y = x, y
-        kx, ky, kvx, kvy, kp, ka = self.keys
-        signals[kx], signals[ky], signals[kvx], signals[kvy] = self.x, self.y, self.vx, self.vy
-        seen = rect is not None
-        signals[kp], signals[ka] = float(seen), float(not seen)
+            self.vx = self.vy = vx = vy = 0.0
+        self.x, self.y = x, y
+        signals[kx], signals[ky], signals[kvx], signals[kvy] = x, y, vx, vy
+        signals[kp], signals[ka] = 1.0, 0.0
 
 
 def _resolve_pick(spec: ObjectParams, player: ObjectParams, axis: str) -> str:
@@ -301,7 +308,18 @@ class ObjectsPerceiver:
                                             self.axis_x, env.obs_shape),
                              spec.max_jump, params.velocity_steps)
                        for name, spec in params.objects.items()]
-        self.planes = share_planes([t.detector for t in self.tracks])
+        detectors = [t.detector for t in self.tracks]
+        if params.detector == "numba":
+            from pct_objects.compiled import CompiledFinder
+
+            self.planes: list[Plane] = []
+            self._find = CompiledFinder(detectors, env.obs_shape)
+            self._finish = [(i, t.detector.finish) for i, t in enumerate(self.tracks)
+                            if t.detector.split_wider is not None]
+        else:
+            self.planes = share_planes(detectors)
+            self._find = self._find_numpy
+            self._finish = []
         by_name = {t.name: t for t in self.tracks}
         self.player = by_name[params.player]
         self.target = by_name.get(params.target) if params.target is not None else None
@@ -337,12 +355,19 @@ class ObjectsPerceiver:
             return float(rect[1] if self.target_before else rect[3])
         return float(rect[0] if self.target_before else rect[2])
 
-    def perceive(self, frame: np.ndarray) -> dict[str, float]:
-        s = self.signals
+    def _find_numpy(self, frame: np.ndarray) -> list[tuple[int, int, int, int] | None]:
+        """Every object's box (the default detector: OpenCV calls per colour key and object)."""
         for plane in self.planes:
             plane.update(frame)
-        for track in self.tracks:
-            track.update(frame, s)
+        return [track.detector.find(frame) for track in self.tracks]
+
+    def perceive(self, frame: np.ndarray) -> dict[str, float]:
+        s = self.signals
+        rects = self._find(frame)
+        for i, finish in self._finish:  # the compiled detector: split_wider in Python
+            rects[i] = finish(rects[i], frame)
+        for track, rect in zip(self.tracks, rects):
+            track.see(rect, s)
         player = self.player
         axis_x = self.axis_x
         pos = player.x if axis_x else player.y
