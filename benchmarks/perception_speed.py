@@ -39,6 +39,7 @@ as JSON to ``benchmarks/results/perception-<spec name>.json``.
 from __future__ import annotations
 
 import argparse
+import os
 import statistics
 import time
 
@@ -109,13 +110,15 @@ def bare(env: gym.Env, actions: list[int], seed: int) -> tuple[float, float]:
     return (time.perf_counter() - t0) / n * 1e6, (time.thread_time() - cpu0) / n * 1e6
 
 
-def spec_speed(spec_path: str, frames: int, repeats: int, seed: int) -> dict:
+def spec_speed(spec_path: str, frames: int, repeats: int, seed: int,
+               overrides: list[str] = ()) -> dict:
     """Time any spec's perceiver, control step and env.step inline while its agent plays."""
+    from throughput import load_with_params
+
     from pct_core.control.agent import Agent
     from pct_core.play.envs import make_env
-    from pct_core.spec.check import load_checked_spec
 
-    checked = load_checked_spec(spec_path)
+    checked = load_with_params(spec_path, list(overrides))
     env = make_env(checked.spec.env)
     agent = Agent(checked)
     perceive, control, clock = agent.perceiver.perceive, agent.hierarchy.step, time.perf_counter
@@ -142,9 +145,10 @@ def spec_speed(spec_path: str, frames: int, repeats: int, seed: int) -> dict:
     p, c, b = (statistics.median(v) for v in zip(*runs))
     return {"spec": spec_path, "name": checked.spec.name, "env_id": checked.spec.env.id,
             "plugin": checked.provider.name, "frameskip": checked.env_info.frameskip,
-            "steps": steps, "repeats": repeats, "perceive_us_per_step": round(p, 2),
+            "perception_params_set": list(overrides), "steps": steps, "repeats": repeats, "perceive_us_per_step": round(p, 2),
             "control_us_per_step": round(c, 2), "env_step_us": round(b, 2),
-            "ratio": round(b / (b + p + c), 4)}
+            "ratio": round(b / (b + p + c), 4),
+            "load_average": [round(x, 2) for x in os.getloadavg()]}
 
 
 def main() -> None:
@@ -154,17 +158,23 @@ def main() -> None:
     parser.add_argument("--frames", type=int, default=20000, help="emulator frames per measurement")
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
+                        help="with SPEC: set a perception param (repeatable), e.g. detector=numba")
     args = parser.parse_args()
     if args.spec:
         import json
         from pathlib import Path
 
-        result = spec_speed(args.spec, args.frames, args.repeats, args.seed)
+        from throughput import param_suffix
+
+        result = spec_speed(args.spec, args.frames, args.repeats, args.seed, args.param)
         print(f"{result['name']} (perception '{result['plugin']}', {result['env_id']}): "
               f"perceive {result['perceive_us_per_step']} us/step, control "
               f"{result['control_us_per_step']} us/step, env.step {result['env_step_us']} us; "
-              f"ratio {result['ratio']:.3f} of the bare emulator's frame rate")
-        out = Path(__file__).resolve().parent / "results" / f"perception-{result['name']}.json"
+              f"ratio {result['ratio']:.3f} of the bare emulator's frame rate; load average "
+              f"{result['load_average']}")
+        out = (Path(__file__).resolve().parent / "results"
+               / f"perception-{result['name']}{param_suffix(args.param)}.json")
         out.parent.mkdir(parents=True, exist_ok=True)
         out.write_text(json.dumps(result, indent=2) + "\n", encoding="utf-8")
         print(f"wrote {out}")

@@ -39,6 +39,7 @@ The result is printed and written as JSON to
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import os
 import platform
@@ -50,13 +51,31 @@ from datetime import datetime, timezone
 from pathlib import Path
 
 import numpy as np
+import yaml
 
 from pct_core.control.agent import Agent
 from pct_core.play.envs import describe_env, make_env
 from pct_core.play.runner import PlayState, play
-from pct_core.spec.check import load_checked_spec
+from pct_core.plugins.registry import load_plugins
+from pct_core.spec.check import CheckedSpec, check_spec
+from pct_core.spec.load import load_spec
 
 RESULTS = Path(__file__).resolve().parent / "results"
+
+
+def load_with_params(path: str, overrides: list[str]) -> CheckedSpec:
+    """The checked spec at ``path`` with perception params set by ``NAME=VALUE`` strings (the
+    value read as YAML: ``detector=numba``, ``band=6``), to time a variant without a new file."""
+    loaded = load_spec(path)
+    params = dict(loaded.spec.perception.params)
+    for item in overrides:
+        name, sep, value = item.partition("=")
+        if not sep or not name:
+            raise SystemExit(f"--param {item!r}: expected NAME=VALUE, e.g. detector=numba")
+        params[name] = yaml.safe_load(value)
+    perception = loaded.spec.perception.model_copy(update={"params": params})
+    spec = loaded.spec.model_copy(update={"perception": perception})
+    return check_spec(dataclasses.replace(loaded, spec=spec), load_plugins())
 
 
 class Bare:
@@ -191,6 +210,11 @@ class Replay:
         return steps * self.frameskip / seconds
 
 
+def param_suffix(overrides: list[str]) -> str:
+    """``["detector=numba"]`` -> ``"-detector-numba"``: result files of variants apart."""
+    return "".join("-" + item.replace("=", "-") for item in overrides)
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("spec", help="hierarchy YAML file")
@@ -199,11 +223,13 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--rounds", type=int, default=20,
                         help="alternating bare/agent rounds (default 20)")
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
+                        help="set a perception param (repeatable), e.g. detector=numba")
     parser.add_argument("--out", type=Path, help="JSON result file "
-                        "(default benchmarks/results/throughput-<spec name>.json)")
+                        "(default benchmarks/results/throughput-<spec name>[-<params>].json)")
     args = parser.parse_args(argv)
 
-    checked = load_checked_spec(args.spec)
+    checked = load_with_params(args.spec, args.param)
     spec = checked.spec
     env = make_env(spec.env)
     frameskip = describe_env(env, spec.env.id).frameskip
@@ -245,6 +271,7 @@ def main(argv: list[str] | None = None) -> int:
         "frameskip": frameskip,
         "frames_per_measurement": args.frames,
         "rounds": args.rounds,
+        "perception_params_set": args.param,
         "agent_frames_per_s": round(statistics.median(full), 1),
         "agent_us_per_frame": round(1e6 / statistics.median(full), 2),
         "same_game_frames_per_s": round(statistics.median(same), 1),
@@ -272,7 +299,7 @@ def main(argv: list[str] | None = None) -> int:
     verdict = "the same game" if identical == stretches else "NOT the same game"
     print(f"replay check: {identical} of {stretches} replayed stretches gave the agent's reward, "
           f"last frame and RAM ({verdict}); load average {result['load_average']}")
-    out = args.out or RESULTS / f"throughput-{spec.name}.json"
+    out = args.out or RESULTS / f"throughput-{spec.name}{param_suffix(args.param)}.json"
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(result, indent=2) + "\n", encoding="utf-8")
     print(f"wrote {out}")

@@ -150,8 +150,8 @@ class Detector:
 
     def finish(self, rect: tuple[int, int, int, int] | None,
                frame: np.ndarray) -> tuple[int, int, int, int] | None:
-        """``split_wider`` and ``max_size`` applied to the box of the picked band."""
-        if rect is not None and self.split_wider is not None:
+        """``split_wider`` (with a pick) and ``max_size`` applied to the box of the picked band."""
+        if rect is not None and self.split_wider is not None and self.pick != "all":
             x0, y0, x1, y1 = rect
             if (x1 - x0 if self.along_x else y1 - y0) >= self.split_wider:
                 box = self._nearest_part(frame[y0:y1 + 1, x0:x1 + 1], (x0, y0))

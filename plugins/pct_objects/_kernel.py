@@ -1,0 +1,152 @@
+"""The compiled functions of :mod:`pct_objects.compiled` (imported only when numba is installed).
+
+Module-level functions so that numba caches their machine code on disk
+(``cache=True``): a process after the first loads them in well under a second
+instead of compiling them again.
+"""
+
+from __future__ import annotations
+
+import numba
+import numpy as np
+
+jit = numba.njit(cache=True, nogil=True)
+"""Compiled once per machine (numba caches it); ``nogil``: no Python state is touched."""
+
+
+@jit
+def selected(plane, r, c, ch, colours, n, invert):
+    """Is pixel ``c`` of row ``r`` (bytes ``c*ch .. c*ch+ch-1``) selected by the key?"""
+    base = c * ch
+    for k in range(n):
+        same = True
+        for j in range(ch):
+            if plane[r, base + j] != colours[k, j]:
+                same = False
+                break
+        if same:
+            return not invert
+    return invert
+
+
+@jit
+def row_any(plane, r, c0, c1, ch, colours, n, invert):
+    """Does row ``r`` hold a selected pixel in columns ``c0:c1``?"""
+    if ch == 1 and n == 1:
+        level = colours[0, 0]
+        row = plane[r, c0:c1]
+        acc = np.uint8(0)
+        if invert:  # every value uint8: the loop is vectorised 16 or 32 pixels at a time
+            for c in range(row.shape[0]):
+                acc = np.uint8(acc | np.uint8(row[c] ^ level))
+        else:
+            for c in range(row.shape[0]):
+                acc = np.uint8(acc | np.uint8(row[c] == level))
+        return acc != 0
+    for c in range(c0, c1):
+        if selected(plane, r, c, ch, colours, n, invert):
+            return True
+    return False
+
+
+@jit
+def project(plane, r0, r1, c0, c1, ch, colours, n, invert, cols):
+    """Mark in ``cols[:c1 - c0]`` the columns with a selected pixel in rows ``r0:r1``;
+    return the first and the last row holding one (-1, -1: none)."""
+    first = last = -1
+    width = c1 - c0
+    for c in range(width):
+        cols[c] = 0
+    fast = ch == 1 and n == 1
+    level = colours[0, 0]
+    for r in range(r0, r1):
+        acc = np.uint8(0)
+        row = plane[r, c0:c1]
+        if fast and invert:
+            for c in range(width):
+                v = np.uint8(row[c] ^ level)
+                cols[c] = np.uint8(cols[c] | v)
+                acc = np.uint8(acc | v)
+        elif fast:
+            for c in range(width):
+                v = np.uint8(row[c] == level)
+                cols[c] = np.uint8(cols[c] | v)
+                acc = np.uint8(acc | v)
+        else:
+            for c in range(width):
+                if selected(plane, r, c0 + c, ch, colours, n, invert):
+                    cols[c] = 1
+                    acc = np.uint8(1)
+        if acc:
+            if first < 0:
+                first = r
+            last = r
+    return first, last
+
+
+@jit
+def span(cols, width):
+    """The first and last marked column of a projection (-1, -1: none)."""
+    first = -1
+    for c in range(width):
+        if cols[c]:
+            first = c
+            break
+    if first < 0:
+        return -1, -1
+    last = first
+    for c in range(width - 1, first - 1, -1):
+        if cols[c]:
+            last = c
+            break
+    return first, last
+
+
+@jit
+def locate(plane, spec, colours, counts, out, cols):
+    """Each object's ``(x0, y0, x1, y1)`` (inclusive, pixels) into ``out`` (-1s: not seen).
+
+    ``spec[i]``: top, bottom, left, right, pick code, band, invert, max_size (0: none);
+    ``colours[i, :counts[i]]``: the key's colours as byte strings of ``ch`` bytes."""
+    ch = colours.shape[2]
+    for i in range(spec.shape[0]):
+        top, bottom, left, right = spec[i, 0], spec[i, 1], spec[i, 2], spec[i, 3]
+        pick, band, invert, max_size = spec[i, 4], spec[i, 5], spec[i, 6] != 0, spec[i, 7]
+        key, n = colours[i], counts[i]
+        out[i, 0] = out[i, 1] = out[i, 2] = out[i, 3] = -1
+        r0, r1, c0, c1 = top, bottom, left, right
+        if pick == 1 or pick == 2:  # lowest / highest: the edge row, then its band
+            edge = -1
+            if pick == 1:
+                for r in range(bottom - 1, top - 1, -1):
+                    if row_any(plane, r, left, right, ch, key, n, invert):
+                        edge = r
+                        break
+                r0, r1 = max(top, edge + 1 - band), edge + 1
+            else:
+                for r in range(top, bottom):
+                    if row_any(plane, r, left, right, ch, key, n, invert):
+                        edge = r
+                        break
+                r0, r1 = edge, min(bottom, edge + band)
+            if edge < 0:
+                continue
+        elif pick == 3 or pick == 4:  # rightmost / leftmost: the edge column, then its band
+            first, _ = project(plane, top, bottom, left, right, ch, key, n, invert, cols)
+            if first < 0:
+                continue
+            a, b = span(cols, right - left)
+            if pick == 3:
+                edge = left + b
+                c0, c1 = max(left, edge + 1 - band), edge + 1
+            else:
+                edge = left + a
+                c0, c1 = edge, min(right, edge + band)
+        y0, y1 = project(plane, r0, r1, c0, c1, ch, key, n, invert, cols)
+        if y0 < 0:
+            continue
+        a, b = span(cols, c1 - c0)
+        x0, x1 = c0 + a, c0 + b
+        if max_size > 0 and (x1 - x0 >= max_size or y1 - y0 >= max_size):
+            continue
+        out[i, 0], out[i, 1], out[i, 2], out[i, 3] = x0, y0, x1, y1

@@ -1,0 +1,111 @@
+"""The optional compiled detector (``detector: numba``) sees exactly what the default one sees."""
+
+from __future__ import annotations
+
+import sys
+
+import numpy as np
+import pytest
+from support import HIERARCHIES
+
+from pct_core.api import EnvInfo
+from pct_core.control.agent import Agent
+from pct_core.errors import PerceptionError
+from pct_core.play.envs import make_env
+from pct_core.spec.check import load_checked_spec
+import pct_objects
+from pct_objects import compiled
+from pct_objects.params import ObjectsParams
+from pct_objects.perception import ObjectsPerceiver
+
+numba = pytest.importorskip("numba", reason="numba is not installed (pip install 'pctagent[fast]')")
+
+PICKS = ("all", "lowest", "highest", "rightmost", "leftmost")
+
+
+def _both(params: dict, info: EnvInfo) -> tuple[ObjectsPerceiver, ObjectsPerceiver]:
+    default = ObjectsPerceiver(ObjectsParams.model_validate(params), info)
+    fast = ObjectsPerceiver(ObjectsParams.model_validate({**params, "detector": "numba"}), info)
+    return default, fast
+
+
+def _random_frames(rng: np.random.Generator, shape: tuple[int, ...], field, others, steps: int):
+    """Frames of a plain field with drifting, jumping, vanishing blobs of a few colours."""
+    blobs = rng.integers(0, shape[1], size=(5, 2)).astype(float)
+    frame = np.empty(shape, dtype=np.uint8)
+    for _ in range(steps):
+        blobs += rng.normal(0, 3, size=blobs.shape)
+        if rng.random() < 0.1:
+            blobs[rng.integers(5)] = rng.integers(0, shape[1], size=2)
+        frame[...] = field
+        for y, x in blobs[: rng.integers(0, 6)]:
+            y, x = int(y) % shape[0], int(x) % shape[1]
+            frame[y:y + rng.integers(1, 5), x:x + rng.integers(1, 14)] = \
+                others[rng.integers(len(others))]
+        if rng.random() < 0.05:
+            frame[: shape[0] // 2] = others[0]  # a flash: bigger than max_size
+        yield frame
+
+
+@pytest.mark.parametrize("rgb", [False, True], ids=["gray", "rgb"])
+@pytest.mark.parametrize("pick", PICKS)
+def test_compiled_boxes_and_signals_equal_the_default_detectors(rgb, pick):
+    rng = np.random.default_rng(PICKS.index(pick) + 10 * rgb)
+    shape = (60, 64, 3) if rgb else (60, 64)
+    field, others = ((50, 60, 70), [(1, 2, 3), (9, 9, 9), (50, 60, 71)]) if rgb else (50, [1, 9, 51])
+    key = (lambda c: list(c)) if rgb else (lambda c: c)
+    info = EnvInfo("test", shape, "rgb" if rgb else "grayscale", 1, ("NOOP", "RIGHT", "LEFT"))
+    params = {
+        "player": "p", "target": "t",
+        "objects": {
+            # one colour (the vectorised path for gray), not-colour, several colours
+            "p": {"not_colours": [key(field)], "rows": [52, 60]},
+            "t": {"not_colours": [key(field)], "rows": [3, 52], "columns": [2, 61], "pick": pick,
+                  "band": 6, "max_size": 20},
+            "a": {"colours": [key(others[1])], "rows": [0, 60], "pick": pick, "band": 3},
+            "b": {"colours": [key(others[0]), key(others[2])], "rows": [5, 55], "columns": [7, 60],
+                  "pick": pick, "split_wider": 4, "max_size": 25},
+        }}
+    default, fast = _both(params, info)
+    seen = 0
+    for step, frame in enumerate(_random_frames(rng, shape, field, others, 150)):
+        if step == 0:
+            default.reset(frame)
+            fast.reset(frame)
+        a, b = dict(default.perceive(frame)), dict(fast.perceive(frame))
+        assert [t.rect for t in fast.tracks] == [t.rect for t in default.tracks], (pick, step)
+        assert b == a, (pick, step)
+        assert fast.annotations() == default.annotations()
+        seen += b["t_present"] + b["b_present"]
+    assert 0 < seen < 300  # seen and not seen, both
+
+
+@pytest.mark.parametrize("name", ["kaboom-objects.yaml", "lostluggage-objects.yaml"])
+def test_compiled_detector_gives_the_same_signals_on_the_real_game(name):
+    checked = load_checked_spec(HIERARCHIES / name)
+    fast = ObjectsPerceiver(checked.params.model_copy(update={"detector": "numba"}),
+                            checked.env_info)
+    env = make_env(checked.spec.env)
+    agent = Agent(checked)  # the default detector plays; the compiled one watches
+    frame, _ = env.reset(seed=0)
+    agent.reset(frame)
+    fast.reset(frame)
+    for _ in range(1500):
+        action = agent.act(frame)
+        seen = dict(fast.perceive(frame))
+        assert seen == {name: agent.signals[name] for name in seen}  # (+ the actuator's signals)
+        frame, *_ = env.step(action)
+    env.close()
+
+
+def test_without_numba_the_compiled_detector_fails_in_one_line(monkeypatch, write_yaml):
+    monkeypatch.setattr(compiled, "_KERNELS", {})
+    monkeypatch.setitem(sys.modules, "numba", None)  # import numba -> ImportError
+    monkeypatch.delitem(sys.modules, "pct_objects._kernel", raising=False)
+    monkeypatch.delattr(pct_objects, "_kernel", raising=False)
+    text = (HIERARCHIES / "kaboom-objects.yaml").read_text(encoding="utf-8")
+    spec = write_yaml(text.replace("    player: buckets", "    player: buckets\n    detector: numba"))
+    with pytest.raises(PerceptionError) as error:
+        Agent(load_checked_spec(spec))
+    message = str(error.value)
+    assert "\n" not in message and "pip install 'pctagent[fast]'" in message
