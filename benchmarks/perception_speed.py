@@ -160,6 +160,8 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
                         help="with SPEC: set a perception param (repeatable), e.g. detector=numba")
+    parser.add_argument("--out", help="with SPEC: the JSON file (default "
+                        "benchmarks/results/perception-<spec name>[-<params>].json)")
     args = parser.parse_args()
     if args.spec:
         import json
@@ -173,8 +175,9 @@ def main() -> None:
               f"{result['control_us_per_step']} us/step, env.step {result['env_step_us']} us; "
               f"ratio {result['ratio']:.3f} of the bare emulator's frame rate; load average "
               f"{result['load_average']}")
-        out = (Path(__file__).resolve().parent / "results"
-               / f"perception-{result['name']}{param_suffix(args.param)}.json")
+        out = Path(args.out) if args.out else (
+            Path(__file__).resolve().parent / "results"
+            / f"perception-{result['name']}{param_suffix(args.param)}.json")
         out.parent.mkdir(parents=True, exist_ok=True)
         out.write_text(json.dumps(result, indent=2) + "\n", encoding="utf-8")
         print(f"wrote {out}")

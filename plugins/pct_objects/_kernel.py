@@ -10,8 +10,13 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-jit = numba.njit(cache=True, nogil=True)
-"""Compiled once per machine (numba caches it); ``nogil``: no Python state is touched."""
+jit = numba.njit(cache=True)
+"""Compiled once per machine: numba caches the machine code beside this file."""
+
+HEADER = 3
+"""``state[:3]``: the number of objects, bytes per pixel, the most colours of a key."""
+FIELDS = 9
+"""Numbers per object before its colours: region (4), pick, band, invert, max_size, count."""
 
 
 @jit
@@ -103,36 +108,47 @@ def span(cols, width):
 
 
 @jit
-def locate(plane, spec, colours, counts, out, cols):
-    """Each object's ``(x0, y0, x1, y1)`` (inclusive, pixels) into ``out`` (-1s: not seen).
+def locate(plane, state):
+    """Each object's ``(x0, y0, x1, y1)`` (inclusive, pixels) into ``state`` (-1s: not seen).
 
-    ``spec[i]``: top, bottom, left, right, pick code, band, invert, max_size (0: none);
-    ``colours[i, :counts[i]]``: the key's colours as byte strings of ``ch`` bytes."""
-    ch = colours.shape[2]
-    for i in range(spec.shape[0]):
-        top, bottom, left, right = spec[i, 0], spec[i, 1], spec[i, 2], spec[i, 3]
-        pick, band, invert, max_size = spec[i, 4], spec[i, 5], spec[i, 6] != 0, spec[i, 7]
-        key, n = colours[i], counts[i]
-        out[i, 0] = out[i, 1] = out[i, 2] = out[i, 3] = -1
+    ``state`` is one ``int64`` array (one argument: each array argument costs about 0.1 us
+    of the call): ``n, channels, most colours``, then per object ``FIELDS`` (top, bottom,
+    left, right, pick code, band, invert, max_size (0: none), colour count), its colours
+    (``most * channels`` bytes) and the four numbers of its box (written here).
+    """
+    n, ch, most = state[0], state[1], state[2]
+    stride = FIELDS + most * ch + 4
+    cols = np.empty(plane.shape[1], dtype=np.uint8)
+    key = np.empty((most, ch), dtype=np.uint8)
+    for i in range(n):
+        base = HEADER + i * stride
+        top, bottom, left, right = state[base], state[base + 1], state[base + 2], state[base + 3]
+        pick, band, invert = state[base + 4], state[base + 5], state[base + 6] != 0
+        max_size, count = state[base + 7], state[base + 8]
+        for k in range(most):
+            for j in range(ch):
+                key[k, j] = state[base + FIELDS + k * ch + j]
+        box = base + FIELDS + most * ch
+        state[box] = state[box + 1] = state[box + 2] = state[box + 3] = -1
         r0, r1, c0, c1 = top, bottom, left, right
         if pick == 1 or pick == 2:  # lowest / highest: the edge row, then its band
             edge = -1
             if pick == 1:
                 for r in range(bottom - 1, top - 1, -1):
-                    if row_any(plane, r, left, right, ch, key, n, invert):
+                    if row_any(plane, r, left, right, ch, key, count, invert):
                         edge = r
                         break
                 r0, r1 = max(top, edge + 1 - band), edge + 1
             else:
                 for r in range(top, bottom):
-                    if row_any(plane, r, left, right, ch, key, n, invert):
+                    if row_any(plane, r, left, right, ch, key, count, invert):
                         edge = r
                         break
                 r0, r1 = edge, min(bottom, edge + band)
             if edge < 0:
                 continue
         elif pick == 3 or pick == 4:  # rightmost / leftmost: the edge column, then its band
-            first, _ = project(plane, top, bottom, left, right, ch, key, n, invert, cols)
+            first, _ = project(plane, top, bottom, left, right, ch, key, count, invert, cols)
             if first < 0:
                 continue
             a, b = span(cols, right - left)
@@ -142,11 +158,11 @@ def locate(plane, spec, colours, counts, out, cols):
             else:
                 edge = left + a
                 c0, c1 = edge, min(right, edge + band)
-        y0, y1 = project(plane, r0, r1, c0, c1, ch, key, n, invert, cols)
+        y0, y1 = project(plane, r0, r1, c0, c1, ch, key, count, invert, cols)
         if y0 < 0:
             continue
         a, b = span(cols, c1 - c0)
         x0, x1 = c0 + a, c0 + b
         if max_size > 0 and (x1 - x0 >= max_size or y1 - y0 >= max_size):
             continue
-        out[i, 0], out[i, 1], out[i, 2], out[i, 3] = x0, y0, x1, y1
+        state[box], state[box + 1], state[box + 2], state[box + 3] = x0, y0, x1, y1

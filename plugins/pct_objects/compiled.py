@@ -69,22 +69,26 @@ class CompiledFinder:
 
     def __init__(self, detectors: list[Detector], obs_shape: tuple[int, ...]) -> None:
         self.locate = kernel()
+        from pct_objects._kernel import FIELDS, HEADER
+
         channels = obs_shape[2] if len(obs_shape) == 3 else 1
         self.rgb = channels > 1
-        keys = [d.key for d in detectors]
-        most = max(len(k.colours) for k in keys)
-        self.spec = np.array([[d.top, d.bottom, d.left, d.right, PICK_CODES[d.pick], d.band,
-                               int(d.key.invert),
-                               (d.max_size or 0) if d.split_wider is None else 0]
-                              for d in detectors], dtype=np.int64)
-        self.colours = np.zeros((len(detectors), most, channels), dtype=np.uint8)
-        for i, key in enumerate(keys):
-            self.colours[i, :len(key.colours)] = key.colours
-        self.counts = np.array([len(k.colours) for k in keys], dtype=np.int64)
-        self.out = np.full((len(detectors), 4), -1, dtype=np.int64)
-        self.cols = np.zeros(obs_shape[1], dtype=np.uint8)
+        most = max(len(d.key.colours) for d in detectors)
+        rows = []
+        for d in detectors:
+            colours = [byte for colour in d.key.colours for byte in colour]
+            colours += [0] * (most * channels - len(colours))
+            max_size = (d.max_size or 0) if d.split_wider is None else 0
+            rows.append([d.top, d.bottom, d.left, d.right, PICK_CODES[d.pick], d.band,
+                         int(d.key.invert), max_size, len(d.key.colours), *colours, -1, -1, -1, -1])
+        assert all(len(row) == FIELDS + most * channels + 4 for row in rows)
+        self.state = np.array([len(detectors), channels, most]
+                              + [v for row in rows for v in row], dtype=np.int64)
+        stride = len(rows[0])
+        self.view = self.state[HEADER:].reshape(len(detectors), stride)[:, stride - 4:]
+        """The boxes the compiled function writes (a view into :attr:`state`)."""
 
     def __call__(self, frame: np.ndarray) -> list[tuple[int, int, int, int] | None]:
         plane = frame.reshape(frame.shape[0], -1) if self.rgb else frame
-        self.locate(plane, self.spec, self.colours, self.counts, self.out, self.cols)
-        return [None if rect[0] < 0 else tuple(rect) for rect in self.out.tolist()]
+        self.locate(plane, self.state)
+        return [None if box[0] < 0 else tuple(box) for box in self.view.tolist()]
