@@ -36,12 +36,9 @@ PICK_CODES = {"all": 0, "lowest": 1, "highest": 2, "rightmost": 3, "leftmost": 4
 
 INSTALL = "the compiled detector needs numba: pip install 'pctagent[fast]' (or detector: numpy)"
 
-_KERNELS: dict[str, Any] = {}
-"""The compiled functions, built on first use (compiling takes seconds; numba caches it on disk)."""
-
-
-def _build() -> Any:
-    """Compile (or load from numba's on-disk cache) the function that finds every object."""
+def kernel() -> Any:
+    """The compiled ``locate`` function (numba compiles it at its first call, or loads it from
+    its on-disk cache; Python's import keeps the module, so this is cheap after the first)."""
     try:
         from pct_objects import _kernel
     except ImportError as exc:
@@ -49,14 +46,6 @@ def _build() -> Any:
             raise
         raise ImportError(INSTALL) from None
     return _kernel.locate
-
-
-def kernel() -> Any:
-    """The compiled ``locate`` function (built once per process)."""
-    locate = _KERNELS.get("locate")
-    if locate is None:
-        locate = _KERNELS["locate"] = _build()
-    return locate
 
 
 class CompiledFinder:

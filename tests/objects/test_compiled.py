@@ -14,7 +14,6 @@ from pct_core.errors import PerceptionError
 from pct_core.play.envs import make_env
 from pct_core.spec.check import load_checked_spec
 import pct_objects
-from pct_objects import compiled
 from pct_objects.params import ObjectsParams
 from pct_objects.perception import ObjectsPerceiver
 
@@ -99,7 +98,6 @@ def test_compiled_detector_gives_the_same_signals_on_the_real_game(name):
 
 
 def test_without_numba_the_compiled_detector_fails_in_one_line(monkeypatch, write_yaml):
-    monkeypatch.setattr(compiled, "_KERNELS", {})
     monkeypatch.setitem(sys.modules, "numba", None)  # import numba -> ImportError
     monkeypatch.delitem(sys.modules, "pct_objects._kernel", raising=False)
     monkeypatch.delattr(pct_objects, "_kernel", raising=False)
