@@ -22,7 +22,10 @@ the perceiver's own signals (no RAM):
 
 Also printed per episode: the frame at which 432 (one wall) and 864 (both) were reached, and the
 paddle contacts (the ball turning up below row 160) and points after 432, whose ratio says how
-much each return scores once the first wall is gone. Each loss also records the life it ended
+much each return scores once the first wall is gone. Every arrival of the ball at the paddle
+(returned or lost) is also tallied by the presses of its last three steps (``at rest``: none;
+``alternating``: the last two reversed; ``just stopped``: a press, then none; ``settled``: one
+press, then two without; ``other pressing``), with the share lost in each class. Each loss also records the life it ended
 (1-5), the paddle width and the ball's vertical speed (px per frame) when it was last seen, the
 contacts and points of that life; the summary counts the causes by paddle width, by speed and
 by life (with the share of balls lost in each life).
@@ -91,6 +94,24 @@ def classify(rows: list[tuple[int, int, dict[str, float]]], quiet_actions: set[i
     return "paddle at the edge, " + ("pressing" if pressing else "at rest")
 
 
+def press_pattern(actions: list[int], quiet: set[int], right: int) -> str:
+    """The class of the presses of an arrival's last three steps (oldest first)."""
+    letters = "".join("N" if a in quiet else ("R" if a == right else "L") for a in actions)
+    letters = letters.rjust(3, "N")
+    if letters == "NNN":
+        return "at rest"
+    if letters[1:] in ("RL", "LR"):
+        return "alternating"
+    if letters[1:] == "NN":
+        return "settled"
+    if letters[2] == "N":
+        return "just stopped"
+    return "other pressing"
+
+
+PATTERNS = ("at rest", "settled", "just stopped", "alternating", "other pressing")
+
+
 def summarise(episodes: list[dict]) -> None:
     """Losses by paddle width and ball speed; points per contact after the first wall."""
     losses = [loss for e in episodes for loss in e["losses"]]
@@ -109,6 +130,13 @@ def summarise(episodes: list[dict]) -> None:
             print(f"  {label} {value:g}: {len(group)} lost{rate}, causes "
                   + ", ".join(f"{c} {n}" for c, n in
                               collections.Counter(x["cause"] for x in group).most_common()))
+    arrivals: collections.Counter = collections.Counter()
+    for e in episodes:
+        arrivals.update({tuple(k.split("|")): n for k, n in e["arrivals"].items()})
+    for pattern in PATTERNS:
+        returned, lost = arrivals[(pattern, "returned")], arrivals[(pattern, "lost")]
+        print(f"  presses before arrival {pattern}: {returned} returned, {lost} lost "
+              f"({lost / max(1, returned + lost):.1%})")
     late = [e for e in episodes if e["t432"] is not None]
     points = sum(e["score"] - 432 for e in late)
     contacts = sum(e["contacts_after_432"] for e in late)
@@ -130,6 +158,7 @@ def main(argv: list[str] | None = None) -> int:
     agent = Agent(checked)
     meanings = env.unwrapped.get_action_meanings()
     quiet = {meanings.index("NOOP"), meanings.index("FIRE")}
+    right = meanings.index("RIGHT")
     frameskip = env.unwrapped._frameskip if isinstance(env.unwrapped._frameskip, int) else 1
     episodes, causes = [], collections.Counter()
     for seed in args.seeds:
@@ -137,9 +166,10 @@ def main(argv: list[str] | None = None) -> int:
         state = {"score": 0.0, "lives": None, "t432": None, "t864": None, "vy": 0.0,
                  "contacts": 0, "life_contacts": 0, "life_start": 0.0, "late_contacts": 0}
         losses: list[dict] = []
+        arrivals: collections.Counter = collections.Counter()
 
         def observe(step, frame, action, reward, info, ag, buffer=buffer, state=state,
-                    losses=losses):
+                    losses=losses, arrivals=arrivals):
             aim = ag.hierarchy.units.get(AIM_UNIT)
             buffer.append((step, action, {**{k: ag.signals[k] for k in KEYS},
                                           "contact_offset": aim.output if aim else 0.0}))
@@ -149,6 +179,8 @@ def main(argv: list[str] | None = None) -> int:
                 state["contacts"] += 1
                 state["life_contacts"] += 1
                 state["late_contacts"] += state["score"] >= 432
+                before = [r[1] for r in list(buffer)[-4:-1]]  # up to the step of contact
+                arrivals[press_pattern(before, quiet, right) + "|returned"] += 1
             state["vy"] = vy
             frames = info["episode_frame_number"]
             for wall in (432, 864):
@@ -156,6 +188,12 @@ def main(argv: list[str] | None = None) -> int:
                     state[f"t{wall}"] = frames
             if state["lives"] is not None and info["lives"] < state["lives"]:
                 seen = [r[2] for r in buffer if r[2]["ball_present"] == 1.0] or [buffer[-1][2]]
+                rows = list(buffer)
+                near = [i for i, r in enumerate(rows)
+                        if r[2]["ball_present"] == 1.0 and r[2]["ball_y"] >= 170]
+                k = near[-1] if near else len(rows) - 1
+                before = [r[1] for r in rows[max(0, k - 2):k + 1]]  # up to the last sight
+                arrivals[press_pattern(before, quiet, right) + "|lost"] += 1
                 losses.append({"frame": frames, "score": state["score"],
                                "cause": classify(list(buffer), quiet),
                                "life": len(losses) + 1,
@@ -173,7 +211,8 @@ def main(argv: list[str] | None = None) -> int:
         episodes.append({"seed": seed, "score": result.score, "frames": result.frames,
                          "lives_lost": result.lives_lost, "t432": state["t432"],
                          "t864": state["t864"], "contacts": state["contacts"],
-                         "contacts_after_432": state["late_contacts"], "losses": losses})
+                         "contacts_after_432": state["late_contacts"], "losses": losses,
+                         "arrivals": dict(arrivals)})
         print(f"seed {seed}: score {result.score:g}  frames {result.frames}  lives lost "
               f"{result.lives_lost}  432 at frame {state['t432']}  864 at frame {state['t864']}"
               f"  contacts {state['contacts']} ({state['late_contacts']} after 432)", flush=True)
