@@ -15,8 +15,9 @@
 # e = target - paddle_x the drive to the actuator is
 #     position.gain * ((1 + distance.gain * direction.gain) * e - direction.gain * paddle_vx)
 #     - press_rate  =  0.1 * (e - 0.07 * paddle_vx) - press_rate,
-# one unit of press_rate standing for 10 px. The dead band 0.7 presses while that estimate of
-# the set-point is more than 7 px from the target, finer than one press: the paddle hunts, and
+# one unit of press_rate standing for 10 px. A dead band 0.7 (now 0.65-0.75, below) presses
+# while that estimate of the set-point is more than 7 px from the target, finer than one press:
+# the paddle hunts, and
 # sticky actions (each frame repeats the previous action with probability 0.25) land every
 # reversal a random multiple of 6 px off, until the paddle rests within 7 px of the target,
 # where the 12-px paddle still meets the ball. A dead band of half a press (12 px) rests the

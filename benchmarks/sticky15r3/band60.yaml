@@ -1,3 +1,4 @@
+# issue 15 round 3: keep2.yaml (the tree shipped in round 2) with the actuator's dead band 0.60 instead of 0.7
 # Issue 15 screening design 'keep2' (not shipped unless docs/results.md says so; see "Sticky actions:
 # the ball's speed kept across bounces" there for what it changes and what it scored). Below: the
 # header of breakout-v5.yaml as it was copied.
