@@ -24,9 +24,9 @@
 # paddle on a fixed 24-px grid and misses the landing points in between (mean ~200 instead of
 # ~500 over 10 episodes, seeds 100-109).
 #
-# The band depends on the paddle's width (the press unit's output is a sign with that band; the
-# actuator passes its -1, 0, +1): 0.75 (7.5 px) for the 16-px paddle, whose catch window is
-# about +-8 px, and 0.65 for the 12-px one (+-6 px). The hunting also holds the paddle between
+# The band depends on the paddle's width (the actuator's dead_band_signals): 0.75 (7.5 px)
+# for the 16-px paddle, whose catch window is about +-8 px, and 0.65 for the 12-px one (+-6
+# px). The hunting also holds the paddle between
 # two resting places by alternating RIGHT and LEFT, while the target is within 11 px minus the
 # band of the midpoint; a ball met there is lost 10-17% of the time against about 1% at rest,
 # so a narrower band (more alternation) loses (docs/results.md, "the dead band by paddle width").
@@ -118,18 +118,18 @@ units:
     gain: 0.0965
     output: {function: proportional, limit: [-3.0, 3.0]}
   press:
-    description: press (+1 RIGHT, -1 LEFT) while the set-point is off the target by more than the band
+    description: signed button-press rate (-1 full LEFT .. +1 full RIGHT)
     perception: press_rate
     reference: {unit: position}
     gain: 1.0
-    # the dead band by paddle width: 0.75 (7.5 px) for the 16-px paddle, 0.65 for the 12-px one
-    output: {function: sign, dead_band: {signals: {paddle_width: 0.025}, value: 0.35}}
+    output: {function: proportional}
 actuator:
   input: press
   positive: RIGHT
   negative: LEFT
   neutral: NOOP
-  dead_band: 0.7               # the press unit already chose: its output is -1, 0 or +1
+  dead_band: 0.35              # + 0.025 x paddle_width: 0.75 (16-px paddle), 0.65 (12-px)
+  dead_band_signals: {paddle_width: 0.025}
   press_limit: 0
   press_rate_slow: 1
   launch: {action: FIRE, when: ball_absent, every: 2}

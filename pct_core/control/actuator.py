@@ -109,19 +109,21 @@ class Axis:
     """One axis: dead band, direction, the button-press integrator and its press rate.
 
     Each step (see :meth:`press`): the direction is +1 / -1 / 0 for a drive
-    above ``dead_band``, below ``-dead_band`` (only if the axis has a negative
-    action), or inside it; the integrator counts consecutive presses in the
+    above the band, below minus the band (only if the axis has a negative
+    action), or inside it; the band is ``dead_band``, plus the weighted signals
+    of ``dead_band_signals`` if any (at least 0); the integrator counts consecutive presses in the
     same direction, and when the count reaches ``press_limit`` the step is a
     release (0) and the count resets; ``press_rate`` (the signed presses,
     averaged with time constant ``press_rate_slow``) is updated.
     """
 
-    __slots__ = ("name", "dead_band", "press_limit", "rate_slow", "two_way", "count",
-                 "direction", "press_rate", "pressed")
+    __slots__ = ("name", "dead_band", "band_signals", "press_limit", "rate_slow", "two_way",
+                 "count", "direction", "press_rate", "pressed")
 
     def __init__(self, name: str, spec: AxisSpec) -> None:
         self.name = name
         self.dead_band = spec.dead_band
+        self.band_signals = tuple(spec.dead_band_signals.items())
         self.press_limit = spec.press_limit
         self.rate_slow = spec.press_rate_slow
         self.two_way = spec.negative is not None
@@ -133,11 +135,19 @@ class Axis:
         self.press_rate = 0.0
         self.pressed = 0
 
-    def press(self, drive: float) -> int:
-        """This step's pressed direction for ``drive``."""
-        if drive > self.dead_band:
+    def band(self, signals: dict[str, float]) -> float:
+        """This step's dead band: ``dead_band`` plus the weighted band signals, at least 0."""
+        band = self.dead_band
+        for name, weight in self.band_signals:
+            band += weight * signals[name]
+        return band if band > 0.0 else 0.0
+
+    def press(self, drive: float, signals: dict[str, float] | None = None) -> int:
+        """This step's pressed direction for ``drive`` (``signals`` for the band's signals)."""
+        band = self.band(signals) if self.band_signals else self.dead_band  # type: ignore[arg-type]
+        if drive > band:
             direction = 1
-        elif drive < -self.dead_band and self.two_way:
+        elif drive < -band and self.two_way:
             direction = -1
         else:
             direction = 0
@@ -249,7 +259,7 @@ class Actuator:
             return self.action
         key = 0
         for axis, drive, stride in zip(self.axes, drives, self._strides):
-            key += (axis.press(drive) + 1) * stride
+            key += (axis.press(drive, signals) + 1) * stride
         self.action = self._table[key]
         return self.action
 
@@ -264,5 +274,5 @@ class Actuator:
                 and self._launching(signals):
             return self.action
         self.launch_count = 0
-        self.action = action = self._table[self._first.press(drive) + 1]
+        self.action = action = self._table[self._first.press(drive, signals) + 1]
         return action

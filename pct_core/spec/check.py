@@ -190,7 +190,13 @@ def _check_signals(loaded: LoadedSpec, signals: dict[str, str], provider: Percep
             need(signal, ("units", unit_name, "perception", "signals", signal))
         for path, signal in _reads(loaded, outputs, unit_name, "signal"):
             need(signal, path)
-    launch = spec.actuator.launch
+    actuator = spec.actuator
+    for name in actuator.dead_band_signals:
+        need(name, ("actuator", "dead_band_signals", name))
+    for axis_name, axis in (actuator.axes or {}).items():
+        for name in axis.dead_band_signals:
+            need(name, ("actuator", "axes", axis_name, "dead_band_signals", name))
+    launch = actuator.launch
     if launch_requested(launch, provider):
         when = launch.when or provider.launch_signal
         need(when, ("actuator", "launch", "when"))

@@ -349,6 +349,10 @@ class AxisSpec(StrictModel):
                                  "`-dead_band`; none for a one-direction axis such as fire.")
     dead_band: float = Field(0.0, ge=0.0, description="|drive| at or below this presses nothing "
                              "on this axis.")
+    dead_band_signals: dict[str, float] = Field(
+        default_factory=dict, description="Signals that move this axis's dead band each step: "
+        "the band is `dead_band` + the sum of weight * signal (e.g. `{paddle_width: 0.025}`), "
+        "and 0 where that sum is negative.")
     press_limit: int = Field(0, ge=0, description="Button-press integrator limit of this axis: "
                              "presses in a row before one release step (0 = no limit; 1 is not "
                              "allowed).")
@@ -361,8 +365,8 @@ class AxisSpec(StrictModel):
         return self
 
 
-ONE_AXIS_KEYS = ("input", "positive", "negative", "neutral", "dead_band", "press_limit",
-                 "press_rate_slow")
+ONE_AXIS_KEYS = ("input", "positive", "negative", "neutral", "dead_band", "dead_band_signals",
+                 "press_limit", "press_rate_slow")
 """The keys of the one-axis form; with ``axes`` they are written inside each axis instead."""
 
 
@@ -392,6 +396,10 @@ class ActuatorSpec(StrictModel):
                                  "LEFT (required unless `axes` is given).")
     neutral: str = Field("NOOP", description="Action meaning inside the dead band.")
     dead_band: float = Field(0.0, ge=0.0, description="|drive| at or below this presses neutral.")
+    dead_band_signals: dict[str, float] = Field(
+        default_factory=dict, description="Signals that move the dead band each step: the band "
+        "is `dead_band` + the sum of weight * signal (e.g. `{paddle_width: 0.025}` for a band "
+        "that grows with the paddle), and 0 where that sum is negative.")
     press_limit: int = Field(0, ge=0, description="Button-press integrator limit: presses in a "
                              "row before one release step (0 = no limit; 1 is not allowed).")
     press_rate_slow: float = Field(4.0, ge=1.0, description="Time constant (steps) of the "
@@ -453,7 +461,8 @@ flowchart TD
             return dict(self.axes)
         return {ONE_AXIS_NAME: AxisSpec(
             input=self.input or default_input, positive=self.positive, negative=self.negative,
-            dead_band=self.dead_band, press_limit=self.press_limit,
+            dead_band=self.dead_band, dead_band_signals=dict(self.dead_band_signals),
+            press_limit=self.press_limit,
             press_rate_slow=self.press_rate_slow)}
 
 

@@ -181,7 +181,7 @@ ERROR_CASES = {
     "unknown key in an axis": (
         lambda t: t.replace("press_limit: 2", "press_limt: 2"),
         "actuator.axes.fire.press_limt: unknown key (allowed: input, positive, negative, "
-        "dead_band, press_limit, press_rate_slow)"),
+        "dead_band, dead_band_signals, press_limit, press_rate_slow)"),
     "axis without input": (
         lambda t: t.replace("{input: v, positive: FIRE", "{positive: FIRE"),
         "actuator.axes.fire.input: missing required key"),
@@ -220,6 +220,40 @@ def test_the_one_axis_form_is_unchanged(tmp_path):
     signals = {"a": 0.0, "b": 0.0, "go": 0.0}
     h.step(signals)
     assert [name for name in signals if name.startswith("press_rate")] == ["press_rate"]
+
+
+def test_the_dead_band_moves_with_its_signals_and_stops_at_zero(tmp_path):
+    """dead_band 0.35 + 0.025 * b: 0.75 at b = 16, 0.65 at b = 12; a negative sum is 0."""
+    path = tmp_path / "band.yaml"
+    path.write_text("name: t\nenv: {id: BreakoutNoFrameskip-v4}\nperception: {plugin: dict}\n"
+                    "units:\n  u: {perception: a, reference: 0, gain: -1}\n"
+                    "actuator: {positive: RIGHT, negative: LEFT, neutral: NOOP, dead_band: 0.35, "
+                    "dead_band_signals: {b: 0.025}, launch: {enabled: false}}\n")
+    checked = check_spec(load_spec(path), registry())
+    h = Hierarchy(checked)
+    meanings = list(checked.env_info.action_meanings)
+    got = [meanings[h.step({"a": a, "b": b, "go": 0.0})]
+           for a, b in ((0.7, 16), (0.7, 12), (-0.7, 16), (-0.7, 12), (0.01, -100), (0, -100))]
+    assert got == ["NOOP", "RIGHT", "NOOP", "LEFT", "RIGHT", "NOOP"]
+
+
+def test_an_axis_dead_band_moves_with_its_signals(hier):
+    h, meanings = hier(h_extra=", dead_band_signals: {go: 1.0}")
+    assert play(h, meanings, [(1.0, 0.0)], go=0.0) == ["RIGHT"]
+    assert play(h, meanings, [(1.0, 0.0), (1.6, 0.0)], go=1.0) == ["NOOP", "RIGHT"]
+
+
+def test_an_unknown_dead_band_signal_is_one_line_naming_the_key(write_yaml, capsys):
+    text = (spec_text(env="BreakoutNoFrameskip-v4", kwargs=", kwargs: {full_action_space: true}",
+                      h_extra=", dead_band_signals: {paddle_wdth: 0.1}")
+            .replace("plugin: dict", "plugin: breakout")
+            .replace("perception: a,", "perception: paddle_x,")
+            .replace("perception: b,", "perception: landing_x,"))
+    path = write_yaml(text)
+    assert main(["validate", str(path)]) == 2
+    (line,) = capsys.readouterr().err.strip().splitlines()
+    assert line.startswith(f"{path}:9: actuator.axes.horizontal.dead_band_signals.paddle_wdth: "
+                           "unknown signal 'paddle_wdth' of perception 'breakout' (allowed:"), line
 
 
 def test_validate_cli_passes_a_good_axes_spec(write_yaml, capsys):

@@ -100,7 +100,7 @@ def test_paths_ranges_and_normalised_coordinates(tmp_path):
     assert gain.from_unit(2.0) == pytest.approx(10.0)  # clipped
     bounces = by_name["perception.params.max_bounces"]
     assert bounces.integer and bounces.from_unit(0.2) == 8.0
-    assert by_name["actuator.dead_band"].start == 0.7
+    assert by_name["actuator.dead_band"].start == 0.35
     assert by_name["units.distance.output.limit[1]"].path == ("units", "distance", "output",
                                                               "limit", 1)
     assert parse_path("a.b[2].c") == ("a", "b", 2, "c")

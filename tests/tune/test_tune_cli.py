@@ -44,7 +44,7 @@ def test_tune_writes_the_best_spec_trials_and_curve(tmp_path):
     assert V5.read_text(encoding="utf-8") == original
     rows = _rows(out)
     assert [r["trial"] for r in rows] == ["0", "1", "2"]
-    assert rows[0]["units.distance.gain"] == "0.5" and rows[0]["actuator.dead_band"] == "0.7"
+    assert rows[0]["units.distance.gain"] == "0.5" and rows[0]["actuator.dead_band"] == "0.35"
     assert [r["episodes_spent"] for r in rows] == ["2", "4", "6"]
     best = max(float(r["score"]) for r in rows)
     assert float(rows[-1]["best_so_far"]) == best
