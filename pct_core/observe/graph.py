@@ -123,8 +123,11 @@ def _weight(weight: float) -> str:
     return f"x{_num(weight)}"
 
 
-def _press_text(dead_band: float, press_limit: int) -> str:
-    return (f"dead band {_num(dead_band)}"
+def _press_text(dead_band: float, press_limit: int,
+                band_signals: dict[str, float] | None = None) -> str:
+    """``dead band 0.35 + 0.025 paddle_width  press limit 3`` (the parts that are set)."""
+    moving = "".join(f" + {_num(w)} {name}" for name, w in (band_signals or {}).items())
+    return (f"dead band {_num(dead_band)}{moving}"
             + (f"  press limit {press_limit}" if press_limit else ""))
 
 
@@ -136,11 +139,13 @@ def actuator_lines(actuator: ActuatorSpec) -> list[str]:
     """
     if actuator.axes is None:
         return [f"+ {actuator.positive}   - {actuator.negative}   0 {actuator.neutral}",
-                _press_text(actuator.dead_band, actuator.press_limit)]
+                _press_text(actuator.dead_band, actuator.press_limit,
+                            actuator.dead_band_signals)]
     lines = []
     for name, axis in actuator.axes.items():
         buttons = f"+ {axis.positive}" + (f" - {axis.negative}" if axis.negative else "")
-        lines.append(f"{name}: {buttons}, {_press_text(axis.dead_band, axis.press_limit)}")
+        lines.append(f"{name}: {buttons}, "
+                     f"{_press_text(axis.dead_band, axis.press_limit, axis.dead_band_signals)}")
     lines.append("pressed buttons combine into one action")
     return lines
 

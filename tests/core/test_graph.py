@@ -1,5 +1,7 @@
 """The control graph: fan-in references, the perceptual hierarchy, step order, registry functions."""
 
+from pathlib import Path
+
 import pytest
 from core.fixtures import PROVIDER, checked, hierarchy
 
@@ -15,6 +17,7 @@ from pct_core.control.functions import (
     builtin_functions,
 )
 from pct_core.control.units import Proportional
+from pct_core.observe.graph import actuator_lines
 from pct_core.plugins.registry import PluginInfo, PluginRegistry
 from pct_core.spec.check import check_spec
 from pct_core.spec.load import load_spec
@@ -368,3 +371,9 @@ units:
     constant = hierarchy(tmp_path, "units:\n  low: {perception: a, output: {function: sign, "
                          "dead_band: 0.5}}\n" + ACTUATOR)
     assert type(constant.units["low"].function).__name__ == "Sign"  # the constant stays cheap
+
+
+def test_the_actuator_box_shows_a_dead_band_that_moves_with_signals():
+    v5 = Path(__file__).resolve().parents[2] / "hierarchies" / "breakout-v5.yaml"
+    lines = actuator_lines(load_spec(v5).spec.actuator)
+    assert lines[1] == "dead band 0.35 + 0.025 paddle_width"
