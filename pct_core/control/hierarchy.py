@@ -3,8 +3,9 @@
 Step order, every environment step:
 
 1. **perceive**: the perception plugin turns the frame into signals; the core
-   adds ``press_rate`` (the actuator's presses so far) and, for an actuator
-   with ``axes``, ``press_rate_<axis>`` for each axis;
+   adds ``press_rate`` (the actuator's presses so far), ``episode_step`` (the
+   steps since the episode began) and, for an actuator with ``axes``,
+   ``press_rate_<axis>`` for each axis;
 2. **perceptions, bottom-up**: every unit's input function, each after the
    units whose perceptions it reads (``perception: {units: ...}``);
 3. **control, top-down**: units in level order (every unit after the units
@@ -114,6 +115,8 @@ class Hierarchy:
         spec = checked.spec
         self.levels = dict(checked.levels)
         self._step = _Step()
+        self._episode_step = 0
+        """Steps since the last :meth:`reset`: the ``episode_step`` signal."""
         built: dict[str, ControlUnit] = {}
         for name in checked.order:  # sources first: a factory may ask for their getters
             entry, params = checked.outputs[name]
@@ -164,6 +167,7 @@ class Hierarchy:
         numbers (``ecoli``) seed from it, so an episode replays exactly.
         """
         self._step.seed = seed if seed is not None else 0
+        self._episode_step = 0
         for unit in self.units.values():
             unit.reset()
         self.actuator.reset()
@@ -172,6 +176,8 @@ class Hierarchy:
         """Run one control step on this frame's signals; return the action index."""
         actuator = self.actuator
         signals["press_rate"] = self._first_axis.press_rate
+        signals["episode_step"] = float(self._episode_step)
+        self._episode_step += 1
         for name, axis in self._axis_signals:
             signals[name] = axis.press_rate
         self._step.signals = signals
@@ -187,6 +193,8 @@ class Hierarchy:
         """:meth:`step` for one axis when no input function reads a unit: one pass over
         the fused units and the actuator, nothing else."""
         signals["press_rate"] = self._first_axis.press_rate
+        signals["episode_step"] = float(self._episode_step)
+        self._episode_step += 1
         self._step.signals = signals
         for step in self._plan:
             step(signals)

@@ -27,7 +27,9 @@ from pct_core.spec.load import LoadedSpec, load_spec, pydantic_problems
 from pct_core.spec.model import ActuatorSpec, HierarchySpec, LaunchSpec, ReferenceInput
 
 CORE_SIGNALS = {"press_rate": "the actuator's signed press rate (-1..1), a leaky average of "
-                "its own presses: the proprioceptive signal of the bottom level"}
+                "its own presses: the proprioceptive signal of the bottom level",
+                "episode_step": "control steps since the episode began (0 at the first): the "
+                "agent's own clock, e.g. for a unit that plays faster as a time limit nears"}
 PRESS_RATE_PREFIX = "press_rate_"
 """``press_rate_<axis>``: the press rate of one axis of an actuator with ``axes``."""
 
@@ -39,12 +41,13 @@ def axis_press_rate_signals(actuator: ActuatorSpec) -> dict[str, str]:
 
 
 def core_signals(actuator: ActuatorSpec) -> dict[str, str]:
-    """The signals the core adds for a spec with this actuator: ``press_rate`` and one per axis."""
+    """The signals the core adds for a spec with this actuator: :data:`CORE_SIGNALS` and one
+    ``press_rate_<axis>`` per axis."""
     return {**CORE_SIGNALS, **axis_press_rate_signals(actuator)}
 
 
 def is_reserved_signal(name: str) -> bool:
-    """Names a perception provider may not declare: ``press_rate`` and ``press_rate_*``."""
+    """Names a perception provider may not declare: the core signals and ``press_rate_*``."""
     return name in CORE_SIGNALS or name.startswith(PRESS_RATE_PREFIX)
 
 

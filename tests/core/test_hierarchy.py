@@ -142,3 +142,27 @@ actuator: {positive: RIGHT, negative: LEFT, press_rate_slow: 1, launch: {enabled
     assert h.units["rate"].perception == 0.0
     h.step({"a": 0.0, "b": 0.0})
     assert h.units["rate"].perception == 1.0  # it pressed RIGHT on the first step
+
+
+def test_episode_step_counts_the_steps_since_reset_in_both_step_paths(tmp_path):
+    one_pass = """
+units:
+  clock: {perception: episode_step, reference: 0}
+actuator: {positive: RIGHT, negative: LEFT, launch: {enabled: false}}
+"""
+    two_passes = """
+units:
+  clock: {perception: episode_step, reference: 0}
+  above: {perception: {units: {clock: 1.0}}, reference: 0}
+actuator: {input: clock, positive: RIGHT, negative: LEFT, launch: {enabled: false}}
+"""
+    for text in (one_pass, two_passes):
+        h = hierarchy(tmp_path, text)
+        seen = []
+        for _ in range(3):
+            h.step({"a": 0.0, "b": 0.0})
+            seen.append(h.units["clock"].perception)
+        assert seen == [0.0, 1.0, 2.0]
+        h.reset()
+        h.step({"a": 0.0, "b": 0.0})
+        assert h.units["clock"].perception == 0.0
