@@ -214,13 +214,14 @@ def test_a_shipped_hierarchy_steps_as_the_general_path_on_random_signals(path):
                    for n in spec.units}
     rng = np.random.default_rng(7)
     names = list(checked.provider.signals)
-    for _ in range(400):  # values around the thresholds the units compare with, and some far
+    for step in range(400):  # values around the thresholds the units compare with, and some far
         signals = {n: float(rng.choice([rng.uniform(-2, 2), rng.uniform(-200, 200),
                                         rng.integers(0, 3), rng.uniform(1400, 4100)]))
                    for n in names}
         general_signals = dict(signals)
         action = fast.step(signals)
         general_signals["press_rate"] = general.actuator.press_rate
+        general_signals["episode_step"] = float(step)
         general._step.signals = general_signals  # what output functions read this step
         perceived = {}
         for unit_name in general.perception_order:
