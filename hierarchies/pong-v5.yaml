@@ -30,6 +30,11 @@
 # zone often and the paddle's end rarely) and are played when the opponent is predicted to
 # miss them by 4 px or more (the shot unit's minimum; 2 px was worse). While the ball moves away
 # the paddle waits at the field's centre.
+# The game clock: the emulator freezes Pong at frame 65,210 (step 16,302), and a game that has
+# not reached 21 by then ends there. urgency reads the core signal episode_step and, from step
+# 8,000 (frame 32,000) to step 12,000, raises both edge shots' scores by up to 4 px: late in a
+# game an edge shot is played whenever the opponent is predicted to miss it at all, so the points
+# come faster at the price of a few more conceded (seeds 0-19: no game frozen, 6 before).
 name: pong-v5
 description: Pong under sticky actions (frameskip 4), the same tree as pong.yaml.
 env:
@@ -50,12 +55,21 @@ units:
     perception: steps_to_crossing
     reference: 1.5
     output: sign
+  urgency:
+    description: px added to the edge shots' scores, 0 before step 8,000, 4 from step 12,000 on
+    perception: episode_step
+    reference: 8000
+    gain: -0.001
+    output: {function: proportional, limit: [0.0, 4.0]}
   shot:
     description: the shot to play (0 safe); the one the opponent misses most, kept near contact
     perception: 0
     output:
       function: choose
-      scores: [{signal: shot_margin_0}, {signal: shot_margin_1}, {signal: shot_margin_2}]
+      scores:
+        - {signal: shot_margin_0}
+        - {signals: {shot_margin_1: 1.0}, units: {urgency: 1.0}}
+        - {signals: {shot_margin_2: 1.0}, units: {urgency: 1.0}}
       minimum: 4.0                # px an edge shot must beat the opponent by
       keep_above: 4.0             # a chosen edge shot is kept while it still does
       keep_while: {unit: lock}    # ... and near contact whatever the prediction says
