@@ -32,9 +32,11 @@
 # the paddle waits at the field's centre.
 # The game clock: the emulator freezes Pong at frame 65,210 (step 16,302), and a game that has
 # not reached 21 by then ends there. urgency reads the core signal episode_step and, from step
-# 8,000 (frame 32,000) to step 12,000, raises both edge shots' scores by up to 4 px: late in a
-# game an edge shot is played whenever the opponent is predicted to miss it at all, so the points
-# come faster at the price of a few more conceded (seeds 0-19: no game frozen, 6 before).
+# 8,000 (frame 32,000) on, raises both edge shots' scores by 1 px per 1,000 steps, up to 8 px at
+# step 16,000: from step 12,000 an edge shot is played whenever the opponent is predicted to miss
+# it at all, and later even when it is predicted to reach it by a few px, so the points come
+# faster at the price of a few more conceded (100 episodes: 1 game frozen; 5 with the ramp
+# stopping at 4 px, 31 without the clock).
 name: pong-v5
 description: Pong under sticky actions (frameskip 4), the same tree as pong.yaml.
 env:
@@ -56,11 +58,11 @@ units:
     reference: 1.5
     output: sign
   urgency:
-    description: px added to the edge shots' scores, 0 before step 8,000, 4 from step 12,000 on
+    description: px added to the edge shots' scores, 0 before step 8,000, 4 at step 12,000, 8 from 16,000 on
     perception: episode_step
     reference: 8000
     gain: -0.001
-    output: {function: proportional, limit: [0.0, 4.0]}
+    output: {function: proportional, limit: [0.0, 8.0]}
   shot:
     description: the shot to play (0 safe); the one the opponent misses most, kept near contact
     perception: 0
