@@ -38,6 +38,16 @@
 # a side wall the ball turns a pixel early or late and the velocity was re-estimated from one
 # sample. Breakout keeps the ball's speed at every bounce, so the tracker keeps it too (mean
 # 552 instead of 481 over the same 100 episodes; docs/results.md).
+#
+# The target leads the landing point: both references add 0.1 * ball_vx (0.8 px in the ball's
+# direction of motion at the usual 8 px per step). Measured on the arrivals of seeds 0-29 with
+# the paddle at rest (docs/results.md, "the target leads the landing point"), the ball is
+# returned while (landing_x - paddle_x) * sign(ball_vx) is within about [-9, +4.5] px for the
+# 12-px paddle and [-9.5, +7.5] for the 16-px one: the window is shifted against the ball's
+# motion (the ball meets the paddle a little further along its path than landing_x), so a
+# target centred on landing_x rests the paddle at the window's near edge at one end of the band
+# (at-rest losses 22 of 150; with the lead 15; mean 649 instead of 606 over the same 100
+# episodes).
 name: breakout-v5
 description: Meet the ball where the paddle sends it towards the bricks.
 env:
@@ -100,9 +110,9 @@ units:
     output: {function: latch, trigger: final_descent, sample: {unit: choice}, release: true}
   # the paper's four-level tree, shared with Pong
   distance:
-    description: paddle-to-target distance at the paddle's row; its reference the target
+    description: paddle-to-target distance at the paddle's row; its reference the target (leading the landing point)
     perception: paddle_x
-    reference: {signals: {landing_x: 1.0}, units: {aim: -1.0}}
+    reference: {signals: {landing_x: 1.0, ball_vx: 0.1}, units: {aim: -1.0}}
     gain: 0.5
     output: {function: proportional, limit: [-12.0, 12.0]}
   direction:
@@ -114,7 +124,7 @@ units:
   position:
     description: paddle position relative to the target, px
     perception: paddle_x
-    reference: {units: {direction: 1.0, aim: -1.0}, signals: {landing_x: 1.0}}
+    reference: {units: {direction: 1.0, aim: -1.0}, signals: {landing_x: 1.0, ball_vx: 0.1}}
     gain: 0.0965
     output: {function: proportional, limit: [-3.0, 3.0]}
   press:
