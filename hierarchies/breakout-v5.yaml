@@ -43,11 +43,11 @@
 # direction of motion at the usual 8 px per step). Measured on the arrivals of seeds 0-29 with
 # the paddle at rest (docs/results.md, "the target leads the landing point"), the ball is
 # returned while (landing_x - paddle_x) * sign(ball_vx) is within about [-9, +4.5] px for the
-# 12-px paddle and [-9.5, +7.5] for the 16-px one: the window is shifted against the ball's
-# motion (the ball meets the paddle a little further along its path than landing_x), so a
-# target centred on landing_x rests the paddle at the window's near edge at one end of the band
-# (at-rest losses 22 of 150; with the lead 15; mean 649 instead of 606 over the same 100
-# episodes).
+# 12-px paddle and [-9.5, +7.5] for the 16-px one: the window's centre lies 1-2 px beyond
+# landing_x in the ball's direction of motion (the ball meets the paddle a little further along
+# its path), so a target on landing_x rests the paddle beyond the window's edge at one end of
+# the band (at-rest losses 22 of 150 on seeds 0-29; with the lead 15; mean 648.8 instead of
+# 605.8 over the same 100 episodes).
 name: breakout-v5
 description: Meet the ball where the paddle sends it towards the bricks.
 env:
@@ -110,7 +110,7 @@ units:
     output: {function: latch, trigger: final_descent, sample: {unit: choice}, release: true}
   # the paper's four-level tree, shared with Pong
   distance:
-    description: paddle-to-target distance at the paddle's row; its reference the target (leading the landing point)
+    description: paddle-to-target distance at the paddle's row; its reference the target
     perception: paddle_x
     reference: {signals: {landing_x: 1.0, ball_vx: 0.1}, units: {aim: -1.0}}
     gain: 0.5
