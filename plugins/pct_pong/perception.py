@@ -35,6 +35,12 @@ no other colour of the game has in that channel.
   ``contact_x``), with wall reflections, in closed form. A ball moving away is
   assumed to come back from the opponent's column with the same vertical
   velocity (a mirror); the prediction is refined when it is actually returned.
+* **Scores** - the two scores are drawn above the field in the paddles' colours, each digit
+  a 3 x 5 grid of ``digit_block``-px squares (:data:`DIGIT_FONT`). The perceiver samples the
+  centre of every square of each digit (the tens digit is blank below 10) and reports
+  ``our_score`` and ``opponent_score``; it decodes them only when the score rows change, and
+  keeps its last reading if a digit matches no glyph. The screen shows a point one frame after
+  the game counts it.
 * **What each shot would achieve** - the contact offset (ball top - paddle
   top) sets the ball's outgoing angle; :mod:`pct_pong.strategy` models the
   opponent (it follows the ball at a limited speed) and tabulates, for every
@@ -98,7 +104,19 @@ SIGNALS: dict[str, str] = {
        "parameter played at the predicted crossing (< 0: it returns it; -1000: our paddle "
        "cannot reach it, or no such shot)" for i in range(4)},
     "rally_hits": "returns by our paddle since the ball was served",
+    "our_score": "our score as the screen shows it (the right-hand, green digits); the last "
+                 "reading while the digits cannot be read",
+    "opponent_score": "the opponent's score as the screen shows it (the left-hand, orange "
+                      "digits); the last reading while the digits cannot be read",
 }
+
+DIGIT_FONT: dict[str, int] = {
+    "####.##.##.####": 0, ".#..#..#..#..#.": 1, "###..#####..###": 2, "###..#.##..####": 3,
+    "#.##.####..#..#": 4, "####..###..####": 5, "#..#..####.####": 6, "###..#..#..#..#": 7,
+    "####.#####.####": 8, "####.####..#..#": 9,
+}
+"""Pong's score glyphs: the 3 x 5 squares of a digit, row by row ("#" drawn, "." not)."""
+BLANK_DIGIT = "." * 15
 
 MAX_SHOTS = 4
 """Shots whose margins are signals (``shot_margin_0`` .. ``shot_margin_3``)."""
@@ -184,6 +202,12 @@ class PongParams(BaseModel):
                                                      "mirrored crossing, or at the field's "
                                                      "centre (every return then starts with a "
                                                      "move, which sticky actions randomise)")
+    score_top: int = Field(1, ge=0, description="first row of the score digits")
+    digit_block: int = Field(4, ge=1, description="side of one square of a score digit, px")
+    our_digits_x: tuple[int, int] = Field((100, 116), strict=False, description="left columns "
+                                          "of our score's tens and ones digits")
+    opponent_digits_x: tuple[int, int] = Field((20, 36), strict=False, description="left "
+                                               "columns of the opponent's tens and ones digits")
     opponent_speed: float = Field(1.75, gt=0, description="opponent paddle's mean speed, px/frame")
     opponent_aim: float = Field(-1.0, description="opponent paddle top - ball top once it has "
                                 "caught up with the ball (px)")
@@ -201,6 +225,13 @@ class PongParams(BaseModel):
             raise ValueError("need opponent_contact_x < contact_x (we play on the right)")
         if not self.wall_top < self.wall_bottom:
             raise ValueError("need wall_top < wall_bottom")
+        digits_bottom = self.score_top + 5 * self.digit_block
+        if digits_bottom > self.field_top:
+            raise ValueError("the score digits (score_top + 5 * digit_block rows) must end above "
+                             "field_top")
+        for x in (*self.our_digits_x, *self.opponent_digits_x):
+            if not 0 <= x <= 160 - 3 * self.digit_block:
+                raise ValueError(f"a score digit at column {x} does not fit in the 160-px frame")
         if self.paddle_top_range[0] > self.paddle_top_range[1]:
             raise ValueError("paddle_top_range must be (low, high) with low <= high")
         return self
@@ -250,6 +281,20 @@ class PongPerceiver:
                     raise ValueError(f"no byte value tells colour {colour} apart in RGB frames")
         self._paddle_byte, self._opp_byte, self._ball_byte = (
             bytes([paddle[1]]), bytes([opponent[1]]), bytes([ball[1]]))
+        # Score digits: the byte offsets (in the plane's digit rows) of every square's centre.
+        half = p.digit_block // 2
+        self._score_rows = slice(p.score_top, p.score_top + 5 * p.digit_block)
+
+        def squares(x0: int, channel: int) -> list[int]:
+            return [(r * p.digit_block + half) * self._row_bytes
+                    + (x0 + c * p.digit_block + half) * self._bpp + channel
+                    for r in range(5) for c in range(3)]
+
+        self._score_digits = [  # (tens squares, ones squares, key byte value) per player
+            (squares(p.our_digits_x[0], paddle[0]), squares(p.our_digits_x[1], paddle[0]),
+             paddle[1]),
+            (squares(p.opponent_digits_x[0], opponent[0]),
+             squares(p.opponent_digits_x[1], opponent[0]), opponent[1])]
         self._frame_shape: tuple[int, ...] = ()
         self._plane_shape: tuple[int, ...] = ()
         # The ball's two axes; speeds per step.
@@ -304,10 +349,13 @@ class PongPerceiver:
         self.steps_to_crossing = 0.0
         self.rally_hits = 0
         """Returns by our paddle since the ball was served."""
+        self._score_bytes = b""
+        self.our_score = self.opponent_score = 0.0
         if frame is not None:
             plane = self._plane(frame)
             self._read_paddles(plane[self.params.field_top:self.params.field_bottom].tobytes())
             self._paddle_hist = [self.paddle_y] * (self._vel_steps + 1)
+            self._read_scores(plane)
 
     def _plane(self, frame: np.ndarray) -> np.ndarray:
         if frame.shape != self._frame_shape:
@@ -322,6 +370,23 @@ class PongPerceiver:
         return frame if self._bpp == 1 else frame.reshape(self._plane_shape)
 
     # --------------------------------------------------------------- objects
+
+    def _read_scores(self, plane: np.ndarray) -> None:
+        """Both scores from the digit rows, decoded only when those rows have changed."""
+        rows = plane[self._score_rows].tobytes()
+        if rows == self._score_bytes:
+            return
+        self._score_bytes = rows
+        scores = []
+        for tens_at, ones_at, key in self._score_digits:
+            tens = "".join("#" if rows[i] == key else "." for i in tens_at)
+            ones = DIGIT_FONT.get("".join("#" if rows[i] == key else "." for i in ones_at))
+            tens_value = 0 if tens == BLANK_DIGIT else DIGIT_FONT.get(tens)
+            scores.append(None if ones is None or tens_value is None else 10 * tens_value + ones)
+        if scores[0] is not None:
+            self.our_score = float(scores[0])
+        if scores[1] is not None:
+            self.opponent_score = float(scores[1])
 
     def _paddle_centre(self, field: bytes, key: bytes, last: float) -> float:
         """Centre row of the paddle whose key byte is ``key`` (``last`` if not visible)."""
@@ -347,6 +412,7 @@ class PongPerceiver:
         else:
             plane = self._plane(frame)
         self.t = t = self.t + 1
+        self._read_scores(plane)
         # One copy of the field rows; every object is found in it by its key byte.
         field = plane[self._field_rows].tobytes()
         row_bytes = self._row_bytes
@@ -430,6 +496,8 @@ class PongPerceiver:
             "opponent_y": self.opponent_y,
             "ball_approaching": 1.0 if vx > 0.0 else 0.0,
             "rally_hits": float(self.rally_hits),
+            "our_score": self.our_score,
+            "opponent_score": self.opponent_score,
         }
         for i, margin in enumerate(margins + self._missing_shots):
             signals[f"shot_margin_{i}"] = margin
