@@ -16,3 +16,9 @@ def fs1_run() -> Record:
 def fs4_run() -> Record:
     """ALE/Pong-v5: frameskip 4 and sticky actions (p = 0.25), 1500 steps."""
     return record_run("ALE/Pong-v5", 1500, seed=3)
+
+
+@pytest.fixture(scope="session")
+def random_game() -> Record:
+    """ALE/Pong-v5 played by random presses to game over (the opponent's score runs to 21)."""
+    return record_run("ALE/Pong-v5", 20000, seed=1, random_play=True)

@@ -8,7 +8,8 @@ walls.
 
 Oracle (RAM addresses annotated by OCAtari and AtariARI, checked against pixels): ball left x = RAM[49] - 49; ball
 top y = RAM[54] - 14 (+-1); our paddle top = RAM[51] - 13 (the frame shows it
-one row higher half of the time); opponent top = RAM[50] - 15.
+one row higher half of the time); opponent top = RAM[50] - 15; our score RAM[14], the
+opponent's RAM[13] (the game's counters; the screen shows a point a frame or two later).
 """
 
 from __future__ import annotations
@@ -33,6 +34,8 @@ class Record:
     paddle_top: list[int] = field(default_factory=list)
     opponent_top: list[int] = field(default_factory=list)
     rewards: list[float] = field(default_factory=list)
+    our_score: list[int] = field(default_factory=list)  # oracle scores (RAM[14], RAM[13])
+    opponent_score: list[int] = field(default_factory=list)
     signals: dict[str, list[dict[str, float]]] = field(default_factory=dict)
 
     def in_play(self, i: int) -> bool:
@@ -78,8 +81,12 @@ class CheatPolicy:
         return "LEFT" if err > self.deadband else "RIGHT" if err < -self.deadband else "NOOP"
 
 
-def record_run(env_id: str, steps: int, seed: int = 0) -> Record:
-    """Play ``steps`` steps with the cheat policy; perceive every frame as RGB and as grayscale."""
+def record_run(env_id: str, steps: int, seed: int = 0, random_play: bool = False) -> Record:
+    """Play ``steps`` steps with the cheat policy; perceive every frame as RGB and as grayscale.
+
+    ``random_play``: press uniformly random actions instead (the opponent then wins 21-0 or
+    so, its score passing through every digit and two-digit number on the screen).
+    """
     import ale_py
 
     gym.register_envs(ale_py)
@@ -95,8 +102,10 @@ def record_run(env_id: str, steps: int, seed: int = 0) -> Record:
     perceivers["grayscale"].reset(ale.getScreenGrayscale())
     rec = Record(env_id, fs, signals={k: [] for k in perceivers})
     policy = CheatPolicy(fs)
+    rng = np.random.default_rng(seed)
     for _ in range(steps):
-        action = meanings.index(policy(ale.getRAM()))
+        action = (int(rng.integers(len(meanings))) if random_play
+                  else meanings.index(policy(ale.getRAM())))
         obs, reward, term, trunc, _ = env.step(action)
         rec.signals["rgb"].append(perceivers["rgb"].perceive(obs))
         rec.signals["grayscale"].append(perceivers["grayscale"].perceive(ale.getScreenGrayscale()))
@@ -106,6 +115,9 @@ def record_run(env_id: str, steps: int, seed: int = 0) -> Record:
         rec.paddle_top.append(pt)
         rec.opponent_top.append(ot)
         rec.rewards.append(float(reward))
+        ram = ale.getRAM()
+        rec.our_score.append(int(ram[14]))
+        rec.opponent_score.append(int(ram[13]))
         if term or trunc:
             break
     env.close()

@@ -110,3 +110,41 @@ def test_ball_absent_between_points_only(fs1_run: Record):
             assert not fs1_run.in_play(i) or not FIELD_TOP <= fs1_run.ball_top[i] <= 190
     assert any(s["ball_absent"] == 1.0 for s in sig[:50])  # before the first serve
     assert all(s["serve_needed"] == 0.0 for s in sig)  # Pong serves by itself
+
+
+def _score_lag(perceived: list[float], counted: list[int]) -> int:
+    """Steps by which each perceived score lags the game's counter (fails on a wrong value)."""
+    lag = 0
+    for i, value in enumerate(perceived):
+        back = next((k for k in range(i + 1) if counted[i - k] == value), None)
+        assert back is not None, (i, value, counted[max(0, i - 3):i + 1])
+        lag = max(lag, back)
+    return lag
+
+
+@pytest.mark.parametrize("which", ["fs1_run", "fs4_run", "random_game"])
+def test_scores_are_the_games_counters_as_the_screen_shows_them(which, request):
+    run: Record = request.getfixturevalue(which)
+    for kind in ("grayscale", "rgb"):
+        sig = run.signals[kind]
+        for name, counted in (("our_score", run.our_score),
+                              ("opponent_score", run.opponent_score)):
+            perceived = [s[name] for s in sig]
+            # Every reading is the counter's value now or at most 8 frames earlier ...
+            lag = _score_lag(perceived, counted)
+            assert lag * run.frameskip <= 8, (which, kind, name, lag)
+            # ... and every value the counter held (but a last one not yet drawn) is read.
+            assert set(counted[:len(counted) - lag]) <= set(perceived), (which, kind, name)
+
+
+def test_every_digit_and_two_digit_scores_are_read(random_game: Record):
+    perceived = [s["opponent_score"] for s in random_game.signals["grayscale"]]
+    assert set(range(21)) <= set(perceived)  # 0 .. 20 (the game ends as it counts 21)
+    assert max(random_game.our_score) < 10 <= max(perceived)
+    assert random_game.signals["rgb"] == random_game.signals["grayscale"]
+
+
+def test_points_won_by_both_sides_are_read(fs1_run: Record, fs4_run: Record):
+    for run in (fs1_run, fs4_run):
+        sig = run.signals["grayscale"]
+        assert sig[-1]["our_score"] >= 1 and sig[-1]["our_score"] == run.our_score[-1]

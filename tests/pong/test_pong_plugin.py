@@ -30,7 +30,8 @@ def test_the_hook_registers_the_pong_provider():
     assert provider.launch_signal in provider.signals
     required = {"paddle_y", "paddle_vy", "ball_x", "ball_y", "ball_vx", "ball_vy", "ball_present",
                 "ball_absent", "crossing_y", "steps_to_crossing", "opponent_y", "ball_approaching",
-                "shot_margin_0", "shot_margin_1", "shot_margin_2", "rally_hits"}
+                "shot_margin_0", "shot_margin_1", "shot_margin_2", "rally_hits", "our_score",
+                "opponent_score"}
     assert required <= set(provider.signals)
     assert all(isinstance(d, str) and d for d in provider.signals.values())
 
@@ -48,6 +49,10 @@ def test_params_have_game_defaults_and_reject_unknown_or_inconsistent_ones():
         PongParams(contact_x=10.0)  # our paddle is on the right
     with pytest.raises(ValidationError):
         PongParams.model_validate({"shots": []})
+    with pytest.raises(ValidationError, match="must end above field_top"):
+        PongParams(digit_block=8)  # 5 squares of 8 px reach into the field
+    with pytest.raises(ValidationError, match="does not fit"):
+        PongParams(our_digits_x=(100, 150))
     with pytest.raises(ValidationError, match="min_margin is no longer a perception parameter"):
         PongParams.model_validate({"min_margin": 4})  # the shot choice is in the hierarchy now
 
