@@ -30,18 +30,13 @@
 # zone often and the paddle's end rarely) and are played when the opponent is predicted to
 # miss them by 4 px or more (the shot unit's minimum; 2 px was worse). While the ball moves away
 # the paddle waits at the field's centre.
-# The game's pace: the emulator freezes Pong at frame 65,210 (step 16,302), and a game that has
-# not reached 21 by then ends there. urgency controls the game's progress: it perceives the
-# step at which the game would end if each point still missing took 700 steps,
-# episode_step + 700 * (21 - our_score) (episode_step: the core's step count; our_score: the
-# score the perceiver reads from the screen's digits), against step 15,000, and adds 2 px per
-# 1,000 steps of lateness (up to 8 px) to both edge shots' scores in the shot unit's choose, so
-# that an edge shot is played when the opponent is predicted to miss it by less, or even to reach
-# it: points come faster at the price of a few more conceded. A game ahead of that schedule
-# plays as if there were no clock; a slow one plays riskier shots from early on, until the
-# points it wins bring it back on schedule (docs/results.md, "the game's pace"). It replaces a
-# clock alone (0 px before step 8,000, +1 px per 1,000 steps), which made fast games concede
-# points they did not need to risk.
+# The game clock: the emulator freezes Pong at frame 65,210 (step 16,302), and a game that has
+# not reached 21 by then ends there. urgency reads the core signal episode_step and, from step
+# 8,000 (frame 32,000) on, raises both edge shots' scores by 1 px per 1,000 steps, up to 8 px at
+# step 16,000: from step 12,000 an edge shot is played whenever the opponent is predicted to miss
+# it at all, and later even when it is predicted to reach it by a few px, so the points come
+# faster at the price of a few more conceded (100 episodes: 1 game frozen; 5 with the ramp
+# stopping at 4 px, 31 without the clock).
 name: pong-v5
 description: Pong under sticky actions (frameskip 4), the same tree as pong.yaml.
 env:
@@ -63,10 +58,10 @@ units:
     reference: 1.5
     output: sign
   urgency:
-    description: the step the game would end at, 700 steps for each point still missing, against 15,000; 2 px per 1,000 steps late
-    perception: {signals: {episode_step: 1.0, our_score: -700}, bias: 14700}
-    reference: 15000
-    gain: -0.002
+    description: px added to the edge shots' scores, 0 before step 8,000, 4 at step 12,000, 8 from 16,000 on
+    perception: episode_step
+    reference: 8000
+    gain: -0.001
     output: {function: proportional, limit: [0.0, 8.0]}
   shot:
     description: the shot to play (0 safe); the one the opponent misses most, kept near contact
