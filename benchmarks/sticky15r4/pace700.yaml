@@ -30,6 +30,9 @@
 # zone often and the paddle's end rarely) and are played when the opponent is predicted to
 # miss them by 4 px or more (the shot unit's minimum; 2 px was worse). While the ball moves away
 # the paddle waits at the field's centre.
+# Screening copy (issue 15, round 4; not shipped): pong-v5.yaml with its urgency unit driven by
+# the on-screen score. 100 episodes: +20.00 [19.77, 20.22], 4 frozen (docs/results.md).
+#
 # The game's pace: the emulator freezes Pong at frame 65,210 (step 16,302), and a game that has
 # not reached 21 by then ends there. urgency controls the game's progress: it perceives the
 # step at which the game would end if each point still missing took 700 steps,

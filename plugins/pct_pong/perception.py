@@ -38,7 +38,7 @@ no other colour of the game has in that channel.
 * **Scores** - the two scores are drawn above the field in the paddles' colours, each digit
   a 3 x 5 grid of ``digit_block``-px squares (:data:`DIGIT_FONT`). The perceiver samples the
   centre of every square of each digit (the tens digit is blank below 10) and reports
-  ``our_score`` and ``opponent_score``; it decodes them only when the score rows change, and
+  ``our_score`` and ``opponent_score``; it decodes them only when those rows change, and
   keeps its last reading if a digit matches no glyph. The screen shows a point one frame after
   the game counts it.
 * **What each shot would achieve** - the contact offset (ball top - paddle
@@ -281,12 +281,14 @@ class PongPerceiver:
                     raise ValueError(f"no byte value tells colour {colour} apart in RGB frames")
         self._paddle_byte, self._opp_byte, self._ball_byte = (
             bytes([paddle[1]]), bytes([opponent[1]]), bytes([ball[1]]))
-        # Score digits: the byte offsets (in the plane's digit rows) of every square's centre.
+        # Score digits: the rows through the squares' centres (a digit that changes changes
+        # one of them), and the byte offsets in those rows of every square's centre.
         half = p.digit_block // 2
-        self._score_rows = slice(p.score_top, p.score_top + 5 * p.digit_block)
+        self._score_rows = slice(p.score_top + half, p.score_top + 5 * p.digit_block,
+                                 p.digit_block)
 
         def squares(x0: int, channel: int) -> list[int]:
-            return [(r * p.digit_block + half) * self._row_bytes
+            return [r * self._row_bytes
                     + (x0 + c * p.digit_block + half) * self._bpp + channel
                     for r in range(5) for c in range(3)]
 
@@ -372,7 +374,7 @@ class PongPerceiver:
     # --------------------------------------------------------------- objects
 
     def _read_scores(self, plane: np.ndarray) -> None:
-        """Both scores from the digit rows, decoded only when those rows have changed."""
+        """Both scores from the digits' centre rows, decoded only when those rows have changed."""
         rows = plane[self._score_rows].tobytes()
         if rows == self._score_bytes:
             return
