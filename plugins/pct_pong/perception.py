@@ -39,8 +39,8 @@ no other colour of the game has in that channel.
   a 3 x 5 grid of ``digit_block``-px squares (:data:`DIGIT_FONT`). The perceiver samples the
   centre of every square of each digit (the tens digit is blank below 10) and reports
   ``our_score`` and ``opponent_score``; it decodes them only when those rows change, and
-  keeps its last reading if a digit matches no glyph. The screen shows a point one frame after
-  the game counts it.
+  keeps its last reading if a digit matches no glyph. The screen shows a point a frame or two
+  after the game counts it.
 * **What each shot would achieve** - the contact offset (ball top - paddle
   top) sets the ball's outgoing angle; :mod:`pct_pong.strategy` models the
   opponent (it follows the ball at a limited speed) and tabulates, for every
