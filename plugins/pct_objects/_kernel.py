@@ -166,3 +166,129 @@ def locate(plane, state):
         if max_size > 0 and (x1 - x0 >= max_size or y1 - y0 >= max_size):
             continue
         state[box], state[box + 1], state[box + 2], state[box + 3] = x0, y0, x1, y1
+
+
+MEM_HEADER = 13
+"""``mem[:13]`` (float64) of :func:`track`: objects, history capacity, axis x?, player index,
+target index (-1: none), line (NaN: the player's edge), target before the player?, the walls
+(2), the last crossing (seen?, position, line) and where the signals start."""
+PER_TRACK = 7
+"""Numbers per object in ``mem`` before its history ring: max_jump, x, y, vx, vy, the ring's
+count and start; then ``2 * capacity`` numbers (x, y of each remembered position)."""
+
+
+@jit
+def crossing(p, v, target, q, u, lo, hi):
+    """``pct_perception.line_crossing(p, v, target, q, u, lo, hi)`` with the same floating-point
+    operations in the same order: ``(met, position, steps)``; ``lo < hi`` checked by the caller."""
+    d = target - p
+    if d == 0:
+        steps = 0.0
+    elif v == 0 or (d > 0) != (v > 0):
+        return False, 0.0, 0.0
+    else:
+        steps = d / v
+    span = hi - lo
+    free = q - lo + u * steps  # Python's order: (q - lo) + (u * steps)
+    m = free % (2.0 * span)
+    if m <= span:
+        return True, lo + m, steps
+    return True, lo + 2.0 * span - m, steps
+
+
+@jit
+def track(state, mem):
+    """Every object's position, velocity and presence from the boxes in ``state`` (written by
+    :func:`locate`), then the player's and the target's signals, into ``mem``: the numbers
+    :class:`pct_objects.perception.Track` and ``ObjectsPerceiver.perceive`` compute, in
+    their order (the same floats)."""
+    n, ch, most = state[0], state[1], state[2]
+    stride = FIELDS + most * ch + 4
+    cap = int(mem[1])
+    axis_x = mem[2] != 0.0
+    player, target = int(mem[3]), int(mem[4])
+    out = int(mem[12])
+    per = PER_TRACK + 2 * cap
+    for i in range(n):
+        box = HEADER + i * stride + FIELDS + most * ch
+        t = MEM_HEADER + i * per
+        ring = t + PER_TRACK
+        s = out + 6 * i
+        count, start = int(mem[t + 5]), int(mem[t + 6])
+        if state[box] < 0:
+            mem[t + 5] = 0.0
+            mem[t + 3] = mem[t + 4] = 0.0
+            mem[s], mem[s + 1], mem[s + 2], mem[s + 3] = mem[t + 1], mem[t + 2], 0.0, 0.0
+            mem[s + 4], mem[s + 5] = 0.0, 1.0
+            continue
+        x = (state[box] + state[box + 2]) / 2.0
+        y = (state[box + 1] + state[box + 3]) / 2.0
+        if count:
+            last = (start + count - 1) % cap
+            if (abs(x - mem[ring + 2 * last]) > mem[t]
+                    or abs(y - mem[ring + 2 * last + 1]) > mem[t]):
+                count = start = 0
+        if count < cap:
+            k = (start + count) % cap
+            count += 1
+        else:
+            k = start
+            start = (start + 1) % cap
+        mem[ring + 2 * k], mem[ring + 2 * k + 1] = x, y
+        mem[t + 5], mem[t + 6] = count, start
+        steps = count - 1
+        if steps:
+            vx = (x - mem[ring + 2 * start]) / steps
+            vy = (y - mem[ring + 2 * start + 1]) / steps
+        else:
+            vx = vy = 0.0
+        mem[t + 1], mem[t + 2], mem[t + 3], mem[t + 4] = x, y, vx, vy
+        mem[s], mem[s + 1], mem[s + 2], mem[s + 3] = x, y, vx, vy
+        mem[s + 4], mem[s + 5] = 1.0, 0.0
+    s = out + 6 * n
+    p = MEM_HEADER + player * per
+    pos = mem[p + 1] if axis_x else mem[p + 2]
+    mem[s] = pos
+    mem[s + 1] = mem[p + 3] if axis_x else mem[p + 4]
+    if target < 0:
+        return
+    q = MEM_HEADER + target * per
+    if state[HEADER + target * stride + FIELDS + most * ch] >= 0:
+        line = mem[5]
+        if line != line:  # NaN: the player's edge facing the target (its centre while unseen)
+            pbox = HEADER + player * stride + FIELDS + most * ch
+            before = mem[6] != 0.0
+            if state[pbox] < 0:
+                line = mem[p + 2] if axis_x else mem[p + 1]
+            elif axis_x:
+                line = float(state[pbox + 1] if before else state[pbox + 3])
+            else:
+                line = float(state[pbox] if before else state[pbox + 2])
+        if axis_x:
+            met, where, when = crossing(mem[q + 2], mem[q + 4], line, mem[q + 1], mem[q + 3],
+                                        mem[7], mem[8])
+            now = mem[q + 1]
+        else:
+            met, where, when = crossing(mem[q + 1], mem[q + 3], line, mem[q + 2], mem[q + 4],
+                                        mem[7], mem[8])
+            now = mem[q + 2]
+        if met and np.isfinite(where):
+            mem[s + 2], mem[s + 3] = where, when
+            mem[9], mem[10], mem[11] = 1.0, where, line
+        else:
+            mem[s + 2], mem[s + 3] = now, 0.0
+            mem[9] = 0.0
+        mem[s + 4] = 1.0
+    else:
+        if mem[s + 2] != mem[s + 2]:  # NaN: no value since the reset
+            mem[s + 2] = pos
+        mem[s + 3], mem[s + 4] = 0.0, 0.0
+        mem[9] = 0.0
+    mem[s + 5] = pos - mem[s + 2]
+
+
+@jit
+def locate_and_track(plane, state, mem):
+    """:func:`locate` then :func:`track`: a frame's signals in one call."""
+    locate(plane, state)
+    track(state, mem)

@@ -24,6 +24,7 @@ vectorises; other keys (several colours, RGB) test each pixel.
 
 from __future__ import annotations
 
+import math
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -81,3 +82,107 @@ class CompiledFinder:
         plane = frame.reshape(frame.shape[0], -1) if self.rgb else frame
         self.locate(plane, self.state)
         return [None if box[0] < 0 else tuple(box) for box in self.view.tolist()]
+
+
+class CompiledTrack:
+    """A :class:`pct_objects.perception.Track`'s view of the compiled perception's arrays: the
+    same attributes (``rect``, ``x``, ``y``, ``vx``, ``vy``, ``box``), read when asked for, so
+    that a step writes no Python objects."""
+
+    __slots__ = ("name", "detector", "_box", "_mem")
+
+    def __init__(self, name: str, detector: Detector, box: np.ndarray, mem: np.ndarray) -> None:
+        self.name, self.detector, self._box, self._mem = name, detector, box, mem
+
+    @property
+    def rect(self) -> tuple[int, int, int, int] | None:
+        box = self._box.tolist()
+        return None if box[0] < 0 else tuple(box)
+
+    x = property(lambda self: float(self._mem[1]))
+    y = property(lambda self: float(self._mem[2]))
+    vx = property(lambda self: float(self._mem[3]))
+    vy = property(lambda self: float(self._mem[4]))
+
+    @property
+    def box(self):  # noqa: ANN201 - pct_perception.Box | None
+        from pct_objects.perception import Track
+
+        return Track.box.fget(self)  # type: ignore[union-attr]
+
+
+class CompiledPerception:
+    """The whole per-frame work of an ``objects`` perceiver compiled (``detector: numba``): the
+    boxes (:class:`CompiledFinder`), then every object's track and the player's and target's
+    signals (:func:`pct_objects._kernel.track`) into one float array, in one call per frame
+    (two, and the ``split_wider`` objects' parts in Python between them, if any object splits).
+
+    ``perceive`` then copies that array into the signals dict; the numbers are the ones the
+    Python bookkeeping (:class:`pct_objects.perception.Track`, ``ObjectsPerceiver.perceive``)
+    computes from the same boxes, with the same floating-point operations in the same order.
+    """
+
+    def __init__(self, detectors: list[Detector], names: list[str], keys: list[str],
+                 obs_shape: tuple[int, ...], *, max_jumps: list[float], velocity_steps: int,
+                 axis_x: bool, player: int, target: int, line: float | None,
+                 target_before: bool, walls: tuple[float, float]) -> None:
+        self.finder = finder = CompiledFinder(detectors, obs_shape)  # (numba missing: one line)
+        from pct_objects import _kernel
+
+        self.detectors = detectors
+        cap = velocity_steps + 1
+        per = _kernel.PER_TRACK + 2 * cap
+        out = _kernel.MEM_HEADER + per * len(detectors)
+        self.mem = mem = np.zeros(out + len(keys), dtype=np.float64)
+        mem[:_kernel.MEM_HEADER] = [len(detectors), cap, axis_x, player, target,
+                                    math.nan if line is None else line, target_before,
+                                    walls[0], walls[1], 0.0, 0.0, 0.0, out]
+        self.tracks_mem = [mem[_kernel.MEM_HEADER + i * per:_kernel.MEM_HEADER + (i + 1) * per]
+                           for i in range(len(detectors))]
+        for i, jump in enumerate(max_jumps):
+            self.tracks_mem[i][0] = jump
+        self.tracks = [CompiledTrack(name, det, finder.view[i], self.tracks_mem[i])
+                       for i, (name, det) in enumerate(zip(names, detectors))]
+        self.signals_view = mem[out:]
+        self.keys = tuple(keys)
+        self.target = target
+        self.target_pos = out + 6 * len(detectors) + 2 if target >= 0 else None
+        self.split = [(i, d) for i, d in enumerate(detectors) if d.split_wider is not None]
+        self._locate, self._track = _kernel.locate, _kernel.track
+        self._both = _kernel.locate_and_track
+        self.rgb = finder.rgb
+
+    def reset(self) -> None:
+        """Forget every object's history (the positions go back to their regions' centres)."""
+        for det, t in zip(self.detectors, self.tracks_mem):
+            det.reset()
+            t[1] = (det.left + det.right - 1) / 2.0
+            t[2] = (det.top + det.bottom - 1) / 2.0
+            t[3:] = 0.0
+        self.finder.view[:] = -1
+        self.mem[9:12] = 0.0
+        if self.target_pos is not None:
+            self.mem[self.target_pos] = math.nan
+
+    @property
+    def crossing(self) -> tuple[float, float] | None:
+        mem = self.mem
+        if not mem[9]:
+            return None
+        where, line = float(mem[10]), float(mem[11])
+        return (where, line) if mem[2] else (line, where)
+
+    def run(self, frame: np.ndarray) -> list[float]:
+        """The frame's signal values, in the order of :attr:`keys`."""
+        plane = frame.reshape(frame.shape[0], -1) if self.rgb else frame
+        if not self.split:
+            self._both(plane, self.finder.state, self.mem)
+            return self.signals_view.tolist()
+        self._locate(plane, self.finder.state)
+        view = self.finder.view
+        for i, det in self.split:
+            box = view[i].tolist()
+            rect = det.finish(None if box[0] < 0 else tuple(box), frame)
+            view[i] = rect if rect is not None else (-1, -1, -1, -1)
+        self._track(self.finder.state, self.mem)
+        return self.signals_view.tolist()

@@ -311,21 +311,11 @@ class ObjectsPerceiver:
                              spec.max_jump, params.velocity_steps)
                        for name, spec in params.objects.items()]
         detectors = [t.detector for t in self.tracks]
-        if params.detector == "numba":
-            from pct_objects.compiled import CompiledFinder
-
-            self.planes: list[Plane] = []
-            self._find = CompiledFinder(detectors, env.obs_shape)
-            self._finish = [(i, t.detector.finish) for i, t in enumerate(self.tracks)
-                            if t.detector.split_wider is not None]
-        else:
-            self.planes = share_planes(detectors)
-            self._find = self._find_numpy
-            self._finish = []
-        by_name = {t.name: t for t in self.tracks}
-        self.player = by_name[params.player]
-        self.target = by_name.get(params.target) if params.target is not None else None
-        if self.target is not None:
+        names = [t.name for t in self.tracks]
+        player_index = names.index(params.player)
+        target_index = names.index(params.target) if params.target is not None else -1
+        self.walls, self.target_before = (0.0, 1.0), False
+        if target_index >= 0:
             target_spec = params.objects[params.target]  # type: ignore[index]
             span = target_spec.columns if self.axis_x else target_spec.rows
             self.walls = params.walls or (float(span[0]), float(span[1] - 1))
@@ -334,14 +324,49 @@ class ObjectsPerceiver:
                 self.target_before = sum(target_spec.rows) < sum(player_spec.rows)
             else:
                 self.target_before = sum(target_spec.columns) < sum(player_spec.columns)
+        self._compiled = None
+        self.planes: list[Plane] = []
+        self._finish: list = []
+        if params.detector == "numba":
+            from pct_objects.compiled import CompiledFinder, CompiledPerception
+
+            if self.walls[0] < self.walls[1]:  # (else the Python crossing's error, at its time)
+                # boxes, tracks and signals in one compiled call per frame
+                self._compiled = CompiledPerception(
+                    detectors, names, list(signals_for(params)), env.obs_shape,
+                    max_jumps=[spec.max_jump for spec in params.objects.values()],
+                    velocity_steps=params.velocity_steps, axis_x=self.axis_x,
+                    player=player_index, target=target_index, line=params.line,
+                    target_before=self.target_before, walls=self.walls)
+                self.tracks = self._compiled.tracks  # type: ignore[assignment]
+                self._run, self._keys = self._compiled.run, self._compiled.keys
+            else:
+                self._find = CompiledFinder(detectors, env.obs_shape)
+                self._finish = [(i, t.detector.finish) for i, t in enumerate(self.tracks)
+                                if t.detector.split_wider is not None]
+        else:
+            self.planes = share_planes(detectors)
+            self._find = self._find_numpy
+        self.player = self.tracks[player_index]
+        self.target = self.tracks[target_index] if target_index >= 0 else None
         self.signals: dict[str, float] = {}
-        self.crossing: tuple[float, float] | None = None
+        self._crossing: tuple[float, float] | None = None
+
+    @property
+    def crossing(self) -> tuple[float, float] | None:
+        """Where the target will cross the player's line, ``(x, y)``, as last perceived."""
+        if self._compiled is not None:
+            return self._compiled.crossing
+        return self._crossing
 
     def reset(self, frame: np.ndarray) -> None:
-        for track in self.tracks:
-            track.reset()
+        if self._compiled is not None:
+            self._compiled.reset()
+        else:
+            for track in self.tracks:
+                track.reset()
         self.signals = {}
-        self.crossing = None
+        self._crossing = None
         self.perceive(frame)
 
     def _line(self) -> float:
@@ -365,6 +390,9 @@ class ObjectsPerceiver:
 
     def perceive(self, frame: np.ndarray) -> dict[str, float]:
         s = self.signals
+        if self._compiled is not None:
+            s.update(zip(self._keys, self._run(frame)))
+            return s
         rects = self._find(frame)
         for i, finish in self._finish:  # the compiled detector: split_wider in Python
             rects[i] = finish(rects[i], frame)
@@ -388,16 +416,16 @@ class ObjectsPerceiver:
                     now = target.y
                 if crossing is not None and math.isfinite(crossing.position):
                     s["target_pos"], s["target_steps"] = crossing.position, crossing.steps
-                    self.crossing = ((crossing.position, line) if axis_x
+                    self._crossing = ((crossing.position, line) if axis_x
                                      else (line, crossing.position))
                 else:
                     s["target_pos"], s["target_steps"] = now, 0.0
-                    self.crossing = None
+                    self._crossing = None
                 s["target_present"] = 1.0
             else:
                 s.setdefault("target_pos", pos)
                 s["target_steps"], s["target_present"] = 0.0, 0.0
-                self.crossing = None
+                self._crossing = None
             s["distance"] = pos - s["target_pos"]
         return s
 
