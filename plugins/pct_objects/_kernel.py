@@ -197,13 +197,21 @@ def crossing(p, v, target, q, u, lo, hi):
 
 
 @jit
-def track(state, mem):
+def floats(state):
+    """The float64 tail of ``state``: what follows the boxes' part (:func:`locate`'s)."""
+    n, ch, most = state[0], state[1], state[2]
+    return state[HEADER + n * (FIELDS + most * ch + 4):].view(np.float64)
+
+
+@jit
+def track(state):
     """Every object's position, velocity and presence from the boxes in ``state`` (written by
     :func:`locate`), then the player's and the target's signals, into ``mem``: the numbers
     :class:`pct_objects.perception.Track` and ``ObjectsPerceiver.perceive`` compute, in
     their order (the same floats)."""
     n, ch, most = state[0], state[1], state[2]
     stride = FIELDS + most * ch + 4
+    mem = floats(state)
     cap = int(mem[1])
     axis_x = mem[2] != 0.0
     player, target = int(mem[3]), int(mem[4])
@@ -288,7 +296,7 @@ def track(state, mem):
 
 
 @jit
-def locate_and_track(plane, state, mem):
+def locate_and_track(plane, state):
     """:func:`locate` then :func:`track`: a frame's signals in one call."""
     locate(plane, state)
-    track(state, mem)
+    track(state)

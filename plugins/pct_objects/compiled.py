@@ -133,7 +133,14 @@ class CompiledPerception:
         cap = velocity_steps + 1
         per = _kernel.PER_TRACK + 2 * cap
         out = _kernel.MEM_HEADER + per * len(detectors)
-        self.mem = mem = np.zeros(out + len(keys), dtype=np.float64)
+        # One int64 array for the boxes' state and, after it, these floats (one array argument
+        # per call, the kernel viewing its tail as float64)
+        state = finder.state
+        buf = np.zeros(len(state) + out + len(keys), dtype=np.int64)
+        buf[:len(state)] = state
+        finder.state = self.buf = buf
+        finder.view = buf[_kernel.HEADER:len(state)].reshape(len(detectors), -1)[:, -4:]
+        self.mem = mem = buf[len(state):].view(np.float64)
         mem[:_kernel.MEM_HEADER] = [len(detectors), cap, axis_x, player, target,
                                     math.nan if line is None else line, target_before,
                                     walls[0], walls[1], 0.0, 0.0, 0.0, out]
@@ -176,13 +183,13 @@ class CompiledPerception:
         """The frame's signal values, in the order of :attr:`keys`."""
         plane = frame.reshape(frame.shape[0], -1) if self.rgb else frame
         if not self.split:
-            self._both(plane, self.finder.state, self.mem)
+            self._both(plane, self.buf)
             return self.signals_view.tolist()
-        self._locate(plane, self.finder.state)
+        self._locate(plane, self.buf)
         view = self.finder.view
         for i, det in self.split:
             box = view[i].tolist()
             rect = det.finish(None if box[0] < 0 else tuple(box), frame)
             view[i] = rect if rect is not None else (-1, -1, -1, -1)
-        self._track(self.finder.state, self.mem)
+        self._track(self.buf)
         return self.signals_view.tolist()
