@@ -172,9 +172,10 @@ MEM_HEADER = 13
 """``mem[:13]`` (float64) of :func:`track`: objects, history capacity, axis x?, player index,
 target index (-1: none), line (NaN: the player's edge), target before the player?, the walls
 (2), the last crossing (seen?, position, line) and where the signals start."""
-PER_TRACK = 7
+PER_TRACK = 9
 """Numbers per object in ``mem`` before its history ring: max_jump, x, y, vx, vy, the ring's
-count and start; then ``2 * capacity`` numbers (x, y of each remembered position)."""
+count and start, ``split_wider`` and (with it) ``max_size`` (0: none, for both); then
+``2 * capacity`` numbers (x, y of each remembered position)."""
 
 
 @jit
@@ -297,6 +298,29 @@ def track(state):
 
 @jit
 def locate_and_track(plane, state):
-    """:func:`locate` then :func:`track`: a frame's signals in one call."""
+    """:func:`locate` then :func:`track`: a frame's signals in one call; ``False`` (and no
+    tracking) if a picked object with ``split_wider`` is that wide: its parts are found in
+    Python, then :func:`track` is called. An object with ``split_wider`` that needs no split
+    gets its ``max_size`` here (:func:`locate` leaves it to the split)."""
     locate(plane, state)
+    n, ch, most = state[0], state[1], state[2]
+    stride = FIELDS + most * ch + 4
+    mem = floats(state)
+    per = PER_TRACK + 2 * int(mem[1])
+    axis_x = mem[2] != 0.0
+    for i in range(n):
+        split = mem[MEM_HEADER + i * per + 7]
+        box = HEADER + i * stride + FIELDS + most * ch
+        if split > 0 and state[HEADER + i * stride + 4] != 0 and state[box] >= 0:
+            wide = state[box + 2] - state[box] if axis_x else state[box + 3] - state[box + 1]
+            if wide >= split:
+                return False
+    for i in range(n):
+        t = MEM_HEADER + i * per
+        box = HEADER + i * stride + FIELDS + most * ch
+        size = mem[t + 8]
+        if mem[t + 7] > 0 and size > 0 and state[box] >= 0 and (
+                state[box + 2] - state[box] >= size or state[box + 3] - state[box + 1] >= size):
+            state[box] = state[box + 1] = state[box + 2] = state[box + 3] = -1
     track(state)
+    return True

@@ -16,10 +16,22 @@ scanning the frame's bytes directly:
 
 These are the definitions the default detector computes (its search windows
 are only a speed-up), so the boxes are the same: a test compares both on real
-and random frames. ``split_wider`` (connected objects inside a wide band) stays
-in Python, shared with the default detector. A one-gray-level key (the common
-case: "the field's gray" or "the player's gray") runs in a loop the compiler
-vectorises; other keys (several colours, RGB) test each pixel.
+and random frames. A one-gray-level key (the common case: "the field's gray" or
+"the player's gray") runs in a loop the compiler vectorises; other keys (several
+colours, RGB) test each pixel.
+
+The same call then does the signals' bookkeeping (:class:`CompiledPerception`):
+every object's position, velocity and presence, the player's signals and the
+target's crossing of the player's line, into one float array that ``perceive``
+copies into the signals dict, so a frame costs one compiled call and one dict
+update instead of some thirty Python-level operations per object. The numbers
+are those of the Python bookkeeping (:class:`pct_objects.perception.Track`,
+``ObjectsPerceiver.perceive``, :func:`pct_perception.line_crossing`): the same
+floating-point operations in the same order (the tests compare both detectors'
+signals, and the ``pct trace`` CSVs are byte-identical). ``split_wider``
+(connected objects inside a wide band) stays in Python, shared with the default
+detector: a frame in which a picked object with it is that wide takes a second
+call (the bookkeeping) after the split.
 """
 
 from __future__ import annotations
@@ -115,7 +127,8 @@ class CompiledPerception:
     """The whole per-frame work of an ``objects`` perceiver compiled (``detector: numba``): the
     boxes (:class:`CompiledFinder`), then every object's track and the player's and target's
     signals (:func:`pct_objects._kernel.track`) into one float array, in one call per frame
-    (two, and the ``split_wider`` objects' parts in Python between them, if any object splits).
+    (two, and the ``split_wider`` objects' parts in Python between them, in a frame where an
+    object needs splitting).
 
     ``perceive`` then copies that array into the signals dict; the numbers are the ones the
     Python bookkeeping (:class:`pct_objects.perception.Track`, ``ObjectsPerceiver.perceive``)
@@ -129,6 +142,7 @@ class CompiledPerception:
         self.finder = finder = CompiledFinder(detectors, obs_shape)  # (numba missing: one line)
         from pct_objects import _kernel
 
+        self._ring = _kernel.PER_TRACK
         self.detectors = detectors
         cap = velocity_steps + 1
         per = _kernel.PER_TRACK + 2 * cap
@@ -146,8 +160,10 @@ class CompiledPerception:
                                     walls[0], walls[1], 0.0, 0.0, 0.0, out]
         self.tracks_mem = [mem[_kernel.MEM_HEADER + i * per:_kernel.MEM_HEADER + (i + 1) * per]
                            for i in range(len(detectors))]
-        for i, jump in enumerate(max_jumps):
-            self.tracks_mem[i][0] = jump
+        for t, jump, det in zip(self.tracks_mem, max_jumps, detectors):
+            t[0] = jump
+            if det.split_wider is not None:
+                t[7], t[8] = det.split_wider, det.max_size or 0
         self.tracks = [CompiledTrack(name, det, finder.view[i], self.tracks_mem[i])
                        for i, (name, det) in enumerate(zip(names, detectors))]
         self.signals_view = mem[out:]
@@ -155,7 +171,7 @@ class CompiledPerception:
         self.target = target
         self.target_pos = out + 6 * len(detectors) + 2 if target >= 0 else None
         self.split = [(i, d) for i, d in enumerate(detectors) if d.split_wider is not None]
-        self._locate, self._track = _kernel.locate, _kernel.track
+        self._track = _kernel.track
         self._both = _kernel.locate_and_track
         self.rgb = finder.rgb
 
@@ -165,7 +181,8 @@ class CompiledPerception:
             det.reset()
             t[1] = (det.left + det.right - 1) / 2.0
             t[2] = (det.top + det.bottom - 1) / 2.0
-            t[3:] = 0.0
+            t[3:7] = 0.0
+            t[self._ring:] = 0.0
         self.finder.view[:] = -1
         self.mem[9:12] = 0.0
         if self.target_pos is not None:
@@ -182,11 +199,9 @@ class CompiledPerception:
     def run(self, frame: np.ndarray) -> list[float]:
         """The frame's signal values, in the order of :attr:`keys`."""
         plane = frame.reshape(frame.shape[0], -1) if self.rgb else frame
-        if not self.split:
-            self._both(plane, self.buf)
+        if self._both(plane, self.buf):
             return self.signals_view.tolist()
-        self._locate(plane, self.buf)
-        view = self.finder.view
+        view = self.finder.view  # an object to split: the boxes as locate left them
         for i, det in self.split:
             box = view[i].tolist()
             rect = det.finish(None if box[0] < 0 else tuple(box), frame)

@@ -4,8 +4,8 @@ Each object is found every frame by a :class:`~pct_perception.colour.ColourKey`
 in its region (:class:`Detector`): the box around the selected pixels, or,
 with ``pick``, the one of several nearest an edge (a band of ``band`` px kept
 beyond the picked edge, optionally split into connected objects); with
-``detector: numba`` the same boxes come from one compiled call per frame
-(:mod:`pct_objects.compiled`). Positions
+``detector: numba`` the same boxes, and the same signals, come from one compiled
+call per frame (:mod:`pct_objects.compiled`). Positions
 are box centres; velocities are displacements over ``velocity_steps`` steps,
 restarted when the object jumps (a new one) or is not seen.
 
