@@ -72,8 +72,8 @@ class ObjectsParams(BaseModel):
                                 "this many steps, per step")
     detector: Literal["numpy", "numba"] = Field(
         "numpy", description="numpy: OpenCV/numpy calls (no extra dependency); numba: the same "
-        "boxes from one compiled call per frame, several times cheaper at frameskip 1 "
-        "(pip install 'pctagent[fast]')")
+        "boxes and signals from one compiled call per frame, several times cheaper at "
+        "frameskip 1 (pip install 'pctagent[fast]')")
 
     @model_validator(mode="after")
     def _names_exist(self) -> ObjectsParams:

@@ -79,6 +79,44 @@ def test_compiled_boxes_and_signals_equal_the_default_detectors(rgb, pick):
     assert 0 < seen < 300  # seen and not seen, both
 
 
+@pytest.mark.parametrize("layout", ["x-walls-line", "y", "y-line-walls", "no-target"])
+def test_compiled_signals_equal_the_python_bookkeeping_for_every_layout(layout):
+    """The compiled bookkeeping (tracks, velocities over several steps, the crossing with
+    reflections, a vertical axis, a fixed line, no target) gives the Python one's numbers."""
+    rng = np.random.default_rng(100 + len(layout))
+    shape = (64, 60)
+    info = EnvInfo("test", shape, "grayscale", 1, ("NOOP", "RIGHT", "LEFT"))
+    vertical = layout.startswith("y")
+    player = ({"not_colours": [50], "columns": [54, 60]} if vertical
+              else {"not_colours": [50], "rows": [56, 64]})
+    target = ({"not_colours": [50], "columns": [0, 54], "pick": "nearest", "band": 5,
+               "max_jump": 6.0} if vertical
+              else {"not_colours": [50], "rows": [0, 56], "pick": "nearest", "band": 5,
+                    "max_jump": 6.0})
+    params: dict = {"player": "p", "axis": "y" if vertical else "x", "velocity_steps": 4,
+                    "objects": {"p": player, "t": target,
+                                "c": {"colours": [9], "rows": [10, 50], "pick": "all"}}}
+    if layout != "no-target":
+        params["target"] = "t"
+    if "line" in layout:
+        params["line"] = 53.5
+    if "walls" in layout:
+        params["walls"] = [3.0, 41.0]
+    default, fast = _both(params, info)
+    seen = 0
+    for step, frame in enumerate(_random_frames(rng, shape, 50, [1, 9, 51], 300)):
+        if step % 100 == 0:  # a few episodes: the reset forgets the histories
+            default.reset(frame)
+            fast.reset(frame)
+        a, b = dict(default.perceive(frame)), dict(fast.perceive(frame))
+        assert list(b) == list(a) and b == a, (layout, step)
+        assert [(t.rect, t.x, t.y, t.vx, t.vy) for t in fast.tracks] == \
+            [(t.rect, t.x, t.y, t.vx, t.vy) for t in default.tracks], (layout, step)
+        assert fast.crossing == default.crossing and fast.annotations() == default.annotations()
+        seen += b["t_present"]
+    assert 0 < seen < 300
+
+
 @pytest.mark.parametrize("name", ["kaboom-objects.yaml", "lostluggage-objects.yaml"])
 def test_compiled_detector_gives_the_same_signals_on_the_real_game(name):
     checked = load_checked_spec(HIERARCHIES / name)
