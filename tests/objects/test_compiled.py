@@ -117,6 +117,33 @@ def test_compiled_signals_equal_the_python_bookkeeping_for_every_layout(layout):
     assert 0 < seen < 300
 
 
+@pytest.mark.parametrize("width", [64, 62])
+def test_compiled_regions_of_any_width_and_alignment(width):
+    """Narrow and wide regions starting and ending anywhere (in or across 8-pixel blocks:
+    vectorised loops' edges), with a one-gray-level colour or not-colour key, give the default
+    detector's boxes."""
+    rng = np.random.default_rng(width)
+    shape = (48, width)
+    info = EnvInfo("test", shape, "grayscale", 1, ("NOOP", "RIGHT", "LEFT"))
+    objects: dict = {"p": {"not_colours": [50], "rows": [40, 48]}}
+    for i, (left, right) in enumerate([(3, 6), (0, 8), (5, 13), (7, 9), (8, 16), (9, 62),
+                                       (1, 2), (15, 17)]):
+        for j, pick in enumerate(("all", "lowest", "rightmost", "leftmost", "highest")):
+            objects[f"o{i}{j}n"] = {"not_colours": [50], "rows": [0, 40],
+                                    "columns": [left, right], "pick": pick, "band": 3}
+            objects[f"o{i}{j}c"] = {"colours": [9], "rows": [0, 40], "columns": [left, right],
+                                    "pick": pick, "band": 2}
+    default, fast = _both({"player": "p", "objects": objects}, info)
+    # 137 = 9 ^ 0x80 and 178 = 50 ^ 0x80: a test that looked at 7 bits of a byte would take them
+    for step, frame in enumerate(_random_frames(rng, shape, 50, [1, 9, 51, 137, 178], 120)):
+        if step == 0:
+            default.reset(frame)
+            fast.reset(frame)
+        a, b = dict(default.perceive(frame)), dict(fast.perceive(frame))
+        assert [t.rect for t in fast.tracks] == [t.rect for t in default.tracks], step
+        assert b == a, step
+
+
 @pytest.mark.parametrize("name", ["kaboom-objects.yaml", "lostluggage-objects.yaml"])
 def test_compiled_detector_gives_the_same_signals_on_the_real_game(name):
     checked = load_checked_spec(HIERARCHIES / name)
