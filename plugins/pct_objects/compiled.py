@@ -201,10 +201,33 @@ class CompiledPerception:
         plane = frame.reshape(frame.shape[0], -1) if self.rgb else frame
         if self._both(plane, self.buf):
             return self.signals_view.tolist()
-        view = self.finder.view  # an object to split: the boxes as locate left them
+        return self._split_then_track(frame)
+
+    def _split_then_track(self, frame: np.ndarray) -> list[float]:
+        """After a call that stopped at an object to split: split in Python, then track."""
+        view = self.finder.view  # the boxes as locate left them
         for i, det in self.split:
             box = view[i].tolist()
             rect = det.finish(None if box[0] < 0 else tuple(box), frame)
             view[i] = rect if rect is not None else (-1, -1, -1, -1)
         self._track(self.buf)
         return self.signals_view.tolist()
+
+    def perceive_function(self, owner: Any) -> Any:
+        """``perceive(frame)`` for ``owner`` (an ``ObjectsPerceiver``): :meth:`run` written into
+        ``owner.signals``, with everything it reads bound once (the per-step call)."""
+        both, buf, view, keys, rest = (self._both, self.buf, self.signals_view, self.keys,
+                                       self._split_then_track)
+        if self.rgb:
+            def perceive_rgb(frame: np.ndarray) -> dict[str, float]:
+                s = owner.signals
+                s.update(zip(keys, view.tolist() if both(frame.reshape(frame.shape[0], -1), buf)
+                             else rest(frame)))
+                return s
+            return perceive_rgb
+
+        def perceive(frame: np.ndarray) -> dict[str, float]:
+            s = owner.signals
+            s.update(zip(keys, view.tolist() if both(frame, buf) else rest(frame)))
+            return s
+        return perceive

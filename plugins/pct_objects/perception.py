@@ -339,7 +339,7 @@ class ObjectsPerceiver:
                     player=player_index, target=target_index, line=params.line,
                     target_before=self.target_before, walls=self.walls)
                 self.tracks = self._compiled.tracks  # type: ignore[assignment]
-                self._run, self._keys = self._compiled.run, self._compiled.keys
+                self.perceive = self._compiled.perceive_function(self)  # type: ignore[method-assign]
             else:
                 self._find = CompiledFinder(detectors, env.obs_shape)
                 self._finish = [(i, t.detector.finish) for i, t in enumerate(self.tracks)
@@ -389,10 +389,8 @@ class ObjectsPerceiver:
         return [track.detector.find(frame) for track in self.tracks]
 
     def perceive(self, frame: np.ndarray) -> dict[str, float]:
+        # (with the compiled perception, CompiledPerception.perceive_function replaces this)
         s = self.signals
-        if self._compiled is not None:
-            s.update(zip(self._keys, self._run(frame)))
-            return s
         rects = self._find(frame)
         for i, finish in self._finish:  # the compiled detector: split_wider in Python
             rects[i] = finish(rects[i], frame)
