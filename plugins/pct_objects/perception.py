@@ -4,8 +4,8 @@ Each object is found every frame by a :class:`~pct_perception.colour.ColourKey`
 in its region (:class:`Detector`): the box around the selected pixels, or,
 with ``pick``, the one of several nearest an edge (a band of ``band`` px kept
 beyond the picked edge, optionally split into connected objects); with
-``detector: numba`` the same boxes come from one compiled call per frame
-(:mod:`pct_objects.compiled`). Positions
+``detector: numba`` the same boxes, and the same signals, come from one compiled
+call per frame (:mod:`pct_objects.compiled`). Positions
 are box centres; velocities are displacements over ``velocity_steps`` steps,
 restarted when the object jumps (a new one) or is not seen.
 
@@ -311,21 +311,11 @@ class ObjectsPerceiver:
                              spec.max_jump, params.velocity_steps)
                        for name, spec in params.objects.items()]
         detectors = [t.detector for t in self.tracks]
-        if params.detector == "numba":
-            from pct_objects.compiled import CompiledFinder
-
-            self.planes: list[Plane] = []
-            self._find = CompiledFinder(detectors, env.obs_shape)
-            self._finish = [(i, t.detector.finish) for i, t in enumerate(self.tracks)
-                            if t.detector.split_wider is not None]
-        else:
-            self.planes = share_planes(detectors)
-            self._find = self._find_numpy
-            self._finish = []
-        by_name = {t.name: t for t in self.tracks}
-        self.player = by_name[params.player]
-        self.target = by_name.get(params.target) if params.target is not None else None
-        if self.target is not None:
+        names = [t.name for t in self.tracks]
+        player_index = names.index(params.player)
+        target_index = names.index(params.target) if params.target is not None else -1
+        self.walls, self.target_before = (0.0, 1.0), False
+        if target_index >= 0:
             target_spec = params.objects[params.target]  # type: ignore[index]
             span = target_spec.columns if self.axis_x else target_spec.rows
             self.walls = params.walls or (float(span[0]), float(span[1] - 1))
@@ -334,14 +324,49 @@ class ObjectsPerceiver:
                 self.target_before = sum(target_spec.rows) < sum(player_spec.rows)
             else:
                 self.target_before = sum(target_spec.columns) < sum(player_spec.columns)
+        self._compiled = None
+        self.planes: list[Plane] = []
+        self._finish: list = []
+        if params.detector == "numba":
+            from pct_objects.compiled import CompiledFinder, CompiledPerception
+
+            if self.walls[0] < self.walls[1]:  # (else the Python crossing's error, at its time)
+                # boxes, tracks and signals in one compiled call per frame
+                self._compiled = CompiledPerception(
+                    detectors, names, list(signals_for(params)), env.obs_shape,
+                    max_jumps=[spec.max_jump for spec in params.objects.values()],
+                    velocity_steps=params.velocity_steps, axis_x=self.axis_x,
+                    player=player_index, target=target_index, line=params.line,
+                    target_before=self.target_before, walls=self.walls)
+                self.tracks = self._compiled.tracks  # type: ignore[assignment]
+                self.perceive = self._compiled.perceive_function(self)  # type: ignore[method-assign]
+            else:
+                self._find = CompiledFinder(detectors, env.obs_shape)
+                self._finish = [(i, t.detector.finish) for i, t in enumerate(self.tracks)
+                                if t.detector.split_wider is not None]
+        else:
+            self.planes = share_planes(detectors)
+            self._find = self._find_numpy
+        self.player = self.tracks[player_index]
+        self.target = self.tracks[target_index] if target_index >= 0 else None
         self.signals: dict[str, float] = {}
-        self.crossing: tuple[float, float] | None = None
+        self._crossing: tuple[float, float] | None = None
+
+    @property
+    def crossing(self) -> tuple[float, float] | None:
+        """Where the target will cross the player's line, ``(x, y)``, as last perceived."""
+        if self._compiled is not None:
+            return self._compiled.crossing
+        return self._crossing
 
     def reset(self, frame: np.ndarray) -> None:
-        for track in self.tracks:
-            track.reset()
+        if self._compiled is not None:
+            self._compiled.reset()
+        else:
+            for track in self.tracks:
+                track.reset()
         self.signals = {}
-        self.crossing = None
+        self._crossing = None
         self.perceive(frame)
 
     def _line(self) -> float:
@@ -364,6 +389,7 @@ class ObjectsPerceiver:
         return [track.detector.find(frame) for track in self.tracks]
 
     def perceive(self, frame: np.ndarray) -> dict[str, float]:
+        # (with the compiled perception, CompiledPerception.perceive_function replaces this)
         s = self.signals
         rects = self._find(frame)
         for i, finish in self._finish:  # the compiled detector: split_wider in Python
@@ -388,16 +414,16 @@ class ObjectsPerceiver:
                     now = target.y
                 if crossing is not None and math.isfinite(crossing.position):
                     s["target_pos"], s["target_steps"] = crossing.position, crossing.steps
-                    self.crossing = ((crossing.position, line) if axis_x
+                    self._crossing = ((crossing.position, line) if axis_x
                                      else (line, crossing.position))
                 else:
                     s["target_pos"], s["target_steps"] = now, 0.0
-                    self.crossing = None
+                    self._crossing = None
                 s["target_present"] = 1.0
             else:
                 s.setdefault("target_pos", pos)
                 s["target_steps"], s["target_present"] = 0.0, 0.0
-                self.crossing = None
+                self._crossing = None
             s["distance"] = pos - s["target_pos"]
         return s
 
