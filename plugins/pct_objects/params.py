@@ -88,4 +88,12 @@ class ObjectsParams(BaseModel):
                 raise ValueError("target must be another object than the player")
         if self.walls is not None and not self.walls[0] < self.walls[1]:
             raise ValueError(f"walls must be [low, high] with low < high, got {list(self.walls)}")
+        if self.target is not None and self.walls is None:
+            # the default walls are the target region's first and last row/column on the axis
+            key = "columns" if self.axis == "x" else "rows"
+            low, high = getattr(self.objects[self.target], key)
+            if high - low < 2:
+                raise ValueError(f"the target {self.target!r} has {key} [{low}, {high}), one px "
+                                 f"wide, so its path has no room between walls: widen {key} or "
+                                 "give walls")
         return self

@@ -326,27 +326,21 @@ class ObjectsPerceiver:
                 self.target_before = sum(target_spec.columns) < sum(player_spec.columns)
         self._compiled = None
         self.planes: list[Plane] = []
-        self._finish: list = []
         if params.detector == "numba":
-            from pct_objects.compiled import CompiledFinder, CompiledPerception
+            from pct_objects.compiled import CompiledPerception
 
-            if self.walls[0] < self.walls[1]:  # (else the Python crossing's error, at its time)
-                # boxes, tracks and signals in one compiled call per frame
-                self._compiled = CompiledPerception(
-                    detectors, names, list(signals_for(params)), env.obs_shape,
-                    max_jumps=[spec.max_jump for spec in params.objects.values()],
-                    velocity_steps=params.velocity_steps, axis_x=self.axis_x,
-                    player=player_index, target=target_index, line=params.line,
-                    target_before=self.target_before, walls=self.walls)
-                self.tracks = self._compiled.tracks  # type: ignore[assignment]
-                self.perceive = self._compiled.perceive_function(self)  # type: ignore[method-assign]
-            else:
-                self._find = CompiledFinder(detectors, env.obs_shape)
-                self._finish = [(i, t.detector.finish) for i, t in enumerate(self.tracks)
-                                if t.detector.split_wider is not None]
+            # boxes, tracks and signals in one compiled call per frame (walls: low < high, as
+            # ObjectsParams checks)
+            self._compiled = CompiledPerception(
+                detectors, names, list(signals_for(params)), env.obs_shape,
+                max_jumps=[spec.max_jump for spec in params.objects.values()],
+                velocity_steps=params.velocity_steps, axis_x=self.axis_x,
+                player=player_index, target=target_index, line=params.line,
+                target_before=self.target_before, walls=self.walls)
+            self.tracks = self._compiled.tracks  # type: ignore[assignment]
+            self.perceive = self._compiled.perceive_function(self)  # type: ignore[method-assign]
         else:
             self.planes = share_planes(detectors)
-            self._find = self._find_numpy
         self.player = self.tracks[player_index]
         self.target = self.tracks[target_index] if target_index >= 0 else None
         self.signals: dict[str, float] = {}
@@ -391,10 +385,7 @@ class ObjectsPerceiver:
     def perceive(self, frame: np.ndarray) -> dict[str, float]:
         # (with the compiled perception, CompiledPerception.perceive_function replaces this)
         s = self.signals
-        rects = self._find(frame)
-        for i, finish in self._finish:  # the compiled detector: split_wider in Python
-            rects[i] = finish(rects[i], frame)
-        for track, rect in zip(self.tracks, rects):
+        for track, rect in zip(self.tracks, self._find_numpy(frame)):
             track.see(rect, s)
         player = self.player
         axis_x = self.axis_x

@@ -172,3 +172,14 @@ def test_windowed_search_finds_what_a_search_of_the_whole_region_finds():
                     perceiver.perceive(frame)
                 assert perceiver.target.rect == _whole_region_rect(frame, colour, (3, 52), (2, 61), pick, 6), \
                     (shape, pick, step)
+
+
+def test_a_target_region_one_px_wide_on_the_axis_needs_walls(write_yaml, capsys):
+    thin = SPEC.replace("bomb: {not_colours: [[82, 126, 45]], rows: [53, 146], columns: [8, 152]",
+                        "bomb: {not_colours: [[82, 126, 45]], rows: [53, 146], columns: [80, 81]")
+    assert main(["validate", str(write_yaml(thin))]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "perception.params" in err[0]
+    assert "the target 'bomb' has columns [80, 81), one px wide" in err[0] and "give walls" in err[0]
+    walled = thin.replace("    target: bomb\n", "    target: bomb\n    walls: [8, 151]\n")
+    assert main(["validate", str(write_yaml(walled))]) == 0
