@@ -211,6 +211,12 @@ class PongParams(BaseModel):
     opponent_speed: float = Field(1.75, gt=0, description="opponent paddle's mean speed, px/frame")
     opponent_aim: float = Field(-1.0, description="opponent paddle top - ball top once it has "
                                 "caught up with the ball (px)")
+    opponent_reach_frames: int = Field(0, ge=0, description="frames after the ball has reached "
+                                       "opponent_contact_x during which the opponent's paddle "
+                                       "can still meet it (the paddle is 4 px wide; the game "
+                                       "lets it return a ball up to 4 px past that column); a "
+                                       "shot's margin is the smallest gap over them; 0: the gap "
+                                       "at that column only")
 
     @model_validator(mode="before")
     @classmethod
@@ -317,7 +323,8 @@ class PongPerceiver:
         frames = int(round(p.contact_x - p.opponent_contact_x) / p.ball_speed_x)
         model = OpponentModel(speed=p.opponent_speed, aim=p.opponent_aim,
                               paddle_height=p.paddle_height, ball_height=p.ball_height,
-                              wall_top=p.wall_top, wall_bottom=p.wall_bottom, frames=frames)
+                              wall_top=p.wall_top, wall_bottom=p.wall_bottom, frames=frames,
+                              reach_frames=p.opponent_reach_frames)
         self.table = ShotTable(self.shots, model, math.floor(p.wall_top),
                                math.ceil(p.wall_bottom), paddle_top_range=p.paddle_top_range)
         self._missing_shots = [INFEASIBLE] * (MAX_SHOTS - len(self.shots))

@@ -50,6 +50,9 @@ class OpponentModel:
     """Reflection line of the ball's top row at the bottom wall."""
     frames: int
     """Frames from our contact until the ball reaches the opponent's column."""
+    reach_frames: int = 0
+    """Further frames during which the opponent can still meet the ball past its column (its
+    paddle is several px wide): the shot is returned if the paddle meets the ball in any of them."""
 
 
 def opponent_margin(ball_top: float, vy: float, model: OpponentModel,
@@ -60,19 +63,26 @@ def opponent_margin(ball_top: float, vy: float, model: OpponentModel,
     (default: caught up with the ball, which is where it usually is when we hit)
     and each frame moves towards ``ball top + aim`` by at most ``speed``. The
     result is the gap between the ball and the paddle when the ball reaches
-    the opponent's column: > 0 means a miss (our point), <= 0 a return.
+    the opponent's column: > 0 means a miss (our point), <= 0 a return. With
+    ``model.reach_frames`` > 0 it is the smallest gap over those further frames
+    as well (the opponent returns the ball if it meets it in any of them).
     """
     lo, hi = model.wall_top, model.wall_bottom
     o = ball_top + model.aim if opponent_top is None else opponent_top
     speed = model.speed
     b = ball_top
-    for k in range(1, model.frames + 1):
+    frames = model.frames
+    gap = math.inf if frames > 0 else max(o - (b + model.ball_height - 1),
+                                          b - (o + model.paddle_height - 1))
+    for k in range(1, frames + model.reach_frames + 1):
         b = reflect(ball_top + vy * k, lo, hi)
         step = b + model.aim - o
         o += speed if step > speed else -speed if step < -speed else step
-    above = o - (b + model.ball_height - 1)   # ball passes above the paddle
-    below = b - (o + model.paddle_height - 1)  # ball passes below it
-    return max(above, below)
+        if k >= frames:
+            above = o - (b + model.ball_height - 1)   # ball passes above the paddle
+            below = b - (o + model.paddle_height - 1)  # ball passes below it
+            gap = min(gap, max(above, below))
+    return gap
 
 
 @dataclass(frozen=True, slots=True)
