@@ -142,6 +142,26 @@ def test_the_opponent_misses_fast_shots_that_do_not_bounce_near_it():
     assert table.margin(60.4, 2) == high[2]  # rows are rounded
 
 
+def test_the_opponents_reach_past_its_column_can_only_lower_a_margin():
+    base = dict(speed=1.75, aim=-1.0, paddle_height=16, ball_height=4, wall_top=31.0,
+                wall_bottom=192.0, frames=119)
+    at_column, reaching = OpponentModel(**base), OpponentModel(**base, reach_frames=4)
+    rows = range(31, 193)
+    for vy in (-2.0, -1.0, 0.0, 1.0, 2.0):
+        for row in rows:
+            assert opponent_margin(float(row), vy, reaching) <= opponent_margin(
+                float(row), vy, at_column)
+    # a steep shot down from row 117 bounces off both walls and meets the opponent's paddle
+    # coming up just past its column (the game returns it): won at the column, lost with reach
+    assert opponent_margin(117.0, 2.0, at_column) > 0 >= opponent_margin(117.0, 2.0, reaching)
+    assert OpponentModel(**base).reach_frames == 0  # off unless asked for
+    default = PongPerceiver(PongParams(), GRAY).table.margins
+    assert PongPerceiver(PongParams(opponent_reach_frames=0), GRAY).table.margins == default
+    assert PongPerceiver(PongParams(opponent_reach_frames=4), GRAY).table.margins != default
+    with pytest.raises(ValueError):
+        PongParams(opponent_reach_frames=-1)
+
+
 def test_the_shot_units_choose_the_best_margin_keep_it_near_contact_and_vary_the_safe_shot():
     """pong.yaml's shot level: lock, shot, variation, offset, contact."""
     from pct_core.control.hierarchy import Hierarchy
