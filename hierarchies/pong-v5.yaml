@@ -28,7 +28,12 @@
 # shots (vy +-2, the paddle's end 4 px) win points against the built-in opponent, so the edge
 # shots aim close to the ends (offsets 2 and 9.5; the +-5.6 px band then reaches the steep
 # zone often and the paddle's end rarely) and are played when the opponent is predicted to
-# miss them by 4 px or more (the shot unit's minimum; 2 px was worse). While the ball moves away
+# miss them by 2 px or more (the shot unit's minimum). The opponent's model lets it meet the ball
+# for 4 frames past its column (opponent_reach_frames: 4; the game returns balls up to x = 16):
+# without that, the model predicted wins for steep shots down from rows 106-121 that the
+# opponent always returned (35 of 35 on seeds 100-105), so the minimum had to be 4 px; with it,
+# 2 px is enough and edge shots are played more often: games 10,000 frames shorter (median about
+# 42,000 frames against 52,000; docs/results.md, "issue 15, round 5"). While the ball moves away
 # the paddle waits at the field's centre.
 # The game clock: the emulator freezes Pong at frame 65,210 (step 16,302), and a game that has
 # not reached 21 by then ends there. urgency reads the core signal episode_step and, from step
@@ -50,6 +55,7 @@ perception:
       - {name: top_edge, offset: 2, vy: -2}      # towards the top edge (steep up)
       - {name: bottom_edge, offset: 9.5, vy: 2}  # towards the bottom edge (steep down)
     away_target: centre
+    opponent_reach_frames: 4     # the opponent still meets the ball up to 4 px past its column
 units:
   # the shot: where on the paddle to meet the ball (game-specific, above the shared tree)
   lock:
@@ -72,8 +78,8 @@ units:
         - {signal: shot_margin_0}
         - {signals: {shot_margin_1: 1.0}, units: {urgency: 1.0}}
         - {signals: {shot_margin_2: 1.0}, units: {urgency: 1.0}}
-      minimum: 4.0                # px an edge shot must beat the opponent by
-      keep_above: 4.0             # a chosen edge shot is kept while it still does
+      minimum: 2.0                # px an edge shot must beat the opponent by (4 before round 5)
+      keep_above: 2.0             # a chosen edge shot is kept while it still does
       keep_while: {unit: lock}    # ... and near contact whatever the prediction says
       enable: ball_approaching    # the safe shot while the ball moves away
   variation:
