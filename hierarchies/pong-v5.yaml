@@ -40,8 +40,9 @@
 # 8,000 (frame 32,000) on, raises both edge shots' scores by 1 px per 1,000 steps, up to 8 px at
 # step 16,000: from step 12,000 an edge shot is played whenever the opponent is predicted to miss
 # it at all, and later even when it is predicted to reach it by a few px, so the points come
-# faster at the price of a few more conceded (100 episodes: 1 game frozen; 5 with the ramp
-# stopping at 4 px, 31 without the clock).
+# faster at the price of a few more conceded (100 episodes, round 2's tree: 1 game frozen; 5 with
+# the ramp stopping at 4 px, 31 without the clock; with round 5's reach and 2 px minimum: none
+# frozen, +19.27, the longest game 56,297 frames).
 name: pong-v5
 description: Pong under sticky actions (frameskip 4), the same tree as pong.yaml.
 env:
