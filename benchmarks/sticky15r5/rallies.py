@@ -15,6 +15,7 @@ contact and whether the opponent returned it.
 from __future__ import annotations
 
 import argparse
+import bisect
 import collections
 import json
 import statistics
@@ -48,7 +49,6 @@ class FrameLog:
 def analyse(frames, units):
     """Points and returns of one game. ``units``: frame -> dict of unit outputs at that step."""
     ustarts = sorted(units)
-    import bisect
 
     def unit_at(f):
         i = bisect.bisect_right(ustarts, f) - 1
