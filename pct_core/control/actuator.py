@@ -111,19 +111,26 @@ class Axis:
     Each step (see :meth:`press`): the direction is +1 / -1 / 0 for a drive
     above the band, below minus the band (only if the axis has a negative
     action), or inside it; the band is ``dead_band``, plus the weighted signals
-    of ``dead_band_signals`` if any (at least 0); the integrator counts consecutive presses in the
+    of ``dead_band_signals`` and the weighted outputs (this step's) of the units of
+    ``dead_band_units`` if any (at least 0); the integrator counts consecutive presses in the
     same direction, and when the count reaches ``press_limit`` the step is a
     release (0) and the count resets; ``press_rate`` (the signed presses,
     averaged with time constant ``press_rate_slow``) is updated.
     """
 
-    __slots__ = ("name", "dead_band", "band_signals", "press_limit", "rate_slow", "two_way",
-                 "count", "direction", "press_rate", "pressed")
+    __slots__ = ("name", "dead_band", "band_signals", "band_units", "moving_band",
+                 "press_limit", "rate_slow", "two_way", "count", "direction", "press_rate",
+                 "pressed")
 
-    def __init__(self, name: str, spec: AxisSpec) -> None:
+    def __init__(self, name: str, spec: AxisSpec, units: Mapping[str, object] | None = None
+                 ) -> None:
         self.name = name
         self.dead_band = spec.dead_band
         self.band_signals = tuple(spec.dead_band_signals.items())
+        self.band_units = tuple((units[unit], weight)  # type: ignore[index]
+                                for unit, weight in spec.dead_band_units.items())
+        """(unit, weight) pairs; each unit is read for its ``output`` (``units`` maps the names)."""
+        self.moving_band = bool(self.band_signals or self.band_units)
         self.press_limit = spec.press_limit
         self.rate_slow = spec.press_rate_slow
         self.two_way = spec.negative is not None
@@ -136,15 +143,18 @@ class Axis:
         self.pressed = 0
 
     def band(self, signals: dict[str, float]) -> float:
-        """This step's dead band: ``dead_band`` plus the weighted band signals, at least 0."""
+        """This step's dead band: ``dead_band`` plus the weighted band signals and units' outputs,
+        at least 0."""
         band = self.dead_band
         for name, weight in self.band_signals:
             band += weight * signals[name]
+        for unit, weight in self.band_units:
+            band += weight * unit.output  # type: ignore[attr-defined]
         return band if band > 0.0 else 0.0
 
     def press(self, drive: float, signals: dict[str, float] | None = None) -> int:
         """This step's pressed direction for ``drive`` (``signals`` for the band's signals)."""
-        band = self.band(signals) if self.band_signals else self.dead_band  # type: ignore[arg-type]
+        band = self.band(signals) if self.moving_band else self.dead_band  # type: ignore[arg-type]
         if drive > band:
             direction = 1
         elif drive < -band and self.two_way:
@@ -191,9 +201,9 @@ class Actuator:
 
     def __init__(self, spec: ActuatorSpec, action_meanings: Sequence[str],
                  launch_action: str | None, launch_signal: str | None,
-                 default_input: str = "") -> None:
+                 default_input: str = "", units: Mapping[str, object] | None = None) -> None:
         axis_specs = spec.axis_specs(default_input)
-        self.axes = tuple(Axis(name, axis) for name, axis in axis_specs.items())
+        self.axes = tuple(Axis(name, axis, units) for name, axis in axis_specs.items())
         self._first = self.axes[0]
         index = {meaning: i for i, meaning in enumerate(action_meanings)}
         self._neutral = index[spec.neutral if spec.axes is None else NEUTRAL]

@@ -147,7 +147,7 @@ class Hierarchy:
             spec.actuator, checked.env_info.action_meanings,
             launch_action=launch.action or provider.launch_action,
             launch_signal=launch.when or provider.launch_signal,
-            default_input=last_unit,
+            default_input=last_unit, units=self.units,
         )
         self._first_axis = self.actuator.axes[0]
         axis_specs = spec.actuator.axis_specs(last_unit)

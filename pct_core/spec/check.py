@@ -199,6 +199,13 @@ def _check_signals(loaded: LoadedSpec, signals: dict[str, str], provider: Percep
     for axis_name, axis in (actuator.axes or {}).items():
         for name in axis.dead_band_signals:
             need(name, ("actuator", "axes", axis_name, "dead_band_signals", name))
+    for path, band_units in [(("actuator",), actuator.dead_band_units)] + [
+            (("actuator", "axes", name), axis.dead_band_units)
+            for name, axis in (actuator.axes or {}).items()]:
+        for name in band_units:
+            if name not in spec.units:
+                problems.append(located.problem(path + ("dead_band_units", name),
+                                                f"unknown unit {name!r}" + allowed(spec.units)))
     launch = actuator.launch
     if launch_requested(launch, provider):
         when = launch.when or provider.launch_signal

@@ -354,6 +354,10 @@ class AxisSpec(StrictModel):
         default_factory=dict, description="Signals that move this axis's dead band each step: "
         "the band is `dead_band` + the sum of weight * signal (e.g. `{paddle_width: 0.025}`), "
         "and 0 where that sum is negative.")
+    dead_band_units: dict[UnitName, float] = Field(
+        default_factory=dict, description="Units whose outputs move this axis's dead band each "
+        "step, as `dead_band_signals` do: weight * the unit's output this step is added to the "
+        "band (e.g. a unit that widens it while there is time to let the paddle settle).")
     press_limit: int = Field(0, ge=0, description="Button-press integrator limit of this axis: "
                              "presses in a row before one release step (0 = no limit; 1 is not "
                              "allowed).")
@@ -367,7 +371,7 @@ class AxisSpec(StrictModel):
 
 
 ONE_AXIS_KEYS = ("input", "positive", "negative", "neutral", "dead_band", "dead_band_signals",
-                 "press_limit", "press_rate_slow")
+                 "dead_band_units", "press_limit", "press_rate_slow")
 """The keys of the one-axis form; with ``axes`` they are written inside each axis instead."""
 
 
@@ -401,6 +405,10 @@ class ActuatorSpec(StrictModel):
         default_factory=dict, description="Signals that move the dead band each step: the band "
         "is `dead_band` + the sum of weight * signal (e.g. `{paddle_width: 0.025}` for a band "
         "that grows with the paddle), and 0 where that sum is negative.")
+    dead_band_units: dict[UnitName, float] = Field(
+        default_factory=dict, description="Units whose outputs move the dead band each step, as "
+        "`dead_band_signals` do: weight * the unit's output this step is added to the band "
+        "(e.g. a unit that widens it while there is time to let the paddle settle).")
     press_limit: int = Field(0, ge=0, description="Button-press integrator limit: presses in a "
                              "row before one release step (0 = no limit; 1 is not allowed).")
     press_rate_slow: float = Field(4.0, ge=1.0, description="Time constant (steps) of the "
@@ -463,6 +471,7 @@ flowchart TD
         return {ONE_AXIS_NAME: AxisSpec(
             input=self.input or default_input, positive=self.positive, negative=self.negative,
             dead_band=self.dead_band, dead_band_signals=dict(self.dead_band_signals),
+            dead_band_units=dict(self.dead_band_units),
             press_limit=self.press_limit,
             press_rate_slow=self.press_rate_slow)}
 

@@ -181,7 +181,7 @@ ERROR_CASES = {
     "unknown key in an axis": (
         lambda t: t.replace("press_limit: 2", "press_limt: 2"),
         "actuator.axes.fire.press_limt: unknown key (allowed: input, positive, negative, "
-        "dead_band, dead_band_signals, press_limit, press_rate_slow)"),
+        "dead_band, dead_band_signals, dead_band_units, press_limit, press_rate_slow)"),
     "axis without input": (
         lambda t: t.replace("{input: v, positive: FIRE", "{positive: FIRE"),
         "actuator.axes.fire.input: missing required key"),
@@ -235,6 +235,41 @@ def test_the_dead_band_moves_with_its_signals_and_stops_at_zero(tmp_path):
     got = [meanings[h.step({"a": a, "b": b, "go": 0.0})]
            for a, b in ((0.7, 16), (0.7, 12), (-0.7, 16), (-0.7, 12), (0.01, -100), (0, -100))]
     assert got == ["NOOP", "RIGHT", "NOOP", "LEFT", "RIGHT", "NOOP"]
+
+
+def test_the_dead_band_moves_with_its_units_outputs(tmp_path):
+    """dead_band 0.5 + 1.0 * the unit w's output this step (w = signal b): a band unit above."""
+    path = tmp_path / "band.yaml"
+    path.write_text("name: t\nenv: {id: BreakoutNoFrameskip-v4}\nperception: {plugin: dict}\n"
+                    "units:\n  w: {perception: b, reference: 0, gain: -1}\n"
+                    "  u: {perception: a, reference: 0, gain: -1}\n"
+                    "actuator: {input: u, positive: RIGHT, negative: LEFT, neutral: NOOP, "
+                    "dead_band: 0.5, dead_band_units: {w: 1.0}, launch: {enabled: false}}\n")
+    checked = check_spec(load_spec(path), registry())
+    h = Hierarchy(checked)
+    meanings = list(checked.env_info.action_meanings)
+    got = [meanings[h.step({"a": a, "b": b, "go": 0.0})]
+           for a, b in ((0.7, 0.0), (0.7, 0.5), (-0.7, 0.5), (-1.2, 0.5), (0.1, -1.0))]
+    assert got == ["RIGHT", "NOOP", "NOOP", "LEFT", "RIGHT"]  # a negative band is 0
+
+
+def test_an_axis_dead_band_moves_with_its_units(hier):
+    h, meanings = hier(h_extra=", dead_band_units: {v: 1.0}")  # band 0.5 + v's output, b
+    assert play(h, meanings, [(1.0, 0.0)]) == ["RIGHT"]
+    assert play(h, meanings, [(1.0, 0.5), (1.6, 0.5)]) == ["NOOP", "RIGHT"]
+
+
+def test_an_unknown_dead_band_unit_is_one_line_naming_the_key(write_yaml, capsys):
+    text = (spec_text(env="BreakoutNoFrameskip-v4", kwargs=", kwargs: {full_action_space: true}",
+                      h_extra=", dead_band_units: {vv: 1.0}")
+            .replace("plugin: dict", "plugin: breakout")
+            .replace("perception: a,", "perception: paddle_x,")
+            .replace("perception: b,", "perception: landing_x,"))
+    path = write_yaml(text)
+    assert main(["validate", str(path)]) == 2
+    (line,) = capsys.readouterr().err.strip().splitlines()
+    assert line.startswith(f"{path}:9: actuator.axes.horizontal.dead_band_units.vv: unknown "
+                           "unit 'vv' (allowed: h, v)"), line
 
 
 def test_an_axis_dead_band_moves_with_its_signals(hier):
