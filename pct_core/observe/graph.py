@@ -124,9 +124,12 @@ def _weight(weight: float) -> str:
 
 
 def _press_text(dead_band: float, press_limit: int,
-                band_signals: dict[str, float] | None = None) -> str:
-    """``dead band 0.35 + 0.025 paddle_width  press limit 3`` (the parts that are set)."""
+                band_signals: dict[str, float] | None = None,
+                band_units: dict[str, float] | None = None) -> str:
+    """``dead band 0.35 + 0.025 paddle_width  press limit 3`` (the parts that are set); a band
+    unit is written ``+ 1 unit settle``."""
     moving = "".join(f" + {_num(w)} {name}" for name, w in (band_signals or {}).items())
+    moving += "".join(f" + {_num(w)} unit {name}" for name, w in (band_units or {}).items())
     return (f"dead band {_num(dead_band)}{moving}"
             + (f"  press limit {press_limit}" if press_limit else ""))
 
@@ -140,12 +143,13 @@ def actuator_lines(actuator: ActuatorSpec) -> list[str]:
     if actuator.axes is None:
         return [f"+ {actuator.positive}   - {actuator.negative}   0 {actuator.neutral}",
                 _press_text(actuator.dead_band, actuator.press_limit,
-                            actuator.dead_band_signals)]
+                            actuator.dead_band_signals, actuator.dead_band_units)]
     lines = []
     for name, axis in actuator.axes.items():
         buttons = f"+ {axis.positive}" + (f" - {axis.negative}" if axis.negative else "")
-        lines.append(f"{name}: {buttons}, "
-                     f"{_press_text(axis.dead_band, axis.press_limit, axis.dead_band_signals)}")
+        press = _press_text(axis.dead_band, axis.press_limit, axis.dead_band_signals,
+                            axis.dead_band_units)
+        lines.append(f"{name}: {buttons}, {press}")
     lines.append("pressed buttons combine into one action")
     return lines
 
