@@ -1,4 +1,4 @@
-# Issue 15 round 5 screening design 'keep35k2' (not shipped unless docs/results.md says so): band -0.35 after a press while the ball is less than 1.5 steps away
+# Issue 15 round 5 screening design 'settle20k3' (not shipped unless docs/results.md says so): band +2.0 after a press while the ball is 2.5+ steps away
 # Breakout at frameskip 4 with sticky actions (ALE/Breakout-v5, the Machado et al. 2018 protocol):
 # the same four-level tree, perception and aim units as breakout.yaml (see there); only the
 # numbers that depend on the frameskip differ (the aim units count frames: steps_since_brick x 4).
@@ -49,7 +49,7 @@
 # its path), so a target on landing_x rests the paddle beyond the window's edge at one end of
 # the band (at-rest losses 22 of 150 on seeds 0-29; with the lead 15; mean 648.8 instead of
 # 605.8 over the same 100 episodes).
-name: keep35k2
+name: settle20k3
 description: Meet the ball where the paddle sends it towards the bricks.
 env:
   id: ALE/Breakout-v5           # frameskip 4, sticky actions 0.25
@@ -109,17 +109,17 @@ units:
     perception: ball_dx
     reference: {unit: choice}
     output: {function: latch, trigger: final_descent, sample: {unit: choice}, release: true}
-  # keep the hunt going near contact: a press just made is reversed on a narrower band
-  near:
-    description: -0.35 while the ball is less than 1.5 steps from the paddle's row, else 0
+  # settle before reversing: while the ball is K or more steps away, a press is followed by a step at rest
+  early:
+    description: 2.0 while the ball is 2.5 or more steps from the paddle's row (or no landing is known), else 0
     perception: steps_to_landing
     reference: 0
-    output: {function: selector, by: steps_to_landing, inputs: [-0.35, -0.35, 0.0]}
-  keep:
-    description: the band's narrowing after a press (press_rate +-1) while near; 0 after a step at rest
+    output: {function: selector, by: steps_to_landing, inputs: [0.0, 0.0, 0.0, 2.0]}
+  settle:
+    description: the band's widening after a press (press_rate +-1) while early; 0 after a step at rest
     perception: press_rate
     reference: 0
-    output: {function: selector, by: {signals: {press_rate: 1.0}, offset: 1}, inputs: [{unit: near}, 0.0, {unit: near}]}
+    output: {function: selector, by: {signals: {press_rate: 1.0}, offset: 1}, inputs: [{unit: early}, 0.0, {unit: early}]}
   # the paper's four-level tree, shared with Pong
   distance:
     description: paddle-to-target distance at the paddle's row; its reference the target
@@ -152,7 +152,7 @@ actuator:
   neutral: NOOP
   dead_band: 0.35              # + 0.025 x paddle_width: 0.75 (16-px paddle), 0.65 (12-px)
   dead_band_signals: {paddle_width: 0.025}
-  dead_band_units: {keep: 1.0}
+  dead_band_units: {settle: 1.0}
   press_limit: 0
   press_rate_slow: 1
   launch: {action: FIRE, when: ball_absent, every: 2}

@@ -1,4 +1,4 @@
-# Issue 15 round 5 screening design 'settle20k4' (not shipped unless docs/results.md says so): band +2.0 after a press while the ball is 4+ steps away
+# Issue 15 round 5 screening design 'asym10' (not shipped unless docs/results.md says so): dead band +0.1 while the paddle is ahead of the landing point in the ball's direction, -0.1 while behind
 # Breakout at frameskip 4 with sticky actions (ALE/Breakout-v5, the Machado et al. 2018 protocol):
 # the same four-level tree, perception and aim units as breakout.yaml (see there); only the
 # numbers that depend on the frameskip differ (the aim units count frames: steps_since_brick x 4).
@@ -49,7 +49,7 @@
 # its path), so a target on landing_x rests the paddle beyond the window's edge at one end of
 # the band (at-rest losses 22 of 150 on seeds 0-29; with the lead 15; mean 648.8 instead of
 # 605.8 over the same 100 episodes).
-name: settle20k4
+name: asym10
 description: Meet the ball where the paddle sends it towards the bricks.
 env:
   id: ALE/Breakout-v5           # frameskip 4, sticky actions 0.25
@@ -109,17 +109,24 @@ units:
     perception: ball_dx
     reference: {unit: choice}
     output: {function: latch, trigger: final_descent, sample: {unit: choice}, release: true}
-  # settle before reversing: while the ball is K or more steps away, a press is followed by a step at rest
-  early:
-    description: 2.0 while the ball is 4 or more steps from the paddle's row (or no landing is known), else 0
-    perception: steps_to_landing
+  # an asymmetric dead band: wider while the paddle is ahead of the landing point in the ball's direction
+  heading:
+    description: the ball's horizontal direction, +1 right, -1 left (0 at rest)
+    perception: ball_vx
     reference: 0
-    output: {function: selector, by: steps_to_landing, inputs: [0.0, 0.0, 0.0, 0.0, 2.0]}
-  settle:
-    description: the band's widening after a press (press_rate +-1) while early; 0 after a step at rest
-    perception: press_rate
+    gain: -1.0
+    output: sign
+  beside:
+    description: the landing point right (+1) or left (-1) of the paddle
+    perception: landing_dx
     reference: 0
-    output: {function: selector, by: {signals: {press_rate: 1.0}, offset: 1}, inputs: [{unit: early}, 0.0, {unit: early}]}
+    gain: -1.0
+    output: sign
+  ahead:
+    description: +0.1 while the paddle is ahead of the landing point (beyond it in the ball's direction), -0.1 while behind
+    perception: ball_vx
+    reference: 0
+    output: {function: selector, by: {unit: heading, offset: 1}, inputs: [{unit: beside, scale: 0.1}, 0.0, {unit: beside, scale: -0.1}]}
   # the paper's four-level tree, shared with Pong
   distance:
     description: paddle-to-target distance at the paddle's row; its reference the target
@@ -152,7 +159,7 @@ actuator:
   neutral: NOOP
   dead_band: 0.35              # + 0.025 x paddle_width: 0.75 (16-px paddle), 0.65 (12-px)
   dead_band_signals: {paddle_width: 0.025}
-  dead_band_units: {settle: 1.0}
+  dead_band_units: {ahead: 1.0}
   press_limit: 0
   press_rate_slow: 1
   launch: {action: FIRE, when: ball_absent, every: 2}

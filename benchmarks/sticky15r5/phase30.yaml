@@ -1,4 +1,4 @@
-# Issue 15 round 5 screening design 'keep50k3' (not shipped unless docs/results.md says so): band -0.5 after a press while the ball is less than 2.5 steps away
+# Issue 15 round 5 screening design 'phase30' (not shipped unless docs/results.md says so): a step at rest 3-4 steps before contact when the alternation would meet the ball in the wrong phase
 # Breakout at frameskip 4 with sticky actions (ALE/Breakout-v5, the Machado et al. 2018 protocol):
 # the same four-level tree, perception and aim units as breakout.yaml (see there); only the
 # numbers that depend on the frameskip differ (the aim units count frames: steps_since_brick x 4).
@@ -49,7 +49,7 @@
 # its path), so a target on landing_x rests the paddle beyond the window's edge at one end of
 # the band (at-rest losses 22 of 150 on seeds 0-29; with the lead 15; mean 648.8 instead of
 # 605.8 over the same 100 episodes).
-name: keep50k3
+name: phase30
 description: Meet the ball where the paddle sends it towards the bricks.
 env:
   id: ALE/Breakout-v5           # frameskip 4, sticky actions 0.25
@@ -109,17 +109,44 @@ units:
     perception: ball_dx
     reference: {unit: choice}
     output: {function: latch, trigger: final_descent, sample: {unit: choice}, release: true}
-  # keep the hunt going near contact: a press just made is reversed on a narrower band
-  near:
-    description: -0.5 while the ball is less than 2.5 steps from the paddle's row, else 0
+  # the alternation's phase at contact: a step at rest 3-4 steps before contact when the press
+  # made 1-2 steps before contact would go away from the target (docs/results.md, round 5)
+  third:
+    description: 1 while the ball is 3 to 4 steps from the paddle's row, else 0
     perception: steps_to_landing
     reference: 0
-    output: {function: selector, by: steps_to_landing, inputs: [-0.5, -0.5, -0.5, 0.0]}
-  keep:
-    description: the band's narrowing after a press (press_rate +-1) while near; 0 after a step at rest
+    output: {function: selector, by: {signals: {steps_to_landing: 1.0}, offset: -0.5}, inputs: [0.0, 0.0, 0.0, 1.0, 0.0]}
+  swinging:
+    description: 1 while the paddle moves at most 5 px per step, else 0
+    perception: paddle_vx
+    reference: 0
+    output: {function: selector, by: {signals: {paddle_vx: 0.1}, offset: 1}, inputs: [0.0, 1.0, 0.0]}
+  target_right:
+    description: +1 while the target is more than 1 px right of the swing's centre (paddle_x - paddle_vx / 2), else -1
+    perception: {signals: {paddle_x: 1.0, paddle_vx: -0.5}}
+    reference: {signals: {landing_x: 1.0, ball_vx: 0.1}, value: -1.0}
+    output: sign
+  target_left:
+    description: +1 while the target is more than 1 px left of the swing's centre, else -1
+    perception: {signals: {paddle_x: 1.0, paddle_vx: -0.5}}
+    reference: {signals: {landing_x: 1.0, ball_vx: 0.1}, value: 1.0}
+    gain: -1.0
+    output: sign
+  wrong_phase:
+    description: 1 while the last press went towards the target's side of the swing's centre, else 0
     perception: press_rate
     reference: 0
-    output: {function: selector, by: {signals: {press_rate: 1.0}, offset: 1}, inputs: [{unit: near}, 0.0, {unit: near}]}
+    output: {function: selector, by: {signals: {press_rate: 1.0}, offset: 1}, inputs: [{unit: target_left, scale: 0.5, offset: 0.5}, 0.0, {unit: target_right, scale: 0.5, offset: 0.5}]}
+  rephase_when:
+    description: wrong_phase while the paddle swings (alternates), else 0
+    perception: paddle_vx
+    reference: 0
+    output: {function: selector, by: {unit: swinging}, inputs: [0.0, {unit: wrong_phase}]}
+  rephase:
+    description: 3.0 (a step at rest) 3-4 steps before contact while the swing's phase is wrong, else 0
+    perception: steps_to_landing
+    reference: 0
+    output: {function: selector, by: {unit: third}, inputs: [0.0, {unit: rephase_when, scale: 3.0}]}
   # the paper's four-level tree, shared with Pong
   distance:
     description: paddle-to-target distance at the paddle's row; its reference the target
@@ -152,7 +179,7 @@ actuator:
   neutral: NOOP
   dead_band: 0.35              # + 0.025 x paddle_width: 0.75 (16-px paddle), 0.65 (12-px)
   dead_band_signals: {paddle_width: 0.025}
-  dead_band_units: {keep: 1.0}
+  dead_band_units: {rephase: 1.0}
   press_limit: 0
   press_rate_slow: 1
   launch: {action: FIRE, when: ball_absent, every: 2}
