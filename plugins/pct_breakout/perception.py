@@ -193,6 +193,10 @@ class BreakoutParams(BaseModel):
     aim_spread: float = Field(2.0, ge=0, description="a side's path counts a brick only if it "
                               "hits it from every start within +-this many px of the landing "
                               "point (prediction error)")
+    ball_vx_step: float = Field(0.0, ge=0, description="px per frame: the game's horizontal "
+                                "ball speeds are whole multiples of this (Breakout: 0.5); the "
+                                "measured ball_vx is rounded to the nearest one (never to 0). "
+                                "0: reported as measured")
     bounces_keep_speed: bool = Field(False, description="the ball tracker keeps the speed across "
                                      "bounces (the game does): a move shorter than expected "
                                      "is a bounce inside the step, a sample off the speed just "
@@ -258,6 +262,7 @@ class BreakoutPerceiver:
         self._margin_x = p.search_margin + p.ball_width
         self._margin_y = p.search_margin + p.ball_height
         self._landing_y, self._max_steps = p.landing_y, p.max_prediction_steps
+        self._vx_step = p.ball_vx_step * fs
         self._missed_y = p.missed_y
         self._bpp = 0
         self._bg = np.zeros((0, 0), dtype=np.uint8)  # the brick model, allocated by _setup
@@ -584,6 +589,8 @@ class BreakoutPerceiver:
                 if (t - self._absent_since) * self.frameskip > self.params.lost_after_frames:
                     self._t_brick = t  # a new serve (not a ball hidden for a moment)
             vx, vy = tracker.vx, tracker.vy
+            if self._vx_step > 0:
+                vx = round(vx / self._vx_step) * self._vx_step or vx
             self.landing_x, self.steps_to_landing = self._predict_landing(bx, by, vx, vy)
         if vy <= 0.0:  # rising, or no ball
             self.final_descent = False

@@ -84,3 +84,25 @@ def test_annotations_describe_paddle_ball_path_and_landing():
     assert isinstance(landing, Point) and landing.x == signals["landing_x"]
     path = [s for s in shapes if isinstance(s, Line)]
     assert path[-1].y1 == BreakoutParams().landing_y  # the path ends at the paddle's row
+
+
+def test_ball_vx_step_rounds_the_measured_horizontal_speed_and_defaults_off():
+    def play(params):
+        perceiver = BreakoutPerceiver(params, ENV)
+        frame = np.zeros((210, 160, 3), np.uint8)
+        frame[189:193, 72:88] = 200  # the paddle
+        perceiver.reset(frame)
+        x = 60
+        for y, dx in zip((120, 124, 128, 132, 136), (2, 2, 3, 2, 0)):  # falling to the right
+            f = frame.copy()
+            f[y:y + 4, x:x + 2] = 200
+            signals = perceiver.perceive(f)
+            x += dx
+        return signals
+
+    measured = play(BreakoutParams(brick_rows=0))
+    rounded = play(BreakoutParams(brick_rows=0, ball_vx_step=0.5))
+    assert BreakoutParams().ball_vx_step == 0.0
+    assert measured["ball_vx"] % 0.5 != 0  # the fit of 2, 2, 3, 2 px
+    assert rounded["ball_vx"] % 0.5 == 0 and abs(rounded["ball_vx"] - measured["ball_vx"]) <= 0.25
+    assert rounded["landing_x"] != measured["landing_x"]
