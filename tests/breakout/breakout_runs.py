@@ -173,3 +173,11 @@ def fs4_keep_run(fs1_run: Record) -> Record:
     return record_run("ALE/Breakout-v5", 600, start_state=fs1_run.state,
                       policy=CheatPolicy(offset=0.0, deadband=6.0),
                       params=BreakoutParams(bounces_keep_speed=True))
+
+
+@pytest.fixture(scope="module")
+def fs4_vx_step_run(fs1_run: Record) -> Record:
+    """The same game as :func:`fs4_keep_run`, with ``ball_vx_step`` 0.5 too (breakout-v5.yaml)."""
+    return record_run("ALE/Breakout-v5", 600, start_state=fs1_run.state,
+                      policy=CheatPolicy(offset=0.0, deadband=6.0),
+                      params=BreakoutParams(bounces_keep_speed=True, ball_vx_step=0.5))

@@ -12,7 +12,7 @@ import gymnasium as gym
 import numpy as np
 import pytest
 from breakout_runs import (  # noqa: F401 (fixtures)
-    BALL_TOL, Record, fs1_run, fs4_keep_run, fs4_run, oracle)
+    BALL_TOL, Record, fs1_run, fs4_keep_run, fs4_run, fs4_vx_step_run, oracle)
 from pct_breakout.perception import BreakoutParams, BreakoutPerceiver
 
 from pct_core.api import EnvInfo
@@ -181,6 +181,18 @@ def test_bounces_keep_speed_removes_one_step_jumps_of_the_landing_point(fs4_run,
     err_plain = landing_errors(fs4_run, "grayscale")["descending"]
     err_kept = landing_errors(fs4_keep_run, "grayscale")["descending"]
     assert np.mean(err_kept <= 3.0) >= max(0.97, np.mean(err_plain <= 3.0))
+
+
+def test_ball_vx_step_brings_the_descending_prediction_closer(fs4_keep_run, fs4_vx_step_run):
+    """The game's horizontal speeds are multiples of 0.5 px/frame; the fit after a wall bounce
+    is not (7.6 px/step for 8): rounded, the landing point lies nearer the observed landing."""
+    kept = landing_errors(fs4_keep_run, "grayscale")["descending"]
+    stepped = landing_errors(fs4_vx_step_run, "grayscale")["descending"]
+    print(f"within 1 px {np.mean(kept <= 1.0):.3f} -> {np.mean(stepped <= 1.0):.3f}, "
+          f"3 px {np.mean(kept <= 3.0):.3f} -> {np.mean(stepped <= 3.0):.3f}, "
+          f"mean {kept.mean():.2f} -> {stepped.mean():.2f} px ({len(kept)}, {len(stepped)})")
+    assert np.mean(stepped <= 3.0) >= np.mean(kept <= 3.0)
+    assert stepped.mean() < kept.mean()
 
 
 def test_ball_absent_after_a_miss():
