@@ -18,7 +18,7 @@ the three named actions, exactly as before several axes existed.
 from __future__ import annotations
 
 import itertools
-from collections.abc import Mapping, Sequence
+from collections.abc import Hashable, Mapping, Sequence
 
 from pct_core.spec.model import ActuatorSpec, AxisSpec
 
@@ -117,13 +117,15 @@ class Axis:
     averaged with time constant ``press_rate_slow``) is updated.
     """
 
-    __slots__ = ("name", "dead_band", "band_signals", "press_limit", "rate_slow", "two_way",
-                 "count", "direction", "press_rate", "pressed")
+    __slots__ = ("name", "dead_band", "band_signals", "band_keys", "press_limit", "rate_slow",
+                 "two_way", "count", "direction", "press_rate", "pressed")
 
     def __init__(self, name: str, spec: AxisSpec) -> None:
         self.name = name
         self.dead_band = spec.dead_band
         self.band_signals = tuple(spec.dead_band_signals.items())
+        self.band_keys: tuple[tuple[Hashable, float], ...] = self.band_signals
+        """``band_signals`` as this step's signals are read: by name, or by position."""
         self.press_limit = spec.press_limit
         self.rate_slow = spec.press_rate_slow
         self.two_way = spec.negative is not None
@@ -138,8 +140,8 @@ class Axis:
     def band(self, signals: dict[str, float]) -> float:
         """This step's dead band: ``dead_band`` plus the weighted band signals, at least 0."""
         band = self.dead_band
-        for name, weight in self.band_signals:
-            band += weight * signals[name]
+        for key, weight in self.band_keys:
+            band += weight * signals[key]
         return band if band > 0.0 else 0.0
 
     def press(self, drive: float, signals: dict[str, float] | None = None) -> int:
@@ -187,7 +189,7 @@ class Actuator:
     """
 
     __slots__ = ("axes", "launch_signal", "launch_every", "_first", "_table", "_strides",
-                 "_neutral", "_launch", "launch_count", "action")
+                 "_neutral", "_launch", "_launch_key", "launch_count", "action")
 
     def __init__(self, spec: ActuatorSpec, action_meanings: Sequence[str],
                  launch_action: str | None, launch_signal: str | None,
@@ -201,8 +203,18 @@ class Actuator:
         enabled = spec.launch.enabled and launch_action is not None and launch_signal is not None
         self._launch = index[launch_action] if enabled else None
         self.launch_signal = launch_signal if enabled else None
+        self._launch_key: Hashable | None = self.launch_signal
+        """``launch_signal`` as this step's signals are read: by name, or by position."""
         self.launch_every = spec.launch.every
         self.reset()
+
+    def read_signals_by(self, keys: Mapping[str, int]) -> None:
+        """Read the launch and dead-band signals by position (``keys``: name -> position) from
+        now on: the signals given to :meth:`act` are then a list in that layout."""
+        if self.launch_signal is not None:
+            self._launch_key = keys[self.launch_signal]
+        for axis in self.axes:
+            axis.band_keys = tuple((keys[name], weight) for name, weight in axis.band_signals)
 
     @staticmethod
     def _build_table(spec: ActuatorSpec, axes: Mapping[str, AxisSpec],
@@ -243,7 +255,7 @@ class Actuator:
 
     def _launching(self, signals: dict[str, float]) -> bool:
         """Step 1: while a launch is needed, press it (or neutral) and hold every axis."""
-        if self.launch_signal is not None and signals[self.launch_signal] > 0.5:
+        if self._launch_key is not None and signals[self._launch_key] > 0.5:
             self.launch_count += 1
             for axis in self.axes:
                 axis.hold()
@@ -269,7 +281,7 @@ class Actuator:
         The test for a launch is written out here (it is :meth:`_launching`'s
         first line), so a step that does not launch makes one call fewer.
         """
-        launch_signal = self.launch_signal
+        launch_signal = self._launch_key
         if launch_signal is not None and signals[launch_signal] > 0.5 \
                 and self._launching(signals):
             return self.action

@@ -63,20 +63,21 @@ UnitStep = Callable[[Signals], None]
 
 
 def fuse_unit(unit: ControlUnit, reference: SignalFunction | float | ControlUnit,
-              perception: SignalFunction | str) -> UnitStep:
+              perception: SignalFunction | str | int) -> UnitStep:
     """``unit``'s step as one call: ``unit.step(reference(s), perception(s))``, fused.
 
     ``reference`` is the unit's reference function, a number (a constant
     reference) or a :class:`ControlUnit` (whose output this step is the
     reference); ``perception`` is its input function, or a signal name (the
-    input function that reads that one signal as it is). The closure writes
+    input function that reads that one signal as it is; with signals read by
+    position, the signal's position, an ``int``). The closure writes
     the same four values on ``unit`` as :meth:`ControlUnit.step` and advances
     the output function's state the same way.
     """
     source = reference if isinstance(reference, ControlUnit) else None
     read = reference if source is None and callable(reference) else None
     constant = 0.0 if source is not None or read is not None else float(reference)  # type: ignore[arg-type]
-    name = perception if isinstance(perception, str) else None
+    name = perception if isinstance(perception, (str, int)) else None
     gain = unit.gain
     function = unit.function
     call: Callable[[float], float] | None = None

@@ -34,6 +34,7 @@ and output stay readable on the :class:`ControlUnit` objects for tracing.
 from __future__ import annotations
 
 import zlib
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -42,6 +43,7 @@ from pct_core.control.functions import Getter
 from pct_core.control.fused import UnitStep, fuse_unit
 from pct_core.control.readers import (
     SignalFunction,
+    SignalKeys,
     compiled_input,
     compiled_reference,
     constant_reference,
@@ -50,7 +52,7 @@ from pct_core.control.readers import (
     perception_of,
 )
 from pct_core.control.units import ControlUnit
-from pct_core.spec.check import CheckedSpec, axis_press_rate_signals
+from pct_core.spec.check import CORE_SIGNALS, CheckedSpec, axis_press_rate_signals
 from pct_core.spec.model import ReferenceInput
 
 Signals = dict[str, float]
@@ -66,12 +68,13 @@ class _Step:
         self.seed = 0
 
 
-def _source_getter(reference: ReferenceInput, units: dict[str, ControlUnit], step: _Step
-                   ) -> Getter:
+def _source_getter(reference: ReferenceInput, units: dict[str, ControlUnit], step: _Step,
+                   keys: SignalKeys = None) -> Getter:
     """A getter of a reference-like source this step: what ``make_reference_function`` reads.
 
     A constant, one unit's output or one signal is read directly (one call per
-    read); a sum reads this step's signals through ``step``.
+    read); a sum reads this step's signals through ``step`` (by name, or with
+    ``keys`` by position).
     """
     constant = constant_reference(reference)
     if constant is not None:
@@ -83,57 +86,84 @@ def _source_getter(reference: ReferenceInput, units: dict[str, ControlUnit], ste
             return lambda: source.output
         return lambda: source.output * scale + offset
     if reference.signal is not None:
-        name = reference.signal
+        name = reference.signal if keys is None else keys[reference.signal]
         if scale == 1.0 and offset == 0.0:
             return lambda: step.signals[name]
         return lambda: step.signals[name] * scale + offset
-    read = make_reference_function(reference, units)
+    read = make_reference_function(reference, units, keys)
     return lambda: read(step.signals)
 
 
 class _Context:
     """The :class:`~pct_core.control.functions.FunctionContext` of one unit."""
 
-    def __init__(self, unit: str, units: dict[str, ControlUnit], step: _Step) -> None:
-        self.unit, self._units, self._step = unit, units, step
+    def __init__(self, unit: str, units: dict[str, ControlUnit], step: _Step,
+                 keys: SignalKeys = None) -> None:
+        self.unit, self._units, self._step, self._keys = unit, units, step, keys
 
     def signal(self, name: str) -> Getter:
         step = self._step
-        return lambda: step.signals[name]
+        key = name if self._keys is None else self._keys[name]
+        return lambda: step.signals[key]
 
     def source(self, reference: ReferenceInput) -> Getter:
-        return _source_getter(reference, self._units, self._step)
+        return _source_getter(reference, self._units, self._step, self._keys)
 
     def rng(self) -> np.random.Generator:
         return np.random.default_rng([self._step.seed, zlib.crc32(self.unit.encode())])
 
 
 class Hierarchy:
-    """A compiled PCT hierarchy plus its actuator: ``step(signals) -> action``."""
+    """A compiled PCT hierarchy plus its actuator: ``step(signals) -> action``.
 
-    def __init__(self, checked: CheckedSpec) -> None:
+    With ``signal_order`` (the perceiver's signals, each once, in the order of
+    its :meth:`~pct_core.api.PositionalPerceiver.perceive_values`) the
+    hierarchy reads its signals **by position**: every reader is compiled
+    against the layout :attr:`signal_layout` (those signals, then the core ones:
+    ``press_rate``, ``episode_step``, ``press_rate_<axis>``) and
+    :meth:`step_values` takes the perceiver's values as they come, with no
+    dict built. :meth:`step` still takes a dict of the signals (it puts them in
+    that layout first), so both forms give the same numbers.
+    """
+
+    def __init__(self, checked: CheckedSpec, signal_order: Sequence[str] | None = None) -> None:
         spec = checked.spec
         self.levels = dict(checked.levels)
         self._step = _Step()
         self._episode_step = 0
         """Steps since the last :meth:`reset`: the ``episode_step`` signal."""
+        keys: dict[str, int] | None = None
+        self.signal_layout: tuple[str, ...] | None = None
+        """With ``signal_order``: every signal's name, by its position in :attr:`signal_values`."""
+        self.signal_values: list[float] = []
+        """With ``signal_order``: this step's signals in the :attr:`signal_layout` (one list,
+        rewritten every step)."""
+        if signal_order is not None:
+            self.signal_layout = layout = (*signal_order, *CORE_SIGNALS,
+                                           *axis_press_rate_signals(spec.actuator))
+            keys = {name: i for i, name in enumerate(layout)}
+            if len(keys) != len(layout):
+                raise ValueError(f"signal_order names a signal twice: {list(signal_order)}")
+            self.signal_values = [0.0] * len(layout)
+            self._step.signals = self.signal_values  # type: ignore[assignment]
+        self._keys = keys
         built: dict[str, ControlUnit] = {}
         for name in checked.order:  # sources first: a factory may ask for their getters
             entry, params = checked.outputs[name]
-            function = entry.factory(params, _Context(name, built, self._step))
+            function = entry.factory(params, _Context(name, built, self._step, keys))
             built[name] = ControlUnit(name, spec.units[name].gain, function)
         self.units: dict[str, ControlUnit] = {name: built[name] for name in spec.units}
         self.order = checked.order
         self.perception_order = checked.perception_order or self.order
         perceives_units = any(u.perception.units for u in spec.units.values())
-        perceptions = {name: compiled_input(spec.units[name].perception, self.units)
+        perceptions = {name: compiled_input(spec.units[name].perception, self.units, keys)
                        for name in spec.units}
-        references = {name: compiled_reference(spec.units[name].reference, self.units)
+        references = {name: compiled_reference(spec.units[name].reference, self.units, keys)
                       for name in spec.units}
         self._perceive: list[tuple[ControlUnit, SignalFunction]] = []
         if perceives_units:  # two passes: perceptions bottom-up, then control top-down
             self._perceive = [(self.units[n], make_input_function(spec.units[n].perception,
-                                                                  self.units))
+                                                                  self.units, keys))
                               for n in self.perception_order]
             perceptions = {n: perception_of(self.units[n]) for n in self.order}
         # else one fused pass (see the module docstring)
@@ -157,7 +187,11 @@ class Hierarchy:
         self._one_axis = len(self.drive_units) == 1
         self._axis_signals = tuple((name, axis) for name, axis in
                                    zip(axis_press_rate_signals(spec.actuator), self.actuator.axes))
-        if not self._perceive and self._one_axis and not self._axis_signals:
+        if keys is not None:
+            self.actuator.read_signals_by(keys)
+            self.step = self._step_dict  # type: ignore[method-assign]
+            self.step_values = self._positional_step()  # type: ignore[method-assign]
+        elif not self._perceive and self._one_axis and not self._axis_signals:
             self.step = self._step_one_pass  # type: ignore[method-assign]
 
     def reset(self, seed: int | None = None) -> None:
@@ -199,3 +233,65 @@ class Hierarchy:
         for step in self._plan:
             step(signals)
         return self.actuator.act_one(self.input_unit.output, signals)
+
+    def step_values(self, values: Sequence[float]) -> int:
+        """:meth:`step` on this frame's signals given by position: ``values[i]`` is signal
+        ``signal_order[i]``, exactly one value each (a hierarchy built with ``signal_order``
+        only; the agent checks the values first)."""
+        raise TypeError("step_values needs a hierarchy built with signal_order")
+
+    def _step_dict(self, signals: Signals) -> int:
+        """:meth:`step` of a hierarchy that reads by position: the dict's signals put in the
+        layout, then :meth:`step_values`; the core signals are written into the dict too."""
+        layout = self.signal_layout
+        assert layout is not None
+        n = len(layout) - len(CORE_SIGNALS) - len(self._axis_signals)
+        action = self.step_values([signals[name] for name in layout[:n]])
+        values = self.signal_values
+        for i in range(n, len(layout)):
+            signals[layout[i]] = values[i]
+        return action
+
+    def _positional_step(self):  # noqa: ANN202 - Callable[[Sequence[float]], int]
+        """The per-step call of :meth:`step_values`, with everything it reads bound once."""
+        layout, buf = self.signal_layout, self.signal_values
+        assert layout is not None
+        n = len(layout) - len(CORE_SIGNALS) - len(self._axis_signals)
+        clock = n + 1  # the episode_step signal's position (press_rate's is n)
+        axes = tuple((self._keys[name], axis)  # type: ignore[index]
+                     for name, axis in self._axis_signals)
+        first, plan, perceive = self._first_axis, tuple(self._plan), tuple(self._perceive)
+        actuator, unit, drive_units = self.actuator, self.input_unit, self.drive_units
+        act_one, act = actuator.act_one, actuator.act
+        hierarchy = self
+
+        if not perceive and self._one_axis and not axes:
+            def step_one_pass(values: Sequence[float]) -> int:
+                buf[:n] = values
+                buf[n] = first.press_rate
+                e = hierarchy._episode_step
+                buf[clock] = float(e)
+                hierarchy._episode_step = e + 1
+                for step in plan:
+                    step(buf)
+                return act_one(unit.output, buf)
+            return step_one_pass
+
+        one_axis = self._one_axis
+
+        def step_values(values: Sequence[float]) -> int:
+            buf[:n] = values
+            buf[n] = first.press_rate
+            e = hierarchy._episode_step
+            buf[clock] = float(e)
+            hierarchy._episode_step = e + 1
+            for i, axis in axes:
+                buf[i] = axis.press_rate
+            for unit_, perception in perceive:
+                unit_.perception = perception(buf)
+            for step in plan:
+                step(buf)
+            if one_axis:
+                return act_one(unit.output, buf)
+            return act([u.output for u in drive_units], buf)
+        return step_values

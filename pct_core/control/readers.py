@@ -20,7 +20,7 @@ call. Every shape computes the same operations in the same order:
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Hashable, Mapping
 from operator import itemgetter
 
 from pct_core.control.functions import TRANSFORMS
@@ -29,6 +29,15 @@ from pct_core.spec.model import PerceptionInput, ReferenceInput
 
 Signals = dict[str, float]
 SignalFunction = Callable[[Signals], float]
+SignalKeys = Mapping[str, int] | None
+"""Where each signal is in this step's signals: ``None`` reads them by name (a dict, the
+default); a mapping ``name -> position`` reads them by position (a list whose layout the
+hierarchy fixed when it was built: see :class:`~pct_core.control.hierarchy.Hierarchy`)."""
+
+
+def key_of(keys: SignalKeys, name: str) -> Hashable:
+    """What ``signals[...]`` takes for signal ``name``: the name, or its position in ``keys``."""
+    return name if keys is None else keys[name]
 
 
 def _term_sum(terms: list[tuple[Callable[[Signals], float], float]], bias: float
@@ -106,13 +115,14 @@ def perception_of(unit: ControlUnit) -> SignalFunction:
     return lambda s: unit.perception
 
 
-def make_input_function(spec: PerceptionInput, units: dict[str, ControlUnit] | None = None
-                        ) -> SignalFunction:
+def make_input_function(spec: PerceptionInput, units: dict[str, ControlUnit] | None = None,
+                        keys: SignalKeys = None) -> SignalFunction:
     """``transform(sum(weight * signal) + sum(weight * perception) + bias)`` as a closure.
 
-    Other units' perceptions are read from ``units`` (their ``perception`` of this step).
+    Other units' perceptions are read from ``units`` (their ``perception`` of this step);
+    signals by name, or with ``keys`` by position.
     """
-    terms = list(spec.signals.items())
+    terms = [(key_of(keys, n), w) for n, w in spec.signals.items()]
     bias = spec.bias
     transform = TRANSFORMS[spec.transform][1]
     linear: SignalFunction
@@ -142,12 +152,15 @@ def constant_reference(spec: ReferenceInput) -> float | None:
     return spec.value * spec.scale + spec.offset
 
 
-def make_reference_function(spec: ReferenceInput, units: dict[str, ControlUnit]) -> SignalFunction:
-    """The reference as a closure: a constant, a signal, another unit's output, or a sum of them."""
+def make_reference_function(spec: ReferenceInput, units: dict[str, ControlUnit],
+                            keys: SignalKeys = None) -> SignalFunction:
+    """The reference as a closure: a constant, a signal, another unit's output, or a sum of them
+    (signals read by name, or with ``keys`` by position)."""
     scale, offset = spec.scale, spec.offset
     if spec.is_sum:
         total = _output_sum([(units[n], w) for n, w in spec.units.items()],
-                            list(spec.signals.items()), spec.value or 0.0)
+                            [(key_of(keys, n), w) for n, w in spec.signals.items()],
+                            spec.value or 0.0)
         if scale == 1.0 and offset == 0.0:
             return total
         return lambda s: total(s) * scale + offset
@@ -155,7 +168,7 @@ def make_reference_function(spec: ReferenceInput, units: dict[str, ControlUnit])
     if constant is not None:
         return lambda s: constant
     if spec.signal is not None:
-        name = spec.signal
+        name = key_of(keys, spec.signal)
         if scale == 1.0 and offset == 0.0:
             return itemgetter(name)
         return lambda s: s[name] * scale + offset
@@ -173,15 +186,16 @@ def single_signal(spec: PerceptionInput) -> str | None:
     return name if weight == 1.0 else None
 
 
-def compiled_input(spec: PerceptionInput, units: dict[str, ControlUnit]) -> SignalFunction | str:
-    """An input function as :func:`~pct_core.control.fused.fuse_unit` takes it: the name of
-    the one signal it reads as it is, or its closure."""
+def compiled_input(spec: PerceptionInput, units: dict[str, ControlUnit], keys: SignalKeys = None
+                   ) -> SignalFunction | str | int:
+    """An input function as :func:`~pct_core.control.fused.fuse_unit` takes it: the name (with
+    ``keys``, the position) of the one signal it reads as it is, or its closure."""
     name = single_signal(spec)
-    return name if name is not None else make_input_function(spec, units)
+    return key_of(keys, name) if name is not None else make_input_function(spec, units, keys)  # type: ignore[return-value]
 
 
-def compiled_reference(spec: ReferenceInput, units: dict[str, ControlUnit]
-                       ) -> SignalFunction | float | ControlUnit:
+def compiled_reference(spec: ReferenceInput, units: dict[str, ControlUnit],
+                       keys: SignalKeys = None) -> SignalFunction | float | ControlUnit:
     """A reference as :func:`~pct_core.control.fused.fuse_unit` takes it: the number of a
     constant, the unit whose output it is as it is, or its closure."""
     constant = constant_reference(spec)
@@ -189,4 +203,4 @@ def compiled_reference(spec: ReferenceInput, units: dict[str, ControlUnit]
         return constant
     if spec.unit is not None and spec.scale == 1.0 and spec.offset == 0.0:
         return units[spec.unit]
-    return make_reference_function(spec, units)
+    return make_reference_function(spec, units, keys)

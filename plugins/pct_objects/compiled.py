@@ -231,3 +231,17 @@ class CompiledPerception:
             s.update(zip(keys, view.tolist() if both(frame, buf) else rest(frame)))
             return s
         return perceive
+
+    def values_function(self) -> Any:
+        """``perceive_values(frame)``: :meth:`run`, the signal values in the order of
+        :attr:`keys` (a new list each call), with everything it reads bound once."""
+        both, buf, view, rest = self._both, self.buf, self.signals_view, self._split_then_track
+        if self.rgb:
+            def perceive_values_rgb(frame: np.ndarray) -> list[float]:
+                return (view.tolist() if both(frame.reshape(frame.shape[0], -1), buf)
+                        else rest(frame))
+            return perceive_values_rgb
+
+        def perceive_values(frame: np.ndarray) -> list[float]:
+            return view.tolist() if both(frame, buf) else rest(frame)
+        return perceive_values

@@ -339,6 +339,10 @@ class ObjectsPerceiver:
                 target_before=self.target_before, walls=self.walls)
             self.tracks = self._compiled.tracks  # type: ignore[assignment]
             self.perceive = self._compiled.perceive_function(self)  # type: ignore[method-assign]
+            # the values by position too (pct_core.api.PositionalPerceiver): the agent steps
+            # through these, with no dict built per frame
+            self.signal_order = self._compiled.keys
+            self.perceive_values = self._compiled.values_function()
         else:
             self.planes = share_planes(detectors)
         self.player = self.tracks[player_index]
