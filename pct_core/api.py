@@ -10,13 +10,42 @@ The module implements the hook :func:`pct_register_perceptions`, marked with
 :data:`hookimpl`, and registers one :class:`PerceptionProvider` per perception
 it offers. A provider's ``factory`` builds a :class:`Perceiver`, which turns
 each raw frame into signal values (it runs once per emulator step: keep
-``perceive`` cheap and return a plain ``dict``). The built-in Breakout, Pong
+``perceive`` cheap and return a plain ``dict``; or hand the values back by
+position, below). The built-in Breakout, Pong
 and paper plugins are registered the same way, through the ``pctagent``
 distribution's own entry points, and import only from this module.
 
 Hook names are checked when a plugin is registered (pluggy's
 ``check_pending``): a misspelled hook is reported as an error of that plugin
 instead of being silently ignored.
+
+**Signals by position** (optional, added after 0.1). ``perceive`` returns a
+dict, and every perceiver written against 0.1 keeps working as it is. A
+perceiver that runs every emulator step and wants to skip building that dict
+may also offer the two members of :class:`PositionalPerceiver`: a
+``signal_order`` attribute (its declared signals, each exactly once, in a fixed
+order) and a ``perceive_values(frame)`` method that returns this frame's values
+in that order (a ``list`` of floats is the fastest; any sequence works). The
+agent then calls ``perceive_values`` instead of ``perceive`` each step, the
+hierarchy reads the values by position (its readers are compiled against that
+order once, when it is built), and the signals are checked as a dict's are: a
+value that is NaN, infinite or not a number, or one value too few, stops the
+episode with one line naming the signal. ``Agent.signals`` is still the dict
+of every signal (the perceiver's, then the core's), built only when something
+asks for it (``pct trace``, ``pct record``). ``reset(frame)`` and ``perceive``
+stay as they are (``perceive`` must still return the dict: tools and tests call
+it); both methods must give the same values. The built-in ``objects`` perception
+does this with ``detector: numba``. Example::
+
+    class MyPerceiver:
+        signal_order = ("ball_x", "ball_y", "ball_present")
+
+        def perceive_values(self, frame):
+            x, y, seen = self._find(frame)
+            return [x, y, seen]
+
+        def perceive(self, frame):
+            return dict(zip(self.signal_order, self.perceive_values(frame)))
 
 **Overlays.** A perceiver may also offer the optional method ``annotations()
 -> list[Annotation]`` describing what its last ``perceive`` call found, as
@@ -43,7 +72,7 @@ shape (usual ones: ``ball``, ``paddle``, ``opponent``, ``landing``,
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any, Literal, Protocol, runtime_checkable
 
@@ -77,11 +106,15 @@ class EnvInfo:
 class Perceiver(Protocol):
     """Turns frames into signals. One instance plays one episode at a time.
 
-    Optional (not part of this protocol, see the module doc and
-    :class:`AnnotatingPerceiver`)::
+    Optional (not part of this protocol, see the module doc,
+    :class:`AnnotatingPerceiver` and :class:`PositionalPerceiver`)::
 
         def annotations(self) -> list[Annotation]:
             # what the last perceive() call found, as shapes in frame pixels
+
+        signal_order: Sequence[str]
+        def perceive_values(self, frame) -> Sequence[float]:
+            # the signals by position: the agent steps the perceiver through this
     """
 
     def reset(self, frame: np.ndarray) -> None:
@@ -93,6 +126,21 @@ class Perceiver(Protocol):
         Missing objects are reported through the provider's own signals (e.g. a
         ``ball_present`` signal of 0.0) and the last known values, never NaN.
         """
+
+
+@runtime_checkable
+class PositionalPerceiver(Protocol):
+    """A perceiver that also hands back its signal values by position (optional; see the
+    module doc, "Signals by position"). The agent steps it through :meth:`perceive_values`."""
+
+    signal_order: Sequence[str]
+    """The provider's declared signals for this perceiver's parameters, each exactly once, in
+    the order :meth:`perceive_values` returns their values (fixed for the perceiver's life)."""
+
+    def perceive_values(self, frame: np.ndarray) -> Sequence[float]:
+        """This frame's value of every signal, ``values[i]`` for ``signal_order[i]``: the values
+        ``perceive(frame)`` would return (a new list each call; the agent does not keep it)."""
+        ...
 
 
 @dataclass(frozen=True)

@@ -15,6 +15,12 @@ Step order, every environment step:
 4. **act**: the actuator turns the output of each axis's input unit into one
    combined action.
 
+The signals come as a dict, or by position: with a perceiver that hands its
+values back in a fixed order (:class:`~pct_core.api.PositionalPerceiver`) the
+hierarchy is built with that ``signal_order`` and every reader indexes one list
+(the perceiver's values, then the core signals) instead of looking names up;
+the numbers are the same (:meth:`Hierarchy.step_values`).
+
 When no input function reads another unit (every shipped hierarchy), steps 2
 and 3 are fused into one pass in control order, each unit computing its
 perception just before its comparator; as perceptions then read only signals,

@@ -5,7 +5,9 @@
 called once per unit when a hierarchy is built; the closures are what runs
 every step, so each common shape gets its own closure that reads its signals
 (``s[name]``) and the units' values (``unit.output``) directly, with no further
-call. Every shape computes the same operations in the same order:
+call. A signal is read as ``s[key]``: ``key`` is its name (``s`` a dict), or, for a
+hierarchy built with a signal order, its position (``s`` a list; see ``keys``).
+Every shape computes the same operations in the same order:
 
 * one term: ``weight * x + bias``; two terms: ``weight_a * a + weight_b * b + bias``;
 * three or more: ``0.0 + w1 * x1 + w2 * x2 + ...`` left to right, then ``+ bias``

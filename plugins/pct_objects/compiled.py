@@ -24,7 +24,10 @@ The same call then does the signals' bookkeeping (:class:`CompiledPerception`):
 every object's position, velocity and presence, the player's signals and the
 target's crossing of the player's line, into one float array that ``perceive``
 copies into the signals dict, so a frame costs one compiled call and one dict
-update instead of some thirty Python-level operations per object. The numbers
+update instead of some thirty Python-level operations per object. The agent
+steps it through ``perceive_values`` (:meth:`CompiledPerception.values_function`),
+the array's values as a list in the order of the signals, with no dict at all
+(:class:`pct_core.api.PositionalPerceiver`). The numbers
 are those of the Python bookkeeping (:class:`pct_objects.perception.Track`,
 ``ObjectsPerceiver.perceive``, :func:`pct_perception.line_crossing`): the same
 floating-point operations in the same order (the tests compare both detectors'
