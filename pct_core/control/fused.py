@@ -110,3 +110,79 @@ def fuse_unit(unit: ControlUnit, reference: SignalFunction | float | ControlUnit
         else:  # clip(drive, low, high); no limit is low -inf, high +inf: the drive itself
             unit.output = low if d < low else high if d > high else d
     return step
+
+
+PlanStep = Callable[[Signals], None]
+"""A compiled plan: one call per step runs every unit of it, in order."""
+
+
+def compile_plan(steps: list[tuple[ControlUnit, SignalFunction | float | ControlUnit,
+                                   SignalFunction | str | int]]) -> PlanStep:
+    """The units ``(unit, reference, perception)`` (as :func:`fuse_unit` takes them), in this
+    order, as one Python function ``plan(signals)``: what calling each unit's fused step in
+    turn does, with no call per unit.
+
+    Each unit's choices are made as :func:`fuse_unit` makes them, and written out as
+    straight-line code (its constant, its perception's key, its limits bound as names, not
+    printed), with the same operations in the same order: the four values written on the
+    unit, the output function's state advanced the same way. A reference that is the output
+    of a unit stepped earlier in the plan is read from the local variable that output was
+    just stored from (the same number); one stepped later (or not in the plan) from
+    ``unit.output``, as :func:`fuse_unit` reads it.
+    """
+    names: dict[str, object] = {}
+    lines: list[str] = []
+    position = {id(unit): i for i, (unit, _, _) in enumerate(steps)}
+
+    def bind(value: object, name: str) -> str:
+        names[name] = value
+        return name
+
+    for i, (unit, reference, perception) in enumerate(steps):
+        u = bind(unit, f"u{i}")
+        if isinstance(reference, ControlUnit):
+            j = position.get(id(reference))
+            r = f"o{j}" if j is not None and j < i else f"{bind(reference, f'src{i}')}.output"
+        elif callable(reference):
+            r = f"{bind(reference, f'ref{i}')}(s)"
+        else:
+            r = bind(float(reference), f"c{i}")
+        if isinstance(perception, int):  # a position: written as the number it is
+            p = f"s[{int(perception)}]"
+        elif isinstance(perception, str):
+            p = f"s[{bind(perception, f'k{i}')}]"
+        else:
+            p = f"{bind(perception, f'per{i}')}(s)"
+        function = unit.function
+        g = bind(unit.gain, f"g{i}")
+        if type(function) in _CLIPPED:
+            low, high = function.low, function.high  # type: ignore[attr-defined]
+            if low == -math.inf and high == math.inf:  # clip(d, -inf, inf) is d, NaN too
+                out = "d"
+            else:
+                lo, hi = bind(low, f"lo{i}"), bind(high, f"hi{i}")
+                out = f"{lo} if d < {lo} else {hi} if d > {hi} else d"
+        elif type(function) is Sign:
+            hi = bind(function.dead_band, f"hi{i}")  # type: ignore[attr-defined]
+            lo = bind(-function.dead_band, f"lo{i}")  # type: ignore[attr-defined]
+            out = f"1.0 if d > {hi} else -1.0 if d < {lo} else 0.0"
+        else:
+            out = f"{bind(bound_call(function), f'f{i}')}(d)"
+        lines += [f"    # {unit.name}",
+                  f"    r = {r}",
+                  f"    p = {p}",
+                  f"    {u}.reference = r",
+                  f"    {u}.perception = p",
+                  f"    {u}.error = e = r - p",
+                  f"    d = {g} * e",
+                  f"    {u}.output = o{i} = {out}"]
+    arguments = ", ".join(names)
+    source = (f"def make({arguments}):\n"
+              f"  def plan(s):\n"
+              + "\n".join("  " + line for line in lines) + ("\n" if lines else "    pass\n")
+              + "  return plan\n")
+    namespace: dict[str, object] = {}
+    exec(compile(source, "<pct_core.control.fused plan>", "exec"), namespace)  # noqa: S102
+    plan = namespace["make"](**names)  # type: ignore[operator]
+    plan.source = source  # type: ignore[attr-defined]
+    return plan  # type: ignore[no-any-return]
