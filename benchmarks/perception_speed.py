@@ -122,6 +122,8 @@ def spec_speed(spec_path: str, frames: int, repeats: int, seed: int,
     env = make_env(checked.spec.env)
     agent = Agent(checked)
     perceive, control, clock = agent.perceiver.perceive, agent.hierarchy.step, time.perf_counter
+    if agent.hierarchy.signal_layout is not None:  # a perceiver stepped by position, as act() does
+        perceive, control = agent.perceiver.perceive_values, agent.hierarchy.step_values
     steps = max(1, frames // checked.env_info.frameskip)
     runs = []
     for r in range(repeats):
