@@ -139,7 +139,8 @@ class PositionalPerceiver(Protocol):
 
     def perceive_values(self, frame: np.ndarray) -> Sequence[float]:
         """This frame's value of every signal, ``values[i]`` for ``signal_order[i]``: the values
-        ``perceive(frame)`` would return (a new list each call; the agent does not keep it)."""
+        ``perceive(frame)`` would return. The agent copies them out at once, so this may be
+        the same list each call, rewritten."""
         ...
 
 
