@@ -24,7 +24,10 @@ The same call then does the signals' bookkeeping (:class:`CompiledPerception`):
 every object's position, velocity and presence, the player's signals and the
 target's crossing of the player's line, into one float array that ``perceive``
 copies into the signals dict, so a frame costs one compiled call and one dict
-update instead of some thirty Python-level operations per object. The numbers
+update instead of some thirty Python-level operations per object. The agent
+steps it through ``perceive_values`` (:meth:`CompiledPerception.values_function`),
+the array's values as a list in the order of the signals, with no dict at all
+(:class:`pct_core.api.PositionalPerceiver`). The numbers
 are those of the Python bookkeeping (:class:`pct_objects.perception.Track`,
 ``ObjectsPerceiver.perceive``, :func:`pct_perception.line_crossing`): the same
 floating-point operations in the same order (the tests compare both detectors'
@@ -231,3 +234,17 @@ class CompiledPerception:
             s.update(zip(keys, view.tolist() if both(frame, buf) else rest(frame)))
             return s
         return perceive
+
+    def values_function(self) -> Any:
+        """``perceive_values(frame)``: :meth:`run`, the signal values in the order of
+        :attr:`keys` (a new list each call), with everything it reads bound once."""
+        both, buf, view, rest = self._both, self.buf, self.signals_view, self._split_then_track
+        if self.rgb:
+            def perceive_values_rgb(frame: np.ndarray) -> list[float]:
+                return (view.tolist() if both(frame.reshape(frame.shape[0], -1), buf)
+                        else rest(frame))
+            return perceive_values_rgb
+
+        def perceive_values(frame: np.ndarray) -> list[float]:
+            return view.tolist() if both(frame, buf) else rest(frame)
+        return perceive_values
