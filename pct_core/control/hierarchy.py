@@ -46,7 +46,7 @@ import numpy as np
 
 from pct_core.control.actuator import Actuator
 from pct_core.control.functions import Getter
-from pct_core.control.fused import UnitStep, compile_plan, fuse_unit
+from pct_core.control.fused import UnitStep, fuse_unit
 from pct_core.control.readers import (
     SignalFunction,
     SignalKeys,
@@ -176,10 +176,6 @@ class Hierarchy:
         self._plan: list[UnitStep] = [fuse_unit(self.units[n], references[n], perceptions[n])
                                       for n in self.order]
         """Every unit's step (:func:`~pct_core.control.fused.fuse_unit`), in control order."""
-        self._run_plan = compile_plan([(self.units[n], references[n], perceptions[n])
-                                       for n in self.order])
-        """The same steps as one call (:func:`~pct_core.control.fused.compile_plan`): what
-        every step runs."""
         launch = spec.actuator.launch
         provider = checked.provider
         last_unit = list(spec.units)[-1]
@@ -227,7 +223,8 @@ class Hierarchy:
         self._step.signals = signals
         for unit, perception in self._perceive:
             unit.perception = perception(signals)
-        self._run_plan(signals)
+        for step in self._plan:
+            step(signals)
         if self._one_axis:
             return actuator.act_one(self.input_unit.output, signals)
         return actuator.act([unit.output for unit in self.drive_units], signals)
@@ -239,7 +236,8 @@ class Hierarchy:
         signals["episode_step"] = float(self._episode_step)
         self._episode_step += 1
         self._step.signals = signals
-        self._run_plan(signals)
+        for step in self._plan:
+            step(signals)
         return self.actuator.act_one(self.input_unit.output, signals)
 
     def step_values(self, values: Sequence[float]) -> int:
@@ -268,7 +266,7 @@ class Hierarchy:
         clock = n + 1  # the episode_step signal's position (press_rate's is n)
         axes = tuple((self._keys[name], axis)  # type: ignore[index]
                      for name, axis in self._axis_signals)
-        first, plan, perceive = self._first_axis, self._run_plan, tuple(self._perceive)
+        first, plan, perceive = self._first_axis, tuple(self._plan), tuple(self._perceive)
         actuator, unit, drive_units = self.actuator, self.input_unit, self.drive_units
         act_one, act = actuator.act_one, actuator.act
         hierarchy = self
@@ -280,7 +278,8 @@ class Hierarchy:
                 e = hierarchy._episode_step
                 buf[clock] = float(e)
                 hierarchy._episode_step = e + 1
-                plan(buf)
+                for step in plan:
+                    step(buf)
                 return act_one(unit.output, buf)
             return step_one_pass
 
@@ -296,7 +295,8 @@ class Hierarchy:
                 buf[i] = axis.press_rate
             for unit_, perception in perceive:
                 unit_.perception = perception(buf)
-            plan(buf)
+            for step in plan:
+                step(buf)
             if one_axis:
                 return act_one(unit.output, buf)
             return act([u.output for u in drive_units], buf)

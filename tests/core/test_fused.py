@@ -22,7 +22,7 @@ from hypothesis import strategies as st
 from support import ROOT
 
 from pct_core.control.functions import Choose
-from pct_core.control.fused import bound_call, compile_plan, fuse_unit
+from pct_core.control.fused import bound_call, fuse_unit
 from pct_core.control.hierarchy import Hierarchy
 from pct_core.control.readers import (
     compiled_input,
@@ -152,40 +152,6 @@ def test_fused_unit_gives_what_control_unit_step_gives(make_function, gain, refe
         general.step(read_reference(signals), read_perception(signals))
         step(dict(signals))
         assert values_of(fast) == values_of(general)
-
-
-@settings(max_examples=200, deadline=None)
-@given(units=st.lists(st.tuples(output_functions(), weight, references, perceptions),
-                      min_size=1, max_size=len(UNIT_NAMES)),
-       steps=st.lists(st.fixed_dictionaries({n: signal_value for n in SIGNAL_NAMES}),
-                      min_size=1, max_size=6),
-       by_position=st.booleans())
-def test_a_compiled_plan_steps_as_its_fused_units_one_by_one(units, steps, by_position):
-    """:func:`compile_plan` against the fused units called in turn: units that read the output
-    of one stepped before them (this step's), after them (the last step's), signals by name or
-    by position."""
-    keys = {n: i for i, n in enumerate(SIGNAL_NAMES)} if by_position else None
-    plans = []
-    for _ in range(2):
-        built = {name: ControlUnit(name, 1.0, Proportional()) for name in UNIT_NAMES}
-        built.update({name: ControlUnit(name, gain, make()) for name, (make, gain, _, _)
-                      in zip(UNIT_NAMES, units)})  # the rest: sources outside the plan
-        parts = [(built[name], compiled_reference(reference, built, keys),
-                  compiled_input(perception, built, keys))
-                 for name, (_, _, reference, perception) in zip(UNIT_NAMES, units)]
-        plans.append((built, parts))
-    (one_by_one, parts), (compiled, compiled_parts) = plans
-    fused = [fuse_unit(*part) for part in parts]
-    plan = compile_plan(compiled_parts)
-    for k, signals in enumerate(steps):
-        s = [signals[n] for n in SIGNAL_NAMES] if by_position else dict(signals)
-        for name in UNIT_NAMES[len(units):]:
-            one_by_one[name].output = compiled[name].output = signals["a"] + k
-        for step in fused:
-            step(s)
-        plan(s)
-        for name in one_by_one:
-            assert values_of(compiled[name]) == values_of(one_by_one[name]), plan.source
 
 
 def test_only_the_exact_builtin_classes_take_an_inline_path():
