@@ -259,36 +259,28 @@ def test_an_axis_dead_band_moves_with_its_units(hier):
     assert play(h, meanings, [(1.0, 0.5), (1.6, 0.5)]) == ["NOOP", "RIGHT"]
 
 
-def test_an_unknown_dead_band_unit_is_one_line_naming_the_key(write_yaml, capsys):
-    text = (spec_text(env="BreakoutNoFrameskip-v4", kwargs=", kwargs: {full_action_space: true}",
-                      h_extra=", dead_band_units: {vv: 1.0}")
-            .replace("plugin: dict", "plugin: breakout")
-            .replace("perception: a,", "perception: paddle_x,")
-            .replace("perception: b,", "perception: landing_x,"))
-    path = write_yaml(text)
-    assert main(["validate", str(path)]) == 2
-    (line,) = capsys.readouterr().err.strip().splitlines()
-    assert line.startswith(f"{path}:9: actuator.axes.horizontal.dead_band_units.vv: unknown "
-                           "unit 'vv' (allowed: h, v)"), line
-
-
 def test_an_axis_dead_band_moves_with_its_signals(hier):
     h, meanings = hier(h_extra=", dead_band_signals: {go: 1.0}")
     assert play(h, meanings, [(1.0, 0.0)], go=0.0) == ["RIGHT"]
     assert play(h, meanings, [(1.0, 0.0), (1.6, 0.0)], go=1.0) == ["NOOP", "RIGHT"]
 
 
-def test_an_unknown_dead_band_signal_is_one_line_naming_the_key(write_yaml, capsys):
+@pytest.mark.parametrize(("extra", "message"), [
+    ("dead_band_signals: {paddle_wdth: 0.1}",
+     "dead_band_signals.paddle_wdth: unknown signal 'paddle_wdth' of perception 'breakout' (allowed:"),
+    ("dead_band_units: {vv: 1.0}", "dead_band_units.vv: unknown unit 'vv' (allowed: h, v)"),
+])
+def test_an_unknown_dead_band_signal_or_unit_is_one_line_naming_the_key(write_yaml, capsys,
+                                                                         extra, message):
     text = (spec_text(env="BreakoutNoFrameskip-v4", kwargs=", kwargs: {full_action_space: true}",
-                      h_extra=", dead_band_signals: {paddle_wdth: 0.1}")
+                      h_extra=", " + extra)
             .replace("plugin: dict", "plugin: breakout")
             .replace("perception: a,", "perception: paddle_x,")
             .replace("perception: b,", "perception: landing_x,"))
     path = write_yaml(text)
     assert main(["validate", str(path)]) == 2
     (line,) = capsys.readouterr().err.strip().splitlines()
-    assert line.startswith(f"{path}:9: actuator.axes.horizontal.dead_band_signals.paddle_wdth: "
-                           "unknown signal 'paddle_wdth' of perception 'breakout' (allowed:"), line
+    assert line.startswith(f"{path}:9: actuator.axes.horizontal.{message}"), line
 
 
 def test_validate_cli_passes_a_good_axes_spec(write_yaml, capsys):
