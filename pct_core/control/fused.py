@@ -110,4 +110,3 @@ def fuse_unit(unit: ControlUnit, reference: SignalFunction | float | ControlUnit
         else:  # clip(drive, low, high); no limit is low -inf, high +inf: the drive itself
             unit.output = low if d < low else high if d > high else d
     return step
-
