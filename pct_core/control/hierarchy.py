@@ -269,21 +269,7 @@ class Hierarchy:
         first, plan, perceive = self._first_axis, tuple(self._plan), tuple(self._perceive)
         actuator, unit, drive_units = self.actuator, self.input_unit, self.drive_units
         act_one, act = actuator.act_one, actuator.act
-        hierarchy = self
-
-        if not perceive and self._one_axis and not axes:
-            def step_one_pass(values: Sequence[float]) -> int:
-                buf[:n] = values
-                buf[n] = first.press_rate
-                e = hierarchy._episode_step
-                buf[clock] = float(e)
-                hierarchy._episode_step = e + 1
-                for step in plan:
-                    step(buf)
-                return act_one(unit.output, buf)
-            return step_one_pass
-
-        one_axis = self._one_axis
+        hierarchy, one_axis = self, self._one_axis
 
         def step_values(values: Sequence[float]) -> int:
             buf[:n] = values

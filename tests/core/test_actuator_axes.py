@@ -222,34 +222,34 @@ def test_the_one_axis_form_is_unchanged(tmp_path):
     assert [name for name in signals if name.startswith("press_rate")] == ["press_rate"]
 
 
-def test_the_dead_band_moves_with_its_signals_and_stops_at_zero(tmp_path):
-    """dead_band 0.35 + 0.025 * b: 0.75 at b = 16, 0.65 at b = 12; a negative sum is 0."""
+def one_axis_actions(tmp_path, units: str, actuator: str, steps) -> list[str]:
+    """The actions a one-axis ``dict`` spec with these units and actuator keys takes, a step
+    for each ``(a, b)`` of ``steps``."""
     path = tmp_path / "band.yaml"
     path.write_text("name: t\nenv: {id: BreakoutNoFrameskip-v4}\nperception: {plugin: dict}\n"
-                    "units:\n  u: {perception: a, reference: 0, gain: -1}\n"
-                    "actuator: {positive: RIGHT, negative: LEFT, neutral: NOOP, dead_band: 0.35, "
-                    "dead_band_signals: {b: 0.025}, launch: {enabled: false}}\n")
+                    f"units:\n{units}"
+                    "actuator: {positive: RIGHT, negative: LEFT, neutral: NOOP, "
+                    f"{actuator}, launch: {{enabled: false}}}}\n")
     checked = check_spec(load_spec(path), registry())
     h = Hierarchy(checked)
     meanings = list(checked.env_info.action_meanings)
-    got = [meanings[h.step({"a": a, "b": b, "go": 0.0})]
-           for a, b in ((0.7, 16), (0.7, 12), (-0.7, 16), (-0.7, 12), (0.01, -100), (0, -100))]
+    return [meanings[h.step({"a": a, "b": b, "go": 0.0})] for a, b in steps]
+
+
+def test_the_dead_band_moves_with_its_signals_and_stops_at_zero(tmp_path):
+    """dead_band 0.35 + 0.025 * b: 0.75 at b = 16, 0.65 at b = 12; a negative sum is 0."""
+    got = one_axis_actions(tmp_path, "  u: {perception: a, reference: 0, gain: -1}\n",
+                           "dead_band: 0.35, dead_band_signals: {b: 0.025}",
+                           ((0.7, 16), (0.7, 12), (-0.7, 16), (-0.7, 12), (0.01, -100), (0, -100)))
     assert got == ["NOOP", "RIGHT", "NOOP", "LEFT", "RIGHT", "NOOP"]
 
 
 def test_the_dead_band_moves_with_its_units_outputs(tmp_path):
     """dead_band 0.5 + 1.0 * the unit w's output this step (w = signal b): a band unit above."""
-    path = tmp_path / "band.yaml"
-    path.write_text("name: t\nenv: {id: BreakoutNoFrameskip-v4}\nperception: {plugin: dict}\n"
-                    "units:\n  w: {perception: b, reference: 0, gain: -1}\n"
-                    "  u: {perception: a, reference: 0, gain: -1}\n"
-                    "actuator: {input: u, positive: RIGHT, negative: LEFT, neutral: NOOP, "
-                    "dead_band: 0.5, dead_band_units: {w: 1.0}, launch: {enabled: false}}\n")
-    checked = check_spec(load_spec(path), registry())
-    h = Hierarchy(checked)
-    meanings = list(checked.env_info.action_meanings)
-    got = [meanings[h.step({"a": a, "b": b, "go": 0.0})]
-           for a, b in ((0.7, 0.0), (0.7, 0.5), (-0.7, 0.5), (-1.2, 0.5), (0.1, -1.0))]
+    got = one_axis_actions(tmp_path, "  w: {perception: b, reference: 0, gain: -1}\n"
+                           "  u: {perception: a, reference: 0, gain: -1}\n",
+                           "input: u, dead_band: 0.5, dead_band_units: {w: 1.0}",
+                           ((0.7, 0.0), (0.7, 0.5), (-0.7, 0.5), (-1.2, 0.5), (0.1, -1.0)))
     assert got == ["RIGHT", "NOOP", "NOOP", "LEFT", "RIGHT"]  # a negative band is 0
 
 
