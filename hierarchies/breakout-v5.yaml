@@ -48,6 +48,23 @@
 # its path), so a target on landing_x rests the paddle beyond the window's edge at one end of
 # the band (at-rest losses 22 of 150 on seeds 0-29; with the lead 15; mean 648.8 instead of
 # 605.8 over the same 100 episodes).
+#
+# The last two steps before contact (issue 15, round 6): the `contact` unit above the shared
+# tree. One press at frameskip 4 moves the paddle 22-25 px, so the tree above can only hunt
+# for a resting place within the catch window, and a paddle still hunting when the ball
+# arrives meets it or not by where its swing is at the contact frames. With `catch_chances`
+# the perceiver reports, while the descending ball reaches the paddle's rows within two steps
+# (`contact_near`), the chance that the paddle meets it if this step rests, presses RIGHT or
+# presses LEFT (each followed by the best next press): a perception of the consequence of
+# pressing, from a model of the paddle's response (measured: its set-point moves 5.5 px a
+# frame of a held button, the drawn paddle closes half its gap each frame, the walls hold it)
+# with the sticky frames' probabilities, the presses the agent reports having made
+# (note_action) and the positions seen, against the ball's own path through the frames in
+# which the game lets the paddle meet it. `contact` chooses the likeliest (rest on a tie) and
+# the bottom unit passes that press to the actuator instead of its own drive; elsewhere (and
+# while the loop breaker aims or lets the ball go) the tree plays as before. Screened on seeds
+# 100-129: mean 766.6 instead of 653.2, 7170 balls returned instead of 5726 for the same 150
+# lives (docs/results.md, "the last two steps before contact").
 name: breakout-v5
 description: Meet the ball where the paddle sends it towards the bricks.
 env:
@@ -58,6 +75,7 @@ perception:
   params:
     aim_spread: 2.0            # a path hits a brick only if it does from every start +-2 px
     bounces_keep_speed: true   # a bounce inside a step keeps the ball's speed (see above)
+    catch_chances: true        # the chance of a catch for each press now (see contact)
 units:
   # the aim: where on the paddle to meet the ball (game-specific, above the shared tree)
   loop:
@@ -108,6 +126,14 @@ units:
     perception: ball_dx
     reference: {unit: choice}
     output: {function: latch, trigger: final_descent, sample: {unit: choice}, release: true}
+  # the last two steps before contact: the press most likely to meet the ball
+  contact:
+    description: 0 leaves the tree's press; 1 rest, 2 RIGHT, 3 LEFT, whichever is likeliest to meet the ball in the last two steps (not while the loop breaker aims or lets go)
+    perception: 0
+    output:
+      function: choose
+      scores: [-1, {signal: catch_rest}, {signal: catch_right}, {signal: catch_left}]
+      enable: {signals: {contact_near: 1.0}, units: {loop: -0.5}, value: -0.5}
   # the paper's four-level tree, shared with Pong
   distance:
     description: paddle-to-target distance at the paddle's row; its reference the target
@@ -132,7 +158,7 @@ units:
     perception: press_rate
     reference: {unit: position}
     gain: 1.0
-    output: {function: proportional}
+    output: {function: selector, by: {unit: contact}, inputs: [drive, 0, 10, -10]}
 actuator:
   input: press
   positive: RIGHT

@@ -47,6 +47,21 @@ does this with ``detector: numba``. Example::
         def perceive(self, frame):
             return dict(zip(self.signal_order, self.perceive_values(frame)))
 
+**Own actions** (optional, added after 0.1). A perceiver may also offer
+``note_action(action: int) -> None`` (:class:`ActionNotingPerceiver`). The agent
+calls it with every action it takes, right after choosing it and before the
+emulator plays it (an index into the environment's action set:
+``EnvInfo.action_meanings[action]`` is its meaning); the next ``perceive`` sees
+the frame that action led to. It is an efference copy, for a perceiver that
+models the consequences of the agent's own presses (Breakout's
+``catch_chances``: where the paddle will be at the ball's contact frames,
+given the presses already made); the perceiver still chooses nothing. A
+perceiver without it is stepped exactly as before. It is not called for the
+no-op starts of a protocol (they are played before ``reset``). Example::
+
+    def note_action(self, action):
+        self.last_press = self.press_of_meaning[action]
+
 **Overlays.** A perceiver may also offer the optional method ``annotations()
 -> list[Annotation]`` describing what its last ``perceive`` call found, as
 shapes in frame pixels (:class:`BoxMark`, :class:`PointMark`, :class:`LineMark`;
@@ -115,6 +130,9 @@ class Perceiver(Protocol):
         signal_order: Sequence[str]
         def perceive_values(self, frame) -> Sequence[float]:
             # the signals by position: the agent steps the perceiver through this
+
+        def note_action(self, action: int) -> None:
+            # the action the agent takes on the frame just perceived (ActionNotingPerceiver)
     """
 
     def reset(self, frame: np.ndarray) -> None:
@@ -141,6 +159,17 @@ class PositionalPerceiver(Protocol):
         """This frame's value of every signal, ``values[i]`` for ``signal_order[i]``: the values
         ``perceive(frame)`` would return. The agent copies them out at once, so this may be
         the same list each call, rewritten."""
+        ...
+
+
+@runtime_checkable
+class ActionNotingPerceiver(Protocol):
+    """A perceiver told of every action the agent takes (optional; see the module doc, "Own
+    actions")."""
+
+    def note_action(self, action: int) -> None:
+        """``action`` (an index into the environment's action set) is about to be played; the
+        next frame given to ``perceive`` is the one it leads to."""
         ...
 
 

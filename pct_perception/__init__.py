@@ -13,7 +13,10 @@ plugin can take them from YAML):
 * :mod:`pct_perception.trajectory` - where a moving point crosses a line,
   with reflections off two walls;
 * :mod:`pct_perception.anchored` - motion along one axis at one of a few known
-  speeds, fitted from an anchor (:class:`AnchoredAxis`).
+  speeds, fitted from an anchor (:class:`AnchoredAxis`);
+* :mod:`pct_perception.paddle_response` - where a lagging, button-driven paddle
+  will be over the next frames for a plan of presses, sticky actions included
+  (:class:`PaddleResponse`).
 """
 
 from pct_perception.anchored import AnchoredAxis
@@ -21,6 +24,7 @@ from pct_perception.colour import ColourKey, colour_mask, pack_rgb, selection_bo
 from pct_perception.grid import cell_fill, expand_cells, filled_cells
 from pct_perception.image import Region, binarise, byte_plane, crop, nonzero_rect, to_gray
 from pct_perception.objects import Box, SizeFilter, bounding_box, find_objects, nearest
+from pct_perception.paddle_response import PaddleResponse
 from pct_perception.tracking import AxisVelocity, ObjectTracker
 from pct_perception.trajectory import (
     Crossing,
@@ -39,6 +43,7 @@ __all__ = [
     "ColourKey",
     "Crossing",
     "ObjectTracker",
+    "PaddleResponse",
     "Region",
     "SizeFilter",
     "advance",

@@ -46,6 +46,9 @@ class Agent:
         self._count = len(names)
         self.hierarchy = Hierarchy(checked, self._order)
         self._signals: dict[str, float] | None = {}
+        note = getattr(self.perceiver, "note_action", None)
+        self._note = note if callable(note) else None
+        """The perceiver's ``note_action`` (its own presses, optional), or None."""
         if self._order is not None:
             self.act = self._act_by_position  # type: ignore[method-assign]
 
@@ -101,7 +104,10 @@ class Agent:
                 self._check_each(signals)
         except (KeyError, TypeError, AttributeError):
             self._check_each(signals)
-        return self.hierarchy.step(signals)
+        action = self.hierarchy.step(signals)
+        if self._note is not None:
+            self._note(action)
+        return action
 
     def _act_by_position(self, frame: np.ndarray) -> int:
         """:meth:`act` for a perceiver that hands its values back by position: the same check
@@ -114,7 +120,10 @@ class Agent:
                 self._check_values(values)
         except TypeError:
             self._check_values(values)
-        return self.hierarchy.step_values(values)
+        action = self.hierarchy.step_values(values)
+        if self._note is not None:
+            self._note(action)
+        return action
 
     def _check_values(self, values: object) -> None:
         """:meth:`_check_each` for values by position: raise naming the wrong signal, or return

@@ -184,6 +184,10 @@ def _check_signals(loaded: LoadedSpec, signals: dict[str, str], provider: Percep
             problems.append(located.problem(path, f"signal {name!r} of perception "
                                             f"'{provider.name}' was retired: "
                                             f"{provider.retired_signals[name]}"))
+        elif name in provider.signals:  # documented, but not given with these parameters
+            problems.append(located.problem(path, f"signal {name!r} of perception "
+                                            f"'{provider.name}' is not given with these "
+                                            f"perception.params: {provider.signals[name]}"))
         else:
             problems.append(located.problem(path, f"unknown signal {name!r} of perception "
                                             f"'{provider.name}'" + allowed(signals)))

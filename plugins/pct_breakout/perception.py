@@ -87,6 +87,7 @@ import cv2
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
+from pct_breakout.contact import CATCH_SIGNALS, CatchChances
 from pct_breakout.landing import BrickField, march, path_hits
 from pct_core.api import (
     CYAN,
@@ -100,6 +101,7 @@ from pct_core.api import (
 from pct_perception.grid import expand_cells, filled_cells
 from pct_perception.image import byte_plane
 from pct_perception.objects import SizeFilter, find_objects, nearest
+from pct_perception.paddle_response import PaddleResponse
 from pct_perception.tracking import ObjectTracker
 from pct_perception.trajectory import crossing_horizontal
 
@@ -137,6 +139,9 @@ WHERE_THEY_WENT = ("the contact offset and the loop breaker are units of the hie
                    "the units loop, side, choice and aim in hierarchies/breakout.yaml)")
 RETIRED_SIGNALS = {name: WHERE_THEY_WENT for name in ("target_x", "target_dx", "contact_offset")}
 """0.1 signals that carried the perceiver's choice; a spec reading them is told where it went."""
+
+MINIMAL_ACTIONS = ("NOOP", "FIRE", "RIGHT", "LEFT")
+"""Breakout's minimal action set: the meanings assumed for a perceiver built without an env."""
 
 
 class BreakoutParams(BaseModel):
@@ -204,6 +209,25 @@ class BreakoutParams(BaseModel):
                                      "early; otherwise the speed is re-estimated from the next "
                                      "samples")
 
+    catch_chances: bool = Field(False, description="also report contact_near, catch_rest, "
+                                "catch_right and catch_left: the chance that the paddle meets "
+                                "the ball for each press this step, from a model of the "
+                                "paddle's response (pct_breakout.contact); the agent's own "
+                                "presses reach the perceiver through note_action")
+    paddle_step_px: float = Field(5.5, gt=0, description="px the paddle's set-point moves per "
+                                  "frame of a held button (catch_chances; measured)")
+    paddle_follow: float = Field(0.5, gt=0, le=1, description="share of its gap to the "
+                                 "set-point the drawn paddle closes each frame (catch_chances)")
+    sticky_probability: float = Field(0.25, ge=0, lt=1, description="the environment's "
+                                      "repeat_action_probability (catch_chances; ALE v5: 0.25)")
+    paddle_left_max: int = Field(144, description="the paddle's left column stops here at the "
+                                 "right wall (catch_chances; at the left wall: field_left)")
+    contact_depth: float = Field(5.0, ge=0, description="rows below landing_y in which the "
+                                 "ball's centre can still be met by the paddle (catch_chances)")
+    catch_steps: int = Field(2, ge=1, le=3, description="steps ahead the catch chances look "
+                             "(catch_chances): contact_near is 1 while the ball reaches the "
+                             "paddle's rows within them")
+
     @model_validator(mode="before")
     @classmethod
     def _refuse_moved(cls, value: object) -> object:
@@ -269,6 +293,15 @@ class BreakoutPerceiver:
         self._bl = self._br = 0  # the field's byte columns
         self._box_rows = self._area[:2]
         self._frame_shape: tuple[int, ...] = ()
+        self.catch: CatchChances | None = None
+        if p.catch_chances:
+            self.catch = CatchChances(
+                PaddleResponse(p.paddle_step_px, p.paddle_follow, fs, p.sticky_probability),
+                env.action_meanings if env is not None else MINIMAL_ACTIONS,
+                landing_y=p.landing_y, contact_depth=p.contact_depth, steps=p.catch_steps,
+                x_min=p.ball_x_min, x_max=p.ball_x_max, left_min=p.field_left,
+                left_max=p.paddle_left_max)
+            self.note_action = self.catch.note_action
         self.reset(None)
 
     # ------------------------------------------------------------------ state
@@ -301,6 +334,8 @@ class BreakoutPerceiver:
         self.last_box: tuple[int, int, int, int] | None = None
         self.landing_x = (p.field_left + p.field_right) / 2.0
         self.steps_to_landing = p.max_prediction_steps
+        if self.catch is not None:
+            self.catch.reset()
         if frame is not None:
             plane = self._setup(frame)
             self._rebuild_bricks(plane)
@@ -599,7 +634,7 @@ class BreakoutPerceiver:
             self._predict_sides(vx, vy)
         px, lx = self.paddle_x, self.landing_x
         self._absent = absent
-        return {
+        signals = {
             "paddle_x": px,
             "paddle_vx": self.paddle_vx,
             "paddle_width": float(self.paddle_width),
@@ -620,6 +655,11 @@ class BreakoutPerceiver:
             "left_path_bricks": float(self.left_path_bricks),
             "right_path_bricks": float(self.right_path_bricks),
         }
+        if self.catch is not None:
+            chances = self.catch.update(px, self.paddle_width,
+                                        None if absent else (bx, by, vx, vy))
+            signals.update(zip(CATCH_SIGNALS, chances))
+        return signals
 
     def annotations(self) -> list[Annotation]:
         """What the last :meth:`perceive` saw: paddle, ball, predicted path, landing point.
@@ -651,6 +691,14 @@ class BreakoutPerceiver:
                                            spread)
         self.left_path_bricks = path_hits(self.landing_x, y, -sx, -sy, cells, field, bounces,
                                           spread)
+
+
+def signals_for(params: BreakoutParams | None) -> dict[str, str]:
+    """The signals for ``params``: :data:`SIGNALS`, and :data:`CATCH_SIGNALS` with
+    ``catch_chances``."""
+    if params is not None and params.catch_chances:
+        return {**SIGNALS, **CATCH_SIGNALS}
+    return dict(SIGNALS)
 
 
 def make_perceiver(params: BreakoutParams | None, env: EnvInfo) -> BreakoutPerceiver:

@@ -4,12 +4,20 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from pct_breakout.perception import RETIRED_SIGNALS, SIGNALS, BreakoutParams, make_perceiver
+from pct_breakout.contact import CATCH_SIGNALS
+from pct_breakout.perception import (
+    RETIRED_SIGNALS,
+    SIGNALS,
+    BreakoutParams,
+    make_perceiver,
+    signals_for,
+)
 from pct_core.api import PerceptionProvider, hookimpl
 
 PROVIDER = PerceptionProvider(
     name="breakout",
-    signals=SIGNALS,
+    signals={**SIGNALS, **CATCH_SIGNALS},
+    signals_for=signals_for,
     factory=make_perceiver,
     params_model=BreakoutParams,
     description="Atari Breakout from pixels (RGB or grayscale): paddle, ball among and "

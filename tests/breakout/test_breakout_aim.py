@@ -83,7 +83,8 @@ def test_the_aim_units_break_a_loop_after_1500_frames_and_let_go_after_4000(name
     """A ball that falls forever without a brick: offset 0, then +-3 (aim), then 30 (let go)."""
     h = _aim_units(name)
     h.reset(0)
-    perceiver = _perceiver(frameskip, brick_rows=0)
+    params = check_spec(load_spec(HIERARCHIES / name), load_plugins()).params  # the spec's own
+    perceiver = _perceiver(frameskip, **{**params.model_dump(), "brick_rows": 0})
     frame = np.zeros((210, 160), np.uint8)
     frame[189:193, 72:88] = 200  # the paddle
     perceiver.reset(frame)

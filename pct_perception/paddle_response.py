@@ -1,0 +1,142 @@
+"""Where a lagging, button-driven paddle will be over the next frames, for each choice of press.
+
+Many paddle games (Breakout among them) move the paddle in two stages: each frame a held
+button moves a hidden *set-point* a fixed distance, and the drawn paddle closes a fixed share
+of its gap to the set-point of the frame before. With sticky actions (the emulator repeats the
+previous frame's input with probability ``sticky`` each frame) a change of button takes effect
+0, 1, 2, ... frames late. :class:`PaddleResponse` predicts, from the presses made (one per
+control step of ``frameskip`` frames) and the paddle positions seen after them, the
+distribution of the drawn paddle's path over the next steps for a given plan of presses:
+
+* the sticky delays of the last two changes already made are weighed by how well they
+  explain the positions seen (a Gaussian likelihood of each step's motion);
+* every change in the plan takes each delay with its probability (combinations below
+  ``min_probability`` are dropped);
+* the drawn position is held between ``low`` and ``high`` (the walls).
+
+It predicts only: which plan to carry out is the business of whoever asks (in pctagent, the
+hierarchy, through signals a perceiver derives from these predictions).
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+Path = tuple[list[float], float]
+"""The drawn position after each frame of a plan, and that path's probability."""
+
+
+@dataclass(frozen=True)
+class PaddleResponse:
+    """The two-stage paddle model: ``step_px`` per frame of set-point, ``follow`` of the gap."""
+
+    step_px: float
+    """Set-point motion per frame of a held button (px; + for a press of +1)."""
+    follow: float = 0.5
+    """Share of its gap to the previous frame's set-point that the drawn paddle closes a frame."""
+    frameskip: int = 4
+    sticky: float = 0.25
+    """Probability that a frame repeats the previous frame's input."""
+    max_delay: int = 4
+    """Longest sticky delay of a change considered (frames)."""
+    motion_sigma: float = 1.5
+    """px: spread of a step's seen motion around the model's, for weighing past delays."""
+    min_probability: float = 1e-4
+
+    def __post_init__(self) -> None:
+        if not 0.0 < self.follow <= 1.0:
+            raise ValueError(f"follow must be in (0, 1], got {self.follow}")
+        if self.frameskip < 1:
+            raise ValueError(f"frameskip must be at least 1, got {self.frameskip}")
+        if not 0.0 <= self.sticky < 1.0:
+            raise ValueError(f"sticky must be in [0, 1), got {self.sticky}")
+        if self.max_delay < 0 or self.motion_sigma <= 0:
+            raise ValueError("need max_delay >= 0 and motion_sigma > 0")
+
+    def delays(self) -> list[tuple[int, float]]:
+        """(frames a change takes effect late, its probability), summing to 1."""
+        p = self.sticky
+        out = [(k, (1.0 - p) * p ** k) for k in range(self.max_delay)]
+        out.append((self.max_delay, p ** self.max_delay))
+        return [(k, q) for k, q in out if q > 0.0]
+
+    def inputs(self, presses: Sequence[int], delays: Sequence[int],
+               before: int = 0) -> list[int]:
+        """Per-frame inputs of step presses (-1, 0, +1), each change ``delays[i]`` frames late;
+        ``before`` is the press of the step before the first one."""
+        fs = self.frameskip
+        frames: list[int] = []
+        previous, change = before, 0
+        for press in presses:
+            if press != previous:
+                late = min(delays[change] if change < len(delays) else 0, fs)
+                change += 1
+                frames += [previous] * late + [press] * (fs - late)
+            else:
+                frames += [press] * fs
+            previous = press
+        return frames
+
+    def drawn(self, frames: Sequence[int]) -> list[float]:
+        """Drawn positions after each frame, from a paddle at rest at 0."""
+        d = s = 0.0
+        out = []
+        step, follow = self.step_px, self.follow
+        for u in frames:
+            d, s = d + (s - d) * follow, s + step * u
+            out.append(d)
+        return out
+
+    def paths(self, done: Sequence[int], seen: Sequence[float], plan: Sequence[int],
+              low: float = -math.inf, high: float = math.inf) -> list[Path]:
+        """The drawn paddle's paths over ``plan``'s frames, with their probabilities.
+
+        ``done``: the presses made, oldest first (-1, 0, +1 each step); ``seen``: the drawn
+        position before the first of them and after each (``len(done) + 1`` values; the last
+        is now). Probabilities sum to 1 (up to the dropped combinations).
+        """
+        if len(seen) != len(done) + 1:
+            raise ValueError(f"need one position more than presses: {len(seen)} for {len(done)}")
+        done, plan = list(done), list(plan)
+        options = self.delays()
+        made = sum(1 for a, b in zip(done, done[1:]) if a != b)
+        weighed = []
+        for combo in itertools.product(options, repeat=min(2, made)):
+            delays = [0] * (made - len(combo)) + [k for k, _ in combo]
+            prior = math.prod(q for _, q in combo)
+            path = self.drawn(self.inputs(done, delays, done[0] if done else 0))
+            weighed.append((delays, prior * self._likelihood(path, seen)))
+        total = sum(w for _, w in weighed) or 1.0
+        full = done + plan
+        new = sum(1 for a, b in zip(full, full[1:]) if a != b) - made
+        fs, n0 = self.frameskip, self.frameskip * len(done)
+        out: list[Path] = []
+        for delays, weight in weighed:
+            weight /= total
+            if weight < self.min_probability:
+                continue
+            for combo in itertools.product(options, repeat=new):
+                p = weight * math.prod(q for _, q in combo)
+                if p < self.min_probability:
+                    continue
+                path = self.drawn(self.inputs(full, delays + [k for k, _ in combo],
+                                              full[0] if full else 0))
+                base = seen[-1] - (path[n0 - 1] if n0 else 0.0)
+                xs = [min(max(base + x, low), high) for x in path[n0:n0 + fs * len(plan)]]
+                out.append((xs, p))
+        return out
+
+    def _likelihood(self, path: Sequence[float], seen: Sequence[float]) -> float:
+        """How well a modelled path explains the last two steps' seen motion."""
+        fs, n = self.frameskip, len(seen) - 1
+        like = 1.0
+        for j in range(1, min(3, n + 1)):
+            end = fs * (n - j + 1) - 1
+            start = end - fs
+            model = path[end] - (path[start] if start >= 0 else 0.0)
+            real = seen[n - j + 1] - seen[n - j]
+            like *= math.exp(-((model - real) ** 2) / (2.0 * self.motion_sigma ** 2))
+        return like
