@@ -30,6 +30,17 @@ Path = tuple[list[float], float]
 
 
 @dataclass(frozen=True)
+class History:
+    """The paddle now, from :meth:`PaddleResponse.states`: ``states`` are (weight, drawn,
+    set-point), both relative to the model's start at 0; ``seen`` is the position seen now
+    and ``last`` the last press made (None before any)."""
+
+    states: list[tuple[float, float, float]]
+    seen: float
+    last: int | None
+
+
+@dataclass(frozen=True)
 class PaddleResponse:
     """The two-stage paddle model: ``step_px`` per frame of set-point, ``follow`` of the gap."""
 
@@ -96,38 +107,61 @@ class PaddleResponse:
 
         ``done``: the presses made, oldest first (-1, 0, +1 each step); ``seen``: the drawn
         position before the first of them and after each (``len(done) + 1`` values; the last
-        is now). Probabilities sum to 1 (up to the dropped combinations).
+        is now). Probabilities sum to 1 (up to the dropped combinations). The same as
+        :meth:`paths_from` on :meth:`states`, which lets several plans share the history.
         """
+        return self.paths_from(self.states(done, seen), plan, low, high)
+
+    def states(self, done: Sequence[int], seen: Sequence[float]) -> History:
+        """The paddle now, for each sticky explanation of the presses made, weighed by how
+        well it explains the positions seen (weights sum to 1; those below
+        ``min_probability`` are dropped)."""
         if len(seen) != len(done) + 1:
             raise ValueError(f"need one position more than presses: {len(seen)} for {len(done)}")
-        done, plan = list(done), list(plan)
-        options = self.delays()
+        done = list(done)
         made = sum(1 for a, b in zip(done, done[1:]) if a != b)
         weighed = []
-        for combo in itertools.product(options, repeat=min(2, made)):
+        for combo in itertools.product(self.delays(), repeat=min(2, made)):
             delays = [0] * (made - len(combo)) + [k for k, _ in combo]
             prior = math.prod(q for _, q in combo)
-            path = self.drawn(self.inputs(done, delays, done[0] if done else 0))
-            weighed.append((delays, prior * self._likelihood(path, seen)))
-        total = sum(w for _, w in weighed) or 1.0
-        full = done + plan
-        new = sum(1 for a, b in zip(full, full[1:]) if a != b) - made
-        fs, n0 = self.frameskip, self.frameskip * len(done)
+            frames = self.inputs(done, delays, done[0] if done else 0)
+            weighed.append((prior * self._likelihood(self.drawn(frames), seen),
+                            self._state(frames)))
+        total = sum(w for w, _ in weighed) or 1.0
+        kept = [(w / total, d, s) for w, (d, s) in weighed if w / total >= self.min_probability]
+        return History(kept, float(seen[-1]), done[-1] if done else None)
+
+    def paths_from(self, history: History, plan: Sequence[int], low: float = -math.inf,
+                   high: float = math.inf) -> list[Path]:
+        """:meth:`paths` for a history from :meth:`states`."""
+        plan = list(plan)
+        if not plan:
+            return []
+        before = plan[0] if history.last is None else history.last
+        full = [before, *plan]
+        new = sum(1 for a, b in zip(full, full[1:]) if a != b)
+        step, follow, fs = self.step_px, self.follow, self.frameskip
         out: list[Path] = []
-        for delays, weight in weighed:
-            weight /= total
-            if weight < self.min_probability:
-                continue
-            for combo in itertools.product(options, repeat=new):
+        for weight, d0, s0 in history.states:
+            base = history.seen - d0
+            for combo in itertools.product(self.delays(), repeat=new):
                 p = weight * math.prod(q for _, q in combo)
                 if p < self.min_probability:
                     continue
-                path = self.drawn(self.inputs(full, delays + [k for k, _ in combo],
-                                              full[0] if full else 0))
-                base = seen[-1] - (path[n0 - 1] if n0 else 0.0)
-                xs = [min(max(base + x, low), high) for x in path[n0:n0 + fs * len(plan)]]
-                out.append((xs, p))
+                d, s, xs = d0, s0, []
+                for u in self.inputs(plan, [k for k, _ in combo], before):
+                    d, s = d + (s - d) * follow, s + step * u
+                    xs.append(min(max(base + d, low), high))
+                out.append((xs[:fs * len(plan)], p))
         return out
+
+    def _state(self, frames: Sequence[int]) -> tuple[float, float]:
+        """(drawn, set-point) after ``frames`` from rest at 0."""
+        d = s = 0.0
+        step, follow = self.step_px, self.follow
+        for u in frames:
+            d, s = d + (s - d) * follow, s + step * u
+        return d, s
 
     def _likelihood(self, path: Sequence[float], seen: Sequence[float]) -> float:
         """How well a modelled path explains the last two steps' seen motion."""

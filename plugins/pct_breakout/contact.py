@@ -96,14 +96,15 @@ class CatchChances:
         half = paddle_width / 2.0
         low = self.left_min + (paddle_width - 1) / 2.0
         high = self.left_max + (paddle_width - 1) / 2.0
-        done, seen = list(self.done), list(self.seen)
+        response = self.response
+        history = response.states(list(self.done), list(self.seen))
         follow = list(itertools.product((0, 1, -1), repeat=self.steps - 1))
         values[0] = 1.0
         for index, press in enumerate((0, 1, -1)):
             best = 0.0
             for rest in follow:
                 chance = 0.0
-                for path, p in self.response.paths(done, seen, (press, *rest), low, high):
+                for path, p in response.paths_from(history, (press, *rest), low, high):
                     if any(meet and abs(bx - x) <= half
                            for (meet, bx), x in zip(frames, path)):
                         chance += p
