@@ -115,6 +115,9 @@ class EnvInfo:
     frameskip: int
     """Emulator frames per environment step (1 for ``*NoFrameskip-v4``, 4 for ``ALE/*-v5``)."""
     action_meanings: tuple[str, ...]
+    repeat_action_probability: float = 0.0
+    """Sticky actions: the chance that a frame repeats the previous frame's input (0.25 for
+    ``ALE/*-v5``, 0 for ``*NoFrameskip-v4``). Added after 0.1 (0 where it is not known)."""
 
 
 @runtime_checkable

@@ -89,4 +89,13 @@ def describe_env(env: gym.Env, env_id: str) -> EnvInfo:
         obs_type=str(obs_type),
         frameskip=int(frameskip),
         action_meanings=tuple(ale_env.get_action_meanings()),
+        repeat_action_probability=_sticky(ale_env),
     )
+
+
+def _sticky(ale_env: object) -> float:
+    """The emulator's repeat_action_probability (0 if it cannot say)."""
+    try:
+        return float(ale_env.ale.getFloat("repeat_action_probability"))  # type: ignore[attr-defined]
+    except Exception:  # not an ALE env, or an ale-py without it: no sticky actions known
+        return 0.0

@@ -218,8 +218,10 @@ class BreakoutParams(BaseModel):
                                   "frame of a held button (catch_chances; measured)")
     paddle_follow: float = Field(0.5, gt=0, le=1, description="share of its gap to the "
                                  "set-point the drawn paddle closes each frame (catch_chances)")
-    sticky_probability: float = Field(0.25, ge=0, lt=1, description="the environment's "
-                                      "repeat_action_probability (catch_chances; ALE v5: 0.25)")
+    sticky_probability: float | None = Field(None, ge=0, lt=1, description="the chance that "
+                                             "a frame repeats the previous input "
+                                             "(catch_chances); null: the environment's "
+                                             "repeat_action_probability (ALE v5: 0.25)")
     paddle_left_max: int = Field(144, description="the paddle's left column stops here at the "
                                  "right wall (catch_chances; at the left wall: field_left)")
     contact_depth: float = Field(5.0, ge=0, description="rows below landing_y in which the "
@@ -296,7 +298,9 @@ class BreakoutPerceiver:
         self.catch: CatchChances | None = None
         if p.catch_chances:
             self.catch = CatchChances(
-                PaddleResponse(p.paddle_step_px, p.paddle_follow, fs, p.sticky_probability),
+                PaddleResponse(p.paddle_step_px, p.paddle_follow, fs,
+                               p.sticky_probability if p.sticky_probability is not None
+                               else env.repeat_action_probability if env is not None else 0.0),
                 env.action_meanings if env is not None else MINIMAL_ACTIONS,
                 landing_y=p.landing_y, contact_depth=p.contact_depth, steps=p.catch_steps,
                 x_min=p.ball_x_min, x_max=p.ball_x_max, left_min=p.field_left,

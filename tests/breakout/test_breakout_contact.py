@@ -135,3 +135,19 @@ def test_a_sure_press_returns_the_ball_and_the_chances_are_calibrated(contacts) 
     assert np.mean(sure) > 0.95
     foretold = np.mean([chances[index[press]] for chances, press, _ in contacts])
     assert abs(foretold - np.mean([returned for *_, returned in contacts])) < 0.1
+
+
+@pytest.mark.parametrize("env_id, sticky", [("ALE/Breakout-v5", 0.25),
+                                            ("BreakoutNoFrameskip-v4", 0.0)])
+def test_the_model_takes_the_environments_sticky_probability(env_id: str, sticky: float) -> None:
+    from pct_core.play.envs import describe_env
+
+    register_ale()
+    env = gym.make(env_id, obs_type="grayscale")
+    info = describe_env(env, env_id)
+    env.close()
+    assert info.repeat_action_probability == sticky
+    perceiver = BreakoutPerceiver(BreakoutParams(catch_chances=True), info)
+    assert perceiver.catch.response.sticky == sticky
+    given = BreakoutPerceiver(BreakoutParams(catch_chances=True, sticky_probability=0.1), info)
+    assert given.catch.response.sticky == 0.1
