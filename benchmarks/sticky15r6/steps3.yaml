@@ -60,9 +60,11 @@
 # frame of a held button, the drawn paddle closes half its gap each frame, the walls hold it)
 # with the sticky frames' probabilities, the presses the agent reports having made
 # (note_action) and the positions seen, against the ball's own path through the frames in
-# which the game lets the paddle meet it. `contact` chooses the likeliest (rest on a tie) and
-# the bottom unit passes that press to the actuator instead of its own drive; elsewhere (and
-# while the loop breaker aims or lets the ball go) the tree plays as before. Screened on seeds
+# which the game lets the paddle meet it. `contact` chooses the likeliest (rest on a tie), and
+# two units carry the choice into the shared tree the way the aim enters it, through a
+# reference and the actuator: `push` adds +-20 to the press unit's reference (the tree's own
+# part is at most +-4), `hold` widens the dead band past any drive for a rest. Elsewhere (and
+# while the loop breaker aims or lets the ball go) both are 0 and the tree plays as before. Screened on seeds
 # 100-129: mean 766.6 instead of 653.2, 7170 balls returned instead of 5726 for the same 150
 # lives (docs/results.md, "the last two steps before contact").
 name: breakout-v5
@@ -135,6 +137,14 @@ units:
       function: choose
       scores: [-1, {signal: catch_rest}, {signal: catch_right}, {signal: catch_left}]
       enable: {signals: {contact_near: 1.0}, units: {loop: -0.5}, value: -0.5}
+  push:
+    description: the press contact wants, as a press-rate reference far beyond the tree's own (+-3); +20 RIGHT, -20 LEFT, else 0
+    perception: 0
+    output: {function: selector, by: {unit: contact}, inputs: [0, 0, 20, -20]}
+  hold:
+    description: 1 while contact wants the paddle at rest; it widens the actuator's dead band past any drive
+    perception: 0
+    output: {function: selector, by: {unit: contact}, inputs: [0, 1, 0, 0]}
   # the paper's four-level tree, shared with Pong
   distance:
     description: paddle-to-target distance at the paddle's row; its reference the target
@@ -157,9 +167,9 @@ units:
   press:
     description: signed button-press rate (-1 full LEFT .. +1 full RIGHT)
     perception: press_rate
-    reference: {unit: position}
+    reference: {units: {position: 1.0, push: 1.0}}
     gain: 1.0
-    output: {function: selector, by: {unit: contact}, inputs: [drive, 0, 10, -10]}
+    output: {function: proportional}
 actuator:
   input: press
   positive: RIGHT
@@ -167,6 +177,7 @@ actuator:
   neutral: NOOP
   dead_band: 0.35              # + 0.025 x paddle_width: 0.75 (16-px paddle), 0.65 (12-px)
   dead_band_signals: {paddle_width: 0.025}
+  dead_band_units: {hold: 100.0}  # contact's rest: no drive presses
   press_limit: 0
   press_rate_slow: 1
   launch: {action: FIRE, when: ball_absent, every: 2}
