@@ -3,13 +3,17 @@
 Installing into a ``--target`` directory that a test puts on PYTHONPATH makes
 the distribution's ``pctagent`` entry points visible to `pct` exactly as a
 third-party plugin installed in the environment would be, without changing
-the test environment itself.
+the test environment itself. Each project is built from a private copy, so the
+repository's own example directories get no ``build/`` or ``*.egg-info`` and two
+test processes installing the same example (``pytest -n``) never share a build.
 """
 
 from __future__ import annotations
 
+import shutil
 import subprocess
 import sys
+import tempfile
 import textwrap
 from pathlib import Path
 
@@ -37,7 +41,14 @@ def make_distribution(root: Path, name: str, module_source: str, version: str = 
 
 def pip_install(target: Path, *projects: Path) -> Path:
     """Install ``projects`` (no dependencies, no build isolation) into ``target``; return it."""
-    subprocess.run([sys.executable, "-m", "pip", "install", "--quiet", "--no-deps",
-                    "--no-build-isolation", "--disable-pip-version-check", "--target",
-                    str(target), *map(str, projects)], check=True, capture_output=True)
+    with tempfile.TemporaryDirectory(prefix="pct-build-") as scratch:
+        copies = []
+        for index, project in enumerate(projects):
+            copy = Path(scratch) / f"{index}-{project.name}"
+            shutil.copytree(project, copy, ignore=shutil.ignore_patterns(
+                "build", "*.egg-info", "__pycache__"))
+            copies.append(copy)
+        subprocess.run([sys.executable, "-m", "pip", "install", "--quiet", "--no-deps",
+                        "--no-build-isolation", "--disable-pip-version-check", "--target",
+                        str(target), *map(str, copies)], check=True, capture_output=True)
     return target
