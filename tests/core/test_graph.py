@@ -373,7 +373,7 @@ units:
     assert type(constant.units["low"].function).__name__ == "Sign"  # the constant stays cheap
 
 
-def test_the_actuator_box_shows_a_dead_band_that_moves_with_signals():
+def test_the_actuator_box_shows_a_dead_band_that_moves_with_signals_and_units():
     v5 = Path(__file__).resolve().parents[2] / "hierarchies" / "breakout-v5.yaml"
     lines = actuator_lines(load_spec(v5).spec.actuator)
-    assert lines[1] == "dead band 0.35 + 0.025 paddle_width"
+    assert lines[1] == "dead band 0.35 + 0.025 paddle_width + 100 unit hold"

@@ -157,8 +157,8 @@ def test_trace_has_one_row_per_step_and_the_documented_columns(traced):
     expected = list(STEP_COLUMNS)
     for name in checked.order:
         expected += [f"L{checked.levels[name]}.{name}.{q}" for q in UNIT_QUANTITIES]
-    expected += [f"signal.{name}" for name in checked.provider.signals] + ["signal.press_rate",
-                                                                         "signal.episode_step"]
+    expected += [f"signal.{name}" for name in checked.signals] + ["signal.press_rate",
+                                                                "signal.episode_step"]
     assert header == expected
     # every row is complete and numeric where it should be
     meanings = set(checked.env_info.action_meanings)
