@@ -20,6 +20,7 @@ hierarchy, through signals a perceiver derives from these predictions).
 
 from __future__ import annotations
 
+import functools
 import itertools
 import math
 from collections.abc import Sequence
@@ -154,6 +155,49 @@ class PaddleResponse:
                     xs.append(min(max(base + d, low), high))
                 out.append((xs[:fs * len(plan)], p))
         return out
+
+    def hit_probability(self, history: History, plan: Sequence[int],
+                        targets: Sequence[float | None], reach: float,
+                        low: float = -math.inf, high: float = math.inf) -> float:
+        """The chance that, over ``plan``, the drawn paddle is within ``reach`` of
+        ``targets[k]`` after some frame k whose target is not None (e.g. the ball's x in the
+        frames in which it can be met): the probabilities of the paths of :meth:`paths_from`
+        that do, summed in the same order. Each path is followed only until it hits or its
+        last target frame."""
+        plan = list(plan)
+        counted = [k for k, t in enumerate(targets) if t is not None]
+        if not plan or not counted:
+            return 0.0
+        end = min(counted[-1] + 1, self.frameskip * len(plan))
+        before = plan[0] if history.last is None else history.last
+        full = [before, *plan]
+        new = sum(1 for a, b in zip(full, full[1:]) if a != b)
+        step, follow, floor = self.step_px, self.follow, self.min_probability
+        combos = self._plan_inputs(tuple(plan), before, new, end)
+        total = 0.0
+        for weight, d0, s0 in history.states:
+            base = history.seen - d0
+            for frames, q in combos:
+                p = weight * q
+                if p < floor:
+                    continue
+                d, s = d0, s0
+                for k, u in enumerate(frames):
+                    d, s = d + (s - d) * follow, s + step * u
+                    target = targets[k]
+                    if target is not None and abs(target - min(max(base + d, low), high)) <= reach:
+                        total += p
+                        break
+        return total
+
+    @functools.lru_cache(maxsize=4096)  # noqa: B019 (the model is frozen and hashable)
+    def _plan_inputs(self, plan: tuple[int, ...], before: int, changes: int,
+                     end: int) -> tuple[tuple[list[int], float], ...]:
+        """Each sticky outcome of a plan's changes: its first ``end`` per-frame inputs and its
+        probability (a pure function of the model and the plan, so kept)."""
+        return tuple((self.inputs(plan, [k for k, _ in combo], before)[:end],
+                      math.prod(q for _, q in combo))
+                     for combo in itertools.product(self.delays(), repeat=changes))
 
     def _state(self, frames: Sequence[int]) -> tuple[float, float]:
         """(drawn, set-point) after ``frames`` from rest at 0."""

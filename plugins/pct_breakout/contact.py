@@ -99,16 +99,11 @@ class CatchChances:
         response = self.response
         history = response.states(list(self.done), list(self.seen))
         follow = list(itertools.product((0, 1, -1), repeat=self.steps - 1))
+        targets = [bx if meet else None for meet, bx in frames]
         values[0] = 1.0
         for index, press in enumerate((0, 1, -1)):
-            best = 0.0
-            for rest in follow:
-                chance = 0.0
-                for path, p in response.paths_from(history, (press, *rest), low, high):
-                    if any(meet and abs(bx - x) <= half
-                           for (meet, bx), x in zip(frames, path)):
-                        chance += p
-                best = max(best, chance)
+            best = max(response.hit_probability(history, (press, *rest), targets, half, low, high)
+                       for rest in follow)
             values[index + 1] = min(1.0, best)
         return values
 
