@@ -86,3 +86,16 @@ def test_bad_parameters_are_refused_naming_them(kwargs: dict) -> None:
 def test_seen_must_have_one_position_more_than_the_presses() -> None:
     with pytest.raises(ValueError, match="one position more"):
         PaddleResponse(step_px=5.5).paths([0, 1], [1.0, 2.0], [0])
+
+
+def test_hit_probability_is_the_mass_of_the_paths_that_meet_a_target() -> None:
+    model = PaddleResponse(step_px=5.5, sticky=0.25)
+    history = model.states([0, 1, -1, 1], [60.0, 60.0, 70.0, 68.0, 75.0])
+    targets = [None] * 5 + [80.0, 81.0, 82.0]
+    for plan in ([0, 0], [1, 0], [-1, 1], [1, 1]):
+        paths = model.paths_from(history, plan, 15.5, 151.5)
+        expected = sum(p for xs, p in paths
+                       if any(t is not None and abs(t - x) <= 6.0 for t, x in zip(targets, xs)))
+        assert model.hit_probability(history, plan, targets, 6.0, 15.5, 151.5) == expected
+    assert model.hit_probability(history, [0, 0], [None] * 8, 6.0) == 0.0
+    assert 0.5 < model.hit_probability(history, [0, 0], targets, 6.0) <= 1.0  # rest: ~84.7 px
