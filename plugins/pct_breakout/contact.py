@@ -67,6 +67,7 @@ class CatchChances:
         self.values = [0.0, 0.0, 0.0, 0.0]
 
     def reset(self) -> None:
+        """Forget the presses and positions (a new episode)."""
         self.done.clear()
         self.seen.clear()
         self.noted = 0
