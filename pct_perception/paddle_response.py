@@ -94,13 +94,17 @@ class PaddleResponse:
 
     def drawn(self, frames: Sequence[int]) -> list[float]:
         """Drawn positions after each frame, from a paddle at rest at 0."""
+        return self._run(frames)[0]
+
+    def _run(self, frames: Sequence[int]) -> tuple[list[float], float]:
+        """Drawn positions after each frame from rest at 0, and the set-point at the end."""
         d = s = 0.0
         out = []
         step, follow = self.step_px, self.follow
         for u in frames:
             d, s = d + (s - d) * follow, s + step * u
             out.append(d)
-        return out
+        return out, s
 
     def paths(self, done: Sequence[int], seen: Sequence[float], plan: Sequence[int],
               low: float = -math.inf, high: float = math.inf) -> list[Path]:
@@ -125,9 +129,9 @@ class PaddleResponse:
         for combo in itertools.product(self.delays(), repeat=min(2, made)):
             delays = [0] * (made - len(combo)) + [k for k, _ in combo]
             prior = math.prod(q for _, q in combo)
-            frames = self.inputs(done, delays, done[0] if done else 0)
-            weighed.append((prior * self._likelihood(self.drawn(frames), seen),
-                            self._state(frames)))
+            path, set_point = self._run(self.inputs(done, delays, done[0] if done else 0))
+            weighed.append((prior * self._likelihood(path, seen),
+                            (path[-1] if path else 0.0, set_point)))
         total = sum(w for w, _ in weighed) or 1.0
         kept = [(w / total, d, s) for w, (d, s) in weighed if w / total >= self.min_probability]
         return History(kept, float(seen[-1]), done[-1] if done else None)
@@ -135,25 +139,22 @@ class PaddleResponse:
     def paths_from(self, history: History, plan: Sequence[int], low: float = -math.inf,
                    high: float = math.inf) -> list[Path]:
         """:meth:`paths` for a history from :meth:`states`."""
-        plan = list(plan)
+        plan = tuple(plan)
         if not plan:
             return []
-        before = plan[0] if history.last is None else history.last
-        full = [before, *plan]
-        new = sum(1 for a, b in zip(full, full[1:]) if a != b)
-        step, follow, fs = self.step_px, self.follow, self.frameskip
+        step, follow = self.step_px, self.follow
         out: list[Path] = []
         for weight, d0, s0 in history.states:
             base = history.seen - d0
-            for combo in itertools.product(self.delays(), repeat=new):
-                p = weight * math.prod(q for _, q in combo)
+            for frames, q in self._plan_inputs(plan, history.last, self.frameskip * len(plan)):
+                p = weight * q
                 if p < self.min_probability:
                     continue
                 d, s, xs = d0, s0, []
-                for u in self.inputs(plan, [k for k, _ in combo], before):
+                for u in frames:
                     d, s = d + (s - d) * follow, s + step * u
                     xs.append(min(max(base + d, low), high))
-                out.append((xs[:fs * len(plan)], p))
+                out.append((xs, p))
         return out
 
     def hit_probability(self, history: History, plan: Sequence[int],
@@ -164,16 +165,13 @@ class PaddleResponse:
         frames in which it can be met): the probabilities of the paths of :meth:`paths_from`
         that do, summed in the same order. Each path is followed only until it hits or its
         last target frame."""
-        plan = list(plan)
+        plan = tuple(plan)
         counted = [k for k, t in enumerate(targets) if t is not None]
         if not plan or not counted:
             return 0.0
         end = min(counted[-1] + 1, self.frameskip * len(plan))
-        before = plan[0] if history.last is None else history.last
-        full = [before, *plan]
-        new = sum(1 for a, b in zip(full, full[1:]) if a != b)
         step, follow, floor = self.step_px, self.follow, self.min_probability
-        combos = self._plan_inputs(tuple(plan), before, new, end)
+        combos = self._plan_inputs(plan, history.last, end)
         total = 0.0
         for weight, d0, s0 in history.states:
             base = history.seen - d0
@@ -191,21 +189,17 @@ class PaddleResponse:
         return total
 
     @functools.lru_cache(maxsize=4096)  # noqa: B019 (the model is frozen and hashable)
-    def _plan_inputs(self, plan: tuple[int, ...], before: int, changes: int,
+    def _plan_inputs(self, plan: tuple[int, ...], last: int | None,
                      end: int) -> tuple[tuple[list[int], float], ...]:
-        """Each sticky outcome of a plan's changes: its first ``end`` per-frame inputs and its
-        probability (a pure function of the model and the plan, so kept)."""
+        """Each sticky outcome of a plan's changes (``last``: the press before it, None for
+        none): its first ``end`` per-frame inputs and its probability. A pure function of the
+        model and the plan, so kept."""
+        before = plan[0] if last is None else last
+        full = (before, *plan)
+        changes = sum(1 for a, b in zip(full, full[1:]) if a != b)
         return tuple((self.inputs(plan, [k for k, _ in combo], before)[:end],
                       math.prod(q for _, q in combo))
                      for combo in itertools.product(self.delays(), repeat=changes))
-
-    def _state(self, frames: Sequence[int]) -> tuple[float, float]:
-        """(drawn, set-point) after ``frames`` from rest at 0."""
-        d = s = 0.0
-        step, follow = self.step_px, self.follow
-        for u in frames:
-            d, s = d + (s - d) * follow, s + step * u
-        return d, s
 
     def _likelihood(self, path: Sequence[float], seen: Sequence[float]) -> float:
         """How well a modelled path explains the last two steps' seen motion."""
