@@ -28,20 +28,14 @@ import statistics
 import sys
 from pathlib import Path
 
+from breakout_losses import seeds_arg  # the benchmarks' seed ranges, one parser
+
 from pct_core.control.agent import Agent
 from pct_core.play.envs import make_env
 from pct_core.spec.check import load_checked_spec
 
 RETURN_BELOW_Y = 160
 """A ball that turns up below this RAM row was returned by the paddle."""
-
-
-def seeds_arg(text: str) -> list[int]:
-    """``100-103`` or ``1,4,5``."""
-    if "-" in text:
-        low, high = text.split("-")
-        return list(range(int(low), int(high) + 1))
-    return [int(s) for s in text.split(",")]
 
 
 def ball_y(ale) -> int:

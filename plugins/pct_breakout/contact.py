@@ -64,14 +64,14 @@ class CatchChances:
         self.done: deque[int] = deque(maxlen=HISTORY_STEPS)
         self.seen: deque[float] = deque(maxlen=HISTORY_STEPS + 1)
         self.noted = 0
-        self.values = [0.0, 0.0, 0.0, 0.0]
+        self.follow = list(itertools.product((0, 1, -1), repeat=steps - 1))
+        """The presses after this step's, each sequence tried for the best."""
 
     def reset(self) -> None:
         """Forget the presses and positions (a new episode)."""
         self.done.clear()
         self.seen.clear()
         self.noted = 0
-        self.values = [0.0, 0.0, 0.0, 0.0]
 
     def note_action(self, action: int) -> None:
         """The action the agent chose on the last frame (its press is what the paddle got)."""
@@ -88,7 +88,7 @@ class CatchChances:
             self.done.append(self.noted)
         self.noted = 0
         self.seen.append(paddle_x)
-        self.values = values = [0.0, 0.0, 0.0, 0.0]
+        values = [0.0, 0.0, 0.0, 0.0]
         if ball is None or ball[3] <= 0:
             return values
         frames = self._ball_frames(*ball)
@@ -99,12 +99,11 @@ class CatchChances:
         high = self.left_max + (paddle_width - 1) / 2.0
         response = self.response
         history = response.states(list(self.done), list(self.seen))
-        follow = list(itertools.product((0, 1, -1), repeat=self.steps - 1))
         targets = [bx if meet else None for meet, bx in frames]
         values[0] = 1.0
         for index, press in enumerate((0, 1, -1)):
             best = max(response.hit_probability(history, (press, *rest), targets, half, low, high)
-                       for rest in follow)
+                       for rest in self.follow)
             values[index + 1] = min(1.0, best)
         return values
 
