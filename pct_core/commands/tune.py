@@ -14,7 +14,9 @@ from pct_core.commands.options import (
     positive_int,
     run_option,
 )
+from pct_core.evaluation.fit import check_fit
 from pct_core.evaluation.protocols import PROTOCOLS
+from pct_core.spec.load import load_spec
 from pct_core.tuning.ecoli import DEFAULT_STEP
 from pct_core.tuning.study import METHODS, TuneSettings, Tuner, describe_values
 
@@ -68,6 +70,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="output directory (default: pct-tune/<spec name>-<method>-<protocol>)")
     p.add_argument("--max-frames", type=run_option("max_frames"), metavar="F",
                    help="stop each episode after F emulator frames (for quick checks)")
+    p.add_argument("--force", action="store_true",
+                   help="tune the spec even if the protocol's frameskip is not one it is "
+                   "written for (as pct eval --force)")
     p.add_argument("--no-bar", action="store_true",
                    help="print one line per trial instead of a progress bar")
     p.set_defaults(handler=main)
@@ -75,6 +80,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 def main(args: argparse.Namespace) -> int:
     workers = backend_workers(args)
+    if not args.force:
+        check_fit(args.spec, load_spec(args.spec).spec.env, PROTOCOLS[args.protocol])
     stem = Path(args.spec).stem
     out = Path(args.out or f"pct-tune/{stem}-{args.method}-{args.protocol}")
     settings = TuneSettings(

@@ -9,9 +9,10 @@ frameskip 4, about 480). So ``pct eval`` refuses a protocol whose frameskip is
 not the one the spec's own environment has, names the shipped specs beside it
 that fit, and plays anyway with ``--force``.
 
-The frameskip a spec is written for is its ``env.kwargs.frameskip`` if set,
-else the default of its ``env.id`` (1 for ``*NoFrameskip-v4``, 4 for
-``ALE/*-v5``).
+The frameskips a spec is written for are its ``env.frameskips`` if set (one spec
+for several protocols, its times and speeds written per frame), else its
+``env.kwargs.frameskip``, else the default of its ``env.id`` (1 for
+``*NoFrameskip-v4``, 4 for ``ALE/*-v5``).
 """
 
 from __future__ import annotations
@@ -41,12 +42,19 @@ def written_for_frameskip(env_id: str, kwargs: dict[str, Any]) -> int | None:
     return value if isinstance(value, int) else None
 
 
-def _env_of(path: Path) -> tuple[str, dict[str, Any]] | None:
-    """(env id, env kwargs) of a YAML spec file, or None if it is not one."""
+def written_for(env: EnvSpec) -> tuple[int, ...] | None:
+    """The frameskips ``env``'s hierarchy is written for (None: not known, not checked)."""
+    if env.frameskips is not None:
+        return tuple(env.frameskips)
+    own = written_for_frameskip(env.id, env.kwargs.model_dump(exclude_none=True))
+    return None if own is None else (own,)
+
+
+def _env_of(path: Path) -> EnvSpec | None:
+    """The ``env`` section of a YAML spec file, or None if it is not a valid one."""
     try:
         data = yaml.safe_load(path.read_text(encoding="utf-8"))
-        env = data["env"]
-        return str(env["id"]), dict(env.get("kwargs") or {})
+        return EnvSpec.model_validate(data["env"])
     except Exception:  # not a spec: not a candidate
         return None
 
@@ -57,7 +65,7 @@ def fitting_specs(spec_path: Path, game: str, frameskip: int) -> list[Path]:
     for path in sorted(spec_path.parent.glob("*.yaml")):
         env = _env_of(path)
         if (path.resolve() != spec_path.resolve() and env is not None
-                and game_name(env[0]) == game and written_for_frameskip(*env) == frameskip):
+                and game_name(env.id) == game and frameskip in (written_for(env) or ())):
             found.append(path)
     return found
 
@@ -67,9 +75,10 @@ def check_fit(spec_path: str, env: EnvSpec, protocol: Protocol) -> None:
     if protocol.kwargs is None or protocol.kwargs.get("frameskip") is None:
         return
     wanted = protocol.kwargs["frameskip"]
-    own = written_for_frameskip(env.id, env.kwargs.model_dump(exclude_none=True))
-    if own is None or own == wanted:
+    fits = written_for(env)
+    if fits is None or wanted in fits:
         return
+    own = "/".join(str(f) for f in fits)
     game = game_name(env.id)
     others = fitting_specs(Path(spec_path), game, wanted) if game else []
     advice = (f"use {' or '.join(str(p) for p in others)}, or --force to play it anyway"

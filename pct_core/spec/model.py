@@ -94,6 +94,17 @@ class EnvSpec(StrictModel):
                     "`ALE/Pong-v5`.")
     kwargs: EnvKwargs = Field(default_factory=EnvKwargs, description="Keyword arguments for "
                               "`gymnasium.make`.")
+    frameskips: list[Annotated[int, Field(ge=1, le=MAX_FRAMESKIP)]] | None = Field(
+        None, min_length=1, description="The frameskips the hierarchy is written for, e.g. "
+        "`[1, 4]` for one spec that plays both the paper (frameskip 1) and the machado "
+        "(frameskip 4) protocol; `pct eval` refuses a protocol of another frameskip. Default: "
+        "the environment's own frameskip.")
+
+    @model_validator(mode="after")
+    def _frameskips_distinct(self) -> EnvSpec:
+        if self.frameskips is not None and len(set(self.frameskips)) != len(self.frameskips):
+            raise ValueError(f"frameskips must be distinct, got {self.frameskips}")
+        return self
 
 
 class PerceptionPluginSpec(StrictModel):

@@ -168,10 +168,11 @@ def locate(plane, state):
         state[box], state[box + 1], state[box + 2], state[box + 3] = x0, y0, x1, y1
 
 
-MEM_HEADER = 13
-"""``mem[:13]`` (float64) of :func:`track`: objects, history capacity, axis x?, player index,
+MEM_HEADER = 14
+"""``mem[:14]`` (float64) of :func:`track`: objects, history capacity, axis x?, player index,
 target index (-1: none), line (NaN: the player's edge), target before the player?, the walls
-(2), the last crossing (seen?, position, line) and where the signals start."""
+(2), the last crossing (seen?, position, line), where the signals start, and the frames per
+step velocities are divided by (1: px per step)."""
 PER_TRACK = 9
 """Numbers per object in ``mem`` before its history ring: max_jump, x, y, vx, vy, the ring's
 count and start, ``split_wider`` and (with it) ``max_size`` (0: none, for both); then
@@ -217,6 +218,7 @@ def track(state):
     axis_x = mem[2] != 0.0
     player, target = int(mem[3]), int(mem[4])
     out = int(mem[12])
+    frames = mem[13]
     per = PER_TRACK + 2 * cap
     for i in range(n):
         box = HEADER + i * stride + FIELDS + most * ch
@@ -249,6 +251,8 @@ def track(state):
         if steps:
             vx = (x - mem[ring + 2 * start]) / steps
             vy = (y - mem[ring + 2 * start + 1]) / steps
+            if frames != 1.0:
+                vx, vy = vx / frames, vy / frames
         else:
             vx = vy = 0.0
         mem[t + 1], mem[t + 2], mem[t + 3], mem[t + 4] = x, y, vx, vy

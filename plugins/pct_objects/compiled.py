@@ -140,7 +140,7 @@ class CompiledPerception:
 
     def __init__(self, detectors: list[Detector], names: list[str], keys: list[str],
                  obs_shape: tuple[int, ...], *, max_jumps: list[float], velocity_steps: int,
-                 axis_x: bool, player: int, target: int, line: float | None,
+                 velocity_frames: int = 1, axis_x: bool, player: int, target: int, line: float | None,
                  target_before: bool, walls: tuple[float, float]) -> None:
         self.finder = finder = CompiledFinder(detectors, obs_shape)  # (numba missing: one line)
         from pct_objects import _kernel
@@ -160,7 +160,7 @@ class CompiledPerception:
         self.mem = mem = buf[len(state):].view(np.float64)
         mem[:_kernel.MEM_HEADER] = [len(detectors), cap, axis_x, player, target,
                                     math.nan if line is None else line, target_before,
-                                    walls[0], walls[1], 0.0, 0.0, 0.0, out]
+                                    walls[0], walls[1], 0.0, 0.0, 0.0, out, velocity_frames]
         self.tracks_mem = [mem[_kernel.MEM_HEADER + i * per:_kernel.MEM_HEADER + (i + 1) * per]
                            for i in range(len(detectors))]
         for t, jump, det in zip(self.tracks_mem, max_jumps, detectors):

@@ -69,7 +69,11 @@ class ObjectsParams(BaseModel):
                                               "for the target's path (default: the target's "
                                               "region along the axis)")
     velocity_steps: int = Field(2, ge=1, le=16, description="velocities are displacements over "
-                                "this many steps, per step")
+                                "this many steps, per step (or per frame: velocity_unit)")
+    velocity_unit: Literal["step", "frame"] = Field(
+        "step", description="step: velocities in px per step and target_steps in steps; "
+        "frame: px per emulator frame and target_steps in frames, the same numbers at "
+        "frameskip 1 and 4, so one spec can be written for both (env.frameskips)")
     detector: Literal["numpy", "numba"] = Field(
         "numpy", description="numpy: OpenCV/numpy calls (no extra dependency); numba: the same "
         "boxes and signals from one compiled call per frame, several times cheaper at "

@@ -227,11 +227,14 @@ def share_planes(detectors: list[Detector]) -> list[Plane]:
 class Track:
     """One object's position, velocity and presence, and its signal names."""
 
-    __slots__ = ("name", "detector", "max_jump", "history", "steps", "x", "y", "vx", "vy",
-                 "rect", "keys")
+    __slots__ = ("name", "detector", "max_jump", "history", "steps", "frames", "x", "y", "vx",
+                 "vy", "rect", "keys")
 
-    def __init__(self, name: str, detector: Detector, max_jump: float, steps: int) -> None:
+    def __init__(self, name: str, detector: Detector, max_jump: float, steps: int,
+                 frames: int = 1) -> None:
         self.name, self.detector, self.max_jump, self.steps = name, detector, max_jump, steps
+        self.frames = frames
+        """Emulator frames per step that velocities are divided by (1: px per step)."""
         self.keys = tuple(f"{name}_{suffix}" for suffix in PER_OBJECT)
         self.history: deque[tuple[float, float]] = deque(maxlen=steps + 1)
         self.reset()
@@ -275,7 +278,10 @@ class Track:
         n = len(history) - 1
         if n:
             hx, hy = history[0]
-            self.vx, self.vy = vx, vy = (x - hx) / n, (y - hy) / n
+            vx, vy = (x - hx) / n, (y - hy) / n
+            if self.frames != 1:
+                vx, vy = vx / self.frames, vy / self.frames
+            self.vx, self.vy = vx, vy
         else:
             self.vx = self.vy = vx = vy = 0.0
         self.x, self.y = x, y
@@ -305,10 +311,13 @@ class ObjectsPerceiver:
                                      f"got {colour!r}")
         self.params = params
         self.axis_x = params.axis == "x"
+        # velocity_unit frame: displacements per emulator frame, so one spec reads the same
+        # speeds at frameskip 1 and 4 (and target_steps counts frames)
+        frames = env.frameskip if params.velocity_unit == "frame" else 1
         player_spec = params.objects[params.player]
         self.tracks = [Track(name, Detector(spec, _resolve_pick(spec, player_spec, params.axis),
                                             self.axis_x, env.obs_shape),
-                             spec.max_jump, params.velocity_steps)
+                             spec.max_jump, params.velocity_steps, frames)
                        for name, spec in params.objects.items()]
         detectors = [t.detector for t in self.tracks]
         names = [t.name for t in self.tracks]
@@ -334,7 +343,8 @@ class ObjectsPerceiver:
             self._compiled = CompiledPerception(
                 detectors, names, list(signals_for(params)), env.obs_shape,
                 max_jumps=[spec.max_jump for spec in params.objects.values()],
-                velocity_steps=params.velocity_steps, axis_x=self.axis_x,
+                velocity_steps=params.velocity_steps, velocity_frames=frames,
+                axis_x=self.axis_x,
                 player=player_index, target=target_index, line=params.line,
                 target_before=self.target_before, walls=self.walls)
             self.tracks = self._compiled.tracks  # type: ignore[assignment]

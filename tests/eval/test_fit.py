@@ -49,3 +49,55 @@ def test_specs_written_for_the_protocols_frameskip_are_played(tmp_path):
                      "--out", str(tmp_path / "r"))
     assert result.returncode == 0, result.stderr
     assert "written for frameskip" not in result.stderr
+
+
+def _both_frameskips(tmp_path):
+    """kaboom-objects.yaml declared for frameskips 1 and 4 (env.frameskips)."""
+    text = (HIERARCHIES / "kaboom-objects.yaml").read_text(encoding="utf-8")
+    text = text.replace("  kwargs: {frameskip: 1,", "  frameskips: [1, 4]\n  kwargs: {frameskip: 1,")
+    assert "frameskips: [1, 4]" in text
+    spec = tmp_path / "kaboom-both.yaml"
+    spec.write_text(text, encoding="utf-8")
+    return spec
+
+
+def test_a_spec_written_for_several_frameskips_fits_each_of_their_protocols(tmp_path):
+    from pct_core.evaluation.fit import check_fit
+    from pct_core.evaluation.protocols import PROTOCOLS
+    from pct_core.spec.load import load_spec
+
+    spec = _both_frameskips(tmp_path)
+    env = load_spec(spec).spec.env
+    assert env.frameskips == [1, 4]
+    for protocol in ("paper", "machado", "spec"):
+        check_fit(str(spec), env, PROTOCOLS[protocol])  # no error
+    only_four = spec.read_text(encoding="utf-8").replace("frameskips: [1, 4]", "frameskips: [4]")
+    spec.write_text(only_four, encoding="utf-8")
+    with pytest.raises(Exception, match="written for frameskip 4 .*the paper protocol plays "
+                                        "frameskip 1"):
+        check_fit(str(spec), load_spec(spec).spec.env, PROTOCOLS["paper"])
+
+
+def test_repeated_frameskips_are_refused_in_one_line(tmp_path, capsys):
+    from pct_core.cli import main
+
+    spec = _both_frameskips(tmp_path)
+    spec.write_text(spec.read_text(encoding="utf-8").replace("[1, 4]", "[4, 4]"),
+                    encoding="utf-8")
+    assert main(["validate", str(spec)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and "frameskips must be distinct, got [4, 4]" in err
+
+
+def test_tune_refuses_a_protocol_of_another_frameskip_as_eval_does(tmp_path, capsys):
+    """Issue 25 (3): `pct tune breakout-v5.yaml --protocol paper` ran; `pct eval` refused it."""
+    from pct_core.cli import main
+
+    out = tmp_path / "t"
+    code = main(["tune", str(HIERARCHIES / "breakout-v5.yaml"), "--protocol", "paper",
+                 "--episodes", "1", "--trials", "1", "--out", str(out)])
+    err = capsys.readouterr().err.strip()
+    assert code == 2 and "\n" not in err
+    assert "is written for frameskip 4 (ALE/Breakout-v5); the paper protocol plays frameskip 1" \
+        in err
+    assert not out.exists()

@@ -172,3 +172,29 @@ def test_without_numba_the_compiled_detector_fails_in_one_line(monkeypatch, writ
         Agent(load_checked_spec(spec))
     message = str(error.value)
     assert "\n" not in message and "pip install 'pctagent[fast]'" in message
+
+
+def test_velocities_per_frame_are_the_per_step_ones_over_the_frameskip_in_both_detectors():
+    """``velocity_unit: frame`` divides every velocity by the frameskip (so ``target_steps``
+    counts frames); the compiled detector gives the same numbers as the default one."""
+    rng = np.random.default_rng(7)
+    shape = (64, 60)
+    info = EnvInfo("test", shape, "grayscale", 4, ("NOOP", "RIGHT", "LEFT"))
+    params: dict = {"player": "p", "target": "t", "velocity_steps": 3,
+                    "objects": {"p": {"not_colours": [50], "rows": [56, 64]},
+                                "t": {"not_colours": [50], "rows": [0, 56], "pick": "nearest",
+                                      "band": 5, "max_jump": 6.0}}}
+    per_step, _ = _both(params, info)
+    default, fast = _both({**params, "velocity_unit": "frame"}, info)
+    moving = 0
+    for step, frame in enumerate(_random_frames(rng, shape, 50, [1, 9, 51], 200)):
+        if step == 0:
+            for perceiver in (per_step, default, fast):
+                perceiver.reset(frame)
+        s, a, b = dict(per_step.perceive(frame)), dict(default.perceive(frame)), \
+            dict(fast.perceive(frame))
+        assert b == a, step
+        for key in ("t_vx", "t_vy", "p_vx", "player_v"):
+            assert a[key] == s[key] / 4
+        moving += a["t_vy"] != 0
+    assert moving > 20
