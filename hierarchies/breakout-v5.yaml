@@ -1,72 +1,8 @@
-# Breakout at frameskip 4 with sticky actions (ALE/Breakout-v5, the Machado et al. 2018 protocol):
-# the same four-level tree, perception and aim units as breakout.yaml (see there); only the
-# numbers that depend on the frameskip differ (the aim units count frames: steps_since_brick x 4).
-#
-#   distance  (paddle position; reference: the target)        -> wanted paddle velocity
-#   direction (paddle velocity: direction and speed of motion)  -> velocity shortfall
-#   position  (paddle position relative to the target)          -> wanted press rate
-#   press     (the actuator's own signed press rate)            -> RIGHT / LEFT / NOOP
-#
-# Why these numbers: one step of RIGHT now holds the button 4 frames and moves the paddle's
-# set-point 22-25 px; by the end of that step the drawn paddle has covered about half of it, one
-# step later nearly all. So after a step without a press the set-point is where the paddle is
-# (what is left is ~1/16 of the last step's motion: direction.gain is small), while after a
-# press it is ~10 px ahead (press_rate, the last step's press, carries that). With
-# e = target - paddle_x the drive to the actuator is
-#     position.gain * ((1 + distance.gain * direction.gain) * e - direction.gain * paddle_vx)
-#     - press_rate  =  0.1 * (e - 0.07 * paddle_vx) - press_rate,
-# one unit of press_rate standing for 10 px. A dead band 0.7 (now 0.65-0.75, below) presses
-# while that estimate of the set-point is more than 7 px from the target, finer than one press:
-# the paddle hunts, and
-# sticky actions (each frame repeats the previous action with probability 0.25) land every
-# reversal a random multiple of 6 px off, until the paddle rests within 7 px of the target,
-# where the 12-px paddle still meets the ball. A dead band of half a press (12 px) rests the
-# paddle on a fixed 24-px grid and misses the landing points in between (mean ~200 instead of
-# ~500 over 10 episodes, seeds 100-109).
-#
-# The band depends on the paddle's width (the actuator's dead_band_signals): 0.75 (7.5 px)
-# for the 16-px paddle, whose catch window is about +-8 px, and 0.65 for the 12-px one (+-6
-# px). The hunting also holds the paddle between
-# two resting places by alternating RIGHT and LEFT, while the target is within 11 px minus the
-# band of the midpoint; a ball met there is lost 10-17% of the time against about 1% at rest,
-# so a narrower band (more alternation) loses (docs/results.md, "the dead band by paddle width").
-#
-# The perception differs in one parameter, bounces_keep_speed: at frameskip 4 the ball often
-# bounces inside a step (off a brick, the top wall, the paddle), so it is seen to move less than
-# its speed, or not at all, and the tracker used to report that as its velocity for a step (a
-# landing point tens of px off, which the tree chased with a press it then had to undo); near
-# a side wall the ball turns a pixel early or late and the velocity was re-estimated from one
-# sample. Breakout keeps the ball's speed at every bounce, so the tracker keeps it too (mean
-# 552 instead of 481 over the same 100 episodes; docs/results.md).
-#
-# The target leads the landing point: both references add 0.1 * ball_vx (0.8 px in the ball's
-# direction of motion at the usual 8 px per step). Measured on the arrivals of seeds 0-29 with
-# the paddle at rest (docs/results.md, "the target leads the landing point"), the ball is
-# returned while (landing_x - paddle_x) * sign(ball_vx) is within about [-9, +4.5] px for the
-# 12-px paddle and [-9.5, +7.5] for the 16-px one: the window's centre lies 1-2 px beyond
-# landing_x in the ball's direction of motion (the ball meets the paddle a little further along
-# its path), so a target on landing_x rests the paddle beyond the window's edge at one end of
-# the band (at-rest losses 22 of 150 on seeds 0-29; with the lead 15; mean 648.8 instead of
-# 605.8 over the same 100 episodes).
-#
-# The last two steps before contact (issue 15, round 6): the `contact` unit above the shared
-# tree. One press at frameskip 4 moves the paddle 22-25 px, so the tree above can only hunt
-# for a resting place within the catch window, and a paddle still hunting when the ball
-# arrives meets it or not by where its swing is at the contact frames. With `catch_chances`
-# the perceiver reports, while the descending ball reaches the paddle's rows within two steps
-# (`contact_near`), the chance that the paddle meets it if this step rests, presses RIGHT or
-# presses LEFT (each followed by the best next press): a perception of the consequence of
-# pressing, from a model of the paddle's response (measured: its set-point moves 5.5 px a
-# frame of a held button, the drawn paddle closes half its gap each frame, the walls hold it)
-# with the sticky frames' probabilities, the presses the agent reports having made
-# (note_action) and the positions seen, against the ball's own path through the frames in
-# which the game lets the paddle meet it. `contact` chooses the likeliest (rest on a tie), and
-# two units carry the choice into the shared tree the way the aim enters it, through a
-# reference and the actuator: `push` adds +-20 to the press unit's reference (the tree's own
-# part is at most +-4), `hold` widens the dead band past any drive for a rest. Elsewhere (and
-# while the loop breaker aims or lets the ball go) both are 0 and the tree plays as before. Screened on seeds
-# 100-129: mean 766.6 instead of 653.2, 7170 balls returned instead of 5726 for the same 150
-# lives (docs/results.md, "the last two steps before contact").
+# Breakout under the machado protocol (frameskip 4, sticky actions 0.25): the four-level tree and
+# aim units of breakout.yaml with numbers for frameskip 4 (one press moves the paddle 22-25 px),
+# the dead band by paddle width, a target that leads the landing point, and the `contact` unit
+# that chooses the likeliest catch in the last two steps (perception: catch_chances).
+# Why these numbers: docs/results.md, "Breakout in detail".
 name: breakout-v5
 description: Meet the ball where the paddle sends it towards the bricks.
 env:

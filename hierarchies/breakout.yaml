@@ -1,43 +1,7 @@
-# Breakout: the four-level PCT tree of the paper, from raw pixels, no training.
-#
-#   distance  (paddle position; reference: the target)        -> wanted paddle velocity
-#   direction (paddle velocity: direction and speed of motion)  -> velocity shortfall
-#   position  (paddle position relative to the target)          -> wanted press rate
-#   press     (the actuator's own signed press rate)            -> RIGHT / LEFT / NOOP
-#
-# Above the tree, the aim: where on the paddle to meet the ball. Breakout's paddle sets the
-# ball's outgoing direction from where the ball meets it, so the contact offset (ball centre -
-# paddle centre) is the player's one choice. The perception plugin predicts where the ball
-# reaches the paddle's row (landing_x, through the brick wall and off the side walls) and, as
-# the descending ball passes below the bricks (final_descent), which bricks each side's
-# outgoing path would hit; it chooses nothing. The units choose:
-#   loop, give_up  frames without a brick past 1500 (the ball in a loop near the end of a wall)
-#                  and past 4000 (aiming has not helped);
-#   alternate      the loop breaker's schedule: the right side for 600 frames, then the left, ...;
-#   prefer, side   the side whose path hits more bricks, else the schedule's;
-#   away           which side of the field's centre the ball lands on;
-#   choice         the offset wanted now: 0 while bricks keep falling, +-3 px on the chosen side
-#                  once in a loop, 30 px (the paddle between the ball and the centre: a life
-#                  for no points, and the next ball, served slow, speeds up along another
-#                  lattice of paths) once aiming has not helped either;
-#   aim            that offset, taken once per descent (when final_descent rises) and held
-#                  until the ball rises; distance's and position's references are
-#                  landing_x - aim, the target.
-# Once both walls are gone (864) no brick is left, so the remaining balls go the same way and
-# the game ends; the emulator's Breakout stops responding at frame 65536 anyway.
-#
-# Why these numbers: one step of RIGHT moves the paddle's set-point 6 px (frameskip 1), and the
-# drawn paddle follows its set-point with a lag, halving the gap each frame, so the set-point is
-# paddle_x + paddle_vx, plus 6 px for a press made on the last step that does not show yet. With
-# e = target - paddle_x, the tree's drive to the actuator is
-#     position.gain * ((1 + distance.gain * direction.gain) * e - direction.gain * paddle_vx)
-#     - press_rate.
-# distance.gain 0.5 with direction.gain 2 makes the bracket 2 * (e - paddle_vx); position.gain
-# 1/12 turns it into (e - paddle_vx) / 6 presses; press_rate_slow 1 makes press_rate the last
-# step's press (+-1 or 0), and the dead band 0.5 is half a press. So the tree presses when the
-# set-point, counting the presses already made, is more than half a press (3 px) from the
-# target: it brakes on time and rests within +-3 px of it. position's limit 2 keeps pressing
-# on every step while the paddle is far from the target.
+# Breakout: the paper's four-level PCT tree (distance -> direction -> position -> press), from raw
+# pixels, no training. Above the tree, the aim: where on the paddle to meet the ball, chosen by
+# units from the perceiver's landing point and brick-path signals, with a loop breaker.
+# Why these numbers: docs/results.md, "Breakout in detail".
 name: breakout
 description: Meet the ball where the paddle sends it towards the bricks.
 env:

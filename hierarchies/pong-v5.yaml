@@ -1,48 +1,7 @@
-# Pong under sticky actions and frameskip 4 (ALE/Pong-v5, the Machado et al. 2018 protocol):
-# the same four-level tree as hierarchies/pong.yaml and breakout.yaml, other numbers.
-#
-#   distance  (paddle position; reference: the target)         -> wanted paddle velocity (0 here)
-#   direction (paddle velocity)                                 -> how far the paddle still coasts
-#   position  (paddle position, against the target less coast) -> wanted press drive
-#   press     (the last step's press, in px of rest position)   -> LEFT (down) / RIGHT (up) / NOOP
-#
-# Why these numbers: one step is 4 frames, so one press step moves the paddle's rest position
-# by about 21 px (15-27 px when a sticky action shortens or lengthens it), and after a release
-# the paddle coasts on for about 3 steps. A tree that compares the paddle's *current* position
-# with the target presses again before the last press has shown its effect and hunts around the
-# target (10-15 px either side, up to the moment of contact): the tree before this one lost most
-# of its points that way. This one controls where the paddle will *come to rest* if nothing
-# more is pressed: paddle_y + 0.33 * paddle_vy (the coast) + 10.6 * the last step's press (what
-# that press still adds), a least-squares fit under sticky actions (rms about 2.5 px; emulator
-# RAM as the oracle, see docs/results.md, "Pong, machado protocol: where the points go"). So
-# distance's gain is 0 (no velocity is wanted), direction's output is -0.33 * paddle_vy,
-# position's reference is the target less that coast, and press perceives the actuator's last
-# press (press_rate_slow: 1) at 10.6 px times position's gain, 0.18: the paddle rests within
-# about +-5.6 px of the target (the actuator's dead band 1.0 over that gain); a narrower band
-# hunts again (0.2: +14.3, 0.22: +10.0 on seeds 0-9), a wider one misses (0.12: +11.0).
-# Above the tree, hold stops the presses in the last 6 steps before contact while the paddle,
-# left alone, rests where it meets the ball (|crossing - rest| < 8 px): it offsets position's
-# reference so that press's error is 0, so a move that would only improve the shot cannot be
-# spoilt by a sticky action at the last moment.
-# The shot units are pong.yaml's (see there; lock 1.5 steps = 6 frames). Only the steep edge
-# shots (vy +-2, the paddle's end 4 px) win points against the built-in opponent, so the edge
-# shots aim close to the ends (offsets 2 and 9.5; the +-5.6 px band then reaches the steep
-# zone often and the paddle's end rarely) and are played when the opponent is predicted to
-# miss them by 2 px or more (the shot unit's minimum). The opponent's model lets it meet the ball
-# for 4 frames past its column (opponent_reach_frames: 4; the game returns balls up to x = 16):
-# without that, the model predicted wins for steep shots down from rows 106-121 that the
-# opponent always returned (35 of 35 on seeds 100-105), so the minimum had to be 4 px; with it,
-# 2 px is enough and edge shots are played more often: games 10,000 frames shorter (median about
-# 42,000 frames against 52,000; docs/results.md, "issue 15, round 5"). While the ball moves away
-# the paddle waits at the field's centre.
-# The game clock: the emulator freezes Pong at frame 65,210 (step 16,302), and a game that has
-# not reached 21 by then ends there. urgency reads the core signal episode_step and, from step
-# 8,000 (frame 32,000) on, raises both edge shots' scores by 1 px per 1,000 steps, up to 8 px at
-# step 16,000: from step 12,000 an edge shot is played whenever the opponent is predicted to miss
-# it at all, and later even when it is predicted to reach it by a few px, so the points come
-# faster at the price of a few more conceded (100 episodes, round 2's tree: 1 game frozen; 5 with
-# the ramp stopping at 4 px, 31 without the clock; with round 5's reach and 2 px minimum: none
-# frozen, +19.27, the longest game 56,297 frames).
+# Pong under the machado protocol (frameskip 4, sticky actions 0.25): the four-level tree and shot
+# units of pong.yaml; the tree controls where the paddle will come to rest (one press moves it
+# about 21 px, and it coasts 3 steps), and the game clock makes edge shots likelier late on.
+# Why these numbers: docs/results.md, "Pong in detail".
 name: pong-v5
 description: Pong under sticky actions (frameskip 4), the same tree as pong.yaml.
 env:

@@ -1,33 +1,7 @@
-# Pong: the same four-level PCT tree as Breakout, from raw pixels, no training.
-#
-#   distance  (paddle position; reference: the target)       -> wanted paddle velocity
-#   direction (paddle velocity: direction and speed of motion) -> velocity shortfall
-#   position  (paddle position relative to the target)         -> wanted press rate
-#   press     (the actuator's own signed press rate)           -> LEFT (down) / RIGHT (up) / NOOP
-#
-# Above the tree, the shot: where on the paddle to meet the ball. The perception plugin predicts
-# where the ball crosses our paddle's column (with wall reflections) and, for each shot of
-# `shots`, by how many px the opponent would miss it (shot_margin_i, see pct_pong.strategy);
-# it chooses nothing. The units choose:
-#   shot      the shot the opponent misses by most, if by >= 1 px (else 0, the safe middle); a
-#             chosen edge shot is kept while it still beats the opponent and, whatever the
-#             prediction, in the last 6 steps before contact (lock); the safe shot while the
-#             ball moves away;
-#   variation the safe shot's offset varied by 0, +3, -3 px from one return of a rally to the
-#             next, so that a deterministic game cannot settle into a rally that never ends;
-#   offset    the chosen shot's contact offset (ball top - paddle top), 6 + variation, 0 or 12;
-#   contact   the paddle top that meets the ball there: crossing - 1.5 (half the ball) - offset,
-#             within the paddle's reach; distance and position add 7.5 (half the paddle) to
-#             get the paddle centre their reference is.
-# Pong moves the paddle up with RIGHT, so a positive drive (target below the paddle; + y is
-# down) presses LEFT.
-#
-# Why these numbers: a press moves Pong's paddle set-point by ~5.7 px, and the paddle follows
-# its set-point with a lag (it keeps moving ~2.8 frames' worth of its speed after the last
-# press). The direction gain against the distance gain sets how far ahead the tree brakes:
-# it stops pressing when paddle - target is about direction.gain / (1 + distance.gain *
-# direction.gain) = 2.9 times the paddle's velocity. The position gain with the actuator's
-# dead band leaves a +-3 px band (half a press) in which the paddle rests instead of hunting.
+# Pong: the same four-level PCT tree as Breakout, from raw pixels, no training. Above the tree,
+# the shot: the units choose the shot the opponent misses by most (from the perceiver's
+# shot_margin_i) and where on the paddle to meet the ball.
+# Why these numbers: docs/results.md, "Pong in detail".
 name: pong
 description: Meet the ball at the paddle offset that sends it past the opponent.
 env:

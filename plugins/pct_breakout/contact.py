@@ -2,8 +2,8 @@
 
 At frameskip 4 one press moves Breakout's paddle 22-25 px against a catch window of +-6 or
 +-8 px, and where the paddle is at the frames of contact depends on the presses of the last
-two steps and on the sticky frames that delayed them (docs/results.md, "the consequence of
-pressing"). While the descending ball will reach the paddle's rows within ``catch_steps``
+two steps and on the sticky frames that delayed them (docs/results.md, "Breakout in
+detail"). While the descending ball will reach the paddle's rows within ``catch_steps``
 steps, :class:`CatchChances` reports, for resting, RIGHT and LEFT this step (each followed by
 the best presses after it), the chance that some frame of contact finds the ball over the
 paddle. It is a perception of consequences: the game's paddle response
