@@ -292,31 +292,38 @@ def _unit_sources(loaded: LoadedSpec, name: str, reads: list[tuple[tuple, str]],
 
 def _depth_first(sources: dict[str, dict[str, tuple]], what: str, located: Any,
                  problems: list[Problem]) -> list[str]:
-    """Every unit after its sources, in file order; each cycle is one problem."""
+    """Every unit after its sources, in file order; each cycle is one problem.
+
+    A depth-first walk with an explicit stack (no recursion), so a chain of units as long as
+    the size cap allows is ordered like a short one.
+    """
     order: list[str] = []
     done: set[str] = set()
     reported: set[str] = set()
-
-    def visit(name: str, stack: list[str]) -> None:
-        if name in done:
-            return
-        if name in stack:
-            cycle = stack[stack.index(name):] + [name]
-            if not reported & set(cycle):
-                problems.append(located.problem(sources[cycle[0]][cycle[1]],
-                                f"{what} form a cycle: " + " -> ".join(cycle)))
-                reported.update(cycle)
-            return
-        stack.append(name)
-        for source in sources[name]:
-            visit(source, stack)
-        stack.pop()
-        if name not in done:
-            done.add(name)
-            order.append(name)
-
-    for name in sources:
-        visit(name, [])
+    for root in sources:
+        if root in done:
+            continue
+        path: list[str] = [root]  # the units being visited, outermost first
+        on_path: dict[str, int] = {root: 0}
+        pending = [iter(sources[root])]
+        while pending:
+            source = next(pending[-1], None)
+            if source is None:  # every source of path[-1] visited: it comes next
+                name = path.pop()
+                del on_path[name]
+                pending.pop()
+                done.add(name)
+                order.append(name)
+            elif source in on_path:
+                cycle = path[on_path[source]:] + [source]
+                if not reported & set(cycle):
+                    problems.append(located.problem(sources[cycle[0]][cycle[1]],
+                                    f"{what} form a cycle: " + " -> ".join(cycle)))
+                    reported.update(cycle)
+            elif source not in done:
+                on_path[source] = len(path)
+                path.append(source)
+                pending.append(iter(sources[source]))
     return order
 
 

@@ -358,3 +358,44 @@ def test_a_provider_without_games_accepts_any_game(tmp_path):
                     + "units:\n  u: {perception: a}\nactuator: {positive: RIGHT, negative: LEFT}\n")
     result = check_spec(load_spec(path), fixtures.registry())
     assert result.env_info.env_id == "PongNoFrameskip-v4"
+
+
+def _chain(kind: str, n: int) -> str:
+    """A spec whose units form one chain of ``n``, each reading the next one down the file (the
+    order a depth-first walk goes deepest in): by reference or by perception."""
+    lines = ["name: chain", "env: {id: ALE/Kaboom-v5, kwargs: {frameskip: 1, obs_type: grayscale}}",
+             "perception:", "  plugin: objects", "  params:", "    player: buckets",
+             "    objects:", "      buckets: {not_colours: [104], rows: [146, 176]}", "units:"]
+    for i in range(n):
+        last = i == n - 1
+        if kind == "reference":
+            ref = "0" if last else f"{{unit: u{i + 1}}}"
+            lines.append(f"  u{i}: {{perception: player_pos, reference: {ref}, gain: 1.0}}")
+        else:
+            per = "player_pos" if last else f"{{units: {{u{i + 1}: 1.0}}}}"
+            lines.append(f"  u{i}: {{perception: {per}, reference: 0, gain: 1.0}}")
+    lines.append("actuator: {input: u0, positive: RIGHT, negative: LEFT}")
+    return "\n".join(lines) + "\n"
+
+
+@pytest.mark.parametrize("kind", ["reference", "perception"])
+def test_a_chain_of_1500_units_validates_and_plays(tmp_path, capsys, kind):
+    """Issue 25 (7): a chain longer than Python's recursion limit (1,000) gave RecursionError
+    in validate and run (a recursive walk); the audit used 3,001."""
+    spec = tmp_path / "chain.yaml"
+    spec.write_text(_chain(kind, 1500), encoding="utf-8")
+    assert main(["validate", str(spec)]) == 0
+    assert "1500 units" in capsys.readouterr().out
+    assert main(["run", str(spec), "--max-frames", "5"]) == 0
+    assert "frames 5" in capsys.readouterr().out
+
+
+def test_a_long_cycle_is_one_problem(tmp_path, capsys):
+    text = _chain("reference", 1500).replace("u1499: {perception: player_pos, reference: 0",
+                                             "u1499: {perception: player_pos, reference: {unit: u0}")
+    spec = tmp_path / "cycle.yaml"
+    spec.write_text(text, encoding="utf-8")
+    assert main(["validate", str(spec)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "references form a cycle: u0 -> u1 -> u2" in err[0]
+    assert err[0].endswith("-> u1499 -> u0")
