@@ -26,13 +26,21 @@ import importlib.metadata as metadata
 import io
 import os
 import sys
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
+from typing import Any
 
 import pluggy
+from pydantic import BaseModel
 
 from pct_core import api
 from pct_core.api import PerceptionProvider
-from pct_core.control.functions import FunctionRegistry, OutputFunctionEntry, builtin_functions
+from pct_core.control.functions import (
+    FunctionParams,
+    FunctionRegistry,
+    OutputFunctionEntry,
+    builtin_functions,
+)
 from pct_core.errors import exception_line
 
 ENTRY_POINT_GROUP = "pctagent"
@@ -157,8 +165,73 @@ def _manager(plugin: object, name: str) -> pluggy.PluginManager:
     return manager
 
 
-def _collect(manager: pluggy.PluginManager, hook: str, kind: type) -> tuple:
-    """Call a ``register`` hook; return what it registered, each checked to be a ``kind``."""
+def _kind_of(value: object) -> str:
+    return type(value).__name__
+
+
+def _strings(value: object) -> bool:
+    return isinstance(value, (list, tuple)) and all(isinstance(v, str) for v in value)
+
+
+def provider_problem(provider: PerceptionProvider) -> str | None:
+    """What is wrong with a registered provider's fields (None: nothing), in one line.
+
+    The dataclass does not check its fields' types, and a wrong one (``signals`` as a list)
+    would fail far away, in ``pct plugins`` or in the middle of a run; so the registration
+    is refused here, naming the field and what it must be.
+    """
+    name = provider.name
+    if not isinstance(name, str) or not name:
+        return f"a perception's name must be a non-empty string, got {name!r}"
+    checks: tuple[tuple[str, bool, str], ...] = (
+        ("signals", isinstance(provider.signals, Mapping) and all(
+            isinstance(k, str) and isinstance(v, str) for k, v in provider.signals.items()),
+         "a mapping of signal name -> description (both strings)"),
+        ("factory", callable(provider.factory), "callable (params, env) -> perceiver"),
+        ("params_model", provider.params_model is None or (
+            isinstance(provider.params_model, type) and issubclass(provider.params_model,
+                                                                   BaseModel)),
+         "None or a pydantic model class"),
+        ("description", isinstance(provider.description, str), "a string"),
+        ("launch_action", provider.launch_action is None or isinstance(provider.launch_action,
+                                                                        str),
+         "None or an action meaning such as 'FIRE'"),
+        ("launch_signal", provider.launch_signal is None or isinstance(provider.launch_signal,
+                                                                        str),
+         "None or a signal name"),
+        ("extra", isinstance(provider.extra, Mapping), "a mapping"),
+        ("requires_obs_type", provider.requires_obs_type in (None, "rgb", "grayscale"),
+         "None, 'rgb' or 'grayscale'"),
+        ("games", _strings(provider.games), "a tuple of game names"),
+        ("signals_for", provider.signals_for is None or callable(provider.signals_for),
+         "None or callable (params) -> signals"),
+    )
+    for field_name, ok, wanted in checks:
+        if not ok:
+            value = getattr(provider, field_name)
+            return (f"perception {name!r}: {field_name} must be {wanted}, got "
+                    f"{_kind_of(value)} {value!r:.60}")
+    return None
+
+
+def function_problem(entry: OutputFunctionEntry) -> str | None:
+    """What is wrong with a registered output function's fields (None: nothing), in one line."""
+    if not isinstance(entry.name, str) or not entry.name:
+        return f"an output function's name must be a non-empty string, got {entry.name!r}"
+    if not isinstance(entry.summary, str):
+        return f"output function {entry.name!r}: summary must be a string, got {_kind_of(entry.summary)}"
+    if not (isinstance(entry.params, type) and issubclass(entry.params, FunctionParams)):
+        return (f"output function {entry.name!r}: params must be a FunctionParams subclass, got "
+                f"{entry.params!r:.60}")
+    if not callable(entry.factory):
+        return f"output function {entry.name!r}: factory must be callable, got {_kind_of(entry.factory)}"
+    return None
+
+
+def _collect(manager: pluggy.PluginManager, hook: str, kind: type,
+             problem: Callable[[Any], str | None]) -> tuple:
+    """Call a ``register`` hook; return what it registered, each checked to be a well-formed
+    ``kind`` (``problem`` says what is wrong with one)."""
     items: list = []
 
     def register(item: object) -> None:
@@ -170,6 +243,10 @@ def _collect(manager: pluggy.PluginManager, hook: str, kind: type) -> tuple:
         getattr(manager.hook, hook)(register=register)
     except (Exception, SystemExit) as exc:  # the plugin's own code failed
         raise PluginError(f"{hook} failed: {exception_line(exc)}") from None
+    for item in items:
+        wrong = problem(item)
+        if wrong is not None:
+            raise PluginError(f"{hook} registered a bad {kind.__name__}: {wrong}")
     return tuple(items)
 
 
@@ -179,12 +256,14 @@ def providers_of(plugin: object, name: str) -> tuple[PerceptionProvider, ...]:
     Raises :class:`PluginError` when a hook name is unknown (``check_pending``) or
     ``pct_register_perceptions`` fails or registers something that is not a provider.
     """
-    return _collect(_manager(plugin, name), "pct_register_perceptions", PerceptionProvider)
+    return _collect(_manager(plugin, name), "pct_register_perceptions", PerceptionProvider,
+                    provider_problem)
 
 
 def functions_of(plugin: object, name: str) -> tuple[OutputFunctionEntry, ...]:
     """The output functions one plugin registers through ``pct_register_functions``."""
-    return _collect(_manager(plugin, name), "pct_register_functions", OutputFunctionEntry)
+    return _collect(_manager(plugin, name), "pct_register_functions", OutputFunctionEntry,
+                    function_problem)
 
 
 def _load_one(ep: metadata.EntryPoint, dist_name: str, version: str,
