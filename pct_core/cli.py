@@ -2,7 +2,7 @@
 
 Every user error ends as one line per problem on stderr and a non-zero exit
 code, never a traceback: 2 for bad input (arguments, specs, missing files),
-1 for failures while running (the emulator), 130 when interrupted, 141 (quietly)
+1 for failures while running (the emulator, a full disk), 130 when interrupted, 141 (quietly)
 when the reader of standard output has gone.
 """
 
@@ -40,7 +40,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
-        return int(args.handler(args) or 0)
+        code = int(args.handler(args) or 0)
+        sys.stdout.flush()  # a full disk under stdout fails here, not in Python's exit
+        return code
     except SpecError as exc:
         for problem in exc.problems:
             print(problem, file=sys.stderr)
@@ -56,6 +58,26 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 130
     except BrokenPipeError:
         return quiet_broken_pipe()
+    except OSError as exc:  # a full disk, a read-only folder, a device: one line, no traceback
+        print(f"pct {args.command}: error: {describe_os_error(exc)}", file=sys.stderr)
+        _silence_stdout()
+        return 1
+
+
+def describe_os_error(exc: OSError) -> str:
+    """``PATH: No space left on device`` (standard output when the error names no file)."""
+    where = exc.filename if exc.filename is not None else "standard output"
+    return f"{where}: {exc.strerror or exc}"
+
+
+def _silence_stdout() -> None:
+    """Point stdout at /dev/null, so that Python's flush at exit cannot fail again on it."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
+    except (OSError, ValueError):  # stdout is not a real file: nothing will be flushed to it
+        pass
 
 
 SIGPIPE_EXIT = 128 + 13
@@ -68,12 +90,7 @@ def quiet_broken_pipe() -> int:
     Like Unix tools killed by SIGPIPE: no message, exit status 141. Standard output
     is pointed at /dev/null so that Python's flush at exit does not complain either.
     """
-    try:
-        devnull = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(devnull, sys.stdout.fileno())
-        os.close(devnull)
-    except (OSError, ValueError):  # stdout is not a real file: nothing will be flushed to it
-        pass
+    _silence_stdout()
     return SIGPIPE_EXIT
 
 

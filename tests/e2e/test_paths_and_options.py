@@ -161,3 +161,17 @@ def test_trace_to_a_closed_pipe_ends_quietly():
     assert header.startswith("step,frame,action")
     assert code == 141, stderr  # 128 + SIGPIPE, what a shell shows for `yes | head -1`
     assert [line for line in stderr.splitlines() if not line.startswith(ALE_BANNER)] == []
+
+
+@pytest.mark.parametrize("args", [["run", str(HIERARCHIES / "kaboom-objects.yaml"),
+                                   "--max-frames", "20"],
+                                  ["schema"]])
+def test_standard_output_on_a_full_disk_is_a_one_line_error(args):
+    """Issue 25 (12): `pct run > /dev/full` ended in an `OSError: [Errno 28]` traceback. The
+    process is the point here (its own standard output is the full device)."""
+    with open("/dev/full", "w") as full:
+        result = subprocess.run([*pct_command(), *args], stdout=full, stderr=subprocess.PIPE,
+                                text=True, timeout=QUICK)
+    lines = [line for line in result.stderr.splitlines() if not line.startswith(ALE_BANNER)]
+    assert result.returncode == 1
+    assert lines == [f"pct {args[0]}: error: standard output: No space left on device"]
