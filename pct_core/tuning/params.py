@@ -34,7 +34,7 @@ class TunableParam:
     integer: bool
     """The field holds a whole number (e.g. ``max_bounces``): values are rounded."""
     start: float
-    """The value in the spec being tuned (clipped into the range for the search)."""
+    """The value in the spec being tuned (inside the range: trial 0 plays it)."""
 
     def to_unit(self, value: float) -> float:
         """The normalised coordinate of ``value`` (0 at low, 1 at high), clipped to [0, 1]."""
@@ -100,6 +100,12 @@ def _param(name: str, rng: TuneRange, spec_data: dict[str, Any]) -> TunableParam
         raise ValueError(f"whole-number field: no whole number in [{rng.low:g}, {rng.high:g}]")
     if integer and rng.log and rng.low < 1:
         raise ValueError(f"whole-number field on a log scale needs low >= 1, got low {rng.low:g}")
+    if not rng.low <= value <= rng.high:
+        # trial 0 plays the spec's own values: a range without them would play another
+        # candidate under that name (its edge)
+        raise ValueError(f"the spec's value {value:g} is outside the range [{rng.low:g}, "
+                         f"{rng.high:g}]; trial 0 plays the spec's own values: widen the range "
+                         "or change the value")
     return TunableParam(name, path, rng.low, rng.high, rng.log, integer, float(value))
 
 

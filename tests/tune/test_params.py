@@ -41,6 +41,9 @@ def _tune(capsys, *args: str) -> tuple[int, list[str]]:
     ("units.distance.gain: {low: .nan, high: 1.0}", "finite number"),
     ("actuator.launch.enabled: {low: 0, high: 1}", "not a numeric field"),
     ("units.distance.output.limit.5: {low: 1, high: 2}", "not indexable"),
+    # issue 25 (2): trial 0 played the range's edge and called it "the original values"
+    ("units.distance.gain: {low: 2.0, high: 1000.0, log: true}",
+     "the spec's value 0.5 is outside the range [2, 1000]; trial 0 plays the spec's own values"),
 ])
 def test_bad_tune_entries_are_one_line_naming_file_and_line(tmp_path, capsys, entry, message):
     spec = _spec_with_tune(tmp_path, f"  {entry}\n")
@@ -62,6 +65,7 @@ def test_bad_tune_entries_are_one_line_naming_file_and_line(tmp_path, capsys, en
     ("units.distance.gain=0.1:1:lin", "expected PATH=LOW:HIGH"),
     ("actuator.positive=0:1", "not a numeric field"),
     ("actuator.deadband=0:1", "no key 'deadband' in actuator (allowed: input, positive"),
+    ("units.distance.gain=0.001:0.01", "the spec's value 0.5 is outside the range [0.001, 0.01]"),
 ])
 def test_bad_param_options_are_one_line_naming_the_option(tmp_path, capsys, option, message):
     code, err = _tune(capsys, str(V5), "--param", option, "--out", str(tmp_path / "out"))
