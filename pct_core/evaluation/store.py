@@ -390,7 +390,9 @@ class DirLock:
     the holder's process id and host, only to name it in the busy message.
     """
 
-    def __init__(self, path: Path) -> None:
+    def __init__(self, path: Path, *, option: str = "--out", holder: str = "pct eval") -> None:
+        """Lock ``path`` (a directory) or raise a one-line :class:`UsageError` naming ``option``
+        and saying that another ``holder`` has it."""
         self.handle = None
         try:
             import fcntl
@@ -403,11 +405,11 @@ class DirLock:
             handle.seek(0)
             owner = _describe_owner(handle.read())
             handle.close()
-            raise UsageError(f"--out {path}: in use by another pct eval{owner}; wait for it "
-                             "to finish or choose another --out") from None
+            raise UsageError(f"{option} {path}: in use by another {holder}{owner}; wait for it "
+                             f"to finish or choose another {option}") from None
         except OSError as exc:  # a file system without locks
             handle.close()
-            raise UsageError(f"--out {path}: cannot lock {path / LOCK}: "
+            raise UsageError(f"{option} {path}: cannot lock {path / LOCK}: "
                              f"{exc.strerror or exc}") from None
         handle.seek(0)
         handle.truncate()

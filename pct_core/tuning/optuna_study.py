@@ -30,13 +30,45 @@ def import_optuna() -> Any:
     return optuna
 
 
+def storage_directory(study: str | None, out: Path) -> Path | None:
+    """The directory of a ``study.db`` storage (None for a database URL)."""
+    if study and "://" in study:
+        return None
+    return Path(study) if study else out
+
+
 def storage_url(study: str | None, out: Path) -> str:
     """``--study``: a database URL as given, else a directory holding ``study.db``."""
-    if study and "://" in study:
-        return study
-    directory = Path(study) if study else out
+    directory = storage_directory(study, out)
+    if directory is None:
+        return str(study)
     directory.mkdir(parents=True, exist_ok=True)
     return f"sqlite:///{(directory / STUDY_FILE).resolve()}"
+
+
+def storage_errors() -> tuple[type[BaseException], ...]:
+    """The exceptions a damaged or foreign storage raises (SQLAlchemy's, sqlite3's, Optuna's
+    storage errors): ``pct tune`` turns them into one line."""
+    import sqlite3
+
+    found: list[type[BaseException]] = [sqlite3.Error]
+    try:
+        import sqlalchemy.exc
+
+        found.append(sqlalchemy.exc.SQLAlchemyError)
+    except ImportError:
+        pass
+    optuna = import_optuna()
+    found.append(optuna.exceptions.StorageInternalError)
+    return tuple(found)
+
+
+def damaged(url: str, exc: BaseException) -> UsageError:
+    """The one-line error for a storage that failed (the database's own words, shortened)."""
+    cause = getattr(exc, "orig", None) or exc  # SQLAlchemy wraps the driver's error
+    text = " ".join(str(cause).split("[SQL:")[0].split())[:160]
+    return UsageError(f"--study {url}: the study storage is damaged or not a study ({text}); "
+                      "use a new --study (or repair the database)")
 
 
 def distributions(params: list[TunableParam]) -> dict[str, Any]:
@@ -80,8 +112,12 @@ SAMPLERS: dict[str, Callable[[int, list[TunableParam]], Any]] = {
 def open_study(url: str, name: str, sampler: Any) -> Any:
     optuna = import_optuna()
     try:
-        return optuna.create_study(storage=url, study_name=name, sampler=sampler,
-                                   direction="maximize", load_if_exists=True)
+        study = optuna.create_study(storage=url, study_name=name, sampler=sampler,
+                                    direction="maximize", load_if_exists=True)
+        study.trials  # read once: a damaged storage fails here
+        return study
+    except storage_errors() as exc:
+        raise damaged(url, exc) from None
     except Exception as exc:  # a bad URL, an unreachable server, a missing driver
         text = " ".join(str(exc).split())
         raise UsageError(f"--study {url}: cannot open the study storage: {text}") from None

@@ -35,7 +35,7 @@ from pct_core.evaluation import backends
 from pct_core.evaluation.episode import one_line, versions_of
 from pct_core.evaluation.plan import make_plan
 from pct_core.evaluation.runner import evaluate
-from pct_core.evaluation.store import write_atomic
+from pct_core.evaluation.store import DirLock, write_atomic
 from pct_core.plugins.registry import PluginRegistry, load_plugins
 from pct_core.spec.load import LoadedSpec, load_spec, read_spec_file
 from pct_core.tuning import optuna_study
@@ -184,10 +184,26 @@ class Tuner:
 
     # -- the study ------------------------------------------------------------------------
     def run(self, *, bar: bool | None = None, stdout: TextIO | None = None) -> TuneOutcome:
-        stdout = stdout or sys.stdout
+        """Play the study's trials until it has ``trials`` of them (resuming a stored study).
+
+        A study in a directory (``study.db``) is locked for the run, so a second ``pct tune``
+        on it says "in use" instead of racing the first; a damaged storage is one line.
+        """
+        s = self.settings
+        url = optuna_study.storage_url(s.study, self.out)
+        directory = optuna_study.storage_directory(s.study, self.out)
+        lock = DirLock(directory, option="--study", holder="pct tune") if directory else None
+        try:
+            return self._run(url, bar=bar, stdout=stdout or sys.stdout)
+        except optuna_study.storage_errors() as exc:
+            raise optuna_study.damaged(url, exc) from None
+        finally:
+            if lock is not None:
+                lock.release()
+
+    def _run(self, url: str, *, bar: bool | None, stdout: TextIO) -> TuneOutcome:
         s = self.settings
         optuna = optuna_study.import_optuna()
-        url = optuna_study.storage_url(s.study, self.out)
         self.out.mkdir(parents=True, exist_ok=True)
         sampler = optuna_study.SAMPLERS[s.method](s.sampler_seed, self.params)
         study = optuna_study.open_study(url, self.study_name, sampler)
@@ -220,6 +236,8 @@ class Tuner:
                         user_attrs=_attrs(record)))
                     walk.tell(record.score if record.error == "" else -math.inf)
                 else:
+                    if started_trials(study) >= s.trials:
+                        break  # another run sharing this storage has the rest under way
                     trial = study.ask(dists)
                     for k, v in optuna_study.owner_attrs().items():
                         trial.set_user_attr(k, v)
@@ -347,6 +365,15 @@ def finished_trials(study: Any) -> list[Any]:
     trials = study.get_trials(deepcopy=False, states=(states.COMPLETE, states.FAIL))
     return sorted((t for t in trials if t.state == states.COMPLETE or "error" in t.user_attrs),
                   key=lambda t: t.number)
+
+
+def started_trials(study: Any) -> int:
+    """Finished trials and those under way (by this run or another sharing the storage): a
+    run asks for a new trial only while these are fewer than ``--trials``, so several runs on
+    one study play exactly that many."""
+    optuna = optuna_study.import_optuna()
+    running = study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.RUNNING,))
+    return len(finished_trials(study)) + len(running)
 
 
 def _attrs(record: TrialRecord) -> dict[str, Any]:
