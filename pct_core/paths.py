@@ -32,10 +32,13 @@ class InputFileError(Exception):
     """An input file that cannot be read as text; the message says why, without the name."""
 
 
-def check_input_file(path: str | Path, kind: str = "file") -> os.stat_result:
-    """``path``'s status if it is a regular file or a pipe; :class:`InputFileError` if not.
+def check_input_file(path: str | Path, kind: str = "file", *,
+                     pipes: bool = True) -> os.stat_result:
+    """``path``'s status if it is a regular file or (with ``pipes``) a pipe;
+    :class:`InputFileError` if not.
 
-    A device (``/dev/zero``) or a directory is refused before anything reads it.
+    A device (``/dev/zero``), a directory or a link that loops is refused before anything
+    reads it.
     """
     try:
         info = Path(path).stat()
@@ -45,19 +48,21 @@ def check_input_file(path: str | Path, kind: str = "file") -> os.stat_result:
         raise InputFileError(f"cannot read: {_reason(exc)}") from None
     if stat.S_ISDIR(info.st_mode):
         raise InputFileError(f"is a directory, not a {kind}")
-    if not (stat.S_ISREG(info.st_mode) or stat.S_ISFIFO(info.st_mode)):  # a pipe: <(...)
-        raise InputFileError(f"a device or socket, not a {kind}")
+    if not (stat.S_ISREG(info.st_mode) or (pipes and stat.S_ISFIFO(info.st_mode))):
+        what = "a device, socket or pipe" if not pipes else "a device or socket"
+        raise InputFileError(f"{what}, not a {kind}")
     return info
 
 
 def read_text_file(path: str | Path, *, kind: str = "text file",
-                   limit: int = MAX_TEXT_BYTES) -> str:
-    """The UTF-8 text of a regular file or pipe of at most ``limit`` bytes; else InputFileError.
+                   limit: int = MAX_TEXT_BYTES, pipes: bool = True) -> str:
+    """The UTF-8 text of a regular file or (with ``pipes``) a pipe of at most ``limit`` bytes;
+    else InputFileError.
 
     Reading stops after ``limit`` bytes, so a device or an endless pipe cannot fill memory.
     """
     path = Path(path)
-    info = check_input_file(path, kind)
+    info = check_input_file(path, kind, pipes=pipes)
     if info.st_size > limit:
         raise InputFileError(f"{info.st_size} bytes, larger than the {_size(limit)} a "
                              f"{kind} may have")

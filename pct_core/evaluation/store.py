@@ -24,7 +24,7 @@ from typing import Any
 from pct_core import __version__
 from pct_core.errors import UsageError
 from pct_core.evaluation.plan import EvalPlan
-from pct_core.paths import PROBE_PREFIX, check_output_dir
+from pct_core.paths import PROBE_PREFIX, InputFileError, check_output_dir, read_text_file
 from pct_core.play.runner import END_REASONS, ERROR, end_reason
 
 FORMAT = "pctagent-eval/1"
@@ -260,13 +260,31 @@ def _is_whole(value: Any, minimum: int) -> bool:
     return isinstance(value, int) and not isinstance(value, bool) and value >= minimum
 
 
-def _read_manifest(path: Path) -> dict[str, Any] | None:
-    file = path / MANIFEST
-    if not file.exists():
+MAX_RESULTS_BYTES = 256 * 1024 * 1024
+"""The largest results file read (the episodes.csv of 100,000 episodes is about 30 MB): a
+link to a device or a runaway file is refused, not read without end."""
+
+
+def _read_results_file(file: Path) -> str | None:
+    """The text of one of a run's own files (None if there is none): a regular file of at most
+    :data:`MAX_RESULTS_BYTES`; a link to a device, a pipe or a link that loops is one line."""
+    if not os.path.lexists(file):
         return None
     try:
-        manifest = json.loads(file.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+        return read_text_file(file, kind="results file", limit=MAX_RESULTS_BYTES, pipes=False)
+    except InputFileError as exc:
+        raise UsageError(f"{file}: {exc}; this is not a usable results directory: fix or "
+                         "remove the file, or choose another --out") from None
+
+
+def _read_manifest(path: Path) -> dict[str, Any] | None:
+    file = path / MANIFEST
+    text = _read_results_file(file)
+    if text is None:
+        return None
+    try:
+        manifest = json.loads(text)
+    except json.JSONDecodeError as exc:
         raise UsageError(f"{file}: corrupt ({' '.join(str(exc).split())}); this is not a "
                          "usable results directory: choose another --out") from None
     if not isinstance(manifest, dict) or manifest.get("format") != FORMAT:
@@ -287,12 +305,9 @@ def _read_manifest(path: Path) -> dict[str, Any] | None:
 
 
 def _read_rows(file: Path, manifest: dict[str, Any], *, repair: bool) -> list[Episode]:
-    if not file.exists():
+    text = _read_results_file(file)
+    if text is None:
         return []
-    try:
-        text = file.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as exc:
-        raise UsageError(f"{file}: cannot read ({' '.join(str(exc).split())})") from None
     if text and not text.endswith("\n"):
         # The last row was torn by a crash in the middle of a write: it never finished, drop it.
         text = text[:text.rfind("\n") + 1]

@@ -90,3 +90,25 @@ def test_a_huge_error_message_is_cut_so_the_row_can_be_read_back(tmp_path):
     with open(file, newline="") as handle:
         (read,) = list(csv.DictReader(handle))
     assert parse_row(read) == written
+
+
+@pytest.mark.parametrize("link, message", [
+    ("/dev/full", "episodes.csv: a device, socket or pipe, not a results file"),
+    ("self", "episodes.csv: cannot read: Too many levels of symbolic links"),
+], ids=["device", "self-link"])
+def test_a_results_file_that_links_to_a_device_or_to_itself_is_one_line(finished_run, tmp_path,
+                                                                       capsys, link, message):
+    """Issue 25 (1, 13): `episodes.csv -> /dev/full` made `pct eval` read without end (24 GB
+    resident); a self-referencing link showed 0 episodes and exit 0. In-process."""
+    from pct_core.cli import main
+
+    out = damaged_copy(finished_run, tmp_path / "results")
+    (out / EPISODES).unlink()
+    (out / EPISODES).symlink_to(out / EPISODES if link == "self" else link)
+    for command in (["report", str(out)],
+                    ["eval", str(BREAKOUT), "--protocol", "paper", "--episodes", "2", "--backend",
+                     "serial", "--no-plot", "--max-frames", "1200", "--out", str(out)]):
+        assert main(command) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and f"{out}/{message}" in err[0], err
+    assert (out / EPISODES).is_symlink()  # nothing replaced
