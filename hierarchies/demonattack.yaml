@@ -1,10 +1,10 @@
-# Demon Attack from YAML only (generic `objects` perception). The cannon (magenta, 184 70 162)
-# moves along the bottom at 1 px per frame; the target is the lowest demon: anything not black
-# above the cannon that is not a bullet (the demons' 252 144 144, the cannon's laser 212 140 252,
-# 104 72 198 and 127 92 213 sparks). The tree keeps the cannon under it; a fire axis shoots
-# while it is within 6 px.
+# Demon Attack from YAML only (generic `objects` perception). The cannon (184, 70, 162) moves
+# along the bottom at 1 px per frame; the target is the lowest demon (not black, not a bullet or
+# spark colour), the bullet the lowest band of the demons' shots (252, 144, 144) below row 130.
+# The tree keeps the cannon under the demon, or 22 px beside a low bullet within 20 px of it
+# (the dodge units above the tree); a fire axis shoots while within 6 px of the demon.
 name: demonattack
-description: Keep the cannon under the lowest demon and fire while under it.
+description: Keep the cannon under the lowest demon, fire there, and step aside from low bullets.
 env:
   id: ALE/DemonAttack-v5
   frameskips: [1, 4]
@@ -22,7 +22,7 @@ perception:
                             [127, 92, 213]], rows: [25, 166], columns: [0, 160], pick: nearest,
               band: 10, split_wider: 20, max_size: 40}
       bullet: {colours: [[252, 144, 144]], rows: [130, 186], columns: [0, 160], pick: lowest,
-               band: 60, split_wider: 2}
+               band: 8}
 units:
   side:
     description: +1 while the lowest falling bullet is left of the cannon, -1 while right
@@ -31,18 +31,18 @@ units:
     gain: -1.0
     output: sign
   near:
-    description: +1 while that bullet is within 12 px of the cannon's column, else -1
+    description: +1 while that bullet is within 20 px of the cannon's column, else -1
     perception: {signals: {cannon_x: 1.0, bullet_x: -1.0}, transform: abs}
-    reference: 12
+    reference: 20
     output: sign
   dodge:
-    description: cannon minus demon wanted (px), 0, or 14 px beside a low bullet that is near
+    description: cannon minus demon wanted (px), 0, or 22 px beside a low bullet that is near
     perception: bullet_present
     reference: 0
     output:
       function: selector
       by: {units: {near: 0.3}, signals: {bullet_present: 0.6}, value: 0.1}
-      inputs: [0.0, {signals: {bullet_x: 1.0, target_pos: -1.0}, units: {side: 14.0}}]
+      inputs: [0.0, {signals: {bullet_x: 1.0, target_pos: -1.0}, units: {side: 22.0}}]
   aligned:
     description: +1 while the cannon is within 6 px of the demon's column (fire), else -1
     perception: {signals: {distance: 1.0}, transform: abs}
