@@ -16,6 +16,7 @@ from collections.abc import Sequence
 from pct_core import __version__
 from pct_core.commands import COMMANDS
 from pct_core.errors import EnvError, SpecError, UsageError
+from pct_core.paths import shown_path
 
 
 class _Parser(argparse.ArgumentParser):
@@ -66,7 +67,7 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 def describe_os_error(exc: OSError) -> str:
     """``PATH: No space left on device`` (standard output when the error names no file)."""
-    where = exc.filename if exc.filename is not None else "standard output"
+    where = shown_path(exc.filename) if exc.filename is not None else "standard output"
     return f"{where}: {exc.strerror or exc}"
 
 

@@ -79,9 +79,30 @@ def read_text_file(path: str | Path, *, kind: str = "text file",
         raise InputFileError(f"cannot read: not UTF-8 text (byte {exc.start})") from None
 
 
+def shown_path(text: str | Path) -> str:
+    """A path as an error message shows it: a name of thousands of characters is cut."""
+    text = str(text)
+    return text if len(text) <= 120 else f"{text[:60]}...{text[-40:]} ({len(text)} characters)"
+
+
 def check_output_file(text: str, allowed: Sequence[str] | None = None, *,
                       option: str = "--out") -> Path:
     """``option``'s file: extension in ``allowed``, directory made, writable; else UsageError."""
+    try:
+        return _check_output_file(text, allowed, option)
+    except OSError as exc:  # e.g. a name too long for the file system, before anything else
+        raise UsageError(f"{option} {shown_path(text)}: {_reason(exc)}") from None
+
+
+def check_output_dir(text: str | Path, *, option: str = "--out") -> Path:
+    """``option``'s directory, made if missing and checked writable; else UsageError."""
+    try:
+        return _check_output_dir(text, option)
+    except OSError as exc:  # e.g. a name too long for the file system, before anything else
+        raise UsageError(f"{option} {shown_path(text)}: {_reason(exc)}") from None
+
+
+def _check_output_file(text: str, allowed: Sequence[str] | None, option: str) -> Path:
     path = Path(text)
     if allowed is not None and path.suffix.lower() not in allowed:
         raise UsageError(f"{option} {text}: unknown extension {path.suffix or '(none)'!r} "
@@ -98,8 +119,7 @@ def check_output_file(text: str, allowed: Sequence[str] | None = None, *,
     return path
 
 
-def check_output_dir(text: str | Path, *, option: str = "--out") -> Path:
-    """``option``'s directory, made if missing and checked writable; else UsageError."""
+def _check_output_dir(text: str | Path, option: str) -> Path:
     path = Path(text)
     if path.exists() and not path.is_dir():
         raise UsageError(f"{option} {text}: is a file, not a directory")

@@ -9,6 +9,7 @@ from pathlib import Path
 from string import Template
 
 from pct_core.errors import EnvError, UsageError
+from pct_core.paths import check_output_dir, shown_path
 from pct_core.play.envs import make_env
 from pct_core.spec.model import EnvSpec
 
@@ -59,7 +60,11 @@ def main(args: argparse.Namespace) -> int:
         raise UsageError(f"NAME must be lower-case letters and digits starting with a letter "
                          f"(it becomes the package pct_NAME), got {name!r}")
     out: Path = args.out or Path(f"pct-{name}")
-    if out.exists() and (not out.is_dir() or any(out.iterdir())):
+    try:
+        taken = out.exists() and (not out.is_dir() or any(out.iterdir()))
+    except OSError as exc:  # e.g. a name too long for the file system
+        raise UsageError(f"--out {shown_path(out)}: {exc.strerror or exc}") from None
+    if taken:
         raise UsageError(f"--out {out} exists and is not an empty directory")
     try:
         env = make_env(EnvSpec(id=args.env))
@@ -69,6 +74,7 @@ def main(args: argparse.Namespace) -> int:
         has_fire = "FIRE" in env.unwrapped.get_action_meanings()
     finally:
         env.close()
+    check_output_dir(out)  # made and writable, or one line naming --out
     for relative, text in render(name, args.env, has_fire).items():
         path = out / relative
         path.parent.mkdir(parents=True, exist_ok=True)

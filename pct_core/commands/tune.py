@@ -16,6 +16,7 @@ from pct_core.commands.options import (
 )
 from pct_core.evaluation.fit import check_fit
 from pct_core.evaluation.protocols import PROTOCOLS
+from pct_core.paths import check_output_dir
 from pct_core.spec.load import load_spec
 from pct_core.tuning.ecoli import DEFAULT_STEP
 from pct_core.tuning.study import METHODS, TuneSettings, Tuner, describe_values
@@ -84,6 +85,9 @@ def main(args: argparse.Namespace) -> int:
         check_fit(args.spec, load_spec(args.spec).spec.env, PROTOCOLS[args.protocol])
     stem = Path(args.spec).stem
     out = Path(args.out or f"pct-tune/{stem}-{args.method}-{args.protocol}")
+    check_output_dir(out)  # a file in the way, read-only, a name too long: one line, up front
+    if args.study and "://" not in args.study:
+        check_output_dir(args.study, option="--study")
     settings = TuneSettings(
         spec=args.spec, protocol=args.protocol, episodes=args.episodes, trials=args.trials,
         method=args.method, seed=args.seed, sampler_seed=args.sampler_seed, step=args.step,
