@@ -15,8 +15,9 @@ jit = numba.njit(cache=True)
 
 HEADER = 3
 """``state[:3]``: the number of objects, bytes per pixel, the most colours of a key."""
-FIELDS = 9
-"""Numbers per object before its colours: region (4), pick, band, invert, max_size, count."""
+FIELDS = 11
+"""Numbers per object before its colours: region (4), pick, band, invert, max_size, min_area,
+max_area (0: none; either, or pick ``largest``, makes the pick look at connected blobs), count."""
 
 
 @jit
@@ -108,61 +109,154 @@ def span(cols, width):
 
 
 @jit
+def pick_box(plane, top, bottom, left, right, pick, band, ch, key, count, invert, cols):
+    """The picked box ``(x0, y0, x1, y1)`` of the selected pixels in a region of ``plane``
+    (-1s: none): ``pick`` 0 (all, largest) the box around them all, 1-4 (lowest, highest,
+    rightmost, leftmost) the box of the band of ``band`` rows (columns) at the picked edge."""
+    r0, r1, c0, c1 = top, bottom, left, right
+    if pick == 1 or pick == 2:  # lowest / highest: the edge row, then its band
+        edge = -1
+        if pick == 1:
+            for r in range(bottom - 1, top - 1, -1):
+                if row_any(plane, r, left, right, ch, key, count, invert):
+                    edge = r
+                    break
+            r0, r1 = max(top, edge + 1 - band), edge + 1
+        else:
+            for r in range(top, bottom):
+                if row_any(plane, r, left, right, ch, key, count, invert):
+                    edge = r
+                    break
+            r0, r1 = edge, min(bottom, edge + band)
+        if edge < 0:
+            return -1, -1, -1, -1
+    elif pick == 3 or pick == 4:  # rightmost / leftmost: the edge column, then its band
+        first, _ = project(plane, top, bottom, left, right, ch, key, count, invert, cols)
+        if first < 0:
+            return -1, -1, -1, -1
+        a, b = span(cols, right - left)
+        if pick == 3:
+            edge = left + b
+            c0, c1 = max(left, edge + 1 - band), edge + 1
+        else:
+            edge = left + a
+            c0, c1 = edge, min(right, edge + band)
+    y0, y1 = project(plane, r0, r1, c0, c1, ch, key, count, invert, cols)
+    if y0 < 0:
+        return -1, -1, -1, -1
+    a, b = span(cols, c1 - c0)
+    return c0 + a, y0, c0 + b, y1
+
+
+@jit
+def blobs(plane, top, bottom, left, right, ch, key, count, invert, min_area, max_area, largest):
+    """The region's mask (``uint8`` 0/1, region coordinates) of the connected blobs
+    (8-connected) of at least ``min_area`` and at most ``max_area`` pixels (0: no bound), and
+    with ``largest`` only the largest of them (ties: the one whose first pixel, row by row,
+    comes first): one labelling pass with a union-find, one pass resolving the labels."""
+    h, w = bottom - top, right - left
+    labels = np.zeros((h, w), dtype=np.int32)
+    parent = np.empty(h * w + 1, dtype=np.int32)
+    n = 0
+    for r in range(h):
+        for c in range(w):
+            if not selected(plane, top + r, left + c, ch, key, count, invert):
+                continue
+            label = 0
+            for dr, dc in ((-1, -1), (-1, 0), (-1, 1), (0, -1)):
+                rr, cc = r + dr, c + dc
+                if rr < 0 or cc < 0 or cc >= w or labels[rr, cc] == 0:
+                    continue
+                other = labels[rr, cc]
+                while parent[other] != other:
+                    other = parent[other]
+                if label == 0:
+                    label = other
+                elif other != label:  # two blobs met: the later root joins the earlier
+                    if other < label:
+                        parent[label] = other
+                        label = other
+                    else:
+                        parent[other] = label
+            if label == 0:
+                n += 1
+                parent[n] = label = n
+            labels[r, c] = label
+    area = np.zeros(n + 1, dtype=np.int64)
+    order = np.zeros(n + 1, dtype=np.int64)  # roots in the order of their first pixel
+    seen = 0
+    for r in range(h):
+        for c in range(w):
+            label = labels[r, c]
+            if label == 0:
+                continue
+            root = label
+            while parent[root] != root:
+                root = parent[root]
+            parent[label] = root
+            labels[r, c] = root
+            if area[root] == 0:
+                order[seen] = root
+                seen += 1
+            area[root] += 1
+    keep = np.zeros(n + 1, dtype=np.uint8)
+    best = 0
+    for k in range(seen):
+        root = order[k]
+        if (min_area > 0 and area[root] < min_area) or (max_area > 0 and area[root] > max_area):
+            continue
+        if not largest:
+            keep[root] = 1
+        elif best == 0 or area[root] > area[best]:
+            best = root
+    if largest and best > 0:
+        keep[best] = 1
+    mask = np.zeros((h, w), dtype=np.uint8)
+    for r in range(h):
+        for c in range(w):
+            mask[r, c] = keep[labels[r, c]]
+    return mask
+
+
+@jit
 def locate(plane, state):
     """Each object's ``(x0, y0, x1, y1)`` (inclusive, pixels) into ``state`` (-1s: not seen).
 
     ``state`` is one ``int64`` array (one argument: each array argument costs about 0.1 us
     of the call): ``n, channels, most colours``, then per object ``FIELDS`` (top, bottom,
-    left, right, pick code, band, invert, max_size (0: none), colour count), its colours
+    left, right, pick code, band, invert, max_size, min_area, max_area (0: none), colour
+    count), its colours
     (``most * channels`` bytes) and the four numbers of its box (written here).
     """
     n, ch, most = state[0], state[1], state[2]
     stride = FIELDS + most * ch + 4
     cols = np.empty(plane.shape[1], dtype=np.uint8)
     key = np.empty((most, ch), dtype=np.uint8)
+    zero = np.zeros((1, 1), dtype=np.uint8)  # the key "not 0" of a blobs mask
     for i in range(n):
         base = HEADER + i * stride
         top, bottom, left, right = state[base], state[base + 1], state[base + 2], state[base + 3]
         pick, band, invert = state[base + 4], state[base + 5], state[base + 6] != 0
-        max_size, count = state[base + 7], state[base + 8]
+        max_size, min_area, max_area = state[base + 7], state[base + 8], state[base + 9]
+        count = state[base + 10]
         for k in range(most):
             for j in range(ch):
                 key[k, j] = state[base + FIELDS + k * ch + j]
         box = base + FIELDS + most * ch
         state[box] = state[box + 1] = state[box + 2] = state[box + 3] = -1
-        r0, r1, c0, c1 = top, bottom, left, right
-        if pick == 1 or pick == 2:  # lowest / highest: the edge row, then its band
-            edge = -1
-            if pick == 1:
-                for r in range(bottom - 1, top - 1, -1):
-                    if row_any(plane, r, left, right, ch, key, count, invert):
-                        edge = r
-                        break
-                r0, r1 = max(top, edge + 1 - band), edge + 1
-            else:
-                for r in range(top, bottom):
-                    if row_any(plane, r, left, right, ch, key, count, invert):
-                        edge = r
-                        break
-                r0, r1 = edge, min(bottom, edge + band)
-            if edge < 0:
+        if min_area > 0 or max_area > 0 or pick == 5:  # connected blobs: pick on their mask
+            mask = blobs(plane, top, bottom, left, right, ch, key, count, invert, min_area,
+                         max_area, pick == 5)
+            x0, y0, x1, y1 = pick_box(mask, 0, bottom - top, 0, right - left,
+                                      0 if pick == 5 else pick, band, 1, zero, 1, True, cols)
+            if x0 < 0:
                 continue
-        elif pick == 3 or pick == 4:  # rightmost / leftmost: the edge column, then its band
-            first, _ = project(plane, top, bottom, left, right, ch, key, count, invert, cols)
-            if first < 0:
+            x0, y0, x1, y1 = x0 + left, y0 + top, x1 + left, y1 + top
+        else:
+            x0, y0, x1, y1 = pick_box(plane, top, bottom, left, right, pick, band, ch, key,
+                                      count, invert, cols)
+            if x0 < 0:
                 continue
-            a, b = span(cols, right - left)
-            if pick == 3:
-                edge = left + b
-                c0, c1 = max(left, edge + 1 - band), edge + 1
-            else:
-                edge = left + a
-                c0, c1 = edge, min(right, edge + band)
-        y0, y1 = project(plane, r0, r1, c0, c1, ch, key, count, invert, cols)
-        if y0 < 0:
-            continue
-        a, b = span(cols, c1 - c0)
-        x0, x1 = c0 + a, c0 + b
         if max_size > 0 and (x1 - x0 >= max_size or y1 - y0 >= max_size):
             continue
         state[box], state[box + 1], state[box + 2], state[box + 3] = x0, y0, x1, y1

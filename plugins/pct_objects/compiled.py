@@ -12,7 +12,10 @@ scanning the frame's bytes directly:
   inwards until one holds a selected pixel (the edge); then the projection of
   the band of ``band`` rows at that edge gives the box;
 * ``rightmost`` / ``leftmost`` - the projection of the whole region gives the
-  edge column; then that of the band of columns gives the box.
+  edge column; then that of the band of columns gives the box;
+* with ``min_area`` / ``max_area`` or ``pick: largest`` - the region's connected
+  blobs are labelled (one pass with a union-find), the mask of those kept is
+  made, and the pick above is made on that mask.
 
 These are the definitions the default detector computes (its search windows
 are only a speed-up), so the boxes are the same: a test compares both on real
@@ -47,7 +50,7 @@ import numpy as np
 if TYPE_CHECKING:
     from pct_objects.perception import Detector
 
-PICK_CODES = {"all": 0, "lowest": 1, "highest": 2, "rightmost": 3, "leftmost": 4}
+PICK_CODES = {"all": 0, "lowest": 1, "highest": 2, "rightmost": 3, "leftmost": 4, "largest": 5}
 """How the compiled function is told each object's pick."""
 
 INSTALL = "the compiled detector needs numba: pip install 'pctagent[fast]' (or detector: numpy)"
@@ -85,7 +88,8 @@ class CompiledFinder:
             colours += [0] * (most * channels - len(colours))
             max_size = (d.max_size or 0) if d.split_wider is None else 0
             rows.append([d.top, d.bottom, d.left, d.right, PICK_CODES[d.pick], d.band,
-                         int(d.key.invert), max_size, len(d.key.colours), *colours, -1, -1, -1, -1])
+                         int(d.key.invert), max_size, d.min_area or 0, d.max_area or 0,
+                         len(d.key.colours), *colours, -1, -1, -1, -1])
         assert all(len(row) == FIELDS + most * channels + 4 for row in rows)
         self.state = np.array([len(detectors), channels, most]
                               + [v for row in rows for v in row], dtype=np.int64)

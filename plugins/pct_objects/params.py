@@ -13,7 +13,10 @@ Channel = Annotated[int, Field(ge=0, le=255)]
 ColourValue = tuple[Channel, Channel, Channel] | Channel
 """``[r, g, b]`` for RGB frames, a gray level for grayscale frames."""
 
-Pick = Literal["all", "nearest", "lowest", "highest", "leftmost", "rightmost"]
+Pick = Literal["all", "nearest", "lowest", "highest", "leftmost", "rightmost", "largest"]
+EDGE_PICKS = ("nearest", "lowest", "highest", "leftmost", "rightmost")
+"""The picks that keep one of several objects by an edge: the ones ``band`` and ``split_wider``
+apply to."""
 
 
 class ObjectParams(BaseModel):
@@ -29,12 +32,19 @@ class ObjectParams(BaseModel):
     columns: tuple[int, int] = Field((0, 160), description="columns searched, [left, right)")
     pick: Pick = Field("all", description="all: the box around every selected pixel (one "
                        "object); nearest: the one nearest the player's line (lowest when the "
-                       "region is above the player, ...); lowest/highest/leftmost/rightmost")
+                       "region is above the player, ...); lowest/highest/leftmost/rightmost; "
+                       "largest: the connected blob of the most pixels (8-connected; ties: the "
+                       "one whose first pixel, row by row, comes first)")
     band: int = Field(8, ge=1, description="picking one of several: the object's extent (px) "
                       "across the player's axis, the band kept beyond the picked edge")
     split_wider: int | None = Field(None, ge=1, description="picking one of several: when the "
                                     "band's box is wider than this along the player's axis, "
                                     "split it into connected objects and keep the nearest one")
+    min_area: int | None = Field(None, ge=1, description="connected blobs (8-connected) of "
+                                 "fewer pixels than this are not the object (background dots); "
+                                 "the pick then looks at the blobs left")
+    max_area: int | None = Field(None, ge=1, description="connected blobs of more pixels than "
+                                 "this are not the object (a line of the object's colour)")
     max_size: int | None = Field(None, ge=1, description="a box larger than this (px, either "
                                  "side) is not this object (a screen flash): not seen this frame")
     max_jump: float = Field(16.0, gt=0, description="a move farther than this (px) is a new "
@@ -48,7 +58,19 @@ class ObjectParams(BaseModel):
             if not 0 <= low < high:
                 raise ValueError(f"{name} must be [low, high) with 0 <= low < high, got "
                                  f"[{low}, {high}]")
+        if (self.min_area is not None and self.max_area is not None
+                and self.min_area > self.max_area):
+            raise ValueError(f"min_area {self.min_area} is more than max_area {self.max_area}")
+        for key in ("band", "split_wider"):
+            if key in self.model_fields_set and self.pick not in EDGE_PICKS:
+                raise ValueError(f"{key} applies only with pick {', '.join(EDGE_PICKS)} "
+                                 f"(pick is {self.pick})")
         return self
+
+    @property
+    def filtered(self) -> bool:
+        """Are connected blobs looked at (a size filter or ``pick: largest``)?"""
+        return self.min_area is not None or self.max_area is not None or self.pick == "largest"
 
 
 class ObjectsParams(BaseModel):

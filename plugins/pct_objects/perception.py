@@ -106,7 +106,7 @@ class Detector:
     """
 
     __slots__ = ("key", "plane", "top", "bottom", "left", "right", "pick", "band", "split_wider",
-                 "max_size", "along_x", "last_edge")
+                 "max_size", "min_area", "max_area", "filtered", "along_x", "last_edge")
 
     def __init__(self, spec: ObjectParams, pick: str, along_x: bool, shape: tuple[int, ...]) -> None:
         colours = spec.colours if spec.colours is not None else spec.not_colours
@@ -118,6 +118,9 @@ class Detector:
                              f"outside the {shape[0]}x{shape[1]} frame")
         self.pick, self.band, self.split_wider = pick, spec.band, spec.split_wider
         self.max_size = spec.max_size
+        self.min_area, self.max_area = spec.min_area, spec.max_area
+        self.filtered = spec.filtered
+        """Blobs looked at: the pick is made on :meth:`blobs`' mask, not on the plane."""
         self.along_x = along_x
         self.plane = Plane(self.key, self.top, self.bottom, self.left, self.right)
         self.last_edge: int | None = None
@@ -144,19 +147,53 @@ class Detector:
         seen (:attr:`Track.box` makes a :class:`Box` of it). The plane must hold ``frame``'s
         selection (:meth:`Plane.update`)."""
         pick = self.pick
+        if self.filtered:
+            mask = self.blobs(frame)
+            return self.finish(mask_pick(mask, pick, self.band, self.top, self.left), frame, mask)
         if pick == "all":
             rect = self._rect(self.top, self.bottom, self.left, self.right)
         else:
             rect = self._pick(pick)
         return self.finish(rect, frame)
 
-    def finish(self, rect: tuple[int, int, int, int] | None,
-               frame: np.ndarray) -> tuple[int, int, int, int] | None:
-        """``split_wider`` (with a pick) and ``max_size`` applied to the box of the picked band."""
+    def blobs(self, frame: np.ndarray) -> np.ndarray:
+        """The region's mask (``uint8`` 0/1) of the connected blobs (8-connected) that pass
+        ``min_area`` / ``max_area``, and with ``pick: largest`` only the largest of them (ties:
+        the one whose first pixel, row by row, comes first)."""
+        selection = self.key.mask(frame[self.top:self.bottom, self.left:self.right])
+        count, labels, stats, _ = cv2.connectedComponentsWithStats(selection, connectivity=8,
+                                                                   ltype=cv2.CV_32S)
+        area = stats[:, cv2.CC_STAT_AREA]
+        keep = np.ones(count, dtype=bool)
+        keep[0] = False  # the background
+        if self.min_area is not None:
+            keep &= area >= self.min_area
+        if self.max_area is not None:
+            keep &= area <= self.max_area
+        if self.pick == "largest" and keep.any():
+            best = np.flatnonzero(keep & (area == area[keep].max()))
+            if len(best) > 1:  # the first in raster order (OpenCV's label order is its own)
+                flat = labels.ravel()
+                best = best[np.argmin([np.argmax(flat == label) for label in best])]
+            keep[:] = False
+            keep[int(np.atleast_1d(best)[0])] = True
+        return keep.view(np.uint8)[labels]
+
+    def finish(self, rect: tuple[int, int, int, int] | None, frame: np.ndarray,
+               mask: np.ndarray | None = None) -> tuple[int, int, int, int] | None:
+        """``split_wider`` (with a pick) and ``max_size`` applied to the box of the picked band;
+        ``mask``: :meth:`blobs`' (made here if needed and not given)."""
         if rect is not None and self.split_wider is not None and self.pick != "all":
             x0, y0, x1, y1 = rect
             if (x1 - x0 if self.along_x else y1 - y0) >= self.split_wider:
-                box = self._nearest_part(frame[y0:y1 + 1, x0:x1 + 1], (x0, y0))
+                if self.filtered:
+                    if mask is None:
+                        mask = self.blobs(frame)
+                    part = mask[y0 - self.top:y1 + 1 - self.top,
+                                x0 - self.left:x1 + 1 - self.left]
+                else:
+                    part = self.key.mask(frame[y0:y1 + 1, x0:x1 + 1])
+                box = self._nearest_part(part, (x0, y0))
                 if box is not None:
                     rect = box.x, box.y, box.right, box.bottom
         size = self.max_size
@@ -199,13 +236,39 @@ class Detector:
         return rect_of(b0, b1, left, right) if rows else rect_of(top, bottom, b0, b1)
 
     def _nearest_part(self, part: np.ndarray, offset: tuple[int, int]) -> Box | None:
-        """The connected object of a band nearest the picked edge."""
-        boxes = find_objects(self.key.mask(part), offset=offset)
+        """The connected object of a band's mask ``part`` nearest the picked edge."""
+        boxes = find_objects(part, offset=offset)
         if not boxes:
             return None
         edge = {"lowest": lambda b: -b.bottom, "highest": lambda b: b.y,
                 "rightmost": lambda b: -b.right, "leftmost": lambda b: b.x}[self.pick]
         return min(boxes, key=edge)
+
+
+def mask_pick(mask: np.ndarray, pick: str, band: int, top: int,
+              left: int) -> tuple[int, int, int, int] | None:
+    """The picked box ``(x0, y0, x1, y1)`` (frame coordinates: the mask's corner is ``(left,
+    top)``) of a region's mask, by the definition: ``all`` / ``largest`` the box around every
+    pixel, the others the box of the band of ``band`` rows (columns) at the picked edge."""
+    rows, cols = mask.any(axis=1), mask.any(axis=0)
+    if not rows.any():
+        return None
+    if pick in ("lowest", "highest"):
+        edge = len(rows) - 1 - int(np.argmax(rows[::-1])) if pick == "lowest" else int(np.argmax(rows))
+        r0, r1 = (max(0, edge + 1 - band), edge + 1) if pick == "lowest" else \
+            (edge, min(len(rows), edge + band))
+        cols = mask[r0:r1].any(axis=0)
+        rows = np.zeros_like(rows)
+        rows[r0:r1] = mask[r0:r1].any(axis=1)
+    elif pick in ("rightmost", "leftmost"):
+        edge = len(cols) - 1 - int(np.argmax(cols[::-1])) if pick == "rightmost" else int(np.argmax(cols))
+        c0, c1 = (max(0, edge + 1 - band), edge + 1) if pick == "rightmost" else \
+            (edge, min(len(cols), edge + band))
+        rows = mask[:, c0:c1].any(axis=1)
+        cols = np.zeros_like(cols)
+        cols[c0:c1] = mask[:, c0:c1].any(axis=0)
+    ys, xs = np.flatnonzero(rows), np.flatnonzero(cols)
+    return (int(xs[0]) + left, int(ys[0]) + top, int(xs[-1]) + left, int(ys[-1]) + top)
 
 
 def share_planes(detectors: list[Detector]) -> list[Plane]:
@@ -354,7 +417,7 @@ class ObjectsPerceiver:
             self.signal_order = self._compiled.keys
             self.perceive_values = self._compiled.values_function()
         else:
-            self.planes = share_planes(detectors)
+            self.planes = share_planes([d for d in detectors if not d.filtered])
         self.player = self.tracks[player_index]
         self.target = self.tracks[target_index] if target_index >= 0 else None
         self.signals: dict[str, float] = {}

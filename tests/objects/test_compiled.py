@@ -22,6 +22,12 @@ numba = pytest.importorskip("numba", reason="numba is not installed (pip install
 PICKS = ("all", "lowest", "highest", "rightmost", "leftmost")
 
 
+def _edge(pick: str, **keys) -> dict:
+    """``keys`` (band, split_wider) for a pick that keeps one of several, none for ``all``
+    (where they are refused)."""
+    return {"pick": pick, **({} if pick == "all" else keys)}
+
+
 def _both(params: dict, info: EnvInfo) -> tuple[ObjectsPerceiver, ObjectsPerceiver]:
     default = ObjectsPerceiver(ObjectsParams.model_validate(params), info)
     fast = ObjectsPerceiver(ObjectsParams.model_validate({**params, "detector": "numba"}), info)
@@ -59,14 +65,21 @@ def test_compiled_boxes_and_signals_equal_the_default_detectors(rgb, pick):
         "objects": {
             # one colour (the vectorised path for gray), not-colour, several colours
             "p": {"not_colours": [key(field)], "rows": [52, 60]},
-            "t": {"not_colours": [key(field)], "rows": [3, 52], "columns": [2, 61], "pick": pick,
-                  "band": 6, "max_size": 20},
-            "a": {"colours": [key(others[1])], "rows": [0, 60], "pick": pick, "band": 3},
+            "t": {"not_colours": [key(field)], "rows": [3, 52], "columns": [2, 61],
+                  **_edge(pick, band=6), "max_size": 20},
+            "a": {"colours": [key(others[1])], "rows": [0, 60], **_edge(pick, band=3)},
             "b": {"colours": [key(others[0]), key(others[2])], "rows": [5, 55], "columns": [7, 60],
-                  "pick": pick, "split_wider": 4, "max_size": 25},
+                  **_edge(pick, split_wider=4), "max_size": 25},
+            # connected blobs: size filters (with the pick, the split), the largest blob
+            "m": {"not_colours": [key(field)], "rows": [1, 58], "columns": [3, 63],
+                  "min_area": 6, "max_area": 30, **_edge(pick, band=4, split_wider=5)},
+            "n": {"colours": [key(others[1])], "rows": [0, 60], "pick": pick, "max_area": 12},
+            "L": {"colours": [key(others[0]), key(others[1])], "rows": [2, 59], "pick": "largest"},
+            "M": {"not_colours": [key(field)], "rows": [0, 60], "pick": "largest", "min_area": 3,
+                  "max_area": 40, "max_size": 30},
         }}
     default, fast = _both(params, info)
-    seen = 0
+    seen = filtered = 0
     for step, frame in enumerate(_random_frames(rng, shape, field, others, 150)):
         if step == 0:
             default.reset(frame)
@@ -76,7 +89,9 @@ def test_compiled_boxes_and_signals_equal_the_default_detectors(rgb, pick):
         assert b == a, (pick, step)
         assert fast.annotations() == default.annotations()
         seen += b["t_present"] + b["b_present"]
+        filtered += b["m_present"] + b["n_present"] + b["L_present"] + b["M_present"]
     assert 0 < seen < 300  # seen and not seen, both
+    assert 0 < filtered < 600
 
 
 @pytest.mark.parametrize("layout", ["x-walls-line", "y", "y-line-walls", "no-target"])
@@ -130,9 +145,9 @@ def test_compiled_regions_of_any_width_and_alignment(width):
                                        (1, 2), (15, 17)]):
         for j, pick in enumerate(("all", "lowest", "rightmost", "leftmost", "highest")):
             objects[f"o{i}{j}n"] = {"not_colours": [50], "rows": [0, 40],
-                                    "columns": [left, right], "pick": pick, "band": 3}
+                                    "columns": [left, right], **_edge(pick, band=3)}
             objects[f"o{i}{j}c"] = {"colours": [9], "rows": [0, 40], "columns": [left, right],
-                                    "pick": pick, "band": 2}
+                                    **_edge(pick, band=2)}
     default, fast = _both({"player": "p", "objects": objects}, info)
     # 137 = 9 ^ 0x80 and 178 = 50 ^ 0x80: a test that looked at 7 bits of a byte would take them
     for step, frame in enumerate(_random_frames(rng, shape, 50, [1, 9, 51, 137, 178], 120)):

@@ -2,7 +2,11 @@
 
 from __future__ import annotations
 
+import functools
+import importlib.util
+
 import numpy as np
+import pytest
 from support import HIERARCHIES
 
 from pct_core.api import EnvInfo
@@ -183,3 +187,81 @@ def test_a_target_region_one_px_wide_on_the_axis_needs_walls(write_yaml, capsys)
     assert "the target 'bomb' has columns [80, 81), one px wide" in err[0] and "give walls" in err[0]
     walled = thin.replace("    target: bomb\n", "    target: bomb\n    walls: [8, 151]\n")
     assert main(["validate", str(write_yaml(walled))]) == 0
+
+
+def _skier_frame() -> np.ndarray:
+    """A gray field (0) with, in colour 9: a 4x6 skier (24 px), a 60 px line across (a course
+    line of the skier's colour) and single dots (snow) above and below the skier."""
+    frame = np.zeros((60, 64), dtype=np.uint8)
+    frame[20:24, 30:36] = 9  # the skier
+    frame[40, 2:62] = 9  # the line
+    for y, x in ((5, 3), (12, 50), (30, 10), (50, 40), (55, 33)):
+        frame[y, x] = 9
+    return frame
+
+
+def _see(obj: dict, frame: np.ndarray, detector: str = "numpy") -> dict[str, float]:
+    info = EnvInfo("test", frame.shape, "grayscale", 1, ("NOOP", "RIGHT", "LEFT"))
+    params = ObjectsParams.model_validate({
+        "player": "p", "detector": detector,
+        "objects": {"p": {"colours": [77], "rows": [58, 60]}, "o": obj}})
+    perceiver = ObjectsPerceiver(params, info)
+    perceiver.reset(frame)
+    return dict(perceiver.perceive(frame))
+
+
+DETECTORS = ["numpy", pytest.param("numba", marks=pytest.mark.skipif(
+    importlib.util.find_spec("numba") is None, reason="numba is not installed"))]
+
+
+@pytest.mark.parametrize("detector", DETECTORS)
+def test_size_filters_and_largest_keep_the_skier_not_the_dots_or_the_line(detector):
+    frame = _skier_frame()
+    _one = functools.partial(_see, detector=detector)
+    everything = _one({"colours": [9]}, frame)
+    assert (everything["o_x"], everything["o_y"]) == ((2 + 61) / 2, (5 + 55) / 2)
+    skier = (32.5, 21.5)  # the box 30-35 x 20-23
+    for obj in ({"colours": [9], "min_area": 2, "max_area": 59},  # not the dots, not the line
+                {"colours": [9], "pick": "largest", "max_area": 59},
+                {"colours": [9], "pick": "lowest", "band": 8, "min_area": 2, "max_area": 40}):
+        s = _one(obj, frame)
+        assert (s["o_x"], s["o_y"], s["o_present"]) == (*skier, 1.0), obj
+    line = _one({"colours": [9], "pick": "largest"}, frame)
+    assert (line["o_x"], line["o_y"]) == (31.5, 40.0)
+    lowest_dot = _one({"colours": [9], "pick": "lowest", "band": 3, "max_area": 1}, frame)
+    assert (lowest_dot["o_x"], lowest_dot["o_y"]) == (33.0, 55.0)
+    none = _one({"colours": [9], "min_area": 61}, frame)
+    assert none["o_present"] == 0.0
+
+
+@pytest.mark.parametrize("detector", DETECTORS)
+def test_largest_of_equal_blobs_is_the_one_whose_first_pixel_comes_first(detector):
+    _one = functools.partial(_see, detector=detector)
+    frame = np.zeros((60, 64), dtype=np.uint8)
+    frame[12:14, 3:5] = 9  # 4 px, first pixel (12, 3)
+    frame[10:12, 30:32] = 9  # 4 px, first pixel (10, 30): first row by row
+    frame[11, 20] = frame[12, 21] = frame[13, 20] = 9  # 3 px, diagonally connected
+    s = _one({"colours": [9], "pick": "largest"}, frame)
+    assert (s["o_x"], s["o_y"]) == (30.5, 10.5)
+    frame[14, 20] = 9  # the diagonal blob grows to 4 px; its first pixel (11, 20) is later
+    assert (_one({"colours": [9], "pick": "largest"}, frame)["o_x"]) == 30.5
+    frame[15, 21] = 9  # 5 px (8-connected): now the largest
+    s = _one({"colours": [9], "pick": "largest"}, frame)
+    assert (s["o_x"], s["o_y"]) == (20.5, 13.0)
+
+
+def test_refused_size_and_pick_combinations_are_one_line(write_yaml, capsys):
+    bomb = "bomb: {not_colours: [[82, 126, 45]], rows: [53, 146], columns: [8, 152], pick: nearest"
+    cases = {
+        "pick: all, band: 4": "band applies only with pick nearest, lowest, highest, leftmost, "
+                              "rightmost (pick is all)",
+        "pick: largest, split_wider: 4": "split_wider applies only with pick nearest, lowest, "
+                                         "highest, leftmost, rightmost (pick is largest)",
+        "pick: nearest, min_area: 5, max_area: 4": "min_area 5 is more than max_area 4",
+    }
+    for keys, message in cases.items():
+        bad = write_yaml(SPEC.replace(bomb, bomb.replace("pick: nearest", keys)))
+        assert main(["validate", str(bad)]) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and "perception.params.objects.bomb" in err[0], err
+        assert message in err[0], (keys, err)
