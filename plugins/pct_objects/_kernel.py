@@ -267,10 +267,11 @@ MEM_HEADER = 14
 target index (-1: none), line (NaN: the player's edge), target before the player?, the walls
 (2), the last crossing (seen?, position, line), where the signals start, and the frames per
 step velocities are divided by (1: px per step)."""
-PER_TRACK = 9
+PER_TRACK = 10
 """Numbers per object in ``mem`` before its history ring: max_jump, x, y, vx, vy, the ring's
-count and start, ``split_wider`` and (with it) ``max_size`` (0: none, for both); then
-``2 * capacity`` numbers (x, y of each remembered position)."""
+count and start, ``split_wider`` and (with it) ``max_size`` (0: none, for both), where its
+extent signals start (w, h, left, right, top, bottom; -1: none); then ``2 * capacity``
+numbers (x, y of each remembered position)."""
 
 
 @jit
@@ -352,6 +353,11 @@ def track(state):
         mem[t + 1], mem[t + 2], mem[t + 3], mem[t + 4] = x, y, vx, vy
         mem[s], mem[s + 1], mem[s + 2], mem[s + 3] = x, y, vx, vy
         mem[s + 4], mem[s + 5] = 1.0, 0.0
+        if mem[t + 9] >= 0:  # extent: true (while not seen the last values stay)
+            e = out + int(mem[t + 9])
+            x0, y0, x1, y1 = state[box], state[box + 1], state[box + 2], state[box + 3]
+            mem[e], mem[e + 1] = float(x1 - x0 + 1), float(y1 - y0 + 1)
+            mem[e + 2], mem[e + 3], mem[e + 4], mem[e + 5] = x0, x1, y0, y1
     s = out + 6 * n
     p = MEM_HEADER + player * per
     pos = mem[p + 1] if axis_x else mem[p + 2]

@@ -167,10 +167,14 @@ class CompiledPerception:
                                     walls[0], walls[1], 0.0, 0.0, 0.0, out, velocity_frames]
         self.tracks_mem = [mem[_kernel.MEM_HEADER + i * per:_kernel.MEM_HEADER + (i + 1) * per]
                            for i in range(len(detectors))]
-        for t, jump, det in zip(self.tracks_mem, max_jumps, detectors):
+        for t, jump, det, name in zip(self.tracks_mem, max_jumps, detectors, names):
             t[0] = jump
             if det.split_wider is not None:
                 t[7], t[8] = det.split_wider, det.max_size or 0
+            extent = f"{name}_w"
+            t[9] = keys.index(extent) if extent in keys else -1
+        self.extents = [(det, int(t[9])) for det, t in zip(detectors, self.tracks_mem) if t[9] >= 0]
+        """The objects with ``extent: true`` and where their six signals start."""
         self.tracks = [CompiledTrack(name, det, finder.view[i], self.tracks_mem[i])
                        for i, (name, det) in enumerate(zip(names, detectors))]
         self.signals_view = mem[out:]
@@ -190,6 +194,9 @@ class CompiledPerception:
             t[2] = (det.top + det.bottom - 1) / 2.0
             t[3:7] = 0.0
             t[self._ring:] = 0.0
+        for det, e in self.extents:  # no box yet: 0 wide, at the region's centre
+            x, y = (det.left + det.right - 1) / 2.0, (det.top + det.bottom - 1) / 2.0
+            self.signals_view[e:e + 6] = 0.0, 0.0, x, x, y, y
         self.finder.view[:] = -1
         self.mem[9:12] = 0.0
         if self.target_pos is not None:

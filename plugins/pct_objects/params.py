@@ -47,6 +47,10 @@ class ObjectParams(BaseModel):
                                  "this are not the object (a line of the object's colour)")
     max_size: int | None = Field(None, ge=1, description="a box larger than this (px, either "
                                  "side) is not this object (a screen flash): not seen this frame")
+    extent: bool = Field(False, description="also the signals NAME_w, NAME_h (box width and "
+                         "height, px) and NAME_left, NAME_right, NAME_top, NAME_bottom (its "
+                         "first and last column and row, px), e.g. a skier's width tells its "
+                         "heading")
     max_jump: float = Field(16.0, gt=0, description="a move farther than this (px) is a new "
                             "object: its velocity restarts")
 

@@ -36,6 +36,16 @@ PER_OBJECT = {
     "present": "1 while {name} is seen, else 0",
     "absent": "1 while {name} is not seen, else 0",
 }
+EXTENT = {
+    "w": "box width of {name} (px; 0 before it is first seen, the last seen value while absent)",
+    "h": "box height of {name} (px)",
+    "left": "first column of {name} (px)",
+    "right": "last column of {name} (px)",
+    "top": "first row of {name} (px)",
+    "bottom": "last row of {name} (px)",
+}
+"""Signals of an object with ``extent: true`` (after all the others: the signals of specs
+without it are unchanged)."""
 PLAYER = {
     "player_pos": "the player's position along its axis (px)",
     "player_v": "the player's velocity along its axis (px per step)",
@@ -62,6 +72,10 @@ def signals_for(params: ObjectsParams) -> dict[str, str]:
     signals.update(PLAYER)
     if params.target is not None:
         signals.update(TARGET)
+    for name, spec in params.objects.items():
+        if spec.extent:
+            for suffix, text in EXTENT.items():
+                signals[f"{name}_{suffix}"] = text.format(name=name)
     return signals
 
 
@@ -71,6 +85,8 @@ def documented_signals() -> dict[str, str]:
                for suffix, text in PER_OBJECT.items()}
     signals.update(PLAYER)
     signals.update({name: text + " (with target)" for name, text in TARGET.items()})
+    signals.update({f"<object>_{suffix}": text.format(name="the object") + " (with extent: true)"
+                    for suffix, text in EXTENT.items()})
     return signals
 
 
@@ -291,14 +307,16 @@ class Track:
     """One object's position, velocity and presence, and its signal names."""
 
     __slots__ = ("name", "detector", "max_jump", "history", "steps", "frames", "x", "y", "vx",
-                 "vy", "rect", "keys")
+                 "vy", "rect", "keys", "extent_keys", "extent")
 
     def __init__(self, name: str, detector: Detector, max_jump: float, steps: int,
-                 frames: int = 1) -> None:
+                 frames: int = 1, extent: bool = False) -> None:
         self.name, self.detector, self.max_jump, self.steps = name, detector, max_jump, steps
         self.frames = frames
         """Emulator frames per step that velocities are divided by (1: px per step)."""
         self.keys = tuple(f"{name}_{suffix}" for suffix in PER_OBJECT)
+        self.extent_keys = tuple(f"{name}_{suffix}" for suffix in EXTENT) if extent else ()
+        """The :data:`EXTENT` signals' names (none without ``extent: true``)."""
         self.history: deque[tuple[float, float]] = deque(maxlen=steps + 1)
         self.reset()
 
@@ -310,6 +328,8 @@ class Track:
         self.y = (det.top + det.bottom - 1) / 2.0
         self.vx = self.vy = 0.0
         self.rect: tuple[int, int, int, int] | None = None
+        self.extent = (0.0, 0.0, self.x, self.x, self.y, self.y)
+        """w, h, left, right, top, bottom: the last box seen (the region's centre before)."""
 
     @property
     def box(self) -> Box | None:
@@ -332,6 +352,9 @@ class Track:
             signals[kp], signals[ka] = 0.0, 1.0
             return
         x0, y0, x1, y1 = rect
+        if self.extent_keys:  # (written after every other signal: ObjectsPerceiver.perceive)
+            self.extent = (float(x1 - x0 + 1), float(y1 - y0 + 1), float(x0), float(x1),
+                           float(y0), float(y1))
         x, y = (x0 + x1) / 2.0, (y0 + y1) / 2.0
         if history:
             px, py = history[-1]
@@ -380,8 +403,9 @@ class ObjectsPerceiver:
         player_spec = params.objects[params.player]
         self.tracks = [Track(name, Detector(spec, _resolve_pick(spec, player_spec, params.axis),
                                             self.axis_x, env.obs_shape),
-                             spec.max_jump, params.velocity_steps, frames)
+                             spec.max_jump, params.velocity_steps, frames, spec.extent)
                        for name, spec in params.objects.items()]
+        self.extent_tracks = [t for t in self.tracks if t.extent_keys]
         detectors = [t.detector for t in self.tracks]
         names = [t.name for t in self.tracks]
         player_index = names.index(params.player)
@@ -493,6 +517,8 @@ class ObjectsPerceiver:
                 s["target_steps"], s["target_present"] = 0.0, 0.0
                 self._crossing = None
             s["distance"] = pos - s["target_pos"]
+        for track in self.extent_tracks:
+            s.update(zip(track.extent_keys, track.extent))
         return s
 
     def annotations(self) -> list[Annotation]:

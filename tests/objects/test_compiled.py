@@ -66,7 +66,7 @@ def test_compiled_boxes_and_signals_equal_the_default_detectors(rgb, pick):
             # one colour (the vectorised path for gray), not-colour, several colours
             "p": {"not_colours": [key(field)], "rows": [52, 60]},
             "t": {"not_colours": [key(field)], "rows": [3, 52], "columns": [2, 61],
-                  **_edge(pick, band=6), "max_size": 20},
+                  **_edge(pick, band=6), "max_size": 20, "extent": True},
             "a": {"colours": [key(others[1])], "rows": [0, 60], **_edge(pick, band=3)},
             "b": {"colours": [key(others[0]), key(others[2])], "rows": [5, 55], "columns": [7, 60],
                   **_edge(pick, split_wider=4), "max_size": 25},
@@ -74,7 +74,8 @@ def test_compiled_boxes_and_signals_equal_the_default_detectors(rgb, pick):
             "m": {"not_colours": [key(field)], "rows": [1, 58], "columns": [3, 63],
                   "min_area": 6, "max_area": 30, **_edge(pick, band=4, split_wider=5)},
             "n": {"colours": [key(others[1])], "rows": [0, 60], "pick": pick, "max_area": 12},
-            "L": {"colours": [key(others[0]), key(others[1])], "rows": [2, 59], "pick": "largest"},
+            "L": {"colours": [key(others[0]), key(others[1])], "rows": [2, 59], "pick": "largest",
+                  "extent": True},
             "M": {"not_colours": [key(field)], "rows": [0, 60], "pick": "largest", "min_area": 3,
                   "max_area": 40, "max_size": 30},
         }}
@@ -86,7 +87,7 @@ def test_compiled_boxes_and_signals_equal_the_default_detectors(rgb, pick):
             fast.reset(frame)
         a, b = dict(default.perceive(frame)), dict(fast.perceive(frame))
         assert [t.rect for t in fast.tracks] == [t.rect for t in default.tracks], (pick, step)
-        assert b == a, (pick, step)
+        assert list(b) == list(a) and b == a, (pick, step)
         assert fast.annotations() == default.annotations()
         seen += b["t_present"] + b["b_present"]
         filtered += b["m_present"] + b["n_present"] + b["L_present"] + b["M_present"]
@@ -110,7 +111,8 @@ def test_compiled_signals_equal_the_python_bookkeeping_for_every_layout(layout):
                     "max_jump": 6.0})
     params: dict = {"player": "p", "axis": "y" if vertical else "x", "velocity_steps": 4,
                     "objects": {"p": player, "t": target,
-                                "c": {"colours": [9], "rows": [10, 50], "pick": "all"}}}
+                                "c": {"colours": [9], "rows": [10, 50], "pick": "all",
+                                      "extent": True}}}
     if layout != "no-target":
         params["target"] = "t"
     if "line" in layout:

@@ -265,3 +265,28 @@ def test_refused_size_and_pick_combinations_are_one_line(write_yaml, capsys):
         err = capsys.readouterr().err.strip().splitlines()
         assert len(err) == 1 and "perception.params.objects.bomb" in err[0], err
         assert message in err[0], (keys, err)
+
+
+@pytest.mark.parametrize("detector", DETECTORS)
+def test_extent_signals_are_the_box_and_stay_while_absent(detector):
+    info = EnvInfo("test", (60, 64), "grayscale", 1, ("NOOP", "RIGHT", "LEFT"))
+    params = ObjectsParams.model_validate({
+        "player": "p", "target": "o", "detector": detector,
+        "objects": {"p": {"colours": [77], "rows": [56, 60]},
+                    "o": {"colours": [9], "rows": [0, 56], "pick": "largest", "extent": True}}})
+    names = list(signals_for(params))
+    assert names[-6:] == ["o_w", "o_h", "o_left", "o_right", "o_top", "o_bottom"]
+    assert "p_w" not in names  # only the objects that ask
+    perceiver = ObjectsPerceiver(params, info)
+    empty = np.zeros((60, 64), dtype=np.uint8)
+    perceiver.reset(empty)
+    s = dict(perceiver.perceive(empty))
+    assert list(s) == names
+    # before it is first seen: 0 wide, at the region's centre (its x and y)
+    assert [s[f"o_{k}"] for k in ("w", "h", "left", "right", "top", "bottom")] == \
+        [0.0, 0.0, 31.5, 31.5, 27.5, 27.5] and (s["o_x"], s["o_y"]) == (31.5, 27.5)
+    s = dict(perceiver.perceive(_skier_frame()))
+    assert [s[f"o_{k}"] for k in ("w", "h", "left", "right", "top", "bottom")] == \
+        [60.0, 1.0, 2.0, 61.0, 40.0, 40.0]  # the line, the largest blob
+    s = dict(perceiver.perceive(empty))  # absent: the last values
+    assert s["o_present"] == 0.0 and (s["o_w"], s["o_left"], s["o_x"]) == (60.0, 2.0, 31.5)
