@@ -39,7 +39,9 @@ class ObjectParams(BaseModel):
                       "across the player's axis, the band kept beyond the picked edge")
     split_wider: int | None = Field(None, ge=1, description="picking one of several: when the "
                                     "band's box is wider than this along the player's axis, "
-                                    "split it into connected objects and keep the nearest one")
+                                    "split it into connected objects and keep the one at the "
+                                    "picked edge (the lowest part for lowest, and for nearest "
+                                    "the part nearest the player's line, across its axis)")
     min_area: int | None = Field(None, ge=1, description="connected blobs (8-connected) of "
                                  "fewer pixels than this are not the object (background dots); "
                                  "the pick then looks at the blobs left")
@@ -116,6 +118,20 @@ class ObjectsParams(BaseModel):
                                  f"(allowed: {', '.join(names)})")
             if self.target == self.player:
                 raise ValueError("target must be another object than the player")
+        player = self.objects[self.player]
+        cross = "rows" if self.axis == "x" else "columns"
+        for name, spec in self.objects.items():
+            if spec.pick != "nearest":
+                continue
+            if name == self.player:
+                raise ValueError(f"objects.{name}.pick: nearest on the player itself has no "
+                                 "meaning (allowed: all, lowest, highest, leftmost, rightmost, "
+                                 "largest)")
+            if sum(getattr(spec, cross)) == sum(getattr(player, cross)):
+                sides = "lowest or highest" if cross == "rows" else "leftmost or rightmost"
+                raise ValueError(f"objects.{name}.pick: nearest needs the object's {cross} "
+                                 f"centred before or after the player's (they share a centre): "
+                                 f"use {sides}")
         if self.walls is not None and not self.walls[0] < self.walls[1]:
             raise ValueError(f"walls must be [low, high] with low < high, got {list(self.walls)}")
         if self.target is not None and self.walls is None:

@@ -290,3 +290,44 @@ def test_extent_signals_are_the_box_and_stay_while_absent(detector):
         [60.0, 1.0, 2.0, 61.0, 40.0, 40.0]  # the line, the largest blob
     s = dict(perceiver.perceive(empty))  # absent: the last values
     assert s["o_present"] == 0.0 and (s["o_w"], s["o_left"], s["o_x"]) == (60.0, 2.0, 31.5)
+
+
+def test_nearest_is_refused_where_it_has_no_meaning(write_yaml, capsys):
+    cases = {  # (the YAML edit, the one-line message)
+        "buckets: {not_colours: [[82, 126, 45]], rows: [146, 176], columns: [8, 152]}":
+            ("buckets: {not_colours: [[82, 126, 45]], rows: [146, 176], columns: [8, 152], "
+             "pick: nearest}",
+             "objects.buckets.pick: nearest on the player itself has no meaning (allowed: all, "
+             "lowest, highest, leftmost, rightmost, largest)"),
+        "rows: [53, 146], columns: [8, 152], pick: nearest":
+            ("rows: [146, 176], columns: [8, 152], pick: nearest",
+             "objects.bomb.pick: nearest needs the object's rows centred before or after the "
+             "player's (they share a centre): use lowest or highest"),
+    }
+    for old, (new, message) in cases.items():
+        assert old in SPEC
+        bad = write_yaml(SPEC.replace(old, new))
+        assert main(["validate", str(bad)]) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and "perception.params" in err[0] and message in err[0], err
+
+
+@pytest.mark.parametrize("detector", DETECTORS)
+def test_split_wider_keeps_the_part_at_the_picked_edge_not_the_one_nearest_along_the_axis(
+        detector):
+    """The documented rule: nearest (here lowest, the region above the player) splits a wide
+    band and keeps its lowest part, even when another part is nearer the player along x."""
+    info = EnvInfo("test", (60, 64), "grayscale", 1, ("NOOP", "RIGHT", "LEFT"))
+    params = ObjectsParams.model_validate({
+        "player": "p", "target": "t", "detector": detector,
+        "objects": {"p": {"colours": [77], "rows": [56, 60]},
+                    "t": {"colours": [9], "rows": [0, 56], "pick": "nearest", "band": 8,
+                          "split_wider": 10}}})
+    frame = np.zeros((60, 64), dtype=np.uint8)
+    frame[57:59, 50:56] = 77  # the player, at the right
+    frame[40:44, 5:9] = 9  # the lowest part, far from the player along x
+    frame[38:42, 48:52] = 9  # a part 2 rows higher, above the player
+    perceiver = ObjectsPerceiver(params, info)
+    perceiver.reset(frame)
+    s = perceiver.perceive(frame)
+    assert (s["t_x"], s["t_y"]) == (6.5, 41.5)
