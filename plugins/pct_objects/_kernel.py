@@ -263,8 +263,8 @@ def locate(plane, state):
 
 
 MEM_HEADER = 14
-"""``mem[:14]`` (float64) of :func:`track`: objects, history capacity, axis x?, player index,
-target index (-1: none), line (NaN: the player's edge), target before the player?, the walls
+"""``mem[:14]`` (float64) of :func:`track`: objects, history capacity, axis x?, player index
+(-1: none), target index (-1: none), line (NaN: the player's edge), target before the player?, the walls
 (2), the last crossing (seen?, position, line), where the signals start, and the frames per
 step velocities are divided by (1: px per step)."""
 PER_TRACK = 10
@@ -358,6 +358,8 @@ def track(state):
             x0, y0, x1, y1 = state[box], state[box + 1], state[box + 2], state[box + 3]
             mem[e], mem[e + 1] = float(x1 - x0 + 1), float(y1 - y0 + 1)
             mem[e + 2], mem[e + 3], mem[e + 4], mem[e + 5] = x0, x1, y0, y1
+    if player < 0:  # no player (and so no target)
+        return
     s = out + 6 * n
     p = MEM_HEADER + player * per
     pos = mem[p + 1] if axis_x else mem[p + 2]

@@ -85,7 +85,9 @@ class ObjectsParams(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
     objects: dict[Annotated[str, Field(pattern=NAME)], ObjectParams] = Field(
         min_length=1, description="object name -> colour key and region")
-    player: str = Field(description="the object the actions move")
+    player: str | None = Field(None, description="the object the actions move (none: no "
+                               "player_pos, player_v, target or pick: nearest; for a tree on "
+                               "the objects' own signals)")
     axis: Literal["x", "y"] = Field("x", description="the axis the player moves along "
                                     "(x: a paddle at the bottom; y: a paddle at the side)")
     target: str | None = Field(None, description="the object the player must meet (a ball, "
@@ -110,6 +112,16 @@ class ObjectsParams(BaseModel):
     @model_validator(mode="after")
     def _names_exist(self) -> ObjectsParams:
         names = sorted(self.objects)
+        if self.player is None:
+            if self.target is not None:
+                raise ValueError("target needs a player (its crossing of the player's line is "
+                                 f"predicted): give player (allowed: {', '.join(names)})")
+            for name, spec in self.objects.items():
+                if spec.pick == "nearest":
+                    raise ValueError(f"objects.{name}.pick: nearest needs a player (allowed "
+                                     "without one: all, lowest, highest, leftmost, rightmost, "
+                                     "largest)")
+            return self
         if self.player not in self.objects:
             raise ValueError(f"player {self.player!r} is not an object (allowed: {', '.join(names)})")
         if self.target is not None:

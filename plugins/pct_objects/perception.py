@@ -69,7 +69,8 @@ def signals_for(params: ObjectsParams) -> dict[str, str]:
     for name in params.objects:
         for suffix, text in PER_OBJECT.items():
             signals[f"{name}_{suffix}"] = text.format(name=name)
-    signals.update(PLAYER)
+    if params.player is not None:
+        signals.update(PLAYER)
     if params.target is not None:
         signals.update(TARGET)
     for name, spec in params.objects.items():
@@ -83,7 +84,7 @@ def documented_signals() -> dict[str, str]:
     """The signal patterns, for ``pct plugins`` (names depend on the YAML's objects)."""
     signals = {f"<object>_{suffix}": text.format(name="the object")
                for suffix, text in PER_OBJECT.items()}
-    signals.update(PLAYER)
+    signals.update({name: text + " (with player)" for name, text in PLAYER.items()})
     signals.update({name: text + " (with target)" for name, text in TARGET.items()})
     signals.update({f"<object>_{suffix}": text.format(name="the object") + " (with extent: true)"
                     for suffix, text in EXTENT.items()})
@@ -375,9 +376,10 @@ class Track:
         signals[kp], signals[ka] = 1.0, 0.0
 
 
-def _resolve_pick(spec: ObjectParams, player: ObjectParams, axis: str) -> str:
-    """``nearest`` becomes the edge facing the player's region."""
-    if spec.pick != "nearest":
+def _resolve_pick(spec: ObjectParams, player: ObjectParams | None, axis: str) -> str:
+    """``nearest`` becomes the edge facing the player's region (``ObjectsParams`` refuses it
+    without a player)."""
+    if spec.pick != "nearest" or player is None:
         return spec.pick
     if axis == "x":
         return "lowest" if sum(spec.rows) < sum(player.rows) else "highest"
@@ -400,7 +402,7 @@ class ObjectsPerceiver:
         # velocity_unit frame: displacements per emulator frame, so one spec reads the same
         # speeds at frameskip 1 and 4 (and target_steps counts frames)
         frames = env.frameskip if params.velocity_unit == "frame" else 1
-        player_spec = params.objects[params.player]
+        player_spec = params.objects[params.player] if params.player is not None else None
         self.tracks = [Track(name, Detector(spec, _resolve_pick(spec, player_spec, params.axis),
                                             self.axis_x, env.obs_shape),
                              spec.max_jump, params.velocity_steps, frames, spec.extent)
@@ -408,10 +410,10 @@ class ObjectsPerceiver:
         self.extent_tracks = [t for t in self.tracks if t.extent_keys]
         detectors = [t.detector for t in self.tracks]
         names = [t.name for t in self.tracks]
-        player_index = names.index(params.player)
+        player_index = names.index(params.player) if params.player is not None else -1
         target_index = names.index(params.target) if params.target is not None else -1
         self.walls, self.target_before = (0.0, 1.0), False
-        if target_index >= 0:
+        if target_index >= 0 and player_spec is not None:  # (a target needs a player)
             target_spec = params.objects[params.target]  # type: ignore[index]
             span = target_spec.columns if self.axis_x else target_spec.rows
             self.walls = params.walls or (float(span[0]), float(span[1] - 1))
@@ -442,7 +444,7 @@ class ObjectsPerceiver:
             self.perceive_values = self._compiled.values_function()
         else:
             self.planes = share_planes([d for d in detectors if not d.filtered])
-        self.player = self.tracks[player_index]
+        self.player = self.tracks[player_index] if player_index >= 0 else None
         self.target = self.tracks[target_index] if target_index >= 0 else None
         self.signals: dict[str, float] = {}
         self._crossing: tuple[float, float] | None = None
@@ -470,6 +472,7 @@ class ObjectsPerceiver:
         if line is not None:
             return line
         player = self.player
+        assert player is not None  # (a target needs a player)
         rect = player.rect
         if rect is None:
             return player.y if self.axis_x else player.x
@@ -489,6 +492,10 @@ class ObjectsPerceiver:
         for track, rect in zip(self.tracks, self._find_numpy(frame)):
             track.see(rect, s)
         player = self.player
+        if player is None:  # (no player, no target)
+            for track in self.extent_tracks:
+                s.update(zip(track.extent_keys, track.extent))
+            return s
         axis_x = self.axis_x
         pos = player.x if axis_x else player.y
         s["player_pos"] = pos

@@ -95,7 +95,8 @@ def test_compiled_boxes_and_signals_equal_the_default_detectors(rgb, pick):
     assert 0 < filtered < 600
 
 
-@pytest.mark.parametrize("layout", ["x-walls-line", "y", "y-line-walls", "no-target"])
+@pytest.mark.parametrize("layout", ["x-walls-line", "y", "y-line-walls", "no-target",
+                                    "no-player"])
 def test_compiled_signals_equal_the_python_bookkeeping_for_every_layout(layout):
     """The compiled bookkeeping (tracks, velocities over several steps, the crossing with
     reflections, a vertical axis, a fixed line, no target) gives the Python one's numbers."""
@@ -113,7 +114,10 @@ def test_compiled_signals_equal_the_python_bookkeeping_for_every_layout(layout):
                     "objects": {"p": player, "t": target,
                                 "c": {"colours": [9], "rows": [10, 50], "pick": "all",
                                       "extent": True}}}
-    if layout != "no-target":
+    if layout == "no-player":
+        del params["player"]
+        params["objects"]["t"]["pick"] = "lowest"
+    elif layout != "no-target":
         params["target"] = "t"
     if "line" in layout:
         params["line"] = 53.5

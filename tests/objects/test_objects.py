@@ -331,3 +331,41 @@ def test_split_wider_keeps_the_part_at_the_picked_edge_not_the_one_nearest_along
     perceiver.reset(frame)
     s = perceiver.perceive(frame)
     assert (s["t_x"], s["t_y"]) == (6.5, 41.5)
+
+
+@pytest.mark.parametrize("detector", DETECTORS)
+def test_without_a_player_the_objects_signals_only(detector):
+    info = EnvInfo("test", (60, 64), "grayscale", 1, ("NOOP", "RIGHT", "LEFT"))
+    params = ObjectsParams.model_validate({
+        "detector": detector,
+        "objects": {"skier": {"colours": [9], "pick": "largest", "max_area": 59, "extent": True},
+                    "flag": {"colours": [5], "rows": [0, 30]}}})
+    names = list(signals_for(params))
+    assert not {"player_pos", "player_v", "target_pos", "distance"} & set(names)
+    perceiver = ObjectsPerceiver(params, info)
+    assert perceiver.player is None
+    frame = _skier_frame()
+    perceiver.reset(frame)
+    s = dict(perceiver.perceive(frame))
+    assert list(s) == names
+    assert (s["skier_x"], s["skier_y"], s["skier_w"]) == (32.5, 21.5, 6.0)
+    # never seen: the region's centre; seen, then gone: its last position
+    assert (s["flag_present"], s["flag_x"], s["flag_y"]) == (0.0, 31.5, 14.5)  # (columns clipped to the frame)
+    frame[3:5, 10:12] = 5
+    assert perceiver.perceive(frame)["flag_x"] == 10.5
+    frame[3:5, 10:12] = 0
+    s = perceiver.perceive(frame)
+    assert (s["flag_present"], s["flag_x"], s["flag_y"]) == (0.0, 10.5, 3.5)
+
+
+def test_without_a_player_target_and_nearest_are_refused(write_yaml, capsys):
+    no_player = SPEC.replace("    player: buckets\n", "")
+    assert main(["validate", str(write_yaml(no_player))]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "target needs a player (its crossing of the player's line is " \
+        "predicted): give player (allowed: bomb, buckets)" in err[0], err
+    no_target = no_player.replace("    target: bomb\n", "")
+    assert main(["validate", str(write_yaml(no_target))]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "objects.bomb.pick: nearest needs a player (allowed without one: " \
+        "all, lowest, highest, leftmost, rightmost, largest)" in err[0], err
