@@ -13,11 +13,13 @@ import numpy as np
 jit = numba.njit(cache=True)
 """Compiled once per machine: numba caches the machine code beside this file."""
 
-HEADER = 3
-"""``state[:3]``: the number of objects, bytes per pixel, the most colours of a key."""
-FIELDS = 11
+HEADER = 4
+"""``state[:4]``: the number of objects, bytes per pixel, the most colours of a key, the most
+rectangles (``regions`` and ``exclude``) of an object."""
+FIELDS = 13
 """Numbers per object before its colours: region (4), pick, band, invert, max_size, min_area,
-max_area (0: none; either, or pick ``largest``, makes the pick look at connected blobs), count."""
+max_area (0: none; either, or pick ``largest``, makes the pick look at connected blobs), count,
+and the numbers of ``regions`` and ``exclude`` rectangles (after the colours, 4 numbers each)."""
 
 
 @jit
@@ -149,18 +151,44 @@ def pick_box(plane, top, bottom, left, right, pick, band, ch, key, count, invert
 
 
 @jit
-def blobs(plane, top, bottom, left, right, ch, key, count, invert, min_area, max_area, largest):
-    """The region's mask (``uint8`` 0/1, region coordinates) of the connected blobs
-    (8-connected) of at least ``min_area`` and at most ``max_area`` pixels (0: no bound), and
+def selection(plane, top, bottom, left, right, ch, key, count, invert, state, rects, n_in,
+              n_out):
+    """The region's mask (``uint8`` 0/1, region coordinates) of the selected pixels inside the
+    ``n_in`` rectangles at ``state[rects:]`` (none: the whole region) and outside the ``n_out``
+    after them (``top, bottom, left, right``, clipped to the region)."""
+    h, w = bottom - top, right - left
+    mask = np.zeros((h, w), dtype=np.uint8)
+    for k in range(max(n_in, 1)):
+        r0, r1, c0, c1 = top, bottom, left, right
+        if n_in > 0:
+            b = rects + 4 * k
+            r0, r1 = max(top, state[b]), min(bottom, state[b + 1])
+            c0, c1 = max(left, state[b + 2]), min(right, state[b + 3])
+        for r in range(r0, r1):
+            for c in range(c0, c1):
+                if selected(plane, r, c, ch, key, count, invert):
+                    mask[r - top, c - left] = 1
+    for k in range(n_out):
+        b = rects + 4 * (n_in + k)
+        for r in range(max(top, state[b]), min(bottom, state[b + 1])):
+            for c in range(max(left, state[b + 2]), min(right, state[b + 3])):
+                mask[r - top, c - left] = 0
+    return mask
+
+
+@jit
+def blobs(mask, min_area, max_area, largest):
+    """A region's ``mask`` (0/1) of the connected blobs (8-connected) of the selected pixels
+    (``mask``, 0/1) of at least ``min_area`` and at most ``max_area`` pixels (0: no bound), and
     with ``largest`` only the largest of them (ties: the one whose first pixel, row by row,
     comes first): one labelling pass with a union-find, one pass resolving the labels."""
-    h, w = bottom - top, right - left
+    h, w = mask.shape
     labels = np.zeros((h, w), dtype=np.int32)
     parent = np.empty(h * w + 1, dtype=np.int32)
     n = 0
     for r in range(h):
         for c in range(w):
-            if not selected(plane, top + r, left + c, ch, key, count, invert):
+            if not mask[r, c]:
                 continue
             label = 0
             for dr, dc in ((-1, -1), (-1, 0), (-1, 1), (0, -1)):
@@ -211,11 +239,11 @@ def blobs(plane, top, bottom, left, right, ch, key, count, invert, min_area, max
             best = root
     if largest and best > 0:
         keep[best] = 1
-    mask = np.zeros((h, w), dtype=np.uint8)
+    out = np.zeros((h, w), dtype=np.uint8)
     for r in range(h):
         for c in range(w):
-            mask[r, c] = keep[labels[r, c]]
-    return mask
+            out[r, c] = keep[labels[r, c]]
+    return out
 
 
 @jit
@@ -223,13 +251,15 @@ def locate(plane, state):
     """Each object's ``(x0, y0, x1, y1)`` (inclusive, pixels) into ``state`` (-1s: not seen).
 
     ``state`` is one ``int64`` array (one argument: each array argument costs about 0.1 us
-    of the call): ``n, channels, most colours``, then per object ``FIELDS`` (top, bottom,
-    left, right, pick code, band, invert, max_size, min_area, max_area (0: none), colour
-    count), its colours
-    (``most * channels`` bytes) and the four numbers of its box (written here).
+    of the call): ``n, channels, most colours, most rectangles``, then per object ``FIELDS``
+    (top, bottom, left, right, pick code, band, invert, max_size, min_area, max_area (0:
+    none), colour count, regions and exclude counts), its colours (``most * channels``
+    bytes), its rectangles (``4 * most rectangles``) and the four numbers of its box (written
+    here).
     """
     n, ch, most = state[0], state[1], state[2]
-    stride = FIELDS + most * ch + 4
+    extra = most * ch + 4 * state[3]  # the colours and the rectangles
+    stride = FIELDS + extra + 4
     cols = np.empty(plane.shape[1], dtype=np.uint8)
     key = np.empty((most, ch), dtype=np.uint8)
     zero = np.zeros((1, 1), dtype=np.uint8)  # the key "not 0" of a blobs mask
@@ -238,15 +268,18 @@ def locate(plane, state):
         top, bottom, left, right = state[base], state[base + 1], state[base + 2], state[base + 3]
         pick, band, invert = state[base + 4], state[base + 5], state[base + 6] != 0
         max_size, min_area, max_area = state[base + 7], state[base + 8], state[base + 9]
-        count = state[base + 10]
+        count, n_in, n_out = state[base + 10], state[base + 11], state[base + 12]
         for k in range(most):
             for j in range(ch):
                 key[k, j] = state[base + FIELDS + k * ch + j]
-        box = base + FIELDS + most * ch
+        box = base + FIELDS + extra
         state[box] = state[box + 1] = state[box + 2] = state[box + 3] = -1
-        if min_area > 0 or max_area > 0 or pick == 5:  # connected blobs: pick on their mask
-            mask = blobs(plane, top, bottom, left, right, ch, key, count, invert, min_area,
-                         max_area, pick == 5)
+        filtered = min_area > 0 or max_area > 0 or pick == 5
+        if filtered or n_in + n_out > 0:  # connected blobs, rectangles: pick on a mask
+            mask = selection(plane, top, bottom, left, right, ch, key, count, invert, state,
+                             base + FIELDS + most * ch, n_in, n_out)
+            if filtered:
+                mask = blobs(mask, min_area, max_area, pick == 5)
             x0, y0, x1, y1 = pick_box(mask, 0, bottom - top, 0, right - left,
                                       0 if pick == 5 else pick, band, 1, zero, 1, True, cols)
             if x0 < 0:
@@ -297,7 +330,8 @@ def crossing(p, v, target, q, u, lo, hi):
 def floats(state):
     """The float64 tail of ``state``: what follows the boxes' part (:func:`locate`'s)."""
     n, ch, most = state[0], state[1], state[2]
-    return state[HEADER + n * (FIELDS + most * ch + 4):].view(np.float64)
+    extra = most * ch + 4 * state[3]  # the colours and the rectangles
+    return state[HEADER + n * (FIELDS + extra + 4):].view(np.float64)
 
 
 @jit
@@ -307,7 +341,8 @@ def track(state):
     :class:`pct_objects.perception.Track` and ``ObjectsPerceiver.perceive`` compute, in
     their order (the same floats)."""
     n, ch, most = state[0], state[1], state[2]
-    stride = FIELDS + most * ch + 4
+    extra = most * ch + 4 * state[3]  # the colours and the rectangles
+    stride = FIELDS + extra + 4
     mem = floats(state)
     cap = int(mem[1])
     axis_x = mem[2] != 0.0
@@ -316,7 +351,7 @@ def track(state):
     frames = mem[13]
     per = PER_TRACK + 2 * cap
     for i in range(n):
-        box = HEADER + i * stride + FIELDS + most * ch
+        box = HEADER + i * stride + FIELDS + extra
         t = MEM_HEADER + i * per
         ring = t + PER_TRACK
         s = out + 6 * i
@@ -368,10 +403,10 @@ def track(state):
     if target < 0:
         return
     q = MEM_HEADER + target * per
-    if state[HEADER + target * stride + FIELDS + most * ch] >= 0:
+    if state[HEADER + target * stride + FIELDS + extra] >= 0:
         line = mem[5]
         if line != line:  # NaN: the player's edge facing the target (its centre while unseen)
-            pbox = HEADER + player * stride + FIELDS + most * ch
+            pbox = HEADER + player * stride + FIELDS + extra
             before = mem[6] != 0.0
             if state[pbox] < 0:
                 line = mem[p + 2] if axis_x else mem[p + 1]
@@ -410,20 +445,21 @@ def locate_and_track(plane, state):
     gets its ``max_size`` here (:func:`locate` leaves it to the split)."""
     locate(plane, state)
     n, ch, most = state[0], state[1], state[2]
-    stride = FIELDS + most * ch + 4
+    extra = most * ch + 4 * state[3]  # the colours and the rectangles
+    stride = FIELDS + extra + 4
     mem = floats(state)
     per = PER_TRACK + 2 * int(mem[1])
     axis_x = mem[2] != 0.0
     for i in range(n):
         split = mem[MEM_HEADER + i * per + 7]
-        box = HEADER + i * stride + FIELDS + most * ch
+        box = HEADER + i * stride + FIELDS + extra
         if split > 0 and state[HEADER + i * stride + 4] != 0 and state[box] >= 0:
             wide = state[box + 2] - state[box] if axis_x else state[box + 3] - state[box + 1]
             if wide >= split:
                 return False
     for i in range(n):
         t = MEM_HEADER + i * per
-        box = HEADER + i * stride + FIELDS + most * ch
+        box = HEADER + i * stride + FIELDS + extra
         size = mem[t + 8]
         if mem[t + 7] > 0 and size > 0 and state[box] >= 0 and (
                 state[box + 2] - state[box] >= size or state[box + 3] - state[box + 1] >= size):

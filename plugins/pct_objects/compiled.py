@@ -15,7 +15,8 @@ scanning the frame's bytes directly:
   edge column; then that of the band of columns gives the box;
 * with ``min_area`` / ``max_area`` or ``pick: largest`` - the region's connected
   blobs are labelled (one pass with a union-find), the mask of those kept is
-  made, and the pick above is made on that mask.
+  made, and the pick above is made on that mask; with ``regions`` / ``exclude``
+  the mask holds only the pixels of their rectangles.
 
 These are the definitions the default detector computes (its search windows
 are only a speed-up), so the boxes are the same: a test compares both on real
@@ -82,16 +83,20 @@ class CompiledFinder:
         channels = obs_shape[2] if len(obs_shape) == 3 else 1
         self.rgb = channels > 1
         most = max(len(d.key.colours) for d in detectors)
+        most_rects = max(len(d.rects[0]) + len(d.rects[1]) for d in detectors)
         rows = []
         for d in detectors:
             colours = [byte for colour in d.key.colours for byte in colour]
             colours += [0] * (most * channels - len(colours))
+            rects = [v for rect in (*d.rects[0], *d.rects[1]) for v in rect]
+            rects += [0] * (4 * most_rects - len(rects))
             max_size = (d.max_size or 0) if d.split_wider is None else 0
             rows.append([d.top, d.bottom, d.left, d.right, PICK_CODES[d.pick], d.band,
                          int(d.key.invert), max_size, d.min_area or 0, d.max_area or 0,
-                         len(d.key.colours), *colours, -1, -1, -1, -1])
-        assert all(len(row) == FIELDS + most * channels + 4 for row in rows)
-        self.state = np.array([len(detectors), channels, most]
+                         len(d.key.colours), len(d.rects[0]), len(d.rects[1]), *colours,
+                         *rects, -1, -1, -1, -1])
+        assert all(len(row) == FIELDS + most * channels + 4 * most_rects + 4 for row in rows)
+        self.state = np.array([len(detectors), channels, most, most_rects]
                               + [v for row in rows for v in row], dtype=np.int64)
         stride = len(rows[0])
         self.view = self.state[HEADER:].reshape(len(detectors), stride)[:, stride - 4:]

@@ -30,6 +30,13 @@ class ObjectParams(BaseModel):
         "(e.g. the field's), e.g. falling things of many colours")
     rows: tuple[int, int] = Field((0, 210), description="rows searched, [top, bottom) half-open")
     columns: tuple[int, int] = Field((0, 160), description="columns searched, [left, right)")
+    regions: list[tuple[int, int, int, int]] | None = Field(
+        None, min_length=1, description="or only these rectangles [top, bottom, left, right) "
+        "inside rows and columns, their union searched (rows and columns stay the bounding "
+        "region: the pick's edges, the centre before the object is first seen)")
+    exclude: list[tuple[int, int, int, int]] = Field(
+        [], description="rectangles [top, bottom, left, right) never searched (e.g. Tennis's "
+        "side lines, of the player's colour)")
     pick: Pick = Field("all", description="all: the box around every selected pixel (one "
                        "object); nearest: the one nearest the player's line (lowest when the "
                        "region is above the player, ...); lowest/highest/leftmost/rightmost; "
@@ -64,6 +71,16 @@ class ObjectParams(BaseModel):
             if not 0 <= low < high:
                 raise ValueError(f"{name} must be [low, high) with 0 <= low < high, got "
                                  f"[{low}, {high}]")
+        for key in ("regions", "exclude"):
+            for i, (r0, r1, c0, c1) in enumerate(getattr(self, key) or ()):
+                if not (0 <= r0 < r1 and 0 <= c0 < c1):
+                    raise ValueError(f"{key}[{i}] must be [top, bottom, left, right) with "
+                                     f"0 <= top < bottom and 0 <= left < right, got "
+                                     f"[{r0}, {r1}, {c0}, {c1}]")
+                if key == "regions" and not (self.rows[0] <= r0 and r1 <= self.rows[1]
+                                             and self.columns[0] <= c0 and c1 <= self.columns[1]):
+                    raise ValueError(f"regions[{i}] [{r0}, {r1}, {c0}, {c1}] must lie inside "
+                                     f"rows {list(self.rows)} and columns {list(self.columns)}")
         if (self.min_area is not None and self.max_area is not None
                 and self.min_area > self.max_area):
             raise ValueError(f"min_area {self.min_area} is more than max_area {self.max_area}")
@@ -72,6 +89,11 @@ class ObjectParams(BaseModel):
                 raise ValueError(f"{key} applies only with pick {', '.join(EDGE_PICKS)} "
                                  f"(pick is {self.pick})")
         return self
+
+    @property
+    def masked(self) -> bool:
+        """Is the region more than one rectangle (``regions``, ``exclude``)?"""
+        return self.regions is not None or bool(self.exclude)
 
     @property
     def filtered(self) -> bool:

@@ -123,7 +123,8 @@ class Detector:
     """
 
     __slots__ = ("key", "plane", "top", "bottom", "left", "right", "pick", "band", "split_wider",
-                 "max_size", "min_area", "max_area", "filtered", "along_x", "last_edge")
+                 "max_size", "min_area", "max_area", "filtered", "allowed", "rects",
+                 "masked", "along_x", "last_edge")
 
     def __init__(self, spec: ObjectParams, pick: str, along_x: bool, shape: tuple[int, ...]) -> None:
         colours = spec.colours if spec.colours is not None else spec.not_colours
@@ -138,9 +139,32 @@ class Detector:
         self.min_area, self.max_area = spec.min_area, spec.max_area
         self.filtered = spec.filtered
         """Blobs looked at: the pick is made on :meth:`blobs`' mask, not on the plane."""
+        self.rects = (self._clip(spec.regions or ()), self._clip(spec.exclude))
+        """The ``regions`` and the ``exclude`` rectangles, clipped to the region."""
+        self.allowed = self._allowed() if spec.masked else None
+        """The region's 0/255 mask of the pixels searched (``regions`` minus ``exclude``)."""
+        self.masked = self.filtered or spec.masked
         self.along_x = along_x
         self.plane = Plane(self.key, self.top, self.bottom, self.left, self.right)
         self.last_edge: int | None = None
+
+    def _clip(self, rects: list[tuple[int, int, int, int]] | tuple
+              ) -> list[tuple[int, int, int, int]]:
+        """Rectangles ``(top, bottom, left, right)`` clipped to the region (the empty ones
+        dropped)."""
+        clipped = [(max(r0, self.top), min(r1, self.bottom), max(c0, self.left),
+                    min(c1, self.right)) for r0, r1, c0, c1 in rects]
+        return [r for r in clipped if r[0] < r[1] and r[2] < r[3]]
+
+    def _allowed(self) -> np.ndarray:
+        include, exclude = self.rects
+        top, left = self.top, self.left
+        allowed = np.zeros((self.bottom - top, self.right - left), dtype=np.uint8)
+        for r0, r1, c0, c1 in include or [(top, self.bottom, left, self.right)]:
+            allowed[r0 - top:r1 - top, c0 - left:c1 - left] = 255
+        for r0, r1, c0, c1 in exclude:
+            allowed[r0 - top:r1 - top, c0 - left:c1 - left] = 0
+        return allowed
 
     def reset(self) -> None:
         """Forget where the picked object was (the next search covers the region)."""
@@ -164,7 +188,7 @@ class Detector:
         seen (:attr:`Track.box` makes a :class:`Box` of it). The plane must hold ``frame``'s
         selection (:meth:`Plane.update`)."""
         pick = self.pick
-        if self.filtered:
+        if self.masked:
             mask = self.blobs(frame)
             return self.finish(mask_pick(mask, pick, self.band, self.top, self.left), frame, mask)
         if pick == "all":
@@ -174,10 +198,15 @@ class Detector:
         return self.finish(rect, frame)
 
     def blobs(self, frame: np.ndarray) -> np.ndarray:
-        """The region's mask (``uint8`` 0/1) of the connected blobs (8-connected) that pass
+        """The region's mask (``uint8``, non-zero where kept) of the connected blobs (8-connected) that pass
         ``min_area`` / ``max_area``, and with ``pick: largest`` only the largest of them (ties:
-        the one whose first pixel, row by row, comes first)."""
+        the one whose first pixel, row by row, comes first), among the pixels ``regions`` and
+        ``exclude`` leave (without size filters or largest: those pixels)."""
         selection = self.key.mask(frame[self.top:self.bottom, self.left:self.right])
+        if self.allowed is not None:
+            selection = cv2.bitwise_and(selection, self.allowed)
+        if not self.filtered:
+            return selection
         count, labels, stats, _ = cv2.connectedComponentsWithStats(selection, connectivity=8,
                                                                    ltype=cv2.CV_32S)
         area = stats[:, cv2.CC_STAT_AREA]
@@ -203,7 +232,7 @@ class Detector:
         if rect is not None and self.split_wider is not None and self.pick != "all":
             x0, y0, x1, y1 = rect
             if (x1 - x0 if self.along_x else y1 - y0) >= self.split_wider:
-                if self.filtered:
+                if self.masked:
                     if mask is None:
                         mask = self.blobs(frame)
                     part = mask[y0 - self.top:y1 + 1 - self.top,
@@ -443,7 +472,7 @@ class ObjectsPerceiver:
             self.signal_order = self._compiled.keys
             self.perceive_values = self._compiled.values_function()
         else:
-            self.planes = share_planes([d for d in detectors if not d.filtered])
+            self.planes = share_planes([d for d in detectors if not d.masked])
         self.player = self.tracks[player_index] if player_index >= 0 else None
         self.target = self.tracks[target_index] if target_index >= 0 else None
         self.signals: dict[str, float] = {}

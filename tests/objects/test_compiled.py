@@ -78,9 +78,18 @@ def test_compiled_boxes_and_signals_equal_the_default_detectors(rgb, pick):
                   "extent": True},
             "M": {"not_colours": [key(field)], "rows": [0, 60], "pick": "largest", "min_area": 3,
                   "max_area": 40, "max_size": 30},
+            # several rectangles: a union, excluded ones (some reaching out of the region)
+            "R": {"not_colours": [key(field)], "rows": [2, 58], "columns": [1, 63],
+                  "regions": [[2, 30, 1, 20], [20, 58, 15, 40], [40, 50, 50, 63]],
+                  "exclude": [[25, 45, 10, 30]], **_edge(pick, band=5, split_wider=4),
+                  "extent": True},
+            "X": {"colours": [key(others[1]), key(others[2])], "rows": [0, 60],
+                  "exclude": [[0, 60, 0, 6], [10, 20, 30, 70]], "min_area": 4, "pick": pick},
+            "Y": {"not_colours": [key(field)], "rows": [5, 60], "pick": "largest",
+                  "regions": [[5, 60, 0, 32]], "exclude": [[30, 35, 0, 64]]},
         }}
     default, fast = _both(params, info)
-    seen = filtered = 0
+    seen = filtered = masked = 0
     for step, frame in enumerate(_random_frames(rng, shape, field, others, 150)):
         if step == 0:
             default.reset(frame)
@@ -91,8 +100,9 @@ def test_compiled_boxes_and_signals_equal_the_default_detectors(rgb, pick):
         assert fast.annotations() == default.annotations()
         seen += b["t_present"] + b["b_present"]
         filtered += b["m_present"] + b["n_present"] + b["L_present"] + b["M_present"]
+        masked += b["R_present"] + b["X_present"] + b["Y_present"]
     assert 0 < seen < 300  # seen and not seen, both
-    assert 0 < filtered < 600
+    assert 0 < filtered < 600 and 0 < masked < 450
 
 
 @pytest.mark.parametrize("layout", ["x-walls-line", "y", "y-line-walls", "no-target",

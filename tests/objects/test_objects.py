@@ -369,3 +369,41 @@ def test_without_a_player_target_and_nearest_are_refused(write_yaml, capsys):
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "objects.bomb.pick: nearest needs a player (allowed without one: " \
         "all, lowest, highest, leftmost, rightmost, largest)" in err[0], err
+
+
+@pytest.mark.parametrize("detector", DETECTORS)
+def test_excluded_rectangles_and_a_union_of_regions(detector):
+    """Tennis: the court's side lines share the player's colour; excluded, the player's box is
+    the player's. ``regions``: only their union is searched."""
+    frame = np.zeros((60, 64), dtype=np.uint8)
+    frame[20:24, 30:36] = 9  # the player
+    frame[:, 2] = frame[:, 61] = 9  # the side lines
+    frame[50, 20] = 9  # a dot low in the middle
+    _one = functools.partial(_see, detector=detector)
+    s = _one({"colours": [9]}, frame)
+    assert (s["o_x"], s["o_y"]) == (31.5, 29.5)  # the lines widen it to the whole court
+    s = _one({"colours": [9], "exclude": [[0, 60, 0, 4], [0, 60, 60, 64]]}, frame)
+    assert (s["o_x"], s["o_y"]) == (27.5, 35.0)  # the player and the dot
+    s = _one({"colours": [9], "rows": [10, 60], "regions": [[10, 40, 4, 60]]}, frame)
+    assert (s["o_x"], s["o_y"]) == (32.5, 21.5)  # the player only
+    s = _one({"colours": [9], "rows": [10, 60], "regions": [[10, 40, 4, 60], [45, 55, 10, 30]],
+              "pick": "lowest", "band": 3}, frame)
+    assert (s["o_x"], s["o_y"]) == (20.0, 50.0)  # the dot, in the second rectangle
+    s = _one({"colours": [9], "exclude": [[0, 60, 30, 64]]}, frame)
+    assert (s["o_x"], s["o_y"]) == (11.0, 29.5)  # a line and the dot: the rest left out
+
+
+def test_bad_rectangles_are_one_line(write_yaml, capsys):
+    bomb = "bomb: {not_colours: [[82, 126, 45]], rows: [53, 146], columns: [8, 152]"
+    cases = {
+        "regions: [[60, 200, 8, 100]]": "regions[0] [60, 200, 8, 100] must lie inside rows "
+                                        "[53, 146] and columns [8, 152]",
+        "exclude: [[0, 10, 5, 5]]": "exclude[0] must be [top, bottom, left, right) with "
+                                    "0 <= top < bottom and 0 <= left < right, got [0, 10, 5, 5]",
+    }
+    for keys, message in cases.items():
+        bad = write_yaml(SPEC.replace(bomb, f"{bomb}, {keys}"))
+        assert main(["validate", str(bad)]) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and "perception.params.objects.bomb" in err[0], err
+        assert message in err[0], (keys, err)
