@@ -3,13 +3,17 @@
 Each object is found every frame by a :class:`~pct_perception.colour.ColourKey`
 in its region (:class:`Detector`): the box around the selected pixels, or,
 with ``pick``, the one of several nearest an edge (a band of ``band`` px kept
-beyond the picked edge, optionally split into connected objects); with
+beyond the picked edge, optionally split into connected objects). With size
+filters (``min_area``, ``max_area``), ``pick: largest``, or a region of several
+rectangles (``regions``, ``exclude``) the pick is made on a mask of the region
+(:meth:`Detector.blobs`: the connected blobs kept, the pixels searched). With
 ``detector: numba`` the same boxes, and the same signals, come from one compiled
 call per frame (:mod:`pct_objects.compiled`). Positions
-are box centres; velocities are displacements over ``velocity_steps`` steps,
-restarted when the object jumps (a new one) or is not seen.
+are box centres (with ``extent: true`` the box's size and edges too);
+velocities are displacements over ``velocity_steps`` steps, restarted when the
+object jumps (a new one) or is not seen.
 
-One object is the player, moving along ``axis``; another may be the target
+One object may be the player, moving along ``axis``; another may be the target
 (the ball, the lowest bomb): where it will cross the player's line is
 predicted with reflections off the walls
 (:func:`pct_perception.trajectory.line_crossing`), which gives the generic
