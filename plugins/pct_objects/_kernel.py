@@ -110,7 +110,7 @@ def span(cols, width):
     return first, last
 
 
-@jit
+@numba.njit(cache=True, inline="always")  # (locate's hot loop: inlined)
 def pick_box(plane, top, bottom, left, right, pick, band, ch, key, count, invert, cols):
     """The picked box ``(x0, y0, x1, y1)`` of the selected pixels in a region of ``plane``
     (-1s: none): ``pick`` 0 (all, largest) the box around them all, 1-4 (lowest, highest,
