@@ -12,7 +12,11 @@ scanning the frame's bytes directly:
   inwards until one holds a selected pixel (the edge); then the projection of
   the band of ``band`` rows at that edge gives the box;
 * ``rightmost`` / ``leftmost`` - the projection of the whole region gives the
-  edge column; then that of the band of columns gives the box.
+  edge column; then that of the band of columns gives the box;
+* with ``min_area`` / ``max_area`` or ``pick: largest`` - the region's connected
+  blobs are labelled (one pass with a union-find), the mask of those kept is
+  made, and the pick above is made on that mask; with ``regions`` / ``exclude``
+  the mask holds only the pixels of their rectangles.
 
 These are the definitions the default detector computes (its search windows
 are only a speed-up), so the boxes are the same: a test compares both on real
@@ -47,7 +51,7 @@ import numpy as np
 if TYPE_CHECKING:
     from pct_objects.perception import Detector
 
-PICK_CODES = {"all": 0, "lowest": 1, "highest": 2, "rightmost": 3, "leftmost": 4}
+PICK_CODES = {"all": 0, "lowest": 1, "highest": 2, "rightmost": 3, "leftmost": 4, "largest": 5}
 """How the compiled function is told each object's pick."""
 
 INSTALL = "the compiled detector needs numba: pip install 'pctagent[fast]' (or detector: numpy)"
@@ -79,15 +83,20 @@ class CompiledFinder:
         channels = obs_shape[2] if len(obs_shape) == 3 else 1
         self.rgb = channels > 1
         most = max(len(d.key.colours) for d in detectors)
+        most_rects = max(len(d.rects[0]) + len(d.rects[1]) for d in detectors)
         rows = []
         for d in detectors:
             colours = [byte for colour in d.key.colours for byte in colour]
             colours += [0] * (most * channels - len(colours))
+            rects = [v for rect in (*d.rects[0], *d.rects[1]) for v in rect]
+            rects += [0] * (4 * most_rects - len(rects))
             max_size = (d.max_size or 0) if d.split_wider is None else 0
             rows.append([d.top, d.bottom, d.left, d.right, PICK_CODES[d.pick], d.band,
-                         int(d.key.invert), max_size, len(d.key.colours), *colours, -1, -1, -1, -1])
-        assert all(len(row) == FIELDS + most * channels + 4 for row in rows)
-        self.state = np.array([len(detectors), channels, most]
+                         int(d.key.invert), max_size, d.min_area or 0, d.max_area or 0,
+                         len(d.key.colours), len(d.rects[0]), len(d.rects[1]), *colours,
+                         *rects, -1, -1, -1, -1])
+        assert all(len(row) == FIELDS + most * channels + 4 * most_rects + 4 for row in rows)
+        self.state = np.array([len(detectors), channels, most, most_rects]
                               + [v for row in rows for v in row], dtype=np.int64)
         stride = len(rows[0])
         self.view = self.state[HEADER:].reshape(len(detectors), stride)[:, stride - 4:]
@@ -163,10 +172,14 @@ class CompiledPerception:
                                     walls[0], walls[1], 0.0, 0.0, 0.0, out, velocity_frames]
         self.tracks_mem = [mem[_kernel.MEM_HEADER + i * per:_kernel.MEM_HEADER + (i + 1) * per]
                            for i in range(len(detectors))]
-        for t, jump, det in zip(self.tracks_mem, max_jumps, detectors):
+        for t, jump, det, name in zip(self.tracks_mem, max_jumps, detectors, names):
             t[0] = jump
             if det.split_wider is not None:
                 t[7], t[8] = det.split_wider, det.max_size or 0
+            extent = f"{name}_w"
+            t[9] = keys.index(extent) if extent in keys else -1
+        self.extents = [(det, int(t[9])) for det, t in zip(detectors, self.tracks_mem) if t[9] >= 0]
+        """The objects with ``extent: true`` and where their six signals start."""
         self.tracks = [CompiledTrack(name, det, finder.view[i], self.tracks_mem[i])
                        for i, (name, det) in enumerate(zip(names, detectors))]
         self.signals_view = mem[out:]
@@ -186,6 +199,9 @@ class CompiledPerception:
             t[2] = (det.top + det.bottom - 1) / 2.0
             t[3:7] = 0.0
             t[self._ring:] = 0.0
+        for det, e in self.extents:  # no box yet: 0 wide, at the region's centre
+            x, y = (det.left + det.right - 1) / 2.0, (det.top + det.bottom - 1) / 2.0
+            self.signals_view[e:e + 6] = 0.0, 0.0, x, x, y, y
         self.finder.view[:] = -1
         self.mem[9:12] = 0.0
         if self.target_pos is not None:

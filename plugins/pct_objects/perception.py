@@ -3,13 +3,17 @@
 Each object is found every frame by a :class:`~pct_perception.colour.ColourKey`
 in its region (:class:`Detector`): the box around the selected pixels, or,
 with ``pick``, the one of several nearest an edge (a band of ``band`` px kept
-beyond the picked edge, optionally split into connected objects); with
+beyond the picked edge, optionally split into connected objects). With size
+filters (``min_area``, ``max_area``), ``pick: largest``, or a region of several
+rectangles (``regions``, ``exclude``) the pick is made on a mask of the region
+(:meth:`Detector.blobs`: the connected blobs kept, the pixels searched). With
 ``detector: numba`` the same boxes, and the same signals, come from one compiled
 call per frame (:mod:`pct_objects.compiled`). Positions
-are box centres; velocities are displacements over ``velocity_steps`` steps,
-restarted when the object jumps (a new one) or is not seen.
+are box centres (with ``extent: true`` the box's size and edges too);
+velocities are displacements over ``velocity_steps`` steps, restarted when the
+object jumps (a new one) or is not seen.
 
-One object is the player, moving along ``axis``; another may be the target
+One object may be the player, moving along ``axis``; another may be the target
 (the ball, the lowest bomb): where it will cross the player's line is
 predicted with reflections off the walls
 (:func:`pct_perception.trajectory.line_crossing`), which gives the generic
@@ -36,6 +40,16 @@ PER_OBJECT = {
     "present": "1 while {name} is seen, else 0",
     "absent": "1 while {name} is not seen, else 0",
 }
+EXTENT = {
+    "w": "box width of {name} (px; 0 before it is first seen, the last seen value while absent)",
+    "h": "box height of {name} (px)",
+    "left": "first column of {name} (px)",
+    "right": "last column of {name} (px)",
+    "top": "first row of {name} (px)",
+    "bottom": "last row of {name} (px)",
+}
+"""Signals of an object with ``extent: true`` (after all the others: the signals of specs
+without it are unchanged)."""
 PLAYER = {
     "player_pos": "the player's position along its axis (px)",
     "player_v": "the player's velocity along its axis (px per step)",
@@ -59,9 +73,14 @@ def signals_for(params: ObjectsParams) -> dict[str, str]:
     for name in params.objects:
         for suffix, text in PER_OBJECT.items():
             signals[f"{name}_{suffix}"] = text.format(name=name)
-    signals.update(PLAYER)
+    if params.player is not None:
+        signals.update(PLAYER)
     if params.target is not None:
         signals.update(TARGET)
+    for name, spec in params.objects.items():
+        if spec.extent:
+            for suffix, text in EXTENT.items():
+                signals[f"{name}_{suffix}"] = text.format(name=name)
     return signals
 
 
@@ -69,8 +88,10 @@ def documented_signals() -> dict[str, str]:
     """The signal patterns, for ``pct plugins`` (names depend on the YAML's objects)."""
     signals = {f"<object>_{suffix}": text.format(name="the object")
                for suffix, text in PER_OBJECT.items()}
-    signals.update(PLAYER)
+    signals.update({name: text + " (with player)" for name, text in PLAYER.items()})
     signals.update({name: text + " (with target)" for name, text in TARGET.items()})
+    signals.update({f"<object>_{suffix}": text.format(name="the object") + " (with extent: true)"
+                    for suffix, text in EXTENT.items()})
     return signals
 
 
@@ -106,7 +127,8 @@ class Detector:
     """
 
     __slots__ = ("key", "plane", "top", "bottom", "left", "right", "pick", "band", "split_wider",
-                 "max_size", "along_x", "last_edge")
+                 "max_size", "min_area", "max_area", "filtered", "allowed", "rects",
+                 "masked", "along_x", "last_edge")
 
     def __init__(self, spec: ObjectParams, pick: str, along_x: bool, shape: tuple[int, ...]) -> None:
         colours = spec.colours if spec.colours is not None else spec.not_colours
@@ -118,9 +140,35 @@ class Detector:
                              f"outside the {shape[0]}x{shape[1]} frame")
         self.pick, self.band, self.split_wider = pick, spec.band, spec.split_wider
         self.max_size = spec.max_size
+        self.min_area, self.max_area = spec.min_area, spec.max_area
+        self.filtered = spec.filtered
+        """Blobs looked at: the pick is made on :meth:`blobs`' mask, not on the plane."""
+        self.rects = (self._clip(spec.regions or ()), self._clip(spec.exclude))
+        """The ``regions`` and the ``exclude`` rectangles, clipped to the region."""
+        self.allowed = self._allowed() if spec.masked else None
+        """The region's 0/255 mask of the pixels searched (``regions`` minus ``exclude``)."""
+        self.masked = self.filtered or spec.masked
         self.along_x = along_x
         self.plane = Plane(self.key, self.top, self.bottom, self.left, self.right)
         self.last_edge: int | None = None
+
+    def _clip(self, rects: list[tuple[int, int, int, int]] | tuple
+              ) -> list[tuple[int, int, int, int]]:
+        """Rectangles ``(top, bottom, left, right)`` clipped to the region (the empty ones
+        dropped)."""
+        clipped = [(max(r0, self.top), min(r1, self.bottom), max(c0, self.left),
+                    min(c1, self.right)) for r0, r1, c0, c1 in rects]
+        return [r for r in clipped if r[0] < r[1] and r[2] < r[3]]
+
+    def _allowed(self) -> np.ndarray:
+        include, exclude = self.rects
+        top, left = self.top, self.left
+        allowed = np.zeros((self.bottom - top, self.right - left), dtype=np.uint8)
+        for r0, r1, c0, c1 in include or [(top, self.bottom, left, self.right)]:
+            allowed[r0 - top:r1 - top, c0 - left:c1 - left] = 255
+        for r0, r1, c0, c1 in exclude:
+            allowed[r0 - top:r1 - top, c0 - left:c1 - left] = 0
+        return allowed
 
     def reset(self) -> None:
         """Forget where the picked object was (the next search covers the region)."""
@@ -144,19 +192,58 @@ class Detector:
         seen (:attr:`Track.box` makes a :class:`Box` of it). The plane must hold ``frame``'s
         selection (:meth:`Plane.update`)."""
         pick = self.pick
+        if self.masked:
+            mask = self.blobs(frame)
+            return self.finish(mask_pick(mask, pick, self.band, self.top, self.left), frame, mask)
         if pick == "all":
             rect = self._rect(self.top, self.bottom, self.left, self.right)
         else:
             rect = self._pick(pick)
         return self.finish(rect, frame)
 
-    def finish(self, rect: tuple[int, int, int, int] | None,
-               frame: np.ndarray) -> tuple[int, int, int, int] | None:
-        """``split_wider`` (with a pick) and ``max_size`` applied to the box of the picked band."""
+    def blobs(self, frame: np.ndarray) -> np.ndarray:
+        """The region's mask (``uint8``, non-zero where kept) of the connected blobs (8-connected) that pass
+        ``min_area`` / ``max_area``, and with ``pick: largest`` only the largest of them (ties:
+        the one whose first pixel, row by row, comes first), among the pixels ``regions`` and
+        ``exclude`` leave (without size filters or largest: those pixels)."""
+        selection = self.key.mask(frame[self.top:self.bottom, self.left:self.right])
+        if self.allowed is not None:
+            selection = cv2.bitwise_and(selection, self.allowed)
+        if not self.filtered:
+            return selection
+        count, labels, stats, _ = cv2.connectedComponentsWithStats(selection, connectivity=8,
+                                                                   ltype=cv2.CV_32S)
+        area = stats[:, cv2.CC_STAT_AREA]
+        keep = np.ones(count, dtype=bool)
+        keep[0] = False  # the background
+        if self.min_area is not None:
+            keep &= area >= self.min_area
+        if self.max_area is not None:
+            keep &= area <= self.max_area
+        if self.pick == "largest" and keep.any():
+            best = np.flatnonzero(keep & (area == area[keep].max()))
+            if len(best) > 1:  # the first in raster order (OpenCV's label order is its own)
+                flat = labels.ravel()
+                best = best[np.argmin([np.argmax(flat == label) for label in best])]
+            keep[:] = False
+            keep[int(np.atleast_1d(best)[0])] = True
+        return keep.view(np.uint8)[labels]
+
+    def finish(self, rect: tuple[int, int, int, int] | None, frame: np.ndarray,
+               mask: np.ndarray | None = None) -> tuple[int, int, int, int] | None:
+        """``split_wider`` (with a pick) and ``max_size`` applied to the box of the picked band;
+        ``mask``: :meth:`blobs`' (made here if needed and not given)."""
         if rect is not None and self.split_wider is not None and self.pick != "all":
             x0, y0, x1, y1 = rect
             if (x1 - x0 if self.along_x else y1 - y0) >= self.split_wider:
-                box = self._nearest_part(frame[y0:y1 + 1, x0:x1 + 1], (x0, y0))
+                if self.masked:
+                    if mask is None:
+                        mask = self.blobs(frame)
+                    part = mask[y0 - self.top:y1 + 1 - self.top,
+                                x0 - self.left:x1 + 1 - self.left]
+                else:
+                    part = self.key.mask(frame[y0:y1 + 1, x0:x1 + 1])
+                box = self._nearest_part(part, (x0, y0))
                 if box is not None:
                     rect = box.x, box.y, box.right, box.bottom
         size = self.max_size
@@ -199,13 +286,39 @@ class Detector:
         return rect_of(b0, b1, left, right) if rows else rect_of(top, bottom, b0, b1)
 
     def _nearest_part(self, part: np.ndarray, offset: tuple[int, int]) -> Box | None:
-        """The connected object of a band nearest the picked edge."""
-        boxes = find_objects(self.key.mask(part), offset=offset)
+        """The connected object of a band's mask ``part`` nearest the picked edge."""
+        boxes = find_objects(part, offset=offset)
         if not boxes:
             return None
         edge = {"lowest": lambda b: -b.bottom, "highest": lambda b: b.y,
                 "rightmost": lambda b: -b.right, "leftmost": lambda b: b.x}[self.pick]
         return min(boxes, key=edge)
+
+
+def mask_pick(mask: np.ndarray, pick: str, band: int, top: int,
+              left: int) -> tuple[int, int, int, int] | None:
+    """The picked box ``(x0, y0, x1, y1)`` (frame coordinates: the mask's corner is ``(left,
+    top)``) of a region's mask, by the definition: ``all`` / ``largest`` the box around every
+    pixel, the others the box of the band of ``band`` rows (columns) at the picked edge."""
+    rows, cols = mask.any(axis=1), mask.any(axis=0)
+    if not rows.any():
+        return None
+    if pick in ("lowest", "highest"):
+        edge = len(rows) - 1 - int(np.argmax(rows[::-1])) if pick == "lowest" else int(np.argmax(rows))
+        r0, r1 = (max(0, edge + 1 - band), edge + 1) if pick == "lowest" else \
+            (edge, min(len(rows), edge + band))
+        cols = mask[r0:r1].any(axis=0)
+        rows = np.zeros_like(rows)
+        rows[r0:r1] = mask[r0:r1].any(axis=1)
+    elif pick in ("rightmost", "leftmost"):
+        edge = len(cols) - 1 - int(np.argmax(cols[::-1])) if pick == "rightmost" else int(np.argmax(cols))
+        c0, c1 = (max(0, edge + 1 - band), edge + 1) if pick == "rightmost" else \
+            (edge, min(len(cols), edge + band))
+        rows = mask[:, c0:c1].any(axis=1)
+        cols = np.zeros_like(cols)
+        cols[c0:c1] = mask[:, c0:c1].any(axis=0)
+    ys, xs = np.flatnonzero(rows), np.flatnonzero(cols)
+    return (int(xs[0]) + left, int(ys[0]) + top, int(xs[-1]) + left, int(ys[-1]) + top)
 
 
 def share_planes(detectors: list[Detector]) -> list[Plane]:
@@ -228,14 +341,16 @@ class Track:
     """One object's position, velocity and presence, and its signal names."""
 
     __slots__ = ("name", "detector", "max_jump", "history", "steps", "frames", "x", "y", "vx",
-                 "vy", "rect", "keys")
+                 "vy", "rect", "keys", "extent_keys", "extent")
 
     def __init__(self, name: str, detector: Detector, max_jump: float, steps: int,
-                 frames: int = 1) -> None:
+                 frames: int = 1, extent: bool = False) -> None:
         self.name, self.detector, self.max_jump, self.steps = name, detector, max_jump, steps
         self.frames = frames
         """Emulator frames per step that velocities are divided by (1: px per step)."""
         self.keys = tuple(f"{name}_{suffix}" for suffix in PER_OBJECT)
+        self.extent_keys = tuple(f"{name}_{suffix}" for suffix in EXTENT) if extent else ()
+        """The :data:`EXTENT` signals' names (none without ``extent: true``)."""
         self.history: deque[tuple[float, float]] = deque(maxlen=steps + 1)
         self.reset()
 
@@ -247,6 +362,8 @@ class Track:
         self.y = (det.top + det.bottom - 1) / 2.0
         self.vx = self.vy = 0.0
         self.rect: tuple[int, int, int, int] | None = None
+        self.extent = (0.0, 0.0, self.x, self.x, self.y, self.y)
+        """w, h, left, right, top, bottom: the last box seen (the region's centre before)."""
 
     @property
     def box(self) -> Box | None:
@@ -269,6 +386,9 @@ class Track:
             signals[kp], signals[ka] = 0.0, 1.0
             return
         x0, y0, x1, y1 = rect
+        if self.extent_keys:  # (written after every other signal: ObjectsPerceiver.perceive)
+            self.extent = (float(x1 - x0 + 1), float(y1 - y0 + 1), float(x0), float(x1),
+                           float(y0), float(y1))
         x, y = (x0 + x1) / 2.0, (y0 + y1) / 2.0
         if history:
             px, py = history[-1]
@@ -289,9 +409,10 @@ class Track:
         signals[kp], signals[ka] = 1.0, 0.0
 
 
-def _resolve_pick(spec: ObjectParams, player: ObjectParams, axis: str) -> str:
-    """``nearest`` becomes the edge facing the player's region."""
-    if spec.pick != "nearest":
+def _resolve_pick(spec: ObjectParams, player: ObjectParams | None, axis: str) -> str:
+    """``nearest`` becomes the edge facing the player's region (``ObjectsParams`` refuses it
+    without a player)."""
+    if spec.pick != "nearest" or player is None:
         return spec.pick
     if axis == "x":
         return "lowest" if sum(spec.rows) < sum(player.rows) else "highest"
@@ -314,17 +435,18 @@ class ObjectsPerceiver:
         # velocity_unit frame: displacements per emulator frame, so one spec reads the same
         # speeds at frameskip 1 and 4 (and target_steps counts frames)
         frames = env.frameskip if params.velocity_unit == "frame" else 1
-        player_spec = params.objects[params.player]
+        player_spec = params.objects[params.player] if params.player is not None else None
         self.tracks = [Track(name, Detector(spec, _resolve_pick(spec, player_spec, params.axis),
                                             self.axis_x, env.obs_shape),
-                             spec.max_jump, params.velocity_steps, frames)
+                             spec.max_jump, params.velocity_steps, frames, spec.extent)
                        for name, spec in params.objects.items()]
+        self.extent_tracks = [t for t in self.tracks if t.extent_keys]
         detectors = [t.detector for t in self.tracks]
         names = [t.name for t in self.tracks]
-        player_index = names.index(params.player)
+        player_index = names.index(params.player) if params.player is not None else -1
         target_index = names.index(params.target) if params.target is not None else -1
         self.walls, self.target_before = (0.0, 1.0), False
-        if target_index >= 0:
+        if target_index >= 0 and player_spec is not None:  # (a target needs a player)
             target_spec = params.objects[params.target]  # type: ignore[index]
             span = target_spec.columns if self.axis_x else target_spec.rows
             self.walls = params.walls or (float(span[0]), float(span[1] - 1))
@@ -354,8 +476,8 @@ class ObjectsPerceiver:
             self.signal_order = self._compiled.keys
             self.perceive_values = self._compiled.values_function()
         else:
-            self.planes = share_planes(detectors)
-        self.player = self.tracks[player_index]
+            self.planes = share_planes([d for d in detectors if not d.masked])
+        self.player = self.tracks[player_index] if player_index >= 0 else None
         self.target = self.tracks[target_index] if target_index >= 0 else None
         self.signals: dict[str, float] = {}
         self._crossing: tuple[float, float] | None = None
@@ -383,6 +505,7 @@ class ObjectsPerceiver:
         if line is not None:
             return line
         player = self.player
+        assert player is not None  # (a target needs a player)
         rect = player.rect
         if rect is None:
             return player.y if self.axis_x else player.x
@@ -402,6 +525,10 @@ class ObjectsPerceiver:
         for track, rect in zip(self.tracks, self._find_numpy(frame)):
             track.see(rect, s)
         player = self.player
+        if player is None:  # (no player, no target)
+            for track in self.extent_tracks:
+                s.update(zip(track.extent_keys, track.extent))
+            return s
         axis_x = self.axis_x
         pos = player.x if axis_x else player.y
         s["player_pos"] = pos
@@ -430,6 +557,8 @@ class ObjectsPerceiver:
                 s["target_steps"], s["target_present"] = 0.0, 0.0
                 self._crossing = None
             s["distance"] = pos - s["target_pos"]
+        for track in self.extent_tracks:
+            s.update(zip(track.extent_keys, track.extent))
         return s
 
     def annotations(self) -> list[Annotation]:
