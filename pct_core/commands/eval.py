@@ -12,9 +12,11 @@ from pct_core.commands.options import (
     positive_int,
     run_option,
 )
-from pct_core.evaluation.episode import versions_of
+from pct_core.errors import UsageError
+from pct_core.evaluation.agents import AGENT_KINDS, DEFAULT_AGENT, RANDOM
+from pct_core.evaluation.episode import prepare, versions_of
 from pct_core.evaluation.fit import check_fit
-from pct_core.evaluation.plan import make_plan
+from pct_core.evaluation.plan import EvalPlan, is_spec_path, make_plan, make_random_plan
 from pct_core.evaluation.protocols import PROTOCOLS
 from pct_core.evaluation.runner import evaluate, replay_command
 from pct_core.evaluation.store import EPISODES, HISTOGRAM, SUMMARY
@@ -33,7 +35,12 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "not depend on the number of workers or the backend, and `pct run DIR/spec.yaml --seed "
         "S+i` replays one episode alone. Running again into the same DIR resumes. Protocols: "
         f"{protocols}. See docs/protocols.md.")
-    p.add_argument("spec", metavar="SPEC", help="hierarchy YAML file")
+    p.add_argument("spec", metavar="SPEC|GAME",
+                   help="hierarchy YAML file; with --agent random also a game (Skiing) or an env "
+                   "id (ALE/Skiing-v5): the random agent needs only the game")
+    p.add_argument("--agent", choices=sorted(AGENT_KINDS), default=DEFAULT_AGENT,
+                   help="what picks the actions: " + "; ".join(
+                       f"{k.name}: {k.summary}" for k in AGENT_KINDS.values()))
     p.add_argument("--episodes", type=positive_int, metavar="N", required=True,
                    help="episodes to have in DIR (those already there are kept and skipped)")
     p.add_argument("--protocol", choices=sorted(PROTOCOLS), required=True,
@@ -62,27 +69,57 @@ def _format_env(plan) -> str:
     return plan.env_id + (f" ({', '.join(parts)})" if parts else "")
 
 
+def plan_of(source: str, agent: str, protocol: str, *, seed: int | None,
+            max_frames: int | None, force: bool, registry) -> tuple[EvalPlan, tuple]:
+    """The plan of ``pct eval`` (also ``pct bench``) and what its agent kind prepares.
+
+    A hierarchy is checked for the protocol's frameskip unless ``force``; the
+    random agent fits every protocol.
+    """
+    if agent == RANDOM:
+        plan = make_random_plan(source, protocol, seed=seed, max_frames=max_frames)
+        return plan, prepare(plan, registry)
+    if not is_spec_path(source):
+        raise UsageError(f"{source}: not a spec file (a game name is enough only for "
+                         "--agent random)")
+    if not force:
+        check_fit(source, load_spec(source).spec.env, PROTOCOLS[protocol])
+    plan, checked = make_plan(source, protocol, seed=seed, max_frames=max_frames,
+                              registry=registry)
+    return plan, (checked, versions_of(checked, registry))
+
+
+def default_out(plan: EvalPlan) -> Path:
+    name = plan.spec_name if plan.agent != RANDOM else f"random-{plan.game}"
+    return Path(f"pct-eval/{name}-{plan.protocol}-seed{plan.seed}")
+
+
+def format_speed(frames: int, seconds: float) -> str:
+    """``speed: N emulator frames in T s = F frames/s`` for a summary line."""
+    rate = f"{frames / seconds:,.0f}" if seconds > 0 else "-"
+    return (f"speed: {frames:,} emulator frames in {seconds:.1f} s of wall time = {rate} "
+            "frames/s (episodes played now, all workers)")
+
+
 def main(args: argparse.Namespace) -> int:
     workers = backend_workers(args)
-    if not args.force:
-        check_fit(args.spec, load_spec(args.spec).spec.env, PROTOCOLS[args.protocol])
     registry = load_plugins()
-    plan, checked = make_plan(args.spec, args.protocol, seed=args.seed,
-                              max_frames=args.max_frames, registry=registry)
-    out = Path(args.out or f"pct-eval/{plan.spec_name}-{plan.protocol}-seed{plan.seed}")
+    plan, prepared = plan_of(args.spec, args.agent, args.protocol, seed=args.seed,
+                             max_frames=args.max_frames, force=args.force, registry=registry)
+    out = Path(args.out) if args.out else default_out(plan)
     how = {"process": f"{min(workers or 1, args.episodes)} local process(es)",
            "serial": "this process",
            "ray": f"Ray ({workers or 'all'} at a time)"}[args.backend]
-    info = checked.env_info
-    print(f"{plan.spec_name}: protocol {plan.protocol}, {_format_env(plan)}, "
-          f"{len(info.action_meanings)} actions, "
+    label = plan.spec_name if plan.agent != RANDOM else f"random agent ({plan.game})"
+    print(f"{label}: protocol {plan.protocol}, {_format_env(plan)}, "
+          + (f"{len(prepared[0].env_info.action_meanings)} actions, " if plan.agent != RANDOM
+             else "")
           + (f"no-ops 0-{plan.noop_max}" if plan.noop_max else "no no-op starts")
           + (f", max {plan.max_frames} frames" if plan.max_frames else "")
           + f"; {args.episodes} episode(s), seeds {plan.seed}-{plan.seed + args.episodes - 1}, "
           f"on {how} -> {out}", flush=True)
     outcome = evaluate(plan, out, args.episodes, backend=args.backend, workers=workers,
-                       address=args.address, plot=not args.no_plot,
-                       prepared=(checked, versions_of(checked, registry)))
+                       address=args.address, plot=not args.no_plot, prepared=prepared)
     s = outcome.summary
     if s["n"]:
         perfect = (f"  perfect {s['perfect_games']}/{s['n']}" if s["perfect_games"] is not None
@@ -97,13 +134,16 @@ def main(args: argparse.Namespace) -> int:
             print(f"{s['frozen']} episode(s) froze (the emulator stopped playing the game): each "
                   "is scored as the screen showed it before the freeze; see the end_reason "
                   f"column of {outcome.results.path / EPISODES}", flush=True)
+    if outcome.ran:
+        print(format_speed(outcome.frames_played, outcome.play_seconds), flush=True)
     files = [EPISODES, SUMMARY] + ([HISTOGRAM] if outcome.histogram else [])
     print(f"results: {', '.join(str(outcome.results.path / f) for f in files)}")
     latest = [r for r in outcome.results.latest().values() if r.ok]
     if latest:
         best = max(latest, key=lambda r: (r.score, -r.episode))
         worst = min(latest, key=lambda r: (r.score, r.episode))
-        print(f"replay one episode alone: {replay_command(outcome.results.path, best.seed)}  "
+        print(f"replay one episode alone: "
+              f"{replay_command(outcome.results.path, best.seed, plan)}  "
               f"(best: episode {best.episode}, score {best.score:g}; worst: episode "
               f"{worst.episode}, seed {worst.seed}, score {worst.score:g})")
     if outcome.failed:

@@ -24,7 +24,6 @@ from typing import Any
 from pct_core.errors import UsageError
 from pct_core.evaluation.episode import EpisodePlayer, error_row, one_line, play_cached
 from pct_core.evaluation.plan import EvalPlan
-from pct_core.spec.check import CheckedSpec
 
 Emit = Callable[[dict[str, Any]], None]
 Task = tuple[int, int]
@@ -32,7 +31,8 @@ Task = tuple[int, int]
 BACKENDS = ("process", "ray", "serial")
 
 
-Prepared = tuple[CheckedSpec, str] | None
+Prepared = tuple[Any, str] | None
+"""What the plan's agent kind prepares (a hierarchy's checked spec) and the versions string."""
 
 
 def run_serial(plan: EvalPlan, todo: list[Task], emit: Emit, prepared: Prepared = None) -> None:

@@ -16,9 +16,9 @@ import time
 from importlib import metadata
 from typing import Any
 
-from pct_core.control.agent import Agent
 from pct_core.errors import EnvError
-from pct_core.evaluation.plan import EvalPlan, check_plan
+from pct_core.evaluation.agents import agent_kind
+from pct_core.evaluation.plan import EvalPlan
 from pct_core.play.envs import make_env
 from pct_core.play.runner import ERROR, run_episode
 from pct_core.plugins.registry import PluginRegistry, load_plugins
@@ -42,43 +42,61 @@ def _version(dist: str) -> str:
         return "?"
 
 
-def versions_of(checked: CheckedSpec, registry: PluginRegistry) -> str:
-    """``dist=version ...`` of pctagent, the emulator stack and the spec's perception plugin."""
+def base_versions() -> str:
+    """``dist=version ...`` of pctagent and the emulator stack."""
+    return " ".join(f"{d}={_version(d)}" for d in _DISTRIBUTIONS)
+
+
+def versions_of(checked: CheckedSpec | None, registry: PluginRegistry) -> str:
+    """``dist=version ...`` of pctagent, the emulator stack and the spec's perception plugin.
+
+    ``checked`` is None for an agent without a spec (the random agent).
+    """
     names = {d: _version(d) for d in _DISTRIBUTIONS}
-    owner = registry.provider_owner(checked.provider.name)
+    owner = registry.provider_owner(checked.provider.name) if checked is not None else None
     if owner is not None and owner.distribution not in names:
         names[owner.distribution] = owner.version
     return " ".join(f"{d}={v}" for d, v in names.items())
 
 
-class EpisodePlayer:
-    """A worker's state for one plan: the checked spec and one environment, made once.
+def prepare(plan: EvalPlan, registry: PluginRegistry) -> tuple[Any, str]:
+    """What a worker of ``plan`` needs made once (see :class:`EpisodePlayer`), made here."""
+    made = agent_kind(plan.agent).prepare(plan, registry)
+    return made, versions_of(made if isinstance(made, CheckedSpec) else None, registry)
 
-    ``prepared`` (a checked spec and its versions string) skips re-checking the
-    spec when the worker shares the parent's memory (in-process or forked).
+
+class EpisodePlayer:
+    """A worker's state for one plan: what its agent kind prepares, and one environment, made once.
+
+    ``prepared`` (that and its versions string: for a hierarchy, its checked
+    spec) skips preparing again when the worker shares the parent's memory
+    (in-process or forked). What picks the actions comes from the plan's
+    agent kind (:mod:`pct_core.evaluation.agents`); the episode loop is the same
+    for every kind.
     """
 
     def __init__(self, plan: EvalPlan,
-                 prepared: tuple[CheckedSpec, str] | None = None) -> None:
+                 prepared: tuple[Any, str] | None = None) -> None:
         self.plan = plan
+        self.kind = agent_kind(plan.agent)
+        self.ready = prepared is not None
         self.checked, self.versions = prepared if prepared is not None else (None, "")
         self.env = None
         self.worker = f"{socket.gethostname()}:{os.getpid()}"
 
     def _setup(self) -> None:
-        registry = load_plugins()
-        self.checked = check_plan(self.plan, registry)
-        self.versions = versions_of(self.checked, registry)
+        self.checked, self.versions = prepare(self.plan, load_plugins())
+        self.ready = True
 
     def play(self, index: int, seed: int) -> dict[str, Any]:
         """Play episode ``index`` with ``seed``; never raises for an episode's own failure."""
         start = time.perf_counter()
         try:
-            if self.checked is None:
+            if not self.ready:
                 self._setup()
             if self.env is None:
-                self.env = make_env(self.checked.spec.env)
-            result = run_episode(self.env, Agent(self.checked), seed,
+                self.env = make_env(self.kind.env_spec(self.checked, self.plan))
+            result = run_episode(self.env, self.kind.build(self.checked, self.env), seed,
                                  noop_max=self.plan.noop_max, max_frames=self.plan.max_frames)
         except Exception as exc:  # the episode's failure is recorded, the worker goes on
             self.close()

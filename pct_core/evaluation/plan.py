@@ -10,19 +10,24 @@ from __future__ import annotations
 import hashlib
 import json
 from dataclasses import asdict, dataclass
+from pathlib import Path
 from typing import Any
 
 import yaml
 
+from pct_core.errors import UsageError
 from pct_core.evaluation.protocols import (
     PROTOCOLS,
     game_of,
     protocol_env,
+    protocol_env_of,
     protocol_noop_max,
 )
+from pct_core.play.envs import known_env_ids, suggest_env_ids
 from pct_core.plugins.registry import PluginRegistry, load_plugins
 from pct_core.spec.check import CheckedSpec, check_spec
 from pct_core.spec.load import LoadedSpec, load_spec, parse_spec
+from pct_core.spec.model import EnvSpec, RunSpec
 from pct_core.spec.yaml_lines import LocatedData
 
 _NOT_BEHAVIOUR = {"name", "description", "run", "tune"}
@@ -43,6 +48,8 @@ class EvalPlan:
     """Episode i plays seed + i."""
     noop_max: int
     max_frames: int | None
+    agent: str = "hierarchy"
+    """What picks the actions: a name in :data:`pct_core.evaluation.agents.AGENT_KINDS`."""
 
     @property
     def env_id(self) -> str:
@@ -58,14 +65,28 @@ class EvalPlan:
         The spec hash covers the environment as the protocol sets it up.
         """
         return {"protocol": self.protocol, "spec_hash": self.spec_hash, "seed": self.seed,
-                "noop_max": self.noop_max, "max_frames": self.max_frames}
+                "noop_max": self.noop_max, "max_frames": self.max_frames, "agent": self.agent}
 
     def as_dict(self) -> dict[str, Any]:
         return asdict(self)
 
     def spec_yaml(self, episodes: int) -> str:
-        """The spec as played, with ``run`` set so ``pct run FILE --seed S+i`` replays episode i."""
+        """The spec as played, with ``run`` set so ``pct run FILE --seed S+i`` replays episode i.
+
+        A random agent's plan has no hierarchy: its copy is the environment and
+        the ``run`` settings it played, and says how to replay an episode.
+        """
         data = dict(self.spec_data)
+        if self.agent != "hierarchy":
+            data["run"] = {"episodes": episodes, "seed": self.seed, "noop_max": self.noop_max,
+                           **({"max_frames": self.max_frames} if self.max_frames else {})}
+            header = (f"# The environment the {self.agent} agent played under `pct eval --agent "
+                      f"{self.agent} --protocol {self.protocol}` (from {self.spec_file}).\n"
+                      f"# Not a hierarchy: `pct run` cannot play it. Replay episode i alone with:\n"
+                      f"#   pct eval --agent {self.agent} {self.spec_file} --protocol "
+                      f"{self.protocol} --episodes 1 --seed {self.seed}+i --out NEW_DIR\n")
+            return header + yaml.safe_dump(data, sort_keys=False, default_flow_style=None,
+                                           width=100)
         data["run"] = {"episodes": episodes, "seed": self.seed, "noop_max": self.noop_max,
                        **({"max_frames": self.max_frames} if self.max_frames else {})}
         header = (f"# {self.spec_name} as played by `pct eval --protocol {self.protocol}` "
@@ -137,3 +158,50 @@ def check_plan(plan: EvalPlan, registry: PluginRegistry | None = None) -> Checke
     """Re-check a plan's spec in a worker (its own plugins and emulator)."""
     loaded = parse_spec(LocatedData(plan.spec_data, plan.spec_file))
     return check_spec(loaded, registry if registry is not None else load_plugins())
+
+
+SPEC_SUFFIXES = (".yaml", ".yml")
+
+
+def is_spec_path(source: str) -> bool:
+    """Whether ``source`` names a spec file (it exists, or ends in .yaml/.yml), not a game."""
+    return source.endswith(SPEC_SUFFIXES) or Path(source).is_file()
+
+
+def game_env(source: str) -> EnvSpec:
+    """The environment of a game name (``Skiing``: ``ALE/Skiing-v5``) or a registered env id."""
+    ids = set(known_env_ids())
+    env_id = source if source in ids else f"ALE/{source}-v5"
+    if env_id not in ids:
+        close = ", ".join(suggest_env_ids(env_id))
+        raise UsageError(f"{source!r} is neither a spec file nor a game or env id the emulator "
+                         f"knows (did you mean: {close}?)")
+    return EnvSpec(id=env_id)
+
+
+def make_random_plan(source: str, protocol_name: str, *, seed: int | None = None,
+                     max_frames: int | None = None) -> EvalPlan:
+    """The random agent's plan for a spec file's game or a game / env id, under the protocol.
+
+    Only the environment matters: under ``paper`` and ``machado`` it is the
+    protocol's environment for the game (the spec's observation type is
+    dropped, its mode and difficulty kept), so the random agent's plan, and its
+    results directory, are the same whether it was given a spec or the game.
+    Under ``spec`` it is exactly the spec's environment with its ``run.noop_max``.
+    """
+    if is_spec_path(source):
+        spec = load_spec(source).spec
+        env, run = spec.env, spec.run
+    else:
+        env, run = game_env(source), RunSpec()
+    protocol = PROTOCOLS[protocol_name]
+    played = protocol_env_of(env, protocol, keep=("mode", "difficulty"))
+    if max_frames is None and protocol.kwargs is None:
+        max_frames = run.max_frames
+    env_data = played.model_dump(mode="json", exclude_none=True)
+    return EvalPlan(
+        spec_file=source, spec_name="random", spec_data={"name": "random", "env": env_data},
+        spec_hash=spec_hash({"env": env_data, "agent": "random"}), protocol=protocol_name,
+        game=_game_or_id(played.id), seed=run.seed if seed is None else seed,
+        noop_max=run.noop_max if protocol.noop_max is None else protocol.noop_max,
+        max_frames=max_frames, agent="random")

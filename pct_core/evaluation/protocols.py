@@ -74,9 +74,15 @@ def _registered(env_id: str) -> bool:
 
 def protocol_env(spec: HierarchySpec, protocol: Protocol) -> EnvSpec:
     """The environment ``protocol`` plays ``spec``'s game in."""
+    return protocol_env_of(spec.env, protocol)
+
+
+def protocol_env_of(env: EnvSpec, protocol: Protocol,
+                    keep: tuple[str, ...] = ("obs_type", "mode", "difficulty")) -> EnvSpec:
+    """The environment ``protocol`` plays ``env``'s game in, with the ``keep`` settings of ``env``."""
     if protocol.kwargs is None:
-        return spec.env
-    game = game_of(spec.env.id)
+        return env
+    game = game_of(env.id)
     v4, v5 = f"{game}NoFrameskip-v4", f"ALE/{game}-v5"
     if protocol.prefer_v4 and _registered(v4):
         env_id = v4
@@ -85,8 +91,7 @@ def protocol_env(spec: HierarchySpec, protocol: Protocol) -> EnvSpec:
     else:
         raise UsageError(f"protocol {protocol.name!r}: no environment for game {game!r} "
                          f"(neither {v4} nor {v5} is registered)")
-    kept = spec.env.kwargs.model_dump(include={"obs_type", "mode", "difficulty"},
-                                      exclude_none=True)
+    kept = env.kwargs.model_dump(include=set(keep), exclude_none=True)
     return EnvSpec(id=env_id, kwargs=EnvKwargs(**{**kept, **protocol.kwargs}))
 
 

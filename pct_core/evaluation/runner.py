@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import Any, TextIO
 
 from pct_core.evaluation import backends
+from pct_core.evaluation.agents import agent_kind
 from pct_core.evaluation.facts import game_facts
 from pct_core.evaluation.plan import EvalPlan
 from pct_core.evaluation.plot import MATPLOTLIB_MISSING, write_histogram
@@ -26,13 +27,15 @@ from pct_core.evaluation.store import (
     write_atomic,
 )
 from pct_core.play.runner import describe_end
-from pct_core.spec.check import CheckedSpec
 
 SUMMARY_EVERY_SECONDS = 2.0
 
 
-def replay_command(results_path: Path, seed: int) -> str:
-    return f"pct run {results_path / SPEC_COPY} --seed {seed}"
+def replay_command(results_path: Path, seed: int, plan: EvalPlan | None = None) -> str:
+    """The command that plays the episode with ``seed`` alone (``pct run`` for a hierarchy)."""
+    if plan is None:
+        return f"pct run {results_path / SPEC_COPY} --seed {seed}"
+    return agent_kind(plan.agent).replay(results_path, plan, seed)
 
 
 def format_row(row: Episode) -> str:
@@ -89,16 +92,27 @@ class EvalOutcome:
     histogram: bool
     failed: list[Episode] = field(default_factory=list)
     """Requested episodes whose current row is an error."""
+    frames_played: int = 0
+    """Emulator frames of the episodes played by this call (not those resumed)."""
+    play_seconds: float = 0.0
+    """Wall time this call spent playing them (all workers together: elapsed, not summed)."""
+
+    @property
+    def frames_per_second(self) -> float | None:
+        """Emulator frames per second of wall time over this call's episodes (None: none played)."""
+        if not self.frames_played or self.play_seconds <= 0:
+            return None
+        return self.frames_played / self.play_seconds
 
 
 def summary_document(plan: EvalPlan, results: ResultsDir, episodes: list[Episode]) -> dict[str, Any]:
     summary = summarize(episodes, plan.game)
     return {
         "spec_name": plan.spec_name, "spec_file": plan.spec_file, "spec_hash": plan.spec_hash,
-        "protocol": plan.protocol, "game": plan.game, "env_id": plan.env_id,
+        "agent": plan.agent, "protocol": plan.protocol, "game": plan.game, "env_id": plan.env_id,
         "env_kwargs": plan.env_kwargs, "seed": plan.seed, "noop_max": plan.noop_max,
         "max_frames": plan.max_frames, **summary,
-        "replay": replay_command(results.path, plan.seed).replace(
+        "replay": replay_command(results.path, plan.seed, plan).replace(
             f"--seed {plan.seed}", f"--seed {plan.seed}+EPISODE"),
         "updated": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
     }
@@ -118,11 +132,15 @@ def _sigterm_interrupts() -> Any:
 def evaluate(plan: EvalPlan, out: str | Path, episodes: int, *, backend: str = "process",
              workers: int = 1, address: str | None = None, bar: bool | None = None,
              stdout: TextIO | None = None, plot: bool = True,
-             prepared: tuple[CheckedSpec, str] | None = None) -> EvalOutcome:
+             prepared: tuple[Any, str] | None = None,
+             progress: Progress | None = None) -> EvalOutcome:
     """Make sure episodes 0..episodes-1 of ``plan`` are in ``out``; play the missing ones.
 
-    ``prepared`` is the plan's checked spec and versions string, already made in
-    this process (see :class:`~pct_core.evaluation.episode.EpisodePlayer`).
+    ``prepared`` is what the plan's agent kind prepares (for a hierarchy, its
+    checked spec) and the versions string, already made in this process (see
+    :class:`~pct_core.evaluation.episode.EpisodePlayer`). ``progress`` is a
+    display shared with other evaluations (``pct bench``): it is updated, not
+    made or closed, here.
     """
     stdout = stdout or sys.stdout
     if backend == "ray":
@@ -130,14 +148,15 @@ def evaluate(plan: EvalPlan, out: str | Path, episodes: int, *, backend: str = "
     results = ResultsDir.open(out, plan)
     try:
         return _evaluate(plan, results, episodes, backend=backend, workers=workers,
-                         address=address, bar=bar, stdout=stdout, plot=plot, prepared=prepared)
+                         address=address, bar=bar, stdout=stdout, plot=plot, prepared=prepared,
+                         shared=progress)
     finally:
         results.close()
 
 
 def _evaluate(plan: EvalPlan, results: ResultsDir, episodes: int, *, backend: str,
               workers: int, address: str | None, bar: bool | None, stdout: TextIO, plot: bool,
-              prepared: tuple[CheckedSpec, str] | None) -> EvalOutcome:
+              prepared: tuple[Any, str] | None, shared: Progress | None) -> EvalOutcome:
     write_atomic(results.path / SPEC_COPY, plan.spec_yaml(episodes))
     finished = results.finished()
     todo = [(i, plan.seed + i) for i in range(episodes) if i not in finished]
@@ -160,17 +179,23 @@ def _evaluate(plan: EvalPlan, results: ResultsDir, episodes: int, *, backend: st
         return document
 
     previous_sigterm = _sigterm_interrupts()
-    progress = Progress(episodes, skipped, ok_mean(), bar=bar, out=stdout) if todo else None
+    if shared is not None:
+        progress = shared
+    else:
+        progress = Progress(episodes, skipped, ok_mean(), bar=bar, out=stdout) if todo else None
     ran = 0
+    frames_played = 0
+    play_start = time.perf_counter()
     interrupted = False
     writer = results.writer()
     try:
         def emit(raw: dict[str, Any]) -> None:
-            nonlocal ran
+            nonlocal ran, frames_played
             row = writer.write(raw)
             results.rows.append(row)
             latest[row.episode] = row
             ran += 1
+            frames_played += row.frames or 0
             if progress is not None:
                 progress.update(row, ok_mean())
             if time.monotonic() - last_summary[0] >= SUMMARY_EVERY_SECONDS:
@@ -191,8 +216,9 @@ def _evaluate(plan: EvalPlan, results: ResultsDir, episodes: int, *, backend: st
     finally:
         if previous_sigterm is not None:
             signal.signal(signal.SIGTERM, previous_sigterm)
+        play_seconds = time.perf_counter() - play_start
         writer.close()
-        if progress is not None:
+        if progress is not None and shared is None:
             progress.close()
         document = write_summary()
         scores = [r.score for r in latest.values() if r.ok]
@@ -207,4 +233,5 @@ def _evaluate(plan: EvalPlan, results: ResultsDir, episodes: int, *, backend: st
             print(f"pct eval: {kept} finished episode(s) are kept in {results.path / EPISODES}; "
                   "run the same command again to resume", file=sys.stderr)
     failed = [latest[i] for i in range(episodes) if i in latest and not latest[i].ok]
-    return EvalOutcome(results, document, ran, skipped, drawn, failed)
+    return EvalOutcome(results, document, ran, skipped, drawn, failed, frames_played,
+                       play_seconds if ran else 0.0)

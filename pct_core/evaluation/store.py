@@ -189,7 +189,8 @@ class ResultsDir:
                             "pctagent": __version__, "plan": plan.as_dict()}
                 write_atomic(path / MANIFEST, json.dumps(manifest, indent=2) + "\n")
             else:
-                recorded = {key: manifest.get(key) for key in plan.identity()}
+                recorded = {key: manifest.get(key, IDENTITY_DEFAULTS.get(key))
+                            for key in plan.identity()}
                 if recorded != plan.identity():
                     raise UsageError(f"--out {path}: holds another evaluation "
                                      f"({_describe_difference(recorded, plan.identity())}); "
@@ -246,7 +247,10 @@ _MANIFEST_KEYS: dict[str, tuple[str, Any]] = {
     "max_frames": ("a whole number >= 1 or null", lambda v: v is None or _is_whole(v, 1)),
 }
 """The keys every run.json has (the evaluation's identity), with the type each must have."""
+IDENTITY_DEFAULTS: dict[str, Any] = {"agent": "hierarchy"}
+"""Identity keys a run.json made before they existed lacks, and the value it had then."""
 _OPTIONAL_KEYS: dict[str, tuple[str, Any]] = {
+    "agent": ("a string", lambda v: isinstance(v, str)),
     "spec_name": ("a string", lambda v: isinstance(v, str)),
     "spec_file": ("a string", lambda v: isinstance(v, str)),
     "game": ("a string", lambda v: isinstance(v, str)),
