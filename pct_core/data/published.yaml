@@ -1,4 +1,12 @@
-# Published Breakout and Pong scores that `pct report` prints beside our runs.
+# Published scores that `pct report` and `pct bench` print beside our runs: Breakout and Pong in
+# detail, and for all 57 games of the Atari-57 benchmark the random and human rows (the ones
+# human-normalised scores are computed from: (score - random) / (human - random), as dqn_zoo's
+# atari_data.py does), DQN (Nature, 49 games), Agent57 and MuZero.
+#
+# Where the 57-game figures come from: random and human (Rainbow / Agent57 tables) as in dqn_zoo's
+# atari_data.py (checked figure by figure against it); DQN (Nature) and its human row from the
+# rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb,
+# rldb/db/paper__dqn), marked approx; Agent57 and MuZero as commonly tabulated (approx).
 #
 # Every figure is cited (`source`, one of the keys under `sources`) and labelled with the
 # evaluation protocol it was measured under. `approx: true` marks a figure (or a training-frame
@@ -70,24 +78,181 @@ agents:
     training_frames: "0"
     source: dqn_zoo
     scores:
+      Alien: {mean: 227.8}
+      Amidar: {mean: 5.8}
+      Assault: {mean: 222.4}
+      Asterix: {mean: 210}
+      Asteroids: {mean: 719.1}
+      Atlantis: {mean: 12850}
+      BankHeist: {mean: 14.2}
+      BattleZone: {mean: 2360}
+      BeamRider: {mean: 363.9}
+      Berzerk: {mean: 123.7}
+      Bowling: {mean: 23.1}
+      Boxing: {mean: 0.1}
       Breakout: {mean: 1.7}
+      Centipede: {mean: 2090.9}
+      ChopperCommand: {mean: 811}
+      CrazyClimber: {mean: 10780.5}
+      Defender: {mean: 2874.5}
+      DemonAttack: {mean: 152.1}
+      DoubleDunk: {mean: -18.6}
+      Enduro: {mean: 0}
+      FishingDerby: {mean: -91.7}
+      Freeway: {mean: 0}
+      Frostbite: {mean: 65.2}
+      Gopher: {mean: 257.6}
+      Gravitar: {mean: 173}
+      Hero: {mean: 1027}
+      IceHockey: {mean: -11.2}
+      Jamesbond: {mean: 29}
+      Kangaroo: {mean: 52}
+      Krull: {mean: 1598}
+      KungFuMaster: {mean: 258.5}
+      MontezumaRevenge: {mean: 0}
+      MsPacman: {mean: 307.3}
+      NameThisGame: {mean: 2292.3}
+      Phoenix: {mean: 761.4}
+      Pitfall: {mean: -229.4}
       Pong: {mean: -20.7}
+      PrivateEye: {mean: 24.9}
+      Qbert: {mean: 163.9}
+      Riverraid: {mean: 1338.5}
+      RoadRunner: {mean: 11.5}
+      Robotank: {mean: 2.2}
+      Seaquest: {mean: 68.4}
+      Skiing: {mean: -17098.1}
+      Solaris: {mean: 1236.3}
+      SpaceInvaders: {mean: 148}
+      StarGunner: {mean: 664}
+      Surround: {mean: -10}
+      Tennis: {mean: -23.8}
+      TimePilot: {mean: 3568}
+      Tutankham: {mean: 11.4}
+      UpNDown: {mean: 533.4}
+      Venture: {mean: 0}
+      VideoPinball: {mean: 16256.9, note: "dqn_zoo's figure (it notes that the random agent's Video Pinball score can exceed the human one under other evaluation methods); some tables give 0"}
+      WizardOfWor: {mean: 563.5}
+      YarsRevenge: {mean: 3092.9}
+      Zaxxon: {mean: 32.5}
   - name: human (DQN Nature table)
     protocol: no-op starts
     protocol_id: noop_starts
     training_frames: "-"
     source: mnih2015
     scores:
+      Alien: {mean: 6875.40, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Amidar: {mean: 1675.80, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Assault: {mean: 1496.40, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Asterix: {mean: 8503.30, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Asteroids: {mean: 13156.70, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Atlantis: {mean: 29028.10, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      BankHeist: {mean: 734.40, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      BattleZone: {mean: 37800.0, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      BeamRider: {mean: 5774.70, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Bowling: {mean: 154.80, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Boxing: {mean: 4.30, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
       Breakout: {mean: 31.8}
+      Centipede: {mean: 11963.20, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      ChopperCommand: {mean: 9881.80, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      CrazyClimber: {mean: 35410.50, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      DemonAttack: {mean: 3401.30, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      DoubleDunk: {mean: -15.50, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Enduro: {mean: 309.60, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      FishingDerby: {mean: 5.50, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Freeway: {mean: 29.60, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Frostbite: {mean: 4334.70, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Gopher: {mean: 2321.00, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Gravitar: {mean: 2672.00, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Hero: {mean: 25762.50, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      IceHockey: {mean: 0.90, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Jamesbond: {mean: 406.70, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Kangaroo: {mean: 3035.00, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Krull: {mean: 2394.60, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      KungFuMaster: {mean: 22736.20, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      MontezumaRevenge: {mean: 4366.70, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      MsPacman: {mean: 15693.40, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      NameThisGame: {mean: 4076.20, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
       Pong: {mean: 9.3}
+      PrivateEye: {mean: 69571.30, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Qbert: {mean: 13455.00, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Riverraid: {mean: 13513.30, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      RoadRunner: {mean: 7845.00, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Robotank: {mean: 11.90, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Seaquest: {mean: 20181.80, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      SpaceInvaders: {mean: 1652.30, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      StarGunner: {mean: 10250.00, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Tennis: {mean: -8.90, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      TimePilot: {mean: 5925.00, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Tutankham: {mean: 167.60, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      UpNDown: {mean: 9082.00, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Venture: {mean: 1187.50, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      VideoPinball: {mean: 17297.60, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      WizardOfWor: {mean: 4756.50, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Zaxxon: {mean: 9173.30, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
   - name: human (Rainbow / Agent57 tables)
     protocol: no-op starts
     protocol_id: noop_starts
     training_frames: "-"
     source: hessel2018
     scores:
+      Alien: {mean: 7127.7}
+      Amidar: {mean: 1719.5}
+      Assault: {mean: 742}
+      Asterix: {mean: 8503.3}
+      Asteroids: {mean: 47388.7}
+      Atlantis: {mean: 29028.1}
+      BankHeist: {mean: 753.1}
+      BattleZone: {mean: 37187.5}
+      BeamRider: {mean: 16926.5}
+      Berzerk: {mean: 2630.4}
+      Bowling: {mean: 160.7}
+      Boxing: {mean: 12.1}
       Breakout: {mean: 30.5}
+      Centipede: {mean: 12017}
+      ChopperCommand: {mean: 7387.8}
+      CrazyClimber: {mean: 35829.4}
+      Defender: {mean: 18688.9}
+      DemonAttack: {mean: 1971}
+      DoubleDunk: {mean: -16.4}
+      Enduro: {mean: 860.5}
+      FishingDerby: {mean: -38.7}
+      Freeway: {mean: 29.6}
+      Frostbite: {mean: 4334.7}
+      Gopher: {mean: 2412.5}
+      Gravitar: {mean: 3351.4}
+      Hero: {mean: 30826.4}
+      IceHockey: {mean: 0.9}
+      Jamesbond: {mean: 302.8}
+      Kangaroo: {mean: 3035}
+      Krull: {mean: 2665.5}
+      KungFuMaster: {mean: 22736.3}
+      MontezumaRevenge: {mean: 4753.3}
+      MsPacman: {mean: 6951.6}
+      NameThisGame: {mean: 8049}
+      Phoenix: {mean: 7242.6}
+      Pitfall: {mean: 6463.7}
       Pong: {mean: 14.6}
+      PrivateEye: {mean: 69571.3}
+      Qbert: {mean: 13455}
+      Riverraid: {mean: 17118}
+      RoadRunner: {mean: 7845}
+      Robotank: {mean: 11.9}
+      Seaquest: {mean: 42054.7}
+      Skiing: {mean: -4336.9}
+      Solaris: {mean: 12326.7}
+      SpaceInvaders: {mean: 1668.7}
+      StarGunner: {mean: 10250}
+      Surround: {mean: 6.5}
+      Tennis: {mean: -8.3}
+      TimePilot: {mean: 5229.2}
+      Tutankham: {mean: 167.6}
+      UpNDown: {mean: 11693.2}
+      Venture: {mean: 1187.5}
+      VideoPinball: {mean: 17667.9}
+      WizardOfWor: {mean: 4756.5}
+      YarsRevenge: {mean: 54576.9}
+      Zaxxon: {mean: 9173.3}
   - name: human world record
     protocol: "-"
     protocol_id: none
@@ -102,8 +267,55 @@ agents:
     training_frames: 50M
     source: mnih2015
     scores:
+      Alien: {mean: 3069, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Amidar: {mean: 739.5, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Assault: {mean: 3359, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Asterix: {mean: 6012, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Asteroids: {mean: 1629, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Atlantis: {mean: 85641, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      BankHeist: {mean: 429.7, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      BattleZone: {mean: 26300, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      BeamRider: {mean: 6846, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Bowling: {mean: 42.4, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Boxing: {mean: 71.8, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
       Breakout: {mean: 401.2}
+      Centipede: {mean: 8309, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      ChopperCommand: {mean: 6687, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      CrazyClimber: {mean: 114103, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      DemonAttack: {mean: 9711, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      DoubleDunk: {mean: -18.1, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Enduro: {mean: 301.8, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      FishingDerby: {mean: -0.8, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Freeway: {mean: 30.3, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Frostbite: {mean: 328.3, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Gopher: {mean: 8520, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Gravitar: {mean: 306.7, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Hero: {mean: 19950, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      IceHockey: {mean: -1.6, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Jamesbond: {mean: 576.7, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Kangaroo: {mean: 6740, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Krull: {mean: 3805, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      KungFuMaster: {mean: 23270, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      MontezumaRevenge: {mean: 0, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      MsPacman: {mean: 2311, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      NameThisGame: {mean: 7257, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
       Pong: {mean: 18.9}
+      PrivateEye: {mean: 1788, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Qbert: {mean: 10596, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Riverraid: {mean: 8316, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      RoadRunner: {mean: 18257, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Robotank: {mean: 51.6, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Seaquest: {mean: 5286, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      SpaceInvaders: {mean: 1976, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      StarGunner: {mean: 57997, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Tennis: {mean: -2.5, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      TimePilot: {mean: 5947, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Tutankham: {mean: 186.7, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      UpNDown: {mean: 8456, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Venture: {mean: 380.0, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      VideoPinball: {mean: 42684, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      WizardOfWor: {mean: 3393, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
+      Zaxxon: {mean: 4977, approx: true, note: "read from the rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb), not checked against the paper"}
   - name: Rainbow
     protocol: no-op starts (up to 30)
     protocol_id: noop_starts
@@ -146,8 +358,63 @@ agents:
     training_frames_approx: true
     source: badia2020
     scores:
+      Alien: {mean: 297638, approx: true}
+      Amidar: {mean: 29660.1, approx: true}
+      Assault: {mean: 67212.7, approx: true}
+      Asterix: {mean: 991384, approx: true}
+      Asteroids: {mean: 150855, approx: true}
+      Atlantis: {mean: 1528840.0, approx: true}
+      BankHeist: {mean: 23071.5, approx: true}
+      BattleZone: {mean: 934135, approx: true}
+      BeamRider: {mean: 300510, approx: true}
+      Berzerk: {mean: 61507.8, approx: true}
+      Bowling: {mean: 251.18, approx: true}
+      Boxing: {mean: 100, approx: true}
       Breakout: {mean: 790.4, approx: true}
+      Centipede: {mean: 412848, approx: true}
+      ChopperCommand: {mean: 999900, approx: true}
+      CrazyClimber: {mean: 565910, approx: true}
+      Defender: {mean: 677643, approx: true}
+      DemonAttack: {mean: 143161, approx: true}
+      DoubleDunk: {mean: 23.93, approx: true}
+      Enduro: {mean: 2367.71, approx: true}
+      FishingDerby: {mean: 86.97, approx: true}
+      Freeway: {mean: 32.59, approx: true}
+      Frostbite: {mean: 541281, approx: true}
+      Gopher: {mean: 117777, approx: true}
+      Gravitar: {mean: 19214, approx: true}
+      Hero: {mean: 114736, approx: true}
+      IceHockey: {mean: 63.64, approx: true}
+      Jamesbond: {mean: 135785, approx: true}
+      Kangaroo: {mean: 24034.2, approx: true}
+      Krull: {mean: 251997, approx: true}
+      KungFuMaster: {mean: 206846, approx: true}
+      MontezumaRevenge: {mean: 9352.01, approx: true}
+      MsPacman: {mean: 63994.4, approx: true}
+      NameThisGame: {mean: 54386.8, approx: true}
+      Phoenix: {mean: 908264, approx: true}
+      Pitfall: {mean: 18756, approx: true}
       Pong: {mean: 20.7, approx: true}
+      PrivateEye: {mean: 79716.5, approx: true}
+      Qbert: {mean: 580328, approx: true}
+      Riverraid: {mean: 63318.7, approx: true}
+      RoadRunner: {mean: 243026, approx: true}
+      Robotank: {mean: 127.32, approx: true}
+      Seaquest: {mean: 999998, approx: true}
+      Skiing: {mean: -4202.6, approx: true}
+      Solaris: {mean: 44199.9, approx: true}
+      SpaceInvaders: {mean: 48680.9, approx: true}
+      StarGunner: {mean: 839574, approx: true}
+      Surround: {mean: 9.5, approx: true}
+      Tennis: {mean: 23.84, approx: true}
+      TimePilot: {mean: 405425, approx: true}
+      Tutankham: {mean: 2354.91, approx: true}
+      UpNDown: {mean: 623806, approx: true}
+      Venture: {mean: 2623.71, approx: true}
+      VideoPinball: {mean: 992341, approx: true}
+      WizardOfWor: {mean: 157306, approx: true}
+      YarsRevenge: {mean: 998532, approx: true}
+      Zaxxon: {mean: 249809, approx: true}
   - name: MuZero
     protocol: no-op starts (up to 30), as tabulated
     protocol_id: noop_starts
@@ -155,8 +422,63 @@ agents:
     training_frames_approx: true
     source: schrittwieser2020
     scores:
+      Alien: {mean: 741813, approx: true}
+      Amidar: {mean: 28634.4, approx: true}
+      Assault: {mean: 143972, approx: true}
+      Asterix: {mean: 998425, approx: true}
+      Asteroids: {mean: 6785560.0, approx: true}
+      Atlantis: {mean: 1674770.0, approx: true}
+      BankHeist: {mean: 1278.98, approx: true}
+      BattleZone: {mean: 848623, approx: true}
+      BeamRider: {mean: 4549990.0, approx: true}
+      Berzerk: {mean: 85932.6, approx: true}
+      Bowling: {mean: 260.13, approx: true}
+      Boxing: {mean: 100, approx: true}
       Breakout: {mean: 864.0, approx: true}
+      Centipede: {mean: 1159050.0, approx: true}
+      ChopperCommand: {mean: 991040, approx: true}
+      CrazyClimber: {mean: 458315, approx: true}
+      Defender: {mean: 839643, approx: true}
+      DemonAttack: {mean: 143964, approx: true}
+      DoubleDunk: {mean: 23.94, approx: true}
+      Enduro: {mean: 2382.44, approx: true}
+      FishingDerby: {mean: 91.16, approx: true}
+      Freeway: {mean: 33.03, approx: true}
+      Frostbite: {mean: 631379, approx: true}
+      Gopher: {mean: 130346, approx: true}
+      Gravitar: {mean: 6682.7, approx: true}
+      Hero: {mean: 49244.1, approx: true}
+      IceHockey: {mean: 67.04, approx: true}
+      Jamesbond: {mean: 41063.2, approx: true}
+      Kangaroo: {mean: 16763.6, approx: true}
+      Krull: {mean: 269358, approx: true}
+      KungFuMaster: {mean: 204824, approx: true}
+      MontezumaRevenge: {mean: 0, approx: true}
+      MsPacman: {mean: 243401, approx: true}
+      NameThisGame: {mean: 157178, approx: true}
+      Phoenix: {mean: 955138, approx: true}
+      Pitfall: {mean: 0, approx: true}
       Pong: {mean: 21.0, approx: true}
+      PrivateEye: {mean: 15300, approx: true}
+      Qbert: {mean: 72276, approx: true}
+      Riverraid: {mean: 323417, approx: true}
+      RoadRunner: {mean: 613412, approx: true}
+      Robotank: {mean: 131.13, approx: true}
+      Seaquest: {mean: 999977, approx: true}
+      Skiing: {mean: -29968.4, approx: true}
+      Solaris: {mean: 56.62, approx: true}
+      SpaceInvaders: {mean: 74335.3, approx: true}
+      StarGunner: {mean: 549272, approx: true}
+      Surround: {mean: 9.99, approx: true}
+      Tennis: {mean: 0, approx: true}
+      TimePilot: {mean: 476764, approx: true}
+      Tutankham: {mean: 491.48, approx: true}
+      UpNDown: {mean: 715546, approx: true}
+      Venture: {mean: 0.4, approx: true}
+      VideoPinball: {mean: 981792, approx: true}
+      WizardOfWor: {mean: 197126, approx: true}
+      YarsRevenge: {mean: 553311, approx: true}
+      Zaxxon: {mean: 725854, approx: true}
   - name: PCT agent (the paper)
     protocol: paper (NoFrameskip-v4; figures include -1 per life lost / opponent point)
     protocol_id: pct_paper
