@@ -1,6 +1,7 @@
 """Sub-commands of ``pct``. Each module has ``add_parser(subparsers)`` setting ``handler``."""
 
 from pct_core.commands import (
+                               bench,
                                draw,
                                eval,
                                explore,
@@ -16,5 +17,5 @@ from pct_core.commands import (
                                validate,
 )
 
-COMMANDS = (run, validate, schema, plugins_cmd, eval, report, record, trace, plot, draw, tune,
-            explore, new)
+COMMANDS = (run, validate, schema, plugins_cmd, eval, bench, report, record, trace, plot, draw,
+            tune, explore, new)

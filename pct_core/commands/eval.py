@@ -12,17 +12,13 @@ from pct_core.commands.options import (
     positive_int,
     run_option,
 )
-from pct_core.errors import UsageError
 from pct_core.evaluation.agents import AGENT_KINDS, DEFAULT_AGENT, RANDOM
-from pct_core.evaluation.episode import prepare, versions_of
-from pct_core.evaluation.fit import check_fit
-from pct_core.evaluation.plan import EvalPlan, is_spec_path, make_plan, make_random_plan
+from pct_core.evaluation.setup import default_out, plan_of
 from pct_core.evaluation.protocols import PROTOCOLS
 from pct_core.evaluation.runner import evaluate, replay_command
 from pct_core.evaluation.store import EPISODES, HISTOGRAM, SUMMARY
 from pct_core.play.runner import describe_end
 from pct_core.plugins.registry import load_plugins
-from pct_core.spec.load import load_spec
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -67,31 +63,6 @@ def _format_env(plan) -> str:
     parts = [f"{k} {kwargs[k]}" for k in ("frameskip", "repeat_action_probability",
                                             "full_action_space") if k in kwargs]
     return plan.env_id + (f" ({', '.join(parts)})" if parts else "")
-
-
-def plan_of(source: str, agent: str, protocol: str, *, seed: int | None,
-            max_frames: int | None, force: bool, registry) -> tuple[EvalPlan, tuple]:
-    """The plan of ``pct eval`` (also ``pct bench``) and what its agent kind prepares.
-
-    A hierarchy is checked for the protocol's frameskip unless ``force``; the
-    random agent fits every protocol.
-    """
-    if agent == RANDOM:
-        plan = make_random_plan(source, protocol, seed=seed, max_frames=max_frames)
-        return plan, prepare(plan, registry)
-    if not is_spec_path(source):
-        raise UsageError(f"{source}: not a spec file (a game name is enough only for "
-                         "--agent random)")
-    if not force:
-        check_fit(source, load_spec(source).spec.env, PROTOCOLS[protocol])
-    plan, checked = make_plan(source, protocol, seed=seed, max_frames=max_frames,
-                              registry=registry)
-    return plan, (checked, versions_of(checked, registry))
-
-
-def default_out(plan: EvalPlan) -> Path:
-    name = plan.spec_name if plan.agent != RANDOM else f"random-{plan.game}"
-    return Path(f"pct-eval/{name}-{plan.protocol}-seed{plan.seed}")
 
 
 def format_speed(frames: int, seconds: float) -> str:

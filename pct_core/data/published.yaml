@@ -28,6 +28,18 @@
 #   pct_paper: the PCT paper's own setting (Gulrez & Mansell 2021), NoFrameskip-v4 with and without
 #     frameskip, and a -1 per life lost (Breakout) or opponent point (Pong) folded into its figures;
 #   none: not an evaluation protocol (a human world record).
+
+# The 57 games of the Atari-57 benchmark (Badia et al. 2020), named as in env ids: the games
+# `pct bench` aggregates human-normalised scores over.
+atari57:
+  [Alien, Amidar, Assault, Asterix, Asteroids, Atlantis, BankHeist, BattleZone, BeamRider, Berzerk,
+   Bowling, Boxing, Breakout, Centipede, ChopperCommand, CrazyClimber, Defender, DemonAttack,
+   DoubleDunk, Enduro, FishingDerby, Freeway, Frostbite, Gopher, Gravitar, Hero, IceHockey,
+   Jamesbond, Kangaroo, Krull, KungFuMaster, MontezumaRevenge, MsPacman, NameThisGame, Phoenix,
+   Pitfall, Pong, PrivateEye, Qbert, Riverraid, RoadRunner, Robotank, Seaquest, Skiing, Solaris,
+   SpaceInvaders, StarGunner, Surround, Tennis, TimePilot, Tutankham, UpNDown, Venture,
+   VideoPinball, WizardOfWor, YarsRevenge, Zaxxon]
+
 sources:
   mnih2015:
     cite: "Mnih et al. 2015, Human-level control through deep reinforcement learning, Nature 518:529-533"

@@ -104,3 +104,14 @@ def published_scores() -> tuple[PublishedScore, ...]:
 
 def published_for(game: str) -> list[PublishedScore]:
     return [p for p in published_scores() if p.game == game]
+
+
+@lru_cache(maxsize=None)
+def atari57_games() -> tuple[str, ...]:
+    """The 57 games of the Atari-57 benchmark, as named in env ids (``MontezumaRevenge``)."""
+    return tuple(_read("published.yaml")["atari57"])
+
+
+def published_figure(game: str, agent: str) -> PublishedScore | None:
+    """The published row of ``agent`` for ``game``, or None."""
+    return next((p for p in published_for(game) if p.agent == agent), None)

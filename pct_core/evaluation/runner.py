@@ -50,33 +50,35 @@ class Progress:
     """Per-episode progress: a tqdm bar on a terminal, plain lines otherwise."""
 
     def __init__(self, total: int, done: int, mean: float | None, *, bar: bool | None = None,
-                 out: TextIO | None = None) -> None:
+                 out: TextIO | None = None, desc: str = "pct eval") -> None:
         self.out = out or sys.stdout
         self.total, self.done = total, done
+        self.label = ""
+        """Put before each row and the mean (``pct bench``: the game being played)."""
         use_bar = sys.stderr.isatty() if bar is None else bar
         self.bar = None
         if use_bar:
             from tqdm import tqdm
             tqdm.monitor_interval = 0  # no monitor thread: workers may be forked mid-run
             self.bar = tqdm(total=total, initial=done, unit="episode", dynamic_ncols=True,
-                            desc="pct eval", file=sys.stderr)
+                            desc=desc, file=sys.stderr)
             self._postfix(mean)
 
     def _postfix(self, mean: float | None, refresh: bool = True) -> None:
         if self.bar is not None and mean is not None:
-            self.bar.set_postfix_str(f"mean score {mean:.2f}", refresh=refresh)
+            self.bar.set_postfix_str(f"{self.label}mean score {mean:.2f}", refresh=refresh)
 
     def update(self, row: Episode, mean: float | None) -> None:
         self.done += 1
         if self.bar is not None:
             if not row.ok:
-                self.bar.write(format_row(row), file=sys.stderr)
+                self.bar.write(self.label + format_row(row), file=sys.stderr)
             self._postfix(mean, refresh=False)
             self.bar.update(1)
             return
         tail = f"  [{self.done}/{self.total} done" + (f", mean {mean:.2f}]" if mean is not None
                                                       else "]")
-        print(format_row(row) + tail, file=self.out, flush=True)
+        print(self.label + format_row(row) + tail, file=self.out, flush=True)
 
     def close(self) -> None:
         if self.bar is not None:

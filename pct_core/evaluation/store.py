@@ -189,12 +189,7 @@ class ResultsDir:
                             "pctagent": __version__, "plan": plan.as_dict()}
                 write_atomic(path / MANIFEST, json.dumps(manifest, indent=2) + "\n")
             else:
-                recorded = {key: manifest.get(key, IDENTITY_DEFAULTS.get(key))
-                            for key in plan.identity()}
-                if recorded != plan.identity():
-                    raise UsageError(f"--out {path}: holds another evaluation "
-                                     f"({_describe_difference(recorded, plan.identity())}); "
-                                     "use a new --out, or the spec and options it was made with")
+                check_same_evaluation(path, manifest, plan)
             results = cls(path, manifest, lock=lock)
             results.rows = _read_rows(path / EPISODES, manifest, repair=True)
         except BaseException:
@@ -211,6 +206,15 @@ class ResultsDir:
     # -- writing ---------------------------------------------------------------------------
     def writer(self) -> RowWriter:
         return RowWriter(self.episodes_csv)
+
+
+def check_same_evaluation(path: Path, manifest: dict[str, Any], plan: EvalPlan) -> None:
+    """Raise a one-line UsageError unless ``manifest`` (of ``path``) records ``plan``'s evaluation."""
+    recorded = {key: manifest.get(key, IDENTITY_DEFAULTS.get(key)) for key in plan.identity()}
+    if recorded != plan.identity():
+        raise UsageError(f"--out {path}: holds another evaluation "
+                         f"({_describe_difference(recorded, plan.identity())}); "
+                         "use a new --out, or the spec and options it was made with")
 
 
 def _not_a_results_directory(path: Path) -> UsageError:

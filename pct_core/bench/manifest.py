@@ -1,0 +1,103 @@
+"""The benchmark manifest (``hierarchies/bench.yaml``): which spec plays each game, per protocol.
+
+::
+
+    games:
+      Breakout: {paper: breakout.yaml, machado: breakout-v5.yaml}
+      Kaboom: {paper: kaboom-objects.yaml}   # no machado spec: skipped under machado, said so
+      Skiing: skiing.yaml                    # one spec for both protocols
+
+Paths are relative to the manifest. Every problem is one line
+``file:line: key: message (allowed: ...)`` (a :class:`~pct_core.errors.SpecError`),
+found before anything is played.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from pct_core.errors import Problem, SpecError, allowed
+from pct_core.spec.load import read_spec_file
+
+BENCH_PROTOCOLS = ("paper", "machado")
+"""The protocols a manifest names specs for (``spec`` plays each spec's own env: no benchmark)."""
+
+DEFAULT_MANIFEST = Path(__file__).resolve().parents[2] / "hierarchies" / "bench.yaml"
+"""The manifest beside the shipped hierarchies."""
+
+
+@dataclass(frozen=True)
+class BenchGame:
+    """One game of the benchmark and its spec per protocol (absent: not played under it)."""
+
+    game: str
+    specs: dict[str, Path]
+
+    def spec_for(self, protocol: str) -> Path | None:
+        return self.specs.get(protocol)
+
+
+@dataclass(frozen=True)
+class Manifest:
+    file: Path
+    games: tuple[BenchGame, ...]
+
+
+def _is_game_name(name: object) -> bool:
+    return isinstance(name, str) and name[:1].isupper() and name.isalnum()
+
+
+def load_manifest(path: str | Path) -> Manifest:
+    """Read and check a manifest; raise :class:`SpecError` with every problem, one per line."""
+    file = Path(path)
+    located = read_spec_file(file)
+    data = located.data
+    problems: list[Problem] = []
+
+    def problem(where: tuple, message: str) -> None:
+        problems.append(located.problem(where, message))
+
+    if not isinstance(data, dict):
+        raise SpecError([located.problem((), "a manifest is a mapping with the key games")])
+    for key in data:
+        if key != "games":
+            problem((key,), f"unknown key{allowed(['games'])}")
+    games = data.get("games")
+    if not isinstance(games, dict) or not games:
+        problem(("games",), "must map game names (as in env ids: Breakout, SpaceInvaders) to "
+                "a spec path or to {paper: PATH, machado: PATH}")
+        raise SpecError(problems)
+    found = []
+    for game, entry in games.items():
+        where = ("games", game)
+        if not _is_game_name(game):
+            problem(where, "a game name as in env ids (letters and digits, starting with a "
+                    "capital: Breakout, SpaceInvaders)")
+            continue
+        if isinstance(entry, str):
+            entry = {protocol: entry for protocol in BENCH_PROTOCOLS}
+            entry_where = {protocol: where for protocol in BENCH_PROTOCOLS}
+        elif isinstance(entry, dict) and entry:
+            entry_where = {protocol: (*where, protocol) for protocol in entry}
+        else:
+            problem(where, "must be a spec path or a mapping {paper: PATH, machado: PATH}")
+            continue
+        specs: dict[str, Path] = {}
+        for protocol, spec in entry.items():
+            at = entry_where[protocol]
+            if protocol not in BENCH_PROTOCOLS:
+                problem(at, f"unknown protocol{allowed(BENCH_PROTOCOLS)}")
+                continue
+            if not isinstance(spec, str) or not spec:
+                problem(at, "must be a spec path (relative to the manifest)")
+                continue
+            resolved = (file.parent / spec)
+            if not resolved.is_file():
+                problem(at, f"no spec file {spec} (looked for {resolved})")
+                continue
+            specs[protocol] = resolved
+        found.append(BenchGame(str(game), specs))
+    if problems:
+        raise SpecError(problems)
+    return Manifest(file, tuple(found))

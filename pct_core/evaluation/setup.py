@@ -1,0 +1,45 @@
+"""Setting an evaluation up from the command line's words: a spec or a game, an agent, a protocol.
+
+Shared by ``pct eval`` and ``pct bench``, so both plan (and check) an
+evaluation the same way.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from pct_core.errors import UsageError
+from pct_core.evaluation.agents import RANDOM
+from pct_core.evaluation.episode import prepare, versions_of
+from pct_core.evaluation.fit import check_fit
+from pct_core.evaluation.plan import EvalPlan, is_spec_path, make_plan, make_random_plan
+from pct_core.evaluation.protocols import PROTOCOLS
+from pct_core.plugins.registry import PluginRegistry
+from pct_core.spec.load import load_spec
+
+
+def plan_of(source: str, agent: str, protocol: str, *, seed: int | None,
+            max_frames: int | None, force: bool,
+            registry: PluginRegistry) -> tuple[EvalPlan, tuple[Any, str]]:
+    """The plan of ``pct eval`` (also ``pct bench``) and what its agent kind prepares.
+
+    A hierarchy is checked for the protocol's frameskip unless ``force``; the
+    random agent fits every protocol.
+    """
+    if agent == RANDOM:
+        plan = make_random_plan(source, protocol, seed=seed, max_frames=max_frames)
+        return plan, prepare(plan, registry)
+    if not is_spec_path(source):
+        raise UsageError(f"{source}: not a spec file (a game name is enough only for "
+                         "--agent random)")
+    if not force:
+        check_fit(source, load_spec(source).spec.env, PROTOCOLS[protocol])
+    plan, checked = make_plan(source, protocol, seed=seed, max_frames=max_frames,
+                              registry=registry)
+    return plan, (checked, versions_of(checked, registry))
+
+
+def default_out(plan: EvalPlan) -> Path:
+    name = plan.spec_name if plan.agent != RANDOM else f"random-{plan.game}"
+    return Path(f"pct-eval/{name}-{plan.protocol}-seed{plan.seed}")
