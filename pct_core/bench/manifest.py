@@ -14,10 +14,12 @@ found before anything is played.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
 from pct_core.errors import Problem, SpecError, allowed
+from pct_core.evaluation.facts import game_name
 from pct_core.spec.load import read_spec_file
 
 BENCH_PROTOCOLS = ("paper", "machado")
@@ -42,6 +44,32 @@ class BenchGame:
 class Manifest:
     file: Path
     games: tuple[BenchGame, ...]
+
+
+def _check_spec(file: Path, game: str, spec: object, at: tuple,
+                problem: Callable[[tuple, str], None]) -> Path | None:
+    """The spec path of an entry, resolved against the manifest, or None after a problem."""
+    if not isinstance(spec, str) or not spec:
+        problem(at, "must be a spec path (relative to the manifest)")
+        return None
+    resolved = file.parent / spec
+    if not resolved.is_file():
+        problem(at, f"no spec file {spec} (looked for {resolved})")
+        return None
+    plays = _game_of_spec(resolved)
+    if plays != game:
+        problem(at, f"{spec} plays {plays or 'an unknown game'}, not {game}")
+        return None
+    return resolved
+
+
+def _game_of_spec(path: Path) -> str | None:
+    """The game a spec file's ``env.id`` plays, read from its YAML (None if it cannot be told)."""
+    try:
+        env = read_spec_file(path).data["env"]
+        return game_name(str(env["id"]))
+    except (SpecError, TypeError, KeyError):
+        return None
 
 
 def _is_game_name(name: object) -> bool:
@@ -76,27 +104,21 @@ def load_manifest(path: str | Path) -> Manifest:
                     "capital: Breakout, SpaceInvaders)")
             continue
         if isinstance(entry, str):
-            entry = {protocol: entry for protocol in BENCH_PROTOCOLS}
-            entry_where = {protocol: where for protocol in BENCH_PROTOCOLS}
+            checked = {"both": (entry, where)}
         elif isinstance(entry, dict) and entry:
-            entry_where = {protocol: (*where, protocol) for protocol in entry}
+            checked = {protocol: (spec, (*where, protocol)) for protocol, spec in entry.items()}
         else:
             problem(where, "must be a spec path or a mapping {paper: PATH, machado: PATH}")
             continue
         specs: dict[str, Path] = {}
-        for protocol, spec in entry.items():
-            at = entry_where[protocol]
-            if protocol not in BENCH_PROTOCOLS:
+        for protocol, (spec, at) in checked.items():
+            if protocol != "both" and protocol not in BENCH_PROTOCOLS:
                 problem(at, f"unknown protocol{allowed(BENCH_PROTOCOLS)}")
                 continue
-            if not isinstance(spec, str) or not spec:
-                problem(at, "must be a spec path (relative to the manifest)")
-                continue
-            resolved = (file.parent / spec)
-            if not resolved.is_file():
-                problem(at, f"no spec file {spec} (looked for {resolved})")
-                continue
-            specs[protocol] = resolved
+            resolved = _check_spec(file, game, spec, at, problem)
+            if resolved is not None:
+                specs.update({p: resolved for p in BENCH_PROTOCOLS} if protocol == "both"
+                             else {protocol: resolved})
         found.append(BenchGame(str(game), specs))
     if problems:
         raise SpecError(problems)

@@ -58,6 +58,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--no-random", action="store_true",
                    help="do not play the random agent (the table then has only the published "
                    "random figures)")
+    p.add_argument("--no-plot", action="store_true",
+                   help="do not draw the bar chart of human-normalised scores (bench.png)")
     p.add_argument("--force", action="store_true",
                    help="play a spec even if the protocol's frameskip is not the one it is "
                    "written for")
@@ -108,7 +110,7 @@ def main(args: argparse.Namespace) -> int:
                     address=args.address, bar=None, stdout=sys.stdout)
     settings = {"protocol": args.protocol, "seed": args.seed, "episodes": args.episodes,
                 "max_frames": args.max_frames, "random": not args.no_random, "manifest": source}
-    document = write_table(out, selected, settings)
+    document = write_table(out, selected, settings, chart=not args.no_plot)
     from pct_core.bench.table import render
     print(render(document), end="")
     ran = sum(o.ran for o in outcomes)

@@ -13,7 +13,8 @@ import yaml
 
 def _read(name: str) -> Any:
     text = resources.files("pct_core").joinpath("data", name).read_text(encoding="utf-8")
-    return yaml.safe_load(text)
+    # libyaml's loader when PyYAML has it: published.yaml is long, and the pure-Python one slow.
+    return yaml.load(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
 
 
 @dataclass(frozen=True)

@@ -31,6 +31,7 @@ class RunSummary:
     noop_max: int
     max_frames: int | None
     stats: dict[str, Any]
+    agent: str = "hierarchy"
 
 
 def load_run(path: str) -> RunSummary:
@@ -41,7 +42,8 @@ def load_run(path: str) -> RunSummary:
                       protocol=m.get("protocol", "?"), env_id=m.get("env_id", "?"),
                       env_kwargs=m.get("env_kwargs") or {}, noop_max=m.get("noop_max", 0),
                       max_frames=m.get("max_frames"),
-                      stats=summarize(list(results.latest().values()), game))
+                      stats=summarize(list(results.latest().values()), game),
+                      agent=m.get("agent", "hierarchy"))
 
 
 def _number(value: float | None, approx: bool = False) -> str:
@@ -83,7 +85,8 @@ def _run_row(run: RunSummary) -> list[str]:
     episodes = str(s["n"]) + (f" ({', '.join(notes)})" if notes else "")
     ci = f"[{s['ci95'][0]:.1f}, {s['ci95'][1]:.1f}]" if s["ci95"] else "-"
     mean = "-" if s["mean"] is None else f"{s['mean']:.1f}"
-    return [f"**{run.spec_name}** (this run)", _run_protocol(run), episodes, mean,
+    name = run.spec_name if run.agent == "hierarchy" else f"{run.agent} agent"
+    return [f"**{name}** (this run)", _run_protocol(run), episodes, mean,
             ci, _score(s["median"]), _score(s["max"]), "0", f"`{run.path}`"]
 
 

@@ -1,0 +1,114 @@
+"""`pct bench` in-process on the real emulator: the manifest's games, the table, resuming."""
+
+from __future__ import annotations
+
+import csv
+import json
+from pathlib import Path
+
+from support import HIERARCHIES
+
+from pct_core.bench.manifest import load_manifest
+from pct_core.cli import main
+
+MANIFEST = HIERARCHIES / "bench.yaml"
+SHORT = ("--episodes", "2", "--max-frames", "300", "--backend", "serial")
+BENCH = (*SHORT, "--no-plot")
+
+
+def rows(directory: Path) -> list[dict[str, str]]:
+    with open(directory / "episodes.csv", newline="", encoding="utf-8") as handle:
+        return list(csv.DictReader(handle))
+
+
+def test_bench_writes_one_row_per_game_and_the_aggregate_then_resumes(tmp_path, capsys):
+    out = tmp_path / "bench"
+    games = [g.game for g in load_manifest(MANIFEST).games]
+    assert {"Breakout", "Pong", "Kaboom", "LostLuggage"} <= set(games)
+    # A game evaluated beforehand with `pct eval` into DIR/<Game> is resumed, not replayed.
+    assert main(["eval", str(HIERARCHIES / "breakout.yaml"), "--protocol", "paper", "--seed", "0",
+                 "--out", str(out / "Breakout"), "--no-plot", *SHORT]) == 0
+    before = rows(out / "Breakout")
+    capsys.readouterr()
+
+    assert main(["bench", "--protocol", "paper", "--manifest", str(MANIFEST), "--out", str(out),
+                 *BENCH]) == 0
+    printed = capsys.readouterr().out
+    assert rows(out / "Breakout") == before
+    markdown = (out / "bench.md").read_text(encoding="utf-8")
+    assert markdown in printed
+    document = json.loads((out / "bench.json").read_text(encoding="utf-8"))
+    assert [g["game"] for g in document["games"]] == games
+    table = [line for line in markdown.splitlines() if line.startswith("| ")][1:]
+    assert [line.split(" | ")[0].lstrip("| ").rstrip(" *") for line in table] == games
+    for game in document["games"]:
+        assert game["status"] == "complete", game
+        assert game["ours"]["n"] == 2 and game["random_here"]["n"] == 2
+        assert len(rows(out / f"{game['game']}-random")) == 2
+    breakout = next(g for g in document["games"] if g["game"] == "Breakout")
+    mean = breakout["ours"]["mean"]
+    assert mean == sum(float(r["score"]) for r in before) / 2
+    assert breakout["hns"] == (mean - 1.7) / (30.5 - 1.7)
+    assert breakout["published"]["Agent57"] == 790.4 and breakout["gt_agent57"] is False
+    kaboom = next(g for g in document["games"] if g["game"] == "Kaboom")
+    assert not kaboom["atari57"] and kaboom["hns"] is None
+    aggregate = document["aggregate"]
+    assert aggregate["games"] == [g for g in games if g in ("Breakout", "Pong")]
+    hns = sorted(g["hns"] for g in document["games"] if g["hns"] is not None)
+    assert aggregate["median"]["value"] == sum(hns) / 2
+    for name in ("median", "iqm", "mean"):
+        low, high = aggregate[name]["ci95"]
+        assert low <= aggregate[name]["value"] <= high
+    assert "Across 2 of the 57 Atari-57 games" in markdown
+    assert "300 emulator frames: not a full-length evaluation" in markdown
+
+    # The same command again plays nothing, and `pct report DIR` shows the same table.
+    assert main(["bench", "--protocol", "paper", "--manifest", str(MANIFEST), "--out", str(out),
+                 *BENCH]) == 0
+    again = capsys.readouterr().out
+    assert "played 0 episode(s) now, 16 already finished" in again
+    assert (out / "bench.md").read_text(encoding="utf-8") == markdown
+    assert main(["report", str(out)]) == 0
+    assert capsys.readouterr().out == markdown
+
+
+def test_a_failed_episode_marks_the_game_incomplete(tmp_path, capsys):
+    out = tmp_path / "bench"
+    spec = str(HIERARCHIES / "pong.yaml")
+    assert main(["bench", spec, "--protocol", "paper", "--out", str(out), "--no-random",
+                 *BENCH]) == 0
+    episodes = out / "Pong" / "episodes.csv"
+    recorded = rows(out / "Pong")
+    # Episode 1's row as a failure, as an episode that crashed records it.
+    recorded[1].update({key: "" for key in ("score", "noops", "frames", "steps", "lives_lost",
+                                            "terminated", "truncated")})
+    recorded[1].update(status="error", error="RuntimeError: crashed on purpose",
+                       end_reason="error")
+    with open(episodes, "w", newline="", encoding="utf-8") as handle:
+        writer = csv.DictWriter(handle, fieldnames=list(recorded[0]), lineterminator="\n")
+        writer.writeheader()
+        writer.writerows(recorded)
+    capsys.readouterr()
+    assert main(["report", str(out)]) == 0
+    text = capsys.readouterr().out
+    pong = next(line for line in text.splitlines() if line.startswith("| Pong"))
+    assert "**incomplete** 1/2 (1 failed)" in pong
+    assert "Incomplete (failed or missing episodes" in text
+    assert "No complete Atari-57 game" in text
+
+
+def test_a_game_without_a_spec_for_the_protocol_is_skipped_and_said_so(tmp_path, capsys):
+    manifest = tmp_path / "bench.yaml"
+    manifest.write_text(f"games:\n  Kaboom: {{paper: {HIERARCHIES / 'kaboom-objects.yaml'}}}\n"
+                        f"  Pong: {{machado: {HIERARCHIES / 'pong-v5.yaml'}}}\n")
+    out = tmp_path / "bench"
+    assert main(["bench", "--protocol", "machado", "--manifest", str(manifest), "--out",
+                 str(out), "--episodes", "1", "--max-frames", "200", "--backend",
+                 "serial", "--no-plot"]) == 0
+    printed = capsys.readouterr().out
+    assert "skipped under machado: Kaboom (no machado spec in bench.yaml)" in printed
+    markdown = (out / "bench.md").read_text(encoding="utf-8")
+    assert "Skipped under machado: Kaboom" in markdown
+    assert "| random † |" in markdown and "a different protocol from this run's sticky" in markdown
+    assert "- Pong: DQN (Machado et al. 2018) ≈15.1" in markdown
+    assert not (out / "Kaboom").exists()
