@@ -31,10 +31,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "SPECs given) under the protocol for N episodes (seeds S..S+N-1) into DIR/<Game>, and a "
         "uniformly random agent into DIR/<Game>-random: ordinary `pct eval` results "
         "directories, resumed when they exist (rerunning plays only what is missing). Then "
-        "write DIR/bench.md, DIR/bench.json and DIR/bench.png: per game the mean with its 95%% "
+        "write DIR/bench.md, DIR/bench.json and DIR/bench.png: per game the mean with its 95% "
         "CI, the measured random agent, the published random, human, DQN, Agent57 and MuZero "
         "figures, the human-normalised score (HNS) and marks for >= human and > Agent57; over "
-        "the Atari-57 games the median, IQM and mean HNS with stratified-bootstrap 95%% CIs "
+        "the Atari-57 games the median, IQM and mean HNS with stratified-bootstrap 95% CIs "
         "(Agarwal et al. 2021). `pct report DIR` shows the table again. See docs/bench.md.")
     p.add_argument("specs", nargs="*", metavar="SPEC",
                    help="hierarchy YAML files to play (their games come from their env ids); "

@@ -7,6 +7,10 @@
 # atari_data.py (checked figure by figure against it); DQN (Nature) and its human row from the
 # rldb parse of the Nature paper's Extended Data Table 2 (seungjaeryanlee/rldb,
 # rldb/db/paper__dqn), marked approx; Agent57 and MuZero as commonly tabulated (approx).
+# Under sticky actions, Dopamine's DQN, C51, Rainbow and IQN for the 55 Atari-57 games its
+# baselines/atari/data/<game>.json files have (all but Defender and Surround): the mean over its 5
+# seeds of the training return at the last iteration, computed from those files (the same
+# computation gives the Breakout and Pong figures below, read earlier from the same files).
 #
 # Every figure is cited (`source`, one of the keys under `sources`) and labelled with the
 # evaluation protocol it was measured under. `approx: true` marks a figure (or a training-frame
@@ -71,7 +75,7 @@ sources:
     cite: "Machado et al. 2018, Revisiting the Arcade Learning Environment: Evaluation Protocols and Open Problems for General Agents, JAIR 61:523-562"
     url: https://arxiv.org/abs/1709.06009
   dopamine:
-    cite: "Castro et al. 2018, Dopamine: A Research Framework for Deep Reinforcement Learning; baselines/atari/data/{breakout,pong}.json"
+    cite: "Castro et al. 2018, Dopamine: A Research Framework for Deep Reinforcement Learning; baselines/atari/data/<game>.json"
     url: https://github.com/google/dopamine/tree/master/baselines/atari
   cleanba:
     cite: "Huang et al. 2023, Cleanba: A Reproducible and Efficient Distributed Reinforcement Learning Platform (its static score data)"
@@ -525,32 +529,244 @@ agents:
     training_frames: 200M
     source: dopamine
     scores:
+      Alien: {mean: 2484, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/alien.json"}
+      Amidar: {mean: 1208, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/amidar.json"}
+      Assault: {mean: 1525, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/assault.json"}
+      Asterix: {mean: 2711, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/asterix.json"}
+      Asteroids: {mean: 698, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/asteroids.json"}
+      Atlantis: {mean: 853640, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/atlantis.json"}
+      BankHeist: {mean: 602, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/bankheist.json"}
+      BattleZone: {mean: 17785, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/battlezone.json"}
+      BeamRider: {mean: 5852, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/beamrider.json"}
+      Berzerk: {mean: 487, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/berzerk.json"}
+      Bowling: {mean: 30.1, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/bowling.json"}
+      Boxing: {mean: 78.0, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/boxing.json"}
       Breakout: {mean: 96, approx: true, note: "training return at the last iteration, mean of 5 seeds, rounded"}
+      Centipede: {mean: 2583, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/centipede.json"}
+      ChopperCommand: {mean: 2691, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/choppercommand.json"}
+      CrazyClimber: {mean: 104569, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/crazyclimber.json"}
+      DemonAttack: {mean: 6362, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/demonattack.json"}
+      DoubleDunk: {mean: -6.5, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/doubledunk.json"}
+      Enduro: {mean: 629, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/enduro.json"}
+      FishingDerby: {mean: 0.6, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/fishingderby.json"}
+      Freeway: {mean: 26.3, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/freeway.json"}
+      Frostbite: {mean: 367, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/frostbite.json"}
+      Gopher: {mean: 5480, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/gopher.json"}
+      Gravitar: {mean: 330, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/gravitar.json"}
+      Hero: {mean: 17325, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/hero.json"}
+      IceHockey: {mean: -5.8, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/icehockey.json"}
+      Jamesbond: {mean: 573, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/jamesbond.json"}
+      Kangaroo: {mean: 11486, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/kangaroo.json"}
+      Krull: {mean: 6098, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/krull.json"}
+      KungFuMaster: {mean: 23435, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/kungfumaster.json"}
+      MontezumaRevenge: {mean: 0.0, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/montezumarevenge.json"}
+      MsPacman: {mean: 3402, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/mspacman.json"}
+      NameThisGame: {mean: 7279, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/namethisgame.json"}
+      Phoenix: {mean: 4997, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/phoenix.json"}
+      Pitfall: {mean: -73.8, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/pitfall.json"}
       Pong: {mean: 16.6, approx: true, note: "training return at the last iteration, mean of 5 seeds, rounded"}
+      PrivateEye: {mean: -16.0, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/privateeye.json"}
+      Qbert: {mean: 10118, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/qbert.json"}
+      Riverraid: {mean: 11639, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/riverraid.json"}
+      RoadRunner: {mean: 36925, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/roadrunner.json"}
+      Robotank: {mean: 59.8, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/robotank.json"}
+      Seaquest: {mean: 1601, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/seaquest.json"}
+      Skiing: {mean: -15825, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/skiing.json"}
+      Solaris: {mean: 1436, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/solaris.json"}
+      SpaceInvaders: {mean: 1794, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/spaceinvaders.json"}
+      StarGunner: {mean: 42165, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/stargunner.json"}
+      Tennis: {mean: -1.5, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/tennis.json"}
+      TimePilot: {mean: 3654, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/timepilot.json"}
+      Tutankham: {mean: 104, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/tutankham.json"}
+      UpNDown: {mean: 8488, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/upndown.json"}
+      Venture: {mean: 39.1, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/venture.json"}
+      VideoPinball: {mean: 63406, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/videopinball.json"}
+      WizardOfWor: {mean: 2066, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/wizardofwor.json"}
+      YarsRevenge: {mean: 23909, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/yarsrevenge.json"}
+      Zaxxon: {mean: 4539, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/zaxxon.json"}
   - name: Dopamine C51
     protocol: sticky actions 0.25, frameskip 4, 27,000-step cap
     protocol_id: sticky_actions
     training_frames: 200M
     source: dopamine
     scores:
+      Alien: {mean: 2475, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/alien.json"}
+      Amidar: {mean: 1363, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/amidar.json"}
+      Assault: {mean: 1800, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/assault.json"}
+      Asterix: {mean: 13453, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/asterix.json"}
+      Asteroids: {mean: 1080, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/asteroids.json"}
+      Atlantis: {mean: 824994, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/atlantis.json"}
+      BankHeist: {mean: 758, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/bankheist.json"}
+      BattleZone: {mean: 25502, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/battlezone.json"}
+      BeamRider: {mean: 5332, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/beamrider.json"}
+      Berzerk: {mean: 517, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/berzerk.json"}
+      Bowling: {mean: 32.1, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/bowling.json"}
+      Boxing: {mean: 81.4, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/boxing.json"}
       Breakout: {mean: 202, approx: true, note: "training return at the last iteration, mean of 5 seeds, rounded"}
+      Centipede: {mean: 7595, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/centipede.json"}
+      ChopperCommand: {mean: 5718, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/choppercommand.json"}
+      CrazyClimber: {mean: 136041, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/crazyclimber.json"}
+      DemonAttack: {mean: 7098, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/demonattack.json"}
+      DoubleDunk: {mean: 1.3, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/doubledunk.json"}
+      Enduro: {mean: 1284, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/enduro.json"}
+      FishingDerby: {mean: 10.4, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/fishingderby.json"}
+      Freeway: {mean: 33.7, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/freeway.json"}
+      Frostbite: {mean: 4285, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/frostbite.json"}
+      Gopher: {mean: 7173, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/gopher.json"}
+      Gravitar: {mean: 686, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/gravitar.json"}
+      Hero: {mean: 33753, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/hero.json"}
+      IceHockey: {mean: -4.4, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/icehockey.json"}
+      Jamesbond: {mean: 726, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/jamesbond.json"}
+      Kangaroo: {mean: 7688, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/kangaroo.json"}
+      Krull: {mean: 6770, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/krull.json"}
+      KungFuMaster: {mean: 24812, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/kungfumaster.json"}
+      MontezumaRevenge: {mean: 1045, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/montezumarevenge.json"}
+      MsPacman: {mean: 3694, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/mspacman.json"}
+      NameThisGame: {mean: 12594, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/namethisgame.json"}
+      Phoenix: {mean: 5849, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/phoenix.json"}
+      Pitfall: {mean: -18.4, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/pitfall.json"}
       Pong: {mean: 19.3, approx: true, note: "training return at the last iteration, mean of 5 seeds, rounded"}
+      PrivateEye: {mean: 4207, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/privateeye.json"}
+      Qbert: {mean: 9762, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/qbert.json"}
+      Riverraid: {mean: 13514, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/riverraid.json"}
+      RoadRunner: {mean: 48213, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/roadrunner.json"}
+      Robotank: {mean: 60.5, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/robotank.json"}
+      Seaquest: {mean: 31026, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/seaquest.json"}
+      Skiing: {mean: -22231, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/skiing.json"}
+      Solaris: {mean: 1962, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/solaris.json"}
+      SpaceInvaders: {mean: 3984, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/spaceinvaders.json"}
+      StarGunner: {mean: 34805, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/stargunner.json"}
+      Tennis: {mean: 21.7, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/tennis.json"}
+      TimePilot: {mean: 8117, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/timepilot.json"}
+      Tutankham: {mean: 241, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/tutankham.json"}
+      UpNDown: {mean: 8279, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/upndown.json"}
+      Venture: {mean: 1339, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/venture.json"}
+      VideoPinball: {mean: 405173, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/videopinball.json"}
+      WizardOfWor: {mean: 3229, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/wizardofwor.json"}
+      YarsRevenge: {mean: 11747, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/yarsrevenge.json"}
+      Zaxxon: {mean: 6502, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/zaxxon.json"}
   - name: Dopamine Rainbow
     protocol: sticky actions 0.25, frameskip 4, 27,000-step cap
     protocol_id: sticky_actions
     training_frames: 200M
     source: dopamine
     scores:
+      Alien: {mean: 3457, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/alien.json"}
+      Amidar: {mean: 2529, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/amidar.json"}
+      Assault: {mean: 3229, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/assault.json"}
+      Asterix: {mean: 18367, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/asterix.json"}
+      Asteroids: {mean: 1484, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/asteroids.json"}
+      Atlantis: {mean: 802548, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/atlantis.json"}
+      BankHeist: {mean: 1075, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/bankheist.json"}
+      BattleZone: {mean: 40061, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/battlezone.json"}
+      BeamRider: {mean: 6290, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/beamrider.json"}
+      Berzerk: {mean: 833, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/berzerk.json"}
+      Bowling: {mean: 42.9, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/bowling.json"}
+      Boxing: {mean: 98.6, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/boxing.json"}
       Breakout: {mean: 120, approx: true, note: "training return at the last iteration, mean of 5 seeds, rounded"}
+      Centipede: {mean: 6510, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/centipede.json"}
+      ChopperCommand: {mean: 12338, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/choppercommand.json"}
+      CrazyClimber: {mean: 145389, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/crazyclimber.json"}
+      DemonAttack: {mean: 17071, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/demonattack.json"}
+      DoubleDunk: {mean: 22.1, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/doubledunk.json"}
+      Enduro: {mean: 2200, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/enduro.json"}
+      FishingDerby: {mean: 41.8, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/fishingderby.json"}
+      Freeway: {mean: 33.7, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/freeway.json"}
+      Frostbite: {mean: 8208, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/frostbite.json"}
+      Gopher: {mean: 10641, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/gopher.json"}
+      Gravitar: {mean: 1272, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/gravitar.json"}
+      Hero: {mean: 46675, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/hero.json"}
+      IceHockey: {mean: -0.2, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/icehockey.json"}
+      Jamesbond: {mean: 1097, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/jamesbond.json"}
+      Kangaroo: {mean: 12748, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/kangaroo.json"}
+      Krull: {mean: 4066, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/krull.json"}
+      KungFuMaster: {mean: 26475, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/kungfumaster.json"}
+      MontezumaRevenge: {mean: 500, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/montezumarevenge.json"}
+      MsPacman: {mean: 3861, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/mspacman.json"}
+      NameThisGame: {mean: 9026, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/namethisgame.json"}
+      Phoenix: {mean: 8545, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/phoenix.json"}
+      Pitfall: {mean: -19.8, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/pitfall.json"}
       Pong: {mean: 20.2, approx: true, note: "training return at the last iteration, mean of 5 seeds, rounded"}
+      PrivateEye: {mean: 21334, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/privateeye.json"}
+      Qbert: {mean: 17383, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/qbert.json"}
+      Riverraid: {mean: 20756, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/riverraid.json"}
+      RoadRunner: {mean: 54662, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/roadrunner.json"}
+      Robotank: {mean: 65.5, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/robotank.json"}
+      Seaquest: {mean: 9903, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/seaquest.json"}
+      Skiing: {mean: -28708, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/skiing.json"}
+      Solaris: {mean: 1583, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/solaris.json"}
+      SpaceInvaders: {mean: 4131, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/spaceinvaders.json"}
+      StarGunner: {mean: 57909, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/stargunner.json"}
+      Tennis: {mean: -0.2, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/tennis.json"}
+      TimePilot: {mean: 12051, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/timepilot.json"}
+      Tutankham: {mean: 239, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/tutankham.json"}
+      UpNDown: {mean: 34888, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/upndown.json"}
+      Venture: {mean: 1529, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/venture.json"}
+      VideoPinball: {mean: 466895, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/videopinball.json"}
+      WizardOfWor: {mean: 7879, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/wizardofwor.json"}
+      YarsRevenge: {mean: 45542, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/yarsrevenge.json"}
+      Zaxxon: {mean: 14603, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/zaxxon.json"}
   - name: Dopamine IQN
     protocol: sticky actions 0.25, frameskip 4, 27,000-step cap
     protocol_id: sticky_actions
     training_frames: 200M
     source: dopamine
     scores:
+      Alien: {mean: 4961, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/alien.json"}
+      Amidar: {mean: 2393, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/amidar.json"}
+      Assault: {mean: 4885, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/assault.json"}
+      Asterix: {mean: 10374, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/asterix.json"}
+      Asteroids: {mean: 1585, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/asteroids.json"}
+      Atlantis: {mean: 890214, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/atlantis.json"}
+      BankHeist: {mean: 1052, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/bankheist.json"}
+      BattleZone: {mean: 40953, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/battlezone.json"}
+      BeamRider: {mean: 7130, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/beamrider.json"}
+      Berzerk: {mean: 648, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/berzerk.json"}
+      Bowling: {mean: 39.4, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/bowling.json"}
+      Boxing: {mean: 97.9, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/boxing.json"}
       Breakout: {mean: 80, approx: true, note: "training return at the last iteration, mean of 5 seeds, rounded"}
+      Centipede: {mean: 3728, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/centipede.json"}
+      ChopperCommand: {mean: 9282, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/choppercommand.json"}
+      CrazyClimber: {mean: 132738, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/crazyclimber.json"}
+      DemonAttack: {mean: 15350, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/demonattack.json"}
+      DoubleDunk: {mean: 21.1, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/doubledunk.json"}
+      Enduro: {mean: 2203, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/enduro.json"}
+      FishingDerby: {mean: 45.3, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/fishingderby.json"}
+      Freeway: {mean: 33.7, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/freeway.json"}
+      Frostbite: {mean: 7812, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/frostbite.json"}
+      Gopher: {mean: 12108, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/gopher.json"}
+      Gravitar: {mean: 1347, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/gravitar.json"}
+      Hero: {mean: 36058, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/hero.json"}
+      IceHockey: {mean: -5.1, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/icehockey.json"}
+      Jamesbond: {mean: 3166, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/jamesbond.json"}
+      Kangaroo: {mean: 12602, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/kangaroo.json"}
+      Krull: {mean: 8844, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/krull.json"}
+      KungFuMaster: {mean: 31653, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/kungfumaster.json"}
+      MontezumaRevenge: {mean: 500, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/montezumarevenge.json"}
+      MsPacman: {mean: 5218, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/mspacman.json"}
+      NameThisGame: {mean: 6639, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/namethisgame.json"}
+      Phoenix: {mean: 5102, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/phoenix.json"}
+      Pitfall: {mean: -13.2, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/pitfall.json"}
       Pong: {mean: 20.1, approx: true, note: "training return at the last iteration, mean of 5 seeds, rounded"}
+      PrivateEye: {mean: 4181, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/privateeye.json"}
+      Qbert: {mean: 16730, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/qbert.json"}
+      Riverraid: {mean: 15183, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/riverraid.json"}
+      RoadRunner: {mean: 58966, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/roadrunner.json"}
+      Robotank: {mean: 65.7, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/robotank.json"}
+      Seaquest: {mean: 17039, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/seaquest.json"}
+      Skiing: {mean: -11162, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/skiing.json"}
+      Solaris: {mean: 1684, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/solaris.json"}
+      SpaceInvaders: {mean: 4530, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/spaceinvaders.json"}
+      StarGunner: {mean: 80003, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/stargunner.json"}
+      Tennis: {mean: 22.5, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/tennis.json"}
+      TimePilot: {mean: 11666, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/timepilot.json"}
+      Tutankham: {mean: 251, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/tutankham.json"}
+      UpNDown: {mean: 59944, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/upndown.json"}
+      Venture: {mean: 1313, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/venture.json"}
+      VideoPinball: {mean: 415833, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/videopinball.json"}
+      WizardOfWor: {mean: 5671, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/wizardofwor.json"}
+      YarsRevenge: {mean: 84144, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/yarsrevenge.json"}
+      Zaxxon: {mean: 11023, approx: true, note: "training return at the last iteration (198), mean of 5 seeds, rounded; computed from baselines/atari/data/zaxxon.json"}
   - name: Cleanba IMPALA
     protocol: Machado settings (sticky actions 0.25, frameskip 4, no life-loss signal)
     protocol_id: sticky_actions
