@@ -71,30 +71,25 @@ def test_bench_writes_one_row_per_game_and_the_aggregate_then_resumes(tmp_path, 
     assert main(["report", str(out)]) == 0
     assert capsys.readouterr().out == markdown
 
-
-def test_a_failed_episode_marks_the_game_incomplete(tmp_path, capsys):
-    out = tmp_path / "bench"
-    spec = str(HIERARCHIES / "pong.yaml")
-    assert main(["bench", spec, "--protocol", "paper", "--out", str(out), "--no-random",
-                 *BENCH]) == 0
-    episodes = out / "Pong" / "episodes.csv"
+    # A failed episode (here Pong's episode 1, rewritten as a crash records it) makes the game
+    # incomplete: marked so in the table and left out of the aggregate.
     recorded = rows(out / "Pong")
-    # Episode 1's row as a failure, as an episode that crashed records it.
     recorded[1].update({key: "" for key in ("score", "noops", "frames", "steps", "lives_lost",
                                             "terminated", "truncated")})
     recorded[1].update(status="error", error="RuntimeError: crashed on purpose",
                        end_reason="error")
-    with open(episodes, "w", newline="", encoding="utf-8") as handle:
+    with open(out / "Pong" / "episodes.csv", "w", newline="", encoding="utf-8") as handle:
         writer = csv.DictWriter(handle, fieldnames=list(recorded[0]), lineterminator="\n")
         writer.writeheader()
         writer.writerows(recorded)
-    capsys.readouterr()
     assert main(["report", str(out)]) == 0
     text = capsys.readouterr().out
     pong = next(line for line in text.splitlines() if line.startswith("| Pong"))
-    assert "**incomplete** 1/2 (1 failed)" in pong
-    assert "Incomplete (failed or missing episodes" in text
-    assert "No complete Atari-57 game" in text
+    assert "**incomplete** 1/2 (1 failed); random 2/2" in pong
+    assert "Incomplete (failed or missing episodes" in text and "Pong. They are not" in text
+    assert "Across 1 of the 57 Atari-57 games" in text
+
+
 
 
 def test_a_game_without_a_spec_for_the_protocol_is_skipped_and_said_so(tmp_path, capsys):
