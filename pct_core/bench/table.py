@@ -189,11 +189,13 @@ def render(document: dict[str, Any]) -> str:
             state = [f"**incomplete** {_episodes(ours)}"
                      + (f"; random {_episodes(here)}" if here is not None else ""),
                      _fmt(ours["mean"]) if ours["mean"] is not None else "-", "-"]
-            lines.append("| " + " | ".join([name, f"`{Path(r['spec']).name}`", *state, random_here,
+            lines.append("| " + " | ".join([name, f"`{Path(r['spec']).name}`", *state,
+                                            random_here,
                                             *published, "-", "-", "-", "-"]) + " |")
         else:
             lines.append("| " + " | ".join([
-                name, f"`{Path(r['spec']).name}`", str(ours["n"]), _fmt(ours["mean"]), _ci(ours["ci95"]),
+                name, f"`{Path(r['spec']).name}`", str(ours["n"]), _fmt(ours["mean"]),
+                _ci(ours["ci95"]),
                 random_here, *published, _fmt(r["hns"]), _fmt(r["hns_measured_random"]),
                 _mark(r["ge_human"]), _mark(r["gt_agent57"])]) + " |")
         if r["sticky"] and protocol == "machado":
@@ -211,7 +213,8 @@ def render(document: dict[str, Any]) -> str:
         lines += [f"Incomplete (failed or missing episodes; run the same command again to play "
                   f"them): {', '.join(incomplete)}. They are not aggregated.", ""]
     if different:
-        lines += ["† Published columns are no-op-start figures (DQN-era protocol: up to 30 no-ops, "
+        lines += ["† Published columns are no-op-start figures (DQN-era protocol: up to 30 "
+                  "no-ops, "
                   "no sticky actions): a different protocol from this run's sticky actions.", ""]
     if sticky_lines:
         lines += ["Published sticky-action figures, like for like with this run (Machado et al. "

@@ -17,7 +17,13 @@ from pct_core.bench.run import (
     play,
     write_table,
 )
-from pct_core.commands.options import add_backend_arguments, backend_workers, positive_int, run_option
+from pct_core.bench.table import render
+from pct_core.commands.options import (
+    add_backend_arguments,
+    backend_workers,
+    positive_int,
+    run_option,
+)
 from pct_core.errors import UsageError
 from pct_core.evaluation.facts import game_name
 from pct_core.plugins.registry import load_plugins
@@ -111,7 +117,6 @@ def main(args: argparse.Namespace) -> int:
     settings = {"protocol": args.protocol, "seed": args.seed, "episodes": args.episodes,
                 "max_frames": args.max_frames, "random": not args.no_random, "manifest": source}
     document = write_table(out, selected, settings, chart=not args.no_plot)
-    from pct_core.bench.table import render
     print(render(document), end="")
     ran = sum(o.ran for o in outcomes)
     print(f"played {ran} episode(s) now, {sum(o.skipped for o in outcomes)} already finished; "

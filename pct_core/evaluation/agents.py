@@ -29,6 +29,7 @@ import numpy as np
 
 from pct_core.control.agent import Agent
 from pct_core.evaluation.plan import EvalPlan, check_plan
+from pct_core.evaluation.store import SPEC_COPY
 from pct_core.plugins.registry import PluginRegistry
 from pct_core.spec.check import CheckedSpec
 from pct_core.spec.model import EnvSpec
@@ -100,7 +101,6 @@ class HierarchyKind:
         return Agent(prepared)
 
     def replay(self, results_path: Path, plan: EvalPlan, seed: int) -> str:
-        from pct_core.evaluation.store import SPEC_COPY
         return f"pct run {results_path / SPEC_COPY} --seed {seed}"
 
 

@@ -79,7 +79,7 @@ def protocol_env(spec: HierarchySpec, protocol: Protocol) -> EnvSpec:
 
 def protocol_env_of(env: EnvSpec, protocol: Protocol,
                     keep: tuple[str, ...] = ("obs_type", "mode", "difficulty")) -> EnvSpec:
-    """The environment ``protocol`` plays ``env``'s game in, with the ``keep`` settings of ``env``."""
+    """The environment ``protocol`` plays ``env``'s game in, keeping ``env``'s ``keep`` settings."""
     if protocol.kwargs is None:
         return env
     game = game_of(env.id)

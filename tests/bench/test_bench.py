@@ -104,6 +104,7 @@ def test_a_game_without_a_spec_for_the_protocol_is_skipped_and_said_so(tmp_path,
     assert "skipped under machado: Kaboom (no machado spec in bench.yaml)" in printed
     markdown = (out / "bench.md").read_text(encoding="utf-8")
     assert "Skipped under machado: Kaboom" in markdown
-    assert "| random † |" in markdown and "a different protocol from this run's sticky" in markdown
+    assert "| random † |" in markdown
+    assert "a different protocol from this run's sticky" in markdown
     assert "- Pong: DQN (Machado et al. 2018) ≈15.1" in markdown
     assert not (out / "Kaboom").exists()

@@ -55,3 +55,14 @@ def test_the_shipped_manifest_is_valid_and_names_the_games_by_env_id():
         assert game.specs, game.game
         for spec in game.specs.values():
             assert spec.is_file()
+
+
+def test_spec_arguments_replace_the_manifest_one_spec_per_game(capsys):
+    pong, pong_v5 = str(HIERARCHIES / "pong.yaml"), str(HIERARCHIES / "pong-v5.yaml")
+    assert main(["bench", pong, pong_v5, "--protocol", "paper", "--episodes", "1"]) == 2
+    assert capsys.readouterr().err.strip() == (
+        f"pct bench: error: {pong_v5} and {pong} both play Pong: one spec per game")
+    assert main(["bench", pong, "--manifest", str(HIERARCHIES / "bench.yaml"), "--protocol",
+                 "paper", "--episodes", "1"]) == 2
+    assert capsys.readouterr().err.strip() == (
+        "pct bench: error: give SPEC arguments or --manifest, not both")
