@@ -24,6 +24,7 @@ from pct_core.commands.options import (
     positive_int,
     run_option,
 )
+from pct_core.commands.eval import format_speed
 from pct_core.errors import UsageError
 from pct_core.evaluation.facts import game_name
 from pct_core.plugins.registry import load_plugins
@@ -119,6 +120,9 @@ def main(args: argparse.Namespace) -> int:
     document = write_table(out, selected, settings, chart=not args.no_plot)
     print(render(document), end="")
     ran = sum(o.ran for o in outcomes)
+    if ran:
+        print(format_speed(sum(o.frames_played for o in outcomes),
+                          sum(o.play_seconds for o in outcomes)), flush=True)
     print(f"played {ran} episode(s) now, {sum(o.skipped for o in outcomes)} already finished; "
           f"table: {out / BENCH_MD}, {out / BENCH_JSON}"
           + (f", {out / BENCH_PNG}" if (out / BENCH_PNG).exists() else ""), flush=True)
