@@ -20,14 +20,18 @@ from typing import Any, TextIO
 from pct_core.bench.chart import MATPLOTLIB_MISSING, write_chart
 from pct_core.bench.manifest import Manifest
 from pct_core.bench.table import game_row, render, to_json
+from pct_core.errors import UsageError
 from pct_core.evaluation.agents import HIERARCHY, RANDOM
 from pct_core.evaluation.plan import EvalPlan
 from pct_core.evaluation.runner import Progress, evaluate
 from pct_core.evaluation.setup import plan_of
 from pct_core.evaluation.store import MANIFEST, ResultsDir, check_same_evaluation, write_atomic
+from pct_core.paths import InputFileError, read_text_file
 from pct_core.plugins.registry import PluginRegistry
 
 BENCH_JSON, BENCH_MD, BENCH_PNG = "bench.json", "bench.md", "bench.png"
+MAX_BENCH_BYTES = 64 * 1024 * 1024
+"""The largest bench.json read: far more than a benchmark of every Atari game writes."""
 
 
 @dataclass(frozen=True)
@@ -120,9 +124,15 @@ def write_table(directory: Path, selected: list[Selected], settings: dict[str, A
 
 def read_table(directory: Path) -> str:
     """The table of a bench directory, recomputed from its results directories (``pct report``)."""
-    document = json.loads((directory / BENCH_JSON).read_text(encoding="utf-8"))
-    selected = [Selected(**s) for s in document["selected"]]
-    settings = {k: document[k] for k in SETTINGS}
+    file = directory / BENCH_JSON
+    try:
+        document = json.loads(read_text_file(file, kind="bench file", limit=MAX_BENCH_BYTES,
+                                             pipes=False))
+        selected = [Selected(**s) for s in document["selected"]]
+        settings = {k: document[k] for k in SETTINGS}
+    except (InputFileError, ValueError, KeyError, TypeError) as exc:
+        raise UsageError(f"{file}: not a usable pct bench file ({' '.join(str(exc).split())}); "
+                         "run the pct bench command again to rewrite it") from None
     rows = [game_row(s.game, s.spec, directory, settings["episodes"], settings["random"], s.note)
             for s in selected]
     return render(to_json(rows, {**settings, "selected": document["selected"]}))

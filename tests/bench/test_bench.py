@@ -108,3 +108,10 @@ def test_a_game_without_a_spec_for_the_protocol_is_skipped_and_said_so(tmp_path,
     assert "a different protocol from this run's sticky" in markdown
     assert "- Pong: DQN (Machado et al. 2018) ≈15.1" in markdown
     assert not (out / "Kaboom").exists()
+    # A damaged bench.json is one line, exit code 2.
+    (out / "bench.json").write_text("{", encoding="utf-8")
+    capsys.readouterr()
+    assert main(["report", str(out)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith(f"pct report: error: {out / 'bench.json'}: not a usable pct bench "
+                          "file (") and "\n" not in err
