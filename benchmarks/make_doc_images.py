@@ -11,15 +11,21 @@ exactly as a user would:
 * ``pct draw``: ``docs/images/<game>-tree.png`` (matplotlib, so that the picture
   does not depend on whether Graphviz is installed) and ``<game>-tree.md`` (Mermaid).
 
+With ``--gallery`` it instead makes the stills of docs/games.md: for every game of
+``hierarchies/bench.yaml``, ``pct record`` of the game's paper-protocol spec from seed 0 and
+one still with the perceiver's overlays, ``docs/images/games/<game>.png``.
+
 Run it after changing a hierarchy or a perceiver's annotations, from the
 repository root::
 
     .venv/bin/python benchmarks/make_doc_images.py [--games breakout pong]
+    .venv/bin/python benchmarks/make_doc_images.py --gallery [--still-step 900]
 """
 
 from __future__ import annotations
 
 import argparse
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -49,10 +55,34 @@ def rel(path: Path) -> str:
     return str(path.relative_to(ROOT))
 
 
+def gallery(step: int) -> None:
+    """One still per benchmark game (its paper-protocol spec), with the perceiver's overlays."""
+    import yaml
+
+    manifest = ROOT / "hierarchies" / "bench.yaml"
+    games = yaml.safe_load(manifest.read_text(encoding="utf-8"))["games"]
+    out = IMAGES / "games"
+    out.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory() as tmp:
+        for game, entry in games.items():
+            spec = entry if isinstance(entry, str) else entry.get("paper") or entry["machado"]
+            video = Path(tmp) / f"{game}.mp4"
+            pct("record", f"hierarchies/{spec}", "--max-frames", str(step + 200), "--scale", "2",
+                "--out", str(video), "--still", str(step))
+            shutil.move(str(video.with_name(f"{game}-step{step}.png")), out / f"{game}.png")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--games", nargs="+", default=list(SETTINGS), choices=list(SETTINGS))
+    parser.add_argument("--gallery", action="store_true",
+                        help="the stills of docs/games.md instead (every benchmark game)")
+    parser.add_argument("--still-step", type=int, default=900, metavar="STEP",
+                        help="with --gallery: the step of each still (default 900)")
     args = parser.parse_args()
+    if args.gallery:
+        gallery(args.still_step)
+        return
     IMAGES.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory() as tmp:
         for game in args.games:
