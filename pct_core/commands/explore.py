@@ -33,6 +33,14 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--frameskip", type=whole_number(1, 16), default=1, metavar="K",
                    help="emulator frames per step (1-16, default 1: per-frame dynamics)")
     p.add_argument("--seed", type=whole_number(0, 2**31 - 1), default=0, metavar="S")
+    p.add_argument("--starts", type=whole_number(1, 20), default=3, metavar="N",
+                   help="controllability probes: emulator states (seeds S, S+1, ...) each "
+                   "action is pressed from and compared with no press (1-20, default 3)")
+    p.add_argument("--probe-frames", type=whole_number(1, 200), default=8, metavar="N",
+                   help="frames each probe holds its action (1-200, default 8)")
+    p.add_argument("--trial-frames", type=whole_number(0, 100000), default=3000, metavar="N",
+                   help="frames of the trial game that picks suggested.yaml among the "
+                   "candidate hierarchies (0: no trial, the first candidate; default 3000)")
     p.set_defaults(handler=main)
 
 
@@ -45,16 +53,21 @@ def game_name(env_id: str) -> str:
 
 def main(args: argparse.Namespace) -> int:
     from pct_core.explore.analysis import explore
-    from pct_core.explore.report import write_report
+    from pct_core.explore.control import judge, run_probes
+    from pct_core.explore.report import whose, write_report
     from pct_core.explore.script import run_script
+    from pct_core.explore.trial import trial
 
     out: Path = args.out or Path(f"explore-{game_name(args.env_id)}")
     if out.exists() and not out.is_dir():
         raise UsageError(f"--out {out} exists and is not a directory")
     run = run_script(args.env_id, noops=args.noops, press=args.press, release=args.release,
                      seed=args.seed, frameskip=args.frameskip)
-    exploration = explore(run)
-    write_report(exploration, out, f"{game_name(args.env_id)}-objects")
+    control = judge(run_probes(args.env_id, starts=args.starts, noops=args.noops,
+                               press=args.probe_frames, seed=args.seed))
+    exploration = explore(run, control)
+    suggestion = write_report(exploration, out, f"{game_name(args.env_id)}-objects",
+                              trial(args.trial_frames, args.seed) if args.trial_frames else None)
     player = exploration.player
     print(f"{args.env_id}: {len(run.rgb)} frames, {len(exploration.colours)} colours, "
           f"{len(exploration.tracks)} objects tracked")
@@ -72,5 +85,10 @@ def main(args: argparse.Namespace) -> int:
         print(f"moves by itself: #{mover.track.id} colours "
               f"{[list(c) for c in mover.track.colours()]} {w}x{h} px, {mover.speed:g} px/frame"
               + (f", appeared after {mover.appeared_after}" if mover.appeared_after else ""))
+    for line in whose(exploration):
+        print(line)
+    if suggestion.trials:
+        print("suggested.yaml: " + suggestion.kind + " (trial scores: "
+              + ", ".join(f"{k} {v:g}" for k, v in suggestion.trials) + ")")
     print(f"wrote {out / 'report.md'}, {out / 'explore.json'}, {out / 'suggested.yaml'}")
     return 0

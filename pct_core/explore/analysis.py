@@ -25,6 +25,7 @@ from dataclasses import dataclass, field
 import cv2
 import numpy as np
 
+from pct_core.explore.control import Control
 from pct_core.explore.script import ScriptedRun, Window
 from pct_perception.colour import pack_rgb
 from pct_perception.objects import Box
@@ -295,27 +296,54 @@ class Player:
     def action_for(self, direction: int) -> str | None:
         """The action moving it most purely in ``direction`` (+1 / -1) along its axis."""
         fits = [r for r in self.responses if r.direction == direction]
-        return min(fits, key=lambda r: len(r.action)).action if fits else None
+        # a plain move before one with FIRE (FIRE also swings a racket, throws a punch)
+        return min(fits, key=lambda r: ("FIRE" in r.action, len(r.action))).action if fits else None
 
 
-def find_player(run: ScriptedRun, tracks: list[Track]) -> Player | None:
+CONTROL_REACH = 24
+"""A track within this many px of where the probes saw the controlled object can be it."""
+
+
+def controlled_tracks(tracks: list[Track], control: Control) -> list[Track]:
+    """The tracks of the controlled object's colours near where the probes saw it respond."""
+    if not control.found or control.rows is None or control.columns is None:
+        return []
+    colours = set(control.colours)
+    (r0, r1), (c0, c1) = control.rows, control.columns
+    found = []
+    for track in tracks:
+        rows, cols = track.rows(), track.columns()
+        if (set(track.colours()) & colours and rows[0] <= r1 + CONTROL_REACH
+                and rows[1] >= r0 - CONTROL_REACH and cols[0] <= c1 + CONTROL_REACH
+                and cols[1] >= c0 - CONTROL_REACH):
+            found.append(track)
+    return found
+
+
+def find_player(run: ScriptedRun, tracks: list[Track], control: Control | None = None) -> Player | None:
     """The track that moves most while actions are pressed, relative to its motion at rest.
 
-    At rest: during the no-ops, and in the second half of every release.
+    At rest: during the no-ops, and in the second half of every release. With the
+    controllability probes' verdict (``control``) only the tracks of the controlled object
+    are candidates, on the axis the presses moved it along; without one (or when no track
+    fits it) every track is.
     """
     best: tuple[float, Track, str] | None = None
     rests = [range(1, run.noops + 1)] + [range(w.start + w.press + w.release // 2, w.end)
                                           for w in run.windows]
-    for track in tracks:
+    candidates = controlled_tracks(tracks, control) if control is not None else []
+    axes = (control.axis,) if candidates and control is not None and control.axis else ("x", "y")
+    least = 0.0 if candidates else 2.0
+    for track in candidates or tracks:
         alone = sum(track.path_length(rest) for rest in rests)
-        for axis in ("x", "y"):
+        for axis in axes:
             pressed = 0.0
             for window in run.windows:
                 moves = _moves(track, window, axis)
                 if moves is not None:
                     pressed += abs(sum(moves))
             score = pressed - 4.0 * alone
-            if pressed >= 2.0 and (best is None or score > best[0]):
+            if pressed >= least and (best is None or score > best[0]):
                 best = (score, track, axis)
     if best is None:
         return None
@@ -382,6 +410,8 @@ class Exploration:
     tracks: list[Track]
     player: Player | None
     movers: list[Mover]
+    control: Control | None = None
+    """The controllability probes' verdict (``None``: not probed)."""
 
     def static(self) -> list[Track]:
         moving = {m.track.id for m in self.movers}
@@ -390,11 +420,12 @@ class Exploration:
         return [t for t in self.tracks if t.id not in moving and len(t.parts) > 2]
 
 
-def explore(run: ScriptedRun) -> Exploration:
-    """Analyse a scripted run."""
+def explore(run: ScriptedRun, control: Control | None = None) -> Exploration:
+    """Analyse a scripted run (with the controllability probes' verdict, if given)."""
     colours = colour_table(run)
     background = colours[0].rgb
     r, g, b = background
     tracks = track_objects(run, (r << 16) | (g << 8) | b)
-    player = find_player(run, tracks)
-    return Exploration(run, colours, background, tracks, player, find_movers(run, tracks, player))
+    player = find_player(run, tracks, control)
+    return Exploration(run, colours, background, tracks, player, find_movers(run, tracks, player),
+                       control)

@@ -154,7 +154,7 @@ def _diff_blobs(pressed: np.ndarray, base: np.ndarray, first: int,
 
 
 def _shift(last_p: np.ndarray, last_b: np.ndarray, colour: int, rows: tuple[int, int],
-           cols: tuple[int, int], reach: int = 40) -> tuple[float, float]:
+           cols: tuple[int, int], reach: int = 16) -> tuple[float, float]:
     """How far the colour's pixels near the blob moved: press run minus baseline (x, y)."""
     r0, r1 = max(0, rows[0] - reach), rows[1] + reach + 1
     c0, c1 = max(0, cols[0] - reach), cols[1] + reach + 1

@@ -8,7 +8,7 @@ from typing import Any
 
 from pct_core.explore.analysis import Exploration, Response, Track
 from pct_core.explore.pictures import grid_picture, write_png
-from pct_core.explore.suggest import Suggestion, suggest
+from pct_core.explore.suggest import Suggestion, Trial, suggest
 
 PLAYER_BOX = (60, 230, 90)
 MOVER_BOX = (255, 220, 0)
@@ -33,6 +33,45 @@ def _response_rows(r: Response, limit: int) -> str:
             f"| {r.release_lag} | `{moves}` |")
 
 
+def other_player(exploration: Exploration) -> Track | None:
+    """A mover about the player's size but of other colours: the other player of a two-player
+    game (an opponent), which moves by itself."""
+    player = exploration.player
+    if player is None:
+        return None
+    w, h = player.track.size()
+    mine = set(player.colours())
+    for mover in exploration.movers:
+        mw, mh = mover.track.size()
+        lo, hi = mover.track.columns() if player.axis == "x" else mover.track.rows()
+        along = mw if player.axis == "x" else mh  # it must move along the player's axis too
+        if (not set(mover.track.colours()[:1]) & mine and len(mover.track.parts) >= 10
+                and 0.5 <= (mw * mh) / max(1, w * h) <= 2.0 and hi - lo + 1 > along + 4):
+            return mover.track
+    return None
+
+
+def whose(exploration: Exploration) -> list[str]:
+    """Plain sentences: which object is the agent's, how sure, and the other player."""
+    control, player = exploration.control, exploration.player
+    lines = []
+    if control is not None:
+        lines.append(f"Controllability: {control.verdict()}.")
+    if player is None:
+        lines.append("No player: nothing responded to the presses.")
+        return lines
+    rows, cols = player.rows(), player.columns()
+    lines.append(f"Yours: object #{player.track.id}, colours {[list(c) for c in player.colours()]}, "
+                 f"rows {rows[0]}-{rows[1]}, columns {cols[0]}-{cols[1]}.")
+    other = other_player(exploration)
+    if other is not None:
+        o_rows, o_cols = other.rows(), other.columns()
+        lines.append(f"Two players: the other one is object #{other.id}, colours "
+                     f"{[list(c) for c in other.colours()]}, rows {o_rows[0]}-{o_rows[1]}, "
+                     f"columns {o_cols[0]}-{o_cols[1]}: it moves by itself (not yours).")
+    return lines
+
+
 def summary(exploration: Exploration, suggestion: Suggestion) -> dict[str, Any]:
     """The facts a test or a script needs, as plain data."""
     run, player = exploration.run, exploration.player
@@ -49,8 +88,22 @@ def summary(exploration: Exploration, suggestion: Suggestion) -> dict[str, Any]:
                     "speed": m.speed, "appeared_after": m.appeared_after}
                    for m in exploration.movers],
         "suggestion": {"obs_type": suggestion.obs_type, "positive": suggestion.positive,
-                       "negative": suggestion.negative, "launch": suggestion.launch},
+                       "negative": suggestion.negative, "launch": suggestion.launch,
+                       "kind": suggestion.kind,
+                       "trials": [{"kind": k, "score": v} for k, v in suggestion.trials]},
+        "control": None, "whose": whose(exploration),
     }
+    control = exploration.control
+    if control is not None:
+        data["control"] = {
+            "colours": [list(c) for c in control.colours],
+            "rows": list(control.rows) if control.rows else None,
+            "columns": list(control.columns) if control.columns else None,
+            "axis": control.axis, "responded": control.responded,
+            "confidence": control.confidence, "margin": control.margin,
+            "runner_up": [list(c) for c in control.runner_up], "doubtful": control.doubtful,
+            "probes": len(control.probes), "answered": control.answered,
+            "verdict": control.verdict()}
     if player is not None:
         data["player"] = {
             "colour": list(player.colour), "colours": [list(c) for c in player.colours()],
@@ -91,11 +144,29 @@ def _pictures(exploration: Exploration, out: Path) -> list[tuple[str, str]]:
     return written
 
 
-def write_report(exploration: Exploration, out: Path, name: str) -> Suggestion:
+def _probe_rows(exploration: Exploration) -> list[str]:
+    control = exploration.control
+    if control is None:
+        return []
+    mine = set(control.colours)
+    md = ["| start | action | lag (frames) | responded (colours, rows, columns) |",
+          "|---|---|---|---|"]
+    for probe in control.probes:
+        blobs = "; ".join(f"{'**' if set(b.colours) & mine else ''}{[list(c) for c in b.colours]}"
+                          f"{'**' if set(b.colours) & mine else ''} {b.rows[0]}-{b.rows[1]}, "
+                          f"{b.columns[0]}-{b.columns[1]}" for b in probe.blobs[:4])
+        more = f" (+{len(probe.blobs) - 4} more)" if len(probe.blobs) > 4 else ""
+        md.append(f"| {probe.start} | {probe.action} | "
+                  f"{'-' if probe.lag is None else probe.lag} | {blobs or 'nothing'}{more} |")
+    return md
+
+
+def write_report(exploration: Exploration, out: Path, name: str,
+                 trial: Trial | None = None) -> Suggestion:
     """Write ``report.md``, the pictures, ``explore.json`` and ``suggested.yaml`` into ``out``."""
     out.mkdir(parents=True, exist_ok=True)
     run, player = exploration.run, exploration.player
-    suggestion = suggest(exploration, name)
+    suggestion = suggest(exploration, name, trial)
     (out / "suggested.yaml").write_text(suggestion.yaml, encoding="utf-8")
     (out / "explore.json").write_text(json.dumps(summary(exploration, suggestion), indent=1) + "\n",
                                       encoding="utf-8")
@@ -108,6 +179,13 @@ def write_report(exploration: Exploration, out: Path, name: str) -> Suggestion:
           f"{', '.join(run.action_meanings)}. Reward during the script: {run.rewards:g}.", "",
           "Coordinates: x = column (0 at the left), y = row (0 at the top), in frame pixels; "
           "regions in a YAML are half-open `[first, last + 1)`.", ""]
+    md += ["## Which object is mine", "",
+           "Each probe starts from one emulator state (cloned) and plays it twice: with no press "
+           "and with one action held. What first differs between the two is what the action "
+           "controls; timers, scores and anything that moves by itself are the same in both. "
+           "Bold: the player's colours.", ""]
+    md += [f"- {line}" for line in whose(exploration)] + [""]
+    md += _probe_rows(exploration) + [""]
     md += ["## The player", ""]
     if player is None:
         md += ["No object moved with the actions. The colour table below still helps; try "
@@ -163,7 +241,10 @@ def write_report(exploration: Exploration, out: Path, name: str) -> Suggestion:
         md.append("None (walls and other scenery are left out: pixels that keep one colour).")
     md += ["", "## Suggested hierarchy", "",
            "Also in `suggested.yaml`: the generic `objects` perception with the player and the "
-           "object it should meet, and a two-level tree. Check it with `pct validate`, play it "
+           "object it should meet (or an end of its axis to go to), and the shared four-level "
+           "tree" + (f"; picked by a trial game among {len(suggestion.trials)} candidates ("
+                     + ", ".join(f"{k}: {v:g}" for k, v in suggestion.trials) + ")"
+                     if suggestion.trials else "") + ". Check it with `pct validate`, play it "
            "with `pct run`, and see docs/new-game.md.", "", "```yaml", suggestion.yaml.rstrip(),
            "```", ""]
     (out / "report.md").write_text("\n".join(md), encoding="utf-8")

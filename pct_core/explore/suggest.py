@@ -1,17 +1,47 @@
-"""A starting hierarchy YAML for the generic ``objects`` perception, from an exploration.
+"""Starting hierarchy YAMLs for the generic ``objects`` perception, from an exploration.
 
 Only a start: the regions come from a short scripted run, so a ball that
 never went high, or a player that never reached a wall, gives regions that
 are too small. The comments in the YAML say what to check.
+
+Every text written here passes ``pct validate``: regions are clamped to the
+frame and to non-empty ranges, the required keys are always there, and each
+is the project's shared four-level tree (units ``distance``, ``direction``,
+``position``, ``press``, as in ``hierarchies/kaboom-objects.yaml``). There are
+several **candidates** - the player meets the target; the player goes to either
+end of its axis; each with the axis' plain or FIRE actions - and
+:func:`suggest` keeps the one a short trial game scores best with (the first,
+without a trial). With no player found, one placeholder hierarchy says so.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
-from pct_core.explore.analysis import Exploration, Mover
+import numpy as np
+
+from pct_core.explore.analysis import Exploration, Mover, changing_mask
+from pct_perception.colour import pack_rgb
 
 Rgb = tuple[int, int, int]
+Span = tuple[int, int]
+
+OWN_SHARE = 0.9
+"""A player colour is the player's own in a region when this share of its pixels there is on the player."""
+
+
+@dataclass(frozen=True)
+class Candidate:
+    """One suggested hierarchy and what it does."""
+
+    kind: str
+    """``target`` (meet the target), ``to-low`` / ``to-high`` (go to that end of the axis),
+    ``+fire`` after either (the axis' actions with FIRE), or ``no-player``."""
+    yaml: str
+    positive: str | None
+    negative: str | None
+    launch: str | None
 
 
 @dataclass(frozen=True)
@@ -22,6 +52,15 @@ class Suggestion:
     positive: str | None
     negative: str | None
     launch: str | None
+    kind: str = "target"
+    trials: tuple[tuple[str, float], ...] = ()
+    """``(candidate kind, trial score)`` for every candidate tried (empty: no trial)."""
+
+
+def clamp(low: int, high: int, limit: int) -> Span:
+    """``[low, high)`` inside ``[0, limit)`` and at least one px wide."""
+    low = min(max(0, int(low)), limit - 1)
+    return low, min(max(low + 1, int(high)), limit)
 
 
 def _near_edge(exploration: Exploration, mover: Mover) -> tuple[int, bool]:
@@ -58,7 +97,7 @@ def choose_target(exploration: Exploration) -> Mover | None:
 
 
 def _clear_of_bigger(exploration: Exploration, target: Mover,
-                     before: bool) -> tuple[tuple[int, int], tuple[int, int]]:
+                     before: bool) -> tuple[Span, Span]:
     """The target's rows and columns, shrunk to leave out bigger movers of its colours.
 
     (Kaboom!'s bomber has the bombs' colours: a region that includes it would always see a
@@ -87,54 +126,213 @@ def _clear_of_bigger(exploration: Exploration, target: Mover,
     return rows, cols
 
 
+def own_colours(exploration: Exploration, rows: Span, cols: Span) -> list[Rgb]:
+    """The player's colours whose pixels in ``rows`` x ``cols`` lie on the player (>= 90%).
+
+    (Freeway's chicken crosses grey lane marks: grey is one of its track's colours, but
+    most grey pixels in its column are not the chicken.)
+    """
+    player = exploration.player
+    assert player is not None
+    run = exploration.run
+    tracks = (player.track, *player.others)
+    frames = sorted({f for t in tracks for f in t.parts})[::3]
+    colours = player.colours()
+    inside = dict.fromkeys(colours, 0)
+    total = dict.fromkeys(colours, 0)
+    wanted = np.array([(r << 16) | (g << 8) | b for r, g, b in colours], dtype=np.uint32)
+    for f in frames:
+        packed = pack_rgb(run.rgb[f])
+        on = np.zeros(packed.shape, bool)
+        for t in tracks:
+            part = t.parts.get(f)
+            if part is not None:
+                on[max(0, part.y - 1):part.y + part.h + 1, max(0, part.x - 1):part.x + part.w + 1] = True
+        region = np.zeros(packed.shape, bool)
+        region[rows[0]:rows[1], cols[0]:cols[1]] = True
+        for colour, value in zip(colours, wanted):
+            hit = (packed == value) & region
+            total[colour] += int(hit.sum())
+            inside[colour] += int((hit & on).sum())
+    own = [c for c in colours if total[c] and inside[c] >= OWN_SHARE * total[c]]
+    return own
+
+
+def free_run(exploration: Exploration, colours: list[Rgb], rows: Span, cols: Span, axis: str,
+             keep: Span) -> Span:
+    """The lines along ``axis`` (columns for x, rows for y) of the region ``rows`` x ``cols``
+    free of scenery of ``colours``: the longest run of them holding the middle of ``keep``.
+
+    (Pong's white walls would always be "the ball" in a region of the ball's colour; a
+    score of the player's colour, "the player".)
+    """
+    run = exploration.run
+    r, g, b = exploration.background
+    still = ~changing_mask(run, (r << 16) | (g << 8) | b)
+    wanted = np.array([(cr << 16) | (cg << 8) | cb for cr, cg, cb in colours], dtype=np.uint32)
+    static = still & np.isin(pack_rgb(run.rgb[-1]), wanted)
+    window = static[rows[0]:rows[1], cols[0]:cols[1]]
+    blocked = window.any(axis=0) if axis == "x" else window.any(axis=1)
+    low = cols[0] if axis == "x" else rows[0]
+    middle = min(max((keep[0] + keep[1]) // 2 - low, 0), len(blocked) - 1)
+    if not blocked.any():
+        return low, low + len(blocked)
+    if blocked[middle]:  # scenery where the object was seen: keep the region as it is
+        return low, low + len(blocked)
+    start, end = middle, middle + 1
+    while start > 0 and not blocked[start - 1]:
+        start -= 1
+    while end < len(blocked) and not blocked[end]:
+        end += 1
+    return low + start, low + end
+
+
 def _colours(values: list[Rgb], gray: dict[Rgb, int], use_gray: bool) -> str:
     if use_gray:
-        return "[" + ", ".join(str(gray[c]) for c in values) + "]"
+        return "[" + ", ".join(str(v) for v in dict.fromkeys(gray[c] for c in values)) + "]"
     return "[" + ", ".join(f"[{r}, {g}, {b}]" for r, g, b in values) + "]"
 
 
-def suggest(exploration: Exploration, name: str) -> Suggestion:
-    """The suggested YAML text and the choices it made."""
-    run, player = exploration.run, exploration.player
-    height, width = run.rgb.shape[1:3]
-    gray = {c.rgb: c.gray for c in exploration.colours}
-    shared = {c.rgb for c in exploration.colours if c.gray_shared}
+def _tree(perceived: str, reference: int, speed: float) -> list[str]:
+    """The shared four-level tree on ``perceived`` (``distance`` or ``player_pos``)."""
+    offset = f", offset: {reference}" if reference else ""
+    return ["units:", "  distance:",
+            "    description: player minus where the target will cross its line (px); kept at 0"
+            if perceived == "distance" else
+            f"    description: the player's position (px), brought to {reference}",
+            f"    perception: {perceived}",
+            f"    reference: {reference}",
+            "    gain: 0.5",
+            "    output: {function: proportional, limit: [-12.0, 12.0]}",
+            "  direction:",
+            "    description: the player's velocity along its axis (px per step)",
+            "    perception: player_v",
+            "    reference: {unit: distance}",
+            "    gain: 2.0",
+            "    output: {function: proportional, limit: [-24.0, 24.0]}",
+            "  position:",
+            "    description: the player's position error, with its velocity (px)",
+            f"    perception: {perceived}",
+            f"    reference: {{unit: direction{offset}}}",
+            "    gain: 0.16",
+            "    output: {function: proportional, limit: [-2, 2]}",
+            "  press:",
+            "    description: signed button-press rate (-1 full negative .. +1 full positive)",
+            "    perception: press_rate",
+            "    reference: {unit: position}",
+            "    gain: 1.0",
+            "    output: {function: proportional}",
+            f"# the player's top speed in the scripted run: {speed:g} px per frame"]
+
+
+def _actuator(positive: str, negative: str, launch: str | None, axis: str) -> list[str]:
+    lines = ["actuator:", "  input: press",
+             f"  positive: {positive}   # moves the player towards +{axis}",
+             f"  negative: {negative}   # towards -{axis}",
+             "  dead_band: 0.5", "  press_rate_slow: 1"]
+    if launch is not None:
+        lines.append(f"  launch: {{action: {launch}, when: target_absent, every: 2}}   # the "
+                     f"target appeared after {launch}")
+    return lines
+
+
+def _with_fire(action: str, meanings: tuple[str, ...]) -> str | None:
+    fired = action + "FIRE" if action != "FIRE" else None
+    return fired if fired in meanings else None
+
+
+def _header(exploration: Exploration, name: str, obs_type: str) -> list[str]:
+    run = exploration.run
     lines = [f"# Suggested by `pct explore {run.env_id}`: a START, check every number against",
              "# the report's pictures (regions come from a short scripted run).",
              f"name: {name}",
              f"description: {run.env_id} from YAML only, with the generic objects perception.",
-             "env:", f"  id: {run.env_id}"]
-    if player is None:
-        lines += ["# No object responded to the actions: no player found. Try a longer script",
-                  "# (--noops, --press) or another seed; see the report's colour table."]
-        return Suggestion("\n".join(lines) + "\n", None, "rgb", None, None, None)
-    target = choose_target(exploration)
-    keyed = player.colours() + (target.track.colours() if target else [])
-    use_gray = not any(c in shared for c in keyed)
-    obs_type = "grayscale" if use_gray else "rgb"
-    lines.append(f"  kwargs: {{frameskip: {run.frameskip}, repeat_action_probability: 0.0, "
-                 f"obs_type: {obs_type}}}")
-    if not use_gray:
+             "env:", f"  id: {run.env_id}",
+             f"  kwargs: {{frameskip: {run.frameskip}, repeat_action_probability: 0.0, "
+             f"obs_type: {obs_type}}}"]
+    if obs_type == "rgb":
         lines.append("  # rgb: some of the keyed colours share a gray level with another colour")
+    control = exploration.control
+    if control is not None:
+        lines.append(f"# the player by controllability: {control.verdict()}")
+    return lines
+
+
+def _no_player(exploration: Exploration, name: str) -> Candidate:
+    """A placeholder that validates and plays: everything not of the background colour."""
+    run = exploration.run
+    height, width = run.rgb.shape[1:3]
+    gray = {c.rgb: c.gray for c in exploration.colours}
+    meanings = run.action_meanings
+    positive = next((a for a in ("RIGHT", "UP", "FIRE") if a in meanings), meanings[-1])
+    negative = next((a for a in ("LEFT", "DOWN") if a in meanings), meanings[0])
+    lines = _header(exploration, name, "grayscale")
+    lines += ["# NO PLAYER FOUND: no object responded to the actions (probes and scripted run).",
+              "# A placeholder: 'player' is every pixel not of the background colour, kept near",
+              "# the middle. Try `pct explore` with more --noops (some games need a start",
+              "# action first) and see the report's colour table.",
+              "perception:", "  plugin: objects", "  params:", "    player: player",
+              "    axis: x", "    objects:",
+              f"      player: {{not_colours: {_colours([exploration.background], gray, True)}, "
+              f"rows: [0, {height}], columns: [0, {width}]}}"]
+    lines += _tree("player_pos", width // 2, 1.0)
+    lines += _actuator(positive, negative, None, "x")
+    lines += ["run:", "  episodes: 1", "  seed: 0"]
+    return Candidate("no-player", "\n".join(lines) + "\n", positive, negative, None)
+
+
+def candidates(exploration: Exploration, name: str) -> list[Candidate]:
+    """Every suggested hierarchy, the one meeting the target (if any) first."""
+    run, player = exploration.run, exploration.player
+    if player is None:
+        return [_no_player(exploration, name)]
+    height, width = run.rgb.shape[1:3]
+    gray = {c.rgb: c.gray for c in exploration.colours}
+    shared = {c.rgb for c in exploration.colours if c.gray_shared}
     axis = player.axis
     rows, cols = player.rows(), player.columns()
-    across = (max(0, rows[0] - 2), min(height, rows[1] + 3)) if axis == "x" else \
-        (max(0, cols[0] - 2), min(width, cols[1] + 3))
-    along = (0, width) if axis == "x" else (0, height)
-    player_rows, player_cols = (across, along) if axis == "x" else (along, across)
-    lines += ["perception:", "  plugin: objects", "  params:", "    player: player",
-              f"    axis: {axis}"]
-    if target is not None:
-        lines.append("    target: target")
-    lines += ["    objects:",
-              f"      player: {{colours: {_colours(player.colours(), gray, use_gray)}, "
-              f"rows: [{player_rows[0]}, {player_rows[1]}], columns: [{player_cols[0]}, "
-              f"{player_cols[1]}]}}"]
-    launch = None
-    if target is not None:
+    limit_across, limit_along = (height, width) if axis == "x" else (width, height)
+    span = rows if axis == "x" else cols
+    across = clamp(span[0] - 2, span[1] + 3, limit_across)
+    along = (0, limit_along)
+    region = (across, along) if axis == "x" else (along, across)
+    keyed = own_colours(exploration, *region) or player.colours()[:1]
+    whole = own_colours(exploration, (0, height), (0, width))
+    note = None
+    if whole and set(keyed) <= set(whole):
+        # nothing else of its colours anywhere: look for it in the whole frame (a player
+        # that changes ends of the court, or moves along both axes, stays found)
+        across, note = (0, limit_across), ("# the player's colours are its own in the whole "
+                                           "frame: searched everywhere (it may change ends)")
+    region = (across, along) if axis == "x" else (along, across)
+    along = free_run(exploration, keyed, *region, axis, cols if axis == "x" else rows)
+    region = (across, along) if axis == "x" else (along, across)
+    target = choose_target(exploration)
+    t_colours = target.track.colours() if target else []
+    use_gray = not any(c in shared for c in keyed + t_colours)
+    obs_type = "grayscale" if use_gray else "rgb"
+    objects = [f"      player: {{colours: {_colours(keyed, gray, use_gray)}, "
+               f"rows: [{region[0][0]}, {region[0][1]}], columns: [{region[1][0]}, "
+               f"{region[1][1]}]}}"]
+    if note:
+        objects.insert(0, "      " + note)
+    speed = max(player.speed(), 1.0)
+    meanings = run.action_meanings
+    positive = player.action_for(+1) or _probe_action(exploration, +1)
+    negative = player.action_for(-1) or _probe_action(exploration, -1)
+    positive = positive or _opposite(negative, meanings, ("RIGHT", "DOWN"))
+    negative = negative or _opposite(positive, meanings, ("LEFT", "UP"))
+    if positive == negative:
+        negative = _opposite(positive, meanings, ("LEFT", "UP"))
+    perception = ["perception:", "  plugin: objects", "  params:", "    player: player",
+                  f"    axis: {axis}"]
+    fire = (_with_fire(positive, meanings), _with_fire(negative, meanings))
+    presses = [("", positive, negative)]
+    if all(fire):
+        presses.append(("+fire", fire[0], fire[1]))
+    found: list[Candidate] = []
+    if target is not None and t_colours:
         edge, before = _near_edge(exploration, target)
-        # across the axis: from the farthest the target was seen to the player's edge; along
-        # it: the field (where the background colour is)
         field = next(c for c in exploration.colours if c.rgb == exploration.background)
         t_rows, t_cols = _clear_of_bigger(exploration, target, before)
         if axis == "x":
@@ -143,38 +341,109 @@ def suggest(exploration: Exploration, name: str) -> Suggestion:
         else:
             c = (t_cols[0], edge) if before else (edge, t_cols[1] + 1)
             r = (field.rows[0], field.rows[1] + 1)
+        r, c = clamp(*r, height), clamp(*c, width)
+        if axis == "x":
+            c = free_run(exploration, t_colours, r, c, axis, t_cols)
+        else:
+            r = free_run(exploration, t_colours, r, c, axis, t_rows)
+        if axis == "x" and c[1] - c[0] < 2:
+            c = (0, width)
+        if axis == "y" and r[1] - r[0] < 2:
+            r = (0, height)
         band = target.track.size()[1 if axis == "x" else 0]
-        lines.append(f"      target: {{colours: {_colours(target.track.colours(), gray, use_gray)}, "
-                     f"rows: [{r[0]}, {r[1]}], columns: [{c[0]}, {c[1]}], pick: nearest, "
-                     f"band: {max(1, band)}}}")
-        lines.append("      # widen the target's region to the whole field it can be in: the")
-        lines.append("      # scripted run saw only part of its path")
+        target_line = (f"      target: {{colours: {_colours(t_colours, gray, use_gray)}, "
+                       f"rows: [{r[0]}, {r[1]}], columns: [{c[0]}, {c[1]}], pick: nearest, "
+                       f"band: {max(1, band)}}}")
         launch = target.appeared_after
-    speed = max(player.speed(), 1.0)
-    positive, negative = player.action_for(+1), player.action_for(-1)
-    perceived = "distance" if target is not None else "player_pos"
-    lines += ["units:", "  distance:",
-              "    description: player minus where the target will cross its line (px); kept at 0"
-              if target is not None else
-              "    description: the player's position (px); set a reference",
-              f"    perception: {perceived}",
-              "    reference: 0" if target is not None else f"    reference: {along[1] // 2}",
-              f"    gain: {round(1.0 / speed, 4)}   # 1 / the player's top speed "
-              f"({speed:g} px per frame)",
-              "    output: {function: limit, limit: [-2.0, 2.0]}   # above the press rate's "
-              "+-1: full speed holds",
-              "  press:",
-              "    description: signed button-press rate, set by the distance unit",
-              "    perception: press_rate",
-              "    reference: {unit: distance}",
-              "    gain: 1.0",
-              "actuator:",
-              f"  positive: {positive or 'RIGHT'}   # moves the player towards +{axis}",
-              f"  negative: {negative or 'LEFT'}   # towards -{axis}",
-              "  dead_band: 0.05",
-              "  press_rate_slow: 3"]
-    if launch is not None:
-        lines.append(f"  launch: {{action: {launch}, when: target_absent, every: 2}}   # the "
-                     f"target appeared after {launch}")
-    lines += ["run:", "  episodes: 1", "  seed: 0"]
-    return Suggestion("\n".join(lines) + "\n", target, obs_type, positive, negative, launch)
+        for suffix, pos, neg in presses:
+            lines = _header(exploration, name, obs_type) + perception + [
+                "    target: target", "    objects:", *objects, target_line,
+                "      # widen the target's region to the whole field it can be in: the",
+                "      # scripted run saw only part of its path"]
+            lines += _tree("distance", 0, speed)
+            lines += _actuator(pos, neg, launch, axis)
+            lines += ["run:", "  episodes: 1", "  seed: 0"]
+            found.append(Candidate("target" + suffix, "\n".join(lines) + "\n", pos, neg, launch))
+    for end, goal in (("to-low", along[0] + 4), ("to-high", along[1] - 5)):
+        for suffix, pos, neg in presses:
+            lines = _header(exploration, name, obs_type)
+            lines += [f"# no target: the player is brought to {goal} along {axis} (the "
+                      f"{'low' if end == 'to-low' else 'high'} end)"]
+            lines += perception + ["    objects:", *objects]
+            lines += _tree("player_pos", goal, speed)
+            lines += _actuator(pos, neg, None, axis)
+            lines += ["run:", "  episodes: 1", "  seed: 0"]
+            found.append(Candidate(end + suffix, "\n".join(lines) + "\n", pos, neg, None))
+    return found
+
+
+OPPOSITE = {"UP": "DOWN", "DOWN": "UP", "LEFT": "RIGHT", "RIGHT": "LEFT"}
+
+
+def _opposite(action: str | None, meanings: tuple[str, ...], fallback: tuple[str, ...]) -> str:
+    """The action of the other direction (UP for DOWN, ...), else one of ``fallback`` the game
+    has, else its last action: always one of the game's actions."""
+    if action is not None:
+        other = "".join(OPPOSITE.get(part, part) for part in _parts(action))
+        if other in meanings and other != action:
+            return other
+    return next((a for a in fallback if a in meanings and a != action), meanings[-1])
+
+
+def _parts(action: str) -> list[str]:
+    """``UPLEFTFIRE`` -> ``["UP", "LEFT", "FIRE"]``."""
+    parts, rest = [], action
+    while rest:
+        word = next((w for w in ("UP", "DOWN", "LEFT", "RIGHT", "FIRE") if rest.startswith(w)),
+                    rest)
+        parts.append(word)
+        rest = rest[len(word):]
+    return parts
+
+
+def _probe_action(exploration: Exploration, direction: int) -> str | None:
+    """The action the probes saw move the player most in ``direction`` along its axis."""
+    control, player = exploration.control, exploration.player
+    if control is None or player is None:
+        return None
+    mine = set(control.colours)
+    best: tuple[float, str] | None = None
+    index = 0 if player.axis == "x" else 1
+    for probe in control.probes:
+        for blob in probe.blobs:
+            # the colour that moved most (Freeway's chicken, not the lane marks it crosses)
+            moved = [shift[index] for colour, shift in zip(blob.colours, blob.shifts)
+                     if colour in mine]
+            if not moved:
+                continue
+            move = max(moved, key=abs) * direction
+            if move > 0 and (best is None or (move, -len(probe.action))
+                             > (best[0], -len(best[1]))):
+                best = (move, probe.action)
+    return best[1] if best else None
+
+
+Trial = Callable[[str], float]
+"""Plays a YAML text for a short while and returns its score."""
+
+
+def suggest(exploration: Exploration, name: str, trial: Trial | None = None) -> Suggestion:
+    """The suggested YAML: the candidate ``trial`` scores best (the first on a tie or without)."""
+    found = candidates(exploration, name)
+    scores: list[tuple[str, float]] = []
+    best = found[0]
+    if trial is not None and len(found) > 1:
+        best_score = None
+        for candidate in found:
+            score = trial(candidate.yaml)
+            scores.append((candidate.kind, score))
+            if best_score is None or score > best_score:
+                best, best_score = candidate, score
+    text = best.yaml
+    if scores:
+        tried = ", ".join(f"{k} {s:g}" for k, s in scores)
+        text = text.replace("name: ", f"# chosen by a trial game (scores: {tried})\nname: ", 1)
+    obs_type = "rgb" if "obs_type: rgb" in text else "grayscale"
+    target = choose_target(exploration) if best.kind.startswith("target") else None
+    return Suggestion(text, target, obs_type, best.positive, best.negative, best.launch,
+                      best.kind, tuple(scores))
