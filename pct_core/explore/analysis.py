@@ -264,6 +264,7 @@ def response(track: Track, window: Window, axis: str) -> Response | None:
 @dataclass(frozen=True)
 class Player:
     track: Track
+    """Its track in the scripted run."""
     axis: str
     responses: tuple[Response, ...]
     """Responses to the actions that move it (non-zero displacement), in the game's action order."""
@@ -348,12 +349,22 @@ def find_player(run: ScriptedRun, tracks: list[Track], control: Control | None =
     if best is None:
         return None
     _, track, axis = best
+    # with a verdict, "its colours" are those that responded (a boxer touching the other one
+    # has both boxers' colours in its blob)
+    colours = set(control.colours) if candidates and control is not None else set(track.colours())
+    return on_axis(run, tracks, track, axis, colours)
+
+
+def on_axis(run: ScriptedRun, tracks: list[Track], track: Track, axis: str,
+            colours: set[tuple[int, int, int]]) -> Player:
+    """The player ``track`` seen along ``axis``: its responses there, and the other tracks of
+    ``colours`` that move with it."""
     responses = [r for w in run.windows if (r := response(track, w, axis)) is not None
                  and abs(r.displacement) >= 1.0]
     mine = {r.action: r.direction for r in responses}
     others = []
     for other in tracks:
-        if other is track or not set(other.colours()) & set(track.colours()):
+        if other is track or not set(other.colours()) & colours:
             continue
         theirs = [response(other, w, axis) for w in run.windows]
         if any(r is not None and abs(r.displacement) >= 1.0 and mine.get(r.action) == r.direction

@@ -96,6 +96,8 @@ class Control:
     """(answered probes with the player - those with the runner-up) / answered probes."""
     axis: str | None
     """The axis along which presses moved it most (``None`` without a player)."""
+    moved: tuple[float, float] = (0.0, 0.0)
+    """How far presses moved it in all, along x and along y (px, summed over the probes)."""
     counts: dict[Rgb, int] = field(default_factory=dict)
     """For every responding colour, the probes it responded in."""
 
@@ -264,4 +266,15 @@ def judge(probes: tuple[Probe, ...]) -> Control:
     theirs = runner[1] if runner else 0
     axis = "x" if shift_x >= shift_y else "y"
     return Control(probes, mine, (min(rows), max(rows)), (min(cols), max(cols)), mine_n / n,
-                   alone / n, runner_up, (mine_n - theirs) / n, axis, dict(counts))
+                   alone / n, runner_up, (mine_n - theirs) / n, axis, (shift_x, shift_y),
+                   dict(counts))
+
+
+def axes(control: Control | None, axis: str) -> tuple[str, ...]:
+    """``axis``, and the other one too if presses moved the player along both (a tennis
+    player, a boxer: at least a third as far along the other)."""
+    if control is None or not control.found:
+        return (axis,)
+    x, y = control.moved
+    other = "y" if axis == "x" else "x"
+    return (axis, other) if min(x, y) >= max(x, y) / 3 else (axis,)

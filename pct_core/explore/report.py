@@ -8,7 +8,7 @@ from typing import Any
 
 from pct_core.explore.analysis import Exploration, Response, Track
 from pct_core.explore.pictures import grid_picture, write_png
-from pct_core.explore.suggest import Suggestion, Trial, suggest
+from pct_core.explore.suggest import Suggestion, Trial, other_player, suggest
 
 PLAYER_BOX = (60, 230, 90)
 MOVER_BOX = (255, 220, 0)
@@ -33,24 +33,6 @@ def _response_rows(r: Response, limit: int) -> str:
             f"| {r.release_lag} | `{moves}` |")
 
 
-def other_player(exploration: Exploration) -> Track | None:
-    """A mover about the player's size but of other colours: the other player of a two-player
-    game (an opponent), which moves by itself."""
-    player = exploration.player
-    if player is None:
-        return None
-    w, h = player.track.size()
-    mine = set(player.colours())
-    for mover in exploration.movers:
-        mw, mh = mover.track.size()
-        lo, hi = mover.track.columns() if player.axis == "x" else mover.track.rows()
-        along = mw if player.axis == "x" else mh  # it must move along the player's axis too
-        if (not set(mover.track.colours()[:1]) & mine and len(mover.track.parts) >= 10
-                and 0.5 <= (mw * mh) / max(1, w * h) <= 2.0 and hi - lo + 1 > along + 4):
-            return mover.track
-    return None
-
-
 def whose(exploration: Exploration) -> list[str]:
     """Plain sentences: which object is the agent's, how sure, and the other player."""
     control, player = exploration.control, exploration.player
@@ -63,8 +45,9 @@ def whose(exploration: Exploration) -> list[str]:
     rows, cols = player.rows(), player.columns()
     lines.append(f"Yours: object #{player.track.id}, colours {[list(c) for c in player.colours()]}, "
                  f"rows {rows[0]}-{rows[1]}, columns {cols[0]}-{cols[1]}.")
-    other = other_player(exploration)
-    if other is not None:
+    mover = other_player(exploration)
+    if mover is not None:
+        other = mover.track
         o_rows, o_cols = other.rows(), other.columns()
         lines.append(f"Two players: the other one is object #{other.id}, colours "
                      f"{[list(c) for c in other.colours()]}, rows {o_rows[0]}-{o_rows[1]}, "

@@ -17,11 +17,12 @@ without a trial). With no player found, one placeholder hierarchy says so.
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
-from pct_core.explore.analysis import Exploration, Mover, changing_mask
+from pct_core.explore.analysis import Exploration, Mover, Track, changing_mask, on_axis
+from pct_core.explore.control import axes
 from pct_perception.colour import pack_rgb
 
 Rgb = tuple[int, int, int]
@@ -42,6 +43,7 @@ class Candidate:
     positive: str | None
     negative: str | None
     launch: str | None
+    target: Mover | None
 
 
 @dataclass(frozen=True)
@@ -76,6 +78,11 @@ def _near_edge(exploration: Exploration, mover: Mover) -> tuple[int, bool]:
     return (cols[0] if before else cols[1] + 1), before
 
 
+TRAVEL = 16
+"""A target travels: its rows or its columns span at least this many px (a score digit's
+segments jump about within a few px and are no target)."""
+
+
 def choose_target(exploration: Exploration) -> Mover | None:
     """The mover that comes closest to the player's line (a ball, a bomb), most seen first."""
     player = exploration.player
@@ -89,11 +96,37 @@ def choose_target(exploration: Exploration) -> Mover | None:
             gap = max(rows[0] - t_rows[1], t_rows[0] - rows[1], 0)
         else:
             gap = max(cols[0] - t_cols[1], t_cols[0] - cols[1], 0)
-        if gap > 30 or mover.speed == 0:
+        travel = max(t_rows[1] - t_rows[0], t_cols[1] - t_cols[0]) + 1
+        if gap > 30 or mover.speed == 0 or travel < TRAVEL:
             continue
         if best is None or len(mover.track.parts) * mover.speed > len(best.track.parts) * best.speed:
             best = mover
     return best
+
+
+def other_player(exploration: Exploration) -> Mover | None:
+    """A mover about the player's size but of other colours that moves along the player's
+    axis too: the other player of a two-player game (an opponent), which moves by itself."""
+    player = exploration.player
+    if player is None:
+        return None
+    w, h = player.track.size()
+    mine = set(exploration.control.colours) if exploration.control and \
+        exploration.control.found else set(player.colours())
+    for mover in exploration.movers:
+        mw, mh = mover.track.size()
+        lo, hi = mover.track.columns() if player.axis == "x" else mover.track.rows()
+        along = mw if player.axis == "x" else mh
+        if (not set(mover.track.colours()[:1]) & mine and len(mover.track.parts) >= 10
+                and 0.5 <= (mw * mh) / max(1, w * h) <= 2.0 and hi - lo + 1 > along + 4):
+            return mover
+    return None
+
+
+def targets(exploration: Exploration) -> list[Mover]:
+    """The targets to try: the one nearest the player's line, and the other player."""
+    found = [m for m in (choose_target(exploration), other_player(exploration)) if m is not None]
+    return list({id(m): m for m in found}.values())
 
 
 def _clear_of_bigger(exploration: Exploration, target: Mover,
@@ -159,7 +192,7 @@ def own_colours(exploration: Exploration, rows: Span, cols: Span) -> list[Rgb]:
 
 
 def free_run(exploration: Exploration, colours: list[Rgb], rows: Span, cols: Span, axis: str,
-             keep: Span) -> Span:
+             keep: Span, *tracks: Track) -> Span:
     """The lines along ``axis`` (columns for x, rows for y) of the region ``rows`` x ``cols``
     free of scenery of ``colours``: the longest run of them holding the middle of ``keep``.
 
@@ -171,6 +204,11 @@ def free_run(exploration: Exploration, colours: list[Rgb], rows: Span, cols: Spa
     still = ~changing_mask(run, (r << 16) | (g << 8) | b)
     wanted = np.array([(cr << 16) | (cg << 8) | cb for cr, cg, cb in colours], dtype=np.uint32)
     static = still & np.isin(pack_rgb(run.rgb[-1]), wanted)
+    last = len(run.rgb) - 1
+    for track in tracks:  # the object itself, if it stood still (a boxer between rounds)
+        part = track.parts.get(last)
+        if part is not None:
+            static[max(0, part.y - 1):part.y + part.h + 1, max(0, part.x - 1):part.x + part.w + 1] = False
     window = static[rows[0]:rows[1], cols[0]:cols[1]]
     blocked = window.any(axis=0) if axis == "x" else window.any(axis=1)
     low = cols[0] if axis == "x" else rows[0]
@@ -236,6 +274,12 @@ def _actuator(positive: str, negative: str, launch: str | None, axis: str) -> li
     return lines
 
 
+def _plain(action: str, meanings: tuple[str, ...]) -> str:
+    """The move without FIRE (``DOWN`` for ``DOWNFIRE``) if the game has it."""
+    plain = action.replace("FIRE", "")
+    return plain if plain and plain in meanings else action
+
+
 def _with_fire(action: str, meanings: tuple[str, ...]) -> str | None:
     fired = action + "FIRE" if action != "FIRE" else None
     return fired if fired in meanings else None
@@ -278,14 +322,29 @@ def _no_player(exploration: Exploration, name: str) -> Candidate:
     lines += _tree("player_pos", width // 2, 1.0)
     lines += _actuator(positive, negative, None, "x")
     lines += ["run:", "  episodes: 1", "  seed: 0"]
-    return Candidate("no-player", "\n".join(lines) + "\n", positive, negative, None)
+    return Candidate("no-player", "\n".join(lines) + "\n", positive, negative, None, None)
 
 
 def candidates(exploration: Exploration, name: str) -> list[Candidate]:
-    """Every suggested hierarchy, the one meeting the target (if any) first."""
-    run, player = exploration.run, exploration.player
+    """Every suggested hierarchy, the one meeting the target (if any) first; for a player
+    that moves along both axes, those along the other axis next."""
+    player = exploration.player
     if player is None:
         return [_no_player(exploration, name)]
+    found = []
+    for axis in axes(exploration.control, player.axis):
+        seen = exploration if axis == player.axis else replace(exploration, player=on_axis(
+            exploration.run, exploration.tracks, player.track, axis,
+            set(exploration.control.colours) if exploration.control else set(player.colours())))
+        found += [replace(c, kind=c.kind + ("" if axis == player.axis else f"@{axis}"))
+                  for c in _candidates_along(seen, name)]
+    return found
+
+
+def _candidates_along(exploration: Exploration, name: str) -> list[Candidate]:
+    """The candidates along the player's axis (``exploration.player.axis``)."""
+    run, player = exploration.run, exploration.player
+    assert player is not None
     height, width = run.rgb.shape[1:3]
     gray = {c.rgb: c.gray for c in exploration.colours}
     shared = {c.rgb for c in exploration.colours if c.gray_shared}
@@ -305,11 +364,16 @@ def candidates(exploration: Exploration, name: str) -> list[Candidate]:
         across, note = (0, limit_across), ("# the player's colours are its own in the whole "
                                            "frame: searched everywhere (it may change ends)")
     region = (across, along) if axis == "x" else (along, across)
-    along = free_run(exploration, keyed, *region, axis, cols if axis == "x" else rows)
+    along = free_run(exploration, keyed, *region, axis, cols if axis == "x" else rows,
+                     player.track, *player.others)
     region = (across, along) if axis == "x" else (along, across)
-    target = choose_target(exploration)
-    t_colours = target.track.colours() if target else []
-    use_gray = not any(c in shared for c in keyed + t_colours)
+    ball, opponent = choose_target(exploration), other_player(exploration)
+    chosen = [("target", ball)] if ball is not None else []
+    if opponent is not None and opponent is not ball:
+        chosen.append(("opponent", opponent))
+    t_colours = {id(m): [c for c in m.track.colours() if c not in keyed] or m.track.colours()
+                 for _, m in chosen}
+    use_gray = not any(c in shared for c in keyed + [c for cs in t_colours.values() for c in cs])
     obs_type = "grayscale" if use_gray else "rgb"
     objects = [f"      player: {{colours: {_colours(keyed, gray, use_gray)}, "
                f"rows: [{region[0][0]}, {region[0][1]}], columns: [{region[1][0]}, "
@@ -326,35 +390,42 @@ def candidates(exploration: Exploration, name: str) -> list[Candidate]:
         negative = _opposite(positive, meanings, ("LEFT", "UP"))
     perception = ["perception:", "  plugin: objects", "  params:", "    player: player",
                   f"    axis: {axis}"]
+    positive, negative = _plain(positive, meanings), _plain(negative, meanings)
     fire = (_with_fire(positive, meanings), _with_fire(negative, meanings))
     presses = [("", positive, negative)]
     if all(fire):
         presses.append(("+fire", fire[0], fire[1]))
     found: list[Candidate] = []
-    if target is not None and t_colours:
-        edge, before = _near_edge(exploration, target)
-        field = next(c for c in exploration.colours if c.rgb == exploration.background)
-        t_rows, t_cols = _clear_of_bigger(exploration, target, before)
-        if axis == "x":
-            r = (t_rows[0], edge) if before else (edge, t_rows[1] + 1)
-            c = (field.columns[0], field.columns[1] + 1)
+    field = next(c for c in exploration.colours if c.rgb == exploration.background)
+    for kind, target in chosen:
+        colours = t_colours[id(target)]
+        if kind == "opponent":  # it roams: the whole field (without the player's colours)
+            r = clamp(field.rows[0], field.rows[1] + 1, height)
+            c = clamp(field.columns[0], field.columns[1] + 1, width)
+            t_rows, t_cols = target.track.rows(), target.track.columns()
         else:
-            c = (t_cols[0], edge) if before else (edge, t_cols[1] + 1)
-            r = (field.rows[0], field.rows[1] + 1)
-        r, c = clamp(*r, height), clamp(*c, width)
+            edge, before = _near_edge(exploration, target)
+            t_rows, t_cols = _clear_of_bigger(exploration, target, before)
+            if axis == "x":
+                r = (t_rows[0], edge) if before else (edge, t_rows[1] + 1)
+                c = (field.columns[0], field.columns[1] + 1)
+            else:
+                c = (t_cols[0], edge) if before else (edge, t_cols[1] + 1)
+                r = (field.rows[0], field.rows[1] + 1)
+            r, c = clamp(*r, height), clamp(*c, width)
         if axis == "x":
-            c = free_run(exploration, t_colours, r, c, axis, t_cols)
+            c = free_run(exploration, colours, r, c, axis, t_cols, target.track)
         else:
-            r = free_run(exploration, t_colours, r, c, axis, t_rows)
+            r = free_run(exploration, colours, r, c, axis, t_rows, target.track)
         if axis == "x" and c[1] - c[0] < 2:
             c = (0, width)
         if axis == "y" and r[1] - r[0] < 2:
             r = (0, height)
         band = target.track.size()[1 if axis == "x" else 0]
-        target_line = (f"      target: {{colours: {_colours(t_colours, gray, use_gray)}, "
+        target_line = (f"      target: {{colours: {_colours(colours, gray, use_gray)}, "
                        f"rows: [{r[0]}, {r[1]}], columns: [{c[0]}, {c[1]}], pick: nearest, "
                        f"band: {max(1, band)}}}")
-        launch = target.appeared_after
+        launch = target.appeared_after if kind == "target" else None
         for suffix, pos, neg in presses:
             lines = _header(exploration, name, obs_type) + perception + [
                 "    target: target", "    objects:", *objects, target_line,
@@ -363,7 +434,8 @@ def candidates(exploration: Exploration, name: str) -> list[Candidate]:
             lines += _tree("distance", 0, speed)
             lines += _actuator(pos, neg, launch, axis)
             lines += ["run:", "  episodes: 1", "  seed: 0"]
-            found.append(Candidate("target" + suffix, "\n".join(lines) + "\n", pos, neg, launch))
+            found.append(Candidate(kind + suffix, "\n".join(lines) + "\n", pos, neg, launch,
+                                   target))
     for end, goal in (("to-low", along[0] + 4), ("to-high", along[1] - 5)):
         for suffix, pos, neg in presses:
             lines = _header(exploration, name, obs_type)
@@ -373,7 +445,7 @@ def candidates(exploration: Exploration, name: str) -> list[Candidate]:
             lines += _tree("player_pos", goal, speed)
             lines += _actuator(pos, neg, None, axis)
             lines += ["run:", "  episodes: 1", "  seed: 0"]
-            found.append(Candidate(end + suffix, "\n".join(lines) + "\n", pos, neg, None))
+            found.append(Candidate(end + suffix, "\n".join(lines) + "\n", pos, neg, None, None))
     return found
 
 
@@ -444,6 +516,5 @@ def suggest(exploration: Exploration, name: str, trial: Trial | None = None) -> 
         tried = ", ".join(f"{k} {s:g}" for k, s in scores)
         text = text.replace("name: ", f"# chosen by a trial game (scores: {tried})\nname: ", 1)
     obs_type = "rgb" if "obs_type: rgb" in text else "grayscale"
-    target = choose_target(exploration) if best.kind.startswith("target") else None
-    return Suggestion(text, target, obs_type, best.positive, best.negative, best.launch,
+    return Suggestion(text, best.target, obs_type, best.positive, best.negative, best.launch,
                       best.kind, tuple(scores))
