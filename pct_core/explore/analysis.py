@@ -321,6 +321,26 @@ def controlled_tracks(tracks: list[Track], control: Control) -> list[Track]:
     return found
 
 
+def colour_track(run: ScriptedRun, control: Control, ident: int) -> Track | None:
+    """The controlled object followed by its colours near where the probes saw it: in each
+    frame the largest blob of those colours (for an object that the scenery rule hid - a
+    skier that stands still is "scenery" - or that the tracker cut into pieces)."""
+    if control.rows is None or control.columns is None:
+        return None
+    height, width = run.rgb.shape[1:3]
+    r0, r1 = max(0, control.rows[0] - CONTROL_REACH), min(height, control.rows[1] + CONTROL_REACH + 1)
+    c0, c1 = max(0, control.columns[0] - CONTROL_REACH), min(width, control.columns[1] + CONTROL_REACH + 1)
+    wanted = np.array([(r << 16) | (g << 8) | b for r, g, b in control.colours], dtype=np.uint32)
+    track = Track(ident)
+    for index, frame in enumerate(run.rgb):
+        packed = np.zeros(frame.shape[:2], dtype=np.uint32)
+        packed[r0:r1, c0:c1] = pack_rgb(frame[r0:r1, c0:c1])
+        parts = frame_components(packed, index, np.isin(packed, wanted) & (packed > 0))
+        if parts:
+            track.parts[index] = max(parts, key=lambda p: p.pixels)
+    return track if len(track.parts) >= 2 else None
+
+
 def find_player(run: ScriptedRun, tracks: list[Track], control: Control | None = None) -> Player | None:
     """The track that moves most while actions are pressed, relative to its motion at rest.
 
@@ -333,6 +353,15 @@ def find_player(run: ScriptedRun, tracks: list[Track], control: Control | None =
     rests = [range(1, run.noops + 1)] + [range(w.start + w.press + w.release // 2, w.end)
                                           for w in run.windows]
     candidates = controlled_tracks(tracks, control) if control is not None else []
+    if control is not None and control.found and (
+            not candidates or max(len(t.parts) for t in candidates) < len(run.rgb) // 2):
+        own = colour_track(run, control, len(tracks))
+        if own is not None:
+            tracks.append(own)
+            candidates = [own]
+    if candidates:  # a blob seen in a few frames only is a piece, not the player
+        longest = max(len(t.parts) for t in candidates)
+        candidates = [t for t in candidates if len(t.parts) * 4 >= longest]
     axes = (control.axis,) if candidates and control is not None and control.axis else ("x", "y")
     least = 0.0 if candidates else 2.0
     for track in candidates or tracks:
@@ -362,10 +391,12 @@ def on_axis(run: ScriptedRun, tracks: list[Track], track: Track, axis: str,
     responses = [r for w in run.windows if (r := response(track, w, axis)) is not None
                  and abs(r.displacement) >= 1.0]
     mine = {r.action: r.direction for r in responses}
+    w, h = track.size()
     others = []
     for other in tracks:
-        if other is track or not set(other.colours()) & colours:
-            continue
+        ow, oh = other.size()
+        if other is track or not set(other.colours()) & colours or ow * oh * 4 < w * h:
+            continue  # (a ball of the paddle's colour is no part of it)
         theirs = [response(other, w, axis) for w in run.windows]
         if any(r is not None and abs(r.displacement) >= 1.0 and mine.get(r.action) == r.direction
                for r in theirs):

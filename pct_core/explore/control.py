@@ -14,7 +14,8 @@ never respond.
 Each start (seed, no-op length) and each action is one probe. Every probe's
 first responding pixels are split into blobs, each described by its colours
 (those of the press run's pixels, not the background). The player's colour is
-the one found in most probes; over the probes where anything responded, its
+the one with most votes (each answered probe gives one vote, shared by the
+colours that responded in it); over the probes where anything responded, its
 **confidence** is the share where an object of its colours, and only it,
 responded, and the **margin** is the share where it responded minus the
 runner-up's (the most frequent responding colour not of the player).
@@ -229,11 +230,16 @@ def _most_common(frame: np.ndarray) -> int:
 def judge(probes: tuple[Probe, ...]) -> Control:
     """The controlled object from the probes (see the module's docstring)."""
     counts: Counter[Rgb] = Counter()
+    weights: Counter[Rgb] = Counter()
     for probe in probes:
-        counts.update({c for blob in probe.blobs for c in blob.colours})
+        found = {c for blob in probe.blobs for c in blob.colours}
+        counts.update(found)
+        # a press that changes the whole scene (Skiing's slopes scroll at another speed)
+        # says little about which object is the player: its colours share one vote
+        weights.update({c: 1.0 / len(found) for c in found})
     if not counts:
         return Control(probes, (), None, None, 0.0, 0.0, (), 0.0, None, {})
-    top = counts.most_common(1)[0][0]
+    top = max(weights, key=lambda c: (weights[c], counts[c]))
     # its other colours: those found in the same blobs as the top colour in at least half the
     # probes it is in (Kaboom!'s striped buckets, a player's shirt and skin)
     together: Counter[Rgb] = Counter()
@@ -241,6 +247,7 @@ def judge(probes: tuple[Probe, ...]) -> Control:
         together.update({c for blob in probe.blobs if top in blob.colours for c in blob.colours})
     mine = tuple(c for c, n in together.most_common() if n * 2 >= counts[top])
     alone = mine_n = 0
+    moves_only = any("FIRE" not in p.action for p in probes if p.blobs)
     other: Counter[Rgb] = Counter()
     rows: list[int] = []
     cols: list[int] = []
@@ -256,7 +263,8 @@ def judge(probes: tuple[Probe, ...]) -> Control:
                 rows += list(blob.rows)
                 cols += list(blob.columns)
                 for colour, (dx, dy) in zip(blob.colours, blob.shifts):
-                    if colour in mine:
+                    # FIRE's shot has the player's colour and flies off: moves decide the axis
+                    if colour in mine and (moves_only is False or "FIRE" not in probe.action):
                         shift_x, shift_y = shift_x + abs(dx), shift_y + abs(dy)
         other.update({c for blob, kind in zip(probe.blobs, kinds) if not kind
                       for c in blob.colours[:1]})
