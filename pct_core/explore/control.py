@@ -17,8 +17,8 @@ first responding pixels are split into blobs, each described by its colours
 the one with most votes (each answered probe gives one vote, shared by the
 colours that responded in it); over the probes where anything responded, its
 **confidence** is the share where an object of its colours, and only it,
-responded, and the **margin** is the share where it responded minus the
-runner-up's (the most frequent responding colour not of the player).
+responded, and the **margin** is its share of the votes minus the runner-up's
+(the responding colour not of the player with most votes).
 """
 
 from __future__ import annotations
@@ -92,9 +92,9 @@ class Control:
     confidence: float
     """Share of answered probes where an object of the player's colours, and only it, responded."""
     runner_up: tuple[Rgb, ...]
-    """The main colour of the most frequent other responder (empty if none)."""
+    """The main colour of the other responder with most votes (empty if none)."""
     margin: float
-    """(answered probes with the player - those with the runner-up) / answered probes."""
+    """(the player's votes - the runner-up's) / answered probes."""
     axis: str | None
     """The axis along which presses moved it most (``None`` without a player)."""
     moved: tuple[float, float] = (0.0, 0.0)
@@ -123,7 +123,7 @@ class Control:
         text = (f"the object of colours {[list(c) for c in self.colours]} responded in "
                 f"{self.responded:.0%} of the {self.answered} probes that answered (of "
                 f"{len(self.probes)}), alone in {self.confidence:.0%}; margin "
-                f"{self.margin:+.0%} over {other}")
+                f"{self.margin:+.0%} of the votes over {other}")
         return ("DOUBTFUL: " + text + "; check it in the pictures") if self.doubtful else text
 
 
@@ -269,12 +269,18 @@ def judge(probes: tuple[Probe, ...]) -> Control:
         other.update({c for blob, kind in zip(probe.blobs, kinds) if not kind
                       for c in blob.colours[:1]})
     n = sum(1 for p in probes if p.blobs)
-    runner = other.most_common(1)[0] if other else None
-    runner_up = (runner[0],) if runner else ()
-    theirs = runner[1] if runner else 0
+    runner = max(other, key=lambda c: (weights[c], other[c])) if other else None
+    runner_up = (runner,) if runner else ()
+    # the votes: each answered probe's one vote shared by the colours that responded in it
+    votes = theirs = 0.0
+    for probe in probes:
+        found = {c for blob in probe.blobs for c in blob.colours}
+        if found:
+            votes += len(found & set(mine)) / len(found)
+            theirs += (runner in found) / len(found)
     axis = "x" if shift_x >= shift_y else "y"
     return Control(probes, mine, (min(rows), max(rows)), (min(cols), max(cols)), mine_n / n,
-                   alone / n, runner_up, (mine_n - theirs) / n, axis, (shift_x, shift_y),
+                   alone / n, runner_up, (votes - theirs) / n, axis, (shift_x, shift_y),
                    dict(counts))
 
 
