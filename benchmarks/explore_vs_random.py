@@ -9,7 +9,7 @@ Usage::
 For each game (default: the eight of tests/explore/test_whose.py) it runs
 ``pct explore``'s steps in-process with its default options (3 probe starts,
 the scripted run, the trial game that picks suggested.yaml), writes the YAML
-to ``benchmarks/results/explore/<game>.yaml``, checks it like ``pct validate``
+and explore.json to ``benchmarks/results/explore/<game>/``, checks it like ``pct validate``
 and plays it and a uniformly random agent (``benchmarks/vs_random.py``'s) on
 the same environment settings (the YAML's: frameskip 1, no sticky actions),
 episode ``i`` with seed ``seed + i`` and the same no-op start
@@ -23,7 +23,9 @@ from __future__ import annotations
 import argparse
 import json
 import platform
+import shutil
 import sys
+import tempfile
 from datetime import datetime, timezone
 from pathlib import Path
 
@@ -47,12 +49,17 @@ GAMES = ("BreakoutNoFrameskip-v4", "ALE/Pong-v5", "ALE/Kaboom-v5", "ALE/Skiing-v
 
 
 def explore_game(env_id: str, trial_frames: int, out: Path) -> dict:
-    """Run explore on ``env_id``; its report in ``out``; what it named and chose."""
+    """Run explore on ``env_id``; its suggested.yaml and explore.json in ``out`` (the report
+    and its pictures in a temporary folder); what it named and chose."""
     control = judge(run_probes(env_id))
     exploration = explore(run_script(env_id), control)
     name = f"{game_name(env_id)}-objects"
-    suggestion = write_report(exploration, out, name,
-                              trial(trial_frames) if trial_frames else None)
+    with tempfile.TemporaryDirectory() as folder:
+        suggestion = write_report(exploration, Path(folder), name,
+                                  trial(trial_frames) if trial_frames else None)
+        out.mkdir(parents=True, exist_ok=True)
+        for kept in ("suggested.yaml", "explore.json"):
+            shutil.copy(Path(folder) / kept, out / kept)
     player = exploration.player
     return {"verdict": control.verdict(), "doubtful": control.doubtful,
             "player_colours": [list(c) for c in player.colours()] if player else None,
