@@ -328,8 +328,9 @@ def colour_track(run: ScriptedRun, control: Control, ident: int) -> Track | None
     if control.rows is None or control.columns is None:
         return None
     height, width = run.rgb.shape[1:3]
-    r0, r1 = max(0, control.rows[0] - CONTROL_REACH), min(height, control.rows[1] + CONTROL_REACH + 1)
-    c0, c1 = max(0, control.columns[0] - CONTROL_REACH), min(width, control.columns[1] + CONTROL_REACH + 1)
+    reach = CONTROL_REACH
+    r0, r1 = max(0, control.rows[0] - reach), min(height, control.rows[1] + reach + 1)
+    c0, c1 = max(0, control.columns[0] - reach), min(width, control.columns[1] + reach + 1)
     wanted = np.array([(r << 16) | (g << 8) | b for r, g, b in control.colours], dtype=np.uint32)
     track = Track(ident)
     for index, frame in enumerate(run.rgb):
@@ -341,7 +342,8 @@ def colour_track(run: ScriptedRun, control: Control, ident: int) -> Track | None
     return track if len(track.parts) >= 2 else None
 
 
-def find_player(run: ScriptedRun, tracks: list[Track], control: Control | None = None) -> Player | None:
+def find_player(run: ScriptedRun, tracks: list[Track],
+                control: Control | None = None) -> Player | None:
     """The track that moves most while actions are pressed, relative to its motion at rest.
 
     At rest: during the no-ops, and in the second half of every release. With the

@@ -43,7 +43,8 @@ def whose(exploration: Exploration) -> list[str]:
         lines.append("No player: nothing responded to the presses.")
         return lines
     rows, cols = player.rows(), player.columns()
-    lines.append(f"Yours: object #{player.track.id}, colours {[list(c) for c in player.colours()]}, "
+    lines.append(f"Yours: object #{player.track.id}, colours "
+                 f"{[list(c) for c in player.colours()]}, "
                  f"rows {rows[0]}-{rows[1]}, columns {cols[0]}-{cols[1]}.")
     mover = other_player(exploration)
     if mover is not None:

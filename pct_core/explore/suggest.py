@@ -29,7 +29,7 @@ Rgb = tuple[int, int, int]
 Span = tuple[int, int]
 
 OWN_SHARE = 0.9
-"""A player colour is the player's own in a region when this share of its pixels there is on the player."""
+"""A player colour is its own in a region when this share of its pixels there is on the player."""
 
 
 @dataclass(frozen=True)
@@ -180,7 +180,8 @@ def own_colours(exploration: Exploration, rows: Span, cols: Span) -> list[Rgb]:
         for t in tracks:
             part = t.parts.get(f)
             if part is not None:
-                on[max(0, part.y - 1):part.y + part.h + 1, max(0, part.x - 1):part.x + part.w + 1] = True
+                on[max(0, part.y - 1):part.y + part.h + 1,
+                   max(0, part.x - 1):part.x + part.w + 1] = True
         region = np.zeros(packed.shape, bool)
         region[rows[0]:rows[1], cols[0]:cols[1]] = True
         for colour, value in zip(colours, wanted):
@@ -208,7 +209,8 @@ def free_run(exploration: Exploration, colours: list[Rgb], rows: Span, cols: Spa
     for track in tracks:  # the object itself, if it stood still (a boxer between rounds)
         part = track.parts.get(last)
         if part is not None:
-            static[max(0, part.y - 1):part.y + part.h + 1, max(0, part.x - 1):part.x + part.w + 1] = False
+            static[max(0, part.y - 1):part.y + part.h + 1,
+                   max(0, part.x - 1):part.x + part.w + 1] = False
     window = static[rows[0]:rows[1], cols[0]:cols[1]]
     blocked = window.any(axis=0) if axis == "x" else window.any(axis=1)
     low = cols[0] if axis == "x" else rows[0]
