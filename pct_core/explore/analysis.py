@@ -25,6 +25,7 @@ from dataclasses import dataclass, field
 import cv2
 import numpy as np
 
+from pct_core.explore.control import Control
 from pct_core.explore.script import ScriptedRun, Window
 from pct_perception.colour import pack_rgb
 from pct_perception.objects import Box
@@ -263,6 +264,7 @@ def response(track: Track, window: Window, axis: str) -> Response | None:
 @dataclass(frozen=True)
 class Player:
     track: Track
+    """Its track in the scripted run."""
     axis: str
     responses: tuple[Response, ...]
     """Responses to the actions that move it (non-zero displacement), in the game's action order."""
@@ -295,38 +297,108 @@ class Player:
     def action_for(self, direction: int) -> str | None:
         """The action moving it most purely in ``direction`` (+1 / -1) along its axis."""
         fits = [r for r in self.responses if r.direction == direction]
-        return min(fits, key=lambda r: len(r.action)).action if fits else None
+        # a plain move before one with FIRE (FIRE also swings a racket, throws a punch)
+        return min(fits, key=lambda r: ("FIRE" in r.action, len(r.action))).action if fits else None
 
 
-def find_player(run: ScriptedRun, tracks: list[Track]) -> Player | None:
+CONTROL_REACH = 24
+"""A track within this many px of where the probes saw the controlled object can be it."""
+
+
+def controlled_tracks(tracks: list[Track], control: Control) -> list[Track]:
+    """The tracks of the controlled object's colours near where the probes saw it respond."""
+    if not control.found or control.rows is None or control.columns is None:
+        return []
+    colours = set(control.colours)
+    (r0, r1), (c0, c1) = control.rows, control.columns
+    found = []
+    for track in tracks:
+        rows, cols = track.rows(), track.columns()
+        if (set(track.colours()) & colours and rows[0] <= r1 + CONTROL_REACH
+                and rows[1] >= r0 - CONTROL_REACH and cols[0] <= c1 + CONTROL_REACH
+                and cols[1] >= c0 - CONTROL_REACH):
+            found.append(track)
+    return found
+
+
+def colour_track(run: ScriptedRun, control: Control, ident: int) -> Track | None:
+    """The controlled object followed by its colours near where the probes saw it: in each
+    frame the largest blob of those colours (for an object that the scenery rule hid - a
+    skier that stands still is "scenery" - or that the tracker cut into pieces)."""
+    if control.rows is None or control.columns is None:
+        return None
+    height, width = run.rgb.shape[1:3]
+    reach = CONTROL_REACH
+    r0, r1 = max(0, control.rows[0] - reach), min(height, control.rows[1] + reach + 1)
+    c0, c1 = max(0, control.columns[0] - reach), min(width, control.columns[1] + reach + 1)
+    wanted = np.array([(r << 16) | (g << 8) | b for r, g, b in control.colours], dtype=np.uint32)
+    track = Track(ident)
+    for index, frame in enumerate(run.rgb):
+        packed = np.zeros(frame.shape[:2], dtype=np.uint32)
+        packed[r0:r1, c0:c1] = pack_rgb(frame[r0:r1, c0:c1])
+        parts = frame_components(packed, index, np.isin(packed, wanted) & (packed > 0))
+        if parts:
+            track.parts[index] = max(parts, key=lambda p: p.pixels)
+    return track if len(track.parts) >= 2 else None
+
+
+def find_player(run: ScriptedRun, tracks: list[Track],
+                control: Control | None = None) -> Player | None:
     """The track that moves most while actions are pressed, relative to its motion at rest.
 
-    At rest: during the no-ops, and in the second half of every release.
+    At rest: during the no-ops, and in the second half of every release. With the
+    controllability probes' verdict (``control``) only the tracks of the controlled object
+    are candidates, on the axis the presses moved it along; without one (or when no track
+    fits it) every track is.
     """
     best: tuple[float, Track, str] | None = None
     rests = [range(1, run.noops + 1)] + [range(w.start + w.press + w.release // 2, w.end)
                                           for w in run.windows]
-    for track in tracks:
+    candidates = controlled_tracks(tracks, control) if control is not None else []
+    if control is not None and control.found and (
+            not candidates or max(len(t.parts) for t in candidates) < len(run.rgb) // 2):
+        own = colour_track(run, control, len(tracks))
+        if own is not None:
+            tracks.append(own)
+            candidates = [own]
+    if candidates:  # a blob seen in a few frames only is a piece, not the player
+        longest = max(len(t.parts) for t in candidates)
+        candidates = [t for t in candidates if len(t.parts) * 4 >= longest]
+    axes = (control.axis,) if candidates and control is not None and control.axis else ("x", "y")
+    least = 0.0 if candidates else 2.0
+    for track in candidates or tracks:
         alone = sum(track.path_length(rest) for rest in rests)
-        for axis in ("x", "y"):
+        for axis in axes:
             pressed = 0.0
             for window in run.windows:
                 moves = _moves(track, window, axis)
                 if moves is not None:
                     pressed += abs(sum(moves))
             score = pressed - 4.0 * alone
-            if pressed >= 2.0 and (best is None or score > best[0]):
+            if pressed >= least and (best is None or score > best[0]):
                 best = (score, track, axis)
     if best is None:
         return None
     _, track, axis = best
+    # with a verdict, "its colours" are those that responded (a boxer touching the other one
+    # has both boxers' colours in its blob)
+    colours = set(control.colours) if candidates and control is not None else set(track.colours())
+    return on_axis(run, tracks, track, axis, colours)
+
+
+def on_axis(run: ScriptedRun, tracks: list[Track], track: Track, axis: str,
+            colours: set[tuple[int, int, int]]) -> Player:
+    """The player ``track`` seen along ``axis``: its responses there, and the other tracks of
+    ``colours`` that move with it."""
     responses = [r for w in run.windows if (r := response(track, w, axis)) is not None
                  and abs(r.displacement) >= 1.0]
     mine = {r.action: r.direction for r in responses}
+    w, h = track.size()
     others = []
     for other in tracks:
-        if other is track or not set(other.colours()) & set(track.colours()):
-            continue
+        ow, oh = other.size()
+        if other is track or not set(other.colours()) & colours or ow * oh * 4 < w * h:
+            continue  # (a ball of the paddle's colour is no part of it)
         theirs = [response(other, w, axis) for w in run.windows]
         if any(r is not None and abs(r.displacement) >= 1.0 and mine.get(r.action) == r.direction
                for r in theirs):
@@ -382,6 +454,8 @@ class Exploration:
     tracks: list[Track]
     player: Player | None
     movers: list[Mover]
+    control: Control | None = None
+    """The controllability probes' verdict (``None``: not probed)."""
 
     def static(self) -> list[Track]:
         moving = {m.track.id for m in self.movers}
@@ -390,11 +464,12 @@ class Exploration:
         return [t for t in self.tracks if t.id not in moving and len(t.parts) > 2]
 
 
-def explore(run: ScriptedRun) -> Exploration:
-    """Analyse a scripted run."""
+def explore(run: ScriptedRun, control: Control | None = None) -> Exploration:
+    """Analyse a scripted run (with the controllability probes' verdict, if given)."""
     colours = colour_table(run)
     background = colours[0].rgb
     r, g, b = background
     tracks = track_objects(run, (r << 16) | (g << 8) | b)
-    player = find_player(run, tracks)
-    return Exploration(run, colours, background, tracks, player, find_movers(run, tracks, player))
+    player = find_player(run, tracks, control)
+    return Exploration(run, colours, background, tracks, player, find_movers(run, tracks, player),
+                       control)
