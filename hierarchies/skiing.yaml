@@ -53,7 +53,7 @@ units:
   position:
     description: skier minus the middle of the gate (px), less the heading's share
     perception: distance
-    reference: {units: {direction: 1.0, heading: -20.0}}
+    reference: {units: {direction: 1.0, heading: -17.0}}
     gain: 0.05
     output: {function: proportional, limit: [-2.0, 2.0]}
   press:
