@@ -1,7 +1,7 @@
 # Boxing from YAML only, on the generic `objects` perception (grayscale frames).
 # Our boxer is white (gray 214), the opponent black (gray 0), both inside the ropes (rows
 # 36-177, columns 30-129; the scores above are outside). The tree lines our boxer up with the
-# opponent along y, 15 px below it (`level`: a glove meets the head); `side` and `gap` hold the
+# opponent along y, 10 px below it (`level`: a glove meets the head); `side` and `gap` hold the
 # boxers a punch apart along x (a second axis); `punch` presses FIRE one step in four (a third).
 name: boxing
 description: The white boxer stands a punch from the opponent, glove level with its head, and punches.
@@ -30,7 +30,7 @@ units:
     description: our boxer's x minus the opponent's (px); kept at a punch's reach on its side
     perception: {signals: {boxer_x: 1.0, opponent_x: -1.0}}
     reference: {units: {side: 20.0}}
-    gain: 0.25
+    gain: 0.5
     output: {function: proportional, limit: [-2.0, 2.0]}
   punch:
     description: FIRE on one step in four (a punch takes a few frames; a held button is one)
@@ -41,7 +41,7 @@ units:
   level:
     description: how far below the opponent our boxer stands (px); glove to head, not head to head
     perception: 0
-    reference: 15
+    reference: 10
   distance:
     description: our boxer minus the opponent along y (px); kept at 0
     perception: distance
