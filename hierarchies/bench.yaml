@@ -7,3 +7,6 @@ games:
   Pong: {paper: pong.yaml, machado: pong-v5.yaml}
   Kaboom: {paper: kaboom-objects.yaml}
   LostLuggage: {paper: lostluggage-objects.yaml}
+  Skiing: skiing.yaml
+  Freeway: freeway.yaml
+  Boxing: boxing.yaml

@@ -84,7 +84,8 @@ def test_the_shared_tree_is_the_papers_four_levels():
     assert shape["top_units_fed_by_the_tree"] == []
 
 
-@pytest.mark.parametrize("name", sorted(p.name for p in HIERARCHIES.glob("*.yaml")))
+@pytest.mark.parametrize("name", sorted(p.name for p in HIERARCHIES.glob("*.yaml")
+                                         if p.name != "bench.yaml"))  # (the manifest)
 def test_every_shipped_hierarchy_has_the_shared_tree(name):
     """pong.yaml, pong-v5.yaml, breakout-paper.yaml, pong-paper.yaml, ...: one tree for all."""
     assert tree_shape(load(name)) == tree_shape(load("breakout.yaml")), name

@@ -243,44 +243,41 @@ def run_ray(plan: EvalPlan, todo: list[Task], emit: Emit, workers: int | None,
     Every node must have pctagent and the spec's perception plugin installed.
     At most ``workers`` episodes run at a time (default: the cluster's CPUs).
     """
-    ray = import_ray()
-    address = address or os.environ.get("RAY_ADDRESS") or None
-    options: dict[str, Any] = {"include_dashboard": False, "log_to_driver": False,
-                               "logging_level": logging.ERROR}
-    if address is None and workers:
-        options["num_cpus"] = workers
-    started_here = not ray.is_initialized()
-    if started_here:
-        try:
-            ray.init(address=address, **options)
-        except Exception as exc:
-            where = f"the Ray cluster at {address}" if address else "a local Ray"
-            raise UsageError(f"cannot start or reach {where}: {one_line(exc)}") from None
+    from pct_core.evaluation.ray_session import RaySession
+
+    with RaySession(address, workers) as ray:
+        _run_ray_tasks(ray, plan, todo, emit, workers)
+
+
+RAY_RETRIES = 2
+"""Times Ray plays an episode again when its worker process dies (killed, out of memory, a lost
+node); an exception inside the episode is not retried: it is the episode's error row."""
+
+
+def _run_ray_tasks(ray: Any, plan: EvalPlan, todo: list[Task], emit: Emit,
+                   workers: int | None) -> None:
+    """Keep at most ``workers`` (default: the cluster's CPUs) episodes in flight; emit each row."""
+    capacity = workers or max(1, int(ray.cluster_resources().get("CPU", 1)))
+    remote = ray.remote(num_cpus=1, max_retries=RAY_RETRIES)(_ray_play)
+    plan_ref = ray.put(plan)
+    pending = deque(todo)
+    inflight: dict[Any, Task] = {}
     try:
-        capacity = workers or max(1, int(ray.cluster_resources().get("CPU", 1)))
-        remote = ray.remote(num_cpus=1, max_retries=0)(_ray_play)
-        plan_ref = ray.put(plan)
-        pending = deque(todo)
-        inflight: dict[Any, Task] = {}
-        try:
-            while pending or inflight:
-                while pending and len(inflight) < capacity:
-                    task = pending.popleft()
-                    inflight[remote.remote(plan_ref, *task)] = task
-                done, _ = ray.wait(list(inflight), num_returns=1)
-                for ref in done:
-                    index, seed = inflight.pop(ref)
-                    try:
-                        row = ray.get(ref)
-                    except Exception as exc:  # a crashed or lost worker: the episode's error
-                        row = error_row(plan, index, seed, f"Ray task failed: {one_line(exc)}")
-                    emit(row)
-        finally:
-            for ref in inflight:
+        while pending or inflight:
+            while pending and len(inflight) < capacity:
+                task = pending.popleft()
+                inflight[remote.remote(plan_ref, *task)] = task
+            done, _ = ray.wait(list(inflight), num_returns=1)
+            for ref in done:
+                index, seed = inflight.pop(ref)
                 try:
-                    ray.cancel(ref, force=True)
-                except Exception:
-                    pass
+                    row = ray.get(ref)
+                except Exception as exc:  # a worker lost more often than retried: its error
+                    row = error_row(plan, index, seed, f"Ray task failed: {one_line(exc)}")
+                emit(row)
     finally:
-        if started_here:
-            ray.shutdown()
+        for ref in inflight:
+            try:
+                ray.cancel(ref, force=True)
+            except Exception:
+                pass

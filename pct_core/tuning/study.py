@@ -220,7 +220,7 @@ class Tuner:
             study.enqueue_trial(start_values)  # trial 0 measures the spec as it is
         records = [record_of(t, self.params) for t in finished]
         progress = TrialProgress(s.trials, records, self.params, bar=bar, out=stdout)
-        ray_started = self._start_ray()
+        ray_session = self._start_ray()
         ran = 0
         try:
             while len(records) < s.trials:
@@ -258,29 +258,21 @@ class Tuner:
                 self.write_outputs(records, draw=False)
         finally:
             progress.close()
-            if ray_started:
-                backends.import_ray().shutdown()
+            if ray_session is not None:
+                ray_session.__exit__(None, None, None)
         files, best_spec = self.write_outputs(records, draw=True)
         return TuneOutcome(records, ran, resumed, best_of(records), best_spec, files)
 
-    def _start_ray(self) -> bool:
-        """One Ray session for all trials (each `evaluate` would otherwise start its own)."""
+    def _start_ray(self) -> Any:
+        """One Ray session for all trials (each `evaluate` would otherwise start its own);
+        None when the backend is not Ray."""
         if self.settings.backend != "ray":
-            return False
-        ray = backends.import_ray()
-        if ray.is_initialized():
-            return False
-        address = self.settings.address or os.environ.get("RAY_ADDRESS") or None
-        options: dict[str, Any] = {"include_dashboard": False, "log_to_driver": False,
-                                   "logging_level": logging.ERROR}
-        if address is None and self.settings.workers:
-            options["num_cpus"] = self.settings.workers
-        try:
-            ray.init(address=address, **options)
-        except Exception as exc:
-            where = f"the Ray cluster at {address}" if address else "a local Ray"
-            raise UsageError(f"cannot start or reach {where}: {one_line(exc)}") from None
-        return True
+            return None
+        from pct_core.evaluation.ray_session import RaySession
+
+        session = RaySession(self.settings.address, self.settings.workers)
+        session.__enter__()
+        return session
 
     def _replay_walk(self, finished: Sequence[Any]) -> EColiWalk:
         """The e-coli walk after the stored trials: the same proposals, told the stored scores."""

@@ -30,7 +30,7 @@ from pct_core.errors import SpecError
 from pct_core.plugins.registry import PluginRegistry, load_plugins
 from pct_core.spec.check import load_checked_spec
 
-SHIPPED = sorted(HIERARCHIES.glob("*.yaml"))
+SHIPPED = sorted(p for p in HIERARCHIES.glob("*.yaml") if p.name != "bench.yaml")  # no manifest
 TEXTS = [path.read_text() for path in SHIPPED]
 DATA = [yaml.safe_load(text) for text in TEXTS]
 EXAMPLE_SECONDS = 10

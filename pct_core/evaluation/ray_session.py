@@ -1,0 +1,158 @@
+"""Starting Ray for `pct eval` / `pct tune`, and cleaning up after a driver that was killed.
+
+``ray.init()`` without an address starts a local Ray (a GCS server, a raylet and a few
+monitors) as children of the driver. When the driver ends normally, ``ray.shutdown()`` stops
+them; when it is killed (SIGKILL, the OOM killer) they stay behind, holding memory and CPUs.
+So each local Ray that pctagent starts is marked: a file ``pctagent-driver`` in the Ray
+session's directory holds the driver's process id. The next pctagent that starts a local Ray
+first stops the processes of every marked session whose driver is gone (found by the session's
+name in their command line). Sessions pctagent did not start (``ray start --head``, another
+program's) carry no mark and are never touched.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import signal
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+from pct_core.errors import UsageError
+
+MARK = "pctagent-driver"
+"""The file in a Ray session directory that says which pctagent process started it."""
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # someone else's process: alive
+        return True
+    return True
+
+
+def _ray_root() -> Path:
+    """Where local Ray keeps its sessions (``RAY_TMPDIR``, else ``/tmp/ray``)."""
+    return Path(os.environ.get("RAY_TMPDIR") or Path(tempfile.gettempdir())) / "ray"
+
+
+def _processes_of(session: str) -> list[int]:
+    """Process ids whose command line names the session (Linux ``/proc``; elsewhere none)."""
+    found = []
+    proc = Path("/proc")
+    if not proc.is_dir():
+        return found
+    me = os.getpid()
+    for entry in proc.iterdir():
+        if not entry.name.isdigit() or int(entry.name) == me:
+            continue
+        try:
+            command = (entry / "cmdline").read_bytes()
+        except OSError:
+            continue
+        if session.encode() in command:
+            found.append(int(entry.name))
+    return found
+
+
+def reap_orphans(root: Path | None = None) -> list[int]:
+    """Stop the processes of the local Ray sessions pctagent started whose driver is gone;
+    return their process ids."""
+    root = root or _ray_root()
+    stopped: list[int] = []
+    try:
+        marks = sorted(root.glob(f"session_*/{MARK}"))
+    except OSError:
+        return stopped
+    for mark in marks:
+        try:
+            pid = int(mark.read_text(encoding="utf-8").split()[0])
+        except (OSError, ValueError, IndexError):
+            continue
+        if _alive(pid):
+            continue
+        pids = _processes_of(mark.parent.name)
+        stopped.extend(pids)
+        for sig in (signal.SIGTERM, signal.SIGKILL):
+            for p in pids:
+                try:
+                    os.kill(p, sig)
+                except OSError:
+                    pass
+            deadline = time.monotonic() + 3.0
+            while any(_alive(p) for p in pids) and time.monotonic() < deadline:
+                time.sleep(0.05)
+            pids = [p for p in pids if _alive(p)]
+            if not pids:
+                break
+        try:
+            mark.unlink()
+        except OSError:
+            pass
+    return stopped
+
+
+def _mark_session(ray: Any) -> Path | None:
+    """Mark the local session this process just started (None if Ray does not say where it
+    is: then nothing can be reaped later, and nothing else changes)."""
+    try:
+        session = Path(ray._private.worker.global_worker.node.get_session_dir_path())
+        mark = session / MARK
+        mark.write_text(f"{os.getpid()}\n", encoding="utf-8")
+        return mark
+    except Exception:
+        return None
+
+
+class RaySession:
+    """Ray, started (or joined) for one command: ``with RaySession(address, workers) as ray:``.
+
+    Joins the cluster at ``address`` (or ``RAY_ADDRESS``), else starts a local Ray of
+    ``workers`` CPUs after reaping the local sessions of killed pctagent drivers; does nothing
+    when Ray is already initialised in this process. Stops what it started on exit.
+    """
+
+    def __init__(self, address: str | None, workers: int | None) -> None:
+        self.address = address or os.environ.get("RAY_ADDRESS") or None
+        self.workers = workers
+        self.started = False
+        self.mark: Path | None = None
+
+    def __enter__(self) -> Any:
+        from pct_core.evaluation.backends import import_ray, one_line
+
+        ray = import_ray()
+        if ray.is_initialized():
+            return ray
+        options: dict[str, Any] = {"include_dashboard": False, "log_to_driver": False,
+                                   "logging_level": logging.ERROR}
+        if self.address is None:
+            reap_orphans()
+            if self.workers:
+                options["num_cpus"] = self.workers
+        try:
+            ray.init(address=self.address, **options)
+        except Exception as exc:
+            where = f"the Ray cluster at {self.address}" if self.address else "a local Ray"
+            raise UsageError(f"cannot start or reach {where}: {one_line(exc)}") from None
+        self.started = True
+        if self.address is None:
+            self.mark = _mark_session(ray)
+        return ray
+
+    def __exit__(self, *exc: object) -> None:
+        if not self.started:
+            return
+        from pct_core.evaluation.backends import import_ray
+
+        import_ray().shutdown()
+        if self.mark is not None:
+            try:
+                self.mark.unlink()
+            except OSError:
+                pass
