@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import argparse
 import re
-from pathlib import Path
 
 from pct_core.commands.options import whole_number
 from pct_core.errors import UsageError
+from pct_core.paths import check_output_dir
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -22,8 +22,11 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                        "as data) and DIR/suggested.yaml (a starting hierarchy with the generic "
                        "'objects' perception). See docs/new-game.md.")
     p.add_argument("env_id", metavar="ENV_ID", help="a gymnasium id, e.g. ALE/Kaboom-v5")
-    p.add_argument("--out", type=Path, metavar="DIR",
-                   help="output directory (default: explore-<game>)")
+    p.add_argument("--out", metavar="DIR",
+                   help="output directory (default: explore-<game>); an earlier report there "
+                   "is kept unless --force")
+    p.add_argument("--force", action="store_true",
+                   help="replace the report, explore.json and suggested.yaml already in DIR")
     p.add_argument("--noops", type=whole_number(0, 5000), default=60, metavar="N",
                    help="NOOP frames before the first press (0-5000, default 60)")
     p.add_argument("--press", type=whole_number(1, 500), default=12, metavar="N",
@@ -44,6 +47,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(handler=main)
 
 
+OUTPUTS = ("report.md", "explore.json", "suggested.yaml")
+"""What `pct explore` writes into its directory (with the pictures)."""
+
+
 def game_name(env_id: str) -> str:
     """``ALE/Kaboom-v5`` -> ``kaboom``; ``PongNoFrameskip-v4`` -> ``pong``."""
     base = env_id.split("/")[-1]
@@ -58,9 +65,14 @@ def main(args: argparse.Namespace) -> int:
     from pct_core.explore.script import run_script
     from pct_core.explore.trial import trial
 
-    out: Path = args.out or Path(f"explore-{game_name(args.env_id)}")
-    if out.exists() and not out.is_dir():
-        raise UsageError(f"--out {out} exists and is not a directory")
+    if args.out is not None and not args.out.strip():
+        raise UsageError("--out '': give a directory name (an empty one would write into the "
+                         "current directory)")
+    out = check_output_dir(args.out or f"explore-{game_name(args.env_id)}")
+    earlier = [name for name in OUTPUTS if (out / name).exists()]
+    if earlier and not args.force:
+        raise UsageError(f"--out {out}: holds an earlier report ({', '.join(earlier)}); "
+                         "choose another --out, or --force to replace it")
     run = run_script(args.env_id, noops=args.noops, press=args.press, release=args.release,
                      seed=args.seed, frameskip=args.frameskip)
     control = judge(run_probes(args.env_id, starts=args.starts, noops=args.noops,

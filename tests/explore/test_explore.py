@@ -83,3 +83,20 @@ def test_pct_explore_rejects_a_bad_option_value_in_one_line(tmp_path):
     assert result.returncode == 2
     assert len(result.stderr.strip().splitlines()) == 1 and "expected a whole number from 1 to 500, got 0" in result.stderr
     assert not (tmp_path / "x").exists()
+
+
+def test_an_earlier_report_is_kept_unless_force(tmp_path, capsys):
+    """Issue 25 (4): `--out DIR` replaced an existing report without asking; `--out ''` wrote
+    into the current directory. In-process, refused before anything is played."""
+    from pct_core.cli import main
+
+    out = tmp_path / "mine"
+    out.mkdir()
+    (out / "report.md").write_text("my notes", encoding="utf-8")
+    assert main(["explore", "ALE/Kaboom-v5", "--out", str(out)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [f"pct explore: error: --out {out}: holds an earlier report (report.md); "
+                   "choose another --out, or --force to replace it"]
+    assert (out / "report.md").read_text(encoding="utf-8") == "my notes"
+    assert main(["explore", "ALE/Kaboom-v5", "--out", ""]) == 2
+    assert "--out '': give a directory name" in capsys.readouterr().err
