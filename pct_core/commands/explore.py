@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import argparse
 import re
-from pathlib import Path
 
 from pct_core.commands.options import whole_number
 from pct_core.errors import UsageError
+from pct_core.paths import check_output_dir
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -22,8 +22,11 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                        "as data) and DIR/suggested.yaml (a starting hierarchy with the generic "
                        "'objects' perception). See docs/new-game.md.")
     p.add_argument("env_id", metavar="ENV_ID", help="a gymnasium id, e.g. ALE/Kaboom-v5")
-    p.add_argument("--out", type=Path, metavar="DIR",
-                   help="output directory (default: explore-<game>)")
+    p.add_argument("--out", metavar="DIR",
+                   help="output directory (default: explore-<game>); an earlier report there "
+                   "is kept unless --force")
+    p.add_argument("--force", action="store_true",
+                   help="replace the report, explore.json and suggested.yaml already in DIR")
     p.add_argument("--noops", type=whole_number(0, 5000), default=60, metavar="N",
                    help="NOOP frames before the first press (0-5000, default 60)")
     p.add_argument("--press", type=whole_number(1, 500), default=12, metavar="N",
@@ -33,7 +36,19 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--frameskip", type=whole_number(1, 16), default=1, metavar="K",
                    help="emulator frames per step (1-16, default 1: per-frame dynamics)")
     p.add_argument("--seed", type=whole_number(0, 2**31 - 1), default=0, metavar="S")
+    p.add_argument("--starts", type=whole_number(1, 20), default=3, metavar="N",
+                   help="controllability probes: emulator states (seeds S, S+1, ...) each "
+                   "action is pressed from and compared with no press (1-20, default 3)")
+    p.add_argument("--probe-frames", type=whole_number(1, 200), default=8, metavar="N",
+                   help="frames each probe holds its action (1-200, default 8)")
+    p.add_argument("--trial-frames", type=whole_number(0, 100000), default=3000, metavar="N",
+                   help="frames of the trial game that picks suggested.yaml among the "
+                   "candidate hierarchies (0: no trial, the first candidate; default 3000)")
     p.set_defaults(handler=main)
+
+
+OUTPUTS = ("report.md", "explore.json", "suggested.yaml")
+"""What `pct explore` writes into its directory (with the pictures)."""
 
 
 def game_name(env_id: str) -> str:
@@ -45,16 +60,26 @@ def game_name(env_id: str) -> str:
 
 def main(args: argparse.Namespace) -> int:
     from pct_core.explore.analysis import explore
-    from pct_core.explore.report import write_report
+    from pct_core.explore.control import judge, run_probes
+    from pct_core.explore.report import whose, write_report
     from pct_core.explore.script import run_script
+    from pct_core.explore.trial import trial
 
-    out: Path = args.out or Path(f"explore-{game_name(args.env_id)}")
-    if out.exists() and not out.is_dir():
-        raise UsageError(f"--out {out} exists and is not a directory")
+    if args.out is not None and not args.out.strip():
+        raise UsageError("--out '': give a directory name (an empty one would write into the "
+                         "current directory)")
+    out = check_output_dir(args.out or f"explore-{game_name(args.env_id)}")
+    earlier = [name for name in OUTPUTS if (out / name).exists()]
+    if earlier and not args.force:
+        raise UsageError(f"--out {out}: holds an earlier report ({', '.join(earlier)}); "
+                         "choose another --out, or --force to replace it")
     run = run_script(args.env_id, noops=args.noops, press=args.press, release=args.release,
                      seed=args.seed, frameskip=args.frameskip)
-    exploration = explore(run)
-    write_report(exploration, out, f"{game_name(args.env_id)}-objects")
+    control = judge(run_probes(args.env_id, starts=args.starts, noops=args.noops,
+                               press=args.probe_frames, seed=args.seed))
+    exploration = explore(run, control)
+    suggestion = write_report(exploration, out, f"{game_name(args.env_id)}-objects",
+                              trial(args.trial_frames, args.seed) if args.trial_frames else None)
     player = exploration.player
     print(f"{args.env_id}: {len(run.rgb)} frames, {len(exploration.colours)} colours, "
           f"{len(exploration.tracks)} objects tracked")
@@ -72,5 +97,10 @@ def main(args: argparse.Namespace) -> int:
         print(f"moves by itself: #{mover.track.id} colours "
               f"{[list(c) for c in mover.track.colours()]} {w}x{h} px, {mover.speed:g} px/frame"
               + (f", appeared after {mover.appeared_after}" if mover.appeared_after else ""))
+    for line in whose(exploration):
+        print(line)
+    if suggestion.trials:
+        print("suggested.yaml: " + suggestion.kind + " (trial scores: "
+              + ", ".join(f"{k} {v:g}" for k, v in suggestion.trials) + ")")
     print(f"wrote {out / 'report.md'}, {out / 'explore.json'}, {out / 'suggested.yaml'}")
     return 0
