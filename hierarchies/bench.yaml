@@ -10,3 +10,6 @@ games:
   Skiing: skiing.yaml
   Freeway: freeway.yaml
   Boxing: boxing.yaml
+  Bowling: bowling.yaml
+  Atlantis: atlantis.yaml
+  DemonAttack: demonattack.yaml

@@ -27,7 +27,7 @@ from pct_core.play.envs import known_env_ids, suggest_env_ids
 from pct_core.plugins.registry import PluginRegistry, load_plugins
 from pct_core.spec.check import CheckedSpec, check_spec
 from pct_core.spec.load import LoadedSpec, load_spec, parse_spec
-from pct_core.spec.model import EnvSpec, RunSpec
+from pct_core.spec.model import ONE_AXIS_KEYS, EnvSpec, RunSpec
 from pct_core.spec.yaml_lines import LocatedData
 
 _NOT_BEHAVIOUR = {"name", "description", "run", "tune"}
@@ -76,7 +76,7 @@ class EvalPlan:
         A random agent's plan has no hierarchy: its copy is the environment and
         the ``run`` settings it played, and says how to replay an episode.
         """
-        data = dict(self.spec_data)
+        data = _loadable(self.spec_data)
         if self.agent != "hierarchy":
             data["run"] = {"episodes": episodes, "seed": self.seed, "noop_max": self.noop_max,
                            **({"max_frames": self.max_frames} if self.max_frames else {})}
@@ -102,6 +102,17 @@ def _strip_descriptions(value: Any) -> Any:
     if isinstance(value, list):
         return [_strip_descriptions(v) for v in value]
     return value
+
+
+def _loadable(data: dict[str, Any]) -> dict[str, Any]:
+    """The dumped spec as a file that loads again: an actuator with ``axes`` is dumped with the
+    one-axis keys at their defaults too, which the loader refuses beside ``axes`` (the spec
+    hash stays that of the full dump)."""
+    data = dict(data)
+    actuator = data.get("actuator")
+    if isinstance(actuator, dict) and actuator.get("axes"):
+        data["actuator"] = {k: v for k, v in actuator.items() if k not in ONE_AXIS_KEYS}
+    return data
 
 
 def spec_hash(spec_data: dict[str, Any]) -> str:

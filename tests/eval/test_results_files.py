@@ -112,3 +112,19 @@ def test_a_results_file_that_links_to_a_device_or_to_itself_is_one_line(finished
         err = capsys.readouterr().err.strip().splitlines()
         assert len(err) == 1 and f"{out}/{message}" in err[0], err
     assert (out / EPISODES).is_symlink()  # nothing replaced
+
+
+def test_the_spec_copy_of_a_several_axes_hierarchy_loads_again(tmp_path, capsys):
+    """DIR/spec.yaml of a spec with actuator axes dumped the one-axis keys beside `axes`, which
+    the loader refuses: the printed replay command failed."""
+    from support import HIERARCHIES
+
+    from pct_core.cli import main
+
+    out = tmp_path / "r"
+    assert main(["eval", str(HIERARCHIES / "bowling.yaml"), "--protocol", "paper", "--episodes",
+                 "1", "--max-frames", "200", "--backend", "serial", "--no-plot", "--out",
+                 str(out)]) == 0
+    capsys.readouterr()
+    assert main(["validate", str(out / "spec.yaml")]) == 0
+    assert main(["run", str(out / "spec.yaml"), "--seed", "0", "--max-frames", "200"]) == 0
