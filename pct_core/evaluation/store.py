@@ -24,7 +24,7 @@ from typing import Any
 from pct_core import __version__
 from pct_core.errors import UsageError
 from pct_core.evaluation.plan import EvalPlan
-from pct_core.paths import PROBE_PREFIX, check_output_dir
+from pct_core.paths import PROBE_PREFIX, InputFileError, check_output_dir, read_text_file
 from pct_core.play.runner import END_REASONS, ERROR, end_reason
 
 FORMAT = "pctagent-eval/1"
@@ -189,11 +189,7 @@ class ResultsDir:
                             "pctagent": __version__, "plan": plan.as_dict()}
                 write_atomic(path / MANIFEST, json.dumps(manifest, indent=2) + "\n")
             else:
-                recorded = {key: manifest.get(key) for key in plan.identity()}
-                if recorded != plan.identity():
-                    raise UsageError(f"--out {path}: holds another evaluation "
-                                     f"({_describe_difference(recorded, plan.identity())}); "
-                                     "use a new --out, or the spec and options it was made with")
+                check_same_evaluation(path, manifest, plan)
             results = cls(path, manifest, lock=lock)
             results.rows = _read_rows(path / EPISODES, manifest, repair=True)
         except BaseException:
@@ -210,6 +206,15 @@ class ResultsDir:
     # -- writing ---------------------------------------------------------------------------
     def writer(self) -> RowWriter:
         return RowWriter(self.episodes_csv)
+
+
+def check_same_evaluation(path: Path, manifest: dict[str, Any], plan: EvalPlan) -> None:
+    """Raise a one-line UsageError unless ``manifest`` (of ``path``) records ``plan``'s evaluation."""
+    recorded = {key: manifest.get(key, IDENTITY_DEFAULTS.get(key)) for key in plan.identity()}
+    if recorded != plan.identity():
+        raise UsageError(f"--out {path}: holds another evaluation "
+                         f"({_describe_difference(recorded, plan.identity())}); "
+                         "use a new --out, or the spec and options it was made with")
 
 
 def _not_a_results_directory(path: Path) -> UsageError:
@@ -246,7 +251,10 @@ _MANIFEST_KEYS: dict[str, tuple[str, Any]] = {
     "max_frames": ("a whole number >= 1 or null", lambda v: v is None or _is_whole(v, 1)),
 }
 """The keys every run.json has (the evaluation's identity), with the type each must have."""
+IDENTITY_DEFAULTS: dict[str, Any] = {"agent": "hierarchy"}
+"""Identity keys a run.json made before they existed lacks, and the value it had then."""
 _OPTIONAL_KEYS: dict[str, tuple[str, Any]] = {
+    "agent": ("a string", lambda v: isinstance(v, str)),
     "spec_name": ("a string", lambda v: isinstance(v, str)),
     "spec_file": ("a string", lambda v: isinstance(v, str)),
     "game": ("a string", lambda v: isinstance(v, str)),
@@ -260,13 +268,31 @@ def _is_whole(value: Any, minimum: int) -> bool:
     return isinstance(value, int) and not isinstance(value, bool) and value >= minimum
 
 
-def _read_manifest(path: Path) -> dict[str, Any] | None:
-    file = path / MANIFEST
-    if not file.exists():
+MAX_RESULTS_BYTES = 256 * 1024 * 1024
+"""The largest results file read (the episodes.csv of 100,000 episodes is about 30 MB): a
+link to a device or a runaway file is refused, not read without end."""
+
+
+def _read_results_file(file: Path) -> str | None:
+    """The text of one of a run's own files (None if there is none): a regular file of at most
+    :data:`MAX_RESULTS_BYTES`; a link to a device, a pipe or a link that loops is one line."""
+    if not os.path.lexists(file):
         return None
     try:
-        manifest = json.loads(file.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+        return read_text_file(file, kind="results file", limit=MAX_RESULTS_BYTES, pipes=False)
+    except InputFileError as exc:
+        raise UsageError(f"{file}: {exc}; this is not a usable results directory: fix or "
+                         "remove the file, or choose another --out") from None
+
+
+def _read_manifest(path: Path) -> dict[str, Any] | None:
+    file = path / MANIFEST
+    text = _read_results_file(file)
+    if text is None:
+        return None
+    try:
+        manifest = json.loads(text)
+    except json.JSONDecodeError as exc:
         raise UsageError(f"{file}: corrupt ({' '.join(str(exc).split())}); this is not a "
                          "usable results directory: choose another --out") from None
     if not isinstance(manifest, dict) or manifest.get("format") != FORMAT:
@@ -287,12 +313,9 @@ def _read_manifest(path: Path) -> dict[str, Any] | None:
 
 
 def _read_rows(file: Path, manifest: dict[str, Any], *, repair: bool) -> list[Episode]:
-    if not file.exists():
+    text = _read_results_file(file)
+    if text is None:
         return []
-    try:
-        text = file.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as exc:
-        raise UsageError(f"{file}: cannot read ({' '.join(str(exc).split())})") from None
     if text and not text.endswith("\n"):
         # The last row was torn by a crash in the middle of a write: it never finished, drop it.
         text = text[:text.rfind("\n") + 1]
@@ -390,7 +413,9 @@ class DirLock:
     the holder's process id and host, only to name it in the busy message.
     """
 
-    def __init__(self, path: Path) -> None:
+    def __init__(self, path: Path, *, option: str = "--out", holder: str = "pct eval") -> None:
+        """Lock ``path`` (a directory) or raise a one-line :class:`UsageError` naming ``option``
+        and saying that another ``holder`` has it."""
         self.handle = None
         try:
             import fcntl
@@ -403,11 +428,11 @@ class DirLock:
             handle.seek(0)
             owner = _describe_owner(handle.read())
             handle.close()
-            raise UsageError(f"--out {path}: in use by another pct eval{owner}; wait for it "
-                             "to finish or choose another --out") from None
+            raise UsageError(f"{option} {path}: in use by another {holder}{owner}; wait for it "
+                             f"to finish or choose another {option}") from None
         except OSError as exc:  # a file system without locks
             handle.close()
-            raise UsageError(f"--out {path}: cannot lock {path / LOCK}: "
+            raise UsageError(f"{option} {path}: cannot lock {path / LOCK}: "
                              f"{exc.strerror or exc}") from None
         handle.seek(0)
         handle.truncate()
