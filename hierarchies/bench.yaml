@@ -13,3 +13,7 @@ games:
   Bowling: bowling.yaml
   Atlantis: atlantis.yaml
   DemonAttack: demonattack.yaml
+  Enduro: enduro.yaml
+  VideoPinball: videopinball.yaml
+  FishingDerby: fishingderby.yaml
+  Riverraid: riverraid.yaml
