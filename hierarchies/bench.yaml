@@ -5,8 +5,8 @@
 games:
   Breakout: {paper: breakout.yaml, machado: breakout-v5.yaml}
   Pong: {paper: pong.yaml, machado: pong-v5.yaml}
-  Kaboom: {paper: kaboom-objects.yaml}
-  LostLuggage: {paper: lostluggage-objects.yaml}
+  Kaboom: kaboom-objects.yaml
+  LostLuggage: lostluggage-objects.yaml
   Skiing: skiing.yaml
   Freeway: freeway.yaml
   Boxing: boxing.yaml

@@ -18,11 +18,13 @@
 name: kaboom-objects
 description: Buckets follow the lowest falling bomb; perception by colour keys only.
 env:
+  frameskips: [1, 4]
   id: ALE/Kaboom-v5
   kwargs: {frameskip: 1, repeat_action_probability: 0.0, obs_type: grayscale}
 perception:
   plugin: objects
   params:
+    velocity_unit: frame
     player: buckets
     axis: x
     target: bomb

@@ -19,11 +19,13 @@
 name: lostluggage-objects
 description: The travellers catch the lowest falling suitcase where it will reach them.
 env:
+  frameskips: [1, 4]
   id: ALE/LostLuggage-v5
   kwargs: {frameskip: 1, repeat_action_probability: 0.0, obs_type: grayscale}
 perception:
   plugin: objects
   params:
+    velocity_unit: frame
     player: travellers
     axis: x
     target: suitcase
