@@ -78,6 +78,8 @@ class GameRow:
     hns_measured_random: float | None = None
     ge_human: bool | None = None
     gt_agent57: bool | None = None
+    above_random_here: bool | None = None
+    """Clearly above the random agent measured here: the two 95% CIs do not overlap."""
     note: str = ""
 
 
@@ -107,6 +109,8 @@ def game_row(game: str, spec: str | None, directory: Path, episodes: int, with_r
     if not row.ours.complete or (row.random_here is not None and not row.random_here.complete):
         row.status = INCOMPLETE
         return row
+    if row.random_here is not None:
+        row.above_random_here = row.ours.ci95[0] > row.random_here.ci95[1]
     random, human = values["random"], values["human"]
     if random is not None and human is not None and human != random:
         row.hns = float(human_normalised(row.ours.mean, random, human))
@@ -131,6 +135,7 @@ def aggregates(rows: list[GameRow]) -> dict[str, Any]:
         result[name] = {"value": value.value, "ci95": list(value.ci95)}
     result["ge_human"] = sum(1 for r in used if r.ge_human)
     result["gt_agent57"] = sum(1 for r in used if r.gt_agent57)
+    result["above_random_here"] = sum(1 for r in used if r.above_random_here)
     return result
 
 
@@ -173,7 +178,7 @@ def render(document: dict[str, Any]) -> str:
                   "full-length evaluation.", ""]
     header = ["game", "spec", "episodes", "mean", "95% CI", "random (here)", f"random{dagger}",
               f"human{dagger}", f"DQN{dagger}", f"Agent57{dagger}", f"MuZero{dagger}", "HNS",
-              "HNS (random here)", ">= human", "> Agent57"]
+              "HNS (random here)", "> random (here)", ">= human", "> Agent57"]
     lines += ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     skipped, sticky_lines = [], []
     for r in rows:
@@ -191,13 +196,14 @@ def render(document: dict[str, Any]) -> str:
                      _fmt(ours["mean"]) if ours["mean"] is not None else "-", "-"]
             lines.append("| " + " | ".join([name, f"`{Path(r['spec']).name}`", *state,
                                             random_here,
-                                            *published, "-", "-", "-", "-"]) + " |")
+                                            *published, "-", "-", "-", "-", "-"]) + " |")
         else:
             lines.append("| " + " | ".join([
                 name, f"`{Path(r['spec']).name}`", str(ours["n"]), _fmt(ours["mean"]),
                 _ci(ours["ci95"]),
                 random_here, *published, _fmt(r["hns"]), _fmt(r["hns_measured_random"]),
-                _mark(r["ge_human"]), _mark(r["gt_agent57"])]) + " |")
+                _mark(r.get("above_random_here")), _mark(r["ge_human"]),
+                _mark(r["gt_agent57"])]) + " |")
         if r["sticky"] and protocol == "machado":
             figures = ", ".join(
                 f"{s['agent']} {APPROX if s['approx'] else ''}"
@@ -248,4 +254,5 @@ def _aggregate_lines(agg: dict[str, Any], rows: list[dict[str, Any]]) -> list[st
              for key, label in (("median", "median"), ("iqm", "IQM"), ("mean", "mean"))]
     return [f"Across {len(games)} of the 57 Atari-57 games (the complete rows): human-normalised "
             + ", ".join(parts) + f"; >= human in {agg['ge_human']}, > Agent57 in "
-            f"{agg['gt_agent57']}. 95% intervals: {agg['method']}.", ""]
+            f"{agg['gt_agent57']}, clearly above the random agent measured here (95% CIs apart) "
+            f"in {agg.get('above_random_here', '-')}. 95% intervals: {agg['method']}.", ""]

@@ -53,20 +53,28 @@ def test_bench_writes_one_row_per_game_and_the_aggregate_then_resumes(tmp_path, 
     kaboom = next(g for g in document["games"] if g["game"] == "Kaboom")
     assert not kaboom["atari57"] and kaboom["hns"] is None
     aggregate = document["aggregate"]
-    assert aggregate["games"] == [g for g in games if g in ("Breakout", "Pong")]
+    atari = [g["game"] for g in document["games"] if g["atari57"]]
+    assert aggregate["games"] == atari and "Breakout" in atari and "Kaboom" not in atari
     hns = sorted(g["hns"] for g in document["games"] if g["hns"] is not None)
-    assert aggregate["median"]["value"] == sum(hns) / 2
+    middle = len(hns) // 2
+    assert aggregate["median"]["value"] == (hns[middle] if len(hns) % 2 else
+                                            (hns[middle - 1] + hns[middle]) / 2)
     for name in ("median", "iqm", "mean"):
         low, high = aggregate[name]["ci95"]
         assert low <= aggregate[name]["value"] <= high
-    assert "Across 2 of the 57 Atari-57 games" in markdown
+    for game in document["games"]:  # clearly above the random agent: the two CIs apart
+        assert game["above_random_here"] == (game["ours"]["ci95"][0]
+                                             > game["random_here"]["ci95"][1])
+    assert aggregate["above_random_here"] == sum(1 for g in document["games"]
+                                                 if g["atari57"] and g["above_random_here"])
+    assert f"Across {len(atari)} of the 57 Atari-57 games" in markdown
     assert "300 emulator frames: not a full-length evaluation" in markdown
 
     # The same command again plays nothing, and `pct report DIR` shows the same table.
     assert main(["bench", "--protocol", "paper", "--manifest", str(MANIFEST), "--out", str(out),
                  *BENCH]) == 0
     again = capsys.readouterr().out
-    assert "played 0 episode(s) now, 16 already finished" in again
+    assert f"played 0 episode(s) now, {4 * len(games)} already finished" in again
     assert (out / "bench.md").read_text(encoding="utf-8") == markdown
     assert main(["report", str(out)]) == 0
     assert capsys.readouterr().out == markdown
@@ -87,7 +95,7 @@ def test_bench_writes_one_row_per_game_and_the_aggregate_then_resumes(tmp_path, 
     pong = next(line for line in text.splitlines() if line.startswith("| Pong"))
     assert "**incomplete** 1/2 (1 failed); random 2/2" in pong
     assert "Incomplete (failed or missing episodes" in text and "Pong. They are not" in text
-    assert "Across 1 of the 57 Atari-57 games" in text
+    assert f"Across {len(atari) - 1} of the 57 Atari-57 games" in text  # all but Pong
 
 
 
