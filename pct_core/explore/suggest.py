@@ -16,13 +16,15 @@ without a trial). With no player found, one placeholder hierarchy says so.
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass, replace
+from typing import Protocol
 
 import numpy as np
 
+from pct_core.control.actuator import combined_name
 from pct_core.explore.analysis import Exploration, Mover, Track, changing_mask, on_axis
 from pct_core.explore.control import axes
+from pct_core.explore.trial import Played
 from pct_perception.colour import pack_rgb
 
 Rgb = tuple[int, int, int]
@@ -334,17 +336,109 @@ def candidates(exploration: Exploration, name: str) -> list[Candidate]:
     if player is None:
         return [_no_player(exploration, name)]
     found = []
-    for axis in axes(exploration.control, player.axis):
-        seen = exploration if axis == player.axis else replace(exploration, player=on_axis(
-            exploration.run, exploration.tracks, player.track, axis,
-            set(exploration.control.colours) if exploration.control else set(player.colours())))
-        found += [replace(c, kind=c.kind + ("" if axis == player.axis else f"@{axis}"))
-                  for c in _candidates_along(seen, name)]
+    both = axes(exploration.control, player.axis)
+    seen = {axis: exploration if axis == player.axis else replace(exploration, player=on_axis(
+        exploration.run, exploration.tracks, player.track, axis,
+        set(exploration.control.colours) if exploration.control else set(player.colours())))
+        for axis in both}
+    across = None
+    if len(both) == 2:  # the other axis's moves, one the other's opposite (RIGHT and LEFT)
+        positive, negative = moves(seen[both[1]])
+        across = (both[1], positive, _opposite(positive, exploration.run.action_meanings,
+                                               (negative,)))
+    for axis in both:
+        main = axis == player.axis
+        found += [replace(c, kind=c.kind + ("" if main else f"@{axis}"))
+                  for c in _candidates_along(seen[axis], name, across if main else None)]
     return found
 
 
-def _candidates_along(exploration: Exploration, name: str) -> list[Candidate]:
-    """The candidates along the player's axis (``exploration.player.axis``)."""
+def moves(exploration: Exploration) -> tuple[str, str]:
+    """The plain actions (no FIRE) that move the player towards + and - along its axis."""
+    player = exploration.player
+    assert player is not None
+    meanings = exploration.run.action_meanings
+    positive = player.action_for(+1) or _probe_action(exploration, +1)
+    negative = player.action_for(-1) or _probe_action(exploration, -1)
+    positive = positive or _opposite(negative, meanings, ("RIGHT", "DOWN"))
+    negative = negative or _opposite(positive, meanings, ("LEFT", "UP"))
+    if positive == negative:
+        negative = _opposite(positive, meanings, ("LEFT", "UP"))
+    return _plain(positive, meanings), _plain(negative, meanings)
+
+
+def _combines(meanings: tuple[str, ...], along: tuple[str, str], across: tuple[str, str],
+              fire: bool) -> bool:
+    """Whether every action the two axes (and FIRE) can ask for together is one of the game's:
+    each axis's moves are single directions (``UP``, ``LEFT``) on different axes."""
+    names = {"UP", "DOWN", "LEFT", "RIGHT"}
+    if not set(along + across) <= names or len(set(along + across)) != 4:
+        return False
+    parts = [frozenset(), *({a} for a in along)]
+    others = [frozenset(), *({a} for a in across)]
+    for a in parts:
+        for b in others:
+            for f in ((frozenset(), frozenset({"FIRE"})) if fire else (frozenset(),)):
+                if combined_name(frozenset(a | b | f)) not in meanings:
+                    return False
+    return True
+
+
+def _across_units(axis: str, fire: bool) -> list[str]:
+    """The other axis's units, the shared tree's four levels again (``across_``): the player
+    minus the target along ``axis`` kept at 0; and a constant ``fire`` unit to press FIRE."""
+    gap = f"{{signals: {{player_{axis}: 1.0, target_{axis}: -1.0}}}}"
+    lines = ["units:",
+             "  across_distance:",
+             f"    description: player minus target along {axis} (px); kept at 0",
+             f"    perception: {gap}",
+             "    reference: 0",
+             "    gain: 0.5",
+             "    output: {function: proportional, limit: [-12.0, 12.0]}",
+             "  across_direction:",
+             f"    description: the player's velocity along {axis} (px per step)",
+             f"    perception: player_v{axis}",
+             "    reference: {unit: across_distance}",
+             "    gain: 2.0",
+             "    output: {function: proportional, limit: [-24.0, 24.0]}",
+             "  across_position:",
+             f"    description: the player's position error along {axis}, with its velocity",
+             f"    perception: {gap}",
+             "    reference: {unit: across_direction}",
+             "    gain: 0.16",
+             "    output: {function: proportional, limit: [-2, 2]}",
+             "  across_press:",
+             f"    description: signed press rate along {axis}",
+             f"    perception: press_rate_{axis}",
+             "    reference: {unit: across_position}",
+             "    gain: 1.0",
+             "    output: {function: proportional}"]
+    if fire:
+        lines += ["  fire:", "    description: always wants FIRE (pressed every other step)",
+                  "    perception: 0", "    reference: 1", "    gain: 1.0",
+                  "    output: {function: proportional}"]
+    return lines
+
+
+def _axes_actuator(axis: str, along: tuple[str, str], across: tuple[str, str, str],
+                   fire: bool) -> list[str]:
+    """A several-axis actuator: ``press`` along ``axis`` (first: its press rate is
+    ``press_rate``), ``across_press`` along the other, and FIRE."""
+    lines = ["actuator:", "  axes:",
+             f"    {axis}: {{input: press, positive: {along[0]}, negative: {along[1]}, "
+             f"dead_band: 0.5, press_rate_slow: 1}}",
+             f"    {across[0]}: {{input: across_press, positive: {across[1]}, negative: "
+             f"{across[2]}, dead_band: 0.5, press_rate_slow: 1}}"]
+    if fire:
+        lines.append("    fire: {input: fire, positive: FIRE, press_limit: 2}")
+    return lines
+
+
+def _candidates_along(exploration: Exploration, name: str,
+                      other: tuple[str, str, str] | None = None) -> list[Candidate]:
+    """The candidates along the player's axis (``exploration.player.axis``); with
+    ``other`` (the other axis and its positive and negative actions) each target is met on both axes
+    too."""
     run, player = exploration.run, exploration.player
     assert player is not None
     height, width = run.rgb.shape[1:3]
@@ -384,15 +478,9 @@ def _candidates_along(exploration: Exploration, name: str) -> list[Candidate]:
         objects.insert(0, "      " + note)
     speed = max(player.speed(), 1.0)
     meanings = run.action_meanings
-    positive = player.action_for(+1) or _probe_action(exploration, +1)
-    negative = player.action_for(-1) or _probe_action(exploration, -1)
-    positive = positive or _opposite(negative, meanings, ("RIGHT", "DOWN"))
-    negative = negative or _opposite(positive, meanings, ("LEFT", "UP"))
-    if positive == negative:
-        negative = _opposite(positive, meanings, ("LEFT", "UP"))
+    positive, negative = moves(exploration)
     perception = ["perception:", "  plugin: objects", "  params:", "    player: player",
                   f"    axis: {axis}"]
-    positive, negative = _plain(positive, meanings), _plain(negative, meanings)
     fire = (_with_fire(positive, meanings), _with_fire(negative, meanings))
     presses = [("", positive, negative)]
     if all(fire):
@@ -424,9 +512,13 @@ def _candidates_along(exploration: Exploration, name: str) -> list[Candidate]:
         if axis == "y" and r[1] - r[0] < 2:
             r = (0, height)
         band = target.track.size()[1 if axis == "x" else 0]
+        mine, its = (region[0], r) if axis == "x" else (region[1], c)
+        # "nearest" the player's line needs the region on one side of the player's; a region
+        # around it (a roaming opponent, a player searched everywhere) keeps every pixel
+        pick = (f", pick: nearest, band: {max(1, band)}"
+                if sum(mine) != sum(its) else "")
         target_line = (f"      target: {{colours: {_colours(colours, gray, use_gray)}, "
-                       f"rows: [{r[0]}, {r[1]}], columns: [{c[0]}, {c[1]}], pick: nearest, "
-                       f"band: {max(1, band)}}}")
+                       f"rows: [{r[0]}, {r[1]}], columns: [{c[0]}, {c[1]}]{pick}}}")
         launch = target.appeared_after if kind == "target" else None
         for suffix, pos, neg in presses:
             lines = _header(exploration, name, obs_type) + perception + [
@@ -438,6 +530,22 @@ def _candidates_along(exploration: Exploration, name: str) -> list[Candidate]:
             lines += ["run:", "  episodes: 1", "  seed: 0"]
             found.append(Candidate(kind + suffix, "\n".join(lines) + "\n", pos, neg, launch,
                                    target))
+        if other is None:
+            continue
+        for fire_too in (False, True):
+            if not _combines(meanings, (positive, negative), other[1:], fire_too):
+                continue
+            lines = _header(exploration, name, obs_type) + perception + [
+                "    target: target", "    objects:", *objects, target_line,
+                f"# both axes: the shared tree meets the {kind} along {axis}, the "
+                f"across_ units along {other[0]}" + (", FIRE pressed every other step"
+                                                     if fire_too else "")]
+            lines += _across_units(other[0], fire_too)
+            lines += _tree("distance", 0, speed)[1:]  # (after "units:")
+            lines += _axes_actuator(axis, (positive, negative), other, fire_too)
+            lines += ["run:", "  episodes: 1", "  seed: 0"]
+            found.append(Candidate(kind + "+both" + ("+fire" if fire_too else ""),
+                                   "\n".join(lines) + "\n", positive, negative, None, target))
     for end, goal in (("to-low", along[0] + 4), ("to-high", along[1] - 5)):
         for suffix, pos, neg in presses:
             lines = _header(exploration, name, obs_type)
@@ -497,8 +605,34 @@ def _probe_action(exploration: Exploration, direction: int) -> str | None:
     return best[1] if best else None
 
 
-Trial = Callable[[str], float]
-"""Plays a YAML text for a short while and returns its score."""
+class Trial(Protocol):
+    """Plays a YAML text for at most ``frames`` emulator frames (its first call: ``self.frames``)
+    and says the score and whether the game ended (:class:`pct_core.explore.trial.Played`)."""
+
+    frames: int
+
+    def __call__(self, yaml_text: str, frames: int) -> Played: ...
+
+
+LONGER = 4
+"""When some trial games ended and others did not, the unfinished ones play on to this many
+times the trial's frames: a score that is still running is not compared with a final one."""
+
+
+def trial_scores(found: list[Candidate], trial: Trial) -> list[float]:
+    """Every candidate's trial score, made comparable.
+
+    Each plays to game over or ``trial.frames``. A game that ended has its final score; one
+    that did not may still gain (a ball kept in play) or lose (a clock still running, as
+    Skiing's): so if some ended and some did not, the unfinished ones play on to ``LONGER``
+    times as long, and their score there is compared with the final ones. (A candidate that
+    never ends a game that others finish pays for the time it keeps running.)
+    """
+    played = [trial(c.yaml, trial.frames) for c in found]
+    if any(p.ended for p in played) and not all(p.ended for p in played):
+        played = [p if p.ended else trial(c.yaml, trial.frames * LONGER)
+                  for c, p in zip(found, played)]
+    return [p.score for p in played]
 
 
 def suggest(exploration: Exploration, name: str, trial: Trial | None = None) -> Suggestion:
@@ -507,12 +641,9 @@ def suggest(exploration: Exploration, name: str, trial: Trial | None = None) -> 
     scores: list[tuple[str, float]] = []
     best = found[0]
     if trial is not None and len(found) > 1:
-        best_score = None
-        for candidate in found:
-            score = trial(candidate.yaml)
-            scores.append((candidate.kind, score))
-            if best_score is None or score > best_score:
-                best, best_score = candidate, score
+        values = trial_scores(found, trial)
+        scores = [(c.kind, v) for c, v in zip(found, values)]
+        best = found[values.index(max(values))]
     text = best.yaml
     if scores:
         tried = ", ".join(f"{k} {s:g}" for k, s in scores)
