@@ -3,14 +3,14 @@
 Usage::
 
     python benchmarks/explore_vs_random.py [GAME ...] [--episodes 5] [--seed 0]
-        [--max-frames 10000] [--noop-max 30] [--trial-frames 3000] [--random-seed 12345]
+        [--max-frames 10000] [--noop-max 30] [--trial-frames 3000]
         [--out FILE]
 
 For each game (default: the eight of tests/explore/test_whose.py) it runs
 ``pct explore``'s steps in-process with its default options (3 probe starts,
 the scripted run, the trial game that picks suggested.yaml), writes the YAML
 and explore.json to ``benchmarks/results/explore/<game>/``, checks it like ``pct validate``
-and plays it and a uniformly random agent (``benchmarks/vs_random.py``'s) on
+and plays it and a uniformly random agent (``pct eval --agent random``'s, seeded from each episode's seed) on
 the same environment settings (the YAML's: frameskip 1, no sticky actions),
 episode ``i`` with seed ``seed + i`` and the same no-op start
 (``--noop-max``), at most ``--max-frames`` emulator frames an episode, through
@@ -24,6 +24,7 @@ import argparse
 import json
 import platform
 import shutil
+import statistics
 import sys
 import tempfile
 from datetime import datetime, timezone
@@ -31,6 +32,7 @@ from pathlib import Path
 
 from pct_core.commands.explore import game_name
 from pct_core.control.agent import Agent
+from pct_core.evaluation.agents import RandomAgent
 from pct_core.explore.analysis import explore
 from pct_core.explore.control import judge, run_probes
 from pct_core.explore.report import write_report
@@ -40,8 +42,15 @@ from pct_core.play.envs import make_env
 from pct_core.play.runner import run_episode
 from pct_core.spec.check import load_checked_spec
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from vs_random import RandomAgent, summary  # noqa: E402  (the same random agent and table)
+
+
+def summary(results: list) -> dict:
+    """Mean, spread and every score of some episodes."""
+    scores = [r.score for r in results]
+    return {"episodes": len(scores), "mean": statistics.fmean(scores),
+            "stdev": statistics.stdev(scores) if len(scores) > 1 else 0.0,
+            "median": statistics.median(scores), "min": min(scores), "max": max(scores),
+            "mean_frames": statistics.fmean(r.frames for r in results), "scores": scores}
 
 RESULTS = Path(__file__).resolve().parent / "results"
 GAMES = ("BreakoutNoFrameskip-v4", "ALE/Pong-v5", "ALE/Kaboom-v5", "ALE/Skiing-v5",
@@ -67,17 +76,14 @@ def explore_game(env_id: str, trial_frames: int, out: Path) -> dict:
             "trials": dict(suggestion.trials)}
 
 
-def play(spec_path: Path, episodes: int, seed: int, noop_max: int, max_frames: int,
-         random_seed: int) -> dict:
+def play(spec_path: Path, episodes: int, seed: int, noop_max: int, max_frames: int) -> dict:
     checked = load_checked_spec(spec_path)
     env = make_env(checked.spec.env)
     try:
-        agents = {"explore": Agent(checked), "random": RandomAgent(env.action_space.n, random_seed)}
+        agents = {"explore": Agent(checked), "random": RandomAgent(env.action_space.n)}
         results: dict[str, list] = {name: [] for name in agents}
         for i in range(episodes):
             for name, agent in agents.items():
-                if isinstance(agent, RandomAgent):
-                    agent.start(seed + i)
                 result = run_episode(env, agent, seed + i, noop_max=noop_max,  # type: ignore[arg-type]
                                      max_frames=max_frames)
                 results[name].append(result)
@@ -96,7 +102,6 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--max-frames", type=int, default=10000)
     parser.add_argument("--noop-max", type=int, default=30)
     parser.add_argument("--trial-frames", type=int, default=3000)
-    parser.add_argument("--random-seed", type=int, default=12345)
     parser.add_argument("--out", type=Path, default=None)
     args = parser.parse_args(argv)
 
@@ -107,8 +112,7 @@ def main(argv: list[str] | None = None) -> int:
         found = explore_game(env_id, args.trial_frames, RESULTS / "explore" / game)
         print(f"  {found['verdict']}; suggested: {found['kind']}", flush=True)
         spec = RESULTS / "explore" / game / "suggested.yaml"
-        table = play(spec, args.episodes, args.seed, args.noop_max, args.max_frames,
-                     args.random_seed)
+        table = play(spec, args.episodes, args.seed, args.noop_max, args.max_frames)
         rows[env_id] = {**found, "agents": table,
                         "above_random": table["explore"]["mean"] > table["random"]["mean"]}
 
@@ -126,7 +130,7 @@ def main(argv: list[str] | None = None) -> int:
     out.write_text(json.dumps({
         "games": rows, "episodes": args.episodes, "seed": args.seed,
         "max_frames": args.max_frames, "noop_max": args.noop_max,
-        "trial_frames": args.trial_frames, "random_seed": args.random_seed,
+        "trial_frames": args.trial_frames,
         "command": " ".join(["python", "benchmarks/explore_vs_random.py", *(argv or sys.argv[1:])]),
         "python": platform.python_version(),
         "when": datetime.now(timezone.utc).isoformat(timespec="seconds"),

@@ -35,6 +35,7 @@ from pct_core.spec.model import EnvKwargs, EnvSpec
 
 Box = tuple[int, int, int, int]  # x, y, w, h
 PRESS, RELEASE, STARTS = 8, 8, 2
+TREE = ("distance", "direction", "position", "press")
 
 
 def skiing(ram: np.ndarray) -> Box:
@@ -153,5 +154,17 @@ def test_every_suggested_yaml_validates(explored, tmp_path):
         path = tmp_path / f"candidate-{index}.yaml"
         path.write_text(candidate.yaml, encoding="utf-8")
         checked = load_checked_spec(path)  # raises SpecError on any problem
-        assert set(checked.spec.units) == {"distance", "direction", "position", "press"}
-        assert max(checked.levels.values()) == 4
+        units, actuator = checked.spec.units, checked.spec.actuator
+        # the shared four-level tree (tests/test_tree_shape.py), drives the (first) axis;
+        # any other unit (a both-axes candidate's across_ chain, its fire) is beside it
+        assert [checked.levels[u] for u in TREE] == [1, 2, 3, 4], candidate.kind
+        for u in TREE[1:]:
+            assert set(units[u].reference.unit_weights()) == {TREE[TREE.index(u) - 1]}
+        assert all(not set(units[u].reference.unit_weights()) & set(TREE)
+                   for u in units if u not in TREE)
+        first = actuator.input if actuator.axes is None else \
+            next(iter(actuator.axes.values())).input
+        assert first == "press", candidate.kind
+    if env_id == "ALE/Boxing-v5":  # a boxer moves on both axes: it meets the other on both
+        both = [c for c in found if "+both" in c.kind]
+        assert {c.kind for c in both} >= {"opponent+both", "opponent+both+fire"}
