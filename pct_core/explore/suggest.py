@@ -235,15 +235,20 @@ def _colours(values: list[Rgb], gray: dict[Rgb, int], use_gray: bool) -> str:
     return "[" + ", ".join(f"[{r}, {g}, {b}]" for r, g, b in values) + "]"
 
 
-def _tree(perceived: str, reference: int, speed: float) -> list[str]:
-    """The shared four-level tree on ``perceived`` (``distance`` or ``player_pos``)."""
+def _tree(perceived: str, reference: int, speed: float, shift: str | None = None) -> list[str]:
+    """The shared four-level tree on ``perceived`` (``distance`` or ``player_pos``); with
+    ``shift`` (a unit above it) that unit's output is added to the reference of ``distance``
+    and ``position`` (kept at it instead of 0)."""
     offset = f", offset: {reference}" if reference else ""
+    top = f"{{unit: {shift}}}" if shift else str(reference)
+    position = (f"{{units: {{direction: 1.0, {shift}: 1.0}}}}" if shift else
+                f"{{unit: direction{offset}}}")
     return ["units:", "  distance:",
             "    description: player minus where the target will cross its line (px); kept at 0"
             if perceived == "distance" else
             f"    description: the player's position (px), brought to {reference}",
             f"    perception: {perceived}",
-            f"    reference: {reference}",
+            f"    reference: {top}",
             "    gain: 0.5",
             "    output: {function: proportional, limit: [-12.0, 12.0]}",
             "  direction:",
@@ -255,7 +260,7 @@ def _tree(perceived: str, reference: int, speed: float) -> list[str]:
             "  position:",
             "    description: the player's position error, with its velocity (px)",
             f"    perception: {perceived}",
-            f"    reference: {{unit: direction{offset}}}",
+            f"    reference: {position}",
             "    gain: 0.16",
             "    output: {function: proportional, limit: [-2, 2]}",
             "  press:",
@@ -384,35 +389,49 @@ def _combines(meanings: tuple[str, ...], along: tuple[str, str], across: tuple[s
     return True
 
 
-def _across_units(axis: str, fire: bool) -> list[str]:
+def _across_units(axis: str, fire: bool, along: str,
+                  spacing: tuple[int, int] | None = None) -> list[str]:
     """The other axis's units, the shared tree's four levels again (``across_``): the player
-    minus the target along ``axis`` kept at 0; and a constant ``fire`` unit to press FIRE."""
+    minus the target along ``axis`` kept at 0, or with ``spacing`` (a gap across, an offset
+    ``along``) at the gap on the side the player is (``side_`` units, each the gap or offset
+    times the sign of player minus target); and a constant ``fire`` unit to press FIRE."""
     gap = f"{{signals: {{player_{axis}: 1.0, target_{axis}: -1.0}}}}"
-    lines = ["units:",
-             "  across_distance:",
-             f"    description: player minus target along {axis} (px); kept at 0",
-             f"    perception: {gap}",
-             "    reference: 0",
-             "    gain: 0.5",
-             "    output: {function: proportional, limit: [-12.0, 12.0]}",
-             "  across_direction:",
-             f"    description: the player's velocity along {axis} (px per step)",
-             f"    perception: player_v{axis}",
-             "    reference: {unit: across_distance}",
-             "    gain: 2.0",
-             "    output: {function: proportional, limit: [-24.0, 24.0]}",
-             "  across_position:",
-             f"    description: the player's position error along {axis}, with its velocity",
-             f"    perception: {gap}",
-             "    reference: {unit: across_direction}",
-             "    gain: 0.16",
-             "    output: {function: proportional, limit: [-2, 2]}",
-             "  across_press:",
-             f"    description: signed press rate along {axis}",
-             f"    perception: press_rate_{axis}",
-             "    reference: {unit: across_position}",
-             "    gain: 1.0",
-             "    output: {function: proportional}"]
+    lines = ["units:"]
+    if spacing is not None:
+        for name, size in ((axis, spacing[0]), (along, spacing[1])):
+            lines += [f"  side_{name}:",
+                      f"    description: {size} px times the side the player is of the target "
+                      f"along {name} (+1 after it, -1 before)",
+                      f"    perception: {{signals: {{player_{name}: -1.0, target_{name}: 1.0}}, "
+                      "transform: sign}",
+                      "    reference: 0", f"    gain: {size}",
+                      "    output: {function: proportional}"]
+    lines += ["  across_distance:",
+              f"    description: player minus target along {axis} (px); kept at "
+              + ("0" if spacing is None else f"side_{axis}"),
+              f"    perception: {gap}",
+              "    reference: " + ("0" if spacing is None else f"{{unit: side_{axis}}}"),
+              "    gain: 0.5",
+              "    output: {function: proportional, limit: [-12.0, 12.0]}",
+              "  across_direction:",
+              f"    description: the player's velocity along {axis} (px per step)",
+              f"    perception: player_v{axis}",
+              "    reference: {unit: across_distance}",
+              "    gain: 2.0",
+              "    output: {function: proportional, limit: [-24.0, 24.0]}",
+              "  across_position:",
+              f"    description: the player's position error along {axis}, with its velocity",
+              f"    perception: {gap}",
+              "    reference: " + ("{unit: across_direction}" if spacing is None else
+                                   f"{{units: {{across_direction: 1.0, side_{axis}: 1.0}}}}"),
+              "    gain: 0.16",
+              "    output: {function: proportional, limit: [-2, 2]}",
+              "  across_press:",
+              f"    description: signed press rate along {axis}",
+              f"    perception: press_rate_{axis}",
+              "    reference: {unit: across_position}",
+              "    gain: 1.0",
+              "    output: {function: proportional}"]
     if fire:
         lines += ["  fire:", "    description: always wants FIRE (pressed every other step)",
                   "    perception: 0", "    reference: 1", "    gain: 1.0",
@@ -532,20 +551,30 @@ def _candidates_along(exploration: Exploration, name: str,
                                    target))
         if other is None:
             continue
-        for fire_too in (False, True):
-            if not _combines(meanings, (positive, negative), other[1:], fire_too):
-                continue
-            lines = _header(exploration, name, obs_type) + perception + [
-                "    target: target", "    objects:", *objects, target_line,
-                f"# both axes: the shared tree meets the {kind} along {axis}, the "
-                f"across_ units along {other[0]}" + (", FIRE pressed every other step"
-                                                     if fire_too else "")]
-            lines += _across_units(other[0], fire_too)
-            lines += _tree("distance", 0, speed)[1:]  # (after "units:")
-            lines += _axes_actuator(axis, (positive, negative), other, fire_too)
-            lines += ["run:", "  episodes: 1", "  seed: 0"]
-            found.append(Candidate(kind + "+both" + ("+fire" if fire_too else ""),
-                                   "\n".join(lines) + "\n", positive, negative, None, target))
+        pw, ph = player.track.size()
+        tw, th = target.track.size()
+        # beside: a gap of the two sizes' mean + 3 px across, a quarter of the player's size
+        # along (a boxer's fist meets the other's head, not its fist), on the side it is
+        beside = ((pw + tw) // 2 + 3, ph // 4) if other[0] == "x" else ((ph + th) // 2 + 3,
+                                                                        pw // 4)
+        for way, spacing in (("both", None), ("beside", beside)):
+            for fire_too in (False, True):
+                if not _combines(meanings, (positive, negative), other[1:], fire_too):
+                    continue
+                lines = _header(exploration, name, obs_type) + perception + [
+                    "    target: target", "    objects:", *objects, target_line,
+                    f"# both axes: the shared tree meets the {kind} along {axis}, the across_ "
+                    f"units along {other[0]}" + ("" if spacing is None else
+                                                 f", {spacing[1]} px and {spacing[0]} px off "
+                                                 "it on the side the player is")
+                    + (", FIRE pressed every other step" if fire_too else "")]
+                lines += _across_units(other[0], fire_too, axis, spacing)
+                lines += _tree("distance", 0, speed, f"side_{axis}" if spacing else None)[1:]
+                lines += _axes_actuator(axis, (positive, negative), other, fire_too)
+                lines += ["run:", "  episodes: 1", "  seed: 0"]
+                found.append(Candidate(f"{kind}+{way}" + ("+fire" if fire_too else ""),
+                                       "\n".join(lines) + "\n", positive, negative, None,
+                                       target))
     for end, goal in (("to-low", along[0] + 4), ("to-high", along[1] - 5)):
         for suffix, pos, neg in presses:
             lines = _header(exploration, name, obs_type)

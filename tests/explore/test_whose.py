@@ -158,13 +158,15 @@ def test_every_suggested_yaml_validates(explored, tmp_path):
         # the shared four-level tree (tests/test_tree_shape.py), drives the (first) axis;
         # any other unit (a both-axes candidate's across_ chain, its fire) is beside it
         assert [checked.levels[u] for u in TREE] == [1, 2, 3, 4], candidate.kind
-        for u in TREE[1:]:
-            assert set(units[u].reference.unit_weights()) == {TREE[TREE.index(u) - 1]}
+        for u in TREE[1:]:  # (a unit above may shift a reference: a beside candidate's side)
+            assert set(units[u].reference.unit_weights()) & set(TREE) == \
+                {TREE[TREE.index(u) - 1]}
         assert all(not set(units[u].reference.unit_weights()) & set(TREE)
                    for u in units if u not in TREE)
         first = actuator.input if actuator.axes is None else \
             next(iter(actuator.axes.values())).input
         assert first == "press", candidate.kind
     if env_id == "ALE/Boxing-v5":  # a boxer moves on both axes: it meets the other on both
-        both = [c for c in found if "+both" in c.kind]
-        assert {c.kind for c in both} >= {"opponent+both", "opponent+both+fire"}
+        both = [c for c in found if "+both" in c.kind or "+beside" in c.kind]
+        assert {c.kind for c in both} >= {"opponent+both", "opponent+both+fire",
+                                           "opponent+beside+fire"}
