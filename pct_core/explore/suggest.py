@@ -272,14 +272,16 @@ def _tree(perceived: str, reference: int, speed: float, shift: str | None = None
             f"# the player's top speed in the scripted run: {speed:g} px per frame"]
 
 
-def _actuator(positive: str, negative: str, launch: str | None, axis: str) -> list[str]:
+def _actuator(positive: str, negative: str, launch: str | None, axis: str,
+              seen: bool = True) -> list[str]:
     lines = ["actuator:", "  input: press",
              f"  positive: {positive}   # moves the player towards +{axis}",
              f"  negative: {negative}   # towards -{axis}",
              "  dead_band: 0.5", "  press_rate_slow: 1"]
     if launch is not None:
-        lines.append(f"  launch: {{action: {launch}, when: target_absent, every: 2}}   # the "
-                     f"target appeared after {launch}")
+        lines.append(f"  launch: {{action: {launch}, when: target_absent, every: 2}}   # "
+                     + (f"the target appeared after {launch}" if seen else
+                        "a try: the scripted run saw no launch"))
     return lines
 
 
@@ -369,6 +371,13 @@ def moves(exploration: Exploration) -> tuple[str, str]:
     negative = negative or _opposite(positive, meanings, ("LEFT", "UP"))
     if positive == negative:
         negative = _opposite(positive, meanings, ("LEFT", "UP"))
+    # an action named for the other axis (UP for +x: the player drifted while it was held)
+    # gives way to the opposite of the one named for this axis
+    named = {"x": {"LEFT", "RIGHT"}, "y": {"UP", "DOWN"}}[player.axis]
+    if not named & set(_parts(positive)) and named & set(_parts(negative)):
+        positive = _opposite(negative, meanings, (positive,))
+    elif not named & set(_parts(negative)) and named & set(_parts(positive)):
+        negative = _opposite(positive, meanings, (negative,))
     return _plain(positive, meanings), _plain(negative, meanings)
 
 
@@ -539,13 +548,18 @@ def _candidates_along(exploration: Exploration, name: str,
         target_line = (f"      target: {{colours: {_colours(colours, gray, use_gray)}, "
                        f"rows: [{r[0]}, {r[1]}], columns: [{c[0]}, {c[1]}]{pick}}}")
         launch = target.appeared_after if kind == "target" else None
-        for suffix, pos, neg in presses:
+        variants = [(suffix, pos, neg, launch) for suffix, pos, neg in presses]
+        if kind == "target" and launch is None and "FIRE" in meanings:
+            # no launch seen in the scripted run: FIRE while the target is not seen may still
+            # start the play (a tennis serve: the ball is held outside the target's region)
+            variants.append(("+launch", positive, negative, "FIRE"))
+        for suffix, pos, neg, launch in variants:
             lines = _header(exploration, name, obs_type) + perception + [
                 "    target: target", "    objects:", *objects, target_line,
                 "      # widen the target's region to the whole field it can be in: the",
                 "      # scripted run saw only part of its path"]
             lines += _tree("distance", 0, speed)
-            lines += _actuator(pos, neg, launch, axis)
+            lines += _actuator(pos, neg, launch, axis, suffix != "+launch")
             lines += ["run:", "  episodes: 1", "  seed: 0"]
             found.append(Candidate(kind + suffix, "\n".join(lines) + "\n", pos, neg, launch,
                                    target))
@@ -648,8 +662,8 @@ LONGER = 4
 times the trial's frames: a score that is still running is not compared with a final one."""
 
 
-def trial_scores(found: list[Candidate], trial: Trial) -> list[float]:
-    """Every candidate's trial score, made comparable.
+def trial_scores(found: list[Candidate], trial: Trial) -> list[Played]:
+    """Every candidate's trial game, their scores made comparable.
 
     Each plays to game over or ``trial.frames``. A game that ended has its final score; one
     that did not may still gain (a ball kept in play) or lose (a clock still running, as
@@ -661,7 +675,15 @@ def trial_scores(found: list[Candidate], trial: Trial) -> list[float]:
     if any(p.ended for p in played) and not all(p.ended for p in played):
         played = [p if p.ended else trial(c.yaml, trial.frames * LONGER)
                   for c, p in zip(found, played)]
-    return [p.score for p in played]
+    return played
+
+
+def best_of(played: list[Played]) -> int:
+    """The index of the best trial: a stalled one (a still screen: the game waits for a
+    button the candidate never presses) below every other, then the highest score, then the
+    first."""
+    keys = [(not p.stalled, p.score) for p in played]
+    return keys.index(max(keys))
 
 
 def suggest(exploration: Exploration, name: str, trial: Trial | None = None) -> Suggestion:
@@ -670,9 +692,9 @@ def suggest(exploration: Exploration, name: str, trial: Trial | None = None) -> 
     scores: list[tuple[str, float]] = []
     best = found[0]
     if trial is not None and len(found) > 1:
-        values = trial_scores(found, trial)
-        scores = [(c.kind, v) for c, v in zip(found, values)]
-        best = found[values.index(max(values))]
+        played = trial_scores(found, trial)
+        scores = [(c.kind, p.score) for c, p in zip(found, played)]
+        best = found[best_of(played)]
     text = best.yaml
     if scores:
         tried = ", ".join(f"{k} {s:g}" for k, s in scores)
