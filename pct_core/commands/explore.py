@@ -40,7 +40,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="frames each probe holds its action (1-200, default 8)")
     p.add_argument("--trial-frames", type=whole_number(0, 100000), default=3000, metavar="N",
                    help="frames of the trial game that picks suggested.yaml among the "
-                   "candidate hierarchies (0: no trial, the first candidate; default 3000)")
+                   "candidate hierarchies, played to game over or this cap (4 times it for "
+                   "the unfinished ones when others ended; 0: no trial, the first candidate; "
+                   "default 3000)")
     p.set_defaults(handler=main)
 
 

@@ -7,11 +7,14 @@ are too small. The comments in the YAML say what to check.
 Every text written here passes ``pct validate``: regions are clamped to the
 frame and to non-empty ranges, the required keys are always there, and each
 is the project's shared four-level tree (units ``distance``, ``direction``,
-``position``, ``press``, as in ``hierarchies/kaboom-objects.yaml``). There are
-several **candidates** - the player meets the target; the player goes to either
-end of its axis; each with the axis' plain or FIRE actions - and
-:func:`suggest` keeps the one a short trial game scores best with (the first,
-without a trial). With no player found, one placeholder hierarchy says so.
+``position``, ``press``, as in ``hierarchies/kaboom-objects.yaml``), with at most
+units beside it that read none of its units (a second axis, FIRE). There are
+several **candidates** - the player meets the target (also with a FIRE launch
+while it is unseen); the player goes to either end of its axis; each with the
+axis' plain or FIRE actions; for a player on both axes, the target met on both
+or beside it - and :func:`suggest` keeps the one a trial game scores best with
+(:func:`trial_scores`, :func:`best_of`; the first, without a trial). With no
+player found, one placeholder hierarchy says so.
 """
 
 from __future__ import annotations
