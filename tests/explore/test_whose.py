@@ -28,7 +28,8 @@ import pytest
 from pct_core.explore.analysis import Exploration, explore
 from pct_core.explore.control import judge, run_probes
 from pct_core.explore.script import run_script
-from pct_core.explore.suggest import candidates, other_player
+from pct_core.explore.suggest import best_of, candidates, other_player
+from pct_core.explore.trial import trial_score
 from pct_core.play.envs import make_env
 from pct_core.spec.check import load_checked_spec
 from pct_core.spec.model import EnvKwargs, EnvSpec
@@ -157,7 +158,8 @@ def test_every_suggested_yaml_validates(explored, tmp_path):
         units, actuator = checked.spec.units, checked.spec.actuator
         # the shared four-level tree (tests/test_tree_shape.py), drives the (first) axis;
         # any other unit (a both-axes candidate's across_ chain, its fire) is beside it
-        assert [checked.levels[u] for u in TREE] == [1, 2, 3, 4], candidate.kind
+        low = checked.levels["distance"] - 1  # (1 below a unit above the tree: a side)
+        assert [checked.levels[u] - low for u in TREE] == [1, 2, 3, 4], candidate.kind
         for u in TREE[1:]:  # (a unit above may shift a reference: a beside candidate's side)
             assert set(units[u].reference.unit_weights()) & set(TREE) == \
                 {TREE[TREE.index(u) - 1]}
@@ -168,5 +170,32 @@ def test_every_suggested_yaml_validates(explored, tmp_path):
         assert first == "press", candidate.kind
     if env_id == "ALE/Boxing-v5":  # a boxer moves on both axes: it meets the other on both
         both = [c for c in found if "+both" in c.kind or "+beside" in c.kind]
-        assert {c.kind for c in both} >= {"opponent+both", "opponent+both+fire",
-                                           "opponent+beside+fire"}
+        kinds = {c.kind.split("+", 1)[1] for c in both}  # (of the target or the opponent)
+        assert kinds >= {"both", "both+fire", "beside", "beside+fire"}
+
+
+def test_a_trial_that_never_serves_is_stalled_and_one_that_launches_is_not(explored):
+    """Tennis waits for the serve: a tree that only meets the ball never presses FIRE, so the
+    game shows the same few screens (the trial ranks it below the others); `+launch` serves."""
+    env_id, exploration = explored
+    if env_id != "ALE/Tennis-v5":
+        pytest.skip("the serve is Tennis's")
+    found = {c.kind: c for c in candidates(exploration, "game-objects")}
+    waiting = trial_score(found["target"].yaml, 1500)
+    serving = trial_score(found["target+launch"].yaml, 1500)
+    assert waiting.stalled and waiting.score == 0
+    assert not serving.stalled
+    assert best_of([waiting, serving]) == 1
+
+
+def test_the_beside_candidate_lands_punches():
+    """Boxing: the white boxer kept beside the other (a gap across, an offset along) with FIRE
+    scores points in a short bout (meeting it head on, as the one-axis trees do, does not).
+    Explored with explore's default script (the short one here sees too little of the ring)
+    and one probe start."""
+    env_id = "ALE/Boxing-v5"
+    exploration = explore(run_script(env_id), judge(run_probes(env_id, starts=1)))
+    beside = [c for c in candidates(exploration, "game-objects")
+              if c.kind.endswith("+beside+fire")]
+    assert beside
+    assert max(trial_score(c.yaml, 3000).score for c in beside) > 0
