@@ -6,7 +6,7 @@ description: BreakoutNoFrameskip-v4 from YAML only, with the generic objects per
 env:
   id: BreakoutNoFrameskip-v4
   kwargs: {frameskip: 1, repeat_action_probability: 0.0, obs_type: grayscale}
-# the player by controllability: the object of colours [[200, 72, 72]] responded in 100% of the 9 probes that answered (of 9), alone in 100%; margin +100% over no other object
+# the player by controllability: the object of colours [[200, 72, 72]] responded in 100% of the 9 probes that answered (of 9), alone in 100%; margin +100% of the votes over no other object
 perception:
   plugin: objects
   params:

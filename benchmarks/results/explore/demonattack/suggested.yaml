@@ -1,12 +1,12 @@
 # Suggested by `pct explore ALE/DemonAttack-v5`: a START, check every number against
 # the report's pictures (regions come from a short scripted run).
-# chosen by a trial game (scores: target 160, target+fire 265, opponent 0, opponent+fire 80, to-low 0, to-low+fire 90, to-high 0, to-high+fire 70)
+# chosen by a trial game (scores: target 480, target+fire 640, opponent 0, opponent+fire 80, to-low 0, to-low+fire 140, to-high 0, to-high+fire 70)
 name: demonattack-objects
 description: ALE/DemonAttack-v5 from YAML only, with the generic objects perception.
 env:
   id: ALE/DemonAttack-v5
   kwargs: {frameskip: 1, repeat_action_probability: 0.0, obs_type: grayscale}
-# the player by controllability: the object of colours [[212, 140, 252], [184, 70, 162]] responded in 100% of the 15 probes that answered (of 15), alone in 80%; margin +80% over [[84, 92, 214]]
+# the player by controllability: the object of colours [[212, 140, 252], [184, 70, 162]] responded in 100% of the 15 probes that answered (of 15), alone in 80%; margin +83% of the votes over [[84, 92, 214]]
 perception:
   plugin: objects
   params:

@@ -6,7 +6,7 @@ description: ALE/Freeway-v5 from YAML only, with the generic objects perception.
 env:
   id: ALE/Freeway-v5
   kwargs: {frameskip: 1, repeat_action_probability: 0.0, obs_type: grayscale}
-# the player by controllability: the object of colours [[170, 170, 170], [252, 252, 84]] responded in 100% of the 3 probes that answered (of 6), alone in 100%; margin +100% over no other object
+# the player by controllability: the object of colours [[170, 170, 170], [252, 252, 84]] responded in 100% of the 3 probes that answered (of 6), alone in 100%; margin +100% of the votes over no other object
 # no target: the player is brought to 27 along y (the low end)
 perception:
   plugin: objects

@@ -1,13 +1,13 @@
 # Suggested by `pct explore ALE/Kaboom-v5`: a START, check every number against
 # the report's pictures (regions come from a short scripted run).
-# chosen by a trial game (scores: target 10, to-low 2, to-high 0)
+# chosen by a trial game (scores: target 10, target+launch 934, to-low 2, to-high 0)
 name: kaboom-objects
 description: ALE/Kaboom-v5 from YAML only, with the generic objects perception.
 env:
   id: ALE/Kaboom-v5
   kwargs: {frameskip: 1, repeat_action_probability: 0.0, obs_type: rgb}
   # rgb: some of the keyed colours share a gray level with another colour
-# the player by controllability: the object of colours [[134, 134, 29], [162, 162, 42], [105, 105, 15], [84, 92, 214]] responded in 100% of the 6 probes that answered (of 9), alone in 100%; margin +100% over no other object
+# the player by controllability: the object of colours [[134, 134, 29], [162, 162, 42], [105, 105, 15], [84, 92, 214]] responded in 100% of the 6 probes that answered (of 9), alone in 100%; margin +100% of the votes over no other object
 perception:
   plugin: objects
   params:
@@ -51,6 +51,7 @@ actuator:
   negative: LEFT   # towards -x
   dead_band: 0.5
   press_rate_slow: 1
+  launch: {action: FIRE, when: target_absent, every: 2}   # a try: the scripted run saw no launch
 run:
   episodes: 1
   seed: 0

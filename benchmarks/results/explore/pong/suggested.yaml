@@ -6,7 +6,7 @@ description: ALE/Pong-v5 from YAML only, with the generic objects perception.
 env:
   id: ALE/Pong-v5
   kwargs: {frameskip: 1, repeat_action_probability: 0.0, obs_type: grayscale}
-# the player by controllability: the object of colours [[92, 186, 92]] responded in 100% of the 12 probes that answered (of 15), alone in 100%; margin +100% over no other object
+# the player by controllability: the object of colours [[92, 186, 92]] responded in 100% of the 12 probes that answered (of 15), alone in 100%; margin +100% of the votes over no other object
 perception:
   plugin: objects
   params:

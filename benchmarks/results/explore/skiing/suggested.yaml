@@ -1,26 +1,29 @@
 # Suggested by `pct explore ALE/Skiing-v5`: a START, check every number against
 # the report's pictures (regions come from a short scripted run).
-# chosen by a trial game (scores: target -9013, to-low -4992, to-high -4992)
+# chosen by a trial game (scores: target -9013, to-low -19969, to-high -19969)
 name: skiing-objects
 description: ALE/Skiing-v5 from YAML only, with the generic objects perception.
 env:
   id: ALE/Skiing-v5
   kwargs: {frameskip: 1, repeat_action_probability: 0.0, obs_type: grayscale}
-# the player by controllability: DOUBTFUL: the object of colours [[214, 92, 92]] responded in 60% of the 5 probes that answered (of 6), alone in 60%; margin +20% over [[214, 214, 214]]; check it in the pictures
-# no target: the player is brought to 4 along x (the low end)
+# the player by controllability: the object of colours [[214, 92, 92]] responded in 60% of the 5 probes that answered (of 6), alone in 60%; margin +50% of the votes over [[214, 214, 214]]
 perception:
   plugin: objects
   params:
     player: player
     axis: x
+    target: target
     objects:
       # the player's colours are its own in the whole frame: searched everywhere (it may change ends)
       player: {colours: [128], rows: [0, 210], columns: [0, 160]}
+      target: {colours: [0], rows: [23, 40], columns: [8, 152], pick: nearest, band: 2}
+      # widen the target's region to the whole field it can be in: the
+      # scripted run saw only part of its path
 units:
   distance:
-    description: the player's position (px), brought to 4
-    perception: player_pos
-    reference: 4
+    description: player minus where the target will cross its line (px); kept at 0
+    perception: distance
+    reference: 0
     gain: 0.5
     output: {function: proportional, limit: [-12.0, 12.0]}
   direction:
@@ -31,8 +34,8 @@ units:
     output: {function: proportional, limit: [-24.0, 24.0]}
   position:
     description: the player's position error, with its velocity (px)
-    perception: player_pos
-    reference: {unit: direction, offset: 4}
+    perception: distance
+    reference: {unit: direction}
     gain: 0.16
     output: {function: proportional, limit: [-2, 2]}
   press:

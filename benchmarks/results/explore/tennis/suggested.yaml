@@ -1,12 +1,12 @@
 # Suggested by `pct explore ALE/Tennis-v5`: a START, check every number against
 # the report's pictures (regions come from a short scripted run).
-# chosen by a trial game (scores: target 0, target+fire 0, opponent 0, opponent+fire -10, to-low 0, to-low+fire -8, to-high 0, to-high+fire -10)
+# chosen by a trial game (scores: target 0, target+fire 0, target+launch -4, opponent 0, opponent+fire -11, to-low 0, to-low+fire -12, to-high 0, to-high+fire -12)
 name: tennis-objects
 description: ALE/Tennis-v5 from YAML only, with the generic objects perception.
 env:
   id: ALE/Tennis-v5
   kwargs: {frameskip: 1, repeat_action_probability: 0.0, obs_type: grayscale}
-# the player by controllability: the object of colours [[240, 128, 128]] responded in 100% of the 51 probes that answered (of 51), alone in 47%; margin +47% over [[117, 128, 240]]
+# the player by controllability: the object of colours [[240, 128, 128]] responded in 100% of the 51 probes that answered (of 51), alone in 47%; margin +45% of the votes over [[117, 128, 240]]
 perception:
   plugin: objects
   params:
@@ -46,10 +46,11 @@ units:
 # the player's top speed in the scripted run: 2.375 px per frame
 actuator:
   input: press
-  positive: UP   # moves the player towards +x
+  positive: RIGHT   # moves the player towards +x
   negative: LEFT   # towards -x
   dead_band: 0.5
   press_rate_slow: 1
+  launch: {action: FIRE, when: target_absent, every: 2}   # a try: the scripted run saw no launch
 run:
   episodes: 1
   seed: 0
