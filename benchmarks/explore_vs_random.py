@@ -10,8 +10,8 @@ For each game (default: the eight of tests/explore/test_whose.py) it runs
 ``pct explore``'s steps in-process with its default options (3 probe starts,
 the scripted run, the trial game that picks suggested.yaml), writes the YAML
 and explore.json to ``benchmarks/results/explore/<game>/``, checks it like ``pct validate``
-and plays it and a uniformly random agent (``pct eval --agent random``'s, seeded from each episode's seed) on
-the same environment settings (the YAML's: frameskip 1, no sticky actions),
+and plays it and a uniformly random agent (``pct eval --agent random``'s, seeded
+from each episode's seed) on the same environment settings (the YAML's: frameskip 1, no sticky actions),
 episode ``i`` with seed ``seed + i`` and the same no-op start
 (``--noop-max``), at most ``--max-frames`` emulator frames an episode, through
 :func:`pct_core.play.runner.run_episode`. The table is printed and written as
