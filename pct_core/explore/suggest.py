@@ -7,22 +7,27 @@ are too small. The comments in the YAML say what to check.
 Every text written here passes ``pct validate``: regions are clamped to the
 frame and to non-empty ranges, the required keys are always there, and each
 is the project's shared four-level tree (units ``distance``, ``direction``,
-``position``, ``press``, as in ``hierarchies/kaboom-objects.yaml``). There are
-several **candidates** - the player meets the target; the player goes to either
-end of its axis; each with the axis' plain or FIRE actions - and
-:func:`suggest` keeps the one a short trial game scores best with (the first,
-without a trial). With no player found, one placeholder hierarchy says so.
+``position``, ``press``, as in ``hierarchies/kaboom-objects.yaml``), with at most
+units beside it that read none of its units (a second axis, FIRE). There are
+several **candidates** - the player meets the target (also with a FIRE launch
+while it is unseen); the player goes to either end of its axis; each with the
+axis' plain or FIRE actions; for a player on both axes, the target met on both
+or beside it - and :func:`suggest` keeps the one a trial game scores best with
+(:func:`trial_scores`, :func:`best_of`; the first, without a trial). With no
+player found, one placeholder hierarchy says so.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass, replace
+from typing import Protocol
 
 import numpy as np
 
+from pct_core.control.actuator import combined_name
 from pct_core.explore.analysis import Exploration, Mover, Track, changing_mask, on_axis
 from pct_core.explore.control import axes
+from pct_core.explore.trial import Played
 from pct_perception.colour import pack_rgb
 
 Rgb = tuple[int, int, int]
@@ -233,15 +238,20 @@ def _colours(values: list[Rgb], gray: dict[Rgb, int], use_gray: bool) -> str:
     return "[" + ", ".join(f"[{r}, {g}, {b}]" for r, g, b in values) + "]"
 
 
-def _tree(perceived: str, reference: int, speed: float) -> list[str]:
-    """The shared four-level tree on ``perceived`` (``distance`` or ``player_pos``)."""
+def _tree(perceived: str, reference: int, speed: float, shift: str | None = None) -> list[str]:
+    """The shared four-level tree on ``perceived`` (``distance`` or ``player_pos``); with
+    ``shift`` (a unit above it) that unit's output is added to the reference of ``distance``
+    and ``position`` (kept at it instead of 0)."""
     offset = f", offset: {reference}" if reference else ""
+    top = f"{{unit: {shift}}}" if shift else str(reference)
+    position = (f"{{units: {{direction: 1.0, {shift}: 1.0}}}}" if shift else
+                f"{{unit: direction{offset}}}")
     return ["units:", "  distance:",
             "    description: player minus where the target will cross its line (px); kept at 0"
             if perceived == "distance" else
             f"    description: the player's position (px), brought to {reference}",
             f"    perception: {perceived}",
-            f"    reference: {reference}",
+            f"    reference: {top}",
             "    gain: 0.5",
             "    output: {function: proportional, limit: [-12.0, 12.0]}",
             "  direction:",
@@ -253,7 +263,7 @@ def _tree(perceived: str, reference: int, speed: float) -> list[str]:
             "  position:",
             "    description: the player's position error, with its velocity (px)",
             f"    perception: {perceived}",
-            f"    reference: {{unit: direction{offset}}}",
+            f"    reference: {position}",
             "    gain: 0.16",
             "    output: {function: proportional, limit: [-2, 2]}",
             "  press:",
@@ -265,14 +275,16 @@ def _tree(perceived: str, reference: int, speed: float) -> list[str]:
             f"# the player's top speed in the scripted run: {speed:g} px per frame"]
 
 
-def _actuator(positive: str, negative: str, launch: str | None, axis: str) -> list[str]:
+def _actuator(positive: str, negative: str, launch: str | None, axis: str,
+              seen: bool = True) -> list[str]:
     lines = ["actuator:", "  input: press",
              f"  positive: {positive}   # moves the player towards +{axis}",
              f"  negative: {negative}   # towards -{axis}",
              "  dead_band: 0.5", "  press_rate_slow: 1"]
     if launch is not None:
-        lines.append(f"  launch: {{action: {launch}, when: target_absent, every: 2}}   # the "
-                     f"target appeared after {launch}")
+        lines.append(f"  launch: {{action: {launch}, when: target_absent, every: 2}}   # "
+                     + (f"the target appeared after {launch}" if seen else
+                        "a try: the scripted run saw no launch"))
     return lines
 
 
@@ -334,17 +346,130 @@ def candidates(exploration: Exploration, name: str) -> list[Candidate]:
     if player is None:
         return [_no_player(exploration, name)]
     found = []
-    for axis in axes(exploration.control, player.axis):
-        seen = exploration if axis == player.axis else replace(exploration, player=on_axis(
-            exploration.run, exploration.tracks, player.track, axis,
-            set(exploration.control.colours) if exploration.control else set(player.colours())))
-        found += [replace(c, kind=c.kind + ("" if axis == player.axis else f"@{axis}"))
-                  for c in _candidates_along(seen, name)]
+    both = axes(exploration.control, player.axis)
+    seen = {axis: exploration if axis == player.axis else replace(exploration, player=on_axis(
+        exploration.run, exploration.tracks, player.track, axis,
+        set(exploration.control.colours) if exploration.control else set(player.colours())))
+        for axis in both}
+    across = None
+    if len(both) == 2:  # the other axis's moves, one the other's opposite (RIGHT and LEFT)
+        positive, negative = moves(seen[both[1]])
+        across = (both[1], positive, _opposite(positive, exploration.run.action_meanings,
+                                               (negative,)))
+    for axis in both:
+        main = axis == player.axis
+        found += [replace(c, kind=c.kind + ("" if main else f"@{axis}"))
+                  for c in _candidates_along(seen[axis], name, across if main else None)]
     return found
 
 
-def _candidates_along(exploration: Exploration, name: str) -> list[Candidate]:
-    """The candidates along the player's axis (``exploration.player.axis``)."""
+def moves(exploration: Exploration) -> tuple[str, str]:
+    """The plain actions (no FIRE) that move the player towards + and - along its axis."""
+    player = exploration.player
+    assert player is not None
+    meanings = exploration.run.action_meanings
+    positive = player.action_for(+1) or _probe_action(exploration, +1)
+    negative = player.action_for(-1) or _probe_action(exploration, -1)
+    positive = positive or _opposite(negative, meanings, ("RIGHT", "DOWN"))
+    negative = negative or _opposite(positive, meanings, ("LEFT", "UP"))
+    if positive == negative:
+        negative = _opposite(positive, meanings, ("LEFT", "UP"))
+    # an action named for the other axis (UP for +x: the player drifted while it was held)
+    # gives way to the opposite of the one named for this axis
+    named = {"x": {"LEFT", "RIGHT"}, "y": {"UP", "DOWN"}}[player.axis]
+    if not named & set(_parts(positive)) and named & set(_parts(negative)):
+        positive = _opposite(negative, meanings, (positive,))
+    elif not named & set(_parts(negative)) and named & set(_parts(positive)):
+        negative = _opposite(positive, meanings, (negative,))
+    return _plain(positive, meanings), _plain(negative, meanings)
+
+
+def _combines(meanings: tuple[str, ...], along: tuple[str, str], across: tuple[str, str],
+              fire: bool) -> bool:
+    """Whether every action the two axes (and FIRE) can ask for together is one of the game's:
+    each axis's moves are single directions (``UP``, ``LEFT``) on different axes."""
+    names = {"UP", "DOWN", "LEFT", "RIGHT"}
+    if not set(along + across) <= names or len(set(along + across)) != 4:
+        return False
+    parts = [frozenset(), *({a} for a in along)]
+    others = [frozenset(), *({a} for a in across)]
+    for a in parts:
+        for b in others:
+            for f in ((frozenset(), frozenset({"FIRE"})) if fire else (frozenset(),)):
+                if combined_name(frozenset(a | b | f)) not in meanings:
+                    return False
+    return True
+
+
+def _across_units(axis: str, fire: bool, along: str,
+                  spacing: tuple[int, int] | None = None) -> list[str]:
+    """The other axis's units, the shared tree's four levels again (``across_``): the player
+    minus the target along ``axis`` kept at 0, or with ``spacing`` (a gap across, an offset
+    ``along``) at the gap on the side the player is (``side_`` units, each the gap or offset
+    times the sign of player minus target); and a constant ``fire`` unit to press FIRE."""
+    gap = f"{{signals: {{player_{axis}: 1.0, target_{axis}: -1.0}}}}"
+    lines = ["units:"]
+    if spacing is not None:
+        for name, size in ((axis, spacing[0]), (along, spacing[1])):
+            lines += [f"  side_{name}:",
+                      f"    description: {size} px times the side the player is of the target "
+                      f"along {name} (+1 after it, -1 before)",
+                      f"    perception: {{signals: {{player_{name}: -1.0, target_{name}: 1.0}}, "
+                      "transform: sign}",
+                      "    reference: 0", f"    gain: {size}",
+                      "    output: {function: proportional}"]
+    lines += ["  across_distance:",
+              f"    description: player minus target along {axis} (px); kept at "
+              + ("0" if spacing is None else f"side_{axis}"),
+              f"    perception: {gap}",
+              "    reference: " + ("0" if spacing is None else f"{{unit: side_{axis}}}"),
+              "    gain: 0.5",
+              "    output: {function: proportional, limit: [-12.0, 12.0]}",
+              "  across_direction:",
+              f"    description: the player's velocity along {axis} (px per step)",
+              f"    perception: player_v{axis}",
+              "    reference: {unit: across_distance}",
+              "    gain: 2.0",
+              "    output: {function: proportional, limit: [-24.0, 24.0]}",
+              "  across_position:",
+              f"    description: the player's position error along {axis}, with its velocity",
+              f"    perception: {gap}",
+              "    reference: " + ("{unit: across_direction}" if spacing is None else
+                                   f"{{units: {{across_direction: 1.0, side_{axis}: 1.0}}}}"),
+              "    gain: 0.16",
+              "    output: {function: proportional, limit: [-2, 2]}",
+              "  across_press:",
+              f"    description: signed press rate along {axis}",
+              f"    perception: press_rate_{axis}",
+              "    reference: {unit: across_position}",
+              "    gain: 1.0",
+              "    output: {function: proportional}"]
+    if fire:
+        lines += ["  fire:", "    description: always wants FIRE (pressed every other step)",
+                  "    perception: 0", "    reference: 1", "    gain: 1.0",
+                  "    output: {function: proportional}"]
+    return lines
+
+
+def _axes_actuator(axis: str, along: tuple[str, str], across: tuple[str, str, str],
+                   fire: bool) -> list[str]:
+    """A several-axis actuator: ``press`` along ``axis`` (first: its press rate is
+    ``press_rate``), ``across_press`` along the other, and FIRE."""
+    lines = ["actuator:", "  axes:",
+             f"    {axis}: {{input: press, positive: {along[0]}, negative: {along[1]}, "
+             f"dead_band: 0.5, press_rate_slow: 1}}",
+             f"    {across[0]}: {{input: across_press, positive: {across[1]}, negative: "
+             f"{across[2]}, dead_band: 0.5, press_rate_slow: 1}}"]
+    if fire:
+        lines.append("    fire: {input: fire, positive: FIRE, press_limit: 2}")
+    return lines
+
+
+def _candidates_along(exploration: Exploration, name: str,
+                      other: tuple[str, str, str] | None = None) -> list[Candidate]:
+    """The candidates along the player's axis (``exploration.player.axis``); with
+    ``other`` (the other axis and its positive and negative actions) each target is met on both axes
+    too."""
     run, player = exploration.run, exploration.player
     assert player is not None
     height, width = run.rgb.shape[1:3]
@@ -384,15 +509,9 @@ def _candidates_along(exploration: Exploration, name: str) -> list[Candidate]:
         objects.insert(0, "      " + note)
     speed = max(player.speed(), 1.0)
     meanings = run.action_meanings
-    positive = player.action_for(+1) or _probe_action(exploration, +1)
-    negative = player.action_for(-1) or _probe_action(exploration, -1)
-    positive = positive or _opposite(negative, meanings, ("RIGHT", "DOWN"))
-    negative = negative or _opposite(positive, meanings, ("LEFT", "UP"))
-    if positive == negative:
-        negative = _opposite(positive, meanings, ("LEFT", "UP"))
+    positive, negative = moves(exploration)
     perception = ["perception:", "  plugin: objects", "  params:", "    player: player",
                   f"    axis: {axis}"]
-    positive, negative = _plain(positive, meanings), _plain(negative, meanings)
     fire = (_with_fire(positive, meanings), _with_fire(negative, meanings))
     presses = [("", positive, negative)]
     if all(fire):
@@ -424,20 +543,55 @@ def _candidates_along(exploration: Exploration, name: str) -> list[Candidate]:
         if axis == "y" and r[1] - r[0] < 2:
             r = (0, height)
         band = target.track.size()[1 if axis == "x" else 0]
+        mine, its = (region[0], r) if axis == "x" else (region[1], c)
+        # "nearest" the player's line needs the region on one side of the player's; a region
+        # around it (a roaming opponent, a player searched everywhere) keeps every pixel
+        pick = (f", pick: nearest, band: {max(1, band)}"
+                if sum(mine) != sum(its) else "")
         target_line = (f"      target: {{colours: {_colours(colours, gray, use_gray)}, "
-                       f"rows: [{r[0]}, {r[1]}], columns: [{c[0]}, {c[1]}], pick: nearest, "
-                       f"band: {max(1, band)}}}")
+                       f"rows: [{r[0]}, {r[1]}], columns: [{c[0]}, {c[1]}]{pick}}}")
         launch = target.appeared_after if kind == "target" else None
-        for suffix, pos, neg in presses:
+        variants = [(suffix, pos, neg, launch) for suffix, pos, neg in presses]
+        if kind == "target" and launch is None and "FIRE" in meanings:
+            # no launch seen in the scripted run: FIRE while the target is not seen may still
+            # start the play (a tennis serve: the ball is held outside the target's region)
+            variants.append(("+launch", positive, negative, "FIRE"))
+        for suffix, pos, neg, launch in variants:
             lines = _header(exploration, name, obs_type) + perception + [
                 "    target: target", "    objects:", *objects, target_line,
                 "      # widen the target's region to the whole field it can be in: the",
                 "      # scripted run saw only part of its path"]
             lines += _tree("distance", 0, speed)
-            lines += _actuator(pos, neg, launch, axis)
+            lines += _actuator(pos, neg, launch, axis, suffix != "+launch")
             lines += ["run:", "  episodes: 1", "  seed: 0"]
             found.append(Candidate(kind + suffix, "\n".join(lines) + "\n", pos, neg, launch,
                                    target))
+        if other is None:
+            continue
+        pw, ph = player.track.size()
+        tw, th = target.track.size()
+        # beside: a gap of the two sizes' mean + 3 px across, a quarter of the player's size
+        # along (a boxer's fist meets the other's head, not its fist), on the side it is
+        beside = ((pw + tw) // 2 + 3, ph // 4) if other[0] == "x" else ((ph + th) // 2 + 3,
+                                                                        pw // 4)
+        for way, spacing in (("both", None), ("beside", beside)):
+            for fire_too in (False, True):
+                if not _combines(meanings, (positive, negative), other[1:], fire_too):
+                    continue
+                lines = _header(exploration, name, obs_type) + perception + [
+                    "    target: target", "    objects:", *objects, target_line,
+                    f"# both axes: the shared tree meets the {kind} along {axis}, the across_ "
+                    f"units along {other[0]}" + ("" if spacing is None else
+                                                 f", {spacing[1]} px and {spacing[0]} px off "
+                                                 "it on the side the player is")
+                    + (", FIRE pressed every other step" if fire_too else "")]
+                lines += _across_units(other[0], fire_too, axis, spacing)
+                lines += _tree("distance", 0, speed, f"side_{axis}" if spacing else None)[1:]
+                lines += _axes_actuator(axis, (positive, negative), other, fire_too)
+                lines += ["run:", "  episodes: 1", "  seed: 0"]
+                found.append(Candidate(f"{kind}+{way}" + ("+fire" if fire_too else ""),
+                                       "\n".join(lines) + "\n", positive, negative, None,
+                                       target))
     for end, goal in (("to-low", along[0] + 4), ("to-high", along[1] - 5)):
         for suffix, pos, neg in presses:
             lines = _header(exploration, name, obs_type)
@@ -497,8 +651,42 @@ def _probe_action(exploration: Exploration, direction: int) -> str | None:
     return best[1] if best else None
 
 
-Trial = Callable[[str], float]
-"""Plays a YAML text for a short while and returns its score."""
+class Trial(Protocol):
+    """Plays a YAML text for at most ``frames`` emulator frames (its first call: ``self.frames``)
+    and says the score and whether the game ended (:class:`pct_core.explore.trial.Played`)."""
+
+    frames: int
+
+    def __call__(self, yaml_text: str, frames: int) -> Played: ...
+
+
+LONGER = 4
+"""When some trial games ended and others did not, the unfinished ones play on to this many
+times the trial's frames: a score that is still running is not compared with a final one."""
+
+
+def trial_scores(found: list[Candidate], trial: Trial) -> list[Played]:
+    """Every candidate's trial game, their scores made comparable.
+
+    Each plays to game over or ``trial.frames``. A game that ended has its final score; one
+    that did not may still gain (a ball kept in play) or lose (a clock still running, as
+    Skiing's): so if some ended and some did not, the unfinished ones play on to ``LONGER``
+    times as long, and their score there is compared with the final ones. (A candidate that
+    never ends a game that others finish pays for the time it keeps running.)
+    """
+    played = [trial(c.yaml, trial.frames) for c in found]
+    if any(p.ended for p in played) and not all(p.ended for p in played):
+        played = [p if p.ended else trial(c.yaml, trial.frames * LONGER)
+                  for c, p in zip(found, played)]
+    return played
+
+
+def best_of(played: list[Played]) -> int:
+    """The index of the best trial: a stalled one (a still screen: the game waits for a
+    button the candidate never presses) below every other, then the highest score, then the
+    first."""
+    keys = [(not p.stalled, p.score) for p in played]
+    return keys.index(max(keys))
 
 
 def suggest(exploration: Exploration, name: str, trial: Trial | None = None) -> Suggestion:
@@ -507,12 +695,9 @@ def suggest(exploration: Exploration, name: str, trial: Trial | None = None) -> 
     scores: list[tuple[str, float]] = []
     best = found[0]
     if trial is not None and len(found) > 1:
-        best_score = None
-        for candidate in found:
-            score = trial(candidate.yaml)
-            scores.append((candidate.kind, score))
-            if best_score is None or score > best_score:
-                best, best_score = candidate, score
+        played = trial_scores(found, trial)
+        scores = [(c.kind, p.score) for c, p in zip(found, played)]
+        best = found[best_of(played)]
     text = best.yaml
     if scores:
         tried = ", ".join(f"{k} {s:g}" for k, s in scores)
