@@ -85,16 +85,16 @@ def main(args: argparse.Namespace) -> int:
         check_fit(args.spec, load_spec(args.spec).spec.env, PROTOCOLS[args.protocol])
     stem = Path(args.spec).stem
     out = Path(args.out or f"pct-tune/{stem}-{args.method}-{args.protocol}")
-    check_output_dir(out)  # a file in the way, read-only, a name too long: one line, up front
-    if args.study and "://" not in args.study:
-        check_output_dir(args.study, option="--study")
     settings = TuneSettings(
         spec=args.spec, protocol=args.protocol, episodes=args.episodes, trials=args.trials,
         method=args.method, seed=args.seed, sampler_seed=args.sampler_seed, step=args.step,
         max_frames=args.max_frames, backend=args.backend, workers=workers or 1,
         address=args.address, out=out, study=args.study, params=tuple(args.param),
         command=shlex.join(["pct", *sys.argv[1:]]) if sys.argv[1:2] == ["tune"] else "")
-    tuner = Tuner(settings)
+    tuner = Tuner(settings)  # the spec and its tune: section checked first, nothing written
+    check_output_dir(out)  # a file in the way, read-only, a name too long: one line, up front
+    if args.study and "://" not in args.study:
+        check_output_dir(args.study, option="--study")
     names = ", ".join(p.name + (" (log)" if p.log else "") for p in tuner.params)
     print(f"{tuner.plan.spec_name}: method {args.method}, {args.trials} trial(s) x "
           f"{args.episodes} episode(s) (seeds {tuner.seeds}), protocol {args.protocol}"

@@ -54,8 +54,9 @@ def test_specs_written_for_the_protocols_frameskip_are_played(tmp_path):
 def _both_frameskips(tmp_path):
     """kaboom-objects.yaml declared for frameskips 1 and 4 (env.frameskips)."""
     text = (HIERARCHIES / "kaboom-objects.yaml").read_text(encoding="utf-8")
-    text = text.replace("  kwargs: {frameskip: 1,", "  frameskips: [1, 4]\n  kwargs: {frameskip: 1,")
-    assert "frameskips: [1, 4]" in text
+    if "frameskips:" not in text:
+        text = text.replace("  kwargs: {frameskip: 1,", "  frameskips: [1, 4]\n  kwargs: {frameskip: 1,")
+    assert text.count("frameskips: [1, 4]") == 1
     spec = tmp_path / "kaboom-both.yaml"
     spec.write_text(text, encoding="utf-8")
     return spec

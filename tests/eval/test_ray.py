@@ -16,7 +16,7 @@ from support import pct_command
 
 ray = pytest.importorskip("ray", reason="Ray is not installed (pip install 'pctagent[ray]')")
 
-from pct_core.evaluation.ray_session import MARK, _processes_of  # noqa: E402
+from pct_core.evaluation.ray_session import _processes_of  # noqa: E402
 
 FRAMES = "6000"
 """Long enough an episode (a few seconds) to kill its worker in the middle."""
@@ -77,8 +77,8 @@ def test_a_killed_ray_worker_is_retried_and_a_killed_driver_leaves_nothing(tmp_p
         if driver.poll() is None:
             driver.kill()
     (session,) = _sessions() - before
-    assert (session / MARK).exists()
-    assert _processes_of(session.name), "the killed driver's Ray processes were expected alive"
+    # (the killed driver's Ray is left running; another pctagent starting a local Ray meanwhile,
+    # e.g. a test on another worker, may already have stopped it)
     resume = _eval(out)
     stdout, stderr = resume.communicate(timeout=300)
     assert resume.returncode == 0, stderr
