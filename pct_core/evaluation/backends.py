@@ -9,7 +9,6 @@ workers (see :mod:`pct_core.evaluation.episode`).
 from __future__ import annotations
 
 import ctypes
-import logging
 import multiprocessing as mp
 import multiprocessing.connection
 import os

@@ -20,9 +20,7 @@ import csv
 import hashlib
 import io
 import json
-import logging
 import math
-import os
 import sys
 import time
 from collections.abc import Sequence
@@ -31,8 +29,7 @@ from pathlib import Path
 from typing import Any, TextIO
 
 from pct_core.errors import SpecError, UsageError
-from pct_core.evaluation import backends
-from pct_core.evaluation.episode import one_line, versions_of
+from pct_core.evaluation.episode import versions_of
 from pct_core.evaluation.plan import make_plan
 from pct_core.evaluation.runner import evaluate
 from pct_core.evaluation.store import DirLock, write_atomic
