@@ -89,3 +89,7 @@ class PerceptionError(EnvError):
 
 class EpisodeError(EnvError):
     """An episode stopped because the emulator or the agent raised (one-line message)."""
+
+
+class EpisodeTimeoutError(EpisodeError):
+    """An episode stopped because a step or the episode passed its time limit (one line)."""

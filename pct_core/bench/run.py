@@ -27,6 +27,7 @@ from pct_core.evaluation.runner import Progress, evaluate
 from pct_core.evaluation.setup import plan_of
 from pct_core.evaluation.store import MANIFEST, ResultsDir, check_same_evaluation, write_atomic
 from pct_core.paths import InputFileError, read_text_file
+from pct_core.play.limits import DEFAULT_LIMITS, TimeLimits
 from pct_core.plugins.registry import PluginRegistry
 
 BENCH_JSON, BENCH_MD, BENCH_PNG = "bench.json", "bench.md", "bench.png"
@@ -90,7 +91,8 @@ def finished_count(job: Job, episodes: int) -> int:
 
 
 def play(jobs: list[Job], episodes: int, *, backend: str, workers: int | None,
-         address: str | None, bar: bool | None, stdout: TextIO) -> list[Any]:
+         address: str | None, bar: bool | None, stdout: TextIO,
+         limits: TimeLimits = DEFAULT_LIMITS) -> list[Any]:
     """Run every job's missing episodes, one progress display over them all."""
     done = sum(finished_count(job, episodes) for job in jobs)
     total = episodes * len(jobs)
@@ -101,7 +103,8 @@ def play(jobs: list[Job], episodes: int, *, backend: str, workers: int | None,
             progress.label = f"{job.game}{'' if job.agent == HIERARCHY else ' ' + job.agent}: "
             outcomes.append(evaluate(job.plan, job.out, episodes, backend=backend,
                                      workers=workers, address=address, bar=bar, stdout=stdout,
-                                     plot=False, prepared=job.prepared, progress=progress))
+                                     plot=False, prepared=job.prepared, progress=progress,
+                                     limits=limits))
     finally:
         progress.close()
     return outcomes

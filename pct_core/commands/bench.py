@@ -21,6 +21,7 @@ from pct_core.bench.table import render
 from pct_core.commands.options import (
     add_backend_arguments,
     backend_workers,
+    time_limits,
     positive_int,
     run_option,
 )
@@ -114,7 +115,8 @@ def main(args: argparse.Namespace) -> int:
     if skipped:
         print(f"pct bench: skipped under {args.protocol}: {'; '.join(skipped)}", flush=True)
     outcomes = play(jobs, args.episodes, backend=args.backend, workers=workers,
-                    address=args.address, bar=None, stdout=sys.stdout)
+                    address=args.address, bar=None, stdout=sys.stdout,
+                    limits=time_limits(args))
     settings = {"protocol": args.protocol, "seed": args.seed, "episodes": args.episodes,
                 "max_frames": args.max_frames, "random": not args.no_random, "manifest": source}
     document = write_table(out, selected, settings, chart=not args.no_plot)

@@ -11,7 +11,9 @@ from pct_core.commands.options import (
     backend_workers,
     positive_int,
     run_option,
+    time_limits,
 )
+from pct_core.evaluation.backends import BACKENDS
 from pct_core.evaluation.agents import AGENT_KINDS, DEFAULT_AGENT, RANDOM
 from pct_core.evaluation.setup import default_out, plan_of
 from pct_core.evaluation.protocols import PROTOCOLS
@@ -78,9 +80,7 @@ def main(args: argparse.Namespace) -> int:
     plan, prepared = plan_of(args.spec, args.agent, args.protocol, seed=args.seed,
                              max_frames=args.max_frames, force=args.force, registry=registry)
     out = Path(args.out) if args.out else default_out(plan)
-    how = {"process": f"{min(workers or 1, args.episodes)} local process(es)",
-           "serial": "this process",
-           "ray": f"Ray ({workers or 'all'} at a time)"}[args.backend]
+    how = BACKENDS[args.backend].describe(workers, args.episodes)
     label = plan.spec_name if plan.agent != RANDOM else f"random agent ({plan.game})"
     print(f"{label}: protocol {plan.protocol}, {_format_env(plan)}, "
           + (f"{len(prepared[0].env_info.action_meanings)} actions, " if plan.agent != RANDOM
@@ -90,7 +90,8 @@ def main(args: argparse.Namespace) -> int:
           + f"; {args.episodes} episode(s), seeds {plan.seed}-{plan.seed + args.episodes - 1}, "
           f"on {how} -> {out}", flush=True)
     outcome = evaluate(plan, out, args.episodes, backend=args.backend, workers=workers,
-                       address=args.address, plot=not args.no_plot, prepared=prepared)
+                       address=args.address, plot=not args.no_plot, prepared=prepared,
+                       limits=time_limits(args))
     s = outcome.summary
     if s["n"]:
         perfect = (f"  perfect {s['perfect_games']}/{s['n']}" if s["perfect_games"] is not None

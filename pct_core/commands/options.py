@@ -3,11 +3,19 @@
 from __future__ import annotations
 
 import argparse
+import math
 import os
 from collections.abc import Callable
 
 from pct_core.errors import UsageError
-from pct_core.evaluation.backends import BACKENDS
+from pct_core.evaluation.backends import BACKENDS, DEFAULT_BACKEND
+from pct_core.play.limits import (
+    DEFAULT_EPISODE_SECONDS,
+    DEFAULT_STEP_SECONDS,
+    EPISODE_OPTION,
+    STEP_OPTION,
+    TimeLimits,
+)
 from pct_core.play.runner import EpisodeSettings
 from pct_core.spec.model import RunSpec
 
@@ -88,13 +96,12 @@ def add_backend_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--workers", type=positive_int, metavar="W",
                         help="episodes played at once (default: the local cores for process; "
                         "the cluster's CPUs for ray)")
-    parser.add_argument("--backend", choices=BACKENDS, default="process",
-                        help="process: a pool of local processes (default); ray: Ray tasks on "
-                        "a local Ray or a cluster (extra [ray]); serial: one after the other "
-                        "in this process")
+    parser.add_argument("--backend", choices=sorted(BACKENDS), default=DEFAULT_BACKEND,
+                        help="; ".join(f"{b.name}: {b.summary}" for b in BACKENDS.values()))
     parser.add_argument("--address", metavar="ADDR",
                         help="Ray cluster address for --backend ray (default: RAY_ADDRESS, "
                         "else a local Ray)")
+    add_time_limit_arguments(parser)
 
 
 def backend_workers(args: argparse.Namespace) -> int | None:
@@ -106,3 +113,38 @@ def backend_workers(args: argparse.Namespace) -> int | None:
     if args.backend == "process" and args.workers is None:
         return os.cpu_count() or 1
     return args.workers
+
+
+def seconds_option(option: str) -> Callable[[str], float | None]:
+    """An argparse type for a time limit in seconds: a positive number, or 0 for no limit."""
+    def parse(text: str) -> float | None:
+        try:
+            value = float(text)
+        except ValueError:
+            value = math.nan
+        if not math.isfinite(value) or value < 0 or value > MAX_LIMIT_SECONDS:
+            raise argparse.ArgumentTypeError(
+                f"{text!r} is not a number of seconds from 0 (no limit) to {MAX_LIMIT_SECONDS:g}")
+        return value or None
+    parse.__name__ = option
+    return parse
+
+
+MAX_LIMIT_SECONDS = 7 * 24 * 3600.0
+
+
+def add_time_limit_arguments(parser: argparse.ArgumentParser) -> None:
+    """--step-timeout and --episode-timeout: when a hung step or episode is given up."""
+    parser.add_argument(STEP_OPTION, type=seconds_option(STEP_OPTION), metavar="SECONDS",
+                        default=DEFAULT_STEP_SECONDS,
+                        help="end an episode as 'timeout' when one step takes longer "
+                        f"(default {DEFAULT_STEP_SECONDS:g}; 0: no limit)")
+    parser.add_argument(EPISODE_OPTION, type=seconds_option(EPISODE_OPTION), metavar="SECONDS",
+                        default=DEFAULT_EPISODE_SECONDS,
+                        help="end an episode as 'timeout' when it takes longer "
+                        f"(default {DEFAULT_EPISODE_SECONDS:g}; 0: no limit)")
+
+
+def time_limits(args: argparse.Namespace) -> TimeLimits:
+    """The limits of :func:`add_time_limit_arguments`."""
+    return TimeLimits(args.step_timeout, args.episode_timeout)

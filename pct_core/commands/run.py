@@ -9,8 +9,10 @@ import sys
 
 from pct_core.commands.options import (
     add_episode_arguments,
+    add_time_limit_arguments,
     episode_settings,
     run_option,
+    time_limits,
 )
 from pct_core.control.agent import Agent
 from pct_core.errors import UsageError
@@ -29,6 +31,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="episodes to play (default: the spec's run.episodes)")
     p.add_argument("--render", action="store_true",
                    help="show the game in the ALE window (needs a display)")
+    add_time_limit_arguments(p)
     p.set_defaults(handler=main)
 
 
@@ -80,7 +83,7 @@ def main(args: argparse.Namespace) -> int:
     try:
         for index in range(episodes):
             result = run_episode(env, agent, seed + index, noop_max=settings.noop_max,
-                                 max_frames=settings.max_frames)
+                                 max_frames=settings.max_frames, limits=time_limits(args))
             results.append(result)
             print(format_episode(index, result), flush=True)
     finally:

@@ -11,6 +11,7 @@ from pathlib import Path
 from pct_core.commands.options import (
     add_backend_arguments,
     backend_workers,
+    time_limits,
     positive_int,
     run_option,
 )
@@ -90,7 +91,8 @@ def main(args: argparse.Namespace) -> int:
         method=args.method, seed=args.seed, sampler_seed=args.sampler_seed, step=args.step,
         max_frames=args.max_frames, backend=args.backend, workers=workers or 1,
         address=args.address, out=out, study=args.study, params=tuple(args.param),
-        command=shlex.join(["pct", *sys.argv[1:]]) if sys.argv[1:2] == ["tune"] else "")
+        command=shlex.join(["pct", *sys.argv[1:]]) if sys.argv[1:2] == ["tune"] else "",
+        limits=time_limits(args))
     tuner = Tuner(settings)  # the spec and its tune: section checked first, nothing written
     check_output_dir(out)  # a file in the way, read-only, a name too long: one line, up front
     if args.study and "://" not in args.study:

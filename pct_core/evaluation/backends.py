@@ -1,9 +1,14 @@
 """Where episodes are played: in this process, in a pool of local processes, or as Ray tasks.
 
-Every backend takes the same work (a plan and a list of ``(episode, seed)``)
-and hands each finished row to ``emit`` in the calling process, in the order
-the episodes finish. Results do not depend on the backend or the number of
-workers (see :mod:`pct_core.evaluation.episode`).
+Every backend is a :class:`Backend` in :data:`BACKENDS`: it takes the same work
+(a plan and a list of ``(episode, seed)``) and hands each finished row to
+``emit`` in the calling process, in the order the episodes finish. Results do
+not depend on the backend or the number of workers (see
+:mod:`pct_core.evaluation.episode`). Each enforces the time limits of play
+(:mod:`pct_core.play.limits`): in the playing process always, and from outside
+where it can (a local worker that stopped is killed; a Ray task past its
+episode limit is cancelled); a timed-out episode is a ``timeout`` row and its
+worker is replaced.
 """
 
 from __future__ import annotations
@@ -18,28 +23,84 @@ import threading
 import time
 from collections import deque
 from collections.abc import Callable
-from typing import Any
+from dataclasses import dataclass
+from typing import Any, Protocol
 
 from pct_core.errors import UsageError
 from pct_core.evaluation.episode import EpisodePlayer, error_row, one_line, play_cached
 from pct_core.evaluation.plan import EvalPlan
+from pct_core.play.limits import (
+    DEFAULT_LIMITS,
+    EPISODE_OPTION,
+    STEP_OPTION,
+    TIMEOUT,
+    TimeLimits,
+    limit_message,
+)
 
 Emit = Callable[[dict[str, Any]], None]
 Task = tuple[int, int]
-
-BACKENDS = ("process", "ray", "serial")
-
 
 Prepared = tuple[Any, str] | None
 """What the plan's agent kind prepares (a hierarchy's checked spec) and the versions string."""
 
 
-def run_serial(plan: EvalPlan, todo: list[Task], emit: Emit, prepared: Prepared = None) -> None:
-    """Play the episodes one after the other in this process."""
-    player = EpisodePlayer(plan, prepared)
+@dataclass(frozen=True)
+class Work:
+    """What every backend is given: the plan, the episodes to play, where rows go, the limits."""
+
+    plan: EvalPlan
+    todo: list[Task]
+    emit: Emit
+    workers: int | None = 1
+    address: str | None = None
+    prepared: Prepared = None
+    limits: TimeLimits = DEFAULT_LIMITS
+
+
+class Backend(Protocol):
+    """One way of playing a :class:`Work`; registered by name in :data:`BACKENDS`."""
+
+    name: str
+    summary: str
+
+    def check(self) -> None:
+        """Raise a one-line UsageError if this backend cannot run here (before anything runs)."""
+
+    def describe(self, workers: int | None, episodes: int) -> str:
+        """Where the episodes will play, for the command's first line."""
+
+    def run(self, work: Work) -> None:
+        """Play every episode of ``work``, handing each row to ``work.emit``."""
+
+
+class SerialBackend:
+    name = "serial"
+    summary = "one after the other in this process"
+
+    def check(self) -> None:
+        pass
+
+    def describe(self, workers: int | None, episodes: int) -> str:
+        return "this process"
+
+    def run(self, work: Work) -> None:
+        run_serial(work.plan, work.todo, work.emit, work.prepared, work.limits)
+
+
+def run_serial(plan: EvalPlan, todo: list[Task], emit: Emit, prepared: Prepared = None,
+               limits: TimeLimits = DEFAULT_LIMITS) -> None:
+    """Play the episodes one after the other in this process.
+
+    An episode that times out leaves a fresh player (and environment) for the next.
+    """
+    player = EpisodePlayer(plan, prepared, limits)
     try:
         for index, seed in todo:
             emit(player.play(index, seed))
+            if player.timed_out:
+                player.close()
+                player = EpisodePlayer(plan, prepared, limits)
     finally:
         player.close()
 
@@ -82,11 +143,15 @@ def _kernel_kills_with_parent() -> bool:
 
 
 def _worker_main(plan: EvalPlan, conn: multiprocessing.connection.Connection,
-                 prepared: Prepared, parent_pid: int) -> None:
+                 prepared: Prepared, parent_pid: int, limits: TimeLimits, beat: Any) -> None:
     die_with_parent(parent_pid)
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent handles Ctrl-C and stops us
     signal.signal(signal.SIGTERM, signal.SIG_DFL)  # not the parent's handler: just stop
-    player = EpisodePlayer(plan, prepared)
+
+    def heartbeat(now: float) -> None:
+        beat.value = now
+
+    player = EpisodePlayer(plan, prepared, limits, heartbeat)
     try:
         while True:
             try:
@@ -105,20 +170,24 @@ def _worker_main(plan: EvalPlan, conn: multiprocessing.connection.Connection,
 
 
 class _Worker:
-    def __init__(self, ctx: Any, plan: EvalPlan, prepared: Prepared) -> None:
+    def __init__(self, ctx: Any, plan: EvalPlan, prepared: Prepared, limits: TimeLimits) -> None:
         self.conn, child = ctx.Pipe()
         # A forked worker inherits the parent's checked spec; a spawned one checks it again.
         if ctx.get_start_method() != "fork":
             prepared = None
-        self.proc = ctx.Process(target=_worker_main, args=(plan, child, prepared, os.getpid()),
-                                daemon=True,
-                                name="pct-eval-worker")
+        self.beat = ctx.RawValue("d", time.monotonic())
+        """When the worker last saw its episode make progress (monotonic seconds)."""
+        self.proc = ctx.Process(target=_worker_main,
+                                args=(plan, child, prepared, os.getpid(), limits, self.beat),
+                                daemon=True, name="pct-eval-worker")
         self.proc.start()
         child.close()
         self.task: Task | None = None
+        self.given = 0.0
 
     def give(self, task: Task) -> None:
         self.task = task
+        self.given = self.beat.value = time.monotonic()
         try:
             self.conn.send(task)
         except OSError:  # it died meanwhile: its sentinel fires and the task becomes an error row
@@ -129,6 +198,24 @@ class _Worker:
             self.conn.send(None)
         except OSError:
             pass
+
+    def overdue(self, limits: TimeLimits, now: float) -> str | None:
+        """Why this busy worker should be killed now, if it should: no progress seen for
+        longer than the step limit, or an episode older than its limit, each with a margin
+        that lets the worker's own watchdog speak first."""
+        step, episode = limits.step_seconds, limits.episode_seconds
+        if step is not None and now - self.beat.value > step + outside_margin(step, limits):
+            return ("worker stopped responding (killed and replaced): "
+                    + limit_message("a step", step, STEP_OPTION))
+        if episode is not None and now - self.given > episode + outside_margin(episode, limits):
+            return ("worker killed and replaced: "
+                    + limit_message("the episode", episode, EPISODE_OPTION))
+        return None
+
+    def kill(self) -> None:
+        self.proc.kill()
+        self.proc.join(timeout=5)
+        self.conn.close()
 
     def death(self) -> str:
         self.proc.join(timeout=5)
@@ -150,28 +237,72 @@ def _context() -> Any:
     return mp.get_context("spawn")
 
 
+OUTSIDE_MARGIN_SECONDS = 10.0
+"""At most this much longer than a limit the parent waits before it stops a worker itself."""
+
+
+def outside_margin(limit: float, limits: TimeLimits) -> float:
+    """How long past ``limit`` the parent waits: half the limit, 1-10 s, and one watchdog tick,
+    so a worker's own watchdog reports first whenever it can."""
+    return min(OUTSIDE_MARGIN_SECONDS, max(1.0, limit / 2)) + limits.tick_seconds
+
+
+class ProcessBackend:
+    name = "process"
+    summary = "a pool of local processes (default)"
+
+    def check(self) -> None:
+        pass
+
+    def describe(self, workers: int | None, episodes: int) -> str:
+        return f"{min(workers or 1, episodes)} local process(es)"
+
+    def run(self, work: Work) -> None:
+        run_processes(work.plan, work.todo, work.emit, work.workers or 1, work.prepared,
+                      work.limits)
+
+
 def run_processes(plan: EvalPlan, todo: list[Task], emit: Emit, workers: int,
-                  prepared: Prepared = None) -> None:
+                  prepared: Prepared = None, limits: TimeLimits = DEFAULT_LIMITS) -> None:
     """A pool of ``workers`` local processes, one episode at a time each.
 
     A worker that dies (killed, out of memory, a crash in native code) costs only
     the episode it was playing: that episode becomes an error row and a fresh
-    worker takes its place.
+    worker takes its place. So does a worker whose episode timed out, and one
+    that stopped making progress where its own watchdog cannot reach (native
+    code that never returns): the parent kills it.
     """
     ctx = _context()
     pending = deque(todo)
-    pool = [_Worker(ctx, plan, prepared) for _ in range(min(workers, len(pending)))]
+    pool = [_Worker(ctx, plan, prepared, limits) for _ in range(min(workers, len(pending)))]
+    wait_seconds = limits.tick_seconds if limits.any else None
     interrupted = False
+
+    def replace(position: int) -> None:
+        """A fresh worker in ``position``, given the next episode (none if there is none left)."""
+        if pending:
+            pool[position] = replacement = _Worker(ctx, plan, prepared, limits)
+            replacement.give(pending.popleft())
+
     try:
         for worker in pool:
             worker.give(pending.popleft())
         while any(w.task is not None for w in pool):
             busy = [w for w in pool if w.task is not None]
-            ready = set(mp.connection.wait([w.conn for w in busy] + [w.proc.sentinel for w in busy]))
+            ready = set(mp.connection.wait([w.conn for w in busy] + [w.proc.sentinel for w in busy],
+                                           timeout=wait_seconds))
             for position, worker in enumerate(pool):
-                if worker.task is None or not (worker.conn in ready or worker.proc.sentinel in ready):
+                if worker.task is None:
                     continue
                 task = worker.task
+                if not (worker.conn in ready or worker.proc.sentinel in ready):
+                    reason = worker.overdue(limits, time.monotonic())
+                    if reason is not None:
+                        worker.task = None
+                        worker.kill()
+                        emit(error_row(plan, task[0], task[1], reason, end_reason=TIMEOUT))
+                        replace(position)
+                    continue
                 row = None
                 closed = False
                 try:
@@ -182,11 +313,17 @@ def run_processes(plan: EvalPlan, todo: list[Task], emit: Emit, workers: int,
                 if row is not None:
                     worker.task = None
                     emit(row)
+                    if row.get("end_reason") == TIMEOUT:  # a hung plugin may have left threads
+                        worker.stop()
+                        worker.proc.join(timeout=1)
+                        worker.kill()
+                        replace(position)
+                        continue
                     if not worker.proc.is_alive():  # died right after reporting
                         worker.conn.close()
                         if not pending:
                             continue
-                        worker = pool[position] = _Worker(ctx, plan, prepared)
+                        worker = pool[position] = _Worker(ctx, plan, prepared, limits)
                     if pending:
                         worker.give(pending.popleft())
                     else:
@@ -197,9 +334,7 @@ def run_processes(plan: EvalPlan, todo: list[Task], emit: Emit, workers: int,
                 worker.task = None
                 emit(error_row(plan, task[0], task[1], worker.death()))
                 worker.conn.close()
-                if pending:
-                    pool[position] = replacement = _Worker(ctx, plan, prepared)
-                    replacement.give(pending.popleft())
+                replace(position)
     except BaseException:
         interrupted = True
         raise
@@ -222,9 +357,9 @@ RAY_MISSING = ("--backend ray needs Ray, which is not installed here; install it
                "pip install 'pctagent[ray]' (or use --backend process)")
 
 
-def _ray_play(plan: EvalPlan, index: int, seed: int) -> dict[str, Any]:
+def _ray_play(plan: EvalPlan, index: int, seed: int, limits: TimeLimits) -> dict[str, Any]:
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    return play_cached(plan, index, seed)
+    return play_cached(plan, index, seed, limits)
 
 
 def import_ray() -> Any:
@@ -235,8 +370,23 @@ def import_ray() -> Any:
     return ray
 
 
+class RayBackend:
+    name = "ray"
+    summary = "Ray tasks on a local Ray or a cluster (extra [ray])"
+
+    def check(self) -> None:
+        import_ray()
+
+    def describe(self, workers: int | None, episodes: int) -> str:
+        return f"Ray ({workers or 'all'} at a time)"
+
+    def run(self, work: Work) -> None:
+        run_ray(work.plan, work.todo, work.emit, work.workers or None, work.address,
+                work.limits)
+
+
 def run_ray(plan: EvalPlan, todo: list[Task], emit: Emit, workers: int | None,
-            address: str | None) -> None:
+            address: str | None, limits: TimeLimits = DEFAULT_LIMITS) -> None:
     """The same episodes as Ray tasks, on a local Ray or the cluster at ``address``/RAY_ADDRESS.
 
     Every node must have pctagent and the spec's perception plugin installed.
@@ -245,7 +395,7 @@ def run_ray(plan: EvalPlan, todo: list[Task], emit: Emit, workers: int | None,
     from pct_core.evaluation.ray_session import RaySession
 
     with RaySession(address, workers) as ray:
-        _run_ray_tasks(ray, plan, todo, emit, workers)
+        _run_ray_tasks(ray, plan, todo, emit, workers, limits)
 
 
 RAY_RETRIES = 2
@@ -254,21 +404,42 @@ node); an exception inside the episode is not retried: it is the episode's error
 
 
 def _run_ray_tasks(ray: Any, plan: EvalPlan, todo: list[Task], emit: Emit,
-                   workers: int | None) -> None:
-    """Keep at most ``workers`` (default: the cluster's CPUs) episodes in flight; emit each row."""
+                   workers: int | None, limits: TimeLimits = DEFAULT_LIMITS) -> None:
+    """Keep at most ``workers`` (default: the cluster's CPUs) episodes in flight; emit each row.
+
+    A task older than the episode limit (and a margin) is cancelled, its worker
+    process killed, and recorded as a ``timeout`` row.
+    """
     capacity = workers or max(1, int(ray.cluster_resources().get("CPU", 1)))
     remote = ray.remote(num_cpus=1, max_retries=RAY_RETRIES)(_ray_play)
     plan_ref = ray.put(plan)
     pending = deque(todo)
     inflight: dict[Any, Task] = {}
+    started: dict[Any, float] = {}
+    episode = limits.episode_seconds
+    wait_seconds = limits.tick_seconds if episode is not None else None
     try:
         while pending or inflight:
             while pending and len(inflight) < capacity:
                 task = pending.popleft()
-                inflight[remote.remote(plan_ref, *task)] = task
-            done, _ = ray.wait(list(inflight), num_returns=1)
+                ref = remote.remote(plan_ref, *task, limits)
+                inflight[ref], started[ref] = task, time.monotonic()
+            done, _ = ray.wait(list(inflight), num_returns=1, timeout=wait_seconds)
+            if episode is not None:
+                now = time.monotonic()
+                for ref in [r for r in inflight if r not in done
+                            and now - started[r] > episode + outside_margin(episode, limits)]:
+                    index, seed = inflight.pop(ref)
+                    started.pop(ref)
+                    try:
+                        ray.cancel(ref, force=True)
+                    except Exception:
+                        pass
+                    emit(error_row(plan, index, seed, "Ray task cancelled: " + limit_message(
+                        "the episode", episode, EPISODE_OPTION), end_reason=TIMEOUT))
             for ref in done:
                 index, seed = inflight.pop(ref)
+                started.pop(ref, None)
                 try:
                     row = ray.get(ref)
                 except Exception as exc:  # a worker lost more often than retried: its error
@@ -280,3 +451,16 @@ def _run_ray_tasks(ray: Any, plan: EvalPlan, todo: list[Task], emit: Emit,
                 ray.cancel(ref, force=True)
             except Exception:
                 pass
+
+
+BACKENDS: dict[str, Backend] = {b.name: b for b in (ProcessBackend(), RayBackend(),
+                                                   SerialBackend())}
+"""Every backend by name; ``process`` is the default."""
+DEFAULT_BACKEND = "process"
+
+
+def backend_named(name: str) -> Backend:
+    """The backend called ``name``; a one-line UsageError naming the allowed ones otherwise."""
+    if name not in BACKENDS:
+        raise UsageError(f"unknown backend {name!r} (allowed: {', '.join(sorted(BACKENDS))})")
+    return BACKENDS[name]

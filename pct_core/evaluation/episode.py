@@ -13,13 +13,15 @@ import os
 import socket
 import sys
 import time
+from collections.abc import Callable
 from importlib import metadata
 from typing import Any
 
-from pct_core.errors import EnvError
+from pct_core.errors import EnvError, EpisodeTimeoutError
 from pct_core.evaluation.agents import agent_kind
 from pct_core.evaluation.plan import EvalPlan
 from pct_core.play.envs import make_env
+from pct_core.play.limits import DEFAULT_LIMITS, TIMEOUT, TimeLimits
 from pct_core.play.runner import ERROR, run_episode
 from pct_core.plugins.registry import PluginRegistry, load_plugins
 from pct_core.spec.check import CheckedSpec
@@ -72,12 +74,17 @@ class EpisodePlayer:
     spec) skips preparing again when the worker shares the parent's memory
     (in-process or forked). What picks the actions comes from the plan's
     agent kind (:mod:`pct_core.evaluation.agents`); the episode loop is the same
-    for every kind.
+    for every kind. An episode that passes a time limit (``limits``) ends as an
+    error row with end reason ``timeout``, and ``timed_out`` says the worker
+    should be replaced (a hung plugin may have left threads or locks behind).
     """
 
-    def __init__(self, plan: EvalPlan,
-                 prepared: tuple[Any, str] | None = None) -> None:
+    def __init__(self, plan: EvalPlan, prepared: tuple[Any, str] | None = None,
+                 limits: TimeLimits = DEFAULT_LIMITS,
+                 heartbeat: Callable[[float], None] | None = None) -> None:
         self.plan = plan
+        self.limits, self.heartbeat = limits, heartbeat
+        self.timed_out = False
         self.kind = agent_kind(plan.agent)
         self.ready = prepared is not None
         self.checked, self.versions = prepared if prepared is not None else (None, "")
@@ -97,12 +104,15 @@ class EpisodePlayer:
             if self.env is None:
                 self.env = make_env(self.kind.env_spec(self.checked, self.plan))
             result = run_episode(self.env, self.kind.build(self.checked, self.env), seed,
-                                 noop_max=self.plan.noop_max, max_frames=self.plan.max_frames)
+                                 noop_max=self.plan.noop_max, max_frames=self.plan.max_frames,
+                                 limits=self.limits, heartbeat=self.heartbeat)
         except Exception as exc:  # the episode's failure is recorded, the worker goes on
             self.close()
+            self.timed_out = isinstance(exc, EpisodeTimeoutError)
             return error_row(self.plan, index, seed, one_line(exc), versions=self.versions,
                              worker=self.worker, wall_seconds=time.perf_counter() - start,
-                             peak_rss=peak_rss_mb())
+                             peak_rss=peak_rss_mb(),
+                             end_reason=TIMEOUT if self.timed_out else ERROR)
         return {"episode": index, "seed": seed, "status": "ok", "score": result.score,
                 "noops": result.noops, "frames": result.frames, "steps": result.steps,
                 "lives_lost": result.lives_lost, "terminated": result.terminated,
@@ -122,13 +132,13 @@ class EpisodePlayer:
 
 def error_row(plan: EvalPlan, index: int, seed: int, message: str, *, versions: str = "",
               worker: str = "", wall_seconds: float = 0.0,
-              peak_rss: float | str = "") -> dict[str, Any]:
-    """The row recorded for an episode that did not finish."""
+              peak_rss: float | str = "", end_reason: str = ERROR) -> dict[str, Any]:
+    """The row recorded for an episode that did not finish (``error`` or ``timeout``)."""
     return {"episode": index, "seed": seed, "status": "error", "score": "", "noops": "",
             "frames": "", "steps": "", "lives_lost": "", "terminated": "", "truncated": "",
             "wall_seconds": round(wall_seconds, 4), "error": message,
             "spec_hash": plan.spec_hash, "versions": versions, "worker": worker,
-            "peak_rss_mb": peak_rss, "end_reason": ERROR}
+            "peak_rss_mb": peak_rss, "end_reason": end_reason}
 
 
 def peak_rss_mb() -> float | str:
@@ -144,9 +154,17 @@ def peak_rss_mb() -> float | str:
 _PLAYERS: dict[str, EpisodePlayer] = {}
 
 
-def play_cached(plan: EvalPlan, index: int, seed: int) -> dict[str, Any]:
-    """:meth:`EpisodePlayer.play` with one player per plan and process (for Ray tasks)."""
+def play_cached(plan: EvalPlan, index: int, seed: int,
+                limits: TimeLimits = DEFAULT_LIMITS) -> dict[str, Any]:
+    """:meth:`EpisodePlayer.play` with one player per plan and process (for Ray tasks).
+
+    A player whose episode timed out is dropped: the next task makes a new one.
+    """
     player = _PLAYERS.get(plan.spec_hash)
-    if player is None or player.plan != plan:
-        player = _PLAYERS[plan.spec_hash] = EpisodePlayer(plan)
-    return player.play(index, seed)
+    if player is None or player.plan != plan or player.limits != limits:
+        player = _PLAYERS[plan.spec_hash] = EpisodePlayer(plan, limits=limits)
+    row = player.play(index, seed)
+    if player.timed_out:
+        player.close()
+        del _PLAYERS[plan.spec_hash]
+    return row

@@ -26,6 +26,7 @@ from pct_core.evaluation.store import (
     ResultsDir,
     write_atomic,
 )
+from pct_core.play.limits import DEFAULT_LIMITS, TimeLimits
 from pct_core.play.runner import describe_end
 
 SUMMARY_EVERY_SECONDS = 2.0
@@ -135,30 +136,32 @@ def evaluate(plan: EvalPlan, out: str | Path, episodes: int, *, backend: str = "
              workers: int = 1, address: str | None = None, bar: bool | None = None,
              stdout: TextIO | None = None, plot: bool = True,
              prepared: tuple[Any, str] | None = None,
-             progress: Progress | None = None) -> EvalOutcome:
+             progress: Progress | None = None,
+             limits: TimeLimits = DEFAULT_LIMITS) -> EvalOutcome:
     """Make sure episodes 0..episodes-1 of ``plan`` are in ``out``; play the missing ones.
 
     ``prepared`` is what the plan's agent kind prepares (for a hierarchy, its
     checked spec) and the versions string, already made in this process (see
     :class:`~pct_core.evaluation.episode.EpisodePlayer`). ``progress`` is a
     display shared with other evaluations (``pct bench``): it is updated, not
-    made or closed, here.
+    made or closed, here. ``limits``: see :mod:`pct_core.play.limits`.
     """
     stdout = stdout or sys.stdout
-    if backend == "ray":
-        backends.import_ray()  # a missing extra is a usage error before anything is written
+    engine = backends.backend_named(backend)
+    engine.check()  # a missing extra is a usage error before anything is written
     results = ResultsDir.open(out, plan)
     try:
-        return _evaluate(plan, results, episodes, backend=backend, workers=workers,
+        return _evaluate(plan, results, episodes, engine=engine, workers=workers,
                          address=address, bar=bar, stdout=stdout, plot=plot, prepared=prepared,
-                         shared=progress)
+                         shared=progress, limits=limits)
     finally:
         results.close()
 
 
-def _evaluate(plan: EvalPlan, results: ResultsDir, episodes: int, *, backend: str,
+def _evaluate(plan: EvalPlan, results: ResultsDir, episodes: int, *, engine: backends.Backend,
               workers: int, address: str | None, bar: bool | None, stdout: TextIO, plot: bool,
-              prepared: tuple[Any, str] | None, shared: Progress | None) -> EvalOutcome:
+              prepared: tuple[Any, str] | None, shared: Progress | None,
+              limits: TimeLimits) -> EvalOutcome:
     write_atomic(results.path / SPEC_COPY, plan.spec_yaml(episodes))
     finished = results.finished()
     todo = [(i, plan.seed + i) for i in range(episodes) if i not in finished]
@@ -204,14 +207,8 @@ def _evaluate(plan: EvalPlan, results: ResultsDir, episodes: int, *, backend: st
                 write_summary()
 
         if todo:
-            if backend == "serial":
-                backends.run_serial(plan, todo, emit, prepared)
-            elif backend == "process":
-                backends.run_processes(plan, todo, emit, workers, prepared)
-            elif backend == "ray":
-                backends.run_ray(plan, todo, emit, workers or None, address)
-            else:  # the CLI only offers the known names
-                raise ValueError(f"unknown backend {backend!r}")
+            engine.run(backends.Work(plan, todo, emit, workers=workers, address=address,
+                                     prepared=prepared, limits=limits))
     except KeyboardInterrupt:
         interrupted = True
         raise

@@ -12,8 +12,16 @@ import gymnasium as gym
 import numpy as np
 
 from pct_core.control.agent import Agent
-from pct_core.errors import EnvError, EpisodeError
+from pct_core.errors import EnvError, EpisodeError, EpisodeTimeoutError
 from pct_core.play.freeze import FreezeRule
+from pct_core.play.limits import (
+    DEFAULT_LIMITS,
+    TIMEOUT,
+    EpisodeTimeout,
+    TimeLimits,
+    Watchdog,
+    frame_counter,
+)
 from pct_core.spec.model import RunSpec
 
 StepObserver = Callable[[int, np.ndarray, int, float, dict[str, Any], Agent], None]
@@ -21,9 +29,10 @@ StepObserver = Callable[[int, np.ndarray, int, float, dict[str, Any], Agent], No
 
 GAME_OVER, FRAME_CAP, MAX_FRAMES, FROZEN, ERROR = (
     "game_over", "frame_cap", "max_frames", "frozen", "error")
-END_REASONS = (GAME_OVER, FRAME_CAP, MAX_FRAMES, FROZEN, ERROR)
+END_REASONS = (GAME_OVER, FRAME_CAP, MAX_FRAMES, FROZEN, ERROR, TIMEOUT)
 """Why an episode ended: the game ended; the environment's frame cap truncated it; our own
-``max_frames`` stopped it; the emulator froze (see :mod:`pct_core.play.freeze`); it failed."""
+``max_frames`` stopped it; the emulator froze (see :mod:`pct_core.play.freeze`); it failed;
+a step or the episode passed its time limit (see :mod:`pct_core.play.limits`)."""
 
 
 def end_reason(terminated: bool, truncated: bool, frozen: bool = False) -> str:
@@ -165,14 +174,37 @@ def play(env: gym.Env, agent: Agent, state: PlayState, frame_cap: int = -1,
 
 def run_episode(env: gym.Env, agent: Agent, seed: int, *, noop_max: int = 0,
                 max_frames: int | None = None, observer: StepObserver | None = None,
-                freeze: FreezeRule | None = None) -> EpisodeResult:
+                freeze: FreezeRule | None = None, limits: TimeLimits = DEFAULT_LIMITS,
+                heartbeat: Callable[[float], None] | None = None) -> EpisodeResult:
     """Play one episode with ``seed``; stop at game over, truncation, ``max_frames`` or a freeze.
 
     The same env spec, agent spec and seed give the same result. With an
     ``observer`` every step is reported to it; without one the loop does no
-    extra work per step.
+    extra work per step. A step or the whole episode taking longer than
+    ``limits`` raises :class:`~pct_core.errors.EpisodeTimeoutError`
+    (``heartbeat``: see :class:`~pct_core.play.limits.Watchdog`).
     """
     start = time.perf_counter()
+    state = PlayState(np.zeros(0), 0)
+    try:
+        with Watchdog(limits, frame_counter(env), heartbeat):
+            noops = _play_episode(env, agent, seed, state, noop_max, max_frames, observer,
+                                  freeze)
+    except EpisodeTimeout as exc:
+        raise EpisodeTimeoutError(f"episode with seed {seed} stopped in step {state.steps + 1}: "
+                                  f"{exc}") from None
+    return EpisodeResult(
+        seed=seed, noops=noops, score=state.score, frames=state.frame_number,
+        steps=state.steps, lives_lost=state.lives_lost, terminated=state.terminated,
+        truncated=state.truncated, wall_seconds=time.perf_counter() - start,
+        frozen=state.frozen, freeze_reward=state.freeze_reward,
+    )
+
+
+def _play_episode(env: gym.Env, agent: Agent, seed: int, state: PlayState, noop_max: int,
+                  max_frames: int | None, observer: StepObserver | None,
+                  freeze: FreezeRule | None) -> int:
+    """Reset, the no-op start, then :func:`play` into ``state``; the number of no-ops."""
     try:
         frame, info = env.reset(seed=seed)
     except Exception as exc:
@@ -190,8 +222,9 @@ def run_episode(env: gym.Env, agent: Agent, seed: int, *, noop_max: int = 0,
             break
         if max_frames is not None and info.get("episode_frame_number", 0) >= max_frames:
             break  # the frame cap holds for the no-op start too
-    state = PlayState(frame, info.get("lives", 0), int(info.get("episode_frame_number", 0)),
-                      score, terminated=terminated, truncated=truncated)
+    state.frame, state.lives = frame, info.get("lives", 0)
+    state.frame_number, state.score = int(info.get("episode_frame_number", 0)), score
+    state.terminated, state.truncated = terminated, truncated
     try:
         agent.reset(frame, seed)
         if not (max_frames is not None and state.frame_number >= max_frames):
@@ -202,9 +235,4 @@ def run_episode(env: gym.Env, agent: Agent, seed: int, *, noop_max: int = 0,
     except (Exception, SystemExit) as exc:  # the emulator, a plugin or an observer: one line
         raise EpisodeError(f"episode with seed {seed} failed at step {state.steps}: "
                            f"{type(exc).__name__}: {' '.join(str(exc).split())}") from exc
-    return EpisodeResult(
-        seed=seed, noops=noops, score=state.score, frames=state.frame_number,
-        steps=state.steps, lives_lost=state.lives_lost, terminated=state.terminated,
-        truncated=state.truncated, wall_seconds=time.perf_counter() - start,
-        frozen=state.frozen, freeze_reward=state.freeze_reward,
-    )
+    return noops

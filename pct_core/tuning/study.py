@@ -33,6 +33,7 @@ from pct_core.evaluation.episode import versions_of
 from pct_core.evaluation.plan import make_plan
 from pct_core.evaluation.runner import evaluate
 from pct_core.evaluation.store import DirLock, write_atomic
+from pct_core.play.limits import DEFAULT_LIMITS, TimeLimits
 from pct_core.plugins.registry import PluginRegistry, load_plugins
 from pct_core.spec.load import LoadedSpec, load_spec, read_spec_file
 from pct_core.tuning import optuna_study
@@ -69,6 +70,8 @@ class TuneSettings:
     study: str | None = None
     params: tuple[str, ...] = ()
     command: str = ""
+    limits: TimeLimits = DEFAULT_LIMITS
+    """Time limits of each episode (:mod:`pct_core.play.limits`)."""
 
 
 @dataclass
@@ -169,7 +172,8 @@ class Tuner:
         outcome = evaluate(plan, folder / "episodes", s.episodes, backend=s.backend,
                            workers=s.workers, address=s.address, bar=False,
                            stdout=io.StringIO(), plot=False,
-                           prepared=(checked, versions_of(checked, self.registry)))
+                           prepared=(checked, versions_of(checked, self.registry)),
+                           limits=s.limits)
         wall = time.monotonic() - start
         if outcome.failed:
             row = outcome.failed[0]

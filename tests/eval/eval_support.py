@@ -4,7 +4,9 @@ The crashing plugin is a real distribution installed with pip into a temporary
 directory put on PYTHONPATH, found by `pct` through its ``pctagent`` entry point
 exactly like any third-party plugin. The first perceiver to claim a token file
 (atomically, across processes) fails after a few steps, by raising or by
-killing its own process; every other episode plays normally. So exactly one
+killing its own process, or by hanging (``hang``: a sleep the interpreter can
+interrupt; ``deaf``: the same with the watchdog's signal blocked, as native code
+that never returns would be); every other episode plays normally. So exactly one
 episode of an evaluation crashes, whatever the number of workers.
 """
 
@@ -56,6 +58,7 @@ CRASHY_MODULE = '''\
 """A perception that crashes one episode: the first perceiver to claim the token file."""
 import os
 import signal
+import time
 
 from pydantic import BaseModel, ConfigDict
 
@@ -87,6 +90,13 @@ class Perceiver:
         if self.crasher and self.steps > self.p.after:
             if self.p.mode == "kill":
                 os.kill(os.getpid(), signal.SIGKILL)
+            if self.p.mode == "deaf":
+                signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGALRM})
+            if self.p.mode in ("hang", "deaf"):
+                try:
+                    time.sleep(3600)
+                except Exception:  # a plugin that swallows errors must still be stopped
+                    pass
             raise RuntimeError("crashy perception failed on purpose")
         return {"x": 0.0}
 

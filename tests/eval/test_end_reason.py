@@ -20,7 +20,7 @@ def test_each_row_says_why_its_episode_ended_and_the_summary_counts_them(tmp_pat
     summary = json.loads((out / "summary.json").read_text())
     assert summary["frozen"] == 0 and summary["frozen_episodes"] == []
     assert summary["end_reasons"] == {"game_over": 0, "frame_cap": 0, "max_frames": 2,
-                                      "frozen": 0, "error": 0}
+                                      "frozen": 0, "error": 0, "timeout": 0}
     assert "(max frames)" in result.stdout and "ended by: max frames 2" in result.stdout
 
 

@@ -110,3 +110,24 @@ def test_tune_on_a_local_ray_scores_as_on_local_processes(tmp_path, monkeypatch,
     capsys.readouterr()
     assert scores["ray"] == scores["process"] and len(scores["ray"]) == 2
     assert not ray.is_initialized()  # the session tune started is over
+
+
+def test_a_ray_task_past_its_episode_limit_is_cancelled_and_the_others_play(tmp_path):
+    """The perceiver hangs deaf to the worker's own watchdog (as native code would): the driver
+    cancels the task at the episode limit, records a timeout row, and plays the rest."""
+    from eval_support import crashy_spec, install_crashy, rows
+
+    site = install_crashy(tmp_path / "crashy")
+    spec, _ = crashy_spec(tmp_path, "deaf")
+    out = tmp_path / "results"
+    result = pct_eval(spec, out, "--backend", "ray", "--workers", "2", "--step-timeout", "0",
+                      "--episode-timeout", "8", episodes=3, timeout=150,
+                      env={"PYTHONPATH": str(site), "RAY_ADDRESS": ""})
+    assert result.returncode == 1, result.stderr
+    assert "Traceback" not in result.stderr
+    recorded = rows(out)
+    assert sorted(int(r["episode"]) for r in recorded) == [0, 1, 2]
+    timed_out = [r for r in recorded if r["end_reason"] == "timeout"]
+    assert len(timed_out) == 1, recorded
+    assert timed_out[0]["error"].startswith("Ray task cancelled: the episode took longer")
+    assert sum(r["status"] == "ok" for r in recorded) == 2

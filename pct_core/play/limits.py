@@ -1,0 +1,158 @@
+"""Time limits of play: a step or an episode that takes too long ends as ``timeout``.
+
+A perceiver that blocks (a lock never released, a network call, an endless
+loop) would otherwise hang ``pct run`` and every worker of ``pct eval`` for
+ever. :class:`Watchdog` enforces :class:`TimeLimits` inside the process that
+plays, at no cost per step: a timer wakes it a few times per limit, it reads
+the emulator's frame counter, and if the counter has not moved for the step
+limit (or the episode has run past its limit) it raises
+:class:`EpisodeTimeout` in the playing code.
+
+That works wherever the playing code returns to the interpreter now and then
+(Python code, ``time.sleep``, lock waits, most I/O). Native code that never
+does cannot be interrupted from inside; the process backend of ``pct eval``
+covers that case from outside: each worker publishes when it last saw
+progress (``heartbeat``), and the parent kills a worker that stopped (see
+:mod:`pct_core.evaluation.backends`).
+"""
+
+from __future__ import annotations
+
+import math
+import signal
+import threading
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from types import TracebackType
+from typing import Any
+
+DEFAULT_STEP_SECONDS = 60.0
+"""A single agent step (perceive, control, act, emulate) this long is a hang, not a slow step:
+the slowest shipped spec takes well under 0.1 s for its slowest step."""
+DEFAULT_EPISODE_SECONDS = 4 * 3600.0
+"""An episode this long is a hang: the 108,000-frame cap of every protocol is reached in minutes."""
+
+TIMEOUT = "timeout"
+"""The end reason of an episode stopped by a time limit."""
+
+
+@dataclass(frozen=True)
+class TimeLimits:
+    """Seconds a step and an episode may take (``None``: no limit)."""
+
+    step_seconds: float | None = DEFAULT_STEP_SECONDS
+    episode_seconds: float | None = DEFAULT_EPISODE_SECONDS
+
+    def __post_init__(self) -> None:
+        for name in ("step_seconds", "episode_seconds"):
+            value = getattr(self, name)
+            if value is not None and not (math.isfinite(value) and value > 0):
+                raise ValueError(f"{name} must be a positive number of seconds or None, "
+                                 f"not {value!r}")
+
+    @property
+    def any(self) -> bool:
+        return self.step_seconds is not None or self.episode_seconds is not None
+
+    @property
+    def tick_seconds(self) -> float:
+        """How often the watchdog looks: a quarter of the shorter limit, 0.05-5 s."""
+        shortest = min(v for v in (self.step_seconds, self.episode_seconds, math.inf)
+                       if v is not None)
+        return min(5.0, max(0.05, shortest / 4))
+
+
+NO_LIMITS = TimeLimits(None, None)
+DEFAULT_LIMITS = TimeLimits()
+
+
+class EpisodeTimeout(BaseException):
+    """Raised in the playing code when a limit passes.
+
+    A ``BaseException`` (like ``KeyboardInterrupt``), so a plugin's ``except
+    Exception`` cannot swallow it and play on.
+    """
+
+
+def limit_message(which: str, seconds: float, option: str) -> str:
+    return (f"{which} took longer than its time limit of {seconds:g} s "
+            f"(set it with {option}; 0 means no limit)")
+
+
+STEP_OPTION, EPISODE_OPTION = "--step-timeout", "--episode-timeout"
+
+
+class Watchdog:
+    """Enforce ``limits`` in this thread while the ``with`` block runs.
+
+    ``progress`` returns a number that grows while play goes on (the emulator's
+    frame counter; ``None``: not known, and only the episode limit holds);
+    ``heartbeat`` is told the monotonic time whenever it was seen to grow. Only
+    the main thread of a process can receive the timer's signal: elsewhere (or
+    with no limits) the watchdog does nothing. A watchdog inside another one
+    (a trial inside a command) puts the outer one's timer back when it ends.
+    """
+
+    def __init__(self, limits: TimeLimits, progress: Callable[[], int] | None,
+                 heartbeat: Callable[[float], None] | None = None) -> None:
+        self.limits = limits
+        self.progress = progress
+        self.heartbeat = heartbeat
+        self.active = limits.any and threading.current_thread() is threading.main_thread()
+        self._previous: Any = None
+        self._previous_timer = (0.0, 0.0)
+        self._fired = False
+
+    def __enter__(self) -> Watchdog:
+        now = time.monotonic()
+        self.started = self.last_moved = now
+        self.last_seen = self._read()
+        if self.heartbeat is not None:
+            self.heartbeat(now)
+        if self.active:
+            self._previous = signal.signal(signal.SIGALRM, self._tick)
+            tick = self.limits.tick_seconds
+            self._previous_timer = signal.setitimer(signal.ITIMER_REAL, tick, tick)
+        return self
+
+    def __exit__(self, kind: type[BaseException] | None, exc: BaseException | None,
+                 tb: TracebackType | None) -> None:
+        if self.active:
+            signal.setitimer(signal.ITIMER_REAL, 0.0)
+            signal.signal(signal.SIGALRM,
+                          self._previous if self._previous is not None else signal.SIG_DFL)
+            if self._previous_timer[0] > 0:
+                signal.setitimer(signal.ITIMER_REAL, *self._previous_timer)
+
+    def _read(self) -> int:
+        if self.progress is None:
+            return 0
+        try:
+            return int(self.progress())
+        except Exception:  # the emulator is gone: nothing to compare with
+            return -1
+
+    def _tick(self, signum: int, frame: Any) -> None:
+        if self._fired:  # already raised once: let the playing code unwind
+            return
+        now = time.monotonic()
+        seen = self._read()
+        if seen != self.last_seen:
+            self.last_seen, self.last_moved = seen, now
+            if self.heartbeat is not None:
+                self.heartbeat(now)
+        step, episode = self.limits.step_seconds, self.limits.episode_seconds
+        if step is not None and self.progress is not None and now - self.last_moved >= step:
+            self._fired = True
+            raise EpisodeTimeout(limit_message("a step", step, STEP_OPTION))
+        if episode is not None and now - self.started >= episode:
+            self._fired = True
+            raise EpisodeTimeout(limit_message("the episode", episode, EPISODE_OPTION))
+
+
+def frame_counter(env: Any) -> Callable[[], int] | None:
+    """The emulator's frame counter of ``env`` (all frames since it was made), for a watchdog;
+    ``None`` for an environment without one."""
+    ale = getattr(getattr(env, "unwrapped", env), "ale", None)
+    return getattr(ale, "getFrameNumber", None)
