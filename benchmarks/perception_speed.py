@@ -115,8 +115,8 @@ def spec_speed(spec_path: str, frames: int, repeats: int, seed: int,
     """Time any spec's perceiver, control step and env.step inline while its agent plays."""
     from throughput import load_with_params
 
-    from pct_core.control.agent import Agent
-    from pct_core.play.envs import make_env
+    from pct_core.play.agent import Agent
+    from pct_core.binding.envs import make_env
 
     checked = load_with_params(spec_path, list(overrides))
     env = make_env(checked.spec.env)

@@ -3,10 +3,13 @@
 Sub-packages show the architecture:
 
 - :mod:`pct_core.api`: the plugin API (the one module a perception plugin imports);
-- :mod:`pct_core.spec`: the YAML format (models, loading with line numbers, checks, docs);
-- :mod:`pct_core.control`: control units, output functions, the hierarchy, the actuator, the agent;
+- :mod:`pct_core.spec`: the YAML format (models, loading with line numbers);
+- :mod:`pct_core.control`: control units, output functions, the hierarchy, the actuator
+  (importable without the emulator or the plugins);
 - :mod:`pct_core.plugins`: finding and loading plugins through entry points;
-- :mod:`pct_core.play`: environments and the episode loop;
+- :mod:`pct_core.binding`: a spec bound to its plugins and its game (checks, environments,
+  the format's docs);
+- :mod:`pct_core.play`: the agent, the episode loop, freezes and time limits;
 - :mod:`pct_core.evaluation`: ``pct eval`` / ``pct report`` (protocols, backends, results);
 - :mod:`pct_core.observe`: ``pct record`` / ``trace`` / ``plot`` / ``draw``;
 - :mod:`pct_core.commands` and :mod:`pct_core.cli`: the ``pct`` command line;
@@ -14,15 +17,28 @@ Sub-packages show the architecture:
 - :func:`pct_core.load` (:mod:`pct_core.front`): a hierarchy as an agent in your own loop.
 """
 
-from importlib.metadata import PackageNotFoundError, version
+from typing import Any
 
-from pct_core.api import EnvInfo, Perceiver, PerceptionProvider, hookimpl
+_PLUGIN_API = ("EnvInfo", "Perceiver", "PerceptionProvider", "hookimpl")
+"""Names of :mod:`pct_core.api` also importable from ``pct_core`` (the 0.1 plugin imports)."""
 
-try:
-    __version__ = version("pctagent")
-except PackageNotFoundError:  # running from a source tree that is not installed
-    __version__ = "0+unknown"
 
+def __getattr__(name: str) -> Any:
+    """The plugin API names and ``__version__``, loaded when first asked for: importing a
+    part of the framework (``pct_core.control``, the command line) does not load pluggy or
+    the package metadata."""
+    if name in _PLUGIN_API:
+        from pct_core import api
+
+        return getattr(api, name)
+    if name == "__version__":
+        from importlib.metadata import PackageNotFoundError, version
+
+        try:
+            return version("pctagent")
+        except PackageNotFoundError:  # running from a source tree that is not installed
+            return "0+unknown"
+    raise AttributeError(f"module 'pct_core' has no attribute {name!r}")
 
 
 def load(spec, *, protocol=None):  # type: ignore[no-untyped-def]

@@ -29,8 +29,8 @@ from typing import Any
 
 import numpy as np
 
-from pct_core.control.agent import Agent
-from pct_core.spec.check import CheckedSpec
+from pct_core.play.agent import Agent
+from pct_core.binding.check import CheckedSpec
 
 
 class LoadedAgent:
@@ -48,13 +48,13 @@ class LoadedAgent:
     @property
     def env_kwargs(self) -> dict[str, Any]:
         """The keyword arguments for ``gymnasium.make(env_id, **env_kwargs)`` (plain values)."""
-        from pct_core.play.envs import env_kwargs
+        from pct_core.binding.envs import env_kwargs
 
         return env_kwargs(self.checked.spec.env)
 
     def make_env(self, render_mode: str | None = None) -> Any:
         """A new gymnasium environment of the spec's id and kwargs (ALE registered first)."""
-        from pct_core.play.envs import make_env
+        from pct_core.binding.envs import make_env
 
         return make_env(self.checked.spec.env, render_mode=render_mode)
 
@@ -80,7 +80,7 @@ def load(spec: str | Path, *, protocol: str | None = None) -> LoadedAgent:
 
     registry = load_plugins()
     if protocol is None:
-        from pct_core.spec.check import load_checked_spec
+        from pct_core.binding.check import load_checked_spec
 
         return LoadedAgent(load_checked_spec(spec, registry))
     from pct_core.evaluation.fit import check_fit

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from pct_core.errors import Problem, SpecError, allowed
-from pct_core.evaluation.facts import game_name
+from pct_core.games import game_name
 from pct_core.spec.load import read_spec_file
 
 BENCH_PROTOCOLS = ("paper", "machado")

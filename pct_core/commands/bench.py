@@ -27,7 +27,7 @@ from pct_core.commands.options import (
 )
 from pct_core.commands.eval import format_speed
 from pct_core.errors import UsageError
-from pct_core.evaluation.facts import game_name
+from pct_core.games import game_name
 from pct_core.plugins.registry import load_plugins
 from pct_core.spec.load import load_spec
 

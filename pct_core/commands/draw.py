@@ -8,13 +8,13 @@ from pct_core.errors import UsageError
 from pct_core.observe.graph import (
     DRAW_EXTENSIONS,
     hierarchy_graph,
-    render_picture,
     to_dot,
     to_markdown,
     to_mermaid,
 )
+from pct_core.observe.graph_picture import render_picture
 from pct_core.paths import check_output_file
-from pct_core.spec.check import load_checked_spec
+from pct_core.binding.check import load_checked_spec
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:

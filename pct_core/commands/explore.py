@@ -3,10 +3,10 @@
 from __future__ import annotations
 
 import argparse
-import re
 
 from pct_core.commands.options import whole_number
 from pct_core.errors import UsageError
+from pct_core.games import file_stem
 from pct_core.paths import check_output_dir
 
 
@@ -53,11 +53,6 @@ OUTPUTS = ("report.md", "explore.json", "suggested.yaml")
 """What `pct explore` writes into its directory (with the pictures)."""
 
 
-def game_name(env_id: str) -> str:
-    """``ALE/Kaboom-v5`` -> ``kaboom``; ``PongNoFrameskip-v4`` -> ``pong``."""
-    base = env_id.split("/")[-1]
-    base = re.sub(r"(NoFrameskip)?-v\d+$", "", base)
-    return re.sub(r"[^a-z0-9]+", "-", base.lower()).strip("-") or "game"
 
 
 def main(args: argparse.Namespace) -> int:
@@ -70,7 +65,7 @@ def main(args: argparse.Namespace) -> int:
     if args.out is not None and not args.out.strip():
         raise UsageError("--out '': give a directory name (an empty one would write into the "
                          "current directory)")
-    out = check_output_dir(args.out or f"explore-{game_name(args.env_id)}")
+    out = check_output_dir(args.out or f"explore-{file_stem(args.env_id)}")
     earlier = [name for name in OUTPUTS if (out / name).exists()]
     if earlier and not args.force:
         raise UsageError(f"--out {out}: holds an earlier report ({', '.join(earlier)}); "
@@ -80,7 +75,7 @@ def main(args: argparse.Namespace) -> int:
     control = judge(run_probes(args.env_id, starts=args.starts, noops=args.noops,
                                press=args.probe_frames, seed=args.seed))
     exploration = explore(run, control)
-    suggestion = write_report(exploration, out, f"{game_name(args.env_id)}-objects",
+    suggestion = write_report(exploration, out, f"{file_stem(args.env_id)}-objects",
                               trial(args.trial_frames, args.seed) if args.trial_frames else None)
     player = exploration.player
     print(f"{args.env_id}: {len(run.rgb)} frames, {len(exploration.colours)} colours, "

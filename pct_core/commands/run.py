@@ -14,11 +14,11 @@ from pct_core.commands.options import (
     run_option,
     time_limits,
 )
-from pct_core.control.agent import Agent
+from pct_core.play.agent import Agent
 from pct_core.errors import UsageError
-from pct_core.play.envs import make_env
+from pct_core.binding.envs import make_env
 from pct_core.play.runner import EpisodeResult, describe_end, run_episode
-from pct_core.spec.check import load_checked_spec
+from pct_core.binding.check import load_checked_spec
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 
-from pct_core.spec.docs import json_schema, markdown_reference
+from pct_core.binding.docs import json_schema, markdown_reference
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:

@@ -41,6 +41,7 @@ from __future__ import annotations
 
 import zlib
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -57,9 +58,12 @@ from pct_core.control.readers import (
     make_reference_function,
     perception_of,
 )
+from pct_core.control.signals import CORE_SIGNALS, axis_press_rate_signals
 from pct_core.control.units import ControlUnit
-from pct_core.spec.check import CORE_SIGNALS, CheckedSpec, axis_press_rate_signals
 from pct_core.spec.model import ReferenceInput
+
+if TYPE_CHECKING:  # the checked spec is made above this layer (binding); only its type here
+    from pct_core.binding.check import CheckedSpec
 
 Signals = dict[str, float]
 

@@ -29,6 +29,7 @@ from typing import Any, Protocol
 from pct_core.errors import UsageError
 from pct_core.evaluation.episode import EpisodePlayer, error_row, one_line, play_cached
 from pct_core.evaluation.plan import EvalPlan
+from pct_core.evaluation.ray_session import RaySession, import_ray
 from pct_core.play.limits import (
     DEFAULT_LIMITS,
     EPISODE_OPTION,
@@ -353,21 +354,11 @@ def run_processes(plan: EvalPlan, todo: list[Task], emit: Emit, workers: int,
 
 
 # -- Ray --------------------------------------------------------------------------------------
-RAY_MISSING = ("--backend ray needs Ray, which is not installed here; install it with "
-               "pip install 'pctagent[ray]' (or use --backend process)")
 
 
 def _ray_play(plan: EvalPlan, index: int, seed: int, limits: TimeLimits) -> dict[str, Any]:
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     return play_cached(plan, index, seed, limits)
-
-
-def import_ray() -> Any:
-    try:
-        import ray
-    except ImportError:
-        raise UsageError(RAY_MISSING) from None
-    return ray
 
 
 class RayBackend:
@@ -392,8 +383,6 @@ def run_ray(plan: EvalPlan, todo: list[Task], emit: Emit, workers: int | None,
     Every node must have pctagent and the spec's perception plugin installed.
     At most ``workers`` episodes run at a time (default: the cluster's CPUs).
     """
-    from pct_core.evaluation.ray_session import RaySession
-
     with RaySession(address, workers) as ray:
         _run_ray_tasks(ray, plan, todo, emit, workers, limits)
 

@@ -24,9 +24,9 @@ import gymnasium as gym
 import yaml
 
 from pct_core.errors import UsageError
-from pct_core.evaluation.facts import game_name
+from pct_core.games import game_name
 from pct_core.evaluation.protocols import Protocol
-from pct_core.play.envs import register_ale
+from pct_core.binding.envs import register_ale
 from pct_core.spec.model import EnvSpec
 
 

@@ -18,14 +18,14 @@ import yaml
 from pct_core.errors import UsageError
 from pct_core.evaluation.protocols import (
     PROTOCOLS,
-    game_of,
     protocol_env,
     protocol_env_of,
     protocol_noop_max,
 )
-from pct_core.play.envs import known_env_ids, suggest_env_ids
+from pct_core.games import game_of
+from pct_core.binding.envs import known_env_ids, suggest_env_ids
 from pct_core.plugins.registry import PluginRegistry, load_plugins
-from pct_core.spec.check import CheckedSpec, check_spec
+from pct_core.binding.check import CheckedSpec, check_spec
 from pct_core.spec.load import LoadedSpec, load_spec, parse_spec
 from pct_core.spec.model import ONE_AXIS_KEYS, EnvSpec, RunSpec
 from pct_core.spec.yaml_lines import LocatedData

@@ -14,8 +14,8 @@ from typing import Any
 import gymnasium as gym
 
 from pct_core.errors import UsageError
-from pct_core.evaluation.facts import game_name
-from pct_core.play.envs import register_ale
+from pct_core.games import game_of
+from pct_core.binding.envs import register_ale
 from pct_core.spec.model import EnvKwargs, EnvSpec, HierarchySpec
 
 FRAME_CAP = 108_000
@@ -56,15 +56,6 @@ PROTOCOLS: dict[str, Protocol] = {
         "spec", "exactly the environment the spec names, with the spec's run.noop_max",
         noop_max=None, kwargs=None),
 }
-
-
-def game_of(env_id: str) -> str:
-    """The game an env id plays: ``ALE/Breakout-v5`` and ``BreakoutNoFrameskip-v4`` -> ``Breakout``."""
-    game = game_name(env_id)
-    if game is None:
-        raise UsageError(f"cannot tell the game from env id {env_id!r} (expected ALE/<Game>-v5 or "
-                         "<Game>NoFrameskip-v4); use --protocol spec")
-    return game
 
 
 def _registered(env_id: str) -> bool:

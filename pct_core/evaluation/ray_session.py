@@ -20,7 +20,19 @@ import time
 from pathlib import Path
 from typing import Any
 
-from pct_core.errors import UsageError
+from pct_core.errors import UsageError, exception_line
+
+RAY_MISSING = ("--backend ray needs Ray, which is not installed here; install it with "
+               "pip install 'pctagent[ray]' (or use --backend process)")
+
+
+def import_ray() -> Any:
+    try:
+        import ray
+    except ImportError:
+        raise UsageError(RAY_MISSING) from None
+    return ray
+
 
 MARK = "pctagent-driver"
 """The file in a Ray session directory that says which pctagent process started it."""
@@ -124,8 +136,6 @@ class RaySession:
         self.mark: Path | None = None
 
     def __enter__(self) -> Any:
-        from pct_core.evaluation.backends import import_ray, one_line
-
         ray = import_ray()
         if ray.is_initialized():
             return ray
@@ -139,7 +149,7 @@ class RaySession:
             ray.init(address=self.address, **options)
         except Exception as exc:
             where = f"the Ray cluster at {self.address}" if self.address else "a local Ray"
-            raise UsageError(f"cannot start or reach {where}: {one_line(exc)}") from None
+            raise UsageError(f"cannot start or reach {where}: {exception_line(exc)}") from None
         self.started = True
         if self.address is None:
             self.mark = _mark_session(ray)
@@ -148,8 +158,6 @@ class RaySession:
     def __exit__(self, *exc: object) -> None:
         if not self.started:
             return
-        from pct_core.evaluation.backends import import_ray
-
         import_ray().shutdown()
         if self.mark is not None:
             try:

@@ -6,7 +6,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from pct_core.evaluation.facts import PublishedScore, published_for
+from pct_core.games import PublishedScore, published_for
 from pct_core.evaluation.protocols import PROTOCOLS
 from pct_core.evaluation.stats import summarize
 from pct_core.evaluation.store import ResultsDir

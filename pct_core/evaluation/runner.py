@@ -13,7 +13,7 @@ from typing import Any, TextIO
 
 from pct_core.evaluation import backends
 from pct_core.evaluation.agents import agent_kind
-from pct_core.evaluation.facts import game_facts
+from pct_core.games import game_facts
 from pct_core.evaluation.plan import EvalPlan
 from pct_core.evaluation.plot import MATPLOTLIB_MISSING, write_histogram
 from pct_core.evaluation.stats import summarize

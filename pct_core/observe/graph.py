@@ -2,7 +2,7 @@
 
 :func:`hierarchy_graph` builds a small neutral model (nodes and edges) from a
 checked spec; :func:`to_dot` and :func:`to_mermaid` write it as text (always
-available); :func:`render_picture` draws it as PNG/SVG with Graphviz's ``dot``
+available); :func:`pct_core.observe.graph_picture.render_picture` draws it as PNG/SVG with Graphviz's ``dot``
 when it is on the PATH, else with matplotlib.
 
 Nodes: one per unit (name, level, gain, input function, output function, the
@@ -23,12 +23,9 @@ the environment and the perception plugin. Edges:
 
 from __future__ import annotations
 
-import shutil
-import subprocess
 from dataclasses import dataclass, field
-from pathlib import Path
 
-from pct_core.spec.check import CheckedSpec, core_signals
+from pct_core.binding.check import CheckedSpec, core_signals
 from pct_core.spec.model import ActuatorSpec, PerceptionInput, ReferenceInput
 
 TEXT_EXTENSIONS = (".dot", ".gv", ".md", ".mmd")
@@ -338,29 +335,3 @@ def to_markdown(graph: Graph, source: str) -> str:
             "(or drives the actuator); thin arrows: signals entering input functions, "
             "with their weights; dashed: where signals come from.\n\n"
             f"```mermaid\n{to_mermaid(graph)}```\n")
-
-
-# --------------------------------------------------------------------- pictures
-
-def graphviz_available() -> bool:
-    return shutil.which("dot") is not None
-
-
-def render_picture(graph: Graph, out: Path, engine: str = "auto") -> str:
-    """Write a PNG or SVG; returns the engine used (``graphviz`` or ``matplotlib``)."""
-    from pct_core.errors import UsageError
-
-    if engine == "graphviz" or (engine == "auto" and graphviz_available()):
-        if not graphviz_available():
-            raise UsageError("--engine graphviz: the 'dot' program is not on the PATH "
-                             "(install Graphviz, or use --engine matplotlib)")
-        fmt = out.suffix.lower().lstrip(".")
-        done = subprocess.run(["dot", f"-T{fmt}", "-Gdpi=110", "-o", str(out)],
-                              input=to_dot(graph), text=True, capture_output=True)
-        if done.returncode != 0:
-            raise UsageError(f"dot failed: {' '.join(done.stderr.split())}")
-        return "graphviz"
-    from pct_core.observe.graph_mpl import draw_with_matplotlib
-
-    draw_with_matplotlib(graph, out)
-    return "matplotlib"

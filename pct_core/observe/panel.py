@@ -16,7 +16,7 @@ import cv2
 import numpy as np
 
 from pct_core.api import CYAN, GREEN, ORANGE, RED, WHITE, Colour
-from pct_core.control.agent import Agent
+from pct_core.play.agent import Agent
 from pct_core.observe.overlay import dashed_line, text_width
 from pct_core.observe.overlay import put_text as _put_text
 

@@ -27,7 +27,7 @@ from dataclasses import dataclass
 
 import gymnasium as gym
 
-from pct_core.evaluation.facts import game_facts, game_name
+from pct_core.games import game_facts, game_name
 
 
 @dataclass(frozen=True)

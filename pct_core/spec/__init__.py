@@ -1,10 +1,11 @@
-"""The YAML hierarchy format: its models, loading with line numbers, cross-checks and docs.
+"""The YAML hierarchy format: its models and loading with line numbers (no emulator, no plugins).
 
 - :mod:`~pct_core.spec.model`: the pydantic models, the single source of truth for the format;
 - :mod:`~pct_core.spec.yaml_lines` and :mod:`~pct_core.spec.load`: YAML to a validated model,
-  every problem one line ``file:line: key: message``;
-- :mod:`~pct_core.spec.check`: cross-references against the installed plugins and the game;
-- :mod:`~pct_core.spec.docs`: ``docs/spec.md`` and ``pct schema --markdown``.
+  every problem one line ``file:line: key: message``.
+
+The checks against the installed plugins and the game, and the format's docs, are one layer
+up, in :mod:`pct_core.binding`.
 
 The models are re-exported here, so ``from pct_core.spec import HierarchySpec`` (the 0.1 path)
 keeps working.

@@ -6,7 +6,7 @@ from them. Every field's ``description`` is user documentation.
 
 Only structure and types are checked here; cross-references (plugin and signal
 names, which unit feeds which, the environment's actions) are checked in
-:mod:`pct_core.spec.check`, which knows the installed plugins.
+:mod:`pct_core.binding.check`, which knows the installed plugins.
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """The optional compiled detector of the ``objects`` perception (``detector: numba``).
 
-The default detector (:class:`pct_objects.perception.Detector`) makes a few
+The default detector (:class:`pct_objects.detect.Detector`) makes a few
 OpenCV calls per object and frame; at frameskip 1 their fixed cost, paid every
 emulator frame, is most of the agent's. This one finds every object of a frame
 in one call of a function compiled by numba (``pip install 'pctagent[fast]'``),
@@ -32,7 +32,7 @@ update instead of some thirty Python-level operations per object. The agent
 steps it through ``perceive_values`` (:meth:`CompiledPerception.values_function`),
 the array's values as a list in the order of the signals, with no dict at all
 (:class:`pct_core.api.PositionalPerceiver`). The numbers
-are those of the Python bookkeeping (:class:`pct_objects.perception.Track`,
+are those of the Python bookkeeping (:class:`pct_objects.detect.Track`,
 ``ObjectsPerceiver.perceive``, :func:`pct_perception.line_crossing`): the same
 floating-point operations in the same order (the tests compare both detectors'
 signals, and the ``pct trace`` CSVs are byte-identical). ``split_wider``
@@ -49,7 +49,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 if TYPE_CHECKING:
-    from pct_objects.perception import Detector
+    from pct_objects.detect import Detector
 
 PICK_CODES = {"all": 0, "lowest": 1, "highest": 2, "rightmost": 3, "leftmost": 4, "largest": 5}
 """How the compiled function is told each object's pick."""
@@ -109,7 +109,7 @@ class CompiledFinder:
 
 
 class CompiledTrack:
-    """A :class:`pct_objects.perception.Track`'s view of the compiled perception's arrays: the
+    """A :class:`pct_objects.detect.Track`'s view of the compiled perception's arrays: the
     same attributes (``rect``, ``x``, ``y``, ``vx``, ``vy``, ``box``), read when asked for, so
     that a step writes no Python objects."""
 
@@ -130,7 +130,7 @@ class CompiledTrack:
 
     @property
     def box(self):  # noqa: ANN201 - pct_perception.Box | None
-        from pct_objects.perception import Track
+        from pct_objects.detect import Track
 
         return Track.box.fget(self)  # type: ignore[union-attr]
 
@@ -143,7 +143,7 @@ class CompiledPerception:
     object needs splitting).
 
     ``perceive`` then copies that array into the signals dict; the numbers are the ones the
-    Python bookkeeping (:class:`pct_objects.perception.Track`, ``ObjectsPerceiver.perceive``)
+    Python bookkeeping (:class:`pct_objects.detect.Track`, ``ObjectsPerceiver.perceive``)
     computes from the same boxes, with the same floating-point operations in the same order.
     """
 

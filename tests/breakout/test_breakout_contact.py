@@ -17,9 +17,9 @@ from pct_breakout.perception import BreakoutParams, BreakoutPerceiver
 from support import ROOT
 
 from pct_core.api import EnvInfo
-from pct_core.control.agent import Agent
-from pct_core.play.envs import make_env, register_ale
-from pct_core.spec.check import load_checked_spec
+from pct_core.play.agent import Agent
+from pct_core.binding.envs import make_env, register_ale
+from pct_core.binding.check import load_checked_spec
 from pct_perception.paddle_response import PaddleResponse
 
 SPEC = ROOT / "hierarchies" / "breakout-v5.yaml"
@@ -140,7 +140,7 @@ def test_a_sure_press_returns_the_ball_and_the_chances_are_calibrated(contacts) 
 @pytest.mark.parametrize("env_id, sticky", [("ALE/Breakout-v5", 0.25),
                                             ("BreakoutNoFrameskip-v4", 0.0)])
 def test_the_model_takes_the_environments_sticky_probability(env_id: str, sticky: float) -> None:
-    from pct_core.play.envs import describe_env
+    from pct_core.binding.envs import describe_env
 
     register_ale()
     env = gym.make(env_id, obs_type="grayscale")

@@ -2,7 +2,7 @@
 
 from support import ROOT
 
-from pct_core.spec.docs import json_schema, markdown_reference
+from pct_core.binding.docs import json_schema, markdown_reference
 
 
 def test_spec_reference_is_up_to_date():

@@ -58,7 +58,7 @@ def test_the_perceiver_on_real_frames(monkeypatch):
     from pct_space_invaders.plugin import SpaceInvadersParams, SpaceInvadersPerceiver
 
     from pct_core.api import EnvInfo, LineMark, PointMark
-    from pct_core.play.envs import make_env
+    from pct_core.binding.envs import make_env
     from pct_core.spec.model import EnvSpec
 
     env = make_env(EnvSpec(id="ALE/SpaceInvaders-v5",

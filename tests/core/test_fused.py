@@ -38,7 +38,7 @@ from pct_core.control.units import (
     Proportional,
     Sign,
 )
-from pct_core.spec.check import load_checked_spec
+from pct_core.binding.check import load_checked_spec
 from pct_core.spec.model import PerceptionInput, ReferenceInput
 
 SIGNAL_NAMES = ("a", "b", "c", "d")

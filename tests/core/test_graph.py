@@ -19,7 +19,7 @@ from pct_core.control.functions import (
 from pct_core.control.units import Proportional
 from pct_core.observe.graph import actuator_lines
 from pct_core.plugins.registry import PluginInfo, PluginRegistry
-from pct_core.spec.check import check_spec
+from pct_core.binding.check import check_spec
 from pct_core.spec.load import load_spec
 from pct_core.spec.model import TransformName
 

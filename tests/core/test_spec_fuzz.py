@@ -3,7 +3,7 @@
 Random mutations of the shipped hierarchies (values replaced by random scalars,
 NaN, huge numbers, strings or nested junk; keys deleted, inserted or renamed),
 random edits of their YAML text, and random YAML-ish text go through
-:func:`pct_core.spec.check.load_checked_spec`, the function ``pct validate``
+:func:`pct_core.binding.check.load_checked_spec`, the function ``pct validate``
 uses; a batch also goes through the real ``pct validate`` subprocess. Whatever
 the input: only :class:`~pct_core.errors.SpecError` may come out, within
 seconds, and every problem is one line ``FILE[:LINE]: KEY: MESSAGE``.
@@ -28,7 +28,7 @@ from support import HIERARCHIES, run_pct
 
 from pct_core.errors import SpecError
 from pct_core.plugins.registry import PluginRegistry, load_plugins
-from pct_core.spec.check import load_checked_spec
+from pct_core.binding.check import load_checked_spec
 
 SHIPPED = sorted(p for p in HIERARCHIES.glob("*.yaml") if p.name != "bench.yaml")  # no manifest
 TEXTS = [path.read_text() for path in SHIPPED]

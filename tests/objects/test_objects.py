@@ -11,9 +11,9 @@ from support import HIERARCHIES
 
 from pct_core.api import EnvInfo
 from pct_core.cli import main
-from pct_core.control.agent import Agent
-from pct_core.play.envs import make_env
-from pct_core.spec.check import load_checked_spec
+from pct_core.play.agent import Agent
+from pct_core.binding.envs import make_env
+from pct_core.binding.check import load_checked_spec
 from pct_objects.params import ObjectsParams
 from pct_objects.perception import ObjectsPerceiver, signals_for
 

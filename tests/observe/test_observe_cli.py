@@ -13,7 +13,7 @@ import pytest
 from support import HIERARCHIES, ROOT, one_line_error, run_pct
 
 from pct_core.observe.trace import STEP_COLUMNS, UNIT_QUANTITIES
-from pct_core.spec.check import load_checked_spec
+from pct_core.binding.check import load_checked_spec
 
 FRAMES = 300
 GAMES = ["breakout", "pong"]

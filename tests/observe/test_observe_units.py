@@ -19,7 +19,7 @@ from pct_core.api import (
     Point,
     colour_of,
 )
-from pct_core.control.agent import Agent
+from pct_core.play.agent import Agent
 from pct_core.errors import UsageError
 from pct_core.observe.overlay import (
     annotation_source,

@@ -166,7 +166,7 @@ def test_the_shot_units_choose_the_best_margin_keep_it_near_contact_and_vary_the
     """pong.yaml's shot level: lock, shot, variation, offset, contact."""
     from pct_core.control.hierarchy import Hierarchy
     from pct_core.plugins.registry import load_plugins
-    from pct_core.spec.check import check_spec
+    from pct_core.binding.check import check_spec
     from pct_core.spec.load import load_spec
     root = Path(__file__).resolve().parents[2]
     h = Hierarchy(check_spec(load_spec(root / "hierarchies" / "pong.yaml"), load_plugins()))

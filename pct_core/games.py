@@ -1,4 +1,9 @@
-"""The package's data files: per-game facts (``games.yaml``) and published scores (``published.yaml``)."""
+"""Games: which game an env id plays, per-game facts (``games.yaml``) and published scores
+(``published.yaml``), the package's data files.
+
+The one place an environment id is read as a game (:func:`game_name`, :func:`game_of`); it
+needs no emulator, so every layer can use it.
+"""
 
 from __future__ import annotations
 
@@ -9,6 +14,8 @@ from importlib import resources
 from typing import Any
 
 import yaml
+
+from pct_core.errors import UsageError
 
 
 def _read(name: str) -> Any:
@@ -52,6 +59,23 @@ def game_name(env_id: str) -> str | None:
     """The game an env id plays (``ALE/Pong-v5``, ``PongNoFrameskip-v4`` -> ``Pong``), or None."""
     match = _ENV_ID.match(env_id)
     return match.group("game") if match else None
+
+
+def game_of(env_id: str) -> str:
+    """The game an env id plays: ``ALE/Breakout-v5`` and ``BreakoutNoFrameskip-v4`` -> ``Breakout``;
+    a one-line UsageError for an id that names no game this way."""
+    game = game_name(env_id)
+    if game is None:
+        raise UsageError(f"cannot tell the game from env id {env_id!r} (expected ALE/<Game>-v5 or "
+                         "<Game>NoFrameskip-v4); use --protocol spec")
+    return game
+
+
+def file_stem(env_id: str) -> str:
+    """A file-name stem for an env id's game: ``ALE/Kaboom-v5`` -> ``kaboom``; an id that names
+    no game this way gives its last part, lower case, in file-name characters."""
+    base = game_name(env_id) or env_id.split("/")[-1]
+    return re.sub(r"[^a-z0-9]+", "-", base.lower()).strip("-") or "game"
 
 
 @dataclass(frozen=True)

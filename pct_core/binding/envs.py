@@ -1,0 +1,101 @@
+"""Creating ALE environments through gymnasium, with one-line errors."""
+
+from __future__ import annotations
+
+import difflib
+from typing import Any
+
+import gymnasium as gym
+
+from pct_core.api import EnvInfo
+from pct_core.errors import EnvError, EnvIdError
+from pct_core.spec.model import EnvSpec
+
+
+def register_ale() -> None:
+    """Make the ``ALE/*`` and ``*NoFrameskip-v4`` ids known to gymnasium (idempotent).
+
+    Also keeps the emulator's start-up banner off stderr: our commands' stderr is
+    for one-line errors (ALE warnings and errors still show).
+    """
+    import ale_py
+
+    ale_py.ALEInterface.setLoggerMode(ale_py.LoggerMode.Warning)
+    gym.register_envs(ale_py)
+
+
+def known_env_ids() -> list[str]:
+    register_ale()
+    return sorted(gym.registry)
+
+
+def suggest_env_ids(env_id: str, limit: int = 3) -> list[str]:
+    """Registered ids close to ``env_id``, for an error message."""
+    ids = known_env_ids()
+    close = difflib.get_close_matches(env_id, ids, n=limit, cutoff=0.5)
+    return close or [i for i in ids if i.startswith("ALE/")][:limit]
+
+
+def _is_ale(env_id: str) -> bool:
+    entry = gym.registry[env_id].entry_point
+    if isinstance(entry, str):
+        return entry.split(":")[0].split(".")[0] == "ale_py"
+    return getattr(entry, "__module__", "").split(".")[0] == "ale_py"
+
+
+def ale_game(env_id: str) -> str | None:
+    """The ALE game an id plays (``"breakout"`` for ``BreakoutNoFrameskip-v4``), if known."""
+    register_ale()
+    spec = gym.registry.get(env_id)
+    if spec is None or not _is_ale(env_id):
+        return None
+    game = spec.kwargs.get("game")
+    return str(game) if game is not None else None
+
+
+def env_kwargs(spec: EnvSpec) -> dict[str, Any]:
+    """The keyword arguments the spec sets (unset ones keep the id's defaults)."""
+    return spec.kwargs.model_dump(exclude_none=True)
+
+
+def make_env(spec: EnvSpec, render_mode: str | None = None) -> gym.Env:
+    """Create the environment described by ``spec``; raise :class:`EnvError` on failure."""
+    register_ale()
+    if spec.id not in gym.registry:
+        raise EnvIdError(f"unknown environment id {spec.id!r} (did you mean: "
+                         f"{', '.join(suggest_env_ids(spec.id))}?)")
+    if not _is_ale(spec.id):
+        raise EnvIdError(f"{spec.id!r} is not an ALE Atari environment: only ALE Atari games "
+                         "are supported (e.g. BreakoutNoFrameskip-v4, ALE/Pong-v5)")
+    kwargs = env_kwargs(spec)
+    if render_mode is not None:
+        kwargs["render_mode"] = render_mode
+    try:
+        return gym.make(spec.id, disable_env_checker=True, **kwargs)
+    except Exception as exc:  # gymnasium/ALE raise many types; all become one line
+        raise EnvError(f"cannot create {spec.id!r}: {' '.join(str(exc).split())}") from None
+
+
+def describe_env(env: gym.Env, env_id: str) -> EnvInfo:
+    """The facts a perceiver is built for."""
+    ale_env = env.unwrapped
+    obs_type = getattr(ale_env, "_obs_type", "rgb")
+    frameskip = getattr(ale_env, "_frameskip", 1)
+    if not isinstance(frameskip, int):  # a (low, high) range of random frameskips
+        frameskip = int(round(sum(frameskip) / 2))
+    return EnvInfo(
+        env_id=env_id,
+        obs_shape=tuple(env.observation_space.shape or ()),
+        obs_type=str(obs_type),
+        frameskip=int(frameskip),
+        action_meanings=tuple(ale_env.get_action_meanings()),
+        repeat_action_probability=_sticky(ale_env),
+    )
+
+
+def _sticky(ale_env: object) -> float:
+    """The emulator's repeat_action_probability (0 if it cannot say)."""
+    try:
+        return float(ale_env.ale.getFloat("repeat_action_probability"))  # type: ignore[attr-defined]
+    except Exception:  # not an ALE env, or an ale-py without it: no sticky actions known
+        return 0.0

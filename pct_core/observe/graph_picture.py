@@ -1,0 +1,31 @@
+"""A hierarchy's graph as a picture: PNG or SVG through Graphviz's ``dot``, else matplotlib."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+from pathlib import Path
+
+from pct_core.errors import UsageError
+from pct_core.observe.graph import Graph, to_dot
+from pct_core.observe.graph_mpl import draw_with_matplotlib
+
+
+def graphviz_available() -> bool:
+    return shutil.which("dot") is not None
+
+
+def render_picture(graph: Graph, out: Path, engine: str = "auto") -> str:
+    """Write a PNG or SVG; returns the engine used (``graphviz`` or ``matplotlib``)."""
+    if engine == "graphviz" or (engine == "auto" and graphviz_available()):
+        if not graphviz_available():
+            raise UsageError("--engine graphviz: the 'dot' program is not on the PATH "
+                             "(install Graphviz, or use --engine matplotlib)")
+        fmt = out.suffix.lower().lstrip(".")
+        done = subprocess.run(["dot", f"-T{fmt}", "-Gdpi=110", "-o", str(out)],
+                              input=to_dot(graph), text=True, capture_output=True)
+        if done.returncode != 0:
+            raise UsageError(f"dot failed: {' '.join(done.stderr.split())}")
+        return "graphviz"
+    draw_with_matplotlib(graph, out)
+    return "matplotlib"
