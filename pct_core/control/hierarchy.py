@@ -4,7 +4,8 @@ Step order, every environment step:
 
 1. **perceive**: the perception plugin turns the frame into signals; the core
    adds ``press_rate`` (the actuator's presses so far), ``episode_step`` (the
-   steps since the episode began) and, for an actuator with ``axes``,
+   steps since the episode began), ``episode_frame`` (the same in emulator
+   frames: steps times the frameskip) and, for an actuator with ``axes``,
    ``press_rate_<axis>`` for each axis;
 2. **perceptions, bottom-up**: every unit's input function, each after the
    units whose perceptions it reads (``perception: {units: ...}``);
@@ -126,7 +127,7 @@ class Hierarchy:
     its :meth:`~pct_core.api.PositionalPerceiver.perceive_values`) the
     hierarchy reads its signals **by position**: every reader is compiled
     against the layout :attr:`signal_layout` (those signals, then the core ones:
-    ``press_rate``, ``episode_step``, ``press_rate_<axis>``) and
+    ``press_rate``, ``episode_step``, ``episode_frame``, ``press_rate_<axis>``) and
     :meth:`step_values` takes the perceiver's values as they come, with no
     dict built. :meth:`step` still takes a dict of the signals (it puts them in
     that layout first), so both forms give the same numbers.
@@ -138,6 +139,8 @@ class Hierarchy:
         self._step = _Step()
         self._episode_step = 0
         """Steps since the last :meth:`reset`: the ``episode_step`` signal."""
+        self._frameskip = max(1, int(checked.env_info.frameskip))
+        """Emulator frames per step: ``episode_frame`` is ``episode_step`` times this."""
         keys: dict[str, int] | None = None
         self.signal_layout: tuple[str, ...] | None = None
         """With ``signal_order``: every signal's name, by its position in :attr:`signal_values`."""
@@ -217,6 +220,7 @@ class Hierarchy:
         actuator = self.actuator
         signals["press_rate"] = self._first_axis.press_rate
         signals["episode_step"] = float(self._episode_step)
+        signals["episode_frame"] = float(self._episode_step * self._frameskip)
         self._episode_step += 1
         for name, axis in self._axis_signals:
             signals[name] = axis.press_rate
@@ -234,6 +238,7 @@ class Hierarchy:
         the fused units and the actuator, nothing else."""
         signals["press_rate"] = self._first_axis.press_rate
         signals["episode_step"] = float(self._episode_step)
+        signals["episode_frame"] = float(self._episode_step * self._frameskip)
         self._episode_step += 1
         self._step.signals = signals
         for step in self._plan:
@@ -264,6 +269,8 @@ class Hierarchy:
         assert layout is not None
         n = len(layout) - len(CORE_SIGNALS) - len(self._axis_signals)
         clock = n + 1  # the episode_step signal's position (press_rate's is n)
+        frames = n + 2  # episode_frame's
+        frameskip = self._frameskip
         axes = tuple((self._keys[name], axis)  # type: ignore[index]
                      for name, axis in self._axis_signals)
         first, plan, perceive = self._first_axis, tuple(self._plan), tuple(self._perceive)
@@ -276,6 +283,7 @@ class Hierarchy:
             buf[n] = first.press_rate
             e = hierarchy._episode_step
             buf[clock] = float(e)
+            buf[frames] = float(e * frameskip)
             hierarchy._episode_step = e + 1
             for i, axis in axes:
                 buf[i] = axis.press_rate

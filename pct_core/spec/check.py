@@ -29,7 +29,10 @@ from pct_core.spec.model import ActuatorSpec, HierarchySpec, LaunchSpec, Referen
 CORE_SIGNALS = {"press_rate": "the actuator's signed press rate (-1..1), a leaky average of "
                 "its own presses: the proprioceptive signal of the bottom level",
                 "episode_step": "control steps since the episode began (0 at the first): the "
-                "agent's own clock, e.g. for a unit that plays faster as a time limit nears"}
+                "agent's own clock, e.g. for a unit that plays faster as a time limit nears",
+                "episode_frame": "emulator frames since the episode began (episode_step times "
+                "the env's frameskip, 0 at the first step): the same clock in frames, so a "
+                "timer reads the same at frameskip 1 and 4"}
 PRESS_RATE_PREFIX = "press_rate_"
 """``press_rate_<axis>``: the press rate of one axis of an actuator with ``axes``."""
 
@@ -400,7 +403,8 @@ def _check_reserved_signals(loaded: LoadedSpec, registry: PluginRegistry,
                         f"{_plugin_label(registry, provider)} declares the reserved core "
                         f"signal{'s' if len(reserved) > 1 else ''} "
                         f"{', '.join(map(repr, reserved))}: press_rate and press_rate_<axis> are "
-                        "the actuator's, episode_step the core's step count (new after 0.1.0); "
+                        "the actuator's, episode_step and episode_frame the core's clocks (new after "
+                        "0.1.0); "
                         "the plugin must rename them"))
 
 

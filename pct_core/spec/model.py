@@ -159,7 +159,8 @@ flowchart TD
         default_factory=dict, description="Signal name -> weight. Names come from the "
         "perception plugin, or `press_rate` (the actuator's own signed press rate, -1..1), or "
         "`press_rate_<axis>` (one axis's, for an actuator with `axes`), or `episode_step` "
-        "(the control steps since the episode began).")
+        "(the control steps since the episode began), or `episode_frame` (the emulator frames "
+        "since then: episode_step times the frameskip).")
     units: dict[str, float] = Field(
         default_factory=dict, description="Unit name -> weight: other units' perceptions of "
         "this step, summed like signals.")

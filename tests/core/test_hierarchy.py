@@ -166,3 +166,40 @@ actuator: {input: clock, positive: RIGHT, negative: LEFT, launch: {enabled: fals
         h.reset()
         h.step({"a": 0.0, "b": 0.0})
         assert h.units["clock"].perception == 0.0
+
+
+def test_episode_frame_counts_emulator_frames_in_every_step_path(tmp_path):
+    """``episode_frame`` is ``episode_step`` times the env's frameskip (1 here, 4 in ALE v5),
+    in the fused one-pass step, the two-pass step and the positional step."""
+    from dataclasses import replace
+
+    from pct_core.control.hierarchy import Hierarchy
+    body = """
+units:
+  clock: {perception: episode_frame, reference: 0}
+  above: {perception: {units: {clock: 1.0}}, reference: 0}
+actuator: {input: clock, positive: RIGHT, negative: LEFT, launch: {enabled: false}}
+"""
+    one_pass = """
+units:
+  clock: {perception: episode_frame, reference: 0}
+actuator: {positive: RIGHT, negative: LEFT, launch: {enabled: false}}
+"""
+    for text in (one_pass, body):
+        spec = checked(tmp_path, text)
+        for frameskip in (1, 4):
+            four = replace(spec, env_info=replace(spec.env_info, frameskip=frameskip))
+            for order in (None, ("a", "b", "go")):
+                h = Hierarchy(four, order)
+                h.reset()
+                seen = []
+                for _ in range(3):
+                    if order is None:
+                        h.step({"a": 0.0, "b": 0.0})
+                    else:
+                        h.step_values([0.0, 0.0, 0.0])
+                    seen.append(h.units["clock"].perception)
+                assert seen == [0.0, frameskip, 2.0 * frameskip]
+                h.reset()
+                h.step({"a": 0.0, "b": 0.0, "go": 0.0})
+                assert h.units["clock"].perception == 0.0

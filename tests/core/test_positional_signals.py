@@ -147,7 +147,8 @@ def test_step_with_a_dict_on_a_positional_hierarchy(tmp_path):
     h.reset()
     signals = {"a": 3.0, "b": 0.0, "go": 0.0}
     h.step(signals)
-    assert signals == {"a": 3.0, "b": 0.0, "go": 0.0, "press_rate": 0.0, "episode_step": 0.0}
+    assert signals == {"a": 3.0, "b": 0.0, "go": 0.0, "press_rate": 0.0, "episode_step": 0.0,
+                       "episode_frame": 0.0}
     rate = h.actuator.press_rate  # the step's press_rate is the rate before it acts
     h.step(signals)
     assert signals["press_rate"] == rate != 0.0 and signals["episode_step"] == 1.0
@@ -166,7 +167,8 @@ def env():
 def test_the_agent_steps_by_position_and_builds_signals_when_asked(tmp_path):
     agent = Agent(checked(tmp_path))
     assert isinstance(agent.perceiver, PositionalPerceiver)
-    assert agent.hierarchy.signal_layout == (*ORDER, "press_rate", "episode_step")
+    assert agent.hierarchy.signal_layout == (*ORDER, "press_rate", "episode_step",
+                                                  "episode_frame")
     frame = np.zeros((210, 160, 3), np.uint8)
     agent.reset(frame)
     assert agent.signals == {}
@@ -174,7 +176,7 @@ def test_the_agent_steps_by_position_and_builds_signals_when_asked(tmp_path):
     agent.act(frame)
     assert agent._signals is None  # not built by the step
     assert agent.signals == {"go": 0.0, "b": 2.0, "a": 4.0, "press_rate": 0.0,
-                             "episode_step": 0.0}
+                             "episode_step": 0.0, "episode_frame": 0.0}
     assert agent.signals is agent.signals  # built once per step
     assert agent.hierarchy.units["follow"].perception == 4.0
 
@@ -261,4 +263,4 @@ def test_a_perceiver_without_perceive_values_is_stepped_by_name(tmp_path):
     agent.reset(frame)
     agent.act(frame)
     assert agent.signals == {"a": 0.0, "b": 0.0, "go": 0.0, "press_rate": 0.0,
-                             "episode_step": 0.0}
+                             "episode_step": 0.0, "episode_frame": 0.0}

@@ -37,13 +37,14 @@ def provider(**kwargs) -> PerceptionProvider:
                                  **kwargs})
 
 
-@pytest.mark.parametrize("name", ["press_rate", "press_rate_fire", "episode_step"])
+@pytest.mark.parametrize("name", ["press_rate", "press_rate_fire", "episode_step",
+                                  "episode_frame"])
 def test_a_provider_declaring_a_core_signal_is_refused_naming_the_plugin(tmp_path, name):
     (line,) = problems(tmp_path, provider(signals={**SIGNALS, name: "mine"}))
     assert line.endswith(f"s.yaml:5: perception.plugin: perception 'p' of plugin 'myplugin' "
                          f"(my-dist) declares the reserved core signal '{name}': press_rate and "
-                         "press_rate_<axis> are the actuator's, episode_step the core's step count "
-                         "(new after 0.1.0); the plugin must rename them")
+                         "press_rate_<axis> are the actuator's, episode_step and episode_frame the "
+                         "core's clocks (new after 0.1.0); the plugin must rename them")
 
 
 def test_reserved_names():

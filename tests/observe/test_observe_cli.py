@@ -158,7 +158,7 @@ def test_trace_has_one_row_per_step_and_the_documented_columns(traced):
     for name in checked.order:
         expected += [f"L{checked.levels[name]}.{name}.{q}" for q in UNIT_QUANTITIES]
     expected += [f"signal.{name}" for name in checked.signals] + ["signal.press_rate",
-                                                                "signal.episode_step"]
+                                                                "signal.episode_step", "signal.episode_frame"]
     assert header == expected
     # every row is complete and numeric where it should be
     meanings = set(checked.env_info.action_meanings)

@@ -177,7 +177,7 @@ def test_trace_rows_hold_every_unit_and_signal(agent, tmp_path):
                             "L1.top.output", "L2.bottom.reference", "L2.bottom.perception",
                             "L2.bottom.error", "L2.bottom.output"]
     assert header[16:] == ["signal.a", "signal.b", "signal.go", "signal.press_rate",
-                           "signal.episode_step"]
+                           "signal.episode_step", "signal.episode_frame"]
     row = dict(zip(header, lines[2].split(",")))
     assert row["L1.top.perception"] == "2" and row["L1.top.error"] == "-2"
     assert row["L1.top.output"] == "-4" and row["score"] == "1" and row["reward"] == "1"
