@@ -1,10 +1,10 @@
-# Bowling from YAML only (generic `objects` perception). Game 1 (curve ball): the bowler starts
-# at the bottom of the approach, FIRE rolls the ball straight along the lane, and one UP (or
-# DOWN) press while it rolls curves it. The ball is the lane's dark blue (45, 50, 184) left of
-# the pins; the tree keeps its row until it passes the hook column, then asks for the top of
-# the lane, so one UP press curves it into the pocket. FIRE while the ball is in the hand.
+# Bowling from YAML only (generic `objects` perception). The ball rolls from the bottom of the
+# lane; one UP press at column 68 curves it into the pocket. Whether the pins fall also depends on
+# the emulator frame mod 5 at the release (invisible until they fall), so FIRE waits for a release
+# 80 frames (16 x 5) after the last one, one 16-frame slot later after a first ball left pins.
+# Tenth frame (ALE ends the game before bonus balls): 9 pins, then a gutter ball.
 name: bowling
-description: Roll from the bottom of the approach and curve the ball up into the pocket.
+description: Curve every ball into the pocket, releasing it in step with the last strike.
 env:
   id: ALE/Bowling-v5
   frameskips: [1, 4]
@@ -17,17 +17,63 @@ perception:
     velocity_unit: frame
     objects:
       ball: {colours: [[45, 50, 184]], rows: [106, 171], columns: [8, 118], pick: leftmost, band: 6,
-             max_jump: 4.5}
+             max_jump: 4.5, exclude: [[148, 161, 31, 40]]}
+      pins: {colours: [[45, 50, 184]], rows: [115, 160], columns: [119, 137]}
+      headpin: {colours: [[45, 50, 184]], rows: [136, 142], columns: [120, 124]}
+      tenth: {colours: [[45, 50, 184]], rows: [5, 19], columns: [20, 30]}
 units:
+  thrown:
+    description: +1 from the release (the ball leaves the hand at column 36) until it is back
+    perception: ball_x
+    reference: 36
+    gain: -1.0
+    output: sign
+  returning:
+    description: +1 while the ball rolls back to the bowler (leftwards)
+    perception: ball_vx
+    reference: -0.3
+    output: sign
+  released:
+    description: the episode frame of the last release
+    perception: 0
+    output: {function: latch, trigger: {unit: thrown}, sample: {signal: episode_frame}}
+  first:
+    description: 1 if the last ball was a first ball (the head pin stood at its release)
+    perception: 0
+    output: {function: latch, trigger: {unit: thrown}, sample: {signal: headpin_present}}
+  left:
+    description: 1 if pins stood when the last ball came back
+    perception: 0
+    output: {function: latch, trigger: {unit: returning}, sample: {signal: pins_present}}
+  missed:
+    description: +1 if the last ball was a first ball that left pins (move the release a slot)
+    perception: 0
+    reference: {units: {first: 1.0, left: 1.0}, value: -1.5}
+    output: sign
+  slot:
+    description: 1 in the 16 frames whose release comes 80 frames (+16 after a miss) after the last
+    perception: episode_frame
+    reference: {units: {released: 1.0, missed: 8.0}, value: 46}
+    gain: -1.0
+    output: {function: cycle, values: [1, 0, 0, 0, 0], period: 16}
   throw:
-    description: +1 while the ball is in the hand (left of column 30, not returning), to press FIRE
+    description: +1 while the ball is in the hand (left of column 30, not returning)
     perception: {signals: {ball_x: 1.0, ball_vx: -20.0}}
     reference: 30
     output: sign
+  fire:
+    description: FIRE while the ball is in the hand and the slot is open
+    perception: 0
+    reference: {units: {throw: 1.0, slot: 1.0}, value: -1.0}
+  gutter:
+    description: +1 for the second ball of the tenth frame (no head pin), which must knock nothing
+    perception: 0
+    reference: {signals: {tenth_present: 1.0, headpin_absent: 1.0}, value: -1.5}
+    output: sign
   hook:
-    description: +1 until the rolling ball (0.5 px per frame) passes column 68, then -1 (curve now)
+    description: +1 until the rolling ball passes column 68 (72 in the tenth frame), then -1
     perception: {signals: {ball_x: 1.0, ball_vx: 100.0}}
-    reference: 118
+    reference: {value: 368, units: {gutter: 250.0}, signals: {tenth_present: 4.0}}
     output: sign
   distance:
     description: ball row minus the row wanted (px), 154.5 while straight, 114.5 past the hook
@@ -56,7 +102,7 @@ units:
 actuator:
   axes:
     vertical: {input: press, positive: DOWN, negative: UP, dead_band: 1.0, press_rate_slow: 4}
-    fire: {input: throw, positive: FIRE, dead_band: 0.5, press_limit: 2}
+    fire: {input: fire, positive: FIRE, dead_band: 0.5, press_limit: 2}
   launch: {enabled: false}
 run:
   episodes: 1
