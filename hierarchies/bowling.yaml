@@ -17,7 +17,7 @@ perception:
     velocity_unit: frame
     objects:
       ball: {colours: [[45, 50, 184]], rows: [106, 171], columns: [8, 118], pick: leftmost, band: 6,
-             max_jump: 4.5, exclude: [[148, 161, 31, 40]]}
+             max_jump: 4.5, exclude: [[147, 171, 31, 40]]}
       pins: {colours: [[45, 50, 184]], rows: [115, 160], columns: [119, 137]}
       headpin: {colours: [[45, 50, 184]], rows: [136, 142], columns: [120, 124]}
       tenth: {colours: [[45, 50, 184]], rows: [5, 19], columns: [20, 30]}
@@ -51,11 +51,12 @@ units:
     reference: {units: {first: 1.0, left: 1.0}, value: -1.5}
     output: sign
   slot:
-    description: 1 in the 16 frames whose release comes 80 frames (+16 after a miss) after the last
+    description: 1 in the 12 frames whose FIRE releases 80n (+16 after a miss) frames after the last
     perception: episode_frame
-    reference: {units: {released: 1.0, missed: 8.0}, value: 46}
+    reference: {units: {released: 1.0, missed: 8.0}, value: 38}
     gain: -1.0
-    output: {function: cycle, values: [1, 0, 0, 0, 0], period: 16}
+    output: {function: cycle, values: [1, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0],
+             period: 4}
   throw:
     description: +1 while the ball is in the hand (left of column 30, not returning)
     perception: {signals: {ball_x: 1.0, ball_vx: -20.0}}
