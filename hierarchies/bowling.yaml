@@ -20,6 +20,7 @@ perception:
              max_jump: 4.5, exclude: [[147, 171, 31, 40]]}
       pins: {colours: [[45, 50, 184]], rows: [115, 160], columns: [119, 137]}
       headpin: {colours: [[45, 50, 184]], rows: [136, 142], columns: [120, 124]}
+      tenpin: {colours: [[45, 50, 184]], rows: [154, 159], columns: [132, 136]}
       tenth: {colours: [[45, 50, 184]], rows: [5, 19], columns: [20, 30]}
 units:
   thrown:
@@ -53,7 +54,7 @@ units:
   slot:
     description: 1 in the 12 frames whose FIRE releases 80n (+16 after a miss) frames after the last
     perception: episode_frame
-    reference: {units: {released: 1.0, missed: 8.0}, value: 38}
+    reference: {units: {released: 1.0, missed: 8.0}, signals: {tenth_present: 16.0}, value: 38}
     gain: -1.0
     output: {function: cycle, values: [1, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0],
              period: 4}
@@ -71,10 +72,23 @@ units:
     perception: 0
     reference: {signals: {tenth_present: 1.0, headpin_absent: 1.0}, value: -1.5}
     output: sign
+  corner:
+    description: +1 for a second ball at the 10 pin alone in the corner (not in the tenth frame)
+    perception: 0
+    reference: {signals: {tenpin_present: 1.0, headpin_absent: 1.0, tenth_present: -1.0},
+                value: -1.5}
+    output: sign
+  lift:
+    description: for the corner, the ball-in-hand row wanted (one bowler step up, 139.5) minus its row
+    perception: player_pos
+    reference: 137.5
+    output: {function: selector, by: {units: {corner: 1.0, throw: 1.0}, value: -1.0},
+             inputs: [0, drive]}
   hook:
-    description: +1 until the rolling ball passes column 68 (72 in the tenth frame), then -1
+    description: +1 until the rolling ball passes column 68 (72 in the tenth frame; never for
+      the corner and the gutter ball), then -1
     perception: {signals: {ball_x: 1.0, ball_vx: 100.0}}
-    reference: {value: 368, units: {gutter: 250.0}, signals: {tenth_present: 4.0}}
+    reference: {value: 618, units: {gutter: 250.0, corner: 250.0}, signals: {tenth_present: 4.0}}
     output: sign
   distance:
     description: ball row minus the row wanted (px), 154.5 while straight, 114.5 past the hook
@@ -91,7 +105,7 @@ units:
   position:
     description: ball row relative to the row wanted (px)
     perception: player_pos
-    reference: {value: 134.5, units: {direction: 1.0, hook: 20.0}}
+    reference: {value: 134.5, units: {direction: 1.0, hook: 20.0, lift: 20.0}}
     gain: 0.03
     output: {function: proportional, limit: [-2.0, 2.0]}
   press:
