@@ -79,14 +79,13 @@ units:
                 value: -1.5}
     output: sign
   lift:
-    description: for the corner, the ball-in-hand row wanted (one bowler step up, 139.5) minus its row
+    description: for the corner, 137.5 minus the ball-in-hand row (the bowler steps 4 px up, to 139.5)
     perception: player_pos
     reference: 137.5
     output: {function: selector, by: {units: {corner: 1.0, throw: 1.0}, value: -1.0},
              inputs: [0, drive]}
   hook:
-    description: +1 until the rolling ball passes column 68 (72 in the tenth frame; never for
-      the corner and the gutter ball), then -1
+    description: +1 until the ball passes column 68 (72 in the tenth; never for corner, gutter), then -1
     perception: {signals: {ball_x: 1.0, ball_vx: 100.0}}
     reference: {value: 618, units: {gutter: 250.0, corner: 250.0}, signals: {tenth_present: 4.0}}
     output: sign
