@@ -1,8 +1,8 @@
 """The signals the core itself adds to every spec's signal layout, beside the perception's.
 
 The bottom level perceives its own pressing (``press_rate``, one ``press_rate_<axis>`` per
-axis of an actuator with ``axes``) and the agent's clock (``episode_step``); a perception
-plugin may not declare these names.
+axis of an actuator with ``axes``) and the agent's clock (``episode_step``, and
+``episode_frame`` in emulator frames); a perception plugin may not declare these names.
 """
 
 from __future__ import annotations
@@ -12,7 +12,10 @@ from pct_core.spec.model import ActuatorSpec
 CORE_SIGNALS = {"press_rate": "the actuator's signed press rate (-1..1), a leaky average of "
                 "its own presses: the proprioceptive signal of the bottom level",
                 "episode_step": "control steps since the episode began (0 at the first): the "
-                "agent's own clock, e.g. for a unit that plays faster as a time limit nears"}
+                "agent's own clock, e.g. for a unit that plays faster as a time limit nears",
+                "episode_frame": "emulator frames since the episode began (episode_step times "
+                "the env's frameskip, 0 at the first step): the same clock in frames, so a "
+                "timer reads the same at frameskip 1 and 4"}
 PRESS_RATE_PREFIX = "press_rate_"
 """``press_rate_<axis>``: the press rate of one axis of an actuator with ``axes``."""
 
