@@ -382,7 +382,8 @@ def _check_reserved_signals(loaded: LoadedSpec, registry: PluginRegistry,
                         f"{_plugin_label(registry, provider)} declares the reserved core "
                         f"signal{'s' if len(reserved) > 1 else ''} "
                         f"{', '.join(map(repr, reserved))}: press_rate and press_rate_<axis> are "
-                        "the actuator's, episode_step the core's step count (new after 0.1.0); "
+                        "the actuator's, episode_step and episode_frame the core's clocks (new after "
+                        "0.1.0); "
                         "the plugin must rename them"))
 
 
