@@ -4,12 +4,13 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 from pct_core.games import PublishedScore, published_for
 from pct_core.evaluation.protocols import PROTOCOLS
 from pct_core.evaluation.stats import summarize
-from pct_core.evaluation.store import ResultsDir
+from pct_core.evaluation.store import ResultsDir, requested_episodes
 
 APPROX = "≈"
 DIFFERENT = "different protocol"
@@ -32,6 +33,8 @@ class RunSummary:
     max_frames: int | None
     stats: dict[str, Any]
     agent: str = "hierarchy"
+    requested: int | None = None
+    """Episodes the last evaluation asked for (None: not known)."""
 
 
 def load_run(path: str) -> RunSummary:
@@ -43,7 +46,8 @@ def load_run(path: str) -> RunSummary:
                       env_kwargs=m.get("env_kwargs") or {}, noop_max=m.get("noop_max", 0),
                       max_frames=m.get("max_frames"),
                       stats=summarize(list(results.latest().values()), game),
-                      agent=m.get("agent", "hierarchy"))
+                      agent=m.get("agent", "hierarchy"),
+                      requested=requested_episodes(Path(path)))
 
 
 def _number(value: float | None, approx: bool = False) -> str:
@@ -79,7 +83,13 @@ def _run_protocol(run: RunSummary) -> str:
 
 def _run_row(run: RunSummary) -> list[str]:
     s = run.stats
-    notes = [f"{s['errors']} failed"] if s["errors"] else []
+    notes = []
+    if not s["n"]:
+        notes.append("empty: no finished episode")
+    elif run.requested and s["n"] < run.requested:
+        notes.append(f"incomplete: {s['n']} of {run.requested} finished")
+    if s["errors"]:
+        notes.append(f"{s['errors']} failed")
     if s.get("frozen"):
         notes.append(f"{s['frozen']} frozen, scored at the freeze")
     episodes = str(s["n"]) + (f" ({', '.join(notes)})" if notes else "")
@@ -173,5 +183,9 @@ def render_report(runs: Sequence[RunSummary]) -> str:
                      "scored as the screen showed it (docs/protocols.md).")
     if any_capped:
         lines.append("A run stopped at a frame limit is not a full-length evaluation.")
+    if any(run.requested and run.stats["n"] < run.requested or not run.stats["n"] for run in runs):
+        lines.append("An incomplete or empty run's figures are over the episodes finished so far "
+                     "(a run stopped or failed before the end): run its `pct eval` command "
+                     "again to resume it.")
     lines.append("Sources and protocols: pct_core/data/published.yaml and docs/protocols.md.")
     return "\n".join(lines) + "\n"

@@ -108,13 +108,17 @@ class EvalOutcome:
         return self.frames_played / self.play_seconds
 
 
-def summary_document(plan: EvalPlan, results: ResultsDir, episodes: list[Episode]) -> dict[str, Any]:
+def summary_document(plan: EvalPlan, results: ResultsDir, episodes: list[Episode],
+                     requested: int | None = None) -> dict[str, Any]:
+    """``summary.json``: the plan, the statistics of the episodes, and how many were asked for
+    (``requested``: ``pct report`` marks a run with fewer finished as incomplete)."""
     summary = summarize(episodes, plan.game)
     return {
         "spec_name": plan.spec_name, "spec_file": plan.spec_file, "spec_hash": plan.spec_hash,
         "agent": plan.agent, "protocol": plan.protocol, "game": plan.game, "env_id": plan.env_id,
         "env_kwargs": plan.env_kwargs, "seed": plan.seed, "noop_max": plan.noop_max,
-        "max_frames": plan.max_frames, **summary,
+        "max_frames": plan.max_frames, **({"requested": requested} if requested else {}),
+        **summary,
         "replay": replay_command(results.path, plan.seed, plan).replace(
             f"--seed {plan.seed}", f"--seed {plan.seed}+EPISODE"),
         "updated": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
@@ -177,7 +181,7 @@ def _evaluate(plan: EvalPlan, results: ResultsDir, episodes: int, *, engine: bac
         return sum(scores) / len(scores) if scores else None
 
     def write_summary() -> dict[str, Any]:
-        document = summary_document(plan, results, list(latest.values()))
+        document = summary_document(plan, results, list(latest.values()), episodes)
         text = json.dumps(document, indent=2, allow_nan=False)  # strict JSON: no NaN
         write_atomic(results.path / SUMMARY, text + "\n")
         last_summary[0] = time.monotonic()

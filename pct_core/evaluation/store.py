@@ -285,6 +285,18 @@ def _read_results_file(file: Path) -> str | None:
                          "remove the file, or choose another --out") from None
 
 
+def requested_episodes(path: Path) -> int | None:
+    """How many episodes the last evaluation into ``path`` asked for (``summary.json``'s
+    ``requested``); None when not known (no summary, written before 0.3, or damaged: the
+    summary is derived from episodes.csv, so a damaged one is not an error here)."""
+    try:
+        text = _read_results_file(path / SUMMARY)
+        value = json.loads(text)["requested"] if text is not None else None
+    except (UsageError, ValueError, KeyError, TypeError):
+        return None
+    return value if _is_whole(value, 1) else None
+
+
 def _read_manifest(path: Path) -> dict[str, Any] | None:
     file = path / MANIFEST
     text = _read_results_file(file)

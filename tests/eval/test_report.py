@@ -81,3 +81,23 @@ def test_a_paper_run_has_the_paper_row_first_and_no_sticky_rows_as_like_for_like
     assert table[1].startswith("| PCT agent (the paper)")
     dreamer = next(line for line in table if line.startswith("| DreamerV3"))
     assert "| different protocol: sticky actions 0.25" in dreamer
+
+
+def test_an_incomplete_and_an_empty_run_are_marked(tmp_path, capsys):
+    from pct_core.cli import main
+
+    out = tmp_path / "run"
+    assert main(["eval", str(BREAKOUT), "--episodes", "2", "--protocol", "paper", "--out",
+                 str(out), "--max-frames", "600", "--backend", "serial", "--no-plot"]) == 0
+    lines = (out / "episodes.csv").read_text().splitlines(keepends=True)
+    (out / "episodes.csv").write_text("".join(lines[:2]))  # as if stopped after one episode
+    capsys.readouterr()
+    assert main(["report", str(out)]) == 0
+    text = capsys.readouterr().out
+    run_line = next(line for line in text.splitlines() if "(this run)" in line)
+    assert "| 1 (incomplete: 1 of 2 finished) |" in run_line
+    assert "run its `pct eval` command again to resume it" in text
+    (out / "episodes.csv").write_text(lines[0])  # no episode finished
+    assert main(["report", str(out)]) == 0
+    run_line = next(line for line in capsys.readouterr().out.splitlines() if "(this run)" in line)
+    assert "| 0 (empty: no finished episode) |" in run_line
