@@ -13,7 +13,6 @@ import os
 import sys
 from collections.abc import Sequence
 
-from pct_core import __version__
 from pct_core.commands import COMMANDS
 from pct_core.errors import EnvError, SpecError, UsageError
 from pct_core.paths import shown_path
@@ -26,19 +25,46 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message} (see '{self.prog} --help')\n")
 
 
-def build_parser() -> argparse.ArgumentParser:
+class _Version(argparse.Action):
+    """``--version``: the package metadata is read only when it is asked for."""
+
+    def __call__(self, parser: argparse.ArgumentParser, *args: object) -> None:
+        import pct_core
+
+        print(f"pct (pctagent) {pct_core.__version__}")
+        parser.exit(0)
+
+
+def chosen_verb(argv: Sequence[str]) -> str | None:
+    """The verb ``argv`` names (its first word that is not an option), if it is one of ours."""
+    first = next((a for a in argv if not a.startswith("-")), None)
+    return first if first in COMMANDS else None
+
+
+def build_parser(verbs: Sequence[str] | None = None) -> argparse.ArgumentParser:
+    """The ``pct`` parser with the full sub-parsers of ``verbs`` (default: all of them).
+
+    The other verbs are listed with their one-line help only, so ``pct --help`` and ``pct
+    VERB ...`` import no module but the one they run.
+    """
     parser = _Parser(prog="pct", description="Perceptual Control Theory agents for Atari paddle "
                      "games: hierarchies written in YAML, played on the real emulator.")
-    parser.add_argument("--version", action="version", version=f"pct (pctagent) {__version__}")
+    parser.add_argument("--version", action=_Version, nargs=0, help="show the version and exit")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True
-    for module in COMMANDS:
-        module.add_parser(sub)
+    full = set(COMMANDS) if verbs is None else set(verbs)
+    for command in COMMANDS.values():
+        if command.name in full:
+            command.load().add_parser(sub)
+        else:
+            sub.add_parser(command.name, help=command.help)
     return parser
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    parser = build_parser()
+    argv = list(sys.argv[1:] if argv is None else argv)
+    verb = chosen_verb(argv)
+    parser = build_parser([verb] if verb else [])
     args = parser.parse_args(argv)
     try:
         code = int(args.handler(args) or 0)

@@ -6,6 +6,7 @@ import argparse
 import sys
 from pathlib import Path
 
+from pct_core.commands import summary
 from pct_core.bench.manifest import BENCH_PROTOCOLS, DEFAULT_MANIFEST, load_manifest
 from pct_core.bench.run import (
     BENCH_JSON,
@@ -34,7 +35,7 @@ from pct_core.spec.load import load_spec
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
-        "bench", help="play every game of the benchmark under a protocol and write the table",
+        "bench", help=summary("bench"),
         description="Play each game's spec (from the manifest, hierarchies/bench.yaml, or the "
         "SPECs given) under the protocol for N episodes (seeds S..S+N-1) into DIR/<Game>, and a "
         "uniformly random agent into DIR/<Game>-random: ordinary `pct eval` results "

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 
+from pct_core.commands import summary
 from pct_core.errors import UsageError
 from pct_core.observe.graph import (
     DRAW_EXTENSIONS,
@@ -18,7 +19,7 @@ from pct_core.binding.check import load_checked_spec
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("draw", help="draw the hierarchy: units, perceptions, gains, wiring",
+    p = sub.add_parser("draw", help=summary("draw"),
                        description="Draw the hierarchy of a spec: every unit with its level, "
                        "gain, input and output function; which unit's output sets which "
                        "reference; the signals each unit perceives; the actuator and the loop "

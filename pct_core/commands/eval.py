@@ -6,6 +6,7 @@ import argparse
 import sys
 from pathlib import Path
 
+from pct_core.commands import summary
 from pct_core.commands.options import (
     add_backend_arguments,
     backend_workers,
@@ -26,7 +27,7 @@ from pct_core.plugins.registry import load_plugins
 def add_parser(sub: argparse._SubParsersAction) -> None:
     protocols = "; ".join(f"{p.name}: {p.summary}" for p in PROTOCOLS.values())
     p = sub.add_parser(
-        "eval", help="evaluate a hierarchy over many episodes under a protocol",
+        "eval", help=summary("eval"),
         description="Play N episodes of a hierarchy under an evaluation protocol, on local "
         "processes or a Ray cluster, and record each episode in DIR as it finishes "
         "(episodes.csv, summary.json, scores.png). Episode i plays seed S+i, so the scores do "

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 
+from pct_core.commands import summary
 from pct_core.commands.options import whole_number
 from pct_core.errors import UsageError
 from pct_core.games import file_stem
@@ -11,8 +12,7 @@ from pct_core.paths import check_output_dir
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("explore", help="explore a new game: colours, objects, the player and "
-                       "how it responds; suggests a YAML",
+    p = sub.add_parser("explore", help=summary("explore"),
                        description="Play a short scripted run on ENV_ID (NOOPs, then each action "
                        "pressed and released) and write DIR/report.md with pictures (frames with "
                        "a pixel grid), the distinct colours with their pixel counts and extents, "

@@ -8,6 +8,7 @@ from importlib import resources
 from pathlib import Path
 from string import Template
 
+from pct_core.commands import summary
 from pct_core.errors import EnvError, UsageError
 from pct_core.paths import check_output_dir, shown_path
 from pct_core.binding.envs import make_env
@@ -25,8 +26,7 @@ FILES = {
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("new", help="scaffold a perception plugin distribution (for games that "
-                       "need Python)",
+    p = sub.add_parser("new", help=summary("new"),
                        description="Write a plugin distribution into DIR: pyproject.toml with the "
                        "'pctagent' entry point, pct_NAME/plugin.py (a perceiver skeleton that "
                        "imports only pct_core.api and pct_perception), hierarchies/NAME.yaml and "

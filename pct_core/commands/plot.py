@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 
+from pct_core.commands import summary
 from pct_core.commands.options import positive_int
 from pct_core.observe.plot import (
     INSTALL_HINT,
@@ -16,7 +17,7 @@ from pct_core.paths import check_output_file
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("plot", help="plot a trace: reference and perception per level",
+    p = sub.add_parser("plot", help=summary("plot"),
                        description="Draw a trace written by 'pct trace': one panel per level "
                        "with each unit's reference (dashed) and perception over the agent steps, "
                        "life losses as red lines and rewards as triangles, and a last panel with "

@@ -4,12 +4,13 @@ from __future__ import annotations
 
 import argparse
 
+from pct_core.commands import summary
 from pct_core.plugins.registry import DISABLE_AUTOLOAD_ENV, load_plugins
 from pct_core.binding.check import CORE_SIGNALS, PRESS_RATE_PREFIX
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("plugins", help="list perception plugins and the signals they provide",
+    p = sub.add_parser("plugins", help=summary("plugins"),
                        description="List every plugin found in the 'pctagent' entry-point group "
                        "with its distribution, version, perceptions and signals; plugins that "
                        f"failed to load are listed with the reason. {DISABLE_AUTOLOAD_ENV}=1 "

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 
+from pct_core.commands import summary
 from pct_core.commands.options import (
     add_episode_arguments,
     episode_settings,
@@ -23,7 +24,7 @@ from pct_core.paths import check_output_file
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("record", help="record a video of an episode with overlays and signals",
+    p = sub.add_parser("record", help=summary("record"),
                        description="Play one episode and write a video with one frame per agent "
                        "step: the game upscaled, what the perceiver detected drawn over it (ball "
                        "and paddle boxes, the predicted landing or crossing point), and a panel "

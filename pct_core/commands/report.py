@@ -6,13 +6,14 @@ import argparse
 
 from pathlib import Path
 
+from pct_core.commands import summary
 from pct_core.bench.run import is_bench_dir, read_table
 from pct_core.evaluation.report import load_run, render_report
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
-        "report", help="compare eval results with published agents (Markdown)",
+        "report", help=summary("report"),
         description="Print a Markdown table per game: each results directory's mean, median "
         "and max (from its episodes.csv) beside published agents (random, human, DQN, Rainbow, "
         "Ape-X, IMPALA, R2D2, Agent57, MuZero, the paper's PCT agent), with each figure's "

@@ -7,6 +7,7 @@ import os
 import statistics
 import sys
 
+from pct_core.commands import summary
 from pct_core.commands.options import (
     add_episode_arguments,
     add_time_limit_arguments,
@@ -22,7 +23,7 @@ from pct_core.binding.check import load_checked_spec
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("run", help="play episodes of a hierarchy and report the scores",
+    p = sub.add_parser("run", help=summary("run"),
                        description="Play real ALE episodes with the agent a YAML spec describes. "
                        "Prints each episode's score, frames and wall time, then a summary. The "
                        "same spec and seed always give the same score.")

@@ -5,11 +5,12 @@ from __future__ import annotations
 import argparse
 import json
 
+from pct_core.commands import summary
 from pct_core.binding.docs import json_schema, markdown_reference
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("schema", help="print the JSON Schema (or Markdown reference) of the format",
+    p = sub.add_parser("schema", help=summary("schema"),
                        description="Print the JSON Schema of hierarchy YAML files, generated from "
                        "the same models that validate them. Point your editor's YAML language "
                        "server at it for completion. --markdown prints docs/spec.md instead.")

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import sys
 
+from pct_core.commands import summary
 from pct_core.commands.options import add_episode_arguments, episode_settings
 from pct_core.errors import UsageError
 from pct_core.observe import session
@@ -13,7 +14,7 @@ from pct_core.paths import check_output_file
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("trace", help="write every unit's signals, step by step, to a CSV file",
+    p = sub.add_parser("trace", help=summary("trace"),
                        description="Play one episode and write one CSV row per agent step: step, "
                        "frame, action (index and meaning), reward, score, lives, the actuator's "
                        "press direction, each unit's reference, perception, error and output "

@@ -8,6 +8,7 @@ import shlex
 import sys
 from pathlib import Path
 
+from pct_core.commands import summary
 from pct_core.commands.options import (
     add_backend_arguments,
     backend_workers,
@@ -35,7 +36,7 @@ def _step(text: str) -> float:
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
-        "tune", help="tune a hierarchy's numeric parameters for the best mean score",
+        "tune", help=summary("tune"),
         description="Search the numeric parameters a spec marks as tunable (its tune: section, "
         "or --param) for the best mean score over N episodes under a protocol. Every trial plays "
         "the same seeds S..S+N-1, so trials compare fairly. Methods: ecoli (Powers' e-coli "

@@ -4,13 +4,14 @@ from __future__ import annotations
 
 import argparse
 
+from pct_core.commands import summary
 from pct_core.errors import SpecError
 from pct_core.plugins.registry import load_plugins
 from pct_core.binding.check import load_checked_spec
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("validate", help="check hierarchy YAML files without running them",
+    p = sub.add_parser("validate", help=summary("validate"),
                        description="Check specs: YAML syntax, duplicate keys, unknown keys, types, "
                        "missing fields, plugin and signal names, environment id and actions, "
                        "wiring between units and cycles. Prints one line per problem as "

@@ -74,3 +74,23 @@ def test_schema_is_json_with_the_top_level_keys():
     schema = json.loads(result.stdout)
     assert set(schema["properties"]) >= {"env", "perception", "units", "actuator", "run"}
     assert schema["additionalProperties"] is False
+
+
+def test_help_and_one_verb_import_only_what_they_need():
+    """`pct --help` loads no verb's module and none of the emulator, pydantic or numpy; `pct
+    validate` loads its own module only (the speed of `pct --help` follows from this; it is
+    measured by benchmarks, not here)."""
+    import subprocess
+    import sys
+
+    code = ("import sys\nfrom pct_core.cli import main\ntry:\n    main(sys.argv[1:])\n"
+            "except SystemExit:\n    pass\n"
+            "heavy = ('gymnasium', 'ale_py', 'pydantic', 'numpy', 'cv2', 'pluggy')\n"
+            "print(sorted(m for m in sys.modules if m.split('.')[0] in heavy and '.' not in m))\n"
+            "print(sorted(m for m in sys.modules if m.startswith('pct_core.commands.')))")
+    shown = subprocess.run([sys.executable, "-c", code, "--help"], capture_output=True,
+                           text=True, check=True).stdout.splitlines()
+    assert shown[-2:] == ["[]", "[]"]
+    shown = subprocess.run([sys.executable, "-c", code, "validate", "--help"],
+                           capture_output=True, text=True, check=True).stdout.splitlines()
+    assert shown[-1] == "['pct_core.commands.validate']"
