@@ -30,9 +30,7 @@ units:
     output: {function: cycle, period: 4.0, values: [-1.0, 1.0]}
   centre:
     description: +1 while the ship is within 15 px of the centre gun (fire it), else -1
-    perception: {signals: {distance: 1.0}, transform: abs}
-    reference: 15
-    output: sign
+    switch: {compare: {signals: {distance: 1.0}, transform: abs}, below: 15}
   distance:
     description: centre gun minus the ship's column (px), against the scan offset
     perception: distance

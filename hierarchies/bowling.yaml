@@ -25,15 +25,10 @@ perception:
 units:
   thrown:
     description: +1 from the release (the ball leaves the hand at column 36) until it is back
-    perception: ball_x
-    reference: 36
-    gain: -1.0
-    output: sign
+    switch: {compare: ball_x, above: 36}
   returning:
     description: +1 while the ball rolls back to the bowler (leftwards)
-    perception: ball_vx
-    reference: -0.3
-    output: sign
+    switch: {compare: ball_vx, below: -0.3}
   released:
     description: the episode frame of the last release
     perception: 0
@@ -60,9 +55,7 @@ units:
              period: 4}
   throw:
     description: +1 while the ball is in the hand (left of column 30, not returning)
-    perception: {signals: {ball_x: 1.0, ball_vx: -20.0}}
-    reference: 30
-    output: sign
+    switch: {compare: {signals: {ball_x: 1.0, ball_vx: -20.0}}, below: 30}
   fire:
     description: FIRE while the ball is in the hand and the slot is open
     perception: 0

@@ -30,12 +30,10 @@ units:
   # the paper's control of where to be (game-specific, above the shared tree)
   target:
     description: the multi-mode reference; the landing_x point while the ball descends, the field's middle (79.0) otherwise
-    perception: 0
-    output: {function: selector, by: ball_descending, inputs: [79.0, {signal: landing_x}]}
+    switch: {function: selector, by: ball_descending, inputs: [79.0, {signal: landing_x}]}
   band:
     description: the dead band; 6 px while the ball descends, half the paddle's width otherwise
-    perception: 0
-    output: {function: selector, by: ball_descending, inputs: [{signal: paddle_width, scale: 0.5}, 6.0]}
+    switch: {function: selector, by: ball_descending, inputs: [{signal: paddle_width, scale: 0.5}, 6.0]}
   toward:
     description: the paper's move-direction comparator; sign(target - paddle), 0 inside the dead band
     perception: paddle_x
@@ -43,10 +41,7 @@ units:
     output: {function: sign, dead_band: {unit: band}, band_edge: outside}
   wall:
     description: +1 once the paddle is past the right wall (x 136 of the paper's crop = 145.0)
-    perception: paddle_x
-    reference: 145.0
-    gain: -1.0
-    output: sign
+    switch: {compare: paddle_x, above: 145.0}
   left_only:
     description: the move direction without its + (RIGHT) value; -1 or 0
     perception: 0
@@ -54,8 +49,7 @@ units:
     output: {function: limit, limit: [-1.0, 0.0]}
   move:
     description: the move direction after the wall rule (no RIGHT press past the wall)
-    perception: 0
-    output:
+    switch:
       function: selector
       by: {unit: wall, scale: 0.5, offset: 0.5}
       inputs: [{unit: toward}, {unit: left_only}]

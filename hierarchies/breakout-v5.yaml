@@ -18,16 +18,10 @@ units:
   # the aim: where on the paddle to meet the ball (game-specific, above the shared tree)
   loop:
     description: frames since a brick fell against 1500; +1 once the ball is in a loop
-    perception: {signals: {steps_since_brick: 4.0}}
-    reference: 1499.5
-    gain: -1.0
-    output: sign
+    switch: {compare: {signals: {steps_since_brick: 4.0}}, above: 1499.5}
   give_up:
     description: frames since a brick fell against 4000; +1 once aiming has not helped either
-    perception: {signals: {steps_since_brick: 4.0}}
-    reference: 3999.5
-    gain: -1.0
-    output: sign
+    switch: {compare: {signals: {steps_since_brick: 4.0}}, above: 3999.5}
   alternate:
     description: the loop breaker's schedule, from 1500 frames without a brick; +1 right, -1 left
     perception: {signals: {steps_since_brick: 4.0}}
@@ -36,10 +30,7 @@ units:
     output: {function: cycle, period: 600.0, values: [1.0, -1.0]}
   prefer:
     description: the side whose outgoing path hits more bricks; +1 right, -1 left, 0 neither
-    perception: {signals: {right_path_bricks: 1.0, left_path_bricks: -1.0}}
-    reference: 0
-    gain: -1.0
-    output: sign
+    switch: {compare: {signals: {right_path_bricks: 1.0, left_path_bricks: -1.0}}, above: 0}
   side:
     description: the side to meet the ball on; the bricks' preference, else the schedule
     perception: {signals: {right_path_bricks: 1.0, left_path_bricks: -1.0}}
@@ -47,10 +38,7 @@ units:
     output: {function: selector, by: {unit: prefer, offset: 1}, inputs: [-1, {unit: alternate}, 1]}
   away:
     description: landing point right (+1) or left (-1) of the field's centre, 79.5
-    perception: landing_x
-    reference: 79.4999
-    gain: -1.0
-    output: sign
+    switch: {compare: landing_x, above: 79.4999}
   choice:
     description: the contact offset wanted now, px; 0, +-3 on the chosen side, or 30 to let go
     perception: steps_since_brick
@@ -67,19 +55,16 @@ units:
   # the last two steps before contact: the press most likely to meet the ball
   contact:
     description: 0 leaves the tree's press; 1 rest, 2 RIGHT, 3 LEFT, whichever is likeliest to meet the ball in the last two steps (not while the loop breaker aims or lets go)
-    perception: 0
-    output:
+    switch:
       function: choose
       scores: [-1, {signal: catch_rest}, {signal: catch_right}, {signal: catch_left}]
       enable: {signals: {contact_near: 1.0}, units: {loop: -0.5}, value: -0.5}
   push:
     description: the press contact wants, as a press-rate reference far beyond the tree's own (+-3); +20 RIGHT, -20 LEFT, else 0
-    perception: 0
-    output: {function: selector, by: {unit: contact}, inputs: [0, 0, 20, -20]}
+    switch: {function: selector, by: {unit: contact}, inputs: [0, 0, 20, -20]}
   hold:
     description: 1 while contact wants the paddle at rest; it widens the actuator's dead band past any drive
-    perception: 0
-    output: {function: selector, by: {unit: contact}, inputs: [0, 1, 0, 0]}
+    switch: {function: selector, by: {unit: contact}, inputs: [0, 1, 0, 0]}
   # the paper's four-level tree, shared with Pong
   distance:
     description: paddle-to-target distance at the paddle's row; its reference the target

@@ -15,16 +15,10 @@ units:
   # the aim: where on the paddle to meet the ball (game-specific, above the shared tree)
   loop:
     description: frames since a brick fell against 1500; +1 once the ball is in a loop
-    perception: {signals: {steps_since_brick: 1.0}}
-    reference: 1499.5
-    gain: -1.0
-    output: sign
+    switch: {compare: {signals: {steps_since_brick: 1.0}}, above: 1499.5}
   give_up:
     description: frames since a brick fell against 4000; +1 once aiming has not helped either
-    perception: {signals: {steps_since_brick: 1.0}}
-    reference: 3999.5
-    gain: -1.0
-    output: sign
+    switch: {compare: {signals: {steps_since_brick: 1.0}}, above: 3999.5}
   alternate:
     description: the loop breaker's schedule, from 1500 frames without a brick; +1 right, -1 left
     perception: {signals: {steps_since_brick: 1.0}}
@@ -33,10 +27,7 @@ units:
     output: {function: cycle, period: 600.0, values: [1.0, -1.0]}
   prefer:
     description: the side whose outgoing path hits more bricks; +1 right, -1 left, 0 neither
-    perception: {signals: {right_path_bricks: 1.0, left_path_bricks: -1.0}}
-    reference: 0
-    gain: -1.0
-    output: sign
+    switch: {compare: {signals: {right_path_bricks: 1.0, left_path_bricks: -1.0}}, above: 0}
   side:
     description: the side to meet the ball on; the bricks' preference, else the schedule
     perception: {signals: {right_path_bricks: 1.0, left_path_bricks: -1.0}}
@@ -44,10 +35,7 @@ units:
     output: {function: selector, by: {unit: prefer, offset: 1}, inputs: [-1, {unit: alternate}, 1]}
   away:
     description: landing point right (+1) or left (-1) of the field's centre, 79.5
-    perception: landing_x
-    reference: 79.4999
-    gain: -1.0
-    output: sign
+    switch: {compare: landing_x, above: 79.4999}
   choice:
     description: the contact offset wanted now, px; 0, +-3 on the chosen side, or 30 to let go
     perception: steps_since_brick

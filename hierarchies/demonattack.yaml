@@ -26,15 +26,10 @@ perception:
 units:
   side:
     description: +1 while the lowest falling bullet is left of the cannon, -1 while right
-    perception: {signals: {cannon_x: 1.0, bullet_x: -1.0}}
-    reference: 0
-    gain: -1.0
-    output: sign
+    switch: {compare: {signals: {cannon_x: 1.0, bullet_x: -1.0}}, above: 0}
   near:
     description: +1 while that bullet is within 20 px of the cannon's column, else -1
-    perception: {signals: {cannon_x: 1.0, bullet_x: -1.0}, transform: abs}
-    reference: 20
-    output: sign
+    switch: {compare: {signals: {cannon_x: 1.0, bullet_x: -1.0}, transform: abs}, below: 20}
   dodge:
     description: cannon minus demon wanted (px), 0, or 22 px beside a low bullet that is near
     perception: bullet_present
@@ -45,9 +40,7 @@ units:
       inputs: [0.0, {signals: {bullet_x: 1.0, target_pos: -1.0}, units: {side: 22.0}}]
   aligned:
     description: +1 while the cannon is within 6 px of the demon's column (fire), else -1
-    perception: {signals: {distance: 1.0}, transform: abs}
-    reference: 6
-    output: sign
+    switch: {compare: {signals: {distance: 1.0}, transform: abs}, below: 6}
   distance:
     description: cannon minus the demon's column (px); kept at 0
     perception: distance

@@ -33,10 +33,7 @@ units:
     gain: 1.0
   side:
     description: the side of the rival with more road (+1 right of it, -1 left)
-    perception: {signals: {road_x: 1.0, target_pos: -1.0}, bias: 0.1}
-    reference: 0
-    gain: -1.0
-    output: sign
+    switch: {compare: {signals: {road_x: 1.0, target_pos: -1.0}, bias: 0.1}, above: 0}
   distance:
     description: car minus where the rival will come down to it (px); kept 20 px to one side
     perception: distance

@@ -23,12 +23,10 @@ units:
   # the paper's control of where to be (game-specific, above the shared tree)
   target:
     description: the multi-mode reference; the crossing_y point while the ball approaches, the field's middle (114.0) otherwise
-    perception: 0
-    output: {function: selector, by: ball_approaching, inputs: [114.0, {signal: crossing_y}]}
+    switch: {function: selector, by: ball_approaching, inputs: [114.0, {signal: crossing_y}]}
   band:
     description: the dead band; 6 px while the ball approaches, half the paddle's height otherwise
-    perception: 0
-    output: {function: selector, by: ball_approaching, inputs: [{signal: paddle_height, scale: 0.5}, 6.0]}
+    switch: {function: selector, by: ball_approaching, inputs: [{signal: paddle_height, scale: 0.5}, 6.0]}
   toward:
     description: the paper's move-direction comparator; sign(target - paddle), 0 inside the dead band
     perception: paddle_y

@@ -20,9 +20,7 @@ units:
   # the shot: where on the paddle to meet the ball (game-specific, above the shared tree)
   lock:
     description: steps until the ball reaches our paddle against 1.5; +1 near contact
-    perception: steps_to_crossing
-    reference: 1.5
-    output: sign
+    switch: {compare: steps_to_crossing, below: 1.5}
   urgency:
     description: px added to the edge shots' scores, 0 before step 8,000, 4 at step 12,000, 8 from 16,000 on
     perception: episode_step
@@ -31,8 +29,7 @@ units:
     output: {function: proportional, limit: [0.0, 8.0]}
   shot:
     description: the shot to play (0 safe); the one the opponent misses most, kept near contact
-    perception: 0
-    output:
+    switch:
       function: choose
       scores:
         - {signal: shot_margin_0}
@@ -50,8 +47,7 @@ units:
     output: {function: cycle, values: [0.0, 3.0, -3.0]}
   offset:
     description: ball top - paddle top wanted at contact for the chosen shot, px
-    perception: 0
-    output:
+    switch:
       function: selector
       by: {unit: shot}
       inputs: [{unit: variation, offset: 6.0}, 2.0, 9.5]
@@ -63,18 +59,15 @@ units:
   # near contact, hold still while the paddle, left alone, meets the ball (above the tree)
   near:
     description: steps until the ball reaches our paddle against 6; +1 in the last 6 steps
-    perception: steps_to_crossing
-    reference: 6
-    output: sign
+    switch: {compare: steps_to_crossing, below: 6}
   safe:
     description: +1 while the paddle, left alone, comes to rest where it meets the ball
-    perception: {signals: {crossing_y: 1.0, paddle_y: -1.0, paddle_vy: -0.33, press_rate: -10.6}, transform: abs}
-    reference: 8.0              # it meets the ball for |ball centre - paddle centre| <= 9 px
-    output: sign
+    switch:  # it meets the ball for |ball centre - paddle centre| <= 9 px
+      compare: {signals: {crossing_y: 1.0, paddle_y: -1.0, paddle_vy: -0.33, press_rate: -10.6}, transform: abs}
+      below: 8.0
   hold:
     description: near contact with a paddle that will meet the ball, the offset that stops the presses
-    perception: 0
-    output:
+    switch:
       function: selector
       by: {units: {near: 0.5, safe: 0.5}}
       inputs:

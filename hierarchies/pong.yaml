@@ -18,13 +18,10 @@ units:
   # the shot: where on the paddle to meet the ball (game-specific, above the shared tree)
   lock:
     description: steps until the ball reaches our paddle against 6.0; +1 near contact
-    perception: steps_to_crossing
-    reference: 6.0
-    output: sign
+    switch: {compare: steps_to_crossing, below: 6.0}
   shot:
     description: the shot to play (0 safe); the one the opponent misses most, kept near contact
-    perception: 0
-    output:
+    switch:
       function: choose
       scores: [{signal: shot_margin_0}, {signal: shot_margin_1}, {signal: shot_margin_2}]
       minimum: 1.0                # px an edge shot must beat the opponent by
@@ -39,8 +36,7 @@ units:
     output: {function: cycle, values: [0.0, 3.0, -3.0]}
   offset:
     description: ball top - paddle top wanted at contact for the chosen shot, px
-    perception: 0
-    output:
+    switch:
       function: selector
       by: {unit: shot}
       inputs: [{unit: variation, offset: 6.0}, 0.0, 12.0]

@@ -28,9 +28,7 @@ perception:
 units:
   heading:
     description: the skier's heading, -3.5 (left) .. +3.5 (right), from its sprite
-    perception: 0
-    reference: 0
-    output:
+    switch:
       function: selector
       by: {signals: {shins_present: -1.0, tips_present: -1.0, crown_present: 1.0}, value: 2.0}
       inputs:

@@ -118,10 +118,15 @@ def _loadable(data: dict[str, Any]) -> dict[str, Any]:
 def spec_hash(spec_data: dict[str, Any]) -> str:
     """Hash of the parts of a spec that change how it plays (env, perception, units, actuator).
 
-    Names, descriptions, ``run`` defaults and ``tune`` ranges are left out, so editing a comment or a
-    description does not make a results directory foreign.
+    Names, descriptions, ``run`` defaults, ``tune`` ranges and a unit's ``kind`` are left out,
+    so editing a comment or a description, or writing a unit as the switch it is, does not make
+    a results directory foreign.
     """
     behaviour = {k: v for k, v in spec_data.items() if k not in _NOT_BEHAVIOUR}
+    units = behaviour.get("units")
+    if isinstance(units, dict):  # a unit written as a switch plays as the unit it stands for
+        behaviour["units"] = {name: {k: v for k, v in unit.items() if k != "kind"}
+                              if isinstance(unit, dict) else unit for name, unit in units.items()}
     text = json.dumps(_strip_descriptions(behaviour), sort_keys=True, separators=(",", ":"))
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 

@@ -26,7 +26,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from pct_core.binding.check import CheckedSpec, core_signals
-from pct_core.spec.model import ActuatorSpec, PerceptionInput, ReferenceInput
+from pct_core.spec.model import ActuatorSpec, PerceptionInput, ReferenceInput, UnitSpec
 
 TEXT_EXTENSIONS = (".dot", ".gv", ".md", ".mmd")
 PICTURE_EXTENSIONS = (".png", ".svg")
@@ -41,6 +41,8 @@ class Node:
     title: str
     lines: tuple[str, ...] = ()
     level: int = 0
+    switch: bool = False
+    """A unit written as a switch (it routes a choice or compares): drawn apart."""
 
 
 @dataclass(frozen=True)
@@ -151,6 +153,14 @@ def actuator_lines(actuator: ActuatorSpec) -> list[str]:
     return lines
 
 
+def switch_text(unit: UnitSpec, output_label: str) -> str:
+    """What a switch does, in a line: ``ball_x > 79.5`` for a comparison, else its function."""
+    if unit.output.function != "sign" or unit.reference.is_sum:
+        return output_label
+    side = ">" if unit.gain < 0 else "<"
+    return f"{perception_text(unit.perception)} {side} {_num(unit.reference.value or 0.0)}"
+
+
 def hierarchy_graph(checked: CheckedSpec) -> Graph:
     """The graph of a checked spec."""
     spec = checked.spec
@@ -158,12 +168,16 @@ def hierarchy_graph(checked: CheckedSpec) -> Graph:
     for name in checked.order:
         unit = spec.units[name]
         entry, params = checked.outputs[name]
-        lines = [f"level {checked.levels[name]}  gain {_num(unit.gain)}",
-                 f"p = {perception_text(unit.perception)}"]
-        if unit.reference.value is not None or unit.reference.is_sum:
-            lines.append(f"r = {reference_text(unit.reference)}")
-        lines.append(f"out: {entry.label(params)}")
-        graph.add(Node(f"unit_{name}", "unit", name, tuple(lines), checked.levels[name]))
+        if unit.kind == "switch":
+            lines = [f"level {checked.levels[name]}  switch", switch_text(unit, entry.label(params))]
+        else:
+            lines = [f"level {checked.levels[name]}  gain {_num(unit.gain)}",
+                     f"p = {perception_text(unit.perception)}"]
+            if unit.reference.value is not None or unit.reference.is_sum:
+                lines.append(f"r = {reference_text(unit.reference)}")
+            lines.append(f"out: {entry.label(params)}")
+        graph.add(Node(f"unit_{name}", "unit", name, tuple(lines), checked.levels[name],
+                       switch=unit.kind == "switch"))
     used: list[str] = []
     for name in checked.order:
         unit = spec.units[name]
@@ -249,6 +263,7 @@ _DOT_STYLE = {
     "env": 'shape=box3d, style="filled", fillcolor="#eeeeee", color="#555555"',
     "perception": 'shape=component, style="filled", fillcolor="#fff4d6", color="#c99a1a"',
 }
+_DOT_SWITCH = 'shape=hexagon, style="filled", fillcolor="#f1e6fa", color="#8e44ad"'
 _DOT_EDGE = {
     "reference": 'color="#3b6fd6", penwidth=1.6',
     "perception": 'color="#c99a1a", fontcolor="#8a6a10"',
@@ -276,7 +291,8 @@ def to_dot(graph: Graph) -> str:
            '  node [fontname="Helvetica", fontsize=11];',
            '  edge [fontname="Helvetica", fontsize=9];']
     for node in graph.nodes.values():
-        out.append(f"  {node.id} [label={_dot_label(node)}, {_DOT_STYLE[node.kind]}];")
+        style = _DOT_SWITCH if node.switch else _DOT_STYLE[node.kind]
+        out.append(f"  {node.id} [label={_dot_label(node)}, {style}];")
     by_level: dict[int, list[str]] = {}
     for node in graph.nodes.values():  # signals sit beside the first unit that uses them
         if node.kind in ("unit", "actuator", "env", "perception") or node.level:
@@ -306,7 +322,7 @@ def to_mermaid(graph: Graph) -> str:
               "env": ('[/"', '"/]'), "perception": ('[["', '"]]')}
     out = ["flowchart TD"]
     for node in graph.nodes.values():
-        left, right = shapes[node.kind]
+        left, right = ('{{"', '"}}') if node.switch else shapes[node.kind]
         body = "<br/>".join(_mermaid_text(t) for t in (f"<b>{node.title}</b>", *node.lines))
         body = body.replace("&lt;b&gt;", "<b>").replace("&lt;/b&gt;", "</b>")
         out.append(f"  {node.id}{left}{body}{right}")
@@ -319,12 +335,16 @@ def to_mermaid(graph: Graph) -> str:
     out += ["  classDef unit fill:#e8f0fe,stroke:#3b6fd6",
             "  classDef signal fill:#fff4d6,stroke:#c99a1a",
             "  classDef actuator fill:#e6f6e6,stroke:#2f8f2f",
-            "  classDef world fill:#eeeeee,stroke:#555555"]
+            "  classDef world fill:#eeeeee,stroke:#555555",
+            "  classDef switch fill:#f1e6fa,stroke:#8e44ad"]
     for kind, cls in (("unit", "unit"), ("signal", "signal"), ("actuator", "actuator"),
                       ("env", "world"), ("perception", "signal")):
-        ids = [n.id for n in graph.nodes.values() if n.kind == kind]
+        ids = [n.id for n in graph.nodes.values() if n.kind == kind and not n.switch]
         if ids:
             out.append(f"  class {','.join(ids)} {cls}")
+    switches = [n.id for n in graph.nodes.values() if n.switch]
+    if switches:
+        out.append(f"  class {','.join(switches)} switch")
     return "\n".join(out) + "\n"
 
 

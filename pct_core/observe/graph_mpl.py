@@ -21,6 +21,8 @@ BOX = {
     "env": dict(boxstyle="sawtooth,pad=0.45", facecolor="#eeeeee", edgecolor="#555555"),
     "perception": dict(boxstyle="square,pad=0.45", facecolor="#fff4d6", edgecolor="#c99a1a"),
 }
+SWITCH_BOX = dict(boxstyle="roundtooth,pad=0.45", facecolor="#f1e6fa", edgecolor="#8e44ad")
+"""A unit written as a switch: not a control unit, so not drawn as one."""
 EDGE = {
     "reference": dict(color="#3b6fd6", lw=1.8),
     "drive": dict(color="#2f8f2f", lw=1.8),
@@ -116,7 +118,7 @@ def draw_with_matplotlib(graph: Graph, out: Path) -> None:
         text = node.title if not node.lines else node.title + "\n" + "\n".join(node.lines)
         size = 8.5 if node.kind == "signal" else 9
         artists[node.id] = ax.text(x, y, text, ha="center", va="center", fontsize=size,
-                                   family="DejaVu Sans", bbox=BOX[node.kind], zorder=3,
+                                   family="DejaVu Sans", bbox=SWITCH_BOX if node.switch else BOX[node.kind], zorder=3,
                                    linespacing=1.35,
                                    weight="normal")
     for edge in graph.edges:

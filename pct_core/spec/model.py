@@ -16,6 +16,8 @@ from typing import Annotated, Any, ClassVar, Literal
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 from pydantic_core import InitErrorDetails
 
+from pct_core.spec import switches
+
 NAME_PATTERN = r"^[A-Za-z_][A-Za-z0-9_]*$"
 UnitName = Annotated[str, Field(pattern=NAME_PATTERN)]
 
@@ -308,14 +310,35 @@ class OutputSpec(BaseModel):
 
 
 class UnitSpec(StrictModel):
-    """One control unit: error = reference - perception; output = f(gain * error)."""
+    """One control unit: error = reference - perception; output = f(gain * error).
+
+    Or a switch (``switch:``), which only routes a choice or compares: see
+    :mod:`pct_core.spec.switches`.
+    """
 
     description: str = Field("", description="What the unit controls, for people and drawings.")
+    switch: None = Field(None, description="Instead of perception, reference, gain and output: "
+                         "a unit that only routes a choice, `{function: choose|selector, ...}` "
+                         "with that function's keys, or compares, `{compare: INPUT, above: X}` "
+                         "(+1 above X, -1 below, 0 at X) or `below: X` (+1 below). It plays as "
+                         "the unit it stands for (perception 0 and that output; or output sign "
+                         "of the threshold minus the input, gain -1 for above) and is drawn as "
+                         "a switch.")
+    kind: Literal["switch"] | None = Field(None, description="`switch` for a unit written as a "
+                                           "switch (set when it is loaded; left out of the spec "
+                                           "hash).")
     perception: PerceptionInput = Field(description="The input function.")
     reference: ReferenceInput = Field(default_factory=lambda: ReferenceInput(value=0.0),
                                       description="The reference (default: constant 0).")
     gain: float = Field(1.0, description="The gain k multiplying the error.")
     output: OutputSpec = Field(default_factory=OutputSpec, description="The output function.")
+
+    @model_validator(mode="before")
+    @classmethod
+    def _from_switch(cls, value: Any) -> Any:
+        if isinstance(value, dict) and value.get("switch") is not None:
+            return switches.unit_data(value)
+        return value
 
 
 class LaunchSpec(StrictModel):

@@ -31,6 +31,7 @@ from typing import Any
 import yaml
 
 from pct_core.errors import Path, Problem, SpecError
+from pct_core.spec.switches import SWITCH, file_path
 
 MAX_DEPTH = 50
 """Deepest nesting of mappings and sequences a spec may use (the shipped ones use 5)."""
@@ -61,7 +62,18 @@ class LocatedData:
         return None
 
     def problem(self, path: Path, message: str) -> Problem:
-        return Problem(self.file, self.line_of(path), tuple(path), message)
+        path = self.file_path(tuple(path))
+        return Problem(self.file, self.line_of(path), path, message)
+
+    def file_path(self, path: Path) -> Path:
+        """``path`` in the model as the file writes it: a unit written as a switch holds its
+        perception, reference and output under ``switch`` (:mod:`pct_core.spec.switches`)."""
+        if len(path) >= 3 and path[0] == "units" and isinstance(self.data, dict):
+            units = self.data.get("units")
+            unit = units.get(path[1]) if isinstance(units, dict) else None
+            if isinstance(unit, dict) and SWITCH in unit:
+                return (*path[:2], *file_path(unit, tuple(path[2:])))
+        return path
 
 
 def load_yaml(text: str, file: str) -> LocatedData:

@@ -165,13 +165,14 @@ def test_a_problem_in_a_merged_key_names_the_merge_line(write_yaml, capsys):
 
 FLOAT_PLACES = {
     "gain": ("    gain: 0.5\n", "    gain: {}\n"),
-    "reference value": ("    reference: 1499.5\n", "    reference: {}\n"),
+    "reference value": ("    reference: 1500.0\n", "    reference: {}\n"),
+    "switch threshold": ("above: 1499.5}", "above: {}}}"),
     "reference scale": ("    reference: {unit: distance}\n",
                         "    reference: {{unit: distance, scale: {}}}\n"),
     "reference offset": ("    reference: {unit: distance}\n",
                          "    reference: {{unit: distance, offset: {}}}\n"),
-    "signal weight": ("left_path_bricks: -1.0}}\n    reference: 0\n    gain: -1.0",
-                      "left_path_bricks: {}}}}}\n    reference: 0\n    gain: -1.0"),
+    "signal weight": ("left_path_bricks: -1.0}}, above: 0}",
+                      "left_path_bricks: {}}}}}, above: 0}}"),
     "bias": ("    perception: paddle_vx\n",
              "    perception: {{signals: {{paddle_vx: 1.0}}, bias: {}}}\n"),
     "limit": ("limit: [-12.0, 12.0]", "limit: [-12.0, {}]"),

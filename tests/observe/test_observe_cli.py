@@ -373,8 +373,10 @@ def test_draw_markdown_holds_a_mermaid_chart(game, tmp_path):
     assert result.returncode == 0, result.stderr
     text = out.read_text(encoding="utf-8")
     assert "```mermaid\nflowchart TD\n" in text and text.rstrip().endswith("```")
-    for name in load_checked_spec(spec(game)).order:
-        assert f"unit_{name}(\"<b>{name}</b><br/>level" in text
+    checked = load_checked_spec(spec(game))
+    for name in checked.order:  # a control unit in a rounded box, a switch in a hexagon
+        shape = '{{"' if checked.spec.units[name].kind == "switch" else '("'
+        assert f"unit_{name}{shape}<b>{name}</b><br/>level" in text
     assert "unit_distance ==>|reference| unit_direction" in text
 
 
