@@ -1,8 +1,8 @@
 # Freeway from YAML only, on the generic `objects` perception (grayscale frames).
-# Each lane's car (lanes 0-4 drive left, 5-9 right, 0.19 to 1 px a frame) is an object seen only in
-# a danger window: the columns where it is now if it will overlap the chicken (columns 44-49) while
-# the chicken crosses that lane from the top of the lane below (17 frames at 1 px a frame). Above
-# the tree: the row the chicken's top should reach, beyond the far pavement, or its lane's top while the lane ahead is blocked.
+# Each lane's car (lanes 0-4 drive left, 5-9 right, 0.19 to 1 px a frame) is seen only in danger
+# windows: the columns where it is now if it will overlap the chicken (columns 44-49) while the
+# chicken crosses that lane (`car`), waits below it (`stay`) or stands at its edge (`edge`). Above
+# the tree: the row the chicken's top should reach, beyond the far pavement or its wait row.
 name: freeway
 description: The chicken crosses lane by lane; it waits at the top of its lane while a car will cross its path in the lane ahead.
 env:
@@ -19,35 +19,35 @@ perception:
     objects:
       chicken: {colours: [233], rows: [15, 197], columns: [48, 52], extent: true}
       car0: {colours: [68], rows: [27, 37], columns: [44, 54]}
-      stay0: {colours: [68], rows: [27, 37], columns: [46, 51]}
-      edge0: {colours: [68], rows: [27, 37], columns: [47, 51]}
-      car1: {colours: [203], rows: [43, 53], columns: [44, 55]}
-      stay1: {colours: [203], rows: [43, 53], columns: [46, 52]}
-      edge1: {colours: [203], rows: [43, 53], columns: [47, 52]}
-      car2: {colours: [95], rows: [59, 69], columns: [44, 56]}
-      stay2: {colours: [95], rows: [59, 69], columns: [46, 52]}
-      edge2: {colours: [95], rows: [59, 69], columns: [47, 52]}
-      car3: {colours: [146], rows: [75, 85], columns: [46, 59]}
-      stay3: {colours: [146], rows: [75, 85], columns: [46, 53]}
-      edge3: {colours: [146], rows: [75, 85], columns: [47, 53]}
-      car4: {colours: [41], rows: [91, 101], columns: [49, 67]}
-      stay4: {colours: [41], rows: [91, 101], columns: [46, 55]}
-      edge4: {colours: [41], rows: [91, 101], columns: [47, 55]}
-      car5: {colours: [110], rows: [107, 117], columns: [29, 47]}
-      stay5: {colours: [110], rows: [107, 117], columns: [41, 50]}
-      edge5: {colours: [110], rows: [107, 117], columns: [42, 50]}
-      car6: {colours: [104], rows: [123, 133], columns: [36, 49]}
-      stay6: {colours: [104], rows: [123, 133], columns: [43, 50]}
-      edge6: {colours: [104], rows: [123, 133], columns: [44, 50]}
+      stay0: {colours: [68], rows: [27, 37], columns: [44, 52]}
+      edge0: {colours: [68], rows: [27, 37], columns: [47, 52]}
+      car1: {colours: [203], rows: [43, 53], columns: [45, 55]}
+      stay1: {colours: [203], rows: [43, 53], columns: [44, 53]}
+      edge1: {colours: [203], rows: [43, 53], columns: [47, 53]}
+      car2: {colours: [95], rows: [59, 69], columns: [45, 56]}
+      stay2: {colours: [95], rows: [59, 69], columns: [44, 53]}
+      edge2: {colours: [95], rows: [59, 69], columns: [47, 53]}
+      car3: {colours: [146], rows: [75, 85], columns: [47, 60]}
+      stay3: {colours: [146], rows: [75, 85], columns: [44, 55]}
+      edge3: {colours: [146], rows: [75, 85], columns: [47, 55]}
+      car4: {colours: [41], rows: [91, 101], columns: [51, 69]}
+      stay4: {colours: [41], rows: [91, 101], columns: [44, 59]}
+      edge4: {colours: [41], rows: [91, 101], columns: [47, 59]}
+      car5: {colours: [110], rows: [107, 117], columns: [27, 45]}
+      stay5: {colours: [110], rows: [107, 117], columns: [35, 50]}
+      edge5: {colours: [110], rows: [107, 117], columns: [38, 50]}
+      car6: {colours: [104], rows: [123, 133], columns: [35, 48]}
+      stay6: {colours: [104], rows: [123, 133], columns: [39, 50]}
+      edge6: {colours: [104], rows: [123, 133], columns: [42, 50]}
       car7: {colours: [90], rows: [139, 149], columns: [38, 50]}
-      stay7: {colours: [90], rows: [139, 149], columns: [44, 50]}
-      edge7: {colours: [90], rows: [139, 149], columns: [45, 50]}
+      stay7: {colours: [90], rows: [139, 149], columns: [41, 50]}
+      edge7: {colours: [90], rows: [139, 149], columns: [44, 50]}
       car8: {colours: [157], rows: [155, 165], columns: [39, 50]}
-      stay8: {colours: [157], rows: [155, 165], columns: [44, 50]}
-      edge8: {colours: [157], rows: [155, 165], columns: [45, 50]}
-      car9: {colours: [193], rows: [171, 181], columns: [40, 51]}
-      stay9: {colours: [193], rows: [171, 181], columns: [45, 50]}
-      edge9: {colours: [193], rows: [171, 181], columns: [46, 50]}
+      stay8: {colours: [157], rows: [155, 165], columns: [41, 50]}
+      edge8: {colours: [157], rows: [155, 165], columns: [44, 50]}
+      car9: {colours: [193], rows: [171, 181], columns: [40, 50]}
+      stay9: {colours: [193], rows: [171, 181], columns: [42, 50]}
+      edge9: {colours: [193], rows: [171, 181], columns: [45, 50]}
 units:
   lane:
     description: the lane the chicken's top is in (0 the top lane .. 9, 10 the near pavement)
@@ -59,17 +59,17 @@ units:
     perception: 0
     output: {function: selector, by: {unit: lane}, inputs: [0, {signal: car0_present}, {signal: car1_present}, {signal: car2_present}, {signal: car3_present}, {signal: car4_present}, {signal: car5_present}, {signal: car6_present}, {signal: car7_present}, {signal: car8_present}, {signal: car9_present}]}
   stop:
-    description: the row the chicken's top waits at, the top of its own lane (the tree stops 1 px short)
+    description: the row the chicken's top waits at, near the top of its own lane (the tree stops 1 px short)
     perception: 0
-    output: {function: selector, by: {unit: lane}, inputs: [20, 36, 52, 68, 84, 100, 116, 132, 148, 164, 180]}
+    output: {function: selector, by: {unit: lane}, inputs: [22, 38, 54, 70, 86, 102, 118, 134, 150, 166, 182]}
   dodge:
-    description: 1 while the chicken must step up out of its own lane's car's way (and the lane ahead lets it)
+    description: +1 to step up out of the way of its own lane's car, -1 to step back from the lane ahead's
     perception: 0
     output: {function: selector, by: {unit: lane}, inputs: [0, {signals: {stay1_present: 1.0, edge0_present: -1.0}}, {signals: {stay2_present: 1.0, edge1_present: -1.0}}, {signals: {stay3_present: 1.0, edge2_present: -1.0}}, {signals: {stay4_present: 1.0, edge3_present: -1.0}}, {signals: {stay5_present: 1.0, edge4_present: -1.0}}, {signals: {stay6_present: 1.0, edge5_present: -1.0}}, {signals: {stay7_present: 1.0, edge6_present: -1.0}}, {signals: {stay8_present: 1.0, edge7_present: -1.0}}, {signals: {stay9_present: 1.0, edge8_present: -1.0}}, 0]}
   wait:
-    description: the row the chicken waits at
+    description: the row the chicken waits at, 4 px above or below its stop when dodging
     perception: 0
-    reference: {units: {stop: 1.0, dodge: -2.0}}
+    reference: {units: {stop: 1.0, dodge: -4.0}}
   row:
     description: the row the chicken's top should reach; beyond the far pavement, or its wait row while blocked
     perception: 0
