@@ -2,7 +2,7 @@
 # Our boxer is white (gray 214), the opponent black (gray 0), both inside the ropes (rows
 # 36-177, columns 30-129; the scores above are outside). The tree lines our boxer up with the
 # opponent along y, 10 px below it (`level`: a glove meets the head); `side` and `gap` hold the
-# boxers a punch apart along x (a second axis); FIRE (a third) every other step while aligned.
+# boxers a punch apart along x (a second axis); `punch` presses FIRE one step in four (a third).
 name: boxing
 description: The white boxer stands a punch from the opponent, glove level with its head, and punches.
 env:
@@ -33,20 +33,11 @@ units:
     gain: 0.5
     output: {function: proportional, limit: [-2.0, 2.0]}
   punch:
-    description: FIRE on every other step (a held button is one punch)
+    description: FIRE on one step in four (a punch takes a few frames; a held button is one)
     perception: {signals: {episode_step: 1.0}}
     reference: 0
     gain: -1.0
-    output: {function: cycle, values: [1, 0], period: 1}
-  aligned:
-    description: +1 while our boxer stands 4-16 px below the opponent (a glove can land), else -1
-    perception: {signals: {boxer_y: 1.0, opponent_y: -1.0}, bias: -10.0, transform: abs}
-    reference: 6
-    output: {function: sign}
-  strike:
-    description: 2 on the punch schedule while aligned, so FIRE (the fire axis presses above 1.5)
-    perception: 0
-    reference: {units: {punch: 1.0, aligned: 1.0}}
+    output: {function: cycle, values: [1, 0, 0, 0], period: 1}
   level:
     description: how far below the opponent our boxer stands (px); glove to head, not head to head
     perception: 0
@@ -79,7 +70,7 @@ actuator:
   axes:
     vertical: {input: press, positive: DOWN, negative: UP, dead_band: 0.5, press_rate_slow: 1}
     horizontal: {input: gap, positive: RIGHT, negative: LEFT, dead_band: 0.5}
-    fire: {input: strike, positive: FIRE, dead_band: 1.5}
+    fire: {input: punch, positive: FIRE, dead_band: 0.5}
   launch: {enabled: false}
 run:
   episodes: 1
