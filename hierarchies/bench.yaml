@@ -17,3 +17,4 @@ games:
   VideoPinball: videopinball.yaml
   FishingDerby: fishingderby.yaml
   Riverraid: riverraid.yaml
+  Gopher: gopher.yaml
