@@ -56,24 +56,20 @@ units:
     gain: -0.0625
   blocked:
     description: 1 while a car is in the danger window of the lane ahead, else 0
-    perception: 0
-    output: {function: selector, by: {unit: lane}, inputs: [0, {signal: car0_present}, {signal: car1_present}, {signal: car2_present}, {signal: car3_present}, {signal: car4_present}, {signal: car5_present}, {signal: car6_present}, {signal: car7_present}, {signal: car8_present}, {signal: car9_present}]}
+    switch: {function: selector, by: {unit: lane}, inputs: [0, {signal: car0_present}, {signal: car1_present}, {signal: car2_present}, {signal: car3_present}, {signal: car4_present}, {signal: car5_present}, {signal: car6_present}, {signal: car7_present}, {signal: car8_present}, {signal: car9_present}]}
   stop:
     description: the row the chicken's top waits at, near the top of its own lane (the tree stops 1 px short)
-    perception: 0
-    output: {function: selector, by: {unit: lane}, inputs: [22, 38, 54, 70, 86, 102, 118, 134, 150, 166, 182]}
+    switch: {function: selector, by: {unit: lane}, inputs: [22, 38, 54, 70, 86, 102, 118, 134, 150, 166, 182]}
   dodge:
     description: +1 to step up out of the way of its own lane's car, -1 to step back from the lane ahead's
-    perception: 0
-    output: {function: selector, by: {unit: lane}, inputs: [0, {signals: {stay1_present: 1.0, edge0_present: -1.0}}, {signals: {stay2_present: 1.0, edge1_present: -1.0}}, {signals: {stay3_present: 1.0, edge2_present: -1.0}}, {signals: {stay4_present: 1.0, edge3_present: -1.0}}, {signals: {stay5_present: 1.0, edge4_present: -1.0}}, {signals: {stay6_present: 1.0, edge5_present: -1.0}}, {signals: {stay7_present: 1.0, edge6_present: -1.0}}, {signals: {stay8_present: 1.0, edge7_present: -1.0}}, {signals: {stay9_present: 1.0, edge8_present: -1.0}}, 0]}
+    switch: {function: selector, by: {unit: lane}, inputs: [0, {signals: {stay1_present: 1.0, edge0_present: -1.0}}, {signals: {stay2_present: 1.0, edge1_present: -1.0}}, {signals: {stay3_present: 1.0, edge2_present: -1.0}}, {signals: {stay4_present: 1.0, edge3_present: -1.0}}, {signals: {stay5_present: 1.0, edge4_present: -1.0}}, {signals: {stay6_present: 1.0, edge5_present: -1.0}}, {signals: {stay7_present: 1.0, edge6_present: -1.0}}, {signals: {stay8_present: 1.0, edge7_present: -1.0}}, {signals: {stay9_present: 1.0, edge8_present: -1.0}}, 0]}
   wait:
     description: the row the chicken waits at, 4 px above or below its stop when dodging
     perception: 0
     reference: {units: {stop: 1.0, dodge: -4.0}}
   row:
     description: the row the chicken's top should reach; beyond the far pavement, or its wait row while blocked
-    perception: 0
-    output: {function: selector, by: {unit: blocked}, inputs: [-10, {unit: wait}]}
+    switch: {function: selector, by: {unit: blocked}, inputs: [-10, {unit: wait}]}
   distance:
     description: the chicken's top row (px); kept at the row above
     perception: chicken_top

@@ -22,9 +22,7 @@ perception:
 units:
   aligned:
     description: +1 while the farmer is within 200 px of the gopher, i.e. always (swing)
-    perception: {signals: {distance: 1.0}, transform: abs}
-    reference: 200
-    output: sign
+    switch: {compare: {signals: {distance: 1.0}, transform: abs}, below: 200}
   distance:
     description: farmer minus the gopher's column (px); kept at 0
     perception: distance
