@@ -9,7 +9,7 @@ games:
   LostLuggage: lostluggage-objects.yaml
   Skiing: skiing.yaml
   Freeway: freeway.yaml
-  Boxing: boxing.yaml
+  Boxing: {paper: boxing.yaml, machado: boxing-v5.yaml}
   Bowling: bowling.yaml
   Atlantis: atlantis.yaml
   DemonAttack: demonattack.yaml

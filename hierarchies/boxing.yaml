@@ -1,13 +1,13 @@
-# Boxing from YAML only, on the generic `objects` perception (grayscale frames).
+# Boxing at frameskip 1 (the paper protocol), YAML only, on `objects` (grayscale frames).
 # Our boxer is white (gray 214), the opponent black (gray 0), both inside the ropes (rows
 # 36-177, columns 30-129; the scores above are outside). The tree lines our boxer up with the
 # opponent along y, 10 px below it (`level`: a glove meets the head); `side` and `gap` hold the
-# boxers a punch apart along x (a second axis); `punch` presses FIRE one step in four (a third).
+# boxers a punch apart along x (a second axis); FIRE (a third) every other step while aligned.
 name: boxing
 description: The white boxer stands a punch from the opponent, glove level with its head, and punches.
 env:
   id: ALE/Boxing-v5
-  frameskips: [1, 4]
+  frameskips: [1]
   kwargs: {frameskip: 1, repeat_action_probability: 0.0, obs_type: grayscale}
 perception:
   plugin: objects
@@ -33,11 +33,18 @@ units:
     gain: 0.5
     output: {function: proportional, limit: [-2.0, 2.0]}
   punch:
-    description: FIRE on one step in four (a punch takes a few frames; a held button is one)
+    description: FIRE on every other step (a held button is one punch)
     perception: {signals: {episode_step: 1.0}}
     reference: 0
     gain: -1.0
-    output: {function: cycle, values: [1, 0, 0, 0], period: 1}
+    output: {function: cycle, values: [1, 0], period: 1}
+  aligned:
+    description: +1 while our boxer stands 4-16 px below the opponent (a glove can land), else -1
+    switch: {compare: {signals: {boxer_y: 1.0, opponent_y: -1.0}, bias: -10.0, transform: abs}, below: 6}
+  strike:
+    description: 2 on the punch schedule while aligned, so FIRE (the fire axis presses above 1.5)
+    perception: 0
+    reference: {units: {punch: 1.0, aligned: 1.0}}
   level:
     description: how far below the opponent our boxer stands (px); glove to head, not head to head
     perception: 0
@@ -70,7 +77,7 @@ actuator:
   axes:
     vertical: {input: press, positive: DOWN, negative: UP, dead_band: 0.5, press_rate_slow: 1}
     horizontal: {input: gap, positive: RIGHT, negative: LEFT, dead_band: 0.5}
-    fire: {input: punch, positive: FIRE, dead_band: 0.5}
+    fire: {input: strike, positive: FIRE, dead_band: 1.5}
   launch: {enabled: false}
 run:
   episodes: 1

@@ -15,7 +15,9 @@ from __future__ import annotations
 import os
 import stat
 import tempfile
-from collections.abc import Sequence
+import time
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
 from pathlib import Path
 
 from pct_core.errors import UsageError
@@ -67,8 +69,11 @@ def read_text_file(path: str | Path, *, kind: str = "text file",
         raise InputFileError(f"{info.st_size} bytes, larger than the {_size(limit)} a "
                              f"{kind} may have")
     try:
-        with open(path, "rb") as handle:
-            data = handle.read(limit + 1)  # the file may have grown since stat
+        if stat.S_ISFIFO(info.st_mode):
+            data = _read_pipe(path, limit + 1)
+        else:
+            with open(path, "rb") as handle:
+                data = handle.read(limit + 1)  # the file may have grown since stat
     except OSError as exc:
         raise InputFileError(f"cannot read: {_reason(exc)}") from None
     if len(data) > limit:
@@ -77,6 +82,62 @@ def read_text_file(path: str | Path, *, kind: str = "text file",
         return data.decode("utf-8")
     except UnicodeDecodeError as exc:
         raise InputFileError(f"cannot read: not UTF-8 text (byte {exc.start})") from None
+
+
+PIPE_WAIT_SECONDS = 30.0
+"""How long a pipe may keep a reader waiting for its next bytes before it is given up."""
+WRITER_WAIT_SECONDS = 3.0
+"""How long a named pipe is given for a program to start writing to it."""
+
+
+def _read_pipe(path: Path, limit: int) -> bytes:
+    """Up to ``limit`` bytes of a pipe (``<(...)``, ``/dev/stdin``, a named pipe), never waiting
+    for ever: a named pipe no program writes to is refused at once, and one that sends nothing
+    for :data:`PIPE_WAIT_SECONDS` is given up."""
+    import select
+
+    fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK)  # an open that waits for no writer
+    try:
+        chunks: list[bytes] = []
+        size = 0
+        writer_seen = False
+        no_writer_until = time.monotonic() + WRITER_WAIT_SECONDS
+        while size < limit:
+            if writer_seen:
+                ready, _, _ = select.select([fd], [], [], PIPE_WAIT_SECONDS)
+                if not ready:
+                    raise InputFileError(f"a pipe that sent nothing for {PIPE_WAIT_SECONDS:g} s")
+            try:
+                chunk = os.read(fd, min(65536, limit - size))
+            except BlockingIOError:  # a writer is there but has nothing yet
+                writer_seen = True
+                continue
+            if chunk:
+                writer_seen = True
+                chunks.append(chunk)
+                size += len(chunk)
+            elif writer_seen:  # the writer has closed its end: all the data is in
+                break
+            elif time.monotonic() > no_writer_until:  # no program has opened it to write
+                raise InputFileError(f"a named pipe no program wrote to within "
+                                     f"{WRITER_WAIT_SECONDS:g} s")
+            else:
+                time.sleep(0.05)
+        return b"".join(chunks)
+    finally:
+        os.close(fd)
+
+
+@contextmanager
+def naming(path: str | Path) -> Iterator[None]:
+    """Writes to ``path`` inside the block whose OSError names no file (a full disk under
+    a library's own ``open``) are reported as errors of ``path``, not of standard output."""
+    try:
+        yield
+    except OSError as exc:
+        if exc.filename is None:
+            raise OSError(exc.errno, exc.strerror or str(exc), str(path)) from None
+        raise
 
 
 def shown_path(text: str | Path) -> str:

@@ -20,11 +20,11 @@ from pct_core.bench.run import (
 )
 from pct_core.bench.table import render
 from pct_core.commands.options import (
+    directory_name,
     add_backend_arguments,
     backend_workers,
-    time_limits,
-    positive_int,
     run_option,
+    time_limits,
 )
 from pct_core.commands.eval import format_speed
 from pct_core.errors import UsageError
@@ -54,11 +54,11 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--protocol", choices=BENCH_PROTOCOLS, required=True,
                    help="paper: frameskip 1, 0-30 no-op starts; machado: frameskip 4, sticky "
                    "actions 0.25, all 18 actions (docs/protocols.md)")
-    p.add_argument("--episodes", type=positive_int, metavar="N", required=True,
+    p.add_argument("--episodes", type=run_option("episodes"), metavar="N", required=True,
                    help="episodes per game (and per random agent)")
     p.add_argument("--seed", type=run_option("seed"), metavar="S", default=0,
                    help="seed of episode 0 of every game; episode i plays S+i (default 0)")
-    p.add_argument("--out", metavar="DIR",
+    p.add_argument("--out", type=directory_name, metavar="DIR",
                    help="benchmark directory (default: pct-bench/<protocol>-seed<S>)")
     add_backend_arguments(p)
     p.add_argument("--max-frames", type=run_option("max_frames"), metavar="F",

@@ -8,9 +8,9 @@ from pathlib import Path
 
 from pct_core.commands import summary
 from pct_core.commands.options import (
+    directory_name,
     add_backend_arguments,
     backend_workers,
-    positive_int,
     run_option,
     time_limits,
 )
@@ -40,14 +40,14 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--agent", choices=sorted(AGENT_KINDS), default=DEFAULT_AGENT,
                    help="what picks the actions: " + "; ".join(
                        f"{k.name}: {k.summary}" for k in AGENT_KINDS.values()))
-    p.add_argument("--episodes", type=positive_int, metavar="N", required=True,
+    p.add_argument("--episodes", type=run_option("episodes"), metavar="N", required=True,
                    help="episodes to have in DIR (those already there are kept and skipped)")
     p.add_argument("--protocol", choices=sorted(PROTOCOLS), required=True,
                    help="the environment and start rules to evaluate under")
     p.add_argument("--seed", type=run_option("seed"), metavar="S",
                    help="seed of episode 0; episode i plays S+i (default: the spec's run.seed)")
     add_backend_arguments(p)
-    p.add_argument("--out", metavar="DIR",
+    p.add_argument("--out", type=directory_name, metavar="DIR",
                    help="results directory (default: pct-eval/<spec name>-<protocol>-seed<S>)")
     p.add_argument("--max-frames", type=run_option("max_frames"), metavar="F",
                    help="stop each episode after F emulator frames (for quick checks; default: "

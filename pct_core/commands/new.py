@@ -15,6 +15,8 @@ from pct_core.binding.envs import make_env
 from pct_core.spec.model import EnvSpec
 
 NAME = re.compile(r"^[a-z][a-z0-9]*$")
+MAX_NAME = 64
+"""The longest NAME: it becomes directory, package and distribution names."""
 FILES = {
     # template -> path in the new distribution
     "pyproject.toml.tmpl": "pyproject.toml",
@@ -56,9 +58,10 @@ def render(name: str, env_id: str, has_fire: bool) -> dict[str, str]:
 
 def main(args: argparse.Namespace) -> int:
     name = args.name
-    if not NAME.match(name):
-        raise UsageError(f"NAME must be lower-case letters and digits starting with a letter "
-                         f"(it becomes the package pct_NAME), got {name!r}")
+    if not NAME.match(name) or len(name) > MAX_NAME:
+        raise UsageError(f"NAME must be 1-{MAX_NAME} lower-case letters and digits starting "
+                         f"with a letter (it becomes the package pct_NAME), got "
+                         f"{shown_path(name)!r}")
     out: Path = args.out or Path(f"pct-{name}")
     try:
         taken = out.exists() and (not out.is_dir() or any(out.iterdir()))

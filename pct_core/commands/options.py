@@ -148,3 +148,12 @@ def add_time_limit_arguments(parser: argparse.ArgumentParser) -> None:
 def time_limits(args: argparse.Namespace) -> TimeLimits:
     """The limits of :func:`add_time_limit_arguments`."""
     return TimeLimits(args.step_timeout, args.episode_timeout)
+
+
+def directory_name(text: str) -> str:
+    """An argparse type for ``--out DIR``: a name, not ``''`` (which would write into the
+    current directory)."""
+    if not text.strip():
+        raise argparse.ArgumentTypeError(f"{text!r}: give a directory name (an empty one would "
+                                         "write into the current directory)")
+    return text

@@ -9,6 +9,7 @@ from pct_core.commands.options import (
     add_episode_arguments,
     episode_settings,
     positive_int,
+    whole_number,
 )
 from pct_core.errors import UsageError
 from pct_core.observe import session
@@ -23,6 +24,10 @@ from pct_core.observe.video import (
 from pct_core.paths import check_output_file
 
 
+MAX_SCALE = 16
+"""The largest --scale: a 160x210 frame at 16x is 2560x3360 px, already more than a screen."""
+
+
 def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("record", help=summary("record"),
                        description="Play one episode and write a video with one frame per agent "
@@ -34,8 +39,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     add_episode_arguments(p)
     p.add_argument("--out", required=True, metavar="FILE",
                    help=f"the video to write ({', '.join(VIDEO_EXTENSIONS)})")
-    p.add_argument("--scale", type=positive_int, default=3, metavar="N",
-                   help="upscale the frame N times, nearest neighbour (default: 3)")
+    p.add_argument("--scale", type=whole_number(1, MAX_SCALE), default=3, metavar="N",
+                   help=f"upscale the frame N times, nearest neighbour, 1-{MAX_SCALE} "
+                   "(default: 3)")
     p.add_argument("--fps", type=positive_int, metavar="N",
                    help="frames per second of the video (default: real time, 60 / frameskip)")
     p.add_argument("--bitrate", type=positive_int, metavar="KBPS",

@@ -18,6 +18,7 @@ from pct_core.commands.options import (
 from pct_core.play.agent import Agent
 from pct_core.errors import UsageError
 from pct_core.binding.envs import make_env
+from pct_core.play.limits import within_step_limit
 from pct_core.play.runner import EpisodeResult, describe_end, run_episode
 from pct_core.binding.check import load_checked_spec
 
@@ -77,14 +78,15 @@ def main(args: argparse.Namespace) -> int:
     settings = episode_settings(checked.spec.run, args)
     seed = settings.seed
     env = make_env(checked.spec.env, render_mode=render_mode)
-    agent = Agent(checked)
+    limits = time_limits(args)
+    agent = within_step_limit(limits, "building the agent", lambda: Agent(checked))
     print(f"{checked.spec.name}: {checked.spec.env.id} with perception "
           f"'{checked.provider.name}', {episodes} episode(s) from seed {seed}", flush=True)
     results = []
     try:
         for index in range(episodes):
             result = run_episode(env, agent, seed + index, noop_max=settings.noop_max,
-                                 max_frames=settings.max_frames, limits=time_limits(args))
+                                 max_frames=settings.max_frames, limits=limits)
             results.append(result)
             print(format_episode(index, result), flush=True)
     finally:

@@ -10,11 +10,12 @@ from pathlib import Path
 
 from pct_core.commands import summary
 from pct_core.commands.options import (
+    directory_name,
     add_backend_arguments,
     backend_workers,
-    time_limits,
     positive_int,
     run_option,
+    time_limits,
 )
 from pct_core.evaluation.fit import check_fit
 from pct_core.evaluation.protocols import PROTOCOLS
@@ -48,7 +49,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("spec", metavar="SPEC", help="hierarchy YAML file")
     p.add_argument("--protocol", choices=sorted(PROTOCOLS), required=True,
                    help="the environment and start rules every trial is played under")
-    p.add_argument("--episodes", type=positive_int, metavar="N", required=True,
+    p.add_argument("--episodes", type=run_option("episodes"), metavar="N", required=True,
                    help="episodes per trial; the score of a trial is their mean")
     p.add_argument("--trials", type=positive_int, metavar="T", default=30,
                    help="trials in the study (those already in the storage count; default 30)")
@@ -69,7 +70,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--study", metavar="DIR|URL",
                    help="the study storage: a directory (DIR/study.db, SQLite) or a database "
                    "URL Optuna accepts (default: the --out directory)")
-    p.add_argument("--out", metavar="DIR",
+    p.add_argument("--out", type=directory_name, metavar="DIR",
                    help="output directory (default: pct-tune/<spec name>-<method>-<protocol>)")
     p.add_argument("--max-frames", type=run_option("max_frames"), metavar="F",
                    help="stop each episode after F emulator frames (for quick checks)")

@@ -21,7 +21,7 @@ from pct_core.errors import EnvError, EpisodeTimeoutError
 from pct_core.evaluation.agents import agent_kind
 from pct_core.evaluation.plan import EvalPlan
 from pct_core.binding.envs import make_env
-from pct_core.play.limits import DEFAULT_LIMITS, TIMEOUT, TimeLimits
+from pct_core.play.limits import DEFAULT_LIMITS, TIMEOUT, TimeLimits, within_step_limit
 from pct_core.play.runner import ERROR, run_episode
 from pct_core.plugins.registry import PluginRegistry, load_plugins
 from pct_core.binding.check import CheckedSpec
@@ -99,11 +99,9 @@ class EpisodePlayer:
         """Play episode ``index`` with ``seed``; never raises for an episode's own failure."""
         start = time.perf_counter()
         try:
-            if not self.ready:
-                self._setup()
-            if self.env is None:
-                self.env = make_env(self.kind.env_spec(self.checked, self.plan))
-            result = run_episode(self.env, self.kind.build(self.checked, self.env), seed,
+            agent = within_step_limit(self.limits, "building the agent", self._agent,
+                                      self.heartbeat)
+            result = run_episode(self.env, agent, seed,
                                  noop_max=self.plan.noop_max, max_frames=self.plan.max_frames,
                                  limits=self.limits, heartbeat=self.heartbeat)
         except Exception as exc:  # the episode's failure is recorded, the worker goes on
@@ -120,6 +118,14 @@ class EpisodePlayer:
                 "error": "", "spec_hash": self.plan.spec_hash, "versions": self.versions,
                 "worker": self.worker, "peak_rss_mb": peak_rss_mb(),
                 "end_reason": result.end_reason}
+
+    def _agent(self) -> Any:
+        """The plan's spec and environment (made once) and a fresh agent for an episode."""
+        if not self.ready:
+            self._setup()
+        if self.env is None:
+            self.env = make_env(self.kind.env_spec(self.checked, self.plan))
+        return self.kind.build(self.checked, self.env)
 
     def close(self) -> None:
         if self.env is not None:

@@ -54,12 +54,15 @@ def _ray_root() -> Path:
 
 
 def _processes_of(session: str) -> list[int]:
-    """Process ids whose command line names the session (Linux ``/proc``; elsewhere none)."""
+    """Process ids of a Ray session (Linux ``/proc``; elsewhere none): those whose command line
+    names it, and those holding a file open in its directory (Ray's agents rename their process
+    to ``ray::DashboardAgent`` and the like, but keep their logs open there)."""
     found = []
     proc = Path("/proc")
     if not proc.is_dir():
         return found
     me = os.getpid()
+    marker = f"/{session}/"
     for entry in proc.iterdir():
         if not entry.name.isdigit() or int(entry.name) == me:
             continue
@@ -67,9 +70,24 @@ def _processes_of(session: str) -> list[int]:
             command = (entry / "cmdline").read_bytes()
         except OSError:
             continue
-        if session.encode() in command:
+        if session.encode() in command or _holds_open_in(entry, marker):
             found.append(int(entry.name))
     return found
+
+
+def _holds_open_in(entry: Path, marker: str) -> bool:
+    """Whether the process of ``/proc/PID`` has a file open whose path contains ``marker``."""
+    try:
+        descriptors = list((entry / "fd").iterdir())
+    except OSError:  # gone, or not ours to look at
+        return False
+    for fd in descriptors:
+        try:
+            if marker in os.readlink(fd):
+                return True
+        except OSError:
+            continue
+    return False
 
 
 def reap_orphans(root: Path | None = None) -> list[int]:
@@ -136,11 +154,15 @@ class RaySession:
         self.mark: Path | None = None
 
     def __enter__(self) -> Any:
+        # Ray's C++ core warns on stderr while it retries an unreachable cluster; a failure is
+        # reported below in one line, so its own lines are kept back (unless the user set it).
+        os.environ.setdefault("RAY_BACKEND_LOG_LEVEL", "fatal")
         ray = import_ray()
         if ray.is_initialized():
             return ray
         options: dict[str, Any] = {"include_dashboard": False, "log_to_driver": False,
                                    "logging_level": logging.ERROR}
+
         if self.address is None:
             reap_orphans()
             if self.workers:

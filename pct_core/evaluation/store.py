@@ -282,7 +282,7 @@ def _read_results_file(file: Path) -> str | None:
         return read_text_file(file, kind="results file", limit=MAX_RESULTS_BYTES, pipes=False)
     except InputFileError as exc:
         raise UsageError(f"{file}: {exc}; this is not a usable results directory: fix or "
-                         "remove the file, or choose another --out") from None
+                         "remove the file") from None
 
 
 def requested_episodes(path: Path) -> int | None:

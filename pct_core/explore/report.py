@@ -9,6 +9,7 @@ from typing import Any
 from pct_core.explore.analysis import Exploration, Response, Track
 from pct_core.explore.pictures import grid_picture, write_png
 from pct_core.explore.suggest import Suggestion, Trial, other_player, suggest
+from pct_core.paths import naming
 
 PLAYER_BOX = (60, 230, 90)
 MOVER_BOX = (255, 220, 0)
@@ -151,9 +152,11 @@ def write_report(exploration: Exploration, out: Path, name: str,
     out.mkdir(parents=True, exist_ok=True)
     run, player = exploration.run, exploration.player
     suggestion = suggest(exploration, name, trial)
-    (out / "suggested.yaml").write_text(suggestion.yaml, encoding="utf-8")
-    (out / "explore.json").write_text(json.dumps(summary(exploration, suggestion), indent=1) + "\n",
-                                      encoding="utf-8")
+    with naming(out / "suggested.yaml"):
+        (out / "suggested.yaml").write_text(suggestion.yaml, encoding="utf-8")
+    with naming(out / "explore.json"):
+        (out / "explore.json").write_text(
+            json.dumps(summary(exploration, suggestion), indent=1) + "\n", encoding="utf-8")
     pictures = _pictures(exploration, out)
     md = [f"# `pct explore {run.env_id}`", "",
           f"A scripted run of {len(run.rgb)} frames (frameskip {run.frameskip}, no sticky "
@@ -231,5 +234,6 @@ def write_report(exploration: Exploration, out: Path, name: str,
                      if suggestion.trials else "") + ". Check it with `pct validate`, play it "
            "with `pct run`, and see docs/new-game.md.", "", "```yaml", suggestion.yaml.rstrip(),
            "```", ""]
-    (out / "report.md").write_text("\n".join(md), encoding="utf-8")
+    with naming(out / "report.md"):
+        (out / "report.md").write_text("\n".join(md), encoding="utf-8")
     return suggestion

@@ -13,6 +13,7 @@ from typing import Any
 
 from pct_core.observe.graph import Graph, Node
 from pct_core.observe.plot import require_matplotlib
+from pct_core.paths import naming
 
 BOX = {
     "unit": dict(boxstyle="round,pad=0.45", facecolor="#e8f0fe", edgecolor="#3b6fd6"),
@@ -162,4 +163,5 @@ def draw_with_matplotlib(graph: Graph, out: Path) -> None:
                     arrowprops=dict(arrowstyle="-|>", color=EDGE["signals"]["color"], lw=1.0,
                                     linestyle="--", shrinkA=1, shrinkB=0, mutation_scale=12),
                     zorder=2)
-    fig.savefig(out)
+    with naming(out):
+        fig.savefig(out)

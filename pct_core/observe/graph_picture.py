@@ -11,6 +11,10 @@ from pct_core.observe.graph import Graph, to_dot
 from pct_core.observe.graph_mpl import draw_with_matplotlib
 
 
+MATPLOTLIB_MAX_UNITS = 200
+"""The most units the matplotlib layout draws (its placement grows with the square of them)."""
+
+
 def graphviz_available() -> bool:
     return shutil.which("dot") is not None
 
@@ -27,5 +31,10 @@ def render_picture(graph: Graph, out: Path, engine: str = "auto") -> str:
         if done.returncode != 0:
             raise UsageError(f"dot failed: {' '.join(done.stderr.split())}")
         return "graphviz"
+    units = sum(1 for node in graph.nodes.values() if node.kind == "unit")
+    if units > MATPLOTLIB_MAX_UNITS:
+        raise UsageError(f"--engine matplotlib lays out at most {MATPLOTLIB_MAX_UNITS} units, and "
+                         f"this hierarchy has {units}: install Graphviz (--engine graphviz), or "
+                         "write .dot, .md or .mmd")
     draw_with_matplotlib(graph, out)
     return "matplotlib"

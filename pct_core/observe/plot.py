@@ -13,6 +13,7 @@ import numpy as np
 
 from pct_core.errors import UsageError
 from pct_core.observe.trace import Trace
+from pct_core.paths import naming
 
 PLOT_EXTENSIONS = (".png", ".svg", ".pdf")
 INSTALL_HINT = "pip install 'pctagent[plot]'"
@@ -116,7 +117,8 @@ def plot_trace(trace: Trace, out: Path, *, start: int | None = None, end: int | 
     events.set_xlim(steps[0], steps[-1] if steps[-1] > steps[0] else steps[0] + 1)
     fig.suptitle(title or f"{Path(trace.path).name}: reference and perception per level "
                  f"(red lines: life lost; triangles: rewards)", fontsize=10)
-    fig.savefig(out)
+    with naming(out):
+        fig.savefig(out)
     return rows
 
 

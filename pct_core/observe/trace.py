@@ -19,6 +19,7 @@ Numbers are written with 6 significant digits.
 from __future__ import annotations
 
 import csv
+import io
 import math
 import re
 from collections.abc import Sequence
@@ -30,7 +31,7 @@ import numpy as np
 
 from pct_core.play.agent import Agent
 from pct_core.errors import UsageError
-from pct_core.paths import InputFileError, check_input_file
+from pct_core.paths import InputFileError, read_text_file
 from pct_core.binding.check import core_signals
 
 STEP_COLUMNS = ("step", "frame", "action", "action_meaning", "reward", "score", "lives", "pressed")
@@ -139,23 +140,22 @@ def _float(text: str) -> float:
         return math.nan
 
 
+MAX_TRACE_BYTES = 1024 ** 3
+"""The largest trace read (a 108,000-step trace of the shipped hierarchies is about 60 MB)."""
+
+
 def read_trace(path: str | Path) -> Trace:
     """Read a trace CSV; raises :class:`UsageError` (one line) if it is not one."""
     name = str(path)
     try:
-        check_input_file(path, "trace file")
+        text = read_text_file(path, kind="trace file", limit=MAX_TRACE_BYTES)
     except InputFileError as exc:
         raise UsageError(f"{name}: {exc}") from None
     try:
-        with open(path, newline="", encoding="utf-8") as stream:
-            reader = csv.reader(stream)
-            header = next(reader, None)
-            rows = list(reader)
-    except FileNotFoundError:
-        raise UsageError(f"{name}: file not found") from None
-    except IsADirectoryError:
-        raise UsageError(f"{name}: is a directory, not a trace file") from None
-    except (OSError, UnicodeDecodeError, csv.Error) as exc:
+        reader = csv.reader(io.StringIO(text, newline=""))
+        header = next(reader, None)
+        rows = list(reader)
+    except csv.Error as exc:
         raise UsageError(f"{name}: cannot read: {' '.join(str(exc).split())}") from None
     if not header:
         raise UsageError(f"{name}: empty file, not a trace (make one with 'pct trace')")

@@ -25,7 +25,9 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from types import TracebackType
-from typing import Any
+from typing import Any, TypeVar
+
+from pct_core.errors import EpisodeTimeoutError
 
 DEFAULT_STEP_SECONDS = 60.0
 """A single agent step (perceive, control, act, emulate) this long is a hang, not a slow step:
@@ -95,8 +97,10 @@ class Watchdog:
     """
 
     def __init__(self, limits: TimeLimits, progress: Callable[[], int] | None,
-                 heartbeat: Callable[[float], None] | None = None) -> None:
+                 heartbeat: Callable[[float], None] | None = None, *,
+                 step_name: str = "a step") -> None:
         self.limits = limits
+        self.step_name = step_name
         self.progress = progress
         self.heartbeat = heartbeat
         self.active = limits.any and threading.current_thread() is threading.main_thread()
@@ -145,10 +149,24 @@ class Watchdog:
         step, episode = self.limits.step_seconds, self.limits.episode_seconds
         if step is not None and self.progress is not None and now - self.last_moved >= step:
             self._fired = True
-            raise EpisodeTimeout(limit_message("a step", step, STEP_OPTION))
+            raise EpisodeTimeout(limit_message(self.step_name, step, STEP_OPTION))
         if episode is not None and now - self.started >= episode:
             self._fired = True
             raise EpisodeTimeout(limit_message("the episode", episode, EPISODE_OPTION))
+
+
+T = TypeVar("T")
+
+
+def within_step_limit(limits: TimeLimits, what: str, make: Callable[[], T],
+                      heartbeat: Callable[[float], None] | None = None) -> T:
+    """``make()`` (building the agent, whose perceiver's factory is a plugin's code) held to
+    the step limit like one step; :class:`~pct_core.errors.EpisodeTimeoutError` past it."""
+    try:
+        with Watchdog(limits, lambda: 0, heartbeat, step_name=what):
+            return make()
+    except EpisodeTimeout as exc:
+        raise EpisodeTimeoutError(str(exc)) from None
 
 
 def frame_counter(env: Any) -> Callable[[], int] | None:

@@ -41,7 +41,7 @@ CASES = {
     "duplicate key": (case("    gain: -0.5\n", "    gain: -0.5\n    gain: 2  # <-\n"),
                       "units.distance.gain", "duplicate key (first defined at line 10)"),
     "unknown key": (case("    gain: -0.5\n", "    gian: -0.5  # <-\n"), "units.distance.gian",
-                    "unknown key (allowed: description, perception, reference, gain, output)"),
+                    "unknown key (allowed: description, switch, kind, perception, reference, gain, output)"),
     "wrong type": (case("    gain: -0.5\n", "    gain: fast  # <-\n"), "units.distance.gain",
                    "expected a number, got the string 'fast'"),
     "missing field": (case("  negative: LEFT\n", ""), "actuator.negative", "missing required key"),

@@ -1,0 +1,148 @@
+"""Failures found by the hostile audit of issue 25 (round 3): one small test per failure.
+
+Each test failed on the audited main (372b398) and passes since its fix (`pct report`'s
+incomplete and empty runs are tested in tests/eval/test_report.py). They drive
+the real `pct` (a subprocess where a hang or a process-wide state is at stake, the parser
+in-process where that is enough) on short real ALE episodes.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import pytest
+
+from distributions import make_distribution, pip_install
+from support import HIERARCHIES, one_line_error, run_pct
+
+from pct_core.cli import build_parser
+
+PONG = HIERARCHIES / "pong.yaml"
+
+HANG_GUARD = 60
+"""Seconds a command that must answer at once is given before it counts as hung."""
+
+
+# --- a results count no run can reach: the plan of 1e11 episodes eats gigabytes -------------
+
+@pytest.mark.parametrize("command", [
+    ["eval", str(PONG), "--protocol", "spec", "--episodes", "99999999999"],
+    ["tune", str(PONG), "--protocol", "spec", "--episodes", "99999999999"],
+    ["bench", "--protocol", "paper", "--episodes", "99999999999"],
+])
+def test_a_huge_episode_count_is_refused_like_pct_run_does(command: list[str]) -> None:
+    """`pct run --episodes` stops at 100000; eval/tune/bench took 99999999999 and grew to
+    3.4 GB resident in 25 s without playing one episode."""
+    with pytest.raises(SystemExit) as stop:
+        build_parser().parse_args(command)
+    assert stop.value.code == 2
+
+
+# --- a FIFO as an input file: read without end ------------------------------------------------
+
+def test_validate_of_a_fifo_is_one_line_not_a_hang(tmp_path: Path) -> None:
+    """`pct validate FIFO` (also run, trace, bench --manifest) blocked for ever on the open."""
+    fifo = tmp_path / "spec.yaml"
+    os.mkfifo(fifo)
+    result = run_pct("validate", str(fifo), timeout=HANG_GUARD)
+    assert result.returncode == 2, result.stderr
+    assert str(fifo) in result.stderr and "Traceback" not in result.stderr
+
+
+def test_plot_of_a_fifo_is_one_line_not_a_hang(tmp_path: Path) -> None:
+    fifo = tmp_path / "trace.csv"
+    os.mkfifo(fifo)
+    result = run_pct("plot", str(fifo), "--out", str(tmp_path / "t.png"), timeout=HANG_GUARD)
+    assert str(fifo) in one_line_error(result)
+
+
+# --- record: a scale no canvas can have -------------------------------------------------------
+
+def test_record_with_a_huge_scale_is_one_line(tmp_path: Path) -> None:
+    """--scale 100000 ended in numpy's _ArrayMemoryError traceback (917 TiB canvas)."""
+    result = run_pct("record", str(PONG), "--max-frames", "50", "--scale", "100000",
+                     "--out", str(tmp_path / "v.mp4"), timeout=HANG_GUARD)
+    assert "--scale" in one_line_error(result)
+
+
+# --- a full disk under a picture: the error names standard output, not the file --------------
+
+def test_plot_to_a_full_disk_names_the_file(tmp_path: Path) -> None:
+    trace = tmp_path / "t.csv"
+    made = run_pct("trace", str(PONG), "--max-frames", "60", "--out", str(trace))
+    assert made.returncode == 0, made.stderr
+    full = tmp_path / "full.png"
+    full.symlink_to("/dev/full")
+    result = run_pct("plot", str(trace), "--out", str(full))
+    error = [line for line in result.stderr.splitlines() if line.startswith("pct ")]
+    assert result.returncode != 0 and "Traceback" not in result.stderr
+    assert len(error) == 1 and "standard output" not in error[0] and str(full) in error[0], error
+
+
+# --- eval --out '' writes into the current directory's default -------------------------------
+
+def test_eval_out_empty_is_refused(tmp_path: Path) -> None:
+    """explore refuses --out ''; eval silently wrote pct-eval/<spec>-... under the cwd."""
+    result = run_pct("eval", str(PONG), "--protocol", "spec", "--episodes", "1",
+                     "--max-frames", "60", "--workers", "1", "--no-plot", "--out", "",
+                     cwd=tmp_path)
+    assert not (tmp_path / "pct-eval").exists()
+    assert "--out" in one_line_error(result)
+
+
+# --- a perception whose factory blocks: no time limit applies --------------------------------
+
+SLOW_FACTORY = '''
+import time
+from pct_core import PerceptionProvider, hookimpl
+
+class Perceiver:
+    def __init__(self, params, env):
+        time.sleep(3600)
+    def reset(self, frame):
+        pass
+    def perceive(self, frame):
+        return {"x": 0.0}
+
+@hookimpl
+def pct_register_perceptions(register):
+    register(PerceptionProvider(name="slowfactory", signals={"x": "always 0"},
+                                factory=Perceiver))
+'''
+
+SLOW_SPEC = """\
+name: slowfactory
+env: {id: BreakoutNoFrameskip-v4}
+perception: {plugin: slowfactory}
+units:
+  hold: {perception: x, reference: 0}
+actuator: {positive: RIGHT, negative: LEFT, launch: {enabled: false}}
+"""
+
+
+@pytest.fixture(scope="module")
+def slow_factory(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, dict[str, str]]:
+    root = tmp_path_factory.mktemp("slowfactory")
+    site = pip_install(root / "site", make_distribution(root, "pct-slowfactory", SLOW_FACTORY,
+                                                        version="0.0.1"))
+    spec = root / "slow.yaml"
+    spec.write_text(SLOW_SPEC)
+    path = os.pathsep.join(p for p in (str(site), os.environ.get("PYTHONPATH", "")) if p)
+    return spec, {"PYTHONPATH": path}
+
+
+@pytest.mark.parametrize("backend", [None, "serial"])
+def test_a_blocking_factory_ends_at_the_episode_time_limit(slow_factory, tmp_path: Path,
+                                                           backend: str | None) -> None:
+    """`pct run` and `pct eval --backend serial` hung past --episode-timeout 2 (the process
+    backend does stop it): the perceiver's construction is outside the watchdog."""
+    spec, env = slow_factory
+    if backend is None:
+        args = ["run", str(spec), "--episodes", "1", "--max-frames", "200"]
+    else:
+        args = ["eval", str(spec), "--protocol", "spec", "--episodes", "1", "--max-frames",
+                "200", "--backend", backend, "--no-plot", "--out", str(tmp_path / "e")]
+    result = run_pct(*args, "--episode-timeout", "2", "--step-timeout", "2", env=env,
+                     timeout=HANG_GUARD)
+    assert "time limit" in result.stderr + result.stdout, result.stderr
