@@ -12,11 +12,14 @@ program's) carry no mark and are never touched.
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import os
 import signal
+import sys
 import tempfile
 import time
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -32,6 +35,25 @@ def import_ray() -> Any:
     except ImportError:
         raise UsageError(RAY_MISSING) from None
     return ray
+
+
+@contextlib.contextmanager
+def _quiet_stderr() -> Iterator[None]:
+    """Standard error (the file descriptor, which native code writes to) sent to nowhere: a
+    failure to start or reach Ray is reported in one line, not among Ray's own log lines."""
+    try:
+        sys.stderr.flush()
+        saved = os.dup(2)
+    except (OSError, ValueError):  # no real stderr: nothing to quieten
+        yield
+        return
+    try:
+        with open(os.devnull, "wb") as devnull:
+            os.dup2(devnull.fileno(), 2)
+        yield
+    finally:
+        os.dup2(saved, 2)
+        os.close(saved)
 
 
 MARK = "pctagent-driver"
@@ -154,9 +176,6 @@ class RaySession:
         self.mark: Path | None = None
 
     def __enter__(self) -> Any:
-        # Ray's C++ core warns on stderr while it retries an unreachable cluster; a failure is
-        # reported below in one line, so its own lines are kept back (unless the user set it).
-        os.environ.setdefault("RAY_BACKEND_LOG_LEVEL", "fatal")
         ray = import_ray()
         if ray.is_initialized():
             return ray
@@ -168,7 +187,8 @@ class RaySession:
             if self.workers:
                 options["num_cpus"] = self.workers
         try:
-            ray.init(address=self.address, **options)
+            with _quiet_stderr():  # Ray's C++ core warns there while it retries a cluster
+                ray.init(address=self.address, **options)
         except Exception as exc:
             where = f"the Ray cluster at {self.address}" if self.address else "a local Ray"
             raise UsageError(f"cannot start or reach {where}: {exception_line(exc)}") from None
