@@ -188,7 +188,7 @@ def test_a_directory_in_use_by_another_evaluation_is_refused(serial_run, tmp_pat
 
 @pytest.mark.parametrize("args, message", [
     (["--episodes", "0", "--protocol", "paper"],
-     "argument --episodes: expected a whole number >= 1, got 0"),
+     "argument --episodes: expected a whole number from 1 to 100000, got 0"),
     (["--episodes", "2", "--protocol", "atari"], "argument --protocol: invalid choice: 'atari'"),
     (["--episodes", "2"], "the following arguments are required: --protocol"),
     (["--episodes", "2", "--protocol", "paper", "--workers", "0"],

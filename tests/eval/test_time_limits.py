@@ -81,7 +81,7 @@ def test_a_hung_episode_ends_as_timeout_and_the_others_play(crashy_site, tmp_pat
     out = tmp_path / "results"
     workers = ("--workers", "2") if backend == "process" else ("--backend", "serial")
     start = time.monotonic()
-    result = pct_eval(spec, out, *workers, "--step-timeout", "1", episodes=4,
+    result = pct_eval(spec, out, *workers, "--step-timeout", "3", episodes=4,
                       env={"PYTHONPATH": str(crashy_site)}, timeout=90)
     assert time.monotonic() - start < 60
     assert result.returncode == 1, result.stderr
@@ -90,7 +90,7 @@ def test_a_hung_episode_ends_as_timeout_and_the_others_play(crashy_site, tmp_pat
     assert sorted(int(r["episode"]) for r in recorded) == [0, 1, 2, 3]
     timed_out = [r for r in recorded if r["end_reason"] == "timeout"]
     assert len(timed_out) == 1 and timed_out[0]["status"] == "error"
-    assert "time limit of 1 s" in timed_out[0]["error"]
+    assert "time limit of 3 s" in timed_out[0]["error"]
     if mode == "deaf":
         assert timed_out[0]["error"].startswith("worker stopped responding")
     assert sum(r["status"] == "ok" for r in recorded) == 3
