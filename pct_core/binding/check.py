@@ -20,6 +20,7 @@ from pydantic import BaseModel, ValidationError
 from pct_core.api import EnvInfo, PerceptionProvider
 from pct_core.control.actuator import missing_combinations, parts_of
 from pct_core.binding.envs import ale_game, describe_env, make_env
+from pct_core.control.reorganise import LIMITED_FUNCTIONS
 from pct_core.control.functions import FunctionParams, FunctionRegistry, OutputFunctionEntry
 from pct_core.control.signals import (  # noqa: F401  (re-exported: the 0.2 names)
     CORE_SIGNALS,
@@ -69,6 +70,7 @@ def check_spec(loaded: LoadedSpec, registry: PluginRegistry) -> CheckedSpec:
         _check_signals(loaded, signals, provider, outputs, problems)
     order, levels = _check_wiring(loaded, outputs, problems)
     perception_order = _check_perceptual_wiring(loaded, problems)
+    _check_reorganisation(loaded, outputs, levels, problems)
     env_info = _check_env(loaded, provider, problems)
     if provider is not None and env_info is not None:
         _check_requirements(loaded, registry, provider, env_info, problems)
@@ -244,6 +246,74 @@ def _check_wiring(loaded: LoadedSpec,
             problems.append(located.problem(path, f"unknown unit {actuator_input!r}"
                                             + allowed(spec.units)))
     return tuple(order), levels
+
+
+def _check_reorganisation(loaded: LoadedSpec,
+                          outputs: dict[str, tuple[OutputFunctionEntry, FunctionParams]],
+                          levels: dict[str, int], problems: list[Problem]) -> None:
+    """The ``reorganisation:`` section names units (or levels) that have the parameters it
+    changes, and their values start inside its bounds."""
+    spec, located = loaded.spec, loaded.located
+    section = spec.reorganisation
+    if section is None:
+        return
+    root = ("reorganisation",)
+    named: list[tuple[tuple, str]] = []
+    """(key path, unit) of every reorganising unit."""
+    strict = section.units is not None
+    """Units named one by one must have every parameter; a level's units those they have."""
+    if section.levels is not None:
+        known = sorted(set(levels.values()))
+        for i, level in enumerate(section.levels):
+            if level not in known:
+                problems.append(located.problem((*root, "levels", i), f"no unit is at level "
+                                                f"{level}" + allowed(known)))
+            named += [((*root, "levels", i), n) for n in spec.units if levels.get(n) == level]
+    for i, name in enumerate(section.units or ()):
+        if name not in spec.units:
+            problems.append(located.problem((*root, "units", i), f"unknown unit {name!r}"
+                                            + allowed(spec.units)))
+        else:
+            named.append(((*root, "units", i), name))
+    parameters = section.parameters
+    for path, name in named:
+        unit = spec.units[name]
+        bounds = parameters.gain
+        if bounds is not None:
+            if unit.gain == 0.0:
+                if strict:
+                    problems.append(located.problem(
+                        path, f"unit {name!r} has gain 0, which cannot reorganise (its sign "
+                        "is kept and it moves by factors): give it a gain, or leave it out"))
+            elif not bounds.low <= abs(unit.gain) <= bounds.high:
+                problems.append(located.problem(
+                    (*root, "parameters", "gain"), f"unit {name!r}: |gain| {abs(unit.gain):g} "
+                    f"is outside the bounds [{bounds.low:g}, {bounds.high:g}]"))
+        bounds = parameters.limit
+        if bounds is not None and name in outputs:
+            entry, params = outputs[name]
+            limit = getattr(params, "limit", None)
+            if entry.name not in LIMITED_FUNCTIONS or limit is None:
+                if strict:
+                    problems.append(located.problem(
+                        path, f"unit {name!r} has no output limit to reorganise (a limit of "
+                        f"one of: {', '.join(LIMITED_FUNCTIONS)})"))
+            elif not bounds.low <= (limit[1] - limit[0]) / 2 <= bounds.high:
+                problems.append(located.problem(
+                    (*root, "parameters", "limit"), f"unit {name!r}: the half-width "
+                    f"{(limit[1] - limit[0]) / 2:g} of its limit is outside the bounds "
+                    f"[{bounds.low:g}, {bounds.high:g}]"))
+        bounds = parameters.weights
+        if bounds is not None:
+            if not unit.perception.signals and strict:
+                problems.append(located.problem(path, f"unit {name!r} perceives no signals "
+                                                "whose weights could reorganise"))
+            for signal, weight in unit.perception.signals.items():
+                if not bounds.low <= weight <= bounds.high:
+                    problems.append(located.problem(
+                        (*root, "parameters", "weights"), f"unit {name!r}: the weight "
+                        f"{weight:g} of {signal} is outside the bounds [{bounds.low:g}, "
+                        f"{bounds.high:g}]"))
 
 
 def _check_perceptual_wiring(loaded: LoadedSpec, problems: list[Problem]) -> tuple[str, ...]:

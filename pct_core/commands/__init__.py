@@ -9,6 +9,7 @@ from pct_core.commands import (
                                plot,
                                plugins_cmd,
                                record,
+                               reorganise,
                                report,
                                run,
                                schema,
@@ -18,4 +19,4 @@ from pct_core.commands import (
 )
 
 COMMANDS = (run, validate, schema, plugins_cmd, eval, bench, report, record, trace, plot, draw,
-            tune, explore, new)
+            tune, reorganise, explore, new)

@@ -40,6 +40,7 @@ and output stay readable on the :class:`ControlUnit` objects for tracing.
 
 from __future__ import annotations
 
+import math
 import zlib
 from collections.abc import Sequence
 from typing import TYPE_CHECKING
@@ -61,12 +62,22 @@ from pct_core.control.readers import (
 )
 from pct_core.control.signals import CORE_SIGNALS, axis_press_rate_signals
 from pct_core.control.units import ControlUnit
-from pct_core.spec.model import ReferenceInput
+from pct_core.spec.model import PerceptionInput, ReferenceInput
 
 if TYPE_CHECKING:  # the checked spec is made above this layer (binding); only its type here
     from pct_core.binding.check import CheckedSpec
 
 Signals = dict[str, float]
+
+
+def _limits_of(unit: ControlUnit) -> tuple[float, float]:
+    """The ``(low, high)`` output limit of ``unit``; TypeError for a function without one."""
+    low = getattr(unit.function, "low", None)
+    high = getattr(unit.function, "high", None)
+    if not isinstance(low, (int, float)) or not isinstance(high, (int, float)) \
+            or not math.isfinite(low) or not math.isfinite(high):
+        raise TypeError(f"unit {unit.name!r}: its output function has no finite limit")
+    return low, high
 
 
 class _Step:
@@ -183,6 +194,10 @@ class Hierarchy:
         self._plan: list[UnitStep] = [fuse_unit(self.units[n], references[n], perceptions[n])
                                       for n in self.order]
         """Every unit's step (:func:`~pct_core.control.fused.fuse_unit`), in control order."""
+        self._references, self._perceptions = references, perceptions
+        """What each unit's fused step was built from: :meth:`retune` builds it again."""
+        self._inputs = {name: spec.units[name].perception for name in spec.units}
+        """Each unit's input function as it is now (:meth:`retune` may change its weights)."""
         launch = spec.actuator.launch
         provider = checked.provider
         last_unit = list(spec.units)[-1]
@@ -206,6 +221,69 @@ class Hierarchy:
             self.step_values = self._positional_step()  # type: ignore[method-assign]
         elif not self._perceive and self._one_axis and not self._axis_signals:
             self.step = self._step_one_pass  # type: ignore[method-assign]
+
+    def parameter(self, unit: str, kind: str, key: str | None = None) -> float:
+        """A parameter :meth:`retune` may change, as it is now: a unit's ``gain``, its
+        ``limit`` (the half-width of its output limit) or the ``weight`` of signal ``key`` in its
+        input function."""
+        control = self.units[unit]
+        if kind == "gain":
+            return control.gain
+        if kind == "limit":
+            low, high = _limits_of(control)
+            return (high - low) / 2.0
+        if kind == "weight":
+            return self._inputs[unit].signals[key]  # type: ignore[index]
+        raise ValueError(f"unknown parameter kind {kind!r} (allowed: gain, limit, weight)")
+
+    def input_of(self, unit: str) -> PerceptionInput:
+        """``unit``'s input function as it is now (:meth:`retune` may have changed its weights)."""
+        return self._inputs[unit]
+
+    def retune(self, changes: dict[tuple[str, str, str | None], float]) -> None:
+        """Set parameters while playing (reorganisation): ``(unit, kind, key) -> value``.
+
+        ``kind`` is ``gain``, ``limit`` (the output limit's half-width; its centre is kept) or
+        ``weight`` (of signal ``key`` in the unit's input function). The changed units' fused
+        steps are built again from the new values, so the next step computes exactly what a
+        hierarchy built with those values would; the output functions' state (an
+        integrator's value) is kept. A hierarchy that is never retuned is never rebuilt.
+        """
+        touched: set[str] = set()
+        weights: dict[str, dict[str, float]] = {}
+        for (unit, kind, key), value in changes.items():
+            control = self.units[unit]
+            touched.add(unit)
+            if kind == "gain":
+                control.gain = float(value)
+            elif kind == "limit":
+                low, high = _limits_of(control)
+                centre = (low + high) / 2.0
+                control.function.low = centre - value  # type: ignore[attr-defined]
+                control.function.high = centre + value  # type: ignore[attr-defined]
+            elif kind == "weight":
+                weights.setdefault(unit, dict(self._inputs[unit].signals))[key] = float(value)  # type: ignore[index]
+            else:
+                raise ValueError(f"unknown parameter kind {kind!r} (allowed: gain, limit, "
+                                 "weight)")
+        for unit, signals in weights.items():
+            self._set_input(unit, self._inputs[unit].model_copy(update={"signals": signals}))
+        for index, name in enumerate(self.order):
+            if name in touched:
+                self._plan[index] = fuse_unit(self.units[name], self._references[name],
+                                              self._perceptions[name])
+        if self._keys is not None:
+            self.step_values = self._positional_step()  # type: ignore[method-assign]
+
+    def _set_input(self, unit: str, spec: PerceptionInput) -> None:
+        """Give ``unit`` the input function ``spec`` (its fused step is built again after)."""
+        self._inputs[unit] = spec
+        control = self.units[unit]
+        if self._perceive:  # two passes: the perception is read in its own pass
+            self._perceive = [(u, make_input_function(spec, self.units, self._keys))
+                              if u is control else (u, read) for u, read in self._perceive]
+        else:
+            self._perceptions[unit] = compiled_input(spec, self.units, self._keys)
 
     def reset(self, seed: int | None = None) -> None:
         """Forget all state (integrators, press counts) before a new episode.

@@ -30,7 +30,7 @@ from pct_core.spec.load import LoadedSpec, load_spec, parse_spec
 from pct_core.spec.model import ONE_AXIS_KEYS, EnvSpec, RunSpec
 from pct_core.spec.yaml_lines import LocatedData
 
-_NOT_BEHAVIOUR = {"name", "description", "run", "tune"}
+_NOT_BEHAVIOUR = {"name", "description", "run", "tune", "reorganisation"}
 
 
 @dataclass(frozen=True)

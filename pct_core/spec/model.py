@@ -523,6 +523,110 @@ class TuneRange(StrictModel):
         return self
 
 
+class ReorganiseBounds(StrictModel):
+    """The range one kind of parameter may take while it reorganises."""
+
+    low: float = Field(description="Smallest value (of |gain|, of a limit's half-width; a "
+                       "weight's own value).")
+    high: float = Field(description="Largest value (> low).")
+
+    @model_validator(mode="after")
+    def _ordered(self) -> ReorganiseBounds:
+        if not self.low < self.high:
+            raise ValueError(f"low must be < high, got low {self.low:g}, high {self.high:g}")
+        return self
+
+
+class ReorganisationParameters(StrictModel):
+    """Which parameters of each reorganising unit may change, and their bounds.
+
+    ``gain`` and ``limit`` move on a logarithmic scale (a step changes them by a factor), their
+    sign kept; ``weights`` move on a linear scale. Give at least one.
+    """
+
+    gain: ReorganiseBounds | None = Field(
+        None, description="Bounds of |gain| (both > 0); the gain keeps its sign, so a unit whose "
+        "gain is 0 cannot reorganise it.")
+    limit: ReorganiseBounds | None = Field(
+        None, description="Bounds of the half-width of the output `limit` (both > 0); the "
+        "limit's centre is kept. Only for `proportional`, `limit`, `integrator` and "
+        "`leaky_integrator` units with a `limit`.")
+    weights: ReorganiseBounds | None = Field(
+        None, description="Bounds of each weight of the unit's perception `signals` (its input "
+        "function): a unit may find which inputs co-vary with what it controls.")
+
+    @model_validator(mode="after")
+    def _something(self) -> ReorganisationParameters:
+        for key in ("gain", "limit"):
+            bounds = getattr(self, key)
+            if bounds is not None and bounds.low <= 0:
+                raise ValueError(f"{key} bounds must be > 0 (they bound a magnitude), got low "
+                                 f"{bounds.low:g}")
+        if self.gain is None and self.limit is None and self.weights is None:
+            raise ValueError("give at least one of gain, limit, weights")
+        return self
+
+
+class ReorganisationSpec(StrictModel):
+    """Online reorganisation (`pct reorganise`): PCT's own learning, driven by the units' error.
+
+    While the hierarchy plays, each reorganising unit (``units``), or each level (``levels``:
+    the level's units together), keeps a leaky mean of its squared error. Every ``every``
+    steps each of them takes an e-coli step: its parameters move a little in their current
+    random direction; if the measure rose since the last step, it first tumbles to a new
+    random direction. The step is ``rate * rms / (rms + error_scale)`` (rms: the square root
+    of the measure), so it grows with the error. Nothing else enters it: no score, reward or
+    life signal. Ignored by every other command (`pct eval` plays the values as written).
+    """
+
+    doc_example: ClassVar[str] = """
+The four-level tree of `hierarchies/breakout.yaml` reorganising its gains, each unit on its own:
+
+```yaml
+reorganisation:
+  units: [distance, direction, position, press]
+  parameters:
+    gain: {low: 0.005, high: 20.0}
+  leak: 0.02
+  every: 50
+  rate: 0.05
+  seed: 0
+```
+"""
+
+    units: list[UnitName] | None = Field(
+        None, min_length=1, description="The units that reorganise, each on its own measure "
+        "and its own random walk.")
+    levels: list[Annotated[int, Field(ge=1)]] | None = Field(
+        None, min_length=1, description="Instead of `units`: the levels that reorganise, each "
+        "level's units on one measure (the sum of their squared errors) and one walk.")
+    parameters: ReorganisationParameters = Field(description="What may change, within which "
+                                                 "bounds.")
+    leak: float = Field(0.02, gt=0.0, le=1.0, description="Leak of the running measure, per "
+                        "step: measure += leak * (squared error - measure) (1/leak steps is its "
+                        "memory).")
+    every: int = Field(50, ge=1, le=MAX_EPISODE_FRAMES, description="Steps between two "
+                       "e-coli steps.")
+    rate: float = Field(0.05, ge=0.0, le=10.0, description="Largest step, in the parameters' "
+                        "scale (log for gain and limit: 0.05 is about 5%; linear for weights).")
+    error_scale: float = Field(1.0, gt=0.0, description="The rms error at which the step is "
+                               "half of `rate`.")
+    seed: int = Field(0, ge=0, le=MAX_SEED, description="Seed of the random directions "
+                      "(`pct reorganise --seed` overrides it).")
+
+    @model_validator(mode="after")
+    def _units_or_levels(self) -> ReorganisationSpec:
+        given = [key for key in ("units", "levels") if getattr(self, key) is not None]
+        if len(given) != 1:
+            raise ValueError("give exactly one of units, levels" +
+                             (f" (got: {', '.join(given)})" if given else ""))
+        for key in given:
+            values = getattr(self, key)
+            if len(set(values)) != len(values):
+                raise ValueError(f"{key} must be distinct, got {values}")
+        return self
+
+
 class HierarchySpec(StrictModel):
     """A complete PCT agent: environment, perception, control units, actuator, run options."""
 
@@ -541,4 +645,7 @@ class HierarchySpec(StrictModel):
     tune: dict[str, TuneRange] | None = Field(
         None, description="Parameters `pct tune` may change, by dotted path (e.g. "
         "`units.distance.gain`, `perception.params.aim_spread`, `actuator.dead_band`) -> range. "
+        "Ignored by every other command.")
+    reorganisation: ReorganisationSpec | None = Field(
+        None, description="Online reorganisation by `pct reorganise` (see ReorganisationSpec). "
         "Ignored by every other command.")

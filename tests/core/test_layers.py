@@ -30,7 +30,8 @@ LAYERS: list[tuple[str, ...]] = [
     ("pct_core.binding",),
     ("pct_core.play",),
     ("pct_core.evaluation", "pct_core.observe"),
-    ("pct_core.explore", "pct_core.tuning", "pct_core.bench", "pct_core.front"),
+    ("pct_core.explore", "pct_core.tuning", "pct_core.bench", "pct_core.front",
+     "pct_core.reorganisation"),
     ("pct_core.commands",),
     ("pct_core.cli",),
 ]

@@ -1,0 +1,277 @@
+"""Online reorganisation: e-coli steps of units' parameters, driven by their own error.
+
+Powers' reorganisation (Behavior: The Control of Perception, 1973, ch. 14) is PCT's
+learning: a system whose intrinsic error stays high changes its own parameters at
+random, keeping a change's direction while the error falls and tumbling to a new
+direction when it rises, like the bacterium E. coli swimming up a gradient it cannot
+sense directly. Here the intrinsic error of a reorganising *group* (one unit, or one
+level's units together; see :class:`~pct_core.spec.model.ReorganisationSpec`) is a
+leaky mean of its units' squared errors, updated every control step::
+
+    measure += leak * (sum of error**2 - measure)
+
+and every ``every`` steps each group takes one e-coli step in its own parameter space
+(``log |gain|``, ``log`` of an output limit's half-width, a perception weight as it is):
+
+- if its measure rose since its last step, it tumbles: a new direction, uniform on the
+  unit sphere;
+- it moves ``rate * rms / (rms + error_scale)`` along its direction (``rms`` the root of
+  the measure: the step grows with the error), clipped into its bounds; a move that a
+  bound stops entirely is a tumble too.
+
+Nothing but the units' errors enters it: the reorganiser never sees a score, a reward
+or a life count (it is given the hierarchy, not the game). Every random draw comes from
+one generator seeded by ``(seed, episode)``, so an episode's walk is repeatable from
+the parameters it starts with, which is what makes a run resumable episode by episode.
+A value that did not move is left as it was (not recomputed from its logarithm), so a
+walk that never moves plays exactly what the spec as written plays.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from pct_core.control.hierarchy import Hierarchy
+from pct_core.control.units import ControlUnit
+from pct_core.spec.model import ReorganisationSpec
+
+LOG_KINDS = ("gain", "limit")
+"""Parameter kinds that move on a log scale of their magnitude, their sign kept."""
+LIMITED_FUNCTIONS = ("proportional", "limit", "integrator", "leaky_integrator")
+"""Output functions whose ``limit`` a reorganisation may change (their ``low`` / ``high``)."""
+
+
+@dataclass(frozen=True)
+class Knob:
+    """One parameter that reorganises: a unit's gain, its output limit, or one input weight."""
+
+    unit: str
+    kind: str
+    """``gain``, ``limit`` (the half-width of the output limit) or ``weight``."""
+    key: str | None
+    """The signal whose weight this is (``weight`` only)."""
+    low: float
+    high: float
+    """Bounds of the value (of its magnitude for ``gain`` and ``limit``)."""
+
+    @property
+    def name(self) -> str:
+        """``distance.gain``, ``distance.limit``, ``distance.weight.paddle_x``: CSV columns."""
+        return f"{self.unit}.{self.kind}" + (f".{self.key}" if self.key is not None else "")
+
+    @property
+    def log(self) -> bool:
+        return self.kind in LOG_KINDS
+
+    def coordinate(self, value: float) -> float:
+        """Where ``value`` is in the walk's space: ``log |value|``, or the value itself."""
+        return math.log(abs(value)) if self.log else value
+
+    def bounds(self) -> tuple[float, float]:
+        """The bounds in the walk's space."""
+        return (math.log(self.low), math.log(self.high)) if self.log else (self.low, self.high)
+
+    def value(self, coordinate: float, sign: float) -> float:
+        """The value at ``coordinate`` (with the sign the parameter started with)."""
+        if not self.log:
+            return min(max(coordinate, self.low), self.high)
+        return sign * min(max(math.exp(coordinate), self.low), self.high)
+
+
+def knobs_of(spec: ReorganisationSpec, hierarchy: Hierarchy, unit: str, *,
+             strict: bool) -> list[Knob]:
+    """The parameters of ``unit`` that ``spec`` lets reorganise.
+
+    ``strict`` (a unit named in ``units``): a parameter the unit cannot have (a gain of 0,
+    no output limit, no perceived signals) is a ValueError; otherwise (a unit of a
+    reorganising level) it is left out.
+    """
+    parameters, knobs = spec.parameters, []
+    control = hierarchy.units[unit]
+    if parameters.gain is not None:
+        if control.gain != 0.0:
+            knobs.append(Knob(unit, "gain", None, parameters.gain.low, parameters.gain.high))
+        elif strict:
+            raise ValueError(f"unit {unit!r} has gain 0, which cannot reorganise (it keeps its "
+                             "sign and moves by factors)")
+    if parameters.limit is not None:
+        try:
+            hierarchy.parameter(unit, "limit")
+            knobs.append(Knob(unit, "limit", None, parameters.limit.low, parameters.limit.high))
+        except TypeError:
+            if strict:
+                raise ValueError(f"unit {unit!r} has no output limit to reorganise") from None
+    if parameters.weights is not None:
+        signals = hierarchy.input_of(unit).signals
+        if not signals and strict:
+            raise ValueError(f"unit {unit!r} perceives no signals whose weights could "
+                             "reorganise")
+        knobs += [Knob(unit, "weight", name, parameters.weights.low, parameters.weights.high)
+                  for name in signals]
+    return knobs
+
+
+def groups_of(spec: ReorganisationSpec, hierarchy: Hierarchy) -> dict[str, tuple[str, ...]]:
+    """Group name -> its units: each unit of ``units`` alone, or each level of ``levels``."""
+    if spec.units is not None:
+        return {name: (name,) for name in spec.units}
+    return {f"level{level}": tuple(n for n in hierarchy.order if hierarchy.levels[n] == level)
+            for level in spec.levels or ()}
+
+
+class _Walk:
+    """One group's e-coli walk: its units, parameters, position, heading and measure."""
+
+    def __init__(self, name: str, units: Sequence[ControlUnit], knobs: Sequence[Knob],
+                 values: Sequence[float]) -> None:
+        self.name, self.units, self.knobs = name, tuple(units), tuple(knobs)
+        self.values = [float(v) for v in values]
+        self.signs = [math.copysign(1.0, v) for v in self.values]
+        self.x = np.array([k.coordinate(v) for k, v in zip(knobs, self.values)])
+        bounds = [k.bounds() for k in knobs]
+        self.low = np.array([b[0] for b in bounds])
+        self.high = np.array([b[1] for b in bounds])
+        self.direction = np.zeros(len(knobs))
+        self.measure: float | None = None
+        self.last: float | None = None
+        self.tumbles = 0
+
+
+class Reorganiser:
+    """Reorganises a hierarchy's parameters from its units' errors while it plays.
+
+    Call :meth:`start_episode` after the hierarchy's reset, :meth:`observe` after every
+    control step (it reads the units' ``error`` of that step); it changes the
+    hierarchy's parameters (:meth:`Hierarchy.retune`) every ``spec.every`` steps.
+    """
+
+    def __init__(self, spec: ReorganisationSpec, hierarchy: Hierarchy, *,
+                 seed: int | None = None) -> None:
+        self.spec, self.hierarchy = spec, hierarchy
+        self.seed = spec.seed if seed is None else seed
+        self._walks: list[_Walk] = []
+        for name, units in groups_of(spec, hierarchy).items():
+            knobs = [k for unit in units
+                     for k in knobs_of(spec, hierarchy, unit, strict=spec.units is not None)]
+            if not knobs:
+                continue
+            values = [hierarchy.parameter(k.unit, k.kind, k.key) for k in knobs]
+            for knob, value in zip(knobs, values):
+                magnitude = abs(value) if knob.log else value
+                if not knob.low <= magnitude <= knob.high:
+                    raise ValueError(f"{knob.name} is {value:g}, outside its bounds "
+                                     f"[{knob.low:g}, {knob.high:g}]")
+            self._walks.append(_Walk(name, [hierarchy.units[u] for u in units], knobs, values))
+        if not self._walks:
+            raise ValueError("no unit has a parameter that may reorganise")
+        self._rng = np.random.default_rng([self.seed, 0])
+        self._count = 0
+        self._error_sum = 0.0
+        self.reorganisations = 0
+
+    @property
+    def knobs(self) -> list[Knob]:
+        """Every reorganising parameter, group by group."""
+        return [k for walk in self._walks for k in walk.knobs]
+
+    def values(self) -> dict[str, float]:
+        """Every reorganising parameter's value now, by :attr:`Knob.name`."""
+        return {k.name: v for walk in self._walks for k, v in zip(walk.knobs, walk.values)}
+
+    def set_values(self, values: Mapping[str, float]) -> None:
+        """Put parameters (by :attr:`Knob.name`, e.g. from an earlier episode) into the walk
+        and the hierarchy; names not given keep their values. Out of bounds: ValueError."""
+        changes = {}
+        for walk in self._walks:
+            for i, knob in enumerate(walk.knobs):
+                if knob.name not in values:
+                    continue
+                value = float(values[knob.name])
+                magnitude = abs(value) if knob.log else value
+                if not knob.low <= magnitude <= knob.high or (knob.log and
+                                                              math.copysign(1.0, value) != walk.signs[i]):
+                    raise ValueError(f"{knob.name} {value:g} is outside its bounds "
+                                     f"[{knob.low:g}, {knob.high:g}] or has changed sign")
+                walk.values[i] = value
+                walk.x[i] = knob.coordinate(value)
+                changes[(knob.unit, knob.kind, knob.key)] = value
+        if changes:
+            self.hierarchy.retune(changes)
+
+    def start_episode(self, episode: int) -> None:
+        """Begin episode number ``episode``: the measures start again, every group draws a new
+        heading from the generator of ``(seed, episode)``; the parameters carry on."""
+        self._rng = np.random.default_rng([self.seed, episode])
+        self._count = 0
+        self._error_sum = 0.0
+        self.reorganisations = 0
+        for walk in self._walks:
+            walk.measure = walk.last = None
+            walk.tumbles = 0
+            walk.direction = self._heading(len(walk.knobs))
+
+    @property
+    def steps(self) -> int:
+        """Control steps observed since :meth:`start_episode`."""
+        return self._count
+
+    @property
+    def tumbles(self) -> int:
+        """Tumbles of every group since :meth:`start_episode`."""
+        return sum(walk.tumbles for walk in self._walks)
+
+    @property
+    def mean_error(self) -> float:
+        """The episode's intrinsic error so far: the mean over its steps of the sum of every
+        reorganising unit's squared error (0 before the first step)."""
+        return self._error_sum / self._count if self._count else 0.0
+
+    def observe(self) -> None:
+        """One control step has run: update the measures; every ``every`` steps, reorganise."""
+        leak, total = self.spec.leak, 0.0
+        for walk in self._walks:
+            squared = 0.0
+            for unit in walk.units:
+                error = unit.error
+                squared += error * error
+            total += squared
+            measure = walk.measure
+            walk.measure = squared if measure is None else measure + leak * (squared - measure)
+        self._error_sum += total
+        self._count += 1
+        if self._count % self.spec.every == 0:
+            self._reorganise()
+
+    def _heading(self, size: int) -> np.ndarray:
+        while True:
+            vector = self._rng.standard_normal(size)
+            norm = float(np.linalg.norm(vector))
+            if norm > 1e-12:
+                return vector / norm
+
+    def _reorganise(self) -> None:
+        """One e-coli step of every group (see the module docstring)."""
+        spec, changes = self.spec, {}
+        self.reorganisations += 1
+        for walk in self._walks:
+            measure = walk.measure if walk.measure is not None else 0.0
+            if walk.last is not None and measure > walk.last:
+                walk.direction = self._heading(len(walk.knobs))
+                walk.tumbles += 1
+            walk.last = measure
+            rms = math.sqrt(measure)
+            size = spec.rate * rms / (rms + spec.error_scale)
+            moved = np.clip(walk.x + size * walk.direction, walk.low, walk.high)
+            if size > 0.0 and np.array_equal(moved, walk.x):  # a bound stops it: tumble
+                walk.direction = self._heading(len(walk.knobs))
+                walk.tumbles += 1
+            for i, knob in enumerate(walk.knobs):
+                if moved[i] != walk.x[i]:
+                    walk.x[i] = moved[i]
+                    walk.values[i] = knob.value(float(moved[i]), walk.signs[i])
+                changes[(knob.unit, knob.kind, knob.key)] = walk.values[i]
+        self.hierarchy.retune(changes)

@@ -1,0 +1,35 @@
+"""Playing an episode while the hierarchy reorganises (:mod:`pct_core.control.reorganise`)."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import gymnasium as gym
+
+from pct_core.control.reorganise import Reorganiser
+from pct_core.play.agent import Agent
+from pct_core.play.limits import DEFAULT_LIMITS, TimeLimits
+from pct_core.play.runner import EpisodeResult, run_episode
+
+
+def play_reorganising(env: gym.Env, agent: Agent, reorganiser: Reorganiser, seed: int,
+                      episode: int, *, noop_max: int = 0, max_frames: int | None = None,
+                      limits: TimeLimits = DEFAULT_LIMITS,
+                      heartbeat: Callable[[float], None] | None = None) -> EpisodeResult:
+    """Play one episode (as :func:`~pct_core.play.runner.run_episode`) with ``reorganiser``
+    observing every control step of ``agent``'s hierarchy.
+
+    ``episode`` numbers the episode in its run (it seeds the walk's directions). The
+    observer is handed the step's reward and info by the loop and drops them: the
+    reorganiser reads only the units' errors.
+    """
+    if reorganiser.hierarchy is not agent.hierarchy:
+        raise ValueError("the reorganiser must be built on the agent's own hierarchy")
+    reorganiser.start_episode(episode)
+    observe = reorganiser.observe
+
+    def observer(*_: object) -> None:  # step, frame, action, reward, info, agent: none used
+        observe()
+
+    return run_episode(env, agent, seed, noop_max=noop_max, max_frames=max_frames,
+                       observer=observer, limits=limits, heartbeat=heartbeat)

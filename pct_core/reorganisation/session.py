@@ -1,0 +1,288 @@
+"""A `pct reorganise` run: episodes one after the other, the learnt parameters carried across.
+
+Each episode is played under the protocol (as `pct eval` plays it: the protocol's
+environment and no-op start, seeds S, S+1, ...) with a
+:class:`~pct_core.control.reorganise.Reorganiser` observing every control step; it starts
+from the parameters the previous episode ended with. After every episode the run writes,
+atomically:
+
+- ``reorganise.csv``: one row per finished episode (its number, seed, score, the intrinsic
+  error measure, and every reorganised parameter's value at its end);
+- ``learnt.yaml``: the spec with the learnt values written in (its comments kept; the
+  original file is untouched), which `pct eval` plays like any spec;
+- ``run.json``: what the run is (spec, protocol, seeds, walk seed, frame cap), so that the
+  same command run again continues after the last finished episode, with its parameters,
+  and a different one is refused.
+
+The score is recorded for people; nothing in the reorganisation reads it. Each episode
+gets a fresh agent and a walk seeded by ``(walk seed, episode)``, so a resumed run plays
+exactly what an uninterrupted one would.
+"""
+
+from __future__ import annotations
+
+import csv
+import hashlib
+import io
+import json
+import math
+import sys
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, TextIO
+
+import gymnasium as gym
+
+from pct_core.binding.envs import make_env
+from pct_core.control.reorganise import Knob, Reorganiser
+from pct_core.errors import Path as KeyPath
+from pct_core.errors import UsageError
+from pct_core.evaluation.plan import EvalPlan, make_plan
+from pct_core.evaluation.store import write_atomic
+from pct_core.play.agent import Agent
+from pct_core.play.limits import DEFAULT_LIMITS, TimeLimits
+from pct_core.play.reorganise import play_reorganising
+from pct_core.plugins.registry import PluginRegistry, load_plugins
+from pct_core.spec.load import read_spec_file
+from pct_core.tuning.spec_text import format_number, replace_values
+
+CSV_FILE = "reorganise.csv"
+LEARNT_FILE = "learnt.yaml"
+RUN_FILE = "run.json"
+FIXED_COLUMNS = ("episode", "seed", "score", "frames", "steps", "end_reason",
+                 "intrinsic_error", "tumbles", "reorganisations")
+"""The CSV's first columns; every reorganised parameter's value follows (by :attr:`Knob.name`)."""
+
+EnvWrapper = Callable[[gym.Env], gym.Env]
+
+
+@dataclass(frozen=True)
+class ReorganiseSettings:
+    """Everything a `pct reorganise` run was asked for."""
+
+    spec: str
+    protocol: str
+    episodes: int
+    out: Path
+    seed: int | None = None
+    """Seed of episode 0 (default: the spec's run.seed); episode i plays seed + i."""
+    walk_seed: int | None = None
+    """Seed of the walk's directions (default: the spec's reorganisation.seed)."""
+    max_frames: int | None = None
+    limits: TimeLimits = DEFAULT_LIMITS
+    command: str = ""
+
+
+@dataclass(frozen=True)
+class EpisodeRow:
+    """One finished episode of the run, as ``reorganise.csv`` records it."""
+
+    episode: int
+    seed: int
+    score: float
+    frames: int
+    steps: int
+    end_reason: str
+    intrinsic_error: float
+    tumbles: int
+    reorganisations: int
+    values: dict[str, float] = field(default_factory=dict)
+
+    def cells(self, names: list[str]) -> list[str]:
+        return [str(self.episode), str(self.seed), repr(self.score), str(self.frames),
+                str(self.steps), self.end_reason, repr(self.intrinsic_error), str(self.tumbles),
+                str(self.reorganisations), *(repr(self.values[n]) for n in names)]
+
+
+class Reorganisation:
+    """One reorganisation run of one spec under one protocol, into one directory."""
+
+    def __init__(self, settings: ReorganiseSettings, registry: PluginRegistry | None = None,
+                 env_wrapper: EnvWrapper | None = None) -> None:
+        self.settings = settings
+        self.registry = registry if registry is not None else load_plugins()
+        self.plan, self.checked = make_plan(settings.spec, settings.protocol, seed=settings.seed,
+                                            max_frames=settings.max_frames,
+                                            registry=self.registry)
+        section = self.checked.spec.reorganisation
+        if section is None:
+            raise UsageError(f"{settings.spec}: no reorganisation: section to say which units "
+                             "reorganise (see docs/reorganisation.md)")
+        self.section = section
+        self.walk_seed = section.seed if settings.walk_seed is None else settings.walk_seed
+        self.env_wrapper = env_wrapper
+        """Wraps the environment (a test zeroes its reward with one); None: as made."""
+        self.text = Path(settings.spec).read_text(encoding="utf-8")
+        self.raw = read_spec_file(settings.spec).data
+        self.out = Path(settings.out)
+        self.knobs = self._new_reorganiser(Agent(self.checked)).knobs
+        self.names = [k.name for k in self.knobs]
+
+    def _new_reorganiser(self, agent: Agent) -> Reorganiser:
+        try:
+            return Reorganiser(self.section, agent.hierarchy, seed=self.walk_seed)
+        except ValueError as exc:
+            raise UsageError(f"{self.settings.spec}: reorganisation: {exc}") from None
+
+    # -- identity and files ---------------------------------------------------------------
+    def identity(self) -> dict[str, Any]:
+        """What two runs must share to be one run (resumable into one directory)."""
+        plan: EvalPlan = self.plan
+        section = json.dumps(plan.spec_data.get("reorganisation"), sort_keys=True)
+        return {"spec_hash": plan.spec_hash, "protocol": plan.protocol, "seed": plan.seed,
+                "noop_max": plan.noop_max, "max_frames": plan.max_frames,
+                "walk_seed": self.walk_seed,
+                "reorganisation": hashlib.sha256(section.encode()).hexdigest()[:16]}
+
+    def finished(self) -> list[EpisodeRow]:
+        """The episodes ``out`` already holds (after checking it is this run's directory)."""
+        run_file, csv_file = self.out / RUN_FILE, self.out / CSV_FILE
+        if not run_file.exists():
+            if csv_file.exists():
+                raise UsageError(f"--out {self.out}: {CSV_FILE} without {RUN_FILE}: not a "
+                                 "pct reorganise directory (choose another --out)")
+            return []
+        try:
+            recorded = json.loads(run_file.read_text(encoding="utf-8"))["identity"]
+        except (OSError, ValueError, KeyError, TypeError) as exc:
+            raise UsageError(f"--out {self.out}: unreadable {RUN_FILE} ({exc})") from None
+        if recorded != self.identity():
+            differs = sorted(k for k in set(recorded) | set(self.identity())
+                             if recorded.get(k) != self.identity().get(k))
+            raise UsageError(f"--out {self.out} holds another reorganisation run (it differs "
+                             f"in: {', '.join(differs)}); choose another --out")
+        return read_rows(csv_file, self.names) if csv_file.exists() else []
+
+    def _write(self, rows: list[EpisodeRow], values: dict[tuple[str, str, str | None], Any]
+               ) -> None:
+        self.out.mkdir(parents=True, exist_ok=True)
+        write_atomic(self.out / RUN_FILE, json.dumps(
+            {"identity": self.identity(), "spec": self.settings.spec,
+             "command": self.settings.command}, indent=2) + "\n")
+        text = io.StringIO()
+        writer = csv.writer(text, lineterminator="\n")
+        writer.writerow([*FIXED_COLUMNS, *self.names])
+        writer.writerows(row.cells(self.names) for row in rows)
+        write_atomic(self.out / CSV_FILE, text.getvalue())
+        write_atomic(self.out / LEARNT_FILE, self.learnt_text(rows, values))
+
+    def learnt_text(self, rows: list[EpisodeRow],
+                    values: dict[tuple[str, str, str | None], Any]) -> str:
+        """The spec's text with the learnt values written in, and a header saying whence."""
+        replaced: dict[KeyPath, str] = {}
+        for (unit, kind, key), value in values.items():
+            if kind == "gain":
+                replaced[("units", unit, "gain")] = format_number(value, digits=17)
+            elif kind == "limit":
+                low, high = value
+                replaced[("units", unit, "output", "limit", 0)] = format_number(low, digits=17)
+                replaced[("units", unit, "output", "limit", 1)] = format_number(high, digits=17)
+            else:
+                replaced[("units", unit, "perception", "signals", key)] = format_number(
+                    value, digits=17)  # type: ignore[index]
+        seeds = (f"seeds {rows[0].seed}..{rows[-1].seed}" if rows else "no episodes")
+        header = (f"# Learnt by pct reorganise from {self.settings.spec} over {len(rows)} "
+                  f"episode(s) ({seeds}, protocol {self.plan.protocol}, walk seed "
+                  f"{self.walk_seed}); the original is untouched.\n")
+        return header + replace_values(self.text, self.raw, replaced)
+
+    # -- playing ----------------------------------------------------------------------------
+    def run(self, stdout: TextIO | None = None) -> list[EpisodeRow]:
+        """Play the episodes not yet in ``out``; return every finished episode's row."""
+        stdout = stdout if stdout is not None else sys.stdout
+        rows = self.finished()
+        if len(rows) >= self.settings.episodes:
+            print(f"{len(rows)} episode(s) already finished in {self.out}: nothing to play",
+                  file=stdout, flush=True)
+            return rows
+        if rows:
+            print(f"resuming after episode {rows[-1].episode} ({len(rows)} finished)",
+                  file=stdout, flush=True)
+        current = dict(rows[-1].values) if rows else {}
+        env = make_env(self.checked.spec.env)
+        if self.env_wrapper is not None:
+            env = self.env_wrapper(env)
+        try:
+            for episode in range(len(rows), self.settings.episodes):
+                row, learnt = self._play(env, episode, current)
+                rows.append(row)
+                current = dict(row.values)
+                self._write(rows, learnt)
+                print(describe_row(row, self.knobs), file=stdout, flush=True)
+        finally:
+            env.close()
+        return rows
+
+    def _play(self, env: gym.Env, episode: int, values: dict[str, float]
+              ) -> tuple[EpisodeRow, dict[tuple[str, str, str | None], Any]]:
+        """Episode ``episode`` from the parameters ``values`` (empty: the spec's own)."""
+        agent = Agent(self.checked)
+        reorganiser = self._new_reorganiser(agent)
+        reorganiser.set_values(values)
+        seed = self.plan.seed + episode
+        result = play_reorganising(env, agent, reorganiser, seed, episode,
+                                   noop_max=self.plan.noop_max, max_frames=self.plan.max_frames,
+                                   limits=self.settings.limits)
+        row = EpisodeRow(episode=episode, seed=seed, score=result.score, frames=result.frames,
+                         steps=result.steps, end_reason=result.end_reason,
+                         intrinsic_error=reorganiser.mean_error, tumbles=reorganiser.tumbles,
+                         reorganisations=reorganiser.reorganisations,
+                         values=reorganiser.values())
+        return row, learnt_values(agent, reorganiser.knobs)
+
+
+def learnt_values(agent: Agent, knobs: list[Knob]) -> dict[tuple[str, str, str | None], Any]:
+    """What the learnt spec writes for each knob: a gain or weight, or a limit's (low, high)."""
+    hierarchy, values = agent.hierarchy, {}
+    for knob in knobs:
+        if knob.kind == "limit":
+            function = hierarchy.units[knob.unit].function
+            values[(knob.unit, knob.kind, knob.key)] = (function.low, function.high)  # type: ignore[attr-defined]
+        else:
+            values[(knob.unit, knob.kind, knob.key)] = hierarchy.parameter(knob.unit, knob.kind,
+                                                                           knob.key)
+    return values
+
+
+def read_rows(file: Path, names: list[str]) -> list[EpisodeRow]:
+    """The rows of a ``reorganise.csv`` written for the parameters ``names``."""
+    try:
+        with open(file, newline="", encoding="utf-8") as handle:
+            reader = csv.reader(handle)
+            header = next(reader, None)
+            lines = list(reader)
+    except OSError as exc:
+        raise UsageError(f"cannot read {file}: {exc.strerror or exc}") from None
+    if header != [*FIXED_COLUMNS, *names]:
+        raise UsageError(f"{file}: its columns are not this run's (choose another --out)")
+    rows = []
+    for number, cells in enumerate(lines, start=2):
+        try:
+            fixed = dict(zip(FIXED_COLUMNS, cells))
+            values = {n: float(v) for n, v in zip(names, cells[len(FIXED_COLUMNS):])}
+            if len(cells) != len(header) or not all(map(math.isfinite, values.values())):
+                raise ValueError("wrong number of cells")
+            rows.append(EpisodeRow(
+                episode=int(fixed["episode"]), seed=int(fixed["seed"]),
+                score=float(fixed["score"]), frames=int(fixed["frames"]),
+                steps=int(fixed["steps"]), end_reason=fixed["end_reason"],
+                intrinsic_error=float(fixed["intrinsic_error"]), tumbles=int(fixed["tumbles"]),
+                reorganisations=int(fixed["reorganisations"]), values=values))
+        except ValueError as exc:
+            raise UsageError(f"{file}:{number}: not a row of this run ({exc})") from None
+        if rows[-1].episode != len(rows) - 1:
+            raise UsageError(f"{file}:{number}: episode {rows[-1].episode}, expected "
+                             f"{len(rows) - 1}")
+    return rows
+
+
+def describe_row(row: EpisodeRow, knobs: list[Knob]) -> str:
+    """One line per episode for people."""
+    values = ", ".join(f"{k.name} {row.values[k.name]:.4g}" for k in knobs)
+    return (f"episode {row.episode} (seed {row.seed}): score {row.score:g}, {row.frames} frames, "
+            f"intrinsic error {row.intrinsic_error:.4g}, {row.tumbles} tumble(s) in "
+            f"{row.reorganisations} step(s); {values}")
+
+
+__all__ = ["EpisodeRow", "Reorganisation", "ReorganiseSettings", "read_rows"]
