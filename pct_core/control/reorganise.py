@@ -136,6 +136,8 @@ class _Walk:
         self.low = np.array([b[0] for b in bounds])
         self.high = np.array([b[1] for b in bounds])
         self.direction = np.zeros(len(knobs))
+        self.total = 0.0
+        """The sum over this episode's steps of the group's squared error."""
         self.measure: float | None = None
         self.last: float | None = None
         self.tumbles = 0
@@ -211,7 +213,7 @@ class Reorganiser:
         self.reorganisations = 0
         for walk in self._walks:
             walk.measure = walk.last = None
-            walk.tumbles = 0
+            walk.tumbles, walk.total = 0, 0.0
             walk.direction = self._heading(len(walk.knobs))
 
     @property
@@ -230,6 +232,11 @@ class Reorganiser:
         reorganising unit's squared error (0 before the first step)."""
         return self._error_sum / self._count if self._count else 0.0
 
+    def group_errors(self) -> dict[str, float]:
+        """Each group's share of :attr:`mean_error`: its mean squared error this episode."""
+        count = max(self._count, 1)
+        return {walk.name: walk.total / count for walk in self._walks}
+
     def observe(self) -> None:
         """One control step has run: update the measures; every ``every`` steps, reorganise."""
         leak, total = self.spec.leak, 0.0
@@ -239,6 +246,7 @@ class Reorganiser:
                 error = unit.error
                 squared += error * error
             total += squared
+            walk.total += squared
             measure = walk.measure
             walk.measure = squared if measure is None else measure + leak * (squared - measure)
         self._error_sum += total

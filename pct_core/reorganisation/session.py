@@ -88,11 +88,14 @@ class EpisodeRow:
     tumbles: int
     reorganisations: int
     values: dict[str, float] = field(default_factory=dict)
+    errors: dict[str, float] = field(default_factory=dict)
+    """Each group's mean squared error (columns ``error.<group>``)."""
 
-    def cells(self, names: list[str]) -> list[str]:
+    def cells(self, names: list[str], groups: list[str]) -> list[str]:
         return [str(self.episode), str(self.seed), repr(self.score), str(self.frames),
                 str(self.steps), self.end_reason, repr(self.intrinsic_error), str(self.tumbles),
-                str(self.reorganisations), *(repr(self.values[n]) for n in names)]
+                str(self.reorganisations), *(repr(self.errors[g]) for g in groups),
+                *(repr(self.values[n]) for n in names)]
 
 
 class Reorganisation:
@@ -116,8 +119,10 @@ class Reorganisation:
         self.text = Path(settings.spec).read_text(encoding="utf-8")
         self.raw = read_spec_file(settings.spec).data
         self.out = Path(settings.out)
-        self.knobs = self._new_reorganiser(Agent(self.checked)).knobs
+        reorganiser = self._new_reorganiser(Agent(self.checked))
+        self.knobs = reorganiser.knobs
         self.names = [k.name for k in self.knobs]
+        self.groups = list(reorganiser.group_errors())
 
     def _new_reorganiser(self, agent: Agent) -> Reorganiser:
         try:
@@ -152,7 +157,7 @@ class Reorganisation:
                              if recorded.get(k) != self.identity().get(k))
             raise UsageError(f"--out {self.out} holds another reorganisation run (it differs "
                              f"in: {', '.join(differs)}); choose another --out")
-        return read_rows(csv_file, self.names) if csv_file.exists() else []
+        return read_rows(csv_file, self.names, self.groups) if csv_file.exists() else []
 
     def _write(self, rows: list[EpisodeRow], values: dict[tuple[str, str, str | None], Any]
                ) -> None:
@@ -162,8 +167,8 @@ class Reorganisation:
              "command": self.settings.command}, indent=2) + "\n")
         text = io.StringIO()
         writer = csv.writer(text, lineterminator="\n")
-        writer.writerow([*FIXED_COLUMNS, *self.names])
-        writer.writerows(row.cells(self.names) for row in rows)
+        writer.writerow(columns(self.names, self.groups))
+        writer.writerows(row.cells(self.names, self.groups) for row in rows)
         write_atomic(self.out / CSV_FILE, text.getvalue())
         write_atomic(self.out / LEARNT_FILE, self.learnt_text(rows, values))
 
@@ -228,7 +233,7 @@ class Reorganisation:
                          steps=result.steps, end_reason=result.end_reason,
                          intrinsic_error=reorganiser.mean_error, tumbles=reorganiser.tumbles,
                          reorganisations=reorganiser.reorganisations,
-                         values=reorganiser.values())
+                         values=reorganiser.values(), errors=reorganiser.group_errors())
         return row, learnt_values(agent, reorganiser.knobs)
 
 
@@ -245,8 +250,13 @@ def learnt_values(agent: Agent, knobs: list[Knob]) -> dict[tuple[str, str, str |
     return values
 
 
-def read_rows(file: Path, names: list[str]) -> list[EpisodeRow]:
-    """The rows of a ``reorganise.csv`` written for the parameters ``names``."""
+def columns(names: list[str], groups: list[str]) -> list[str]:
+    """The CSV's columns: the fixed ones, each group's error, each parameter's value."""
+    return [*FIXED_COLUMNS, *(f"error.{g}" for g in groups), *names]
+
+
+def read_rows(file: Path, names: list[str], groups: list[str]) -> list[EpisodeRow]:
+    """The rows of a ``reorganise.csv`` written for the parameters ``names`` and ``groups``."""
     try:
         with open(file, newline="", encoding="utf-8") as handle:
             reader = csv.reader(handle)
@@ -254,13 +264,14 @@ def read_rows(file: Path, names: list[str]) -> list[EpisodeRow]:
             lines = list(reader)
     except OSError as exc:
         raise UsageError(f"cannot read {file}: {exc.strerror or exc}") from None
-    if header != [*FIXED_COLUMNS, *names]:
+    if header != columns(names, groups):
         raise UsageError(f"{file}: its columns are not this run's (choose another --out)")
     rows = []
     for number, cells in enumerate(lines, start=2):
         try:
             fixed = dict(zip(FIXED_COLUMNS, cells))
-            values = {n: float(v) for n, v in zip(names, cells[len(FIXED_COLUMNS):])}
+            errors = {g: float(v) for g, v in zip(groups, cells[len(FIXED_COLUMNS):])}
+            values = {n: float(v) for n, v in zip(names, cells[len(FIXED_COLUMNS) + len(groups):])}
             if len(cells) != len(header) or not all(map(math.isfinite, values.values())):
                 raise ValueError("wrong number of cells")
             rows.append(EpisodeRow(
@@ -268,7 +279,7 @@ def read_rows(file: Path, names: list[str]) -> list[EpisodeRow]:
                 score=float(fixed["score"]), frames=int(fixed["frames"]),
                 steps=int(fixed["steps"]), end_reason=fixed["end_reason"],
                 intrinsic_error=float(fixed["intrinsic_error"]), tumbles=int(fixed["tumbles"]),
-                reorganisations=int(fixed["reorganisations"]), values=values))
+                reorganisations=int(fixed["reorganisations"]), values=values, errors=errors))
         except ValueError as exc:
             raise UsageError(f"{file}:{number}: not a row of this run ({exc})") from None
         if rows[-1].episode != len(rows) - 1:
