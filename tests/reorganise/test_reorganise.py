@@ -1,0 +1,244 @@
+"""Online reorganisation on the real emulator (short Breakout episodes).
+
+- it reads no reward: the same run with the reward zeroed learns the same parameters;
+- a spec without the section plays exactly as before, and so does a retuned hierarchy
+  whose values did not move; a retuned gain, limit or weight plays what a spec written
+  with that value plays;
+- a run resumes after its last finished episode and ends as an uninterrupted one does;
+  its learnt spec is a copy that `pct eval` plays;
+- bad ``reorganisation:`` values are one-line errors naming file:line:key.
+"""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import gymnasium as gym
+import pytest
+from support import HIERARCHIES, one_line_error, run_pct
+
+from pct_core.binding.check import check_spec, load_checked_spec
+from pct_core.binding.envs import make_env
+from pct_core.control.reorganise import Reorganiser
+from pct_core.evaluation.plan import make_plan
+from pct_core.play.agent import Agent
+from pct_core.play.reorganise import play_reorganising
+from pct_core.play.runner import run_episode
+from pct_core.plugins.registry import load_plugins
+from pct_core.reorganisation.session import (
+    CSV_FILE,
+    LEARNT_FILE,
+    Reorganisation,
+    ReorganiseSettings,
+)
+from pct_core.spec.load import load_spec
+
+BREAKOUT = HIERARCHIES / "breakout.yaml"
+SECTION = """
+reorganisation:
+  units: [distance, direction, position, press]
+  parameters:
+    gain: {low: 0.005, high: 20.0}
+  leak: 0.05
+  every: 10
+  rate: 0.2
+  seed: 3
+"""
+FRAMES = 1500
+"""Frames per episode: enough for the hand-tuned tree to score and for ~100 e-coli steps."""
+
+
+class ZeroReward(gym.RewardWrapper):
+    """The game's reward replaced by 0 (what the agent side sees; the emulator plays on)."""
+
+    def reward(self, reward):  # noqa: ANN001, ANN201 - gymnasium's signature
+        return 0.0
+
+
+def spec_file(tmp_path: Path, text: str = SECTION, name: str = "breakout-reorg.yaml") -> Path:
+    path = tmp_path / name
+    path.write_text(BREAKOUT.read_text(encoding="utf-8") + text, encoding="utf-8")
+    return path
+
+
+def settings(spec: Path, out: Path, episodes: int) -> ReorganiseSettings:
+    return ReorganiseSettings(spec=str(spec), protocol="paper", episodes=episodes, out=out,
+                              seed=1000, max_frames=FRAMES)
+
+
+@pytest.fixture(scope="module")
+def registry():
+    return load_plugins()
+
+
+def test_zeroed_reward_learns_the_same_parameters(tmp_path, registry):
+    spec = spec_file(tmp_path)
+    real = Reorganisation(settings(spec, tmp_path / "real", 2), registry).run()
+    zero = Reorganisation(settings(spec, tmp_path / "zero", 2), registry,
+                          env_wrapper=ZeroReward).run()
+    assert sum(row.score for row in real) > 0  # the real run did see reward ...
+    assert all(row.score == 0 for row in zero)  # ... the zeroed one none
+    assert [row.values for row in zero] == [row.values for row in real]
+    assert [row.intrinsic_error for row in zero] == [row.intrinsic_error for row in real]
+    written = load_spec(spec).spec.units
+    assert real[-1].values != {f"{u}.gain": written[u].gain
+                               for u in ("distance", "direction", "position", "press")}
+
+
+def actions_of(agent: Agent, checked, reorganiser: Reorganiser | None = None,
+               seed: int = 1000) -> list[int]:
+    """The actions ``agent`` plays in one short paper-protocol episode (with ``reorganiser``
+    observing, if given)."""
+    actions: list[int] = []
+    env = make_env(checked.spec.env)
+    try:
+        if reorganiser is None:
+            run_episode(env, agent, seed, noop_max=30, max_frames=FRAMES,
+                        observer=lambda step, frame, action, *rest: actions.append(action))
+        else:
+            act = agent.act
+
+            def recording(frame):  # noqa: ANN001, ANN202
+                actions.append(act(frame))
+                return actions[-1]
+            agent.act = recording  # type: ignore[method-assign]
+            play_reorganising(env, agent, reorganiser, seed, 0, noop_max=30, max_frames=FRAMES)
+    finally:
+        env.close()
+    return actions
+
+
+def test_a_spec_without_the_section_plays_as_before(tmp_path, registry):
+    plain_plan, plain = make_plan(str(BREAKOUT), "paper", registry=registry)
+    with_plan, with_section = make_plan(str(spec_file(tmp_path)), "paper", registry=registry)
+    assert "reorganisation" not in plain_plan.spec_data  # absent: the dump, the hash unchanged
+    assert with_plan.spec_hash == plain_plan.spec_hash  # eval ignores the section
+    before = actions_of(Agent(plain), plain)
+    assert len(before) > 1000 and len(set(before)) >= 3
+    assert actions_of(Agent(with_section), with_section) == before
+    # a walk that never moves (rate 0) rebuilds every unit's fused step every 10 steps
+    still = spec_file(tmp_path, SECTION.replace("rate: 0.2", "rate: 0.0"), "still.yaml")
+    checked = check_spec(load_spec(still), registry)
+    agent = Agent(checked)
+    reorganiser = Reorganiser(checked.spec.reorganisation, agent.hierarchy)
+    assert actions_of(agent, checked, reorganiser) == before
+    assert reorganiser.reorganisations >= 100
+    # and a walk that moves does change the play
+    agent = Agent(with_section)
+    moving = Reorganiser(with_section.spec.reorganisation, agent.hierarchy)
+    assert actions_of(agent, with_section, moving) != before
+
+
+@pytest.mark.parametrize("kind, key, value, edit", [
+    ("gain", None, 0.7, ("gain: 0.5\n", "gain: 0.7\n")),
+    ("limit", None, 9.0, ("limit: [-12.0, 12.0]", "limit: [-9.0, 9.0]")),
+])
+def test_a_retuned_hierarchy_plays_what_its_values_written_in_play(tmp_path, registry, kind,
+                                                                   key, value, edit):
+    text = BREAKOUT.read_text(encoding="utf-8")
+    assert text.count(edit[0]) == 1
+    written = tmp_path / "written.yaml"
+    written.write_text(text.replace(*edit), encoding="utf-8")
+    target = load_checked_spec(str(written), registry)
+    original = load_checked_spec(str(BREAKOUT), registry)
+    agent = Agent(original)
+    agent.hierarchy.retune({("distance", kind, key): value})
+    assert agent.hierarchy.parameter("distance", kind, key) == value
+    assert actions_of(agent, original) == actions_of(Agent(target), target)
+
+
+def test_a_retuned_weight_plays_what_the_weight_written_in_plays(tmp_path, registry):
+    text = BREAKOUT.read_text(encoding="utf-8")
+    old = "reference: {signals: {landing_x: 1.0}, units: {aim: -1.0}}"
+    assert text.count(old) == 1
+    edited = text.replace("    perception: paddle_x\n    " + old,
+                          "    perception: {signals: {paddle_x: 0.8}}\n    " + old)
+    assert edited != text
+    written = tmp_path / "written.yaml"
+    written.write_text(edited, encoding="utf-8")
+    target = load_checked_spec(str(written), registry)
+    original = load_checked_spec(str(BREAKOUT), registry)
+    agent = Agent(original)
+    agent.hierarchy.retune({("distance", "weight", "paddle_x"): 0.8})
+    assert actions_of(agent, original) == actions_of(Agent(target), target)
+
+
+def _rows(out: Path) -> list[list[str]]:
+    with open(out / CSV_FILE, newline="", encoding="utf-8") as handle:
+        return list(csv.reader(handle))
+
+
+def test_a_run_resumes_after_its_last_finished_episode(tmp_path):
+    spec = spec_file(tmp_path)
+    original = spec.read_text(encoding="utf-8")
+    common = ("--protocol", "paper", "--seed", "1000", "--max-frames", str(FRAMES))
+    whole, parts = tmp_path / "whole", tmp_path / "parts"
+    result = run_pct("reorganise", str(spec), *common, "--episodes", "2", "--out", str(whole),
+                     timeout=300)
+    assert result.returncode == 0, result.stderr
+    assert run_pct("reorganise", str(spec), *common, "--episodes", "1", "--out", str(parts),
+                   timeout=300).returncode == 0
+    assert len(_rows(parts)) == 2  # the header and episode 0
+    resumed = run_pct("reorganise", str(spec), *common, "--episodes", "2", "--out", str(parts),
+                      timeout=300)
+    assert resumed.returncode == 0, resumed.stderr
+    assert "resuming after episode 0" in resumed.stdout
+    assert _rows(parts) == _rows(whole)
+    assert (parts / LEARNT_FILE).read_text() == (whole / LEARNT_FILE).read_text()
+    assert spec.read_text(encoding="utf-8") == original  # the original untouched
+    header, *rows = _rows(whole)
+    learnt = load_spec(whole / LEARNT_FILE).spec
+    for unit in ("distance", "direction", "position", "press"):
+        assert learnt.units[unit].gain == float(rows[-1][header.index(f"{unit}.gain")])
+    # a different run into the same directory is refused, in one line
+    other = run_pct("reorganise", str(spec), *common, "--episodes", "3", "--walk-seed", "9",
+                    "--out", str(whole))
+    assert "walk_seed" in one_line_error(other)
+    # the learnt spec is a spec pct eval plays
+    played = run_pct("eval", str(whole / LEARNT_FILE), "--protocol", "paper", "--episodes", "1",
+                     "--max-frames", "300", "--workers", "1", "--out", str(tmp_path / "eval"),
+                     "--no-plot", timeout=300)
+    assert played.returncode == 0, played.stderr
+
+
+@pytest.mark.parametrize("section, key, words", [
+    ("units: [nope]\n  parameters: {gain: {low: 0.01, high: 2}}", "reorganisation.units[0]",
+     "unknown unit 'nope' (allowed: loop,"),
+    ("units: [press]\n  parameters: {gain: {low: 0.01, high: 2}}\n  leak: 2",
+     "reorganisation.leak", "out of range"),
+    ("units: [press]\n  parameters: {}", "reorganisation.parameters",
+     "give at least one of gain, limit, weights"),
+    ("units: [press]\n  parameters: {limit: {low: 1, high: 20}}", "reorganisation.units[0]",
+     "no output limit"),
+    ("units: [position]\n  parameters: {gain: {low: 0.1, high: 2}}",
+     "reorganisation.parameters.gain", "outside the bounds [0.1, 2]"),
+    ("units: [press]\n  parameters: {gain: {low: 2, high: 1}}",
+     "reorganisation.parameters.gain", "low must be < high"),
+    ("levels: [9]\n  parameters: {gain: {low: 0.01, high: 2}}", "reorganisation.levels[0]",
+     "no unit is at level 9"),
+    ("units: [press]\n  levels: [1]\n  parameters: {gain: {low: 0.01, high: 2}}",
+     "reorganisation", "give exactly one of units, levels"),
+    ("units: [press]\n  parameters: {gain: {low: 0.01, high: 2}}\n  every: 0",
+     "reorganisation.every", "out of range"),
+])
+def test_bad_values_are_one_line_errors(tmp_path, section, key, words):
+    spec = spec_file(tmp_path, f"\nreorganisation:\n  {section}\n")
+    line = len(BREAKOUT.read_text(encoding="utf-8").splitlines()) + 2
+    for command in ("validate", "reorganise"):
+        args = ((command, str(spec)) if command == "validate" else
+                (command, str(spec), "--protocol", "paper", "--episodes", "1", "--out",
+                 str(tmp_path / "out")))
+        message = one_line_error(run_pct(*args))
+        assert message.startswith(f"{spec}:"), message
+        where, _, rest = message.partition(": ")
+        assert int(where.rsplit(":", 1)[1]) >= line - 1, message
+        assert rest.startswith(key + ":") or rest.startswith(key + " "), message
+        assert words in message, message
+    assert not (tmp_path / "out" / CSV_FILE).exists()
+
+
+def test_a_spec_without_the_section_cannot_reorganise(tmp_path):
+    message = one_line_error(run_pct("reorganise", str(BREAKOUT), "--protocol", "paper",
+                                     "--episodes", "1", "--out", str(tmp_path / "out")))
+    assert "no reorganisation: section" in message
