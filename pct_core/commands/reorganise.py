@@ -7,6 +7,7 @@ import shlex
 import sys
 from pathlib import Path
 
+from pct_core.commands import summary
 from pct_core.commands.options import add_time_limit_arguments, positive_int, run_option, time_limits
 from pct_core.evaluation.fit import check_fit
 from pct_core.evaluation.protocols import PROTOCOLS
@@ -22,7 +23,7 @@ from pct_core.spec.load import load_spec
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
-        "reorganise", help="play episodes while the hierarchy reorganises from its own error",
+        "reorganise", help=summary("reorganise"),
         description="Play N episodes one after the other under a protocol while the units the "
         "spec's reorganisation: section names change their parameters by e-coli steps driven "
         "by their own error (no score, reward or life signal), carrying the learnt values "
