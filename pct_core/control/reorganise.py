@@ -4,8 +4,8 @@ Powers' reorganisation (Behavior: The Control of Perception, 1973, ch. 14) is PC
 learning: a system whose intrinsic error stays high changes its own parameters at
 random, keeping a change's direction while the error falls and tumbling to a new
 direction when it rises, like the bacterium E. coli swimming up a gradient it cannot
-sense directly. Here the intrinsic error of a reorganising *group* (one unit, or one
-level's units together; see :class:`~pct_core.spec.model.ReorganisationSpec`) is a
+sense directly. Here the intrinsic error of a reorganising *group* (one unit, one
+level's units, or all of them together; see :class:`~pct_core.spec.model.ReorganisationSpec`) is a
 leaky mean of its units' squared errors, updated every control step::
 
     measure += leak * (sum of error**2 - measure)
@@ -116,7 +116,12 @@ def knobs_of(spec: ReorganisationSpec, hierarchy: Hierarchy, unit: str, *,
 
 
 def groups_of(spec: ReorganisationSpec, hierarchy: Hierarchy) -> dict[str, tuple[str, ...]]:
-    """Group name -> its units: each unit of ``units`` alone, or each level of ``levels``."""
+    """Group name -> its units: each unit of ``units`` alone, or each level of ``levels``, or
+    (``together``) all of them as one group, ``all``."""
+    if spec.together:
+        levels = set(spec.levels or ())
+        return {"all": tuple(spec.units) if spec.units is not None else
+                tuple(n for n in hierarchy.order if hierarchy.levels[n] in levels)}
     if spec.units is not None:
         return {name: (name,) for name in spec.units}
     return {f"level{level}": tuple(n for n in hierarchy.order if hierarchy.levels[n] == level)

@@ -571,7 +571,8 @@ class ReorganisationSpec(StrictModel):
     """Online reorganisation (`pct reorganise`): PCT's own learning, driven by the units' error.
 
     While the hierarchy plays, each reorganising unit (``units``), or each level (``levels``:
-    the level's units together), keeps a leaky mean of its squared error. Every ``every``
+    the level's units together), or all of them as one (``together``), keeps a leaky mean of
+    its squared error. Every ``every``
     steps each of them takes an e-coli step: its parameters move a little in their current
     random direction; if the measure rose since the last step, it first tumbles to a new
     random direction. The step is ``rate * rms / (rms + error_scale)`` (rms: the square root
@@ -600,6 +601,10 @@ reorganisation:
     levels: list[Annotated[int, Field(ge=1)]] | None = Field(
         None, min_length=1, description="Instead of `units`: the levels that reorganise, each "
         "level's units on one measure (the sum of their squared errors) and one walk.")
+    together: bool = Field(False, description="One measure (the sum of every reorganising "
+                           "unit's squared error) and one walk for all of them, instead of one "
+                           "per unit or level: for units that cannot feel their own parameters "
+                           "while the loop below them is open (an actuator that does not move).")
     parameters: ReorganisationParameters = Field(description="What may change, within which "
                                                  "bounds.")
     leak: float = Field(0.02, gt=0.0, le=1.0, description="Leak of the running measure, per "

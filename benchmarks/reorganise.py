@@ -1,0 +1,158 @@
+"""Does online reorganisation (`pct reorganise`, issue 28) recover a detuned hierarchy?
+
+Starts from a shipped hierarchy with every gain of the four-level tree (distance, direction,
+position, press) multiplied by a factor (0.3 by default) and a ``reorganisation:`` section
+(``REORGANISATION`` below) added, written to ``WORK/<game>-detuned.yaml``. Then, every step a
+`pct` command run as a subprocess (each printed, so every number can be re-made by hand):
+
+1. the hand-tuned spec and the detuned one on the evaluation seeds 0..E-1 (`pct eval`);
+2. `pct reorganise` on the detuned spec for N episodes on the training seeds 1000..1000+N-1
+   (disjoint from the evaluation seeds), no score signal entering it;
+3. the learnt spec (``learnt.yaml``) on the evaluation seeds.
+
+Every episode is capped at ``--max-frames`` emulator frames (20,000 by default: about 5.5
+minutes of play at frameskip 1) to keep the run affordable; the hand-tuned score is measured
+at the same cap beside it. Prints the numbers and writes them to
+``benchmarks/results/reorganise-<game>-<protocol>.json``. Running it again resumes the
+reorganisation and reuses finished evaluations (`pct eval` resumes too).
+
+Usage::
+
+    nice -n 10 .venv/bin/python benchmarks/reorganise.py [--game breakout] [--protocol paper] \\
+        [--episodes 50] [--eval-episodes 30] [--max-frames 20000] [--factor 0.3]
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import re
+import shlex
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+PCT = str(Path(sys.executable).with_name("pct"))
+TREE = ("distance", "direction", "position", "press")
+REORGANISATION = """
+# added by benchmarks/reorganise.py: the four-level tree reorganises its gains as one
+reorganisation:
+  units: [distance, direction, position, press]
+  together: true
+  parameters:
+    gain: {{low: 0.005, high: 20.0}}
+  leak: {leak}
+  every: {every}
+  rate: {rate}
+  seed: 0
+"""
+TRAINING_SEED = 1000
+
+
+def pct(*args: str) -> float:
+    """Run one `pct` command (printed first); return its wall time in seconds."""
+    print("$ pct " + shlex.join(args), flush=True)
+    start = time.monotonic()
+    subprocess.run([PCT, *args], check=True, cwd=ROOT, stdout=subprocess.DEVNULL)
+    return time.monotonic() - start
+
+
+def detuned_text(spec: Path, factor: float, section: str) -> str:
+    """``spec``'s text with the tree's gains times ``factor`` and ``section`` appended."""
+    text = spec.read_text(encoding="utf-8")
+    for unit in TREE:
+        pattern = re.compile(rf"(\n  {unit}:\n(?:    .*\n)*?    gain: )(-?[0-9.eE+-]+)")
+        match = pattern.search(text)
+        if match is None:
+            raise SystemExit(f"{spec}: no gain written for unit {unit}")
+        value = float(match.group(2)) * factor
+        text = text[:match.start(2)] + f"{value:.6g}" + text[match.end(2):]
+    text = re.sub(r"^name: (.*)$", r"name: \1-detuned", text, count=1, flags=re.M)
+    return text + section
+
+
+def evaluate(spec: str, out: Path, args: argparse.Namespace) -> dict:
+    seconds = pct("eval", spec, "--protocol", args.protocol, "--episodes",
+                  str(args.eval_episodes), "--seed", "0", "--max-frames", str(args.max_frames),
+                  "--workers", "1", "--out", str(out), "--no-plot")
+    summary = json.loads((out / "summary.json").read_text())
+    return {"spec": spec, "episodes": summary["n"], "seeds": f"0-{args.eval_episodes - 1}",
+            "mean": summary["mean"], "median": summary["median"], "std": summary["std"],
+            "wall_seconds": round(seconds, 1),
+            "command": f"pct eval {spec} --protocol {args.protocol} --episodes "
+                       f"{args.eval_episodes} --seed 0 --max-frames {args.max_frames} "
+                       f"--workers 1 --out {out}"}
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--game", default="breakout", help="hierarchies/<game>.yaml")
+    parser.add_argument("--protocol", default="paper")
+    parser.add_argument("--episodes", type=int, default=50)
+    parser.add_argument("--eval-episodes", type=int, default=30)
+    parser.add_argument("--max-frames", type=int, default=20_000)
+    parser.add_argument("--factor", type=float, default=0.3)
+    parser.add_argument("--leak", type=float, default=0.02)
+    parser.add_argument("--every", type=int, default=50)
+    parser.add_argument("--rate", type=float, default=0.1)
+    parser.add_argument("--work", type=Path, default=ROOT / "pct-reorganise" / "benchmark")
+    args = parser.parse_args()
+    hand = f"hierarchies/{args.game}.yaml"
+    work = args.work / f"{args.game}-{args.protocol}-x{args.factor:g}"
+    work.mkdir(parents=True, exist_ok=True)
+    detuned = work / f"{args.game}-detuned.yaml"
+    detuned.write_text(detuned_text(ROOT / hand, args.factor, REORGANISATION.format(
+        leak=args.leak, every=args.every, rate=args.rate)), encoding="utf-8")
+    print(f"detuned spec (gains of {', '.join(TREE)} x {args.factor:g}): {detuned}")
+
+    results: dict = {"game": args.game, "protocol": args.protocol, "factor": args.factor,
+                     "max_frames": args.max_frames, "episodes": args.episodes}
+    results["hand"] = evaluate(hand, work / "eval-hand", args)
+    results["before"] = evaluate(str(detuned), work / "eval-before", args)
+    reorg = work / "reorganise"
+    seconds = pct("reorganise", str(detuned), "--protocol", args.protocol, "--episodes",
+                  str(args.episodes), "--seed", str(TRAINING_SEED), "--max-frames",
+                  str(args.max_frames), "--out", str(reorg))
+    with open(reorg / "reorganise.csv", newline="", encoding="utf-8") as handle:
+        rows = list(csv.DictReader(handle))
+    results["reorganise"] = {
+        "command": f"pct reorganise {detuned} --protocol {args.protocol} --episodes "
+                   f"{args.episodes} --seed {TRAINING_SEED} --max-frames {args.max_frames} "
+                   f"--out {reorg}",
+        "wall_seconds": round(seconds, 1),
+        "frames": sum(int(r["frames"]) for r in rows),
+        "scores": [float(r["score"]) for r in rows],
+        "intrinsic_error": [float(r["intrinsic_error"]) for r in rows],
+        "gains": {u: [float(r[f"{u}.gain"]) for r in rows] for u in TREE},
+    }
+    results["after"] = evaluate(str(reorg / "learnt.yaml"), work / "eval-after", args)
+
+    hand_mean = results["hand"]["mean"]
+    scores, errors = results["reorganise"]["scores"], results["reorganise"]["intrinsic_error"]
+    tenth = max(1, len(scores) // 10)
+    print(f"\n{args.game}, protocol {args.protocol}, gains x {args.factor:g}, "
+          f"episodes capped at {args.max_frames} frames; evaluation seeds 0-"
+          f"{args.eval_episodes - 1}:")
+    for key, label in (("hand", "hand-tuned"), ("before", "detuned, before"),
+                       ("after", "learnt (after reorganising)")):
+        r = results[key]
+        print(f"  {label:30s} mean {r['mean']:8.1f}  median {r['median']:8.1f}  "
+              f"({100 * r['mean'] / hand_mean:5.1f}% of hand-tuned)" if hand_mean else "")
+    print(f"  reorganising: {len(scores)} episodes (seeds {TRAINING_SEED}-"
+          f"{TRAINING_SEED + len(scores) - 1}), {results['reorganise']['frames']:,} frames; "
+          f"mean score of the first / last {tenth}: {sum(scores[:tenth]) / tenth:.1f} / "
+          f"{sum(scores[-tenth:]) / tenth:.1f}; intrinsic error {sum(errors[:tenth]) / tenth:.4g}"
+          f" / {sum(errors[-tenth:]) / tenth:.4g}")
+    print("  learnt gains: " + ", ".join(f"{u} {results['reorganise']['gains'][u][-1]:.4g}"
+                                         for u in TREE))
+    out = ROOT / "benchmarks" / "results" / f"reorganise-{args.game}-{args.protocol}.json"
+    out.write_text(json.dumps(results, indent=2) + "\n")
+    print(f"results: {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
