@@ -6,7 +6,8 @@ random, keeping a change's direction while the error falls and tumbling to a new
 direction when it rises, like the bacterium E. coli swimming up a gradient it cannot
 sense directly. Here the intrinsic error of a reorganising *group* (one unit, one
 level's units, or all of them together; see :class:`~pct_core.spec.model.ReorganisationSpec`) is a
-leaky mean of its units' squared errors, updated every control step::
+leaky mean of its units' squared errors (with ``measure: absolute``, of their absolute
+values), updated every control step::
 
     measure += leak * (sum of error**2 - measure)
 
@@ -15,8 +16,9 @@ and every ``every`` steps each group takes one e-coli step in its own parameter 
 
 - if its measure rose since its last step, it tumbles: a new direction, uniform on the
   unit sphere;
-- it moves ``rate * rms / (rms + error_scale)`` along its direction (``rms`` the root of
-  the measure: the step grows with the error), clipped into its bounds; a move that a
+- it moves ``rate * e / (e + error_scale)`` along its direction (``e`` the root of the
+  measure, or the absolute measure itself: the step grows with the error), clipped into its
+  bounds; a move that a
   bound stops entirely is a tumble too.
 
 Nothing but the units' errors enters it: the reorganiser never sees a score, a reward
@@ -175,6 +177,7 @@ class Reorganiser:
             self._walks.append(_Walk(name, [hierarchy.units[u] for u in units], knobs, values))
         if not self._walks:
             raise ValueError("no unit has a parameter that may reorganise")
+        self._absolute = spec.measure == "absolute"
         self._rng = np.random.default_rng([self.seed, 0])
         self._count = 0
         self._error_sum = 0.0
@@ -234,26 +237,27 @@ class Reorganiser:
     @property
     def mean_error(self) -> float:
         """The episode's intrinsic error so far: the mean over its steps of the sum of every
-        reorganising unit's squared error (0 before the first step)."""
+        reorganising unit's squared (or absolute) error (0 before the first step)."""
         return self._error_sum / self._count if self._count else 0.0
 
     def group_errors(self) -> dict[str, float]:
-        """Each group's share of :attr:`mean_error`: its mean squared error this episode."""
+        """Each group's share of :attr:`mean_error`: its mean squared (or absolute) error this
+        episode."""
         count = max(self._count, 1)
         return {walk.name: walk.total / count for walk in self._walks}
 
     def observe(self) -> None:
         """One control step has run: update the measures; every ``every`` steps, reorganise."""
-        leak, total = self.spec.leak, 0.0
+        leak, total, absolute = self.spec.leak, 0.0, self._absolute
         for walk in self._walks:
-            squared = 0.0
+            term = 0.0
             for unit in walk.units:
                 error = unit.error
-                squared += error * error
-            total += squared
-            walk.total += squared
+                term += abs(error) if absolute else error * error
+            total += term
+            walk.total += term
             measure = walk.measure
-            walk.measure = squared if measure is None else measure + leak * (squared - measure)
+            walk.measure = term if measure is None else measure + leak * (term - measure)
         self._error_sum += total
         self._count += 1
         if self._count % self.spec.every == 0:
@@ -276,8 +280,8 @@ class Reorganiser:
                 walk.direction = self._heading(len(walk.knobs))
                 walk.tumbles += 1
             walk.last = measure
-            rms = math.sqrt(measure)
-            size = spec.rate * rms / (rms + spec.error_scale)
+            error = measure if self._absolute else math.sqrt(measure)
+            size = spec.rate * error / (error + spec.error_scale)
             moved = np.clip(walk.x + size * walk.direction, walk.low, walk.high)
             if size > 0.0 and np.array_equal(moved, walk.x):  # a bound stops it: tumble
                 walk.direction = self._heading(len(walk.knobs))

@@ -575,8 +575,8 @@ class ReorganisationSpec(StrictModel):
     its squared error. Every ``every``
     steps each of them takes an e-coli step: its parameters move a little in their current
     random direction; if the measure rose since the last step, it first tumbles to a new
-    random direction. The step is ``rate * rms / (rms + error_scale)`` (rms: the square root
-    of the measure), so it grows with the error. Nothing else enters it: no score, reward or
+    random direction. The step is ``rate * e / (e + error_scale)`` (e: the square root of
+    the measure, or with ``measure: absolute`` the measure itself), so it grows with the error. Nothing else enters it: no score, reward or
     life signal. Ignored by every other command (`pct eval` plays the values as written).
     """
 
@@ -607,15 +607,19 @@ reorganisation:
                            "while the loop below them is open (an actuator that does not move).")
     parameters: ReorganisationParameters = Field(description="What may change, within which "
                                                  "bounds.")
+    measure: Literal["squared", "absolute"] = Field(
+        "squared", description="What the running measure averages: each unit's squared error "
+        "(`squared`), or its absolute value (`absolute`: less ruled by the large errors of a "
+        "reference that jumps, e.g. a new landing point).")
     leak: float = Field(0.02, gt=0.0, le=1.0, description="Leak of the running measure, per "
-                        "step: measure += leak * (squared error - measure) (1/leak steps is its "
+                        "step: measure += leak * (error term - measure) (1/leak steps is its "
                         "memory).")
     every: int = Field(50, ge=1, le=MAX_EPISODE_FRAMES, description="Steps between two "
                        "e-coli steps.")
     rate: float = Field(0.05, ge=0.0, le=10.0, description="Largest step, in the parameters' "
                         "scale (log for gain and limit: 0.05 is about 5%; linear for weights).")
-    error_scale: float = Field(1.0, gt=0.0, description="The rms error at which the step is "
-                               "half of `rate`.")
+    error_scale: float = Field(1.0, gt=0.0, description="The error (rms, or mean absolute) at "
+                               "which the step is half of `rate`.")
     seed: int = Field(0, ge=0, le=MAX_SEED, description="Seed of the random directions "
                       "(`pct reorganise --seed` overrides it).")
 
