@@ -38,12 +38,13 @@ ROOT = Path(__file__).resolve().parents[1]
 PCT = str(Path(sys.executable).with_name("pct"))
 TREE = ("distance", "direction", "position", "press")
 REORGANISATION = """
-# added by benchmarks/reorganise.py: the four-level tree reorganises its gains as one
+# added by benchmarks/reorganise.py: each unit of the four-level tree reorganises its gain
 reorganisation:
   units: [distance, direction, position, press]
-  together: true
   parameters:
     gain: {{low: 0.005, high: 20.0}}
+  measure: absolute
+  error_scale: 5.0
   leak: {leak}
   every: {every}
   rate: {rate}
