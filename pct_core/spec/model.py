@@ -581,16 +581,19 @@ class ReorganisationSpec(StrictModel):
     """
 
     doc_example: ClassVar[str] = """
-The four-level tree of `hierarchies/breakout.yaml` reorganising its gains, each unit on its own:
+The four-level tree of `hierarchies/breakout.yaml` reorganising its gains, each unit on its
+own (what `benchmarks/reorganise.py` runs; see docs/reorganisation.md):
 
 ```yaml
 reorganisation:
   units: [distance, direction, position, press]
   parameters:
     gain: {low: 0.005, high: 20.0}
+  measure: absolute
+  error_scale: 5.0
   leak: 0.02
   every: 50
-  rate: 0.05
+  rate: 0.1
   seed: 0
 ```
 """

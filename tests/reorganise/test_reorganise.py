@@ -12,6 +12,7 @@
 from __future__ import annotations
 
 import csv
+import math
 from pathlib import Path
 
 import gymnasium as gym
@@ -242,3 +243,51 @@ def test_a_spec_without_the_section_cannot_reorganise(tmp_path):
     message = one_line_error(run_pct("reorganise", str(BREAKOUT), "--protocol", "paper",
                                      "--episodes", "1", "--out", str(tmp_path / "out")))
     assert "no reorganisation: section" in message
+
+
+def test_the_walk_keeps_its_heading_while_the_error_falls_and_tumbles_when_it_rises(tmp_path,
+                                                                                    registry):
+    section = ("\nreorganisation:\n  units: [press]\n  parameters: {gain: {low: 0.01, high: "
+               "100.0}}\n  measure: absolute\n  leak: 1.0\n  every: 1\n  rate: 0.3\n"
+               "  error_scale: 1.0\n")
+    checked = check_spec(load_spec(spec_file(tmp_path, section)), registry)
+    agent = Agent(checked)
+    walk = Reorganiser(checked.spec.reorganisation, agent.hierarchy)
+    walk.start_episode(0)
+    press = agent.hierarchy.units["press"]
+    gains = [press.gain]
+    for error in (1.0, 0.5, 0.25, 3.0):
+        press.error = error
+        walk.observe()
+        gains.append(press.gain)
+    steps = [math.log(b / a) for a, b in zip(gains, gains[1:])]
+    # the step is rate * e / (e + error_scale): 0.15 at error 1, 0.1 at 0.5, 0.06 at 0.25
+    assert [abs(s) for s in steps[:3]] == pytest.approx([0.15, 0.1, 0.06])
+    assert steps[0] * steps[1] > 0 and steps[1] * steps[2] > 0  # falling: the same heading
+    assert walk.tumbles == 1 and abs(steps[3]) == pytest.approx(0.3 * 3 / 4)  # rose: tumbled
+    assert walk.values() == {"press.gain": press.gain}
+    # the same seed and episode replay the same walk
+    again = Agent(checked)
+    replay = Reorganiser(checked.spec.reorganisation, again.hierarchy)
+    replay.start_episode(0)
+    for error in (1.0, 0.5, 0.25, 3.0):
+        again.hierarchy.units["press"].error = error
+        replay.observe()
+    assert replay.values() == walk.values()
+
+
+def test_levels_and_together_group_the_units(tmp_path, registry):
+    base = "\nreorganisation:\n  {}\n  parameters: {{gain: {{low: 0.001, high: 100.0}}}}\n"
+    checked = check_spec(load_spec(spec_file(tmp_path, base.format("units: [distance, press]\n"
+                                                                   "  together: true"))),
+                         registry)
+    walk = Reorganiser(checked.spec.reorganisation, Agent(checked).hierarchy)
+    assert list(walk.group_errors()) == ["all"]
+    assert [k.name for k in walk.knobs] == ["distance.gain", "press.gain"]
+    levels = Agent(checked).hierarchy.levels
+    top = max(levels.values())
+    checked = check_spec(load_spec(spec_file(tmp_path, base.format(f"levels: [{top}]"),
+                                             "levels.yaml")), registry)
+    walk = Reorganiser(checked.spec.reorganisation, Agent(checked).hierarchy)
+    assert list(walk.group_errors()) == [f"level{top}"]
+    assert {k.unit for k in walk.knobs} == {u for u, level in levels.items() if level == top}
