@@ -118,8 +118,9 @@ def _loadable(data: dict[str, Any]) -> dict[str, Any]:
 def spec_hash(spec_data: dict[str, Any]) -> str:
     """Hash of the parts of a spec that change how it plays (env, perception, units, actuator).
 
-    Names, descriptions, ``run`` defaults and ``tune`` ranges are left out, so editing a comment or a
-    description does not make a results directory foreign.
+    Names, descriptions, ``run`` defaults, ``tune`` ranges and the ``reorganisation`` section
+    (which only `pct reorganise` reads) are left out, so editing a comment or a description does
+    not make a results directory foreign.
     """
     behaviour = {k: v for k, v in spec_data.items() if k not in _NOT_BEHAVIOUR}
     text = json.dumps(_strip_descriptions(behaviour), sort_keys=True, separators=(",", ":"))
