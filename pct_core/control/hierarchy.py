@@ -262,7 +262,8 @@ class Hierarchy:
                 control.function.low = centre - value  # type: ignore[attr-defined]
                 control.function.high = centre + value  # type: ignore[attr-defined]
             elif kind == "weight":
-                weights.setdefault(unit, dict(self._inputs[unit].signals))[key] = float(value)  # type: ignore[index]
+                signals = weights.setdefault(unit, dict(self._inputs[unit].signals))
+                signals[str(key)] = float(value)
             else:
                 raise ValueError(f"unknown parameter kind {kind!r} (allowed: gain, limit, "
                                  "weight)")

@@ -202,8 +202,8 @@ class Reorganiser:
                     continue
                 value = float(values[knob.name])
                 magnitude = abs(value) if knob.log else value
-                if not knob.low <= magnitude <= knob.high or (knob.log and
-                                                              math.copysign(1.0, value) != walk.signs[i]):
+                flipped = knob.log and math.copysign(1.0, value) != walk.signs[i]
+                if flipped or not knob.low <= magnitude <= knob.high:
                     raise ValueError(f"{knob.name} {value:g} is outside its bounds "
                                      f"[{knob.low:g}, {knob.high:g}] or has changed sign")
                 walk.values[i] = value

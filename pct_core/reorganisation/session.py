@@ -242,8 +242,8 @@ def learnt_values(agent: Agent, knobs: list[Knob]) -> dict[tuple[str, str, str |
     hierarchy, values = agent.hierarchy, {}
     for knob in knobs:
         if knob.kind == "limit":
-            function = hierarchy.units[knob.unit].function
-            values[(knob.unit, knob.kind, knob.key)] = (function.low, function.high)  # type: ignore[attr-defined]
+            function: Any = hierarchy.units[knob.unit].function  # one with low and high
+            values[(knob.unit, knob.kind, knob.key)] = (function.low, function.high)
         else:
             values[(knob.unit, knob.kind, knob.key)] = hierarchy.parameter(knob.unit, knob.kind,
                                                                            knob.key)

@@ -572,12 +572,13 @@ class ReorganisationSpec(StrictModel):
 
     While the hierarchy plays, each reorganising unit (``units``), or each level (``levels``:
     the level's units together), or all of them as one (``together``), keeps a leaky mean of
-    its squared error. Every ``every``
-    steps each of them takes an e-coli step: its parameters move a little in their current
-    random direction; if the measure rose since the last step, it first tumbles to a new
-    random direction. The step is ``rate * e / (e + error_scale)`` (e: the square root of
-    the measure, or with ``measure: absolute`` the measure itself), so it grows with the error. Nothing else enters it: no score, reward or
-    life signal. Ignored by every other command (`pct eval` plays the values as written).
+    its squared error (or its absolute error: ``measure``). Every ``every`` steps each of them
+    takes an e-coli step: its parameters move a little in their current random direction; if
+    the measure rose since the last step, it first tumbles to a new random direction. The
+    step is ``rate * e / (e + error_scale)`` (e: the square root of the measure, or with
+    ``measure: absolute`` the measure itself), so it grows with the error. Nothing else enters
+    it: no score, reward or life signal. Ignored by every other command (`pct eval` plays the
+    values as written).
     """
 
     doc_example: ClassVar[str] = """
