@@ -100,9 +100,11 @@ def main() -> int:
     parser.add_argument("--every", type=int, default=50)
     parser.add_argument("--rate", type=float, default=0.1)
     parser.add_argument("--work", type=Path, default=ROOT / "pct-reorganise" / "benchmark")
+    parser.add_argument("--results", type=Path, help="the JSON file written (default: "
+                        "benchmarks/results/reorganise-<game>-<protocol>.json)")
     args = parser.parse_args()
     hand = f"hierarchies/{args.game}.yaml"
-    work = args.work / f"{args.game}-{args.protocol}-x{args.factor:g}"
+    work = args.work / f"{args.game}-{args.protocol}-x{args.factor:g}-rate{args.rate:g}"
     work.mkdir(parents=True, exist_ok=True)
     detuned = work / f"{args.game}-detuned.yaml"
     detuned.write_text(detuned_text(ROOT / hand, args.factor, REORGANISATION.format(
@@ -110,7 +112,8 @@ def main() -> int:
     print(f"detuned spec (gains of {', '.join(TREE)} x {args.factor:g}): {detuned}")
 
     results: dict = {"game": args.game, "protocol": args.protocol, "factor": args.factor,
-                     "max_frames": args.max_frames, "episodes": args.episodes}
+                     "max_frames": args.max_frames, "episodes": args.episodes,
+                     "leak": args.leak, "every": args.every, "rate": args.rate}
     results["hand"] = evaluate(hand, work / "eval-hand", args)
     results["before"] = evaluate(str(detuned), work / "eval-before", args)
     reorg = work / "reorganise"
@@ -149,7 +152,8 @@ def main() -> int:
           f" / {sum(errors[-tenth:]) / tenth:.4g}")
     print("  learnt gains: " + ", ".join(f"{u} {results['reorganise']['gains'][u][-1]:.4g}"
                                          for u in TREE))
-    out = ROOT / "benchmarks" / "results" / f"reorganise-{args.game}-{args.protocol}.json"
+    out = args.results or (ROOT / "benchmarks" / "results" /
+                           f"reorganise-{args.game}-{args.protocol}.json")
     out.write_text(json.dumps(results, indent=2) + "\n")
     print(f"results: {out}")
     return 0
