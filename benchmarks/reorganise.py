@@ -8,7 +8,10 @@ position, press) multiplied by a factor (0.3 by default) and a ``reorganisation:
 1. the hand-tuned spec and the detuned one on the evaluation seeds 0..E-1 (`pct eval`);
 2. `pct reorganise` on the detuned spec for N episodes on the training seeds 1000..1000+N-1
    (disjoint from the evaluation seeds), no score signal entering it;
-3. the learnt spec (``learnt.yaml``) on the evaluation seeds.
+3. the learnt spec (``learnt.yaml``) on the evaluation seeds, as written (its values fixed);
+4. the detuned and the learnt spec on the evaluation seeds reorganising *while they play*
+   (`pct eval --agent reorganising`: every episode from the spec's values, nothing carried
+   over between episodes).
 
 Every episode is capped at ``--max-frames`` emulator frames (20,000 by default: about 5.5
 minutes of play at frameskip 1) to keep the run affordable; the hand-tuned score is measured
@@ -75,15 +78,15 @@ def detuned_text(spec: Path, factor: float, section: str) -> str:
     return text + section
 
 
-def evaluate(spec: str, out: Path, args: argparse.Namespace) -> dict:
-    seconds = pct("eval", spec, "--protocol", args.protocol, "--episodes",
+def evaluate(spec: str, out: Path, args: argparse.Namespace, agent: str = "hierarchy") -> dict:
+    seconds = pct("eval", "--agent", agent, spec, "--protocol", args.protocol, "--episodes",
                   str(args.eval_episodes), "--seed", "0", "--max-frames", str(args.max_frames),
                   "--workers", "1", "--out", str(out), "--no-plot")
     summary = json.loads((out / "summary.json").read_text())
     return {"spec": spec, "episodes": summary["n"], "seeds": f"0-{args.eval_episodes - 1}",
             "mean": summary["mean"], "median": summary["median"], "std": summary["std"],
             "wall_seconds": round(seconds, 1),
-            "command": f"pct eval {spec} --protocol {args.protocol} --episodes "
+            "command": f"pct eval --agent {agent} {spec} --protocol {args.protocol} --episodes "
                        f"{args.eval_episodes} --seed 0 --max-frames {args.max_frames} "
                        f"--workers 1 --out {out}"}
 
@@ -133,6 +136,11 @@ def main() -> int:
         "gains": {u: [float(r[f"{u}.gain"]) for r in rows] for u in TREE},
     }
     results["after"] = evaluate(str(reorg / "learnt.yaml"), work / "eval-after", args)
+    # the same two specs reorganising while they play (each episode from the spec's values)
+    results["online_before"] = evaluate(str(detuned), work / "eval-online-before", args,
+                                        "reorganising")
+    results["online_after"] = evaluate(str(reorg / "learnt.yaml"), work / "eval-online-after",
+                                       args, "reorganising")
 
     hand_mean = results["hand"]["mean"]
     scores, errors = results["reorganise"]["scores"], results["reorganise"]["intrinsic_error"]
@@ -141,7 +149,9 @@ def main() -> int:
           f"episodes capped at {args.max_frames} frames; evaluation seeds 0-"
           f"{args.eval_episodes - 1}:")
     for key, label in (("hand", "hand-tuned"), ("before", "detuned, before"),
-                       ("after", "learnt (after reorganising)")):
+                       ("after", "learnt (after reorganising)"),
+                       ("online_before", "detuned, reorganising online"),
+                       ("online_after", "learnt, reorganising online")):
         r = results[key]
         print(f"  {label:30s} mean {r['mean']:8.1f}  median {r['median']:8.1f}  "
               f"({100 * r['mean'] / hand_mean:5.1f}% of hand-tuned)" if hand_mean else "")

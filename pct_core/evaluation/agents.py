@@ -11,6 +11,9 @@ adding an entry, not an if-chain in the runner.
 
 * ``hierarchy``: the spec's PCT hierarchy (perception plugin, units,
   actuator): what `pct eval` has always played.
+* ``reorganising``: the spec's hierarchy reorganising while it plays, as its
+  ``reorganisation:`` section says (see docs/reorganisation.md), every episode from the
+  spec's own values; the section is then part of the spec hash.
 * ``random``: uniformly random actions over the environment's action set (the
   minimal set under ``paper``, all 18 under ``machado``), drawn from a
   generator seeded from the episode's seed, so the same seed gives the same
@@ -28,13 +31,14 @@ import gymnasium as gym
 import numpy as np
 
 from pct_core.play.agent import Agent
+from pct_core.play.reorganise import ReorganisingAgent
 from pct_core.evaluation.plan import EvalPlan, check_plan
 from pct_core.evaluation.store import SPEC_COPY
 from pct_core.plugins.registry import PluginRegistry
 from pct_core.binding.check import CheckedSpec
 from pct_core.spec.model import EnvSpec
 
-HIERARCHY, RANDOM = "hierarchy", "random"
+HIERARCHY, RANDOM, REORGANISING = "hierarchy", "random", "reorganising"
 DEFAULT_AGENT = HIERARCHY
 
 RANDOM_SALT = 0x52414E44
@@ -105,6 +109,21 @@ class HierarchyKind:
 
 
 @dataclass(frozen=True)
+class ReorganisingKind(HierarchyKind):
+    """The spec's PCT hierarchy, reorganising while it plays."""
+
+    name: str = REORGANISING
+    summary: str = "the spec's hierarchy reorganising while it plays (its reorganisation:)"
+
+    def build(self, prepared: CheckedSpec, env: gym.Env) -> ReorganisingAgent:
+        return ReorganisingAgent(prepared)
+
+    def replay(self, results_path: Path, plan: EvalPlan, seed: int) -> str:
+        return (f"pct eval --agent {REORGANISING} {results_path / SPEC_COPY} --protocol spec "
+                f"--episodes 1 --seed {seed} --out NEW_DIR")
+
+
+@dataclass(frozen=True)
 class RandomKind:
     """Uniformly random actions (no spec, no plugin: only the environment)."""
 
@@ -126,7 +145,8 @@ class RandomKind:
                 f"--episodes 1 --seed {seed}{max_frames} --out NEW_DIR")
 
 
-AGENT_KINDS: dict[str, AgentKind] = {kind.name: kind for kind in (HierarchyKind(), RandomKind())}
+AGENT_KINDS: dict[str, AgentKind] = {kind.name: kind for kind in (HierarchyKind(), RandomKind(),
+                                                                   ReorganisingKind())}
 """Every kind of agent, by the name ``pct eval --agent`` takes."""
 
 

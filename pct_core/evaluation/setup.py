@@ -6,15 +6,19 @@ evaluation the same way.
 
 from __future__ import annotations
 
+import hashlib
+import json
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
 from pct_core.errors import UsageError
-from pct_core.evaluation.agents import RANDOM
+from pct_core.evaluation.agents import RANDOM, REORGANISING
 from pct_core.evaluation.episode import prepare, versions_of
 from pct_core.evaluation.fit import check_fit
 from pct_core.evaluation.plan import EvalPlan, is_spec_path, make_plan, make_random_plan
 from pct_core.evaluation.protocols import PROTOCOLS
+from pct_core.play.reorganise import ReorganisingAgent
 from pct_core.plugins.registry import PluginRegistry
 from pct_core.spec.load import load_spec
 
@@ -37,9 +41,27 @@ def plan_of(source: str, agent: str, protocol: str, *, seed: int | None,
         check_fit(source, load_spec(source).spec.env, PROTOCOLS[protocol])
     plan, checked = make_plan(source, protocol, seed=seed, max_frames=max_frames,
                               registry=registry)
+    if agent == REORGANISING:
+        plan = reorganising_plan(plan, checked)
     return plan, (checked, versions_of(checked, registry))
 
 
+def reorganising_plan(plan: EvalPlan, checked: Any) -> EvalPlan:
+    """``plan`` for the reorganising agent: its section is checked and joins the spec hash
+    (it changes how the episodes play)."""
+    if checked.spec.reorganisation is None:
+        raise UsageError(f"{plan.spec_file}: --agent {REORGANISING} needs a reorganisation: "
+                         "section (see docs/reorganisation.md)")
+    try:
+        ReorganisingAgent(checked)
+    except ValueError as exc:
+        raise UsageError(f"{plan.spec_file}: reorganisation: {exc}") from None
+    section = json.dumps(plan.spec_data["reorganisation"], sort_keys=True)
+    mixed = hashlib.sha256((plan.spec_hash + section).encode()).hexdigest()[:16]
+    return replace(plan, agent=REORGANISING, spec_hash=mixed)
+
+
 def default_out(plan: EvalPlan) -> Path:
-    name = plan.spec_name if plan.agent != RANDOM else f"random-{plan.game}"
+    name = {RANDOM: f"random-{plan.game}",
+            REORGANISING: f"{plan.spec_name}-{REORGANISING}"}.get(plan.agent, plan.spec_name)
     return Path(f"pct-eval/{name}-{plan.protocol}-seed{plan.seed}")

@@ -6,6 +6,9 @@ from collections.abc import Callable
 
 import gymnasium as gym
 
+import numpy as np
+
+from pct_core.binding.check import CheckedSpec
 from pct_core.control.reorganise import Reorganiser
 from pct_core.play.agent import Agent
 from pct_core.play.limits import DEFAULT_LIMITS, TimeLimits
@@ -33,3 +36,32 @@ def play_reorganising(env: gym.Env, agent: Agent, reorganiser: Reorganiser, seed
 
     return run_episode(env, agent, seed, noop_max=noop_max, max_frames=max_frames,
                        observer=observer, limits=limits, heartbeat=heartbeat)
+
+
+class ReorganisingAgent:
+    """An agent whose hierarchy reorganises while it plays (`pct eval --agent reorganising`).
+
+    Every episode starts from the spec's own values; during it the reorganiser observes
+    every step, as in `pct reorganise`, its walk seeded by ``(reorganisation.seed, the
+    episode's seed)``, so an episode replays exactly. Nothing carries over between episodes:
+    this measures what reorganising *while playing* does, not what values it leaves behind.
+    """
+
+    def __init__(self, checked: CheckedSpec) -> None:
+        section = checked.spec.reorganisation
+        if section is None:
+            raise ValueError("the spec has no reorganisation: section")
+        self.agent = Agent(checked)
+        self.hierarchy = self.agent.hierarchy
+        self.reorganiser = Reorganiser(section, self.hierarchy)
+        self._start = self.reorganiser.values()
+
+    def reset(self, frame: np.ndarray, seed: int | None = None) -> None:
+        self.agent.reset(frame, seed)
+        self.reorganiser.set_values(self._start)
+        self.reorganiser.start_episode(0 if seed is None else seed)
+
+    def act(self, frame: np.ndarray) -> int:
+        action = self.agent.act(frame)
+        self.reorganiser.observe()
+        return action
