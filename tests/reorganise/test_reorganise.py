@@ -291,3 +291,26 @@ def test_levels_and_together_group_the_units(tmp_path, registry):
     walk = Reorganiser(checked.spec.reorganisation, Agent(checked).hierarchy)
     assert list(walk.group_errors()) == [f"level{top}"]
     assert {k.unit for k in walk.knobs} == {u for u, level in levels.items() if level == top}
+
+
+def test_eval_agent_reorganising_plays_what_pct_reorganise_plays(tmp_path):
+    """`pct eval --agent reorganising` reorganises while it plays, episode by episode from the
+    spec's values: its episode with seed 0 is episode 0 of `pct reorganise --seed 0`."""
+    spec = spec_file(tmp_path)
+    frames = ("--max-frames", str(FRAMES))
+    run = run_pct("reorganise", str(spec), "--protocol", "paper", "--episodes", "1", "--seed",
+                  "0", *frames, "--out", str(tmp_path / "reorg"), timeout=300)
+    assert run.returncode == 0, run.stderr
+    header, row = _rows(tmp_path / "reorg")
+    played = run_pct("eval", "--agent", "reorganising", str(spec), "--protocol", "paper",
+                     "--episodes", "1", "--seed", "0", *frames, "--workers", "1", "--out",
+                     str(tmp_path / "eval"), "--no-plot", timeout=300)
+    assert played.returncode == 0, played.stderr
+    with open(tmp_path / "eval" / "episodes.csv", newline="", encoding="utf-8") as handle:
+        (episode,) = list(csv.DictReader(handle))
+    assert float(episode["score"]) == float(row[header.index("score")])
+    assert int(episode["frames"]) == int(row[header.index("frames")])
+    # its spec hash is not the hierarchy's: the section changes how it plays
+    plain = run_pct("eval", str(spec), "--protocol", "paper", "--episodes", "1", "--seed", "0",
+                    *frames, "--workers", "1", "--out", str(tmp_path / "eval"), "--no-plot")
+    assert plain.returncode == 2 and "Traceback" not in plain.stderr
