@@ -47,7 +47,7 @@ reorganisation:
   parameters:
     gain: {{low: 0.005, high: 20.0}}
   measure: absolute
-  error_scale: 5.0
+  error_scale: {error_scale}
   leak: {leak}
   every: {every}
   rate: {rate}
@@ -102,21 +102,25 @@ def main() -> int:
     parser.add_argument("--leak", type=float, default=0.02)
     parser.add_argument("--every", type=int, default=50)
     parser.add_argument("--rate", type=float, default=0.1)
+    parser.add_argument("--error-scale", type=float, default=5.0)
     parser.add_argument("--work", type=Path, default=ROOT / "pct-reorganise" / "benchmark")
     parser.add_argument("--results", type=Path, help="the JSON file written (default: "
                         "benchmarks/results/reorganise-<game>-<protocol>.json)")
     args = parser.parse_args()
     hand = f"hierarchies/{args.game}.yaml"
-    work = args.work / f"{args.game}-{args.protocol}-x{args.factor:g}-rate{args.rate:g}"
+    work = args.work / (f"{args.game}-{args.protocol}-x{args.factor:g}-rate{args.rate:g}"
+                        + (f"-scale{args.error_scale:g}" if args.error_scale != 5.0 else ""))
     work.mkdir(parents=True, exist_ok=True)
     detuned = work / f"{args.game}-detuned.yaml"
     detuned.write_text(detuned_text(ROOT / hand, args.factor, REORGANISATION.format(
-        leak=args.leak, every=args.every, rate=args.rate)), encoding="utf-8")
+        leak=args.leak, every=args.every, rate=args.rate, error_scale=args.error_scale)),
+        encoding="utf-8")
     print(f"detuned spec (gains of {', '.join(TREE)} x {args.factor:g}): {detuned}")
 
     results: dict = {"game": args.game, "protocol": args.protocol, "factor": args.factor,
                      "max_frames": args.max_frames, "episodes": args.episodes,
-                     "leak": args.leak, "every": args.every, "rate": args.rate}
+                     "leak": args.leak, "every": args.every, "rate": args.rate,
+                     "error_scale": args.error_scale}
     results["hand"] = evaluate(hand, work / "eval-hand", args)
     results["before"] = evaluate(str(detuned), work / "eval-before", args)
     reorg = work / "reorganise"
