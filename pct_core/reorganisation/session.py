@@ -14,6 +14,8 @@ atomically:
   same command run again continues after the last finished episode, with its parameters,
   and a different one is refused.
 
+The directory is locked (``DIR/.lock``) while a run plays into it.
+
 The score is recorded for people; nothing in the reorganisation reads it. Each episode
 gets a fresh agent and a walk seeded by ``(walk seed, episode)``, so a resumed run plays
 exactly what an uninterrupted one would.
@@ -39,7 +41,7 @@ from pct_core.control.reorganise import Knob, Reorganiser
 from pct_core.errors import Path as KeyPath
 from pct_core.errors import UsageError
 from pct_core.evaluation.plan import EvalPlan, make_plan
-from pct_core.evaluation.store import write_atomic
+from pct_core.evaluation.store import DirLock, write_atomic
 from pct_core.play.agent import Agent
 from pct_core.play.limits import DEFAULT_LIMITS, TimeLimits
 from pct_core.play.reorganise import play_reorganising
@@ -196,6 +198,14 @@ class Reorganisation:
     def run(self, stdout: TextIO | None = None) -> list[EpisodeRow]:
         """Play the episodes not yet in ``out``; return every finished episode's row."""
         stdout = stdout if stdout is not None else sys.stdout
+        self.out.mkdir(parents=True, exist_ok=True)
+        lock = DirLock(self.out, holder="pct reorganise")  # one run per directory at a time
+        try:
+            return self._run(stdout)
+        finally:
+            lock.release()
+
+    def _run(self, stdout: TextIO) -> list[EpisodeRow]:
         rows = self.finished()
         if len(rows) >= self.settings.episodes:
             print(f"{len(rows)} episode(s) already finished in {self.out}: nothing to play",
