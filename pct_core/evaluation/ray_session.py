@@ -12,11 +12,14 @@ program's) carry no mark and are never touched.
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import os
 import signal
+import sys
 import tempfile
 import time
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -32,6 +35,25 @@ def import_ray() -> Any:
     except ImportError:
         raise UsageError(RAY_MISSING) from None
     return ray
+
+
+@contextlib.contextmanager
+def _quiet_stderr() -> Iterator[None]:
+    """Standard error (the file descriptor, which native code writes to) sent to nowhere: a
+    failure to start or reach Ray is reported in one line, not among Ray's own log lines."""
+    try:
+        sys.stderr.flush()
+        saved = os.dup(2)
+    except (OSError, ValueError):  # no real stderr: nothing to quieten
+        yield
+        return
+    try:
+        with open(os.devnull, "wb") as devnull:
+            os.dup2(devnull.fileno(), 2)
+        yield
+    finally:
+        os.dup2(saved, 2)
+        os.close(saved)
 
 
 MARK = "pctagent-driver"
@@ -54,12 +76,15 @@ def _ray_root() -> Path:
 
 
 def _processes_of(session: str) -> list[int]:
-    """Process ids whose command line names the session (Linux ``/proc``; elsewhere none)."""
+    """Process ids of a Ray session (Linux ``/proc``; elsewhere none): those whose command line
+    names it, and those holding a file open in its directory (Ray's agents rename their process
+    to ``ray::DashboardAgent`` and the like, but keep their logs open there)."""
     found = []
     proc = Path("/proc")
     if not proc.is_dir():
         return found
     me = os.getpid()
+    marker = f"/{session}/"
     for entry in proc.iterdir():
         if not entry.name.isdigit() or int(entry.name) == me:
             continue
@@ -67,9 +92,24 @@ def _processes_of(session: str) -> list[int]:
             command = (entry / "cmdline").read_bytes()
         except OSError:
             continue
-        if session.encode() in command:
+        if session.encode() in command or _holds_open_in(entry, marker):
             found.append(int(entry.name))
     return found
+
+
+def _holds_open_in(entry: Path, marker: str) -> bool:
+    """Whether the process of ``/proc/PID`` has a file open whose path contains ``marker``."""
+    try:
+        descriptors = list((entry / "fd").iterdir())
+    except OSError:  # gone, or not ours to look at
+        return False
+    for fd in descriptors:
+        try:
+            if marker in os.readlink(fd):
+                return True
+        except OSError:
+            continue
+    return False
 
 
 def reap_orphans(root: Path | None = None) -> list[int]:
@@ -141,12 +181,14 @@ class RaySession:
             return ray
         options: dict[str, Any] = {"include_dashboard": False, "log_to_driver": False,
                                    "logging_level": logging.ERROR}
+
         if self.address is None:
             reap_orphans()
             if self.workers:
                 options["num_cpus"] = self.workers
         try:
-            ray.init(address=self.address, **options)
+            with _quiet_stderr():  # Ray's C++ core warns there while it retries a cluster
+                ray.init(address=self.address, **options)
         except Exception as exc:
             where = f"the Ray cluster at {self.address}" if self.address else "a local Ray"
             raise UsageError(f"cannot start or reach {where}: {exception_line(exc)}") from None
