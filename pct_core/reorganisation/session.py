@@ -178,7 +178,12 @@ class Reorganisation:
                     values: dict[tuple[str, str, str | None], Any]) -> str:
         """The spec's text with the learnt values written in, and a header saying whence."""
         replaced: dict[KeyPath, str] = {}
+        short: dict[str, dict[str, float]] = {}
+        """Units whose perception is written as a signal name: their weights, written whole."""
         for (unit, kind, key), value in values.items():
+            if kind == "weight" and isinstance(self._written_perception(unit), str):
+                short.setdefault(unit, {})[str(key)] = value
+                continue
             if kind == "gain":
                 replaced[("units", unit, "gain")] = format_number(value, digits=17)
             elif kind == "limit":
@@ -188,11 +193,21 @@ class Reorganisation:
             else:
                 replaced[("units", unit, "perception", "signals", key)] = format_number(
                     value, digits=17)  # type: ignore[index]
+        for unit, weights in short.items():
+            pairs = ", ".join(f"{name}: {format_number(w, digits=17)}"
+                              for name, w in weights.items())
+            replaced[("units", unit, "perception")] = f"{{signals: {{{pairs}}}}}"
         seeds = (f"seeds {rows[0].seed}..{rows[-1].seed}" if rows else "no episodes")
         header = (f"# Learnt by pct reorganise from {self.settings.spec} over {len(rows)} "
                   f"episode(s) ({seeds}, protocol {self.plan.protocol}, walk seed "
                   f"{self.walk_seed}); the original is untouched.\n")
         return header + replace_values(self.text, self.raw, replaced)
+
+    def _written_perception(self, unit: str) -> Any:
+        """``unit``'s perception as the file writes it (a signal name, a mapping, a number)."""
+        units = self.raw.get("units") if isinstance(self.raw, dict) else None
+        written = units.get(unit) if isinstance(units, dict) else None
+        return written.get("perception") if isinstance(written, dict) else None
 
     # -- playing ----------------------------------------------------------------------------
     def run(self, stdout: TextIO | None = None) -> list[EpisodeRow]:

@@ -314,3 +314,27 @@ def test_eval_agent_reorganising_plays_what_pct_reorganise_plays(tmp_path):
     plain = run_pct("eval", str(spec), "--protocol", "paper", "--episodes", "1", "--seed", "0",
                     *frames, "--workers", "1", "--out", str(tmp_path / "eval"), "--no-plot")
     assert plain.returncode == 2 and "Traceback" not in plain.stderr
+
+
+def test_limits_and_weights_reorganise_and_are_written_into_the_learnt_spec(tmp_path,
+                                                                           registry):
+    """distance's perception is written `perception: paddle_x`: its learnt weight is written
+    as the mapping it now needs."""
+    section = ("\nreorganisation:\n  units: [distance]\n  parameters:\n"
+               "    limit: {low: 1.0, high: 50.0}\n    weights: {low: -3.0, high: 3.0}\n"
+               "  every: 10\n  rate: 0.2\n  seed: 1\n")
+    spec = spec_file(tmp_path, section)
+    out = tmp_path / "out"
+    (row,) = Reorganisation(settings(spec, out, 1), registry).run()
+    assert set(row.values) == {"distance.limit", "distance.weight.paddle_x"}
+    assert row.values["distance.limit"] != 12.0 and row.values["distance.weight.paddle_x"] != 1.0
+    learnt = load_spec(out / LEARNT_FILE).spec.units["distance"]
+    low, high = learnt.output.limit
+    assert (high - low) / 2 == pytest.approx(row.values["distance.limit"])
+    assert (high + low) / 2 == pytest.approx(0.0)
+    assert learnt.perception.signals == {"paddle_x": row.values["distance.weight.paddle_x"]}
+    # the learnt spec plays what the run's last values play
+    checked = check_spec(load_spec(out / LEARNT_FILE), registry)
+    agent = Agent(checked)
+    assert agent.hierarchy.parameter("distance", "limit") == pytest.approx(
+        row.values["distance.limit"])
