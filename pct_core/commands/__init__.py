@@ -50,6 +50,8 @@ COMMANDS: dict[str, Command] = {c.name: c for c in (
             'draw the hierarchy: units, perceptions, gains, wiring'),
     Command("tune", "pct_core.commands.tune",
             "tune a hierarchy's numeric parameters for the best mean score"),
+    Command("reorganise", "pct_core.commands.reorganise",
+            'play episodes while the hierarchy reorganises from its own error'),
     Command("explore", "pct_core.commands.explore",
             'explore a new game: colours, objects, the player and how it responds; suggests a YAML'),
     Command("new", "pct_core.commands.new",

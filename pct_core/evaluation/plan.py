@@ -30,7 +30,7 @@ from pct_core.spec.load import LoadedSpec, load_spec, parse_spec
 from pct_core.spec.model import ONE_AXIS_KEYS, EnvSpec, RunSpec
 from pct_core.spec.yaml_lines import LocatedData
 
-_NOT_BEHAVIOUR = {"name", "description", "run", "tune"}
+_NOT_BEHAVIOUR = {"name", "description", "run", "tune", "reorganisation"}
 
 
 @dataclass(frozen=True)
@@ -118,9 +118,10 @@ def _loadable(data: dict[str, Any]) -> dict[str, Any]:
 def spec_hash(spec_data: dict[str, Any]) -> str:
     """Hash of the parts of a spec that change how it plays (env, perception, units, actuator).
 
-    Names, descriptions, ``run`` defaults, ``tune`` ranges and a unit's ``kind`` are left out,
-    so editing a comment or a description, or writing a unit as the switch it is, does not make
-    a results directory foreign.
+    Names, descriptions, ``run`` defaults, ``tune`` ranges, the ``reorganisation`` section
+    (which only `pct reorganise` and `pct eval --agent reorganising` read) and a unit's
+    ``kind`` are left out, so editing a comment or a description, or writing a unit as the
+    switch it is, does not make a results directory foreign.
     """
     behaviour = {k: v for k, v in spec_data.items() if k not in _NOT_BEHAVIOUR}
     units = behaviour.get("units")
