@@ -147,10 +147,11 @@ def shown_path(text: str | Path) -> str:
 
 
 def check_output_file(text: str, allowed: Sequence[str] | None = None, *,
-                      option: str = "--out") -> Path:
-    """``option``'s file: extension in ``allowed``, directory made, writable; else UsageError."""
+                      option: str = "--out", replace: bool = False) -> Path:
+    """``option``'s file: extension in ``allowed``, directory made, writable, and not there
+    already unless ``replace`` (the command's ``--force``); else UsageError."""
     try:
-        return _check_output_file(text, allowed, option)
+        return _check_output_file(text, allowed, option, replace)
     except OSError as exc:  # e.g. a name too long for the file system, before anything else
         raise UsageError(f"{option} {shown_path(text)}: {_reason(exc)}") from None
 
@@ -163,13 +164,16 @@ def check_output_dir(text: str | Path, *, option: str = "--out") -> Path:
         raise UsageError(f"{option} {shown_path(text)}: {_reason(exc)}") from None
 
 
-def _check_output_file(text: str, allowed: Sequence[str] | None, option: str) -> Path:
+def _check_output_file(text: str, allowed: Sequence[str] | None, option: str,
+                       replace: bool) -> Path:
     path = Path(text)
     if allowed is not None and path.suffix.lower() not in allowed:
         raise UsageError(f"{option} {text}: unknown extension {path.suffix or '(none)'!r} "
                          f"(allowed: {', '.join(allowed)})")
     if path.is_dir():
         raise UsageError(f"{option} {text}: is a directory; give a file name")
+    if not replace and os.path.lexists(path):
+        raise UsageError(f"{option} {shown_path(text)}: exists; add --force to replace it")
     parent = path.parent
     _make_directory(parent, text, option, "its directory")
     if path.exists():

@@ -31,11 +31,13 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help=f"the file to write ({', '.join(DRAW_EXTENSIONS)})")
     p.add_argument("--engine", choices=("auto", "graphviz", "matplotlib"), default="auto",
                    help="how .png/.svg are drawn (default: graphviz when 'dot' is installed)")
+    p.add_argument("--force", action="store_true",
+                   help="replace the --out file if it exists (without it, an existing file is kept)")
     p.set_defaults(handler=main)
 
 
 def main(args: argparse.Namespace) -> int:
-    out = check_output_file(args.out, DRAW_EXTENSIONS)
+    out = check_output_file(args.out, DRAW_EXTENSIONS, replace=args.force)
     checked = load_checked_spec(args.spec)
     graph = hierarchy_graph(checked)
     suffix = out.suffix.lower()

@@ -28,11 +28,13 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--start", type=positive_int, metavar="STEP", help="first step to draw")
     p.add_argument("--end", type=positive_int, metavar="STEP", help="last step to draw")
     p.add_argument("--title", help="title of the figure (default: the trace's file name)")
+    p.add_argument("--force", action="store_true",
+                   help="replace the --out file if it exists (without it, an existing file is kept)")
     p.set_defaults(handler=main)
 
 
 def main(args: argparse.Namespace) -> int:
-    out = check_output_file(args.out, PLOT_EXTENSIONS)
+    out = check_output_file(args.out, PLOT_EXTENSIONS, replace=args.force)
     require_matplotlib()
     trace = read_trace(args.trace)
     rows = plot_trace(trace, out, start=args.start, end=args.end, title=args.title)

@@ -52,11 +52,13 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--still", type=positive_int, action="append", default=[], metavar="STEP",
                    help="also save the video frame of agent step STEP as OUT-stepSTEP.png "
                    "(repeatable)")
+    p.add_argument("--force", action="store_true",
+                   help="replace the --out file if it exists (without it, an existing file is kept)")
     p.set_defaults(handler=main)
 
 
 def main(args: argparse.Namespace) -> int:
-    out = check_output_file(args.out, VIDEO_EXTENSIONS)
+    out = check_output_file(args.out, VIDEO_EXTENSIONS, replace=args.force)
     checked, agent = session.load(args.spec)
     settings = episode_settings(checked.spec.run, args)
     info = checked.env_info

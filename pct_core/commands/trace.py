@@ -23,12 +23,14 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     add_episode_arguments(p)
     p.add_argument("--out", required=True, metavar="FILE",
                    help="the CSV file to write ('-' for standard output)")
+    p.add_argument("--force", action="store_true",
+                   help="replace the --out file if it exists (without it, an existing file is kept)")
     p.set_defaults(handler=main)
 
 
 def main(args: argparse.Namespace) -> int:
     to_stdout = args.out == "-"
-    out = None if to_stdout else check_output_file(args.out)
+    out = None if to_stdout else check_output_file(args.out, replace=args.force)
     checked, agent = session.load(args.spec)
     settings = episode_settings(checked.spec.run, args)
     try:
