@@ -63,6 +63,11 @@ def build_parser(verbs: Sequence[str] | None = None) -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
+    if sys.stdout is None:  # started with standard output closed (`pct ... >&-`)
+        if sys.stderr is not None:
+            print("pct: error: standard output is closed; give the command somewhere to write",
+                  file=sys.stderr)
+        return 2
     verb = chosen_verb(argv)
     parser = build_parser([verb] if verb else [])
     args = parser.parse_args(argv)

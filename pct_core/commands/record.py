@@ -28,6 +28,10 @@ MAX_SCALE = 16
 """The largest --scale: a 160x210 frame at 16x is 2560x3360 px, already more than a screen."""
 
 
+MAX_HISTORY = 10_000
+"""The longest strip-chart history: more steps than a panel has pixels to show them."""
+
+
 def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("record", help=summary("record"),
                        description="Play one episode and write a video with one frame per agent "
@@ -47,8 +51,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--bitrate", type=positive_int, metavar="KBPS",
                    help="MP4 bit rate in kbit/s (default: 0.15 bit per pixel, about 5000 at "
                    "60 fps and scale 3)")
-    p.add_argument("--history", type=positive_int, default=120, metavar="N",
-                   help="steps shown in the panel's strip charts (default: 120)")
+    p.add_argument("--history", type=whole_number(1, MAX_HISTORY), default=120, metavar="N",
+                   help=f"steps shown in the panel's strip charts, 1-{MAX_HISTORY} (default: 120)")
     p.add_argument("--still", type=positive_int, action="append", default=[], metavar="STEP",
                    help="also save the video frame of agent step STEP as OUT-stepSTEP.png "
                    "(repeatable)")

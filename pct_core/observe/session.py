@@ -7,15 +7,16 @@ from typing import Any
 
 import numpy as np
 
-from pct_core.play.agent import Agent
+from pct_core.binding.check import CheckedSpec, load_checked_spec
 from pct_core.binding.envs import make_env
+from pct_core.play.agent import Agent
+from pct_core.play.limits import DEFAULT_LIMITS, within_step_limit
 from pct_core.play.runner import (
     EpisodeResult,
     EpisodeSettings,
     StepObserver,
     run_episode,
 )
-from pct_core.binding.check import CheckedSpec, load_checked_spec
 
 
 def fan_out(observers: Sequence[StepObserver]) -> StepObserver:
@@ -33,7 +34,7 @@ def fan_out(observers: Sequence[StepObserver]) -> StepObserver:
 def load(spec_path: str) -> tuple[CheckedSpec, Agent]:
     """The checked spec and a fresh agent (raises ``SpecError`` with one line per problem)."""
     checked = load_checked_spec(spec_path)
-    return checked, Agent(checked)
+    return checked, within_step_limit(DEFAULT_LIMITS, "building the agent", lambda: Agent(checked))
 
 
 def play(checked: CheckedSpec, agent: Agent, settings: EpisodeSettings,
