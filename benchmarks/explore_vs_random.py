@@ -30,17 +30,17 @@ import tempfile
 from datetime import datetime, timezone
 from pathlib import Path
 
-from pct_core.games import file_stem as game_name
-from pct_core.play.agent import Agent
+from pct_core.binding.check import load_checked_spec
+from pct_core.binding.envs import make_env
 from pct_core.evaluation.agents import RandomAgent
 from pct_core.explore.analysis import explore
 from pct_core.explore.control import judge, run_probes
 from pct_core.explore.report import write_report
 from pct_core.explore.script import run_script
 from pct_core.explore.trial import trial
-from pct_core.binding.envs import make_env
+from pct_core.games import file_stem as game_name
+from pct_core.play.agent import Agent
 from pct_core.play.runner import run_episode
-from pct_core.binding.check import load_checked_spec
 
 
 

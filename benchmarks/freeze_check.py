@@ -26,11 +26,11 @@ from pathlib import Path
 
 import numpy as np
 
-from pct_core.play.agent import Agent
-from pct_core.games import game_name
-from pct_core.binding.envs import make_env
-from pct_core.play.runner import run_episode
 from pct_core.binding.check import load_checked_spec
+from pct_core.binding.envs import make_env
+from pct_core.games import game_name
+from pct_core.play.agent import Agent
+from pct_core.play.runner import run_episode
 
 RESULTS = Path(__file__).resolve().parent / "results"
 

@@ -27,12 +27,12 @@ import io
 import statistics
 import timeit
 
-from pct_core.play.agent import Agent
+from pct_core.binding.check import load_checked_spec
+from pct_core.binding.envs import make_env
 from pct_core.observe.trace import TraceWriter
 from pct_core.observe.video import FrameRenderer
-from pct_core.binding.envs import make_env
+from pct_core.play.agent import Agent
 from pct_core.play.runner import run_episode
-from pct_core.binding.check import load_checked_spec
 
 
 def main() -> None:

@@ -53,11 +53,11 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from pct_core.play.agent import Agent
+from pct_core.binding.check import CheckedSpec, check_spec
 from pct_core.binding.envs import describe_env, make_env
+from pct_core.play.agent import Agent
 from pct_core.play.runner import PlayState, play
 from pct_core.plugins.registry import load_plugins
-from pct_core.binding.check import CheckedSpec, check_spec
 from pct_core.spec.load import load_spec
 
 RESULTS = Path(__file__).resolve().parent / "results"

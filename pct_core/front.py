@@ -29,8 +29,8 @@ from typing import Any
 
 import numpy as np
 
-from pct_core.play.agent import Agent
 from pct_core.binding.check import CheckedSpec
+from pct_core.play.agent import Agent
 
 
 class LoadedAgent:

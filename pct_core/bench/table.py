@@ -16,9 +16,9 @@ from typing import Any
 import numpy as np
 
 from pct_core.bench.aggregate import METHOD, aggregate, human_normalised
-from pct_core.games import atari57_games, published_figure, published_for
 from pct_core.evaluation.stats import summarize
 from pct_core.evaluation.store import MANIFEST, ResultsDir
+from pct_core.games import atari57_games, published_figure, published_for
 
 RANDOM_AGENT = "random"
 HUMAN_AGENT = "human (Rainbow / Agent57 tables)"

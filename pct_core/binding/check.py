@@ -18,10 +18,10 @@ from typing import Any
 from pydantic import BaseModel, ValidationError
 
 from pct_core.api import EnvInfo, PerceptionProvider
-from pct_core.control.actuator import missing_combinations, parts_of
 from pct_core.binding.envs import ale_game, describe_env, make_env
-from pct_core.control.reorganise import LIMITED_FUNCTIONS
+from pct_core.control.actuator import missing_combinations, parts_of
 from pct_core.control.functions import FunctionParams, FunctionRegistry, OutputFunctionEntry
+from pct_core.control.reorganise import LIMITED_FUNCTIONS
 from pct_core.control.signals import (  # noqa: F401  (re-exported: the 0.2 names)
     CORE_SIGNALS,
     PRESS_RATE_PREFIX,

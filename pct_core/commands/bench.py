@@ -6,7 +6,6 @@ import argparse
 import sys
 from pathlib import Path
 
-from pct_core.commands import summary
 from pct_core.bench.manifest import BENCH_PROTOCOLS, DEFAULT_MANIFEST, load_manifest
 from pct_core.bench.run import (
     BENCH_JSON,
@@ -19,6 +18,8 @@ from pct_core.bench.run import (
     write_table,
 )
 from pct_core.bench.table import render
+from pct_core.commands import summary
+from pct_core.commands.eval import format_speed
 from pct_core.commands.options import (
     directory_name,
     add_backend_arguments,
@@ -26,7 +27,6 @@ from pct_core.commands.options import (
     run_option,
     time_limits,
 )
-from pct_core.commands.eval import format_speed
 from pct_core.errors import UsageError
 from pct_core.games import game_name
 from pct_core.plugins.registry import load_plugins

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 
+from pct_core.binding.check import load_checked_spec
 from pct_core.commands import summary
 from pct_core.errors import UsageError
 from pct_core.observe.graph import (
@@ -15,7 +16,6 @@ from pct_core.observe.graph import (
 )
 from pct_core.observe.graph_picture import render_picture
 from pct_core.paths import check_output_file
-from pct_core.binding.check import load_checked_spec
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:

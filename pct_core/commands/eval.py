@@ -14,11 +14,11 @@ from pct_core.commands.options import (
     run_option,
     time_limits,
 )
-from pct_core.evaluation.backends import BACKENDS
 from pct_core.evaluation.agents import AGENT_KINDS, DEFAULT_AGENT, RANDOM
-from pct_core.evaluation.setup import default_out, plan_of
+from pct_core.evaluation.backends import BACKENDS
 from pct_core.evaluation.protocols import PROTOCOLS
 from pct_core.evaluation.runner import evaluate, replay_command
+from pct_core.evaluation.setup import default_out, plan_of
 from pct_core.evaluation.store import EPISODES, HISTOGRAM, SUMMARY
 from pct_core.play.runner import describe_end
 from pct_core.plugins.registry import load_plugins

@@ -8,10 +8,10 @@ from importlib import resources
 from pathlib import Path
 from string import Template
 
+from pct_core.binding.envs import make_env
 from pct_core.commands import summary
 from pct_core.errors import EnvError, UsageError
 from pct_core.paths import check_output_dir, shown_path
-from pct_core.binding.envs import make_env
 from pct_core.spec.model import EnvSpec
 
 NAME = re.compile(r"^[a-z][a-z0-9]*$")

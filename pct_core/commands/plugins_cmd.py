@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import argparse
 
+from pct_core.binding.check import CORE_SIGNALS, PRESS_RATE_PREFIX
 from pct_core.commands import summary
 from pct_core.plugins.registry import DISABLE_AUTOLOAD_ENV, load_plugins
-from pct_core.binding.check import CORE_SIGNALS, PRESS_RATE_PREFIX
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:

@@ -6,8 +6,8 @@ import argparse
 
 from pathlib import Path
 
-from pct_core.commands import summary
 from pct_core.bench.run import is_bench_dir, read_table
+from pct_core.commands import summary
 from pct_core.evaluation.report import load_run, render_report
 
 

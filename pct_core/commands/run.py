@@ -7,6 +7,8 @@ import os
 import statistics
 import sys
 
+from pct_core.binding.check import load_checked_spec
+from pct_core.binding.envs import make_env
 from pct_core.commands import summary
 from pct_core.commands.options import (
     add_episode_arguments,
@@ -15,12 +17,10 @@ from pct_core.commands.options import (
     run_option,
     time_limits,
 )
-from pct_core.play.agent import Agent
 from pct_core.errors import UsageError
-from pct_core.binding.envs import make_env
+from pct_core.play.agent import Agent
 from pct_core.play.limits import within_step_limit
 from pct_core.play.runner import EpisodeResult, describe_end, run_episode
-from pct_core.binding.check import load_checked_spec
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:

@@ -5,8 +5,8 @@ from __future__ import annotations
 import argparse
 import json
 
-from pct_core.commands import summary
 from pct_core.binding.docs import json_schema, markdown_reference
+from pct_core.commands import summary
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:

@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import argparse
 
+from pct_core.binding.check import load_checked_spec
 from pct_core.commands import summary
 from pct_core.errors import SpecError
 from pct_core.plugins.registry import load_plugins
-from pct_core.binding.check import load_checked_spec
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:

@@ -30,12 +30,12 @@ from typing import Any, Protocol
 import gymnasium as gym
 import numpy as np
 
-from pct_core.play.agent import Agent
-from pct_core.play.reorganise import ReorganisingAgent
+from pct_core.binding.check import CheckedSpec
 from pct_core.evaluation.plan import EvalPlan, check_plan
 from pct_core.evaluation.store import SPEC_COPY
+from pct_core.play.agent import Agent
+from pct_core.play.reorganise import ReorganisingAgent
 from pct_core.plugins.registry import PluginRegistry
-from pct_core.binding.check import CheckedSpec
 from pct_core.spec.model import EnvSpec
 
 HIERARCHY, RANDOM, REORGANISING = "hierarchy", "random", "reorganising"

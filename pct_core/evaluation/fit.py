@@ -23,10 +23,10 @@ from typing import Any
 import gymnasium as gym
 import yaml
 
-from pct_core.errors import UsageError
-from pct_core.games import game_name
-from pct_core.evaluation.protocols import Protocol
 from pct_core.binding.envs import register_ale
+from pct_core.errors import UsageError
+from pct_core.evaluation.protocols import Protocol
+from pct_core.games import game_name
 from pct_core.spec.model import EnvSpec
 
 

@@ -15,6 +15,8 @@ from typing import Any
 
 import yaml
 
+from pct_core.binding.check import CheckedSpec, check_spec
+from pct_core.binding.envs import known_env_ids, suggest_env_ids
 from pct_core.errors import UsageError
 from pct_core.evaluation.protocols import (
     PROTOCOLS,
@@ -23,9 +25,7 @@ from pct_core.evaluation.protocols import (
     protocol_noop_max,
 )
 from pct_core.games import game_of
-from pct_core.binding.envs import known_env_ids, suggest_env_ids
 from pct_core.plugins.registry import PluginRegistry, load_plugins
-from pct_core.binding.check import CheckedSpec, check_spec
 from pct_core.spec.load import LoadedSpec, load_spec, parse_spec
 from pct_core.spec.model import ONE_AXIS_KEYS, EnvSpec, RunSpec
 from pct_core.spec.yaml_lines import LocatedData

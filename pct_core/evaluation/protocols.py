@@ -13,9 +13,9 @@ from typing import Any
 
 import gymnasium as gym
 
+from pct_core.binding.envs import register_ale
 from pct_core.errors import UsageError
 from pct_core.games import game_of
-from pct_core.binding.envs import register_ale
 from pct_core.spec.model import EnvKwargs, EnvSpec, HierarchySpec
 
 FRAME_CAP = 108_000

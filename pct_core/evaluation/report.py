@@ -7,10 +7,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from pct_core.games import PublishedScore, published_for
 from pct_core.evaluation.protocols import PROTOCOLS
 from pct_core.evaluation.stats import summarize
 from pct_core.evaluation.store import ResultsDir, requested_episodes
+from pct_core.games import PublishedScore, published_for
 
 APPROX = "≈"
 DIFFERENT = "different protocol"

@@ -13,7 +13,6 @@ from typing import Any, TextIO
 
 from pct_core.evaluation import backends
 from pct_core.evaluation.agents import agent_kind
-from pct_core.games import game_facts
 from pct_core.evaluation.plan import EvalPlan
 from pct_core.evaluation.plot import MATPLOTLIB_MISSING, write_histogram
 from pct_core.evaluation.stats import summarize
@@ -26,6 +25,7 @@ from pct_core.evaluation.store import (
     ResultsDir,
     write_atomic,
 )
+from pct_core.games import game_facts
 from pct_core.play.limits import DEFAULT_LIMITS, TimeLimits
 from pct_core.play.runner import describe_end
 

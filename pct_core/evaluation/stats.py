@@ -7,8 +7,8 @@ from typing import Any
 
 import numpy as np
 
-from pct_core.games import game_facts
 from pct_core.evaluation.store import Episode
+from pct_core.games import game_facts
 from pct_core.play.runner import END_REASONS, FROZEN, MAX_FRAMES
 
 BOOTSTRAP_RESAMPLES = 10_000

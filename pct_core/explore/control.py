@@ -29,8 +29,8 @@ from dataclasses import dataclass, field
 import cv2
 import numpy as np
 
-from pct_core.errors import EnvError, UsageError
 from pct_core.binding.envs import make_env
+from pct_core.errors import EnvError, UsageError
 from pct_core.spec.model import EnvKwargs, EnvSpec
 from pct_perception.colour import pack_rgb
 

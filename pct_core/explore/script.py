@@ -12,8 +12,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pct_core.errors import EnvError, UsageError
 from pct_core.binding.envs import make_env
+from pct_core.errors import EnvError, UsageError
 from pct_core.spec.model import EnvKwargs, EnvSpec
 
 

@@ -18,10 +18,10 @@ from typing import Any
 
 import numpy as np
 
-from pct_core.play.agent import Agent
-from pct_core.binding.envs import make_env
-from pct_core.play.runner import run_episode
 from pct_core.binding.check import load_checked_spec
+from pct_core.binding.envs import make_env
+from pct_core.play.agent import Agent
+from pct_core.play.runner import run_episode
 
 
 STILL = 600

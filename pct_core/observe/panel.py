@@ -16,9 +16,9 @@ import cv2
 import numpy as np
 
 from pct_core.api import CYAN, GREEN, ORANGE, RED, WHITE, Colour
-from pct_core.play.agent import Agent
 from pct_core.observe.overlay import dashed_line, text_width
 from pct_core.observe.overlay import put_text as _put_text
+from pct_core.play.agent import Agent
 
 GREY: Colour = (150, 150, 150)
 DARK: Colour = (60, 60, 60)

@@ -29,10 +29,10 @@ from typing import IO, Any
 
 import numpy as np
 
-from pct_core.play.agent import Agent
+from pct_core.binding.check import core_signals
 from pct_core.errors import UsageError
 from pct_core.paths import InputFileError, read_text_file
-from pct_core.binding.check import core_signals
+from pct_core.play.agent import Agent
 
 STEP_COLUMNS = ("step", "frame", "action", "action_meaning", "reward", "score", "lives", "pressed")
 UNIT_QUANTITIES = ("reference", "perception", "error", "output")

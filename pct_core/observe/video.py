@@ -18,10 +18,10 @@ import cv2
 import numpy as np
 
 from pct_core.api import RED
-from pct_core.play.agent import Agent
 from pct_core.errors import UsageError
 from pct_core.observe.overlay import annotation_source, draw_annotations
 from pct_core.observe.panel import SignalPanel
+from pct_core.play.agent import Agent
 
 VIDEO_EXTENSIONS = (".mp4", ".gif")
 MP4_CODEC = "mp4v"

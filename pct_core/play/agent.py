@@ -9,9 +9,9 @@ from operator import itemgetter
 import numpy as np
 
 from pct_core.api import Perceiver
+from pct_core.binding.check import CheckedSpec
 from pct_core.control.hierarchy import Hierarchy
 from pct_core.errors import PerceptionError, exception_line
-from pct_core.binding.check import CheckedSpec
 
 
 class Agent:

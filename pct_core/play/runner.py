@@ -11,8 +11,8 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
-from pct_core.play.agent import Agent
 from pct_core.errors import EnvError, EpisodeError, EpisodeTimeoutError
+from pct_core.play.agent import Agent
 from pct_core.play.freeze import FreezeRule
 from pct_core.play.limits import (
     DEFAULT_LIMITS,

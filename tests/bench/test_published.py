@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from pct_core.games import atari57_games, published_figure, published_scores
 from pct_core.binding.envs import known_env_ids
+from pct_core.games import atari57_games, published_figure, published_scores
 
 
 def test_all_57_games_have_random_human_agent57_and_muzero_figures():

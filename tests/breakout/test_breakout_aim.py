@@ -8,9 +8,9 @@ from pct_breakout.landing import BrickField, march, path_hits
 from pct_breakout.perception import BreakoutParams, BreakoutPerceiver
 
 from pct_core.api import EnvInfo
+from pct_core.binding.check import check_spec
 from pct_core.control.hierarchy import Hierarchy
 from pct_core.plugins.registry import load_plugins
-from pct_core.binding.check import check_spec
 from pct_core.spec.load import load_spec
 
 HIERARCHIES = Path(__file__).resolve().parents[2] / "hierarchies"

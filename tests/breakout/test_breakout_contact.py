@@ -17,9 +17,9 @@ from pct_breakout.perception import BreakoutParams, BreakoutPerceiver
 from support import ROOT
 
 from pct_core.api import EnvInfo
-from pct_core.play.agent import Agent
-from pct_core.binding.envs import make_env, register_ale
 from pct_core.binding.check import load_checked_spec
+from pct_core.binding.envs import make_env, register_ale
+from pct_core.play.agent import Agent
 from pct_perception.paddle_response import PaddleResponse
 
 SPEC = ROOT / "hierarchies" / "breakout-v5.yaml"

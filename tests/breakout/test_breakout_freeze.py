@@ -13,8 +13,8 @@ from __future__ import annotations
 import numpy as np
 from support import RamPlayer
 
-from pct_core.games import game_facts
 from pct_core.binding.envs import make_env
+from pct_core.games import game_facts
 from pct_core.play.runner import FROZEN, run_episode
 from pct_core.spec.model import EnvSpec
 

@@ -5,9 +5,9 @@ from __future__ import annotations
 from pathlib import Path
 
 from pct_core.api import PerceptionProvider
+from pct_core.binding.check import CheckedSpec, check_spec
 from pct_core.control.hierarchy import Hierarchy
 from pct_core.plugins.registry import PluginInfo, PluginRegistry
-from pct_core.binding.check import CheckedSpec, check_spec
 from pct_core.spec.load import load_spec
 
 SIGNALS = {"a": "test signal a", "b": "test signal b", "go": "1 when a launch is needed"}

@@ -6,11 +6,11 @@ import pytest
 from core.fixtures import registry
 from support import run_pct
 
+from pct_core.binding.check import check_spec
 from pct_core.cli import main
 from pct_core.control.actuator import combined_name, missing_combinations, parts_of
 from pct_core.control.hierarchy import Hierarchy
 from pct_core.errors import SpecError
-from pct_core.binding.check import check_spec
 from pct_core.spec.load import load_spec
 from pct_core.spec.model import AxisSpec
 

@@ -11,9 +11,9 @@ import math
 import pytest
 from fixtures import checked
 
-from pct_core.play.agent import Agent
-from pct_core.errors import EpisodeError
 from pct_core.binding.envs import make_env
+from pct_core.errors import EpisodeError
+from pct_core.play.agent import Agent
 from pct_core.play.runner import run_episode
 from pct_core.spec.model import EnvSpec
 

@@ -7,11 +7,11 @@ import pytest
 from support import HIERARCHIES
 
 import pct_core
-from pct_core.errors import UsageError
-from pct_core.play.runner import run_episode
 from pct_core.binding.check import load_checked_spec
-from pct_core.play.agent import Agent
 from pct_core.binding.envs import make_env, register_ale
+from pct_core.errors import UsageError
+from pct_core.play.agent import Agent
+from pct_core.play.runner import run_episode
 
 FRAMES = 3000
 

@@ -21,6 +21,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from support import ROOT
 
+from pct_core.binding.check import load_checked_spec
 from pct_core.control.functions import Choose
 from pct_core.control.fused import bound_call, fuse_unit
 from pct_core.control.hierarchy import Hierarchy
@@ -38,7 +39,6 @@ from pct_core.control.units import (
     Proportional,
     Sign,
 )
-from pct_core.binding.check import load_checked_spec
 from pct_core.spec.model import PerceptionInput, ReferenceInput
 
 SIGNAL_NAMES = ("a", "b", "c", "d")

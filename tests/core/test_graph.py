@@ -5,6 +5,7 @@ from pathlib import Path
 import pytest
 from core.fixtures import PROVIDER, checked, hierarchy
 
+from pct_core.binding.check import check_spec
 from pct_core.control.functions import (
     TRANSFORMS,
     EColi,
@@ -19,7 +20,6 @@ from pct_core.control.functions import (
 from pct_core.control.units import Proportional
 from pct_core.observe.graph import actuator_lines
 from pct_core.plugins.registry import PluginInfo, PluginRegistry
-from pct_core.binding.check import check_spec
 from pct_core.spec.load import load_spec
 from pct_core.spec.model import TransformName
 

@@ -20,13 +20,13 @@ from core.fixtures import SIGNALS, DictPerceiver
 from support import ROOT
 
 from pct_core.api import PerceptionProvider, PositionalPerceiver
-from pct_core.play.agent import Agent
+from pct_core.binding.check import check_spec, load_checked_spec
+from pct_core.binding.envs import make_env
 from pct_core.control.hierarchy import Hierarchy
 from pct_core.errors import EpisodeError, PerceptionError
-from pct_core.binding.envs import make_env
+from pct_core.play.agent import Agent
 from pct_core.play.runner import run_episode
 from pct_core.plugins.registry import PluginInfo, PluginRegistry, load_plugins
-from pct_core.binding.check import check_spec, load_checked_spec
 from pct_core.spec.load import load_spec
 from pct_core.spec.model import EnvSpec
 

@@ -6,9 +6,9 @@ import pytest
 from core.fixtures import SIGNALS, DictPerceiver
 
 from pct_core.api import PerceptionProvider
+from pct_core.binding.check import check_spec, is_reserved_signal
 from pct_core.errors import SpecError
 from pct_core.plugins.registry import PluginInfo, PluginRegistry
-from pct_core.binding.check import check_spec, is_reserved_signal
 from pct_core.spec.load import load_spec
 
 SPEC = """\

@@ -26,9 +26,9 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from support import HIERARCHIES, run_pct
 
+from pct_core.binding.check import load_checked_spec
 from pct_core.errors import SpecError
 from pct_core.plugins.registry import PluginRegistry, load_plugins
-from pct_core.binding.check import load_checked_spec
 
 SHIPPED = sorted(p for p in HIERARCHIES.glob("*.yaml") if p.name != "bench.yaml")  # no manifest
 TEXTS = [path.read_text() for path in SHIPPED]

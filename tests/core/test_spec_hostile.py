@@ -14,8 +14,8 @@ import fixtures
 import pytest
 from support import HIERARCHIES, run_pct
 
-from pct_core.cli import main
 from pct_core.binding.check import check_spec, load_checked_spec
+from pct_core.cli import main
 from pct_core.spec.load import load_spec
 
 BREAKOUT = (HIERARCHIES / "breakout.yaml").read_text()

@@ -7,12 +7,12 @@ from eval_support import BREAKOUT
 from support import ROOT
 
 from pct_core.errors import UsageError
-from pct_core.games import game_facts, published_for, published_scores
 from pct_core.evaluation.plan import make_plan, spec_hash
 from pct_core.evaluation.protocols import PROTOCOLS, protocol_env
-from pct_core.games import game_of
 from pct_core.evaluation.stats import bootstrap_ci, summarize
 from pct_core.evaluation.store import Episode
+from pct_core.games import game_facts, published_for, published_scores
+from pct_core.games import game_of
 from pct_core.spec.load import load_spec
 from pct_core.spec.model import EnvKwargs, EnvSpec
 

@@ -7,11 +7,11 @@ import json
 
 from support import HIERARCHIES
 
+from pct_core.binding.envs import make_env
 from pct_core.cli import main
 from pct_core.evaluation.agents import RandomAgent, agent_kind
 from pct_core.evaluation.episode import EpisodePlayer
 from pct_core.evaluation.plan import make_random_plan
-from pct_core.binding.envs import make_env
 from pct_core.play.runner import noop_count
 
 PLAYED = ("score", "noops", "frames", "steps", "lives_lost", "end_reason")

@@ -25,13 +25,13 @@ from dataclasses import dataclass
 import numpy as np
 import pytest
 
+from pct_core.binding.check import load_checked_spec
+from pct_core.binding.envs import make_env
 from pct_core.explore.analysis import Exploration, explore
 from pct_core.explore.control import judge, run_probes
 from pct_core.explore.script import run_script
 from pct_core.explore.suggest import best_of, candidates, other_player
 from pct_core.explore.trial import trial_score
-from pct_core.binding.envs import make_env
-from pct_core.binding.check import load_checked_spec
 from pct_core.spec.model import EnvKwargs, EnvSpec
 
 Box = tuple[int, int, int, int]  # x, y, w, h

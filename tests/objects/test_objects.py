@@ -10,10 +10,10 @@ import pytest
 from support import HIERARCHIES
 
 from pct_core.api import EnvInfo
+from pct_core.binding.check import load_checked_spec
+from pct_core.binding.envs import make_env
 from pct_core.cli import main
 from pct_core.play.agent import Agent
-from pct_core.binding.envs import make_env
-from pct_core.binding.check import load_checked_spec
 from pct_objects.params import ObjectsParams
 from pct_objects.perception import ObjectsPerceiver, signals_for
 

@@ -12,8 +12,8 @@ import cv2
 import pytest
 from support import HIERARCHIES, ROOT, one_line_error, run_pct
 
-from pct_core.observe.trace import STEP_COLUMNS, UNIT_QUANTITIES
 from pct_core.binding.check import load_checked_spec
+from pct_core.observe.trace import STEP_COLUMNS, UNIT_QUANTITIES
 
 FRAMES = 300
 GAMES = ["breakout", "pong"]

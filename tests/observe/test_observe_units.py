@@ -19,7 +19,6 @@ from pct_core.api import (
     Point,
     colour_of,
 )
-from pct_core.play.agent import Agent
 from pct_core.errors import UsageError
 from pct_core.observe.overlay import (
     annotation_source,
@@ -28,6 +27,7 @@ from pct_core.observe.overlay import (
 )
 from pct_core.observe.trace import TraceWriter, read_trace, trace_columns
 from pct_core.observe.video import FrameRenderer, Recorder
+from pct_core.play.agent import Agent
 
 TWO_LEVELS = """
 units:

@@ -16,8 +16,8 @@ from pathlib import Path
 
 import pytest
 
-from pct_core.control.hierarchy import Hierarchy
 from pct_core.binding.check import load_checked_spec
+from pct_core.control.hierarchy import Hierarchy
 from pct_core.spec.load import load_spec
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -21,10 +21,10 @@ from pct_paper.perception import (
     line_landing,
 )
 
-from pct_core.control.hierarchy import Hierarchy
-from pct_core.binding.envs import register_ale
-from pct_core.plugins.registry import load_plugins
 from pct_core.binding.check import check_spec
+from pct_core.binding.envs import register_ale
+from pct_core.control.hierarchy import Hierarchy
+from pct_core.plugins.registry import load_plugins
 from pct_core.spec.load import load_spec
 
 PAPER_YAML = Path(__file__).resolve().parents[2] / "hierarchies" / "breakout-paper.yaml"

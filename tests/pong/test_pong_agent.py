@@ -6,10 +6,10 @@ import re
 
 from support import HIERARCHIES, run_pct
 
-from pct_core.play.agent import Agent
-from pct_core.binding.envs import make_env
-from pct_core.play.runner import run_episode
 from pct_core.binding.check import load_checked_spec
+from pct_core.binding.envs import make_env
+from pct_core.play.agent import Agent
+from pct_core.play.runner import run_episode
 
 EPISODE = re.compile(r"episode 1: seed (\d+)  score (-?\d+)  frames (\d+)")
 

@@ -20,8 +20,8 @@ import numpy as np
 import pytest
 from support import RamPlayer
 
-from pct_core.games import game_facts
 from pct_core.binding.envs import make_env
+from pct_core.games import game_facts
 from pct_core.play.freeze import FreezeRule
 from pct_core.play.runner import FROZEN, PlayState, play, run_episode
 from pct_core.spec.model import EnvSpec
