@@ -29,9 +29,10 @@ from typing import Any, TypeVar
 
 from pct_core.errors import EpisodeTimeoutError
 
-DEFAULT_STEP_SECONDS = 60.0
+DEFAULT_STEP_SECONDS = 300.0
 """A single agent step (perceive, control, act, emulate) this long is a hang, not a slow step:
-the slowest shipped spec takes well under 0.1 s for its slowest step."""
+the slowest shipped spec takes well under 0.1 s for its slowest step, but a first step that
+compiles the numba detector took over 60 s on a machine running four evaluations at once."""
 DEFAULT_EPISODE_SECONDS = 4 * 3600.0
 """An episode this long is a hang: the 108,000-frame cap of every protocol is reached in minutes."""
 
