@@ -1,10 +1,10 @@
 # Atlantis from YAML only (generic `objects` perception). Three fixed guns: FIRE shoots the
-# centre one straight up (x 75), LEFTFIRE the left one up and right, RIGHTFIRE the right one up
-# and left. The target is the lowest ship in the three lanes (rows 17-70). The tree's reference
-# scans +-40 px about it every 4 steps, so both side guns' diagonal fire lines sweep across it
-# (biased towards its side); a fire axis shoots the centre gun while it is within 15 px of it.
+# centre one straight up, LEFTFIRE the left one up and right, RIGHTFIRE the right one up and left.
+# A gun fires once per press, so held fire shoots nothing: a 5-step volley (centre, left, release,
+# right, release) keeps all three guns shooting. The tree still tracks the lowest ship (rows
+# 17-70); its position level is off (gain 0), so the volley alone drives the guns axis.
 name: atlantis
-description: Sweep the side guns' fire across the lowest ship, the centre gun when it is above it.
+description: Keep all three guns shooting in a press-release volley; the tree follows the lowest ship.
 env:
   id: ALE/Atlantis-v5
   frameskips: [1, 4]
@@ -22,19 +22,22 @@ perception:
       ship: {not_colours: [[0, 0, 0]], rows: [17, 71], columns: [0, 160], pick: lowest,
              band: 10, split_wider: 17, max_size: 24}
 units:
-  sweep:
-    description: the scan, -1 and +1 in turn every 4 steps (times 40 px in the tree)
+  volley_guns:
+    description: the side guns in the volley, one value per step (+1 left, -1 right, 0 release)
     perception: episode_step
     reference: 0
     gain: -1.0
-    output: {function: cycle, period: 4.0, values: [-1.0, 1.0]}
-  centre:
-    description: +1 while the ship is within 15 px of the centre gun (fire it), else -1
-    switch: {compare: {signals: {distance: 1.0}, transform: abs}, below: 15}
+    output: {function: cycle, period: 1.0, values: [0.0, 1.0, 0.0, -1.0, 0.0]}
+  volley_centre:
+    description: the centre gun in the volley, one value per step (1 fire, 0 not)
+    perception: episode_step
+    reference: 0
+    gain: -1.0
+    output: {function: cycle, period: 1.0, values: [1.0, 0.0, 0.0, 0.0, 0.0]}
   distance:
-    description: centre gun minus the ship's column (px), against the scan offset
+    description: centre gun minus the lowest ship's column (px)
     perception: distance
-    reference: {units: {sweep: 40}}
+    reference: 0
     gain: 0.5
     output: {function: proportional, limit: [-12.0, 12.0]}
   direction:
@@ -44,22 +47,22 @@ units:
     gain: 2.0
     output: {function: proportional, limit: [-24.0, 24.0]}
   position:
-    description: centre gun minus the ship's column (px)
+    description: centre gun minus the ship's column (px); off (gain 0), the volley aims
     perception: distance
-    reference: {units: {direction: 1.0, sweep: 40}}
-    gain: 0.0333
+    reference: {unit: direction}
+    gain: 0.0
     output: {function: proportional, limit: [-2.0, 2.0]}
   press:
-    description: signed press rate (-1 full RIGHTFIRE .. +1 full LEFTFIRE)
+    description: signed press (-1 RIGHTFIRE .. +1 LEFTFIRE), the volley's side guns
     perception: press_rate_guns
-    reference: {unit: position}
+    reference: {units: {position: 1.0, volley_guns: 2.0}}
     gain: 1.0
     output: {function: proportional}
 actuator:
   axes:
-    guns: {input: press, positive: LEFTFIRE, negative: RIGHTFIRE, dead_band: 1.0, press_limit: 2,
-           press_rate_slow: 1}
-    fire: {input: centre, positive: FIRE, dead_band: 0.5, press_limit: 2}
+    guns: {input: press, positive: LEFTFIRE, negative: RIGHTFIRE, dead_band: 1.0,
+           press_rate_slow: 4}
+    fire: {input: volley_centre, positive: FIRE, dead_band: 0.5}
   launch: {enabled: false}
 run:
   episodes: 1
