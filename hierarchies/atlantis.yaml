@@ -1,8 +1,8 @@
 # Atlantis from YAML only (generic `objects` perception). Three fixed guns: FIRE shoots the
 # centre one straight up, LEFTFIRE the left one up and right, RIGHTFIRE the right one up and left.
-# A gun fires once per press, so held fire shoots nothing: a 5-step volley (centre, left, release,
-# right, release) keeps all three guns shooting. The tree still tracks the lowest ship (rows
-# 17-70); its position level is off (gain 0), so the volley alone drives the guns axis.
+# A gun fires once per press (held fire shoots nothing): a volley timed in emulator frames, period
+# 5 (centre, left, right, release, release), keeps all three shooting; at frameskip 4 it plays as
+# centre, -, -, right, left. The tree follows the lowest ship; position's gain is 0 (the volley aims).
 name: atlantis
 description: Keep all three guns shooting in a press-release volley; the tree follows the lowest ship.
 env:
@@ -23,14 +23,14 @@ perception:
              band: 10, split_wider: 17, max_size: 24}
 units:
   volley_guns:
-    description: the side guns in the volley, one value per step (+1 left, -1 right, 0 release)
-    perception: episode_step
+    description: the side guns in the volley, one value per frame (+1 left, -1 right, 0 release)
+    perception: episode_frame
     reference: 0
     gain: -1.0
-    output: {function: cycle, period: 1.0, values: [0.0, 1.0, 0.0, -1.0, 0.0]}
+    output: {function: cycle, period: 1.0, values: [0.0, 1.0, -1.0, 0.0, 0.0]}
   volley_centre:
-    description: the centre gun in the volley, one value per step (1 fire, 0 not)
-    perception: episode_step
+    description: the centre gun in the volley, one value per frame (1 fire, 0 not)
+    perception: episode_frame
     reference: 0
     gain: -1.0
     output: {function: cycle, period: 1.0, values: [1.0, 0.0, 0.0, 0.0, 0.0]}
