@@ -18,3 +18,4 @@ games:
   FishingDerby: fishingderby.yaml
   Riverraid: riverraid.yaml
   Gopher: gopher.yaml
+  NameThisGame: namethisgame.yaml
