@@ -21,9 +21,9 @@ from pct_core.bench.table import render
 from pct_core.commands import summary
 from pct_core.commands.eval import format_speed
 from pct_core.commands.options import (
-    directory_name,
     add_backend_arguments,
     backend_workers,
+    directory_name,
     run_option,
     time_limits,
 )

@@ -8,9 +8,9 @@ from pathlib import Path
 
 from pct_core.commands import summary
 from pct_core.commands.options import (
-    directory_name,
     add_backend_arguments,
     backend_workers,
+    directory_name,
     run_option,
     time_limits,
 )

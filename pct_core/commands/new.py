@@ -12,6 +12,7 @@ from pct_core.binding.envs import make_env
 from pct_core.commands import summary
 from pct_core.errors import EnvError, UsageError
 from pct_core.paths import check_output_dir, shown_path
+from pct_core.plugins.registry import load_plugins
 from pct_core.spec.model import EnvSpec
 
 NAME = re.compile(r"^[a-z][a-z0-9]*$")
@@ -62,6 +63,10 @@ def main(args: argparse.Namespace) -> int:
         raise UsageError(f"NAME must be 1-{MAX_NAME} lower-case letters and digits starting "
                          f"with a letter (it becomes the package pct_NAME), got "
                          f"{shown_path(name)!r}")
+    owner = load_plugins().provider_owner(name)
+    if owner is not None:  # its package would shadow the installed plugin of that name
+        raise UsageError(f"NAME {name!r} is taken: perception {name!r} is provided by plugin "
+                         f"{owner.name!r} ({owner.distribution}); choose another name")
     out: Path = args.out or Path(f"pct-{name}")
     try:
         taken = out.exists() and (not out.is_dir() or any(out.iterdir()))

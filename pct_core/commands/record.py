@@ -46,7 +46,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--scale", type=whole_number(1, MAX_SCALE), default=3, metavar="N",
                    help=f"upscale the frame N times, nearest neighbour, 1-{MAX_SCALE} "
                    "(default: 3)")
-    p.add_argument("--fps", type=positive_int, metavar="N",
+    p.add_argument("--fps", type=whole_number(1, 1000), metavar="N",
                    help="frames per second of the video (default: real time, 60 / frameskip)")
     p.add_argument("--bitrate", type=positive_int, metavar="KBPS",
                    help="MP4 bit rate in kbit/s (default: 0.15 bit per pixel, about 5000 at "

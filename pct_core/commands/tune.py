@@ -10,12 +10,12 @@ from pathlib import Path
 
 from pct_core.commands import summary
 from pct_core.commands.options import (
-    directory_name,
     add_backend_arguments,
     backend_workers,
-    positive_int,
+    directory_name,
     run_option,
     time_limits,
+    whole_number,
 )
 from pct_core.evaluation.fit import check_fit
 from pct_core.evaluation.protocols import PROTOCOLS
@@ -35,6 +35,10 @@ def _step(text: str) -> float:
     return value
 
 
+MAX_TRIALS = 100_000
+"""The most trials a study may be asked for (each plays whole episodes)."""
+
+
 def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "tune", help=summary("tune"),
@@ -51,7 +55,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="the environment and start rules every trial is played under")
     p.add_argument("--episodes", type=run_option("episodes"), metavar="N", required=True,
                    help="episodes per trial; the score of a trial is their mean")
-    p.add_argument("--trials", type=positive_int, metavar="T", default=30,
+    p.add_argument("--trials", type=whole_number(1, MAX_TRIALS), metavar="T", default=30,
                    help="trials in the study (those already in the storage count; default 30)")
     p.add_argument("--method", choices=METHODS, default="ecoli",
                    help="ecoli (default): Powers' reorganisation; tpe, cmaes: Optuna's samplers")
@@ -67,7 +71,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help=f"ecoli: length of one move in the normalised space (default "
                    f"{DEFAULT_STEP})")
     add_backend_arguments(p)
-    p.add_argument("--study", metavar="DIR|URL",
+    p.add_argument("--study", type=directory_name, metavar="DIR|URL",
                    help="the study storage: a directory (DIR/study.db, SQLite) or a database "
                    "URL Optuna accepts (default: the --out directory)")
     p.add_argument("--out", type=directory_name, metavar="DIR",

@@ -146,3 +146,38 @@ def test_a_blocking_factory_ends_at_the_episode_time_limit(slow_factory, tmp_pat
     result = run_pct(*args, "--episode-timeout", "2", "--step-timeout", "2", env=env,
                      timeout=HANG_GUARD)
     assert "time limit" in result.stderr + result.stdout, result.stderr
+
+
+# --- found by the re-audit after the fixes ----------------------------------------------------
+
+@pytest.mark.parametrize("command", [
+    ["tune", str(PONG), "--protocol", "paper", "--episodes", "1", "--trials", "99999999999"],
+    ["tune", str(PONG), "--protocol", "paper", "--episodes", "1", "--study", ""],
+    ["record", str(PONG), "--out", "x.mp4", "--fps", "99999999999"],
+    ["record", str(PONG), "--out", "x.mp4", "--history", "999999999"],
+])
+def test_unbounded_options_of_the_re_audit_are_refused(command: list[str]) -> None:
+    with pytest.raises(SystemExit) as stop:
+        build_parser().parse_args(command)
+    assert stop.value.code == 2
+
+
+def test_new_refuses_the_name_of_an_installed_plugin(tmp_path: Path, capsys) -> None:
+    """`pct new pong` scaffolded a package that would shadow the built-in plugin."""
+    from pct_core.cli import main
+
+    assert main(["new", "pong", "--out", str(tmp_path / "p")]) == 2
+    assert "NAME 'pong' is taken: perception 'pong' is provided by plugin 'pong'" in \
+        capsys.readouterr().err
+    assert not (tmp_path / "p").exists()
+
+
+def test_a_closed_standard_output_is_one_line() -> None:
+    import subprocess
+    import sys
+
+    code = "import sys; sys.stdout = None; from pct_core.cli import main; sys.exit(main(['schema']))"
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert done.returncode == 2 and "Traceback" not in done.stderr
+    assert done.stderr.strip() == "pct: error: standard output is closed; give the command " \
+        "somewhere to write"
