@@ -176,7 +176,8 @@ def test_a_closed_standard_output_is_one_line() -> None:
     import subprocess
     import sys
 
-    code = "import sys; sys.stdout = None; from pct_core.cli import main; sys.exit(main(['schema']))"
+    code = ("import sys; sys.stdout = None; from pct_core.cli import main; "
+            "sys.exit(main(['schema']))")
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert done.returncode == 2 and "Traceback" not in done.stderr
     assert done.stderr.strip() == "pct: error: standard output is closed; give the command " \
