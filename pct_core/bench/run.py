@@ -26,8 +26,8 @@ from pct_core.evaluation.plan import EvalPlan
 from pct_core.evaluation.runner import Progress, evaluate
 from pct_core.evaluation.setup import plan_of
 from pct_core.evaluation.store import MANIFEST, ResultsDir, check_same_evaluation, write_atomic
+from pct_core.limits import DEFAULT_LIMITS, TimeLimits
 from pct_core.paths import InputFileError, read_text_file
-from pct_core.play.limits import DEFAULT_LIMITS, TimeLimits
 from pct_core.plugins.registry import PluginRegistry
 
 BENCH_JSON, BENCH_MD, BENCH_PNG = "bench.json", "bench.md", "bench.png"

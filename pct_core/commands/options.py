@@ -9,7 +9,7 @@ from collections.abc import Callable
 
 from pct_core.errors import UsageError
 from pct_core.evaluation.backends import BACKENDS, DEFAULT_BACKEND
-from pct_core.play.limits import (
+from pct_core.limits import (
     DEFAULT_EPISODE_SECONDS,
     DEFAULT_STEP_SECONDS,
     EPISODE_OPTION,

@@ -18,8 +18,8 @@ from pct_core.commands.options import (
     time_limits,
 )
 from pct_core.errors import UsageError
+from pct_core.limits import within_step_limit
 from pct_core.play.agent import Agent
-from pct_core.play.limits import within_step_limit
 from pct_core.play.runner import EpisodeResult, describe_end, run_episode
 
 

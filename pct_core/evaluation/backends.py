@@ -5,7 +5,7 @@ Every backend is a :class:`Backend` in :data:`BACKENDS`: it takes the same work
 ``emit`` in the calling process, in the order the episodes finish. Results do
 not depend on the backend or the number of workers (see
 :mod:`pct_core.evaluation.episode`). Each enforces the time limits of play
-(:mod:`pct_core.play.limits`): in the playing process always, and from outside
+(:mod:`pct_core.limits`): in the playing process always, and from outside
 where it can (a local worker that stopped is killed; a Ray task past its
 episode limit is cancelled); a timed-out episode is a ``timeout`` row and its
 worker is replaced.
@@ -30,7 +30,7 @@ from pct_core.errors import UsageError
 from pct_core.evaluation.episode import EpisodePlayer, error_row, one_line, play_cached
 from pct_core.evaluation.plan import EvalPlan
 from pct_core.evaluation.ray_session import RaySession, import_ray
-from pct_core.play.limits import (
+from pct_core.limits import (
     DEFAULT_LIMITS,
     EPISODE_OPTION,
     STEP_OPTION,

@@ -22,7 +22,7 @@ from pct_core.binding.envs import make_env
 from pct_core.errors import EnvError, EpisodeTimeoutError
 from pct_core.evaluation.agents import agent_kind
 from pct_core.evaluation.plan import EvalPlan
-from pct_core.play.limits import DEFAULT_LIMITS, TIMEOUT, TimeLimits, within_step_limit
+from pct_core.limits import DEFAULT_LIMITS, TIMEOUT, TimeLimits, within_step_limit
 from pct_core.play.runner import ERROR, run_episode
 from pct_core.plugins.registry import PluginRegistry, load_plugins
 

@@ -26,7 +26,7 @@ from pct_core.evaluation.store import (
     write_atomic,
 )
 from pct_core.games import game_facts
-from pct_core.play.limits import DEFAULT_LIMITS, TimeLimits
+from pct_core.limits import DEFAULT_LIMITS, TimeLimits
 from pct_core.play.runner import describe_end
 
 SUMMARY_EVERY_SECONDS = 2.0
@@ -148,7 +148,7 @@ def evaluate(plan: EvalPlan, out: str | Path, episodes: int, *, backend: str = "
     checked spec) and the versions string, already made in this process (see
     :class:`~pct_core.evaluation.episode.EpisodePlayer`). ``progress`` is a
     display shared with other evaluations (``pct bench``): it is updated, not
-    made or closed, here. ``limits``: see :mod:`pct_core.play.limits`.
+    made or closed, here. ``limits``: see :mod:`pct_core.limits`.
     """
     stdout = stdout or sys.stdout
     engine = backends.backend_named(backend)

@@ -9,8 +9,8 @@ import numpy as np
 
 from pct_core.binding.check import CheckedSpec, load_checked_spec
 from pct_core.binding.envs import make_env
+from pct_core.limits import DEFAULT_LIMITS, within_step_limit
 from pct_core.play.agent import Agent
-from pct_core.play.limits import DEFAULT_LIMITS, within_step_limit
 from pct_core.play.runner import (
     EpisodeResult,
     EpisodeSettings,

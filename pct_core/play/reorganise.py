@@ -10,8 +10,8 @@ import numpy as np
 
 from pct_core.binding.check import CheckedSpec
 from pct_core.control.reorganise import Reorganiser
+from pct_core.limits import DEFAULT_LIMITS, TimeLimits
 from pct_core.play.agent import Agent
-from pct_core.play.limits import DEFAULT_LIMITS, TimeLimits
 from pct_core.play.runner import EpisodeResult, run_episode
 
 

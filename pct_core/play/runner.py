@@ -12,9 +12,7 @@ import gymnasium as gym
 import numpy as np
 
 from pct_core.errors import EnvError, EpisodeError, EpisodeTimeoutError
-from pct_core.play.agent import Agent
-from pct_core.play.freeze import FreezeRule
-from pct_core.play.limits import (
+from pct_core.limits import (
     DEFAULT_LIMITS,
     TIMEOUT,
     EpisodeTimeout,
@@ -22,6 +20,8 @@ from pct_core.play.limits import (
     Watchdog,
     frame_counter,
 )
+from pct_core.play.agent import Agent
+from pct_core.play.freeze import FreezeRule
 from pct_core.spec.model import RunSpec
 
 StepObserver = Callable[[int, np.ndarray, int, float, dict[str, Any], Agent], None]
@@ -32,7 +32,7 @@ GAME_OVER, FRAME_CAP, MAX_FRAMES, FROZEN, ERROR = (
 END_REASONS = (GAME_OVER, FRAME_CAP, MAX_FRAMES, FROZEN, ERROR, TIMEOUT)
 """Why an episode ended: the game ended; the environment's frame cap truncated it; our own
 ``max_frames`` stopped it; the emulator froze (see :mod:`pct_core.play.freeze`); it failed;
-a step or the episode passed its time limit (see :mod:`pct_core.play.limits`)."""
+a step or the episode passed its time limit (see :mod:`pct_core.limits`)."""
 
 
 def end_reason(terminated: bool, truncated: bool, frozen: bool = False) -> str:
@@ -182,7 +182,7 @@ def run_episode(env: gym.Env, agent: Agent, seed: int, *, noop_max: int = 0,
     ``observer`` every step is reported to it; without one the loop does no
     extra work per step. A step or the whole episode taking longer than
     ``limits`` raises :class:`~pct_core.errors.EpisodeTimeoutError`
-    (``heartbeat``: see :class:`~pct_core.play.limits.Watchdog`).
+    (``heartbeat``: see :class:`~pct_core.limits.Watchdog`).
     """
     start = time.perf_counter()
     state = PlayState(np.zeros(0), 0)

@@ -24,6 +24,7 @@ from __future__ import annotations
 import contextlib
 import importlib.metadata as metadata
 import io
+import math
 import os
 import sys
 from collections.abc import Callable, Mapping
@@ -42,6 +43,7 @@ from pct_core.control.functions import (
     builtin_functions,
 )
 from pct_core.errors import exception_line
+from pct_core.limits import EpisodeTimeout, TimeLimits, Watchdog
 
 ENTRY_POINT_GROUP = "pctagent"
 OWN_DISTRIBUTION = "pctagent"
@@ -97,6 +99,21 @@ class PluginRegistry:
             if any(p.name == name for p in info.providers):
                 return info
         return None
+
+
+IMPORT_SECONDS_ENV = "PCTAGENT_PLUGIN_IMPORT_SECONDS"
+"""Seconds a plugin's module may take to import before it is given up (default 60)."""
+DEFAULT_IMPORT_SECONDS = 60.0
+
+
+def plugin_import_seconds() -> float:
+    """The import time limit of a plugin: ``PCTAGENT_PLUGIN_IMPORT_SECONDS``, else 60 s (a
+    value that is not a positive number is ignored)."""
+    try:
+        value = float(os.environ.get(IMPORT_SECONDS_ENV, DEFAULT_IMPORT_SECONDS))
+    except ValueError:
+        return DEFAULT_IMPORT_SECONDS
+    return value if math.isfinite(value) and value > 0 else DEFAULT_IMPORT_SECONDS
 
 
 def _autoload_disabled() -> bool:
@@ -269,9 +286,14 @@ def functions_of(plugin: object, name: str) -> tuple[OutputFunctionEntry, ...]:
 def _load_one(ep: metadata.EntryPoint, dist_name: str, version: str,
               registry: PluginRegistry) -> PluginInfo | PluginFailure:
     out, err = io.StringIO(), io.StringIO()
+    limit = TimeLimits(plugin_import_seconds(), None)
     try:
-        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err), \
+                Watchdog(limit, lambda: 0, step_name="importing it", step_option=None):
             plugin = ep.load()
+    except EpisodeTimeout as exc:  # a module that blocks at import: that plugin fails, alone
+        return PluginFailure(ep.name, dist_name, f"failed to import {ep.value}: {exc} (set it "
+                             f"with {IMPORT_SECONDS_ENV})")
     except (Exception, SystemExit) as exc:  # any import-time failure is that plugin's, not ours
         said = err.getvalue().strip().splitlines() or out.getvalue().strip().splitlines()
         said_text = f" (it printed: {' '.join(said[-1].split())[:120]!r})" if said else ""

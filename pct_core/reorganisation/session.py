@@ -42,8 +42,8 @@ from pct_core.errors import Path as KeyPath
 from pct_core.errors import UsageError
 from pct_core.evaluation.plan import EvalPlan, make_plan
 from pct_core.evaluation.store import DirLock, write_atomic
+from pct_core.limits import DEFAULT_LIMITS, TimeLimits
 from pct_core.play.agent import Agent
-from pct_core.play.limits import DEFAULT_LIMITS, TimeLimits
 from pct_core.play.reorganise import play_reorganising
 from pct_core.plugins.registry import PluginRegistry, load_plugins
 from pct_core.spec.load import read_spec_file

@@ -33,7 +33,7 @@ from pct_core.evaluation.episode import versions_of
 from pct_core.evaluation.plan import make_plan
 from pct_core.evaluation.runner import evaluate
 from pct_core.evaluation.store import DirLock, write_atomic
-from pct_core.play.limits import DEFAULT_LIMITS, TimeLimits
+from pct_core.limits import DEFAULT_LIMITS, TimeLimits
 from pct_core.plugins.registry import PluginRegistry, load_plugins
 from pct_core.spec.load import LoadedSpec, load_spec, read_spec_file
 from pct_core.tuning import optuna_study
@@ -71,7 +71,7 @@ class TuneSettings:
     params: tuple[str, ...] = ()
     command: str = ""
     limits: TimeLimits = DEFAULT_LIMITS
-    """Time limits of each episode (:mod:`pct_core.play.limits`)."""
+    """Time limits of each episode (:mod:`pct_core.limits`)."""
 
 
 @dataclass

@@ -22,7 +22,7 @@ ROOT = Path(__file__).resolve().parents[2]
 PACKAGE = ROOT / "pct_core"
 
 LAYERS: list[tuple[str, ...]] = [
-    ("pct_core.errors", "pct_core.paths", "pct_core.games"),
+    ("pct_core.errors", "pct_core.paths", "pct_core.games", "pct_core.limits"),
     ("pct_core.spec",),
     ("pct_core.control",),
     ("pct_core.api", "pct_core.annotations", "pct_core.hookspecs", "pct_core.perception_api",

@@ -182,3 +182,24 @@ def test_a_closed_standard_output_is_one_line() -> None:
     assert done.returncode == 2 and "Traceback" not in done.stderr
     assert done.stderr.strip() == "pct: error: standard output is closed; give the command " \
         "somewhere to write"
+
+
+SLEEPY_IMPORT = '''
+import time
+time.sleep(3600)
+'''
+
+
+def test_a_plugin_that_blocks_at_import_fails_alone(tmp_path: Path) -> None:
+    """`pct plugins` and every command that loads the plugins hung on a plugin module that never
+    finished importing; it is one FAILED line after the import time limit, the rest plays."""
+    site = pip_install(tmp_path / "site", make_distribution(tmp_path, "pct-sleepyimport",
+                                                            SLEEPY_IMPORT, version="0.0.1"))
+    env = {"PYTHONPATH": str(site), "PCTAGENT_PLUGIN_IMPORT_SECONDS": "2"}
+    listed = run_pct("plugins", env=env, timeout=HANG_GUARD)
+    assert listed.returncode == 0, listed.stderr
+    failed = [line for line in (listed.stdout + listed.stderr).splitlines() if "FAILED" in line]
+    assert len(failed) == 1 and "importing it took longer than its time limit of 2 s" in failed[0]
+    assert "PCTAGENT_PLUGIN_IMPORT_SECONDS" in failed[0]
+    validated = run_pct("validate", str(PONG), env=env, timeout=HANG_GUARD)
+    assert validated.returncode == 0, validated.stderr

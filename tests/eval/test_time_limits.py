@@ -17,7 +17,7 @@ from eval_support import crashy_spec, install_crashy, pct_eval, rows
 from support import run_pct
 
 from pct_core.commands.options import seconds_option
-from pct_core.play.limits import EpisodeTimeout, TimeLimits, Watchdog
+from pct_core.limits import EpisodeTimeout, TimeLimits, Watchdog
 
 
 @pytest.fixture(scope="module")

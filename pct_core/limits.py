@@ -78,9 +78,10 @@ class EpisodeTimeout(BaseException):
     """
 
 
-def limit_message(which: str, seconds: float, option: str) -> str:
-    return (f"{which} took longer than its time limit of {seconds:g} s "
-            f"(set it with {option}; 0 means no limit)")
+def limit_message(which: str, seconds: float, option: str | None) -> str:
+    """``WHICH took longer than its time limit of N s`` and, with ``option``, how to set it."""
+    how = f" (set it with {option}; 0 means no limit)" if option else ""
+    return f"{which} took longer than its time limit of {seconds:g} s{how}"
 
 
 STEP_OPTION, EPISODE_OPTION = "--step-timeout", "--episode-timeout"
@@ -99,9 +100,9 @@ class Watchdog:
 
     def __init__(self, limits: TimeLimits, progress: Callable[[], int] | None,
                  heartbeat: Callable[[float], None] | None = None, *,
-                 step_name: str = "a step") -> None:
+                 step_name: str = "a step", step_option: str | None = STEP_OPTION) -> None:
         self.limits = limits
-        self.step_name = step_name
+        self.step_name, self.step_option = step_name, step_option
         self.progress = progress
         self.heartbeat = heartbeat
         self.active = limits.any and threading.current_thread() is threading.main_thread()
@@ -150,7 +151,7 @@ class Watchdog:
         step, episode = self.limits.step_seconds, self.limits.episode_seconds
         if step is not None and self.progress is not None and now - self.last_moved >= step:
             self._fired = True
-            raise EpisodeTimeout(limit_message(self.step_name, step, STEP_OPTION))
+            raise EpisodeTimeout(limit_message(self.step_name, step, self.step_option))
         if episode is not None and now - self.started >= episode:
             self._fired = True
             raise EpisodeTimeout(limit_message("the episode", episode, EPISODE_OPTION))
