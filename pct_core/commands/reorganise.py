@@ -8,7 +8,12 @@ import sys
 from pathlib import Path
 
 from pct_core.commands import summary
-from pct_core.commands.options import add_time_limit_arguments, positive_int, run_option, time_limits
+from pct_core.commands.options import (
+    add_time_limit_arguments,
+    directory_name,
+    run_option,
+    time_limits,
+)
 from pct_core.evaluation.fit import check_fit
 from pct_core.evaluation.protocols import PROTOCOLS
 from pct_core.paths import check_output_dir
@@ -35,14 +40,14 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    "section")
     p.add_argument("--protocol", choices=sorted(PROTOCOLS), required=True,
                    help="the environment and start rules the episodes are played under")
-    p.add_argument("--episodes", type=positive_int, metavar="N", required=True,
+    p.add_argument("--episodes", type=run_option("episodes"), metavar="N", required=True,
                    help="episodes in the run (those already in DIR count)")
     p.add_argument("--seed", type=run_option("seed"), metavar="S",
                    help="seed of episode 0; episode i plays S+i (default: the spec's run.seed)")
     p.add_argument("--walk-seed", type=run_option("seed"), metavar="K",
                    help="seed of the random directions (default: the spec's "
                    "reorganisation.seed)")
-    p.add_argument("--out", metavar="DIR",
+    p.add_argument("--out", type=directory_name, metavar="DIR",
                    help="output directory (default: pct-reorganise/<spec name>-<protocol>)")
     p.add_argument("--max-frames", type=run_option("max_frames"), metavar="F",
                    help="stop each episode after F emulator frames (for quick checks)")

@@ -155,6 +155,8 @@ def test_a_blocking_factory_ends_at_the_episode_time_limit(slow_factory, tmp_pat
     ["tune", str(PONG), "--protocol", "paper", "--episodes", "1", "--study", ""],
     ["record", str(PONG), "--out", "x.mp4", "--fps", "99999999999"],
     ["record", str(PONG), "--out", "x.mp4", "--history", "999999999"],
+    ["reorganise", str(PONG), "--protocol", "paper", "--episodes", "99999999999"],
+    ["reorganise", str(PONG), "--protocol", "paper", "--episodes", "1", "--out", ""],
 ])
 def test_unbounded_options_of_the_re_audit_are_refused(command: list[str]) -> None:
     with pytest.raises(SystemExit) as stop:
