@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import json
 import sys
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TextIO
@@ -29,6 +30,7 @@ from pct_core.evaluation.store import MANIFEST, ResultsDir, check_same_evaluatio
 from pct_core.limits import DEFAULT_LIMITS, TimeLimits
 from pct_core.paths import InputFileError, read_text_file
 from pct_core.plugins.registry import PluginRegistry
+from pct_core.spec.load import LoadedSpec, load_spec
 
 BENCH_JSON, BENCH_MD, BENCH_PNG = "bench.json", "bench.md", "bench.png"
 MAX_BENCH_BYTES = 64 * 1024 * 1024
@@ -68,15 +70,23 @@ def results_dir(directory: Path, game: str, agent: str) -> Path:
 
 def make_jobs(selected: list[Selected], directory: Path, protocol: str, *, seed: int,
               max_frames: int | None, force: bool, with_random: bool,
-              registry: PluginRegistry) -> list[Job]:
-    """Every evaluation to run, planned (and checked) now; refuses foreign results directories."""
+              registry: PluginRegistry,
+              loaded_specs: Mapping[str, LoadedSpec] | None = None) -> list[Job]:
+    """Every evaluation to run, planned (and checked) now; refuses foreign results directories.
+
+    Each spec is read once: from ``loaded_specs`` if the caller has read it
+    already, else here, and that one reading plans the hierarchy and the random
+    agent.
+    """
     jobs = []
     for item in selected:
         if item.spec is None:
             continue
+        loaded = (loaded_specs or {}).get(item.spec) or load_spec(item.spec)
         for agent in (HIERARCHY, RANDOM) if with_random else (HIERARCHY,):
             plan, prepared = plan_of(item.spec, agent, protocol, seed=seed,
-                                     max_frames=max_frames, force=force, registry=registry)
+                                     max_frames=max_frames, force=force, registry=registry,
+                                     loaded=loaded)
             out = results_dir(directory, item.game, agent)
             if (out / MANIFEST).exists():
                 check_same_evaluation(out, ResultsDir.read(out).manifest, plan)

@@ -30,7 +30,7 @@ from pct_core.commands.options import (
 from pct_core.errors import UsageError
 from pct_core.games import game_name
 from pct_core.plugins.registry import load_plugins
-from pct_core.spec.load import load_spec
+from pct_core.spec.load import LoadedSpec, load_spec
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -80,32 +80,35 @@ def default_manifest() -> Path:
     return here if here.is_file() else DEFAULT_MANIFEST
 
 
-def select(args: argparse.Namespace) -> tuple[list[Selected], str]:
-    """The games to play and where they came from (the manifest's path, or ``SPEC arguments``)."""
+def select(args: argparse.Namespace) -> tuple[list[Selected], str, dict[str, LoadedSpec]]:
+    """The games to play, where they came from (the manifest's path, or ``SPEC arguments``),
+    and the specs already read to tell their games (handed on, not read again)."""
     if not args.specs:
         manifest = load_manifest(args.manifest or default_manifest())
-        return from_manifest(manifest, args.protocol), str(manifest.file)
+        return from_manifest(manifest, args.protocol), str(manifest.file), {}
     if args.manifest:
         raise UsageError("give SPEC arguments or --manifest, not both")
-    selected, seen = [], {}
+    selected, seen, loaded = [], {}, {}
     for spec in args.specs:
-        game = game_name(load_spec(spec).spec.env.id)
+        loaded[spec] = load_spec(spec)
+        game = game_name(loaded[spec].spec.env.id)
         if game is None:
             raise UsageError(f"{spec}: cannot tell its game from its env id")
         if game in seen:
             raise UsageError(f"{spec} and {seen[game]} both play {game}: one spec per game")
         seen[game] = spec
         selected.append(Selected(game, spec))
-    return selected, "SPEC arguments"
+    return selected, "SPEC arguments", loaded
 
 
 def main(args: argparse.Namespace) -> int:
     workers = backend_workers(args)
-    selected, source = select(args)
+    selected, source, loaded = select(args)
     out = Path(args.out or f"pct-bench/{args.protocol}-seed{args.seed}")
     registry = load_plugins()
     jobs = make_jobs(selected, out, args.protocol, seed=args.seed, max_frames=args.max_frames,
-                     force=args.force, with_random=not args.no_random, registry=registry)
+                     force=args.force, with_random=not args.no_random, registry=registry,
+                     loaded_specs=loaded)
     playing = [s.game for s in selected if s.spec is not None]
     skipped = [f"{s.game} ({s.note})" for s in selected if s.spec is None]
     print(f"pct bench: protocol {args.protocol}, {len(playing)} game(s) from {source}: "

@@ -59,14 +59,15 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
+    loaded = load_spec(args.spec)  # read once; the run and its learnt copy use this
     if not args.force:
-        check_fit(args.spec, load_spec(args.spec).spec.env, PROTOCOLS[args.protocol])
+        check_fit(args.spec, loaded.spec.env, PROTOCOLS[args.protocol])
     out = Path(args.out or f"pct-reorganise/{Path(args.spec).stem}-{args.protocol}")
     settings = ReorganiseSettings(
         spec=args.spec, protocol=args.protocol, episodes=args.episodes, out=out, seed=args.seed,
         walk_seed=args.walk_seed, max_frames=args.max_frames, limits=time_limits(args),
         command=shlex.join(["pct", *sys.argv[1:]]) if sys.argv[1:2] == ["reorganise"] else "")
-    run = Reorganisation(settings)  # the spec and its section checked first, nothing written
+    run = Reorganisation(settings, loaded=loaded)  # the spec and its section checked first, nothing written
     check_output_dir(out)
     plan = run.plan
     print(f"{plan.spec_name}: reorganising {', '.join(run.names)} over {args.episodes} "

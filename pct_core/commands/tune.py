@@ -88,8 +88,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 def main(args: argparse.Namespace) -> int:
     workers = backend_workers(args)
+    loaded = load_spec(args.spec)  # read once; the tuner and every trial use this
     if not args.force:
-        check_fit(args.spec, load_spec(args.spec).spec.env, PROTOCOLS[args.protocol])
+        check_fit(args.spec, loaded.spec.env, PROTOCOLS[args.protocol])
     stem = Path(args.spec).stem
     out = Path(args.out or f"pct-tune/{stem}-{args.method}-{args.protocol}")
     settings = TuneSettings(
@@ -99,7 +100,7 @@ def main(args: argparse.Namespace) -> int:
         address=args.address, out=out, study=args.study, params=tuple(args.param),
         command=shlex.join(["pct", *sys.argv[1:]]) if sys.argv[1:2] == ["tune"] else "",
         limits=time_limits(args))
-    tuner = Tuner(settings)  # the spec and its tune: section checked first, nothing written
+    tuner = Tuner(settings, loaded=loaded)  # the spec and its tune: section checked first, nothing written
     check_output_dir(out)  # a file in the way, read-only, a name too long: one line, up front
     if args.study and "://" not in args.study:
         check_output_dir(args.study, option="--study")

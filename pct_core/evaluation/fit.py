@@ -21,12 +21,12 @@ from pathlib import Path
 from typing import Any
 
 import gymnasium as gym
-import yaml
 
 from pct_core.binding.envs import register_ale
 from pct_core.errors import UsageError
 from pct_core.evaluation.protocols import Protocol
 from pct_core.games import game_name
+from pct_core.spec.load import read_spec_file
 from pct_core.spec.model import EnvSpec
 
 
@@ -51,10 +51,15 @@ def written_for(env: EnvSpec) -> tuple[int, ...] | None:
 
 
 def _env_of(path: Path) -> EnvSpec | None:
-    """The ``env`` section of a YAML spec file, or None if it is not a valid one."""
+    """The ``env`` section of a YAML spec file, or None if it is not a valid one.
+
+    Read the way every spec is read (a regular file, its size capped); a pipe or
+    a device beside the spec is not a candidate and is not opened.
+    """
+    if not path.is_file():
+        return None
     try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-        return EnvSpec.model_validate(data["env"])
+        return EnvSpec.model_validate(read_spec_file(path).data["env"])
     except Exception:  # not a spec: not a candidate
         return None
 

@@ -141,15 +141,16 @@ def protocol_spec(loaded: LoadedSpec, protocol_name: str) -> LoadedSpec:
 
 
 def make_plan(spec_path: str, protocol_name: str, *, seed: int | None = None,
-              max_frames: int | None = None,
-              registry: PluginRegistry | None = None) -> tuple[EvalPlan, CheckedSpec]:
-    """Load ``spec_path``, set it up for the protocol and check it against the env it will play.
+              max_frames: int | None = None, registry: PluginRegistry | None = None,
+              loaded: LoadedSpec | None = None) -> tuple[EvalPlan, CheckedSpec]:
+    """Load ``spec_path`` (or take it ``loaded`` already), set it up for the protocol and
+    check it against the env it will play.
 
     The spec is checked with the protocol's environment, so its actions are
     checked against that env's action set and the perceiver is built for its
     frameskip and observation type. Raises SpecError / UsageError.
     """
-    loaded = protocol_spec(load_spec(spec_path), protocol_name)
+    loaded = protocol_spec(loaded if loaded is not None else load_spec(spec_path), protocol_name)
     checked = check_spec(loaded, registry if registry is not None else load_plugins())
     spec = checked.spec
     protocol = PROTOCOLS[protocol_name]
@@ -197,7 +198,8 @@ def game_env(source: str) -> EnvSpec:
 
 
 def make_random_plan(source: str, protocol_name: str, *, seed: int | None = None,
-                     max_frames: int | None = None) -> EvalPlan:
+                     max_frames: int | None = None,
+                     loaded: LoadedSpec | None = None) -> EvalPlan:
     """The random agent's plan for a spec file's game or a game / env id, under the protocol.
 
     Only the environment matters: under ``paper`` and ``machado`` it is the
@@ -206,8 +208,8 @@ def make_random_plan(source: str, protocol_name: str, *, seed: int | None = None
     results directory, are the same whether it was given a spec or the game.
     Under ``spec`` it is exactly the spec's environment with its ``run.noop_max``.
     """
-    if is_spec_path(source):
-        spec = load_spec(source).spec
+    if loaded is not None or is_spec_path(source):
+        spec = (loaded if loaded is not None else load_spec(source)).spec
         env, run = spec.env, spec.run
     else:
         env, run = game_env(source), RunSpec()

@@ -20,27 +20,30 @@ from pct_core.evaluation.plan import EvalPlan, is_spec_path, make_plan, make_ran
 from pct_core.evaluation.protocols import PROTOCOLS
 from pct_core.play.reorganise import ReorganisingAgent
 from pct_core.plugins.registry import PluginRegistry
-from pct_core.spec.load import load_spec
+from pct_core.spec.load import LoadedSpec, load_spec
 
 
 def plan_of(source: str, agent: str, protocol: str, *, seed: int | None,
-            max_frames: int | None, force: bool,
-            registry: PluginRegistry) -> tuple[EvalPlan, tuple[Any, str]]:
+            max_frames: int | None, force: bool, registry: PluginRegistry,
+            loaded: LoadedSpec | None = None) -> tuple[EvalPlan, tuple[Any, str]]:
     """The plan of ``pct eval`` (also ``pct bench``) and what its agent kind prepares.
 
     A hierarchy is checked for the protocol's frameskip unless ``force``; the
-    random agent fits every protocol.
+    random agent fits every protocol. The spec file is read once, here (or by
+    the caller, as ``loaded``); the workers get the plan's data, not the file.
     """
     if agent == RANDOM:
-        plan = make_random_plan(source, protocol, seed=seed, max_frames=max_frames)
+        plan = make_random_plan(source, protocol, seed=seed, max_frames=max_frames,
+                                loaded=loaded)
         return plan, prepare(plan, registry)
-    if not is_spec_path(source):
+    if loaded is None and not is_spec_path(source):
         raise UsageError(f"{source}: not a spec file (a game name is enough only for "
                          "--agent random)")
+    loaded = loaded if loaded is not None else load_spec(source)
     if not force:
-        check_fit(source, load_spec(source).spec.env, PROTOCOLS[protocol])
+        check_fit(source, loaded.spec.env, PROTOCOLS[protocol])
     plan, checked = make_plan(source, protocol, seed=seed, max_frames=max_frames,
-                              registry=registry)
+                              registry=registry, loaded=loaded)
     if agent == REORGANISING:
         plan = reorganising_plan(plan, checked)
     return plan, (checked, versions_of(checked, registry))

@@ -46,7 +46,7 @@ from pct_core.limits import DEFAULT_LIMITS, TimeLimits
 from pct_core.play.agent import Agent
 from pct_core.play.reorganise import play_reorganising
 from pct_core.plugins.registry import PluginRegistry, load_plugins
-from pct_core.spec.load import read_spec_file
+from pct_core.spec.load import LoadedSpec, load_spec
 from pct_core.tuning.spec_text import format_number, replace_values
 
 CSV_FILE = "reorganise.csv"
@@ -104,12 +104,14 @@ class Reorganisation:
     """One reorganisation run of one spec under one protocol, into one directory."""
 
     def __init__(self, settings: ReorganiseSettings, registry: PluginRegistry | None = None,
-                 env_wrapper: EnvWrapper | None = None) -> None:
+                 env_wrapper: EnvWrapper | None = None,
+                 loaded: LoadedSpec | None = None) -> None:
         self.settings = settings
         self.registry = registry if registry is not None else load_plugins()
+        loaded = loaded if loaded is not None else load_spec(settings.spec)
         self.plan, self.checked = make_plan(settings.spec, settings.protocol, seed=settings.seed,
                                             max_frames=settings.max_frames,
-                                            registry=self.registry)
+                                            registry=self.registry, loaded=loaded)
         section = self.checked.spec.reorganisation
         if section is None:
             raise UsageError(f"{settings.spec}: no reorganisation: section to say which units "
@@ -118,8 +120,8 @@ class Reorganisation:
         self.walk_seed = section.seed if settings.walk_seed is None else settings.walk_seed
         self.env_wrapper = env_wrapper
         """Wraps the environment (a test zeroes its reward with one); None: as made."""
-        self.text = Path(settings.spec).read_text(encoding="utf-8")
-        self.raw = read_spec_file(settings.spec).data
+        self.text = loaded.text  # the file as written, for the learnt spec's copy
+        self.raw = loaded.located.data
         self.out = Path(settings.out)
         reorganiser = self._new_reorganiser(Agent(self.checked))
         self.knobs = reorganiser.knobs

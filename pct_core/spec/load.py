@@ -34,6 +34,16 @@ class LoadedSpec:
     def file(self) -> str:
         return self.located.file
 
+    @property
+    def text(self) -> str:
+        """The YAML text the spec was read from (read again only for a spec built from data)."""
+        if self.located.text is not None:
+            return self.located.text
+        try:
+            return read_text_file(self.file, kind="YAML file")
+        except InputFileError as exc:
+            raise SpecError([Problem(self.file, None, (), str(exc))]) from None
+
 
 def read_spec_file(path: str | FilePath) -> LocatedData:
     """Read and parse the YAML of a spec file (syntax and duplicate keys only)."""

@@ -52,6 +52,9 @@ class LocatedData:
     data: Any
     file: str
     lines: dict[Path, int] = field(default_factory=dict)
+    text: str | None = None
+    """The YAML text it was parsed from (None: built from data), so a command that rewrites
+    values in the file (``pct tune``, ``pct reorganise``) need not read it again."""
 
     def line_of(self, path: Path) -> int | None:
         """The line of ``path``, or of its nearest ancestor that exists in the file."""
@@ -78,7 +81,7 @@ class LocatedData:
 
 def load_yaml(text: str, file: str) -> LocatedData:
     """Parse ``text``; raise :class:`SpecError` listing every problem found."""
-    located = LocatedData(None, file, {(): 1})
+    located = LocatedData(None, file, {(): 1}, text)
     try:
         loader = _SpecLoader(text)
     except yaml.reader.ReaderError as exc:  # a character YAML does not allow, e.g. NUL

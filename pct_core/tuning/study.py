@@ -35,7 +35,7 @@ from pct_core.evaluation.runner import evaluate
 from pct_core.evaluation.store import DirLock, write_atomic
 from pct_core.limits import DEFAULT_LIMITS, TimeLimits
 from pct_core.plugins.registry import PluginRegistry, load_plugins
-from pct_core.spec.load import LoadedSpec, load_spec, read_spec_file
+from pct_core.spec.load import LoadedSpec, load_spec
 from pct_core.tuning import optuna_study
 from pct_core.tuning.ecoli import DEFAULT_STEP, EColiWalk
 from pct_core.tuning.params import TunableParam, tunable_params
@@ -100,19 +100,21 @@ class TuneOutcome:
 class Tuner:
     """One study of one spec: the parameters, the storage, how a trial is played."""
 
-    def __init__(self, settings: TuneSettings, registry: PluginRegistry | None = None) -> None:
+    def __init__(self, settings: TuneSettings, registry: PluginRegistry | None = None,
+                 loaded: LoadedSpec | None = None) -> None:
         if settings.method not in optuna_study.SAMPLERS:
             raise UsageError(f"unknown method {settings.method!r} (allowed: {', '.join(METHODS)})")
         optuna_study.import_optuna()
         self.settings = settings
         self.registry = registry if registry is not None else load_plugins()
-        self.loaded: LoadedSpec = load_spec(settings.spec)
+        self.loaded: LoadedSpec = loaded if loaded is not None else load_spec(settings.spec)
         self.params: list[TunableParam] = tunable_params(self.loaded, settings.params)
         # The original, checked under the protocol: a spec that cannot play fails here, once.
         self.plan, _ = make_plan(settings.spec, settings.protocol, seed=settings.seed,
-                                 max_frames=settings.max_frames, registry=self.registry)
-        self.text = Path(settings.spec).read_text(encoding="utf-8")
-        self.raw = read_spec_file(settings.spec).data
+                                 max_frames=settings.max_frames, registry=self.registry,
+                                 loaded=self.loaded)
+        self.text = self.loaded.text  # the file as written, for the best spec's copy
+        self.raw = self.loaded.located.data
         self.out = Path(settings.out)
         self.study_name = self._study_name()
 
