@@ -44,10 +44,12 @@ REORGANISATION = """
 # added by benchmarks/reorganise.py: each unit of the four-level tree reorganises its gain
 reorganisation:
   units: [distance, direction, position, press]
+  together: {together}{error_of}
   parameters:
     gain: {{low: 0.005, high: 20.0}}
   measure: absolute
   error_scale: {error_scale}
+  reference: {reference}
   leak: {leak}
   every: {every}
   rate: {rate}
@@ -103,24 +105,37 @@ def main() -> int:
     parser.add_argument("--every", type=int, default=50)
     parser.add_argument("--rate", type=float, default=0.1)
     parser.add_argument("--error-scale", type=float, default=5.0)
+    parser.add_argument("--reference", type=float, default=0.0,
+                        help="the intrinsic reference: the error the walk rests at")
+    parser.add_argument("--error-of", metavar="UNITS",
+                        help="comma-separated units whose errors drive the walks (default: "
+                        "each walk's own units)")
+    parser.add_argument("--together", action="store_true",
+                        help="one walk of the four gains on the sum of their units' errors")
     parser.add_argument("--work", type=Path, default=ROOT / "pct-reorganise" / "benchmark")
     parser.add_argument("--results", type=Path, help="the JSON file written (default: "
                         "benchmarks/results/reorganise-<game>-<protocol>.json)")
     args = parser.parse_args()
     hand = f"hierarchies/{args.game}.yaml"
     work = args.work / (f"{args.game}-{args.protocol}-x{args.factor:g}-rate{args.rate:g}"
-                        + (f"-scale{args.error_scale:g}" if args.error_scale != 5.0 else ""))
+                        + (f"-scale{args.error_scale:g}" if args.error_scale != 5.0 else "")
+                        + (f"-ref{args.reference:g}" if args.reference else "")
+                        + ("-together" if args.together else "")
+                        + (f"-of-{args.error_of.replace(',', '-')}" if args.error_of else ""))
     work.mkdir(parents=True, exist_ok=True)
     detuned = work / f"{args.game}-detuned.yaml"
     detuned.write_text(detuned_text(ROOT / hand, args.factor, REORGANISATION.format(
-        leak=args.leak, every=args.every, rate=args.rate, error_scale=args.error_scale)),
+        leak=args.leak, every=args.every, rate=args.rate, error_scale=args.error_scale,
+        reference=args.reference, together=str(args.together).lower(),
+        error_of=f"\n  error_of: [{args.error_of}]" if args.error_of else "")),
         encoding="utf-8")
     print(f"detuned spec (gains of {', '.join(TREE)} x {args.factor:g}): {detuned}")
 
     results: dict = {"game": args.game, "protocol": args.protocol, "factor": args.factor,
                      "max_frames": args.max_frames, "episodes": args.episodes,
                      "leak": args.leak, "every": args.every, "rate": args.rate,
-                     "error_scale": args.error_scale}
+                     "error_scale": args.error_scale, "reference": args.reference,
+                     "together": args.together, "error_of": args.error_of}
     results["hand"] = evaluate(hand, work / "eval-hand", args)
     results["before"] = evaluate(str(detuned), work / "eval-before", args)
     reorg = work / "reorganise"

@@ -275,6 +275,10 @@ def _check_reorganisation(loaded: LoadedSpec,
                                             + allowed(spec.units)))
         else:
             named.append(((*root, "units", i), name))
+    for i, name in enumerate(section.error_of or ()):
+        if name not in spec.units:
+            problems.append(located.problem((*root, "error_of", i), f"unknown unit {name!r}"
+                                            + allowed(spec.units)))
     parameters = section.parameters
     for path, name in named:
         unit = spec.units[name]

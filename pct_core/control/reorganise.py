@@ -16,10 +16,10 @@ and every ``every`` steps each group takes one e-coli step in its own parameter 
 
 - if its measure rose since its last step, it tumbles: a new direction, uniform on the
   unit sphere;
-- it moves ``rate * e / (e + error_scale)`` along its direction (``e`` the root of the
-  measure, or the absolute measure itself: the step grows with the error), clipped into its
-  bounds; a move that a
-  bound stops entirely is a tumble too.
+- it moves ``rate * d / (d + error_scale)`` along its direction, ``d`` the error above the
+  intrinsic ``reference`` (the error: the root of the measure, or the absolute measure
+  itself), so the step grows with the error and a group at its reference rests; clipped
+  into its bounds; a move that a bound stops entirely is a tumble too.
 
 Nothing but the units' errors enters it: the reorganiser never sees a score, a reward
 or a life count (it is given the hierarchy, not the game). Every random draw comes from
@@ -131,7 +131,8 @@ def groups_of(spec: ReorganisationSpec, hierarchy: Hierarchy) -> dict[str, tuple
 
 
 class _Walk:
-    """One group's e-coli walk: its units, parameters, position, heading and measure."""
+    """One group's e-coli walk: the units whose errors it measures (its own, or the section's
+    ``error_of``), its parameters, position, heading and measure."""
 
     def __init__(self, name: str, units: Sequence[ControlUnit], knobs: Sequence[Knob],
                  values: Sequence[float]) -> None:
@@ -169,12 +170,14 @@ class Reorganiser:
             if not knobs:
                 continue
             values = [hierarchy.parameter(k.unit, k.kind, k.key) for k in knobs]
+            measured = spec.error_of if spec.error_of is not None else units
             for knob, value in zip(knobs, values):
                 magnitude = abs(value) if knob.log else value
                 if not knob.low <= magnitude <= knob.high:
                     raise ValueError(f"{knob.name} is {value:g}, outside its bounds "
                                      f"[{knob.low:g}, {knob.high:g}]")
-            self._walks.append(_Walk(name, [hierarchy.units[u] for u in units], knobs, values))
+            self._walks.append(_Walk(name, [hierarchy.units[u] for u in measured], knobs,
+                                     values))
         if not self._walks:
             raise ValueError("no unit has a parameter that may reorganise")
         self._absolute = spec.measure == "absolute"
@@ -281,7 +284,8 @@ class Reorganiser:
                 walk.tumbles += 1
             walk.last = measure
             error = measure if self._absolute else math.sqrt(measure)
-            size = spec.rate * error / (error + spec.error_scale)
+            above = max(error - spec.reference, 0.0)  # what the intrinsic reference leaves
+            size = spec.rate * above / (above + spec.error_scale)
             moved = np.clip(walk.x + size * walk.direction, walk.low, walk.high)
             if size > 0.0 and np.array_equal(moved, walk.x):  # a bound stops it: tumble
                 walk.direction = self._heading(len(walk.knobs))

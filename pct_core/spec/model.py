@@ -598,8 +598,9 @@ class ReorganisationSpec(StrictModel):
     its squared error (or its absolute error: ``measure``). Every ``every`` steps each of them
     takes an e-coli step: its parameters move a little in their current random direction; if
     the measure rose since the last step, it first tumbles to a new random direction. The
-    step is ``rate * e / (e + error_scale)`` (e: the square root of the measure, or with
-    ``measure: absolute`` the measure itself), so it grows with the error. Nothing else enters
+    step is ``rate * d / (d + error_scale)``, d the error above the intrinsic ``reference``
+    (the error: the square root of the measure, or with ``measure: absolute`` the measure
+    itself), so it grows with the error and stops at the reference. Nothing else enters
     it: no score, reward or life signal. Ignored by every other command (`pct eval` plays the
     values as written).
     """
@@ -634,6 +635,12 @@ reorganisation:
                            "while the loop below them is open (an actuator that does not move).")
     parameters: ReorganisationParameters = Field(description="What may change, within which "
                                                  "bounds.")
+    error_of: list[UnitName] | None = Field(
+        None, min_length=1, description="The units whose errors make every walk's measure "
+        "(default: each walk's own units). A lower unit's error shrinks when the units above "
+        "it ask less of it, so a walk measured on its own units can learn to stop asking; "
+        "measured on the top unit's error (e.g. `[distance]`), it is driven by how well the "
+        "hierarchy controls what it controls in the end.")
     measure: Literal["squared", "absolute"] = Field(
         "squared", description="What the running measure averages: each unit's squared error "
         "(`squared`), or its absolute value (`absolute`: less ruled by the large errors of a "
@@ -645,8 +652,12 @@ reorganisation:
                        "e-coli steps.")
     rate: float = Field(0.05, ge=0.0, le=10.0, description="Largest step, in the parameters' "
                         "scale (log for gain and limit: 0.05 is about 5%; linear for weights).")
-    error_scale: float = Field(1.0, gt=0.0, description="The error (rms, or mean absolute) at "
-                               "which the step is half of `rate`.")
+    error_scale: float = Field(1.0, gt=0.0, description="The error (rms, or mean absolute) "
+                               "above `reference` at which the step is half of `rate`.")
+    reference: float = Field(0.0, ge=0.0, description="The intrinsic reference: the error (rms, "
+                             "or mean absolute) the walk rests at. Only the error above it "
+                             "drives the step, so a group whose error has come down to it stops "
+                             "changing (0: every error drives it).")
     seed: int = Field(0, ge=0, le=MAX_SEED, description="Seed of the random directions "
                       "(`pct reorganise --seed` overrides it).")
 

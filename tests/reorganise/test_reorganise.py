@@ -276,6 +276,44 @@ def test_the_walk_keeps_its_heading_while_the_error_falls_and_tumbles_when_it_ri
     assert replay.values() == walk.values()
 
 
+def test_the_intrinsic_reference_rests_the_walk_and_drives_it_by_the_error_above(tmp_path,
+                                                                                 registry):
+    section = ("\nreorganisation:\n  units: [press]\n  parameters: {gain: {low: 0.01, high: "
+               "100.0}}\n  measure: absolute\n  leak: 1.0\n  every: 1\n  rate: 0.3\n"
+               "  error_scale: 1.0\n  reference: 2.0\n")
+    checked = check_spec(load_spec(spec_file(tmp_path, section)), registry)
+    agent = Agent(checked)
+    walk = Reorganiser(checked.spec.reorganisation, agent.hierarchy)
+    walk.start_episode(0)
+    press = agent.hierarchy.units["press"]
+    start = press.gain
+    for error in (0.5, 2.0, 1.0):  # at or below the reference: the gain stays as written
+        press.error = error
+        walk.observe()
+    assert press.gain == start
+    press.error = 3.0  # 1 above the reference: rate * 1 / (1 + error_scale)
+    walk.observe()
+    assert abs(math.log(press.gain / start)) == pytest.approx(0.15)
+
+
+def test_error_of_measures_every_walk_on_the_units_it_names(tmp_path, registry):
+    section = ("\nreorganisation:\n  units: [distance, press]\n  together: true\n"
+               "  error_of: [distance]\n  parameters: {gain: {low: 0.001, high: 100.0}}\n"
+               "  measure: absolute\n  leak: 1.0\n  every: 1000\n")
+    checked = check_spec(load_spec(spec_file(tmp_path, section)), registry)
+    agent = Agent(checked)
+    walk = Reorganiser(checked.spec.reorganisation, agent.hierarchy)
+    walk.start_episode(0)
+    units = agent.hierarchy.units
+    units["distance"].error, units["press"].error = -4.0, 100.0
+    walk.observe()
+    assert walk.group_errors() == {"all": 4.0}  # distance's error alone, not press's
+    assert [k.name for k in walk.knobs] == ["distance.gain", "press.gain"]
+    bad = spec_file(tmp_path, section.replace("[distance]\n", "[nowhere]\n"), "bad.yaml")
+    message = one_line_error(run_pct("validate", str(bad)))
+    assert "reorganisation.error_of[0]" in message and "unknown unit 'nowhere'" in message
+
+
 def test_levels_and_together_group_the_units(tmp_path, registry):
     base = "\nreorganisation:\n  {}\n  parameters: {{gain: {{low: 0.001, high: 100.0}}}}\n"
     checked = check_spec(load_spec(spec_file(tmp_path, base.format("units: [distance, press]\n"
