@@ -215,63 +215,54 @@ def param_suffix(overrides: list[str]) -> str:
     return "".join("-" + item.replace("=", "-") for item in overrides)
 
 
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("spec", help="hierarchy YAML file")
-    parser.add_argument("--frames", type=int, default=3000,
-                        help="emulator frames per measurement and round (default 3000)")
-    parser.add_argument("--rounds", type=int, default=20,
-                        help="alternating bare/agent rounds (default 20)")
-    parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
-                        help="set a perception param (repeatable), e.g. detector=numba")
-    parser.add_argument("--out", type=Path, help="JSON result file "
-                        "(default benchmarks/results/throughput-<spec name>[-<params>].json)")
-    args = parser.parse_args(argv)
-
-    checked = load_with_params(args.spec, args.param)
+def measure(spec_path: str, *, frames: int = 3000, rounds: int = 20, seed: int = 0,
+            params: list[str] | None = None, verbose: bool = True) -> dict:
+    """Measure one spec (see the module docstring); the result as written to JSON."""
+    params = list(params or [])
+    checked = load_with_params(spec_path, params)
     spec = checked.spec
     env = make_env(spec.env)
     frameskip = describe_env(env, spec.env.id).frameskip
     agent = Agent(checked)
     # Separate environments (same spec) so that each keeps its own episode going.
     bare_env, replay_env = make_env(spec.env), make_env(spec.env)
-    bare_runner, agent_runner = Bare(bare_env, frameskip, args.seed), Looped(env, agent, args.seed)
-    replay_runner = Replay(replay_env, frameskip, args.seed)
+    bare_runner, agent_runner = Bare(bare_env, frameskip, seed), Looped(env, agent, seed)
+    replay_runner = Replay(replay_env, frameskip, seed)
     bare_runner.rate(2000)  # warm-up: caches, the perceiver's first frames
     agent_runner.rate(2000)
     replay_runner.rate(agent_runner.stretches)  # keeps the replay in step with the agent
     bare, full, same, ratios, same_ratios = [], [], [], [], []
-    for r in range(args.rounds):
+    for r in range(rounds):
         if r % 2:
-            a = agent_runner.rate(args.frames)
+            a = agent_runner.rate(frames)
             g = replay_runner.rate(agent_runner.stretches)
-            b = bare_runner.rate(args.frames)
+            b = bare_runner.rate(frames)
         else:
-            b = bare_runner.rate(args.frames)
-            a = agent_runner.rate(args.frames)
+            b = bare_runner.rate(frames)
+            a = agent_runner.rate(frames)
             g = replay_runner.rate(agent_runner.stretches)
         bare.append(b)
         full.append(a)
         same.append(g)
         ratios.append(a / b)
         same_ratios.append(a / g)
-        print(f"round {r + 1}: agent {a:8.0f} frames/s  same game {g:8.0f} frames/s "
-              f"(ratio {a / g:.3f})  random actions {b:8.0f} frames/s (ratio {a / b:.3f})",
-              flush=True)
+        if verbose:
+            print(f"round {r + 1}: agent {a:8.0f} frames/s  same game {g:8.0f} frames/s "
+                  f"(ratio {a / g:.3f})  random actions {b:8.0f} frames/s (ratio {a / b:.3f})",
+                  flush=True)
     env.close()
     bare_env.close()
     replay_env.close()
     identical, stretches = replay_runner.identical, replay_runner.stretches
     result = {
-        "spec": str(args.spec),
+        "spec": str(spec_path),
         "name": spec.name,
         "env_id": spec.env.id,
         "env_kwargs": spec.env.kwargs.model_dump(exclude_none=True),
         "frameskip": frameskip,
-        "frames_per_measurement": args.frames,
-        "rounds": args.rounds,
-        "perception_params_set": args.param,
+        "frames_per_measurement": frames,
+        "rounds": rounds,
+        "perception_params_set": params,
         "agent_frames_per_s": round(statistics.median(full), 1),
         "agent_us_per_frame": round(1e6 / statistics.median(full), 2),
         "same_game_frames_per_s": round(statistics.median(same), 1),
@@ -289,7 +280,27 @@ def main(argv: list[str] | None = None) -> int:
         "load_average": [round(x, 2) for x in os.getloadavg()],
         "when": datetime.now(timezone.utc).isoformat(timespec="seconds"),
     }
-    print(f"{spec.name}: agent {result['agent_frames_per_s']:.0f} frames/s "
+    return result
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("spec", help="hierarchy YAML file")
+    parser.add_argument("--frames", type=int, default=3000,
+                        help="emulator frames per measurement and round (default 3000)")
+    parser.add_argument("--rounds", type=int, default=20,
+                        help="alternating bare/agent rounds (default 20)")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
+                        help="set a perception param (repeatable), e.g. detector=numba")
+    parser.add_argument("--out", type=Path, help="JSON result file "
+                        "(default benchmarks/results/throughput-<spec name>[-<params>].json)")
+    args = parser.parse_args(argv)
+    result = measure(args.spec, frames=args.frames, rounds=args.rounds, seed=args.seed,
+                     params=args.param)
+    spec_name = result["name"]
+    identical, stretches = result["same_game_stretches_identical"], result["same_game_stretches"]
+    print(f"{spec_name}: agent {result['agent_frames_per_s']:.0f} frames/s "
           f"({result['agent_us_per_frame']} us/frame); same game replayed "
           f"{result['same_game_frames_per_s']:.0f} frames/s ({result['same_game_us_per_frame']} "
           f"us/frame), ratio {result['ratio_same_game']:.3f}; random actions "
@@ -299,7 +310,7 @@ def main(argv: list[str] | None = None) -> int:
     verdict = "the same game" if identical == stretches else "NOT the same game"
     print(f"replay check: {identical} of {stretches} replayed stretches gave the agent's reward, "
           f"last frame and RAM ({verdict}); load average {result['load_average']}")
-    out = args.out or RESULTS / f"throughput-{spec.name}{param_suffix(args.param)}.json"
+    out = args.out or RESULTS / f"throughput-{spec_name}{param_suffix(args.param)}.json"
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(result, indent=2) + "\n", encoding="utf-8")
     print(f"wrote {out}")
