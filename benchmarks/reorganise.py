@@ -47,7 +47,7 @@ reorganisation:
   together: {together}{error_of}
   parameters:
     gain: {{low: 0.005, high: 20.0}}
-  measure: absolute
+  measure: {measure}
   error_scale: {error_scale}
   reference: {reference}
   leak: {leak}
@@ -105,6 +105,7 @@ def main() -> int:
     parser.add_argument("--every", type=int, default=50)
     parser.add_argument("--rate", type=float, default=0.1)
     parser.add_argument("--error-scale", type=float, default=5.0)
+    parser.add_argument("--measure", choices=("absolute", "squared"), default="absolute")
     parser.add_argument("--reference", type=float, default=0.0,
                         help="the intrinsic reference: the error the walk rests at")
     parser.add_argument("--error-of", metavar="UNITS",
@@ -121,12 +122,13 @@ def main() -> int:
                         + (f"-scale{args.error_scale:g}" if args.error_scale != 5.0 else "")
                         + (f"-ref{args.reference:g}" if args.reference else "")
                         + ("-together" if args.together else "")
+                        + ("-squared" if args.measure == "squared" else "")
                         + (f"-of-{args.error_of.replace(',', '-')}" if args.error_of else ""))
     work.mkdir(parents=True, exist_ok=True)
     detuned = work / f"{args.game}-detuned.yaml"
     detuned.write_text(detuned_text(ROOT / hand, args.factor, REORGANISATION.format(
         leak=args.leak, every=args.every, rate=args.rate, error_scale=args.error_scale,
-        reference=args.reference, together=str(args.together).lower(),
+        reference=args.reference, together=str(args.together).lower(), measure=args.measure,
         error_of=f"\n  error_of: [{args.error_of}]" if args.error_of else "")),
         encoding="utf-8")
     print(f"detuned spec (gains of {', '.join(TREE)} x {args.factor:g}): {detuned}")
@@ -135,7 +137,8 @@ def main() -> int:
                      "max_frames": args.max_frames, "episodes": args.episodes,
                      "leak": args.leak, "every": args.every, "rate": args.rate,
                      "error_scale": args.error_scale, "reference": args.reference,
-                     "together": args.together, "error_of": args.error_of}
+                     "together": args.together, "error_of": args.error_of,
+                     "measure": args.measure}
     results["hand"] = evaluate(hand, work / "eval-hand", args)
     results["before"] = evaluate(str(detuned), work / "eval-before", args)
     reorg = work / "reorganise"
