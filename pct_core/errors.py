@@ -87,6 +87,11 @@ class PerceptionError(EnvError):
     """A perception plugin failed: building its perceiver, or a value it returned (one line)."""
 
 
+class ControlError(EnvError):
+    """A unit's numbers stopped being finite (a gain or a sum that overflows): one line naming
+    the unit, so the episode ends as an error instead of playing on infinities or NaN."""
+
+
 class EpisodeError(EnvError):
     """An episode stopped because the emulator or the agent raised (one-line message)."""
 

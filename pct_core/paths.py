@@ -12,13 +12,16 @@ spec problem).
 
 from __future__ import annotations
 
+import errno
 import os
+import shutil
 import stat
 import tempfile
 import time
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from pathlib import Path
+from typing import IO
 
 from pct_core.errors import UsageError
 
@@ -26,8 +29,21 @@ MAX_TEXT_BYTES = 1024 * 1024
 """The largest text input (spec) read: the shipped hierarchies are a few kB."""
 
 
+TEMP_SUFFIX = ".tmp"
+"""The ending of the temporary files :func:`write_output` and :func:`staged_output` write."""
+
+
 PROBE_PREFIX = ".pct-probe-"
 """Names of the files :func:`check_output_dir` creates and removes to test writability."""
+
+
+class OutputError(OSError):
+    """A write to a command's own output failed (a full disk under ``pct trace``'s rows).
+
+    Why a class of its own: it happens inside an episode, where any other exception is the
+    episode's failure; this one is the output's, and ends the command with one line naming the
+    file (``filename``; None is standard output), as a write outside an episode does.
+    """
 
 
 class InputFileError(Exception):
@@ -232,3 +248,114 @@ def _reason(exc: OSError) -> str:
 
 def _size(limit: int) -> str:
     return f"{limit // (1024 * 1024)} MiB" if limit % (1024 * 1024) == 0 else f"{limit} bytes"
+
+
+# --- the one checked writer -------------------------------------------------------------------
+#
+# Every command writes its files through these three, so they all behave the same way on a
+# link, a device, a pipe or a full disk: a link is followed (its target is written, the link
+# stays), a regular file is replaced atomically (readers see the old or the new content, never
+# a part), a device or a pipe is written through without waiting for a reader, and an error
+# is an OSError naming the file the user gave (one line, see pct_core.cli).
+
+
+def _target(file: Path) -> tuple[Path, bool]:
+    """The path a write of ``file`` lands on (links followed) and whether it is a regular file
+    (or not there yet), so that it may be replaced atomically."""
+    target = Path(os.path.realpath(file))
+    try:
+        info = target.stat()
+    except FileNotFoundError:
+        return target, True
+    except OSError as exc:
+        raise OSError(exc.errno, exc.strerror, str(file)) from None
+    return target, stat.S_ISREG(info.st_mode)
+
+
+def _temporary_beside(target: Path) -> Path:
+    """A fresh name beside ``target``: unique per process and call, so two writers never share
+    one; ``.NAME.PID.RANDOM.tmp`` (``pct eval`` removes stale ones of its directory)."""
+    return target.with_name(f".{target.name}.{os.getpid()}.{os.urandom(4).hex()}{TEMP_SUFFIX}")
+
+
+def open_output(file: str | Path, mode: str = "w", **options: object) -> IO:  # type: ignore[type-arg]
+    """``file`` opened to be written as a stream (``pct trace``'s rows), following links.
+
+    A pipe is opened without waiting: if no program reads it the answer is one line
+    (``a pipe no program reads from``), not a hang. ``mode`` is ``"w"`` or ``"wb"``.
+    """
+    flags = os.O_WRONLY | os.O_CREAT | os.O_TRUNC | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0)
+    try:
+        fd = os.open(file, flags, 0o666)
+    except OSError as exc:
+        if exc.errno == errno.ENXIO:
+            raise OSError(exc.errno, "a pipe no program reads from", str(file)) from None
+        raise OSError(exc.errno, exc.strerror, str(file)) from None
+    os.set_blocking(fd, True)
+    return open(fd, mode, **options)  # type: ignore[call-overload,no-any-return]
+
+
+def write_output(file: str | Path, data: str | bytes) -> None:
+    """Write ``data`` (text as UTF-8) to ``file``: atomically (a temporary file beside the
+    target, fsynced, then renamed onto it) when it is or will be a regular file; straight
+    through when it is a device or a pipe. A link is followed, never replaced."""
+    file = Path(file)
+    payload = data if isinstance(data, bytes) else data.encode("utf-8")
+    target, regular = _target(file)
+    if not regular:
+        with naming(file), open_output(file, "wb") as handle:
+            handle.write(payload)
+        return
+    tmp = _temporary_beside(target)
+    try:
+        with naming(file):
+            try:
+                with open(tmp, "xb") as handle:
+                    handle.write(payload)
+                    handle.flush()
+                    os.fsync(handle.fileno())
+                os.replace(tmp, target)
+            except OSError as exc:
+                raise OSError(exc.errno, exc.strerror, str(file)) from None
+    except BaseException:
+        _remove(tmp)
+        raise
+
+
+@contextmanager
+def staged_output(file: str | Path) -> Iterator[Path]:
+    """A temporary path to write ``file``'s content to with a library that takes a file name
+    (OpenCV, Pillow); when the block ends without an error it becomes ``file`` the way
+    :func:`write_output` does, and it is removed in any case.
+
+    Why: OpenCV removes the path it is given before it writes, so a link (to ``/dev/full``,
+    or to a file elsewhere) was silently replaced by a new file; and a video killed half way
+    is left as a temporary, not as a truncated ``file``. The temporary keeps ``file``'s
+    extension, which such libraries read the format from.
+    """
+    file = Path(file)
+    target, regular = _target(file)
+    where = target if regular else file.absolute()
+    tmp = _temporary_beside(where).with_suffix(TEMP_SUFFIX + file.suffix)
+    try:
+        yield tmp
+        with naming(file):
+            try:
+                if regular:
+                    with open(tmp, "rb") as handle:
+                        os.fsync(handle.fileno())
+                    os.replace(tmp, target)
+                else:
+                    with open(tmp, "rb") as source, open_output(file, "wb") as sink:
+                        shutil.copyfileobj(source, sink, 1024 * 1024)
+            except OSError as exc:
+                raise OSError(exc.errno, exc.strerror, str(file)) from None
+    finally:
+        _remove(tmp)
+
+
+def _remove(path: Path) -> None:
+    try:
+        path.unlink()
+    except OSError:
+        pass

@@ -15,7 +15,7 @@ from pct_core.observe.graph import (
     to_mermaid,
 )
 from pct_core.observe.graph_picture import render_picture
-from pct_core.paths import check_output_file
+from pct_core.paths import check_output_file, write_output
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -44,11 +44,11 @@ def main(args: argparse.Namespace) -> int:
     how = suffix.lstrip(".")
     try:
         if suffix in (".dot", ".gv"):
-            out.write_text(to_dot(graph), encoding="utf-8")
+            write_output(out, to_dot(graph))
         elif suffix == ".mmd":
-            out.write_text(to_mermaid(graph), encoding="utf-8")
+            write_output(out, to_mermaid(graph))
         elif suffix == ".md":
-            out.write_text(to_markdown(graph, args.spec), encoding="utf-8")
+            write_output(out, to_markdown(graph, args.spec))
         else:
             how = f"{how} via {render_picture(graph, out, args.engine)}"
     except OSError as exc:

@@ -11,7 +11,7 @@ from string import Template
 from pct_core.binding.envs import make_env
 from pct_core.commands import summary
 from pct_core.errors import EnvError, UsageError
-from pct_core.paths import check_output_dir, shown_path
+from pct_core.paths import check_output_dir, shown_path, write_output
 from pct_core.plugins.registry import load_plugins
 from pct_core.spec.model import EnvSpec
 
@@ -86,7 +86,7 @@ def main(args: argparse.Namespace) -> int:
     for relative, text in render(name, args.env, has_fire).items():
         path = out / relative
         path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(text, encoding="utf-8")
+        write_output(path, text)
     print(f"wrote {out}: plugin '{name}' for {args.env}")
     print(f"next: pip install -e {out} && pct validate {out / 'hierarchies' / (name + '.yaml')}")
     return 0

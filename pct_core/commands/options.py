@@ -45,6 +45,20 @@ def whole_number(minimum: int, maximum: int | None = None) -> Callable[[str], in
     return parse
 
 
+def short_text(maximum: int) -> Callable[[str], str]:
+    """An argparse type: a text of at most ``maximum`` characters (a title, a label).
+
+    Why: matplotlib lays a title out glyph by glyph, so 100,000 characters took 41 s to draw
+    a picture nobody can read; a bound answers at once.
+    """
+    def parse(text: str) -> str:
+        if len(text) > maximum:
+            raise argparse.ArgumentTypeError(f"at most {maximum} characters, got {len(text)}")
+        return text
+    parse.__name__ = "text"
+    return parse
+
+
 def run_field_bounds(name: str) -> tuple[int, int | None]:
     """The (minimum, maximum or None) the spec allows for ``run.<name>``, read from the model."""
     low, high = 0, None

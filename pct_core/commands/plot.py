@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 
 from pct_core.commands import summary
-from pct_core.commands.options import positive_int
+from pct_core.commands.options import positive_int, short_text
 from pct_core.observe.plot import (
     INSTALL_HINT,
     PLOT_EXTENSIONS,
@@ -14,6 +14,10 @@ from pct_core.observe.plot import (
 )
 from pct_core.observe.trace import read_trace
 from pct_core.paths import check_output_file
+
+
+MAX_TITLE = 300
+"""The longest --title: a few lines across a figure; more is not readable, only slow to draw."""
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -27,7 +31,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help=f"the picture to write ({', '.join(PLOT_EXTENSIONS)})")
     p.add_argument("--start", type=positive_int, metavar="STEP", help="first step to draw")
     p.add_argument("--end", type=positive_int, metavar="STEP", help="last step to draw")
-    p.add_argument("--title", help="title of the figure (default: the trace's file name)")
+    p.add_argument("--title", type=short_text(MAX_TITLE),
+                   help=f"title of the figure, at most {MAX_TITLE} characters (default: the "
+                   "trace's file name)")
     p.add_argument("--force", action="store_true",
                    help="replace the --out file if it exists (without it, an existing file is kept)")
     p.set_defaults(handler=main)

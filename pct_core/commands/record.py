@@ -21,7 +21,7 @@ from pct_core.observe.video import (
     VideoSink,
     open_sink,
 )
-from pct_core.paths import check_output_file
+from pct_core.paths import check_output_file, staged_output
 
 
 MAX_SCALE = 16
@@ -69,13 +69,18 @@ def main(args: argparse.Namespace) -> int:
     fps = args.fps or max(1, round(60 / max(1, info.frameskip)))
     renderer = FrameRenderer(agent, info.action_meanings, info.obs_shape, scale=args.scale,
                              history=args.history, title=checked.spec.name)
-    sink = open_sink(out, fps, renderer.size, args.bitrate * 1000 if args.bitrate else None)
     stills = {step: out.with_name(f"{out.stem}-step{step}.png") for step in args.still}
-    recorder = Recorder(renderer, sink, stills)
-    try:
-        result = session.play(checked, agent, settings, recorder)
-    finally:
-        _finish(sink, args.out)
+    with staged_output(out) as staged:  # the video becomes --out only once it is complete
+        try:
+            sink = open_sink(staged, fps, renderer.size,
+                             args.bitrate * 1000 if args.bitrate else None)
+        except UsageError as exc:  # it names the temporary file; the user knows --out
+            raise UsageError(str(exc).replace(str(staged), f"--out {args.out}")) from None
+        recorder = Recorder(renderer, sink, stills)
+        try:
+            result = session.play(checked, agent, settings, recorder)
+        finally:
+            _finish(sink, args.out)
     width, height = renderer.size
     print(f"{checked.spec.name}: {result.steps} steps (seed {result.seed}, score "
           f"{result.score:g}, frames {result.frames}) -> {out} ({width}x{height}, {fps} fps, "

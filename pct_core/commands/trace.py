@@ -10,7 +10,7 @@ from pct_core.commands.options import add_episode_arguments, episode_settings
 from pct_core.errors import UsageError
 from pct_core.observe import session
 from pct_core.observe.trace import TraceWriter
-from pct_core.paths import check_output_file
+from pct_core.paths import check_output_file, naming, open_output
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -34,15 +34,18 @@ def main(args: argparse.Namespace) -> int:
     checked, agent = session.load(args.spec)
     settings = episode_settings(checked.spec.run, args)
     try:
-        stream = sys.stdout if out is None else open(out, "w", newline="", encoding="utf-8")
+        stream = sys.stdout if out is None else open_output(out, "w", newline="",
+                                                                encoding="utf-8")
     except OSError as exc:
         raise UsageError(f"--out {args.out}: cannot write: {exc.strerror}") from None
     try:
-        writer = TraceWriter(stream, agent, checked.env_info.action_meanings)
+        writer = TraceWriter(stream, agent, checked.env_info.action_meanings,
+                             None if out is None else args.out)
         result = session.play(checked, agent, settings, writer)
     finally:
         if out is not None:
-            stream.close()
+            with naming(args.out):  # the last rows reach the disk here
+                stream.close()
     print(f"{checked.spec.name}: {result.steps} steps (seed {result.seed}, score "
           f"{result.score:g}, frames {result.frames}) -> {args.out} ({writer.rows} rows)",
           file=sys.stderr if to_stdout else sys.stdout)

@@ -34,7 +34,14 @@ import math
 import types
 from collections.abc import Callable
 
-from pct_core.control.units import ControlUnit, Limit, OutputFunction, Proportional, Sign
+from pct_core.control.units import (
+    ControlUnit,
+    Limit,
+    OutputFunction,
+    Proportional,
+    Sign,
+    not_finite,
+)
 
 Signals = dict[str, float]
 SignalFunction = Callable[[Signals], float]
@@ -103,8 +110,12 @@ def fuse_unit(unit: ControlUnit, reference: SignalFunction | float | ControlUnit
         unit.perception = p
         unit.error = e = r - p
         d = gain * e
+        if d - d != 0.0:  # an infinity or NaN: inf - inf and nan - nan are nan
+            raise not_finite(unit, d)
         if call is not None:
-            unit.output = call(d)
+            unit.output = o = call(d)
+            if o - o != 0.0:
+                raise not_finite(unit, d, o)
         elif sign:  # Sign: +1 above the dead band (high), -1 below -dead_band (low), else 0
             unit.output = 1.0 if d > high else -1.0 if d < low else 0.0
         else:  # clip(drive, low, high); no limit is low -inf, high +inf: the drive itself

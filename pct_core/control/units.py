@@ -16,6 +16,8 @@ from __future__ import annotations
 import math
 from typing import Protocol
 
+from pct_core.errors import ControlError
+
 
 class OutputFunction(Protocol):
     """Maps the amplified error ``gain * error`` to the unit's output."""
@@ -117,6 +119,21 @@ class Sign:
         pass
 
 
+def not_finite(unit: ControlUnit, drive: float, output: float | None = None) -> ControlError:
+    """The one-line error of ``unit`` whose drive (gain times error) or output is not finite.
+
+    Why: an infinity or NaN in a unit goes on silently otherwise (a ``sign`` or a limit
+    turns it back into a finite action), so the episode would be scored on nonsense.
+    """
+    if output is None:
+        what = (f"gain {unit.gain:g} times error {unit.error:g} "
+                f"(reference {unit.reference:g} - perception {unit.perception:g}) is {drive:g}")
+    else:
+        what = f"its output function turned {drive:g} into {output:g}"
+    return ControlError(f"unit '{unit.name}': {what}; values must stay finite numbers "
+                        "(lower the gain or the weights, or limit the output)")
+
+
 class ControlUnit:
     """One PCT control unit; its inputs are wired by the :class:`~pct_core.control.hierarchy.Hierarchy`.
 
@@ -137,7 +154,12 @@ class ControlUnit:
         self.reference = reference
         self.perception = perception
         self.error = error = reference - perception
-        self.output = out = self.function(self.gain * error)
+        drive = self.gain * error
+        if drive - drive != 0.0:  # an infinity or NaN (inf - inf and nan - nan are nan)
+            raise not_finite(self, drive)
+        self.output = out = self.function(drive)
+        if out - out != 0.0:
+            raise not_finite(self, drive, out)
         return out
 
     def reset(self) -> None:

@@ -24,7 +24,14 @@ from typing import Any
 from pct_core import __version__
 from pct_core.errors import UsageError
 from pct_core.evaluation.plan import EvalPlan
-from pct_core.paths import PROBE_PREFIX, InputFileError, check_output_dir, read_text_file
+from pct_core.paths import (
+    PROBE_PREFIX,
+    TEMP_SUFFIX,
+    InputFileError,
+    check_output_dir,
+    read_text_file,
+    write_output,
+)
 from pct_core.play.runner import END_REASONS, ERROR, end_reason
 
 FORMAT = "pctagent-eval/1"
@@ -34,7 +41,6 @@ SUMMARY = "summary.json"
 HISTOGRAM = "scores.png"
 SPEC_COPY = "spec.yaml"
 LOCK = ".lock"
-TEMP_SUFFIX = ".tmp"
 
 FIELDS = ("episode", "seed", "status", "score", "noops", "frames", "steps", "lives_lost",
           "terminated", "truncated", "wall_seconds", "error", "spec_hash", "versions", "worker",
@@ -482,22 +488,5 @@ def _describe_owner(text: str) -> str:
     return f" (process {parts[0]})"
 
 
-def write_atomic(file: Path, text: str | bytes) -> None:
-    """Write ``file`` so that readers see the old or the new content, never a part.
-
-    The temporary file's name is unique, so two writers never share one.
-    """
-    tmp = file.with_name(f".{file.name}.{os.getpid()}.{os.urandom(4).hex()}{TEMP_SUFFIX}")
-    data = text if isinstance(text, bytes) else text.encode("utf-8")
-    try:
-        with open(tmp, "xb") as handle:
-            handle.write(data)
-            handle.flush()
-            os.fsync(handle.fileno())
-        os.replace(tmp, file)
-    except BaseException:
-        try:
-            tmp.unlink()
-        except OSError:
-            pass
-        raise
+write_atomic = write_output
+"""The name this module's writer had before it moved to :mod:`pct_core.paths` (kept)."""

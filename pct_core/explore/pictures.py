@@ -8,6 +8,7 @@ import cv2
 import numpy as np
 
 from pct_core.explore.analysis import Component
+from pct_core.paths import write_output
 
 MARGIN = 28
 """Pixels (of the enlarged picture) left of and above the frame for the row and column numbers."""
@@ -50,5 +51,7 @@ def grid_picture(frame: np.ndarray, scale: int = 4, step: int = 10,
 
 def write_png(path: str, rgb: np.ndarray) -> None:
     """Write an RGB image as PNG."""
-    if not cv2.imwrite(path, cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR)):
-        raise OSError(f"cannot write {path}")
+    done, png = cv2.imencode(".png", cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR))
+    if not done:
+        raise OSError(f"cannot encode {path} as PNG")
+    write_output(path, png.tobytes())

@@ -9,7 +9,7 @@ from typing import Any
 from pct_core.explore.analysis import Exploration, Response, Track
 from pct_core.explore.pictures import grid_picture, write_png
 from pct_core.explore.suggest import Suggestion, Trial, other_player, suggest
-from pct_core.paths import naming
+from pct_core.paths import write_output
 
 PLAYER_BOX = (60, 230, 90)
 MOVER_BOX = (255, 220, 0)
@@ -152,11 +152,8 @@ def write_report(exploration: Exploration, out: Path, name: str,
     out.mkdir(parents=True, exist_ok=True)
     run, player = exploration.run, exploration.player
     suggestion = suggest(exploration, name, trial)
-    with naming(out / "suggested.yaml"):
-        (out / "suggested.yaml").write_text(suggestion.yaml, encoding="utf-8")
-    with naming(out / "explore.json"):
-        (out / "explore.json").write_text(
-            json.dumps(summary(exploration, suggestion), indent=1) + "\n", encoding="utf-8")
+    write_output(out / "suggested.yaml", suggestion.yaml)
+    write_output(out / "explore.json", json.dumps(summary(exploration, suggestion), indent=1) + "\n")
     pictures = _pictures(exploration, out)
     md = [f"# `pct explore {run.env_id}`", "",
           f"A scripted run of {len(run.rgb)} frames (frameskip {run.frameskip}, no sticky "
@@ -234,6 +231,5 @@ def write_report(exploration: Exploration, out: Path, name: str,
                      if suggestion.trials else "") + ". Check it with `pct validate`, play it "
            "with `pct run`, and see docs/new-game.md.", "", "```yaml", suggestion.yaml.rstrip(),
            "```", ""]
-    with naming(out / "report.md"):
-        (out / "report.md").write_text("\n".join(md), encoding="utf-8")
+    write_output(out / "report.md", "\n".join(md))
     return suggestion

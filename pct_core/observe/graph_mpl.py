@@ -8,12 +8,13 @@ the perception plugin at the bottom, closing the loop.
 
 from __future__ import annotations
 
+import io
 from pathlib import Path
 from typing import Any
 
 from pct_core.observe.graph import Graph, Node
 from pct_core.observe.plot import require_matplotlib
-from pct_core.paths import naming
+from pct_core.paths import write_output
 
 BOX = {
     "unit": dict(boxstyle="round,pad=0.45", facecolor="#e8f0fe", edgecolor="#3b6fd6"),
@@ -163,5 +164,6 @@ def draw_with_matplotlib(graph: Graph, out: Path) -> None:
                     arrowprops=dict(arrowstyle="-|>", color=EDGE["signals"]["color"], lw=1.0,
                                     linestyle="--", shrinkA=1, shrinkB=0, mutation_scale=12),
                     zorder=2)
-    with naming(out):
-        fig.savefig(out)
+    buffer = io.BytesIO()  # then the one checked writer: links followed, atomic, one line
+    fig.savefig(buffer, format=Path(out).suffix.lower().lstrip(".") or "png")
+    write_output(out, buffer.getvalue())

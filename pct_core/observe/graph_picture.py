@@ -9,6 +9,7 @@ from pathlib import Path
 from pct_core.errors import UsageError
 from pct_core.observe.graph import Graph, to_dot
 from pct_core.observe.graph_mpl import draw_with_matplotlib
+from pct_core.paths import write_output
 
 
 MATPLOTLIB_MAX_UNITS = 200
@@ -26,10 +27,11 @@ def render_picture(graph: Graph, out: Path, engine: str = "auto") -> str:
             raise UsageError("--engine graphviz: the 'dot' program is not on the PATH "
                              "(install Graphviz, or use --engine matplotlib)")
         fmt = out.suffix.lower().lstrip(".")
-        done = subprocess.run(["dot", f"-T{fmt}", "-Gdpi=110", "-o", str(out)],
-                              input=to_dot(graph), text=True, capture_output=True)
+        done = subprocess.run(["dot", f"-T{fmt}", "-Gdpi=110"],
+                              input=to_dot(graph).encode("utf-8"), capture_output=True)
         if done.returncode != 0:
-            raise UsageError(f"dot failed: {' '.join(done.stderr.split())}")
+            raise UsageError(f"dot failed: {' '.join(done.stderr.decode(errors='replace').split())}")
+        write_output(out, done.stdout)  # the one checked writer: links followed, atomic
         return "graphviz"
     units = sum(1 for node in graph.nodes.values() if node.kind == "unit")
     if units > MATPLOTLIB_MAX_UNITS:

@@ -6,6 +6,7 @@ absence into a one-line error naming the install command.
 
 from __future__ import annotations
 
+import io
 from pathlib import Path
 from typing import Any
 
@@ -13,7 +14,7 @@ import numpy as np
 
 from pct_core.errors import UsageError
 from pct_core.observe.trace import Trace
-from pct_core.paths import naming
+from pct_core.paths import write_output
 
 PLOT_EXTENSIONS = (".png", ".svg", ".pdf")
 INSTALL_HINT = "pip install 'pctagent[plot]'"
@@ -117,8 +118,9 @@ def plot_trace(trace: Trace, out: Path, *, start: int | None = None, end: int | 
     events.set_xlim(steps[0], steps[-1] if steps[-1] > steps[0] else steps[0] + 1)
     fig.suptitle(title or f"{Path(trace.path).name}: reference and perception per level "
                  f"(red lines: life lost; triangles: rewards)", fontsize=10)
-    with naming(out):
-        fig.savefig(out)
+    buffer = io.BytesIO()  # then the one checked writer: links followed, atomic, one line
+    fig.savefig(buffer, format=Path(out).suffix.lower().lstrip(".") or "png")
+    write_output(out, buffer.getvalue())
     return rows
 
 

@@ -31,7 +31,7 @@ import numpy as np
 
 from pct_core.binding.check import core_signals
 from pct_core.errors import UsageError
-from pct_core.paths import InputFileError, read_text_file
+from pct_core.paths import InputFileError, OutputError, read_text_file
 from pct_core.play.agent import Agent
 
 STEP_COLUMNS = ("step", "frame", "action", "action_meaning", "reward", "score", "lives", "pressed")
@@ -73,8 +73,11 @@ class TraceWriter:
     columns); a signal the perceiver did not return is written as an empty field.
     """
 
-    def __init__(self, stream: IO[str], agent: Agent, action_meanings: Sequence[str]) -> None:
+    def __init__(self, stream: IO[str], agent: Agent, action_meanings: Sequence[str],
+                 name: str | None = None) -> None:
         self._stream = stream
+        self._name = name
+        """The file ``stream`` writes, for errors (None: standard output)."""
         csv.writer(stream, lineterminator="\n").writerow(trace_columns(agent))
         hierarchy = agent.hierarchy
         self._units = [hierarchy.units[name] for name in hierarchy.order]
@@ -100,7 +103,12 @@ class TraceWriter:
             line = self._template % tuple(values)
         except (KeyError, TypeError):
             line = self._slow_row(values[:8 + 4 * len(self._units)], signals)
-        self._stream.write(line)
+        try:
+            self._stream.write(line)
+        except BrokenPipeError:  # the reader has gone: the command ends quietly
+            raise
+        except OSError as exc:  # a full disk: the output's failure, not the episode's
+            raise OutputError(exc.errno, exc.strerror, self._name) from None
         self.rows += 1
 
     def _slow_row(self, values: list[Any], signals: dict[str, float]) -> str:

@@ -21,6 +21,7 @@ from pct_core.api import RED
 from pct_core.errors import UsageError
 from pct_core.observe.overlay import annotation_source, draw_annotations
 from pct_core.observe.panel import SignalPanel
+from pct_core.paths import write_output
 from pct_core.play.agent import Agent
 
 VIDEO_EXTENSIONS = (".mp4", ".gif")
@@ -178,6 +179,8 @@ class Recorder:
         self.steps += 1
         still = self.stills.get(step)
         if still is not None:
-            if not cv2.imwrite(str(still), cv2.cvtColor(image, cv2.COLOR_RGB2BGR)):
-                raise UsageError(f"{still}: cannot write the PNG")
+            done, png = cv2.imencode(".png", cv2.cvtColor(image, cv2.COLOR_RGB2BGR))
+            if not done:
+                raise UsageError(f"{still}: cannot encode the PNG")
+            write_output(still, png.tobytes())
             self.written_stills.append(still)

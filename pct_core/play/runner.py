@@ -20,6 +20,7 @@ from pct_core.limits import (
     Watchdog,
     frame_counter,
 )
+from pct_core.paths import OutputError
 from pct_core.play.agent import Agent
 from pct_core.play.freeze import FreezeRule
 from pct_core.spec.model import RunSpec
@@ -230,8 +231,8 @@ def _play_episode(env: gym.Env, agent: Agent, seed: int, state: PlayState, noop_
         if not (max_frames is not None and state.frame_number >= max_frames):
             play(env, agent, state, max_frames if max_frames is not None else -1, observer,
                  freeze)
-    except BrokenPipeError:  # the observer's reader has gone (``| head``): not the episode's fault
-        raise
+    except (BrokenPipeError, OutputError):  # the observer's reader has gone (``| head``), or
+        raise  # its disk is full: the output's failure, not the episode's
     except (Exception, SystemExit) as exc:  # the emulator, a plugin or an observer: one line
         raise EpisodeError(f"episode with seed {seed} failed at step {state.steps}: "
                            f"{type(exc).__name__}: {' '.join(str(exc).split())}") from exc

@@ -205,3 +205,118 @@ def test_a_plugin_that_blocks_at_import_fails_alone(tmp_path: Path) -> None:
     assert "PCTAGENT_PLUGIN_IMPORT_SECONDS" in failed[0]
     validated = run_pct("validate", str(PONG), env=env, timeout=HANG_GUARD)
     assert validated.returncode == 0, validated.stderr
+
+
+# --- left by the re-audit, fixed with the third audit -----------------------------------------
+
+OVERFLOW_SPEC = """\
+name: overflow
+env: {id: PongNoFrameskip-v4}
+perception: {plugin: pong}
+units:
+  a: {perception: {signals: {paddle_y: 1.0}}, reference: 0, gain: 1e300}
+  b: {perception: {signals: {paddle_y: 1.0}}, reference: {unit: a}, gain: 1e300, output: sign}
+actuator: {positive: RIGHT, negative: LEFT}
+"""
+
+
+def test_a_unit_that_overflows_ends_the_episode_naming_the_unit(tmp_path: Path) -> None:
+    """Gains of 1e300 made unit b's drive -inf, which `sign` turned back into a press: the
+    episode played to its end on nonsense (exit 0)."""
+    spec = tmp_path / "overflow.yaml"
+    spec.write_text(OVERFLOW_SPEC)
+    line = one_line_error(run_pct("run", str(spec), "--max-frames", "200", timeout=HANG_GUARD),
+                          code=1)
+    assert "unit 'b'" in line and "is -inf" in line and "finite" in line, line
+    out = tmp_path / "e"
+    result = run_pct("eval", str(spec), "--protocol", "spec", "--episodes", "1",
+                     "--max-frames", "200", "--workers", "1", "--no-plot", "--out", str(out),
+                     timeout=HANG_GUARD)
+    assert result.returncode == 1 and "Traceback" not in result.stderr, result.stderr
+    rows = (out / "episodes.csv").read_text()
+    assert "unit 'b'" in rows and ",error," in rows, rows
+
+
+def test_an_output_function_that_overflows_is_caught_too() -> None:
+    """An integrator summing 1e308 per step reaches inf on its own output."""
+    from pct_core.control.units import ControlUnit, Integrator
+    from pct_core.errors import ControlError
+
+    unit = ControlUnit("sum", 1.0, Integrator())
+    unit.step(1e308, 0.0)
+    with pytest.raises(ControlError, match="unit 'sum': its output function turned"):
+        for _ in range(3):
+            unit.step(1e308, 0.0)
+
+
+def test_a_huge_plot_title_is_refused_at_once() -> None:
+    """`pct plot --title` of 100,000 characters took 41 s to lay out."""
+    with pytest.raises(SystemExit) as stop:
+        build_parser().parse_args(["plot", "t.csv", "--out", "t.png", "--title", "x" * 100_000])
+    assert stop.value.code == 2
+    assert build_parser().parse_args(["plot", "t.csv", "--out", "t.png", "--title",
+                                      "x" * 300]).title == "x" * 300
+
+
+def _linked(tmp_path: Path, name: str, target: str | Path) -> Path:
+    link = tmp_path / name
+    link.symlink_to(target)
+    return link
+
+
+@pytest.mark.parametrize("command, name", [
+    (["record", str(PONG), "--max-frames", "30"], "v.mp4"),
+    (["trace", str(PONG), "--max-frames", "30"], "t.csv"),
+    (["draw", str(PONG)], "d.png"),
+    (["draw", str(PONG)], "d.dot"),
+])
+def test_every_command_writes_through_a_link_to_a_full_disk(tmp_path: Path, command: list[str],
+                                                            name: str) -> None:
+    """`pct record` replaced a link to /dev/full with a new video; trace, plot and draw wrote
+    through it and reported the full disk. Now all do the latter, and keep the link."""
+    link = _linked(tmp_path, name, "/dev/full")
+    line = one_line_error(run_pct(*command, "--out", str(link), "--force", timeout=HANG_GUARD),
+                          code=1 if command[0] in ("record", "trace") else 2)
+    assert "No space left on device" in line and name in line, line
+    assert link.is_symlink()
+
+
+def test_record_writes_through_a_link_to_a_file(tmp_path: Path) -> None:
+    """The link stays; its target gets the video (OpenCV used to remove the link first)."""
+    target = tmp_path / "elsewhere" / "video.mp4"
+    target.parent.mkdir()
+    target.write_bytes(b"old")
+    link = _linked(tmp_path, "v.mp4", target)
+    result = run_pct("record", str(PONG), "--max-frames", "30", "--out", str(link), "--force",
+                     timeout=HANG_GUARD)
+    assert result.returncode == 0, result.stderr
+    assert link.is_symlink() and target.stat().st_size > 1000
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["elsewhere", "v.mp4"]
+    assert sorted(p.name for p in target.parent.iterdir()) == ["video.mp4"]  # no temporary left
+
+
+def test_eval_writes_through_links_in_its_directory(tmp_path: Path) -> None:
+    """`pct eval` replaced DIR/summary.json (a link to /dev/full) with a regular file; now the
+    full disk is one line and the link is kept, and a link to a file gets the new summary."""
+    out = tmp_path / "e"
+    args = ["eval", str(PONG), "--protocol", "spec", "--episodes", "1", "--max-frames", "60",
+            "--workers", "1", "--no-plot", "--out", str(out)]
+    assert run_pct(*args, timeout=HANG_GUARD).returncode == 0
+    (out / "summary.json").unlink()
+    link = _linked(out, "summary.json", "/dev/full")
+    line = one_line_error(run_pct(*args, timeout=HANG_GUARD), code=1)
+    assert "summary.json: No space left on device" in line and link.is_symlink(), line
+    link.unlink()
+    kept = tmp_path / "kept.json"
+    _linked(out, "summary.json", kept)
+    assert run_pct(*args, timeout=HANG_GUARD).returncode == 0
+    assert (out / "summary.json").is_symlink() and '"spec_hash"' in kept.read_text()
+
+
+def test_trace_into_a_pipe_nobody_reads_is_one_line(tmp_path: Path) -> None:
+    """`pct trace --out FIFO --force` blocked for ever in open() waiting for a reader."""
+    fifo = tmp_path / "t.csv"
+    os.mkfifo(fifo)
+    line = one_line_error(run_pct("trace", str(PONG), "--max-frames", "30", "--out", str(fifo),
+                                  "--force", timeout=HANG_GUARD))
+    assert "a pipe no program reads from" in line, line
