@@ -39,6 +39,7 @@ from pct_core.control.units import (
     Proportional,
     Sign,
 )
+from pct_core.errors import ControlError
 from pct_core.spec.model import PerceptionInput, ReferenceInput
 
 SIGNAL_NAMES = ("a", "b", "c", "d")
@@ -149,9 +150,18 @@ def test_fused_unit_gives_what_control_unit_step_gives(make_function, gain, refe
     for signals, outputs in steps:
         for name, value in zip(UNIT_NAMES, outputs):  # the units above: this step's outputs
             general_sources[name].output = fast_sources[name].output = value
-        general.step(read_reference(signals), read_perception(signals))
-        step(dict(signals))
+        stops = []  # an infinity or NaN reaching a unit stops both the same way, same message
+        for play in (lambda: general.step(read_reference(signals), read_perception(signals)),
+                     lambda: step(dict(signals))):
+            try:
+                play()
+                stops.append(None)
+            except ControlError as exc:
+                stops.append(str(exc))
+        assert stops[0] == stops[1]
         assert values_of(fast) == values_of(general)
+        if stops[0] is not None:
+            break
 
 
 def test_only_the_exact_builtin_classes_take_an_inline_path():
