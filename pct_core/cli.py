@@ -61,6 +61,11 @@ def build_parser(verbs: Sequence[str] | None = None) -> argparse.ArgumentParser:
     return parser
 
 
+MAX_PROBLEMS_SHOWN = 20
+"""Problems of an input printed at most: a generated file with one mistake repeated 5,000 times
+gave 5,000 lines; the first ones say what to fix."""
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     if sys.stdout is None:  # started with standard output closed (`pct ... >&-`)
@@ -76,8 +81,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         sys.stdout.flush()  # a full disk under stdout fails here, not in Python's exit
         return code
     except SpecError as exc:
-        for problem in exc.problems:
+        for problem in exc.problems[:MAX_PROBLEMS_SHOWN]:
             print(problem, file=sys.stderr)
+        more = len(exc.problems) - MAX_PROBLEMS_SHOWN
+        if more > 0:
+            print(f"{exc.problems[MAX_PROBLEMS_SHOWN].file}: {more} more problem(s) not shown; "
+                  "fix these first", file=sys.stderr)
         return 2
     except UsageError as exc:
         print(f"pct {args.command}: error: {exc}", file=sys.stderr)

@@ -20,6 +20,7 @@ from pathlib import Path
 
 from pct_core.errors import Problem, SpecError, allowed
 from pct_core.games import game_name
+from pct_core.paths import shown_path
 from pct_core.spec.load import read_spec_file
 
 BENCH_PROTOCOLS = ("paper", "machado")
@@ -53,8 +54,16 @@ def _check_spec(file: Path, game: str, spec: object, at: tuple,
         problem(at, "must be a spec path (relative to the manifest)")
         return None
     resolved = file.parent / spec
-    if not resolved.is_file():
-        problem(at, f"no spec file {spec} (looked for {resolved})")
+    try:
+        found = resolved.exists()
+        regular = resolved.is_file()
+    except OSError as exc:  # a name too long for the file system, a link that loops
+        problem(at, f"cannot read the spec file {shown_path(spec)}: "
+                f"{exc.strerror or ' '.join(str(exc).split())}")
+        return None
+    if not regular:
+        problem(at, f"no spec file {spec} (looked for {resolved})" if not found else
+                f"{spec} is not a regular file (a directory or a device), not a spec file")
         return None
     plays = _game_of_spec(resolved)
     if plays != game:

@@ -320,3 +320,32 @@ def test_trace_into_a_pipe_nobody_reads_is_one_line(tmp_path: Path) -> None:
     line = one_line_error(run_pct("trace", str(PONG), "--max-frames", "30", "--out", str(fifo),
                                   "--force", timeout=HANG_GUARD))
     assert "a pipe no program reads from" in line, line
+
+
+# --- found by the third audit -------------------------------------------------------------------
+
+@pytest.mark.parametrize("entry, expected", [
+    ("a" * 5000 + "/pong.yaml", "File name too long"),
+    ("/dev/zero", "is not a regular file"),
+])
+def test_a_bench_manifest_entry_no_file_system_can_read_is_a_spec_problem(
+        tmp_path: Path, entry: str, expected: str) -> None:
+    """A 5,000-character spec path in a manifest ended with exit code 1 and an OSError line that
+    named neither the manifest nor the line; /dev/zero was said not to exist."""
+    manifest = tmp_path / "bench.yaml"
+    manifest.write_text(f"games:\n  Pong: {entry}\n")
+    line = one_line_error(run_pct("bench", "--manifest", str(manifest), "--protocol", "paper",
+                                  "--episodes", "1", "--out", str(tmp_path / "b"),
+                                  timeout=HANG_GUARD))
+    assert line.startswith(f"{manifest}:2: games.Pong: ") and expected in line, line
+
+
+def test_thousands_of_problems_print_the_first_twenty(tmp_path: Path) -> None:
+    """A manifest of 5,000 missing specs printed 5,000 lines."""
+    manifest = tmp_path / "bench.yaml"
+    manifest.write_text("games:\n" + "".join(f"  Pong{i}: x.yaml\n" for i in range(5000)))
+    result = run_pct("bench", "--manifest", str(manifest), "--protocol", "paper", "--episodes",
+                     "1", "--out", str(tmp_path / "b"), timeout=HANG_GUARD)
+    lines = result.stderr.splitlines()
+    assert result.returncode == 2 and len(lines) == 21, lines[-3:]
+    assert lines[-1] == f"{manifest}: 4980 more problem(s) not shown; fix these first"
