@@ -100,6 +100,18 @@ def read_text_file(path: str | Path, *, kind: str = "text file",
         raise InputFileError(f"cannot read: not UTF-8 text (byte {exc.start})") from None
 
 
+def parse_json(text: str) -> object:
+    """``text`` parsed as JSON; ValueError for anything that is not (``json.JSONDecodeError``
+    is one), also for nesting too deep for Python's recursive parser (a ``RecursionError``
+    traceback otherwise: ``[[[[...`` 100,000 deep in a damaged ``run.json``)."""
+    import json
+
+    try:
+        return json.loads(text)
+    except RecursionError:
+        raise ValueError("nested too deeply to be one of pctagent's files") from None
+
+
 PIPE_WAIT_SECONDS = 30.0
 """How long a pipe may keep a reader waiting for its next bytes before it is given up."""
 WRITER_WAIT_SECONDS = 3.0

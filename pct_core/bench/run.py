@@ -27,7 +27,7 @@ from pct_core.evaluation.runner import Progress, evaluate
 from pct_core.evaluation.setup import plan_of
 from pct_core.evaluation.store import MANIFEST, ResultsDir, check_same_evaluation, write_atomic
 from pct_core.limits import DEFAULT_LIMITS, TimeLimits
-from pct_core.paths import InputFileError, read_text_file
+from pct_core.paths import InputFileError, parse_json, read_text_file
 from pct_core.plugins.registry import PluginRegistry
 
 BENCH_JSON, BENCH_MD, BENCH_PNG = "bench.json", "bench.md", "bench.png"
@@ -129,7 +129,7 @@ def read_table(directory: Path) -> str:
     """The table of a bench directory, recomputed from its results directories (``pct report``)."""
     file = directory / BENCH_JSON
     try:
-        document = json.loads(read_text_file(file, kind="bench file", limit=MAX_BENCH_BYTES,
+        document = parse_json(read_text_file(file, kind="bench file", limit=MAX_BENCH_BYTES,
                                              pipes=False))
         selected = [Selected(**s) for s in document["selected"]]
         settings = {k: document[k] for k in SETTINGS}

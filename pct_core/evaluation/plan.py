@@ -16,7 +16,7 @@ from typing import Any
 import yaml
 
 from pct_core.binding.check import CheckedSpec, check_spec
-from pct_core.binding.envs import known_env_ids, suggest_env_ids
+from pct_core.binding.envs import ale_game, known_env_ids, suggest_env_ids
 from pct_core.errors import UsageError
 from pct_core.evaluation.protocols import (
     PROTOCOLS,
@@ -182,7 +182,10 @@ SPEC_SUFFIXES = (".yaml", ".yml")
 
 def is_spec_path(source: str) -> bool:
     """Whether ``source`` names a spec file (it exists, or ends in .yaml/.yml), not a game."""
-    return source.endswith(SPEC_SUFFIXES) or Path(source).is_file()
+    try:
+        return source.endswith(SPEC_SUFFIXES) or Path(source).is_file()
+    except OSError:  # a name too long for the file system: no file, so a game name (or neither)
+        return False
 
 
 def game_env(source: str) -> EnvSpec:
@@ -193,6 +196,9 @@ def game_env(source: str) -> EnvSpec:
         close = ", ".join(suggest_env_ids(env_id))
         raise UsageError(f"{source!r} is neither a spec file nor a game or env id the emulator "
                          f"knows (did you mean: {close}?)")
+    if ale_game(env_id) is None:  # gymnasium's own (CartPole-v1): every episode would fail
+        raise UsageError(f"{source!r} is not an ALE Atari game: only ALE Atari games are "
+                         "supported (e.g. Skiing, ALE/Pong-v5)")
     return EnvSpec(id=env_id)
 
 

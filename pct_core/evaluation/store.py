@@ -29,6 +29,7 @@ from pct_core.paths import (
     TEMP_SUFFIX,
     InputFileError,
     check_output_dir,
+    parse_json,
     read_text_file,
     write_output,
 )
@@ -297,7 +298,7 @@ def requested_episodes(path: Path) -> int | None:
     summary is derived from episodes.csv, so a damaged one is not an error here)."""
     try:
         text = _read_results_file(path / SUMMARY)
-        value = json.loads(text)["requested"] if text is not None else None
+        value = parse_json(text)["requested"] if text is not None else None  # type: ignore[index]
     except (UsageError, ValueError, KeyError, TypeError):
         return None
     return value if _is_whole(value, 1) else None
@@ -309,8 +310,8 @@ def _read_manifest(path: Path) -> dict[str, Any] | None:
     if text is None:
         return None
     try:
-        manifest = json.loads(text)
-    except json.JSONDecodeError as exc:
+        manifest = parse_json(text)
+    except ValueError as exc:
         raise UsageError(f"{file}: corrupt ({' '.join(str(exc).split())}); this is not a "
                          "usable results directory: choose another --out") from None
     if not isinstance(manifest, dict) or manifest.get("format") != FORMAT:

@@ -41,13 +41,17 @@ from pct_core.control.reorganise import Knob, Reorganiser
 from pct_core.errors import Path as KeyPath
 from pct_core.errors import UsageError
 from pct_core.evaluation.plan import EvalPlan, make_plan
-from pct_core.evaluation.store import DirLock, write_atomic
+from pct_core.evaluation.store import MAX_RESULTS_BYTES, DirLock, write_atomic
+from pct_core.paths import InputFileError, parse_json, read_text_file
 from pct_core.limits import DEFAULT_LIMITS, TimeLimits
 from pct_core.play.agent import Agent
 from pct_core.play.reorganise import play_reorganising
 from pct_core.plugins.registry import PluginRegistry, load_plugins
 from pct_core.spec.load import read_spec_file
 from pct_core.tuning.spec_text import format_number, replace_values
+
+MAX_RUN_BYTES = 16 * 1024 * 1024
+"""The largest run.json read back (a few kB is usual): a link to a device is refused."""
 
 CSV_FILE = "reorganise.csv"
 LEARNT_FILE = "learnt.yaml"
@@ -151,9 +155,11 @@ class Reorganisation:
                                  "pct reorganise directory (choose another --out)")
             return []
         try:
-            recorded = json.loads(run_file.read_text(encoding="utf-8"))["identity"]
-        except (OSError, ValueError, KeyError, TypeError) as exc:
-            raise UsageError(f"--out {self.out}: unreadable {RUN_FILE} ({exc})") from None
+            recorded = parse_json(read_text_file(run_file, kind="run file", pipes=False,
+                                                 limit=MAX_RUN_BYTES))["identity"]
+        except (InputFileError, ValueError, KeyError, TypeError) as exc:
+            raise UsageError(f"--out {self.out}: unreadable {RUN_FILE} "
+                             f"({' '.join(str(exc).split())})") from None
         if recorded != self.identity():
             differs = sorted(k for k in set(recorded) | set(self.identity())
                              if recorded.get(k) != self.identity().get(k))
@@ -283,12 +289,13 @@ def columns(names: list[str], groups: list[str]) -> list[str]:
 def read_rows(file: Path, names: list[str], groups: list[str]) -> list[EpisodeRow]:
     """The rows of a ``reorganise.csv`` written for the parameters ``names`` and ``groups``."""
     try:
-        with open(file, newline="", encoding="utf-8") as handle:
-            reader = csv.reader(handle)
-            header = next(reader, None)
-            lines = list(reader)
-    except OSError as exc:
-        raise UsageError(f"cannot read {file}: {exc.strerror or exc}") from None
+        reader = csv.reader(io.StringIO(read_text_file(file, kind="results file", pipes=False,
+                                                       limit=MAX_RESULTS_BYTES), newline=""))
+        header = next(reader, None)
+        lines = list(reader)
+    except (InputFileError, csv.Error) as exc:
+        raise UsageError(f"{file}: {' '.join(str(exc).split())}; fix or remove the file "
+                         "(or choose another --out)") from None
     if header != columns(names, groups):
         raise UsageError(f"{file}: its columns are not this run's (choose another --out)")
     rows = []

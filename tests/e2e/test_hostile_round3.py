@@ -349,3 +349,52 @@ def test_thousands_of_problems_print_the_first_twenty(tmp_path: Path) -> None:
     lines = result.stderr.splitlines()
     assert result.returncode == 2 and len(lines) == 21, lines[-3:]
     assert lines[-1] == f"{manifest}: 4980 more problem(s) not shown; fix these first"
+
+
+def test_a_results_file_nested_too_deeply_is_one_line(tmp_path: Path) -> None:
+    """`[[[[...` 100,000 deep as run.json gave a RecursionError traceback in `pct report`."""
+    out = tmp_path / "e"
+    made = run_pct("eval", "Pong", "--agent", "random", "--protocol", "paper", "--episodes", "1",
+                   "--max-frames", "60", "--workers", "1", "--no-plot", "--out", str(out))
+    assert made.returncode == 0, made.stderr
+    (out / "run.json").write_text("[" * 100_000 + "]" * 100_000)
+    line = one_line_error(run_pct("report", str(out), timeout=HANG_GUARD))
+    assert "run.json" in line and "nested too deeply" in line, line
+
+
+REORGANISING_PONG = PONG.read_text() + """
+reorganisation:
+  units: [distance]
+  parameters: {gain: {low: 0.01, high: 10}}
+"""
+
+
+@pytest.mark.parametrize("name", ["reorganise.csv", "run.json"])
+def test_reorganise_reads_its_files_with_a_size_cap(tmp_path: Path, name: str) -> None:
+    """DIR/reorganise.csv or DIR/run.json linked to /dev/zero was read without end (4.6 GB
+    resident in 20 s)."""
+    spec = tmp_path / "pong.yaml"
+    spec.write_text(REORGANISING_PONG)
+    args = ["reorganise", str(spec), "--protocol", "spec", "--episodes", "1", "--max-frames",
+            "60", "--out", str(tmp_path / "r")]
+    assert run_pct(*args).returncode == 0
+    file = tmp_path / "r" / name
+    file.unlink()
+    file.symlink_to("/dev/zero")
+    line = one_line_error(run_pct(*args[:5], "2", *args[6:], timeout=HANG_GUARD))
+    assert "a device, socket or pipe" in line, line
+
+
+@pytest.mark.parametrize("game, words", [
+    ("CartPole-v1", "'CartPole-v1' is not an ALE Atari game"),
+    ("A" * 300, "is neither a spec file nor a game"),
+])
+def test_the_random_agent_refuses_what_is_not_an_atari_game(tmp_path: Path, game: str,
+                                                             words: str) -> None:
+    """`pct eval CartPole-v1 --agent random` played every episode into an error row (exit 1);
+    a 300-character name ended in `File name too long` with exit code 1."""
+    line = one_line_error(run_pct("eval", game, "--agent", "random", "--protocol", "paper",
+                                  "--episodes", "1", "--out", str(tmp_path / "e"),
+                                  timeout=HANG_GUARD))
+    assert words in line, line
+    assert not (tmp_path / "e").exists()
