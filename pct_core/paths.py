@@ -268,7 +268,8 @@ def _size(limit: int) -> str:
 # link, a device, a pipe or a full disk: a link is followed (its target is written, the link
 # stays), a regular file is replaced atomically (readers see the old or the new content, never
 # a part), a device or a pipe is written through without waiting for a reader, and an error
-# is an OSError naming the file the user gave (one line, see pct_core.cli).
+# is an OutputError (an OSError) naming the file the user gave (one line, see pct_core.cli;
+# inside an episode it ends the command, not only the episode).
 
 
 def _target(file: Path) -> tuple[Path, bool]:
@@ -280,7 +281,7 @@ def _target(file: Path) -> tuple[Path, bool]:
     except FileNotFoundError:
         return target, True
     except OSError as exc:
-        raise OSError(exc.errno, exc.strerror, str(file)) from None
+        raise OutputError(exc.errno, exc.strerror, str(file)) from None
     return target, stat.S_ISREG(info.st_mode)
 
 
@@ -301,8 +302,8 @@ def open_output(file: str | Path, mode: str = "w", **options: object) -> IO:  # 
         fd = os.open(file, flags, 0o666)
     except OSError as exc:
         if exc.errno == errno.ENXIO:
-            raise OSError(exc.errno, "a pipe no program reads from", str(file)) from None
-        raise OSError(exc.errno, exc.strerror, str(file)) from None
+            raise OutputError(exc.errno, "a pipe no program reads from", str(file)) from None
+        raise OutputError(exc.errno, exc.strerror, str(file)) from None
     os.set_blocking(fd, True)
     return open(fd, mode, **options)  # type: ignore[call-overload,no-any-return]
 
@@ -315,20 +316,17 @@ def write_output(file: str | Path, data: str | bytes) -> None:
     payload = data if isinstance(data, bytes) else data.encode("utf-8")
     target, regular = _target(file)
     if not regular:
-        with naming(file), open_output(file, "wb") as handle:
-            handle.write(payload)
+        with _as_output_error(file), open_output(file, "wb") as handle:
+            handle.write(payload)  # /dev/full fails here or in the flush at close
         return
     tmp = _temporary_beside(target)
     try:
-        with naming(file):
-            try:
-                with open(tmp, "xb") as handle:
-                    handle.write(payload)
-                    handle.flush()
-                    os.fsync(handle.fileno())
-                os.replace(tmp, target)
-            except OSError as exc:
-                raise OSError(exc.errno, exc.strerror, str(file)) from None
+        with _as_output_error(file):
+            with open(tmp, "xb") as handle:
+                handle.write(payload)
+                handle.flush()
+                os.fsync(handle.fileno())
+            os.replace(tmp, target)
     except BaseException:
         _remove(tmp)
         raise
@@ -351,19 +349,28 @@ def staged_output(file: str | Path) -> Iterator[Path]:
     tmp = _temporary_beside(where).with_suffix(TEMP_SUFFIX + file.suffix)
     try:
         yield tmp
-        with naming(file):
-            try:
-                if regular:
-                    with open(tmp, "rb") as handle:
-                        os.fsync(handle.fileno())
-                    os.replace(tmp, target)
-                else:
-                    with open(tmp, "rb") as source, open_output(file, "wb") as sink:
-                        shutil.copyfileobj(source, sink, 1024 * 1024)
-            except OSError as exc:
-                raise OSError(exc.errno, exc.strerror, str(file)) from None
+        with _as_output_error(file):
+            if regular:
+                with open(tmp, "rb") as handle:
+                    os.fsync(handle.fileno())
+                os.replace(tmp, target)
+            else:
+                with open(tmp, "rb") as source, open_output(file, "wb") as sink:
+                    shutil.copyfileobj(source, sink, 1024 * 1024)
     finally:
         _remove(tmp)
+
+
+@contextmanager
+def _as_output_error(file: Path) -> Iterator[None]:
+    """An OSError in the block becomes an :class:`OutputError` naming ``file`` (the name the
+    user gave, not a temporary's)."""
+    try:
+        yield
+    except OutputError:
+        raise
+    except OSError as exc:
+        raise OutputError(exc.errno, exc.strerror, str(file)) from None
 
 
 def _remove(path: Path) -> None:

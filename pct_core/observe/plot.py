@@ -119,7 +119,13 @@ def plot_trace(trace: Trace, out: Path, *, start: int | None = None, end: int | 
     fig.suptitle(title or f"{Path(trace.path).name}: reference and perception per level "
                  f"(red lines: life lost; triangles: rewards)", fontsize=10)
     buffer = io.BytesIO()  # then the one checked writer: links followed, atomic, one line
-    fig.savefig(buffer, format=Path(out).suffix.lower().lstrip(".") or "png")
+    try:
+        fig.savefig(buffer, format=Path(out).suffix.lower().lstrip(".") or "png")
+    except ValueError as exc:  # matplotlib's mathtext parser: a title with a stray `$`
+        if title is None:
+            raise
+        raise UsageError(f"--title {title!r:.80}: matplotlib cannot draw it as math text "
+                         f"({' '.join(str(exc).split())[:120]}); write a literal $ as \\$") from None
     write_output(out, buffer.getvalue())
     return rows
 

@@ -398,3 +398,30 @@ def test_the_random_agent_refuses_what_is_not_an_atari_game(tmp_path: Path, game
                                   timeout=HANG_GUARD))
     assert words in line, line
     assert not (tmp_path / "e").exists()
+
+
+@pytest.fixture(scope="module")
+def short_trace(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    trace = tmp_path_factory.mktemp("trace") / "t.csv"
+    made = run_pct("trace", str(PONG), "--max-frames", "60", "--out", str(trace))
+    assert made.returncode == 0, made.stderr
+    return trace
+
+
+def test_a_title_matplotlib_cannot_parse_is_one_line(short_trace: Path, tmp_path: Path) -> None:
+    """`pct plot --title '$\\undefined$'` ended in matplotlib's ParseException traceback."""
+    line = one_line_error(run_pct("plot", str(short_trace), "--out", str(tmp_path / "p.png"),
+                                  "--title", "$\\undefinedcommand$", timeout=HANG_GUARD))
+    assert line.startswith("pct plot: error: --title") and "write a literal $ as \\$" in line
+    assert not (tmp_path / "p.png").exists()
+
+
+def test_a_still_on_a_full_disk_names_the_still_not_the_episode(tmp_path: Path) -> None:
+    """`pct record --still 2` with the still linked to /dev/full said `episode with seed 0
+    failed at step 2: OSError: [Errno 28] ...`, as if the game had failed."""
+    _linked(tmp_path, "v-step2.png", "/dev/full")
+    line = one_line_error(run_pct("record", str(PONG), "--max-frames", "30", "--out",
+                                  str(tmp_path / "v.mp4"), "--still", "2", timeout=HANG_GUARD),
+                          code=1)
+    assert line == f"pct record: error: {tmp_path / 'v-step2.png'}: No space left on device"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["v-step2.png"]  # no video, no temporary
