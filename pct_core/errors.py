@@ -32,6 +32,12 @@ def format_path(path: Path) -> str:
     return text or "(top level)"
 
 
+def shown_path(text: object) -> str:
+    """A path as an error message shows it: a name of thousands of characters is cut."""
+    text = str(text)
+    return text if len(text) <= 120 else f"{text[:60]}...{text[-40:]} ({len(text)} characters)"
+
+
 def one_line(text: str) -> str:
     """``text`` with its line breaks (any of them, ``\\r`` and U+2028 too) turned into spaces."""
     return " ".join(part.strip() for part in text.splitlines() if part.strip())
@@ -59,7 +65,8 @@ class Problem:
     message: str
 
     def __str__(self) -> str:
-        where = f"{self.file}:{self.line}" if self.line else self.file
+        file = shown_path(self.file)
+        where = f"{file}:{self.line}" if self.line else file
         return f"{where}: {format_path(self.path)}: {one_line(self.message)}"
 
 

@@ -23,7 +23,7 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import IO
 
-from pct_core.errors import UsageError
+from pct_core.errors import UsageError, shown_path
 
 MAX_TEXT_BYTES = 1024 * 1024
 """The largest text input (spec) read: the shipped hierarchies are a few kB."""
@@ -166,12 +166,6 @@ def naming(path: str | Path) -> Iterator[None]:
         if exc.filename is None:
             raise OSError(exc.errno, exc.strerror or str(exc), str(path)) from None
         raise
-
-
-def shown_path(text: str | Path) -> str:
-    """A path as an error message shows it: a name of thousands of characters is cut."""
-    text = str(text)
-    return text if len(text) <= 120 else f"{text[:60]}...{text[-40:]} ({len(text)} characters)"
 
 
 def check_output_file(text: str, allowed: Sequence[str] | None = None, *,

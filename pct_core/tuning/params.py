@@ -93,6 +93,12 @@ def _param(name: str, rng: TuneRange, spec_data: dict[str, Any]) -> TunableParam
     if path and path[0] == "tune":
         raise ValueError("the tune section itself cannot be tuned")
     value = value_at(spec_data, path)
+    if len(path) > 2 and path[0] == "units" and isinstance(spec_data.get("units"), Mapping) \
+            and (spec_data["units"].get(path[1]) or {}).get("kind") == "switch":
+        # a switch is written as `switch: {...}`: its gain, perception and output are what it
+        # stands for, not keys a candidate spec may set (every trial would be refused)
+        raise ValueError(f"units.{path[1]} is a switch: it has no {'.'.join(map(str, path[2:]))} "
+                         "to tune (a switch routes a choice or compares; tune the units it feeds)")
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise ValueError(f"not a numeric field (its value is {value!r})")
     integer = isinstance(value, int)

@@ -425,3 +425,31 @@ def test_a_still_on_a_full_disk_names_the_still_not_the_episode(tmp_path: Path) 
                           code=1)
     assert line == f"pct record: error: {tmp_path / 'v-step2.png'}: No space left on device"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["v-step2.png"]  # no video, no temporary
+
+
+SWITCHED = """\
+name: switched
+env: {id: PongNoFrameskip-v4}
+perception: {plugin: pong}
+units:
+  pick: {switch: {function: selector, by: {signal: paddle_y}, inputs: [100, 150]}}
+  move: {perception: paddle_y, reference: {unit: pick}, gain: 1}
+actuator: {positive: RIGHT, negative: LEFT, input: move}
+"""
+
+
+def test_tune_refuses_a_parameter_of_a_switch(tmp_path: Path) -> None:
+    """`--param units.pick.gain=0:1` on a switch was taken, and every trial's candidate was then
+    refused (`a switch has no ... gain`): exit 1 after all the trials, no score."""
+    spec = tmp_path / "switched.yaml"
+    spec.write_text(SWITCHED)
+    line = one_line_error(run_pct("tune", str(spec), "--protocol", "spec", "--episodes", "1",
+                                  "--trials", "2", "--param", "units.pick.gain=0:1", "--out",
+                                  str(tmp_path / "t"), timeout=HANG_GUARD))
+    assert "units.pick is a switch: it has no gain to tune" in line, line
+
+
+def test_a_spec_path_of_thousands_of_characters_is_shown_cut(tmp_path: Path) -> None:
+    """`pct run aaaa...(5,000).yaml` printed the whole name in its one line."""
+    line = one_line_error(run_pct("run", "a" * 5000 + ".yaml", cwd=tmp_path))
+    assert len(line) < 300 and "(5005 characters)" in line and "File name too long" in line
