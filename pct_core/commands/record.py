@@ -28,6 +28,10 @@ MAX_SCALE = 16
 """The largest --scale: a 160x210 frame at 16x is 2560x3360 px, already more than a screen."""
 
 
+MAX_GIF_BYTES = 512 * 1024 * 1024
+"""Pixels of a GIF's palettised frames held in memory at most (about twice that resident)."""
+
+
 MAX_HISTORY = 10_000
 """The longest strip-chart history: more steps than a panel has pixels to show them."""
 
@@ -69,6 +73,8 @@ def main(args: argparse.Namespace) -> int:
     fps = args.fps or max(1, round(60 / max(1, info.frameskip)))
     renderer = FrameRenderer(agent, info.action_meanings, info.obs_shape, scale=args.scale,
                              history=args.history, title=checked.spec.name)
+    if out.suffix.lower() == ".gif":
+        _check_gif_length(args, settings.max_frames, info.frameskip, renderer.size)
     stills = {step: out.with_name(f"{out.stem}-step{step}.png") for step in args.still}
     with staged_output(out) as staged:  # the video becomes --out only once it is complete
         try:
@@ -93,6 +99,24 @@ def main(args: argparse.Namespace) -> int:
         raise UsageError(f"--still {', '.join(map(str, missing))}: the episode ended after "
                          f"{result.steps} steps")
     return 0
+
+
+def _check_gif_length(args: argparse.Namespace, max_frames: int | None, frameskip: int,
+                      size: tuple[int, int]) -> None:
+    """Refuse a GIF whose frames could not all be held in memory (Pillow writes a GIF only
+    once it has every frame): the frame cap must bound it, at most :data:`MAX_GIF_BYTES`.
+
+    Why: an uncapped Pong episode at --scale 3 is some 20,000 video frames, over 20 GB.
+    """
+    frameskip = max(1, frameskip)
+    allowed = max(1, MAX_GIF_BYTES // (size[0] * size[1]))
+    steps = None if max_frames is None else -(-max_frames // frameskip)
+    if steps is None or steps > allowed:
+        got = "no frame cap" if max_frames is None else f"--max-frames {max_frames}"
+        raise UsageError(f"--out {args.out}: a GIF is held in memory until the episode ends, "
+                         f"at most {allowed} video frames at --scale {args.scale} ({got}); give "
+                         f"--max-frames {allowed * frameskip} or less, a smaller --scale, or "
+                         "write .mp4")
 
 
 def _finish(sink: VideoSink, text: str) -> None:

@@ -453,3 +453,16 @@ def test_a_spec_path_of_thousands_of_characters_is_shown_cut(tmp_path: Path) -> 
     """`pct run aaaa...(5,000).yaml` printed the whole name in its one line."""
     line = one_line_error(run_pct("run", "a" * 5000 + ".yaml", cwd=tmp_path))
     assert len(line) < 300 and "(5005 characters)" in line and "File name too long" in line
+
+
+def test_a_gif_longer_than_memory_allows_is_refused_up_front(tmp_path: Path) -> None:
+    """`pct record pong.yaml --out x.gif` kept every frame in memory (1.8 GB resident after
+    1,500 frames, a whole episode tens of GB); it is refused before playing, with the cap."""
+    out = tmp_path / "x.gif"
+    line = one_line_error(run_pct("record", str(PONG), "--out", str(out), timeout=HANG_GUARD))
+    assert "a GIF is held in memory until the episode ends, at most 968 video frames at " \
+        "--scale 3 (no frame cap); give --max-frames 968 or less" in line, line
+    assert not out.exists()
+    line = one_line_error(run_pct("record", str(PONG), "--out", str(out), "--max-frames", "969",
+                                  timeout=HANG_GUARD))
+    assert "(--max-frames 969)" in line
