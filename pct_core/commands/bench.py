@@ -23,6 +23,7 @@ from pct_core.commands.eval import format_speed
 from pct_core.commands.options import (
     add_backend_arguments,
     backend_workers,
+    check_seeds,
     directory_name,
     run_option,
     time_limits,
@@ -101,6 +102,7 @@ def select(args: argparse.Namespace) -> tuple[list[Selected], str]:
 
 def main(args: argparse.Namespace) -> int:
     workers = backend_workers(args)
+    check_seeds(args.seed, args.episodes)
     selected, source = select(args)
     out = Path(args.out or f"pct-bench/{args.protocol}-seed{args.seed}")
     registry = load_plugins()

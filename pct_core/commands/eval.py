@@ -10,6 +10,7 @@ from pct_core.commands import summary
 from pct_core.commands.options import (
     add_backend_arguments,
     backend_workers,
+    check_seeds,
     directory_name,
     run_option,
     time_limits,
@@ -82,6 +83,7 @@ def main(args: argparse.Namespace) -> int:
                              max_frames=args.max_frames, force=args.force, registry=registry)
     out = Path(args.out) if args.out else default_out(plan)
     how = BACKENDS[args.backend].describe(workers, args.episodes)
+    check_seeds(plan.seed, args.episodes)
     label = plan.spec_name if plan.agent != RANDOM else f"random agent ({plan.game})"
     print(f"{label}: protocol {plan.protocol}, {_format_env(plan)}, "
           + (f"{len(prepared[0].env_info.action_meanings)} actions, " if plan.agent != RANDOM

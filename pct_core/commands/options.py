@@ -17,7 +17,7 @@ from pct_core.limits import (
     TimeLimits,
 )
 from pct_core.play.runner import EpisodeSettings
-from pct_core.spec.model import RunSpec
+from pct_core.spec.model import MAX_SEED, RunSpec
 
 
 def _whole_number_in(text: str, minimum: int, maximum: int | None = None) -> int:
@@ -57,6 +57,19 @@ def short_text(maximum: int) -> Callable[[str], str]:
         return text
     parse.__name__ = "text"
     return parse
+
+
+def check_seeds(seed: int, episodes: int) -> None:
+    """UsageError if episode ``episodes - 1`` would play a seed past the largest one.
+
+    Why: episode i plays seed + i, and ``pct run --seed S+i`` replays it alone, which needs
+    S+i to be a seed ``--seed`` accepts; ``--seed 4294967295 --episodes 2`` played 2**32.
+    """
+    last = seed + episodes - 1
+    if last > MAX_SEED:
+        raise UsageError(f"--seed {seed} with {episodes} episodes: the last would play seed "
+                         f"{last}, past the largest seed {MAX_SEED}; choose --seed "
+                         f"{MAX_SEED - episodes + 1} or less")
 
 
 def run_field_bounds(name: str) -> tuple[int, int | None]:

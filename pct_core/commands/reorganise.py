@@ -10,6 +10,7 @@ from pathlib import Path
 from pct_core.commands import summary
 from pct_core.commands.options import (
     add_time_limit_arguments,
+    check_seeds,
     directory_name,
     run_option,
     time_limits,
@@ -67,6 +68,7 @@ def main(args: argparse.Namespace) -> int:
         walk_seed=args.walk_seed, max_frames=args.max_frames, limits=time_limits(args),
         command=shlex.join(["pct", *sys.argv[1:]]) if sys.argv[1:2] == ["reorganise"] else "")
     run = Reorganisation(settings)  # the spec and its section checked first, nothing written
+    check_seeds(run.plan.seed, args.episodes)
     check_output_dir(out)
     plan = run.plan
     print(f"{plan.spec_name}: reorganising {', '.join(run.names)} over {args.episodes} "

@@ -13,6 +13,7 @@ from pct_core.commands import summary
 from pct_core.commands.options import (
     add_episode_arguments,
     add_time_limit_arguments,
+    check_seeds,
     episode_settings,
     run_option,
     time_limits,
@@ -77,6 +78,7 @@ def main(args: argparse.Namespace) -> int:
     episodes = args.episodes or checked.spec.run.episodes
     settings = episode_settings(checked.spec.run, args)
     seed = settings.seed
+    check_seeds(seed, episodes)
     env = make_env(checked.spec.env, render_mode=render_mode)
     limits = time_limits(args)
     agent = within_step_limit(limits, "building the agent", lambda: Agent(checked))

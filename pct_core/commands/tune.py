@@ -12,6 +12,7 @@ from pct_core.commands import summary
 from pct_core.commands.options import (
     add_backend_arguments,
     backend_workers,
+    check_seeds,
     directory_name,
     run_option,
     time_limits,
@@ -100,6 +101,7 @@ def main(args: argparse.Namespace) -> int:
         command=shlex.join(["pct", *sys.argv[1:]]) if sys.argv[1:2] == ["tune"] else "",
         limits=time_limits(args))
     tuner = Tuner(settings)  # the spec and its tune: section checked first, nothing written
+    check_seeds(tuner.plan.seed, args.episodes)
     check_output_dir(out)  # a file in the way, read-only, a name too long: one line, up front
     if args.study and "://" not in args.study:
         check_output_dir(args.study, option="--study")

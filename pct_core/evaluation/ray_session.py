@@ -161,6 +161,33 @@ def _mark_session(ray: Any) -> Path | None:
         return None
 
 
+CONNECT_SECONDS = 10.0
+"""How long a cluster address is given to accept a connection before it is given up."""
+
+
+def check_reachable(address: str) -> None:
+    """Raise a one-line UsageError if ``HOST:PORT`` (or ``ray://HOST:PORT``) accepts no TCP
+    connection within :data:`CONNECT_SECONDS`.
+
+    Why: ``ray.init`` retries an address nobody listens on for minutes (past 120 s in the
+    audit) before it fails; "auto" and other forms are left to Ray.
+    """
+    import socket
+
+    rest = address.split("://", 1)[1] if address.startswith("ray://") else address
+    host, _, port = rest.rpartition(":")
+    if not host or not port.isdigit():
+        return
+    try:
+        with socket.create_connection((host.strip("[]"), int(port)), timeout=CONNECT_SECONDS):
+            pass
+    except (OSError, ValueError, OverflowError) as exc:
+        reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc) or \
+            type(exc).__name__
+        raise UsageError(f"--address {address}: no Ray cluster answers there ({reason}); start "
+                         "one (ray start --head) or give its address") from None
+
+
 class RaySession:
     """Ray, started (or joined) for one command: ``with RaySession(address, workers) as ray:``.
 
@@ -182,6 +209,8 @@ class RaySession:
         options: dict[str, Any] = {"include_dashboard": False, "log_to_driver": False,
                                    "logging_level": logging.ERROR}
 
+        if self.address is not None:
+            check_reachable(self.address)
         if self.address is None:
             reap_orphans()
             if self.workers:

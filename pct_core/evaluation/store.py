@@ -440,7 +440,12 @@ class DirLock:
             import fcntl
         except ImportError:  # no advisory locks on this platform
             return
-        handle = open(path / LOCK, "a+", encoding="utf-8")
+        try:
+            handle = open(path / LOCK, "a+", encoding="utf-8")
+        except OSError as exc:  # a directory or a read-only file in its place
+            raise UsageError(f"{option} {path}: cannot open its lock file {path / LOCK}: "
+                             f"{exc.strerror or exc}; remove it, or choose another "
+                             f"{option}") from None
         try:
             fcntl.flock(handle.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:

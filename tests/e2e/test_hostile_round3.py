@@ -466,3 +466,39 @@ def test_a_gif_longer_than_memory_allows_is_refused_up_front(tmp_path: Path) -> 
     line = one_line_error(run_pct("record", str(PONG), "--out", str(out), "--max-frames", "969",
                                   timeout=HANG_GUARD))
     assert "(--max-frames 969)" in line
+
+
+@pytest.mark.parametrize("command", [
+    ["run", str(PONG)],
+    ["eval", str(PONG), "--protocol", "spec"],
+    ["bench", str(PONG), "--protocol", "paper"],
+    ["tune", str(PONG), "--protocol", "spec", "--param", "units.distance.gain=0.05:0.2"],
+])
+def test_the_last_episode_s_seed_must_be_a_seed_too(tmp_path: Path, command: list[str]) -> None:
+    """`--seed 4294967295 --episodes 2` played seed 2**32, which `pct run --seed` (the replay of
+    one episode) refuses."""
+    line = one_line_error(run_pct(*command, "--seed", "4294967295", "--episodes", "2",
+                                  *([] if command[0] == "run" else ["--out", str(tmp_path / "o")]),
+                                  timeout=HANG_GUARD))
+    assert "the last would play seed 4294967296, past the largest seed 4294967295; choose " \
+        "--seed 4294967294 or less" in line, line
+    assert not (tmp_path / "o").exists()
+
+
+def test_a_directory_in_place_of_the_lock_file_is_one_line(tmp_path: Path) -> None:
+    """`DIR/.lock` as a directory ended in `IsADirectoryError` with exit code 1."""
+    (tmp_path / "e" / ".lock").mkdir(parents=True)
+    line = one_line_error(run_pct("eval", str(PONG), "--protocol", "spec", "--episodes", "1",
+                                  "--max-frames", "60", "--workers", "1", "--out",
+                                  str(tmp_path / "e"), timeout=HANG_GUARD))
+    assert "cannot open its lock file" in line and "Is a directory" in line, line
+
+
+def test_a_ray_address_nobody_listens_on_is_one_line_at_once(tmp_path: Path) -> None:
+    """`--backend ray --address 127.0.0.1:1` retried for more than 120 s before failing."""
+    pytest.importorskip("ray")
+    line = one_line_error(run_pct("eval", str(PONG), "--protocol", "spec", "--episodes", "1",
+                                  "--max-frames", "60", "--backend", "ray", "--address",
+                                  "127.0.0.1:1", "--out", str(tmp_path / "e"),
+                                  timeout=HANG_GUARD))
+    assert "--address 127.0.0.1:1: no Ray cluster answers there" in line, line
