@@ -341,6 +341,7 @@ def staged_output(file: str | Path) -> Iterator[Path]:
     target, regular = _target(file)
     where = target if regular else file.absolute()
     tmp = _temporary_beside(where).with_suffix(TEMP_SUFFIX + file.suffix)
+    _remove_stale_temporaries(where, TEMP_SUFFIX + file.suffix)
     try:
         yield tmp
         with _as_output_error(file):
@@ -365,6 +366,32 @@ def _as_output_error(file: Path) -> Iterator[None]:
         raise
     except OSError as exc:
         raise OutputError(exc.errno, exc.strerror, str(file)) from None
+
+
+def _remove_stale_temporaries(beside: Path, ending: str) -> None:
+    """Remove the temporaries of ``beside`` (``.NAME.PID.RANDOM<ending>``) whose process is
+    gone: what a writer killed by SIGKILL half way left (a ``pct record`` of a long video)."""
+    prefix = f".{beside.name}."
+    try:
+        names = os.listdir(beside.parent)
+    except OSError:
+        return
+    for name in names:
+        if not (name.startswith(prefix) and name.endswith(ending)):
+            continue
+        pid = name[len(prefix):].split(".", 1)[0]
+        if pid.isdigit() and not _alive(int(pid)):
+            _remove(beside.parent / name)
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except OSError:  # another user's process: alive
+        return True
+    return True
 
 
 def _remove(path: Path) -> None:

@@ -502,3 +502,22 @@ def test_a_ray_address_nobody_listens_on_is_one_line_at_once(tmp_path: Path) -> 
                                   "127.0.0.1:1", "--out", str(tmp_path / "e"),
                                   timeout=HANG_GUARD))
     assert "--address 127.0.0.1:1: no Ray cluster answers there" in line, line
+
+
+def test_record_removes_what_a_killed_record_left(tmp_path: Path) -> None:
+    """A `pct record` killed by SIGKILL half way leaves its temporary video beside --out (it
+    never truncates --out itself); the next record of that --out removes it, and keeps the
+    temporary of a writer still alive."""
+    import subprocess
+    import sys
+
+    gone = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"],
+                          capture_output=True, text=True, check=True).stdout.strip()
+    stale = tmp_path / f".v.mp4.{gone}.0badcafe.tmp.mp4"
+    alive = tmp_path / f".v.mp4.{os.getpid()}.0badcafe.tmp.mp4"
+    stale.write_bytes(b"half a video")
+    alive.write_bytes(b"being written")
+    result = run_pct("record", str(PONG), "--max-frames", "30", "--out", str(tmp_path / "v.mp4"),
+                     timeout=HANG_GUARD)
+    assert result.returncode == 0, result.stderr
+    assert not stale.exists() and alive.exists() and (tmp_path / "v.mp4").stat().st_size > 1000
