@@ -285,7 +285,8 @@ def _temporary_beside(target: Path) -> Path:
     return target.with_name(f".{target.name}.{os.getpid()}.{os.urandom(4).hex()}{TEMP_SUFFIX}")
 
 
-def open_output(file: str | Path, mode: str = "w", **options: object) -> IO:  # type: ignore[type-arg]
+def open_output(file: str | Path, mode: str = "w",
+                **options: object) -> IO:  # type: ignore[type-arg]
     """``file`` opened to be written as a stream (``pct trace``'s rows), following links.
 
     A pipe is opened without waiting: if no program reads it the answer is one line

@@ -153,7 +153,8 @@ def write_report(exploration: Exploration, out: Path, name: str,
     run, player = exploration.run, exploration.player
     suggestion = suggest(exploration, name, trial)
     write_output(out / "suggested.yaml", suggestion.yaml)
-    write_output(out / "explore.json", json.dumps(summary(exploration, suggestion), indent=1) + "\n")
+    write_output(out / "explore.json",
+                 json.dumps(summary(exploration, suggestion), indent=1) + "\n")
     pictures = _pictures(exploration, out)
     md = [f"# `pct explore {run.env_id}`", "",
           f"A scripted run of {len(run.rgb)} frames (frameskip {run.frameskip}, no sticky "

@@ -30,7 +30,8 @@ def render_picture(graph: Graph, out: Path, engine: str = "auto") -> str:
         done = subprocess.run(["dot", f"-T{fmt}", "-Gdpi=110"],
                               input=to_dot(graph).encode("utf-8"), capture_output=True)
         if done.returncode != 0:
-            raise UsageError(f"dot failed: {' '.join(done.stderr.decode(errors='replace').split())}")
+            message = " ".join(done.stderr.decode(errors="replace").split())
+            raise UsageError(f"dot failed: {message}")
         write_output(out, done.stdout)  # the one checked writer: links followed, atomic
         return "graphviz"
     units = sum(1 for node in graph.nodes.values() if node.kind == "unit")

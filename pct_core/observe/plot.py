@@ -124,8 +124,9 @@ def plot_trace(trace: Trace, out: Path, *, start: int | None = None, end: int | 
     except ValueError as exc:  # matplotlib's mathtext parser: a title with a stray `$`
         if title is None:
             raise
+        reason = " ".join(str(exc).split())[:120]
         raise UsageError(f"--title {title!r:.80}: matplotlib cannot draw it as math text "
-                         f"({' '.join(str(exc).split())[:120]}); write a literal $ as \\$") from None
+                         f"({reason}); write a literal $ as \\$") from None
     write_output(out, buffer.getvalue())
     return rows
 
