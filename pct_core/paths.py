@@ -12,22 +12,38 @@ spec problem).
 
 from __future__ import annotations
 
+import errno
 import os
+import shutil
 import stat
 import tempfile
 import time
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from pathlib import Path
+from typing import IO
 
-from pct_core.errors import UsageError
+from pct_core.errors import UsageError, shown_path
 
 MAX_TEXT_BYTES = 1024 * 1024
 """The largest text input (spec) read: the shipped hierarchies are a few kB."""
 
 
+TEMP_SUFFIX = ".tmp"
+"""The ending of the temporary files :func:`write_output` and :func:`staged_output` write."""
+
+
 PROBE_PREFIX = ".pct-probe-"
 """Names of the files :func:`check_output_dir` creates and removes to test writability."""
+
+
+class OutputError(OSError):
+    """A write to a command's own output failed (a full disk under ``pct trace``'s rows).
+
+    Why a class of its own: it happens inside an episode, where any other exception is the
+    episode's failure; this one is the output's, and ends the command with one line naming the
+    file (``filename``; None is standard output), as a write outside an episode does.
+    """
 
 
 class InputFileError(Exception):
@@ -84,6 +100,18 @@ def read_text_file(path: str | Path, *, kind: str = "text file",
         raise InputFileError(f"cannot read: not UTF-8 text (byte {exc.start})") from None
 
 
+def parse_json(text: str) -> object:
+    """``text`` parsed as JSON; ValueError for anything that is not (``json.JSONDecodeError``
+    is one), also for nesting too deep for Python's recursive parser (a ``RecursionError``
+    traceback otherwise: ``[[[[...`` 100,000 deep in a damaged ``run.json``)."""
+    import json
+
+    try:
+        return json.loads(text)
+    except RecursionError:
+        raise ValueError("nested too deeply to be one of pctagent's files") from None
+
+
 PIPE_WAIT_SECONDS = 30.0
 """How long a pipe may keep a reader waiting for its next bytes before it is given up."""
 WRITER_WAIT_SECONDS = 3.0
@@ -138,12 +166,6 @@ def naming(path: str | Path) -> Iterator[None]:
         if exc.filename is None:
             raise OSError(exc.errno, exc.strerror or str(exc), str(path)) from None
         raise
-
-
-def shown_path(text: str | Path) -> str:
-    """A path as an error message shows it: a name of thousands of characters is cut."""
-    text = str(text)
-    return text if len(text) <= 120 else f"{text[:60]}...{text[-40:]} ({len(text)} characters)"
 
 
 def check_output_file(text: str, allowed: Sequence[str] | None = None, *,
@@ -232,3 +254,149 @@ def _reason(exc: OSError) -> str:
 
 def _size(limit: int) -> str:
     return f"{limit // (1024 * 1024)} MiB" if limit % (1024 * 1024) == 0 else f"{limit} bytes"
+
+
+# --- the one checked writer -------------------------------------------------------------------
+#
+# Every command writes its files through these three, so they all behave the same way on a
+# link, a device, a pipe or a full disk: a link is followed (its target is written, the link
+# stays), a regular file is replaced atomically (readers see the old or the new content, never
+# a part), a device or a pipe is written through without waiting for a reader, and an error
+# is an OutputError (an OSError) naming the file the user gave (one line, see pct_core.cli;
+# inside an episode it ends the command, not only the episode).
+
+
+def _target(file: Path) -> tuple[Path, bool]:
+    """The path a write of ``file`` lands on (links followed) and whether it is a regular file
+    (or not there yet), so that it may be replaced atomically."""
+    target = Path(os.path.realpath(file))
+    try:
+        info = target.stat()
+    except FileNotFoundError:
+        return target, True
+    except OSError as exc:
+        raise OutputError(exc.errno, exc.strerror, str(file)) from None
+    return target, stat.S_ISREG(info.st_mode)
+
+
+def _temporary_beside(target: Path) -> Path:
+    """A fresh name beside ``target``: unique per process and call, so two writers never share
+    one; ``.NAME.PID.RANDOM.tmp`` (``pct eval`` removes stale ones of its directory)."""
+    return target.with_name(f".{target.name}.{os.getpid()}.{os.urandom(4).hex()}{TEMP_SUFFIX}")
+
+
+def open_output(file: str | Path, mode: str = "w",
+                **options: object) -> IO:  # type: ignore[type-arg]
+    """``file`` opened to be written as a stream (``pct trace``'s rows), following links.
+
+    A pipe is opened without waiting: if no program reads it the answer is one line
+    (``a pipe no program reads from``), not a hang. ``mode`` is ``"w"`` or ``"wb"``.
+    """
+    flags = os.O_WRONLY | os.O_CREAT | os.O_TRUNC | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0)
+    try:
+        fd = os.open(file, flags, 0o666)
+    except OSError as exc:
+        if exc.errno == errno.ENXIO:
+            raise OutputError(exc.errno, "a pipe no program reads from", str(file)) from None
+        raise OutputError(exc.errno, exc.strerror, str(file)) from None
+    os.set_blocking(fd, True)
+    return open(fd, mode, **options)  # type: ignore[call-overload,no-any-return]
+
+
+def write_output(file: str | Path, data: str | bytes) -> None:
+    """Write ``data`` (text as UTF-8) to ``file``: atomically (a temporary file beside the
+    target, fsynced, then renamed onto it) when it is or will be a regular file; straight
+    through when it is a device or a pipe. A link is followed, never replaced."""
+    file = Path(file)
+    payload = data if isinstance(data, bytes) else data.encode("utf-8")
+    target, regular = _target(file)
+    if not regular:
+        with _as_output_error(file), open_output(file, "wb") as handle:
+            handle.write(payload)  # /dev/full fails here or in the flush at close
+        return
+    tmp = _temporary_beside(target)
+    try:
+        with _as_output_error(file):
+            with open(tmp, "xb") as handle:
+                handle.write(payload)
+                handle.flush()
+                os.fsync(handle.fileno())
+            os.replace(tmp, target)
+    except BaseException:
+        _remove(tmp)
+        raise
+
+
+@contextmanager
+def staged_output(file: str | Path) -> Iterator[Path]:
+    """A temporary path to write ``file``'s content to with a library that takes a file name
+    (OpenCV, Pillow); when the block ends without an error it becomes ``file`` the way
+    :func:`write_output` does, and it is removed in any case.
+
+    Why: OpenCV removes the path it is given before it writes, so a link (to ``/dev/full``,
+    or to a file elsewhere) was silently replaced by a new file; and a video killed half way
+    is left as a temporary, not as a truncated ``file``. The temporary keeps ``file``'s
+    extension, which such libraries read the format from.
+    """
+    file = Path(file)
+    target, regular = _target(file)
+    where = target if regular else file.absolute()
+    tmp = _temporary_beside(where).with_suffix(TEMP_SUFFIX + file.suffix)
+    _remove_stale_temporaries(where, TEMP_SUFFIX + file.suffix)
+    try:
+        yield tmp
+        with _as_output_error(file):
+            if regular:
+                with open(tmp, "rb") as handle:
+                    os.fsync(handle.fileno())
+                os.replace(tmp, target)
+            else:
+                with open(tmp, "rb") as source, open_output(file, "wb") as sink:
+                    shutil.copyfileobj(source, sink, 1024 * 1024)
+    finally:
+        _remove(tmp)
+
+
+@contextmanager
+def _as_output_error(file: Path) -> Iterator[None]:
+    """An OSError in the block becomes an :class:`OutputError` naming ``file`` (the name the
+    user gave, not a temporary's)."""
+    try:
+        yield
+    except OutputError:
+        raise
+    except OSError as exc:
+        raise OutputError(exc.errno, exc.strerror, str(file)) from None
+
+
+def _remove_stale_temporaries(beside: Path, ending: str) -> None:
+    """Remove the temporaries of ``beside`` (``.NAME.PID.RANDOM<ending>``) whose process is
+    gone: what a writer killed by SIGKILL half way left (a ``pct record`` of a long video)."""
+    prefix = f".{beside.name}."
+    try:
+        names = os.listdir(beside.parent)
+    except OSError:
+        return
+    for name in names:
+        if not (name.startswith(prefix) and name.endswith(ending)):
+            continue
+        pid = name[len(prefix):].split(".", 1)[0]
+        if pid.isdigit() and not _alive(int(pid)):
+            _remove(beside.parent / name)
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except OSError:  # another user's process: alive
+        return True
+    return True
+
+
+def _remove(path: Path) -> None:
+    try:
+        path.unlink()
+    except OSError:
+        pass

@@ -21,11 +21,15 @@ from pct_core.observe.video import (
     VideoSink,
     open_sink,
 )
-from pct_core.paths import check_output_file
+from pct_core.paths import check_output_file, staged_output
 
 
 MAX_SCALE = 16
 """The largest --scale: a 160x210 frame at 16x is 2560x3360 px, already more than a screen."""
+
+
+MAX_GIF_BYTES = 512 * 1024 * 1024
+"""Pixels of a GIF's palettised frames held in memory at most (about twice that resident)."""
 
 
 MAX_HISTORY = 10_000
@@ -69,13 +73,20 @@ def main(args: argparse.Namespace) -> int:
     fps = args.fps or max(1, round(60 / max(1, info.frameskip)))
     renderer = FrameRenderer(agent, info.action_meanings, info.obs_shape, scale=args.scale,
                              history=args.history, title=checked.spec.name)
-    sink = open_sink(out, fps, renderer.size, args.bitrate * 1000 if args.bitrate else None)
+    if out.suffix.lower() == ".gif":
+        _check_gif_length(args, settings.max_frames, info.frameskip, renderer.size)
     stills = {step: out.with_name(f"{out.stem}-step{step}.png") for step in args.still}
-    recorder = Recorder(renderer, sink, stills)
-    try:
-        result = session.play(checked, agent, settings, recorder)
-    finally:
-        _finish(sink, args.out)
+    with staged_output(out) as staged:  # the video becomes --out only once it is complete
+        try:
+            sink = open_sink(staged, fps, renderer.size,
+                             args.bitrate * 1000 if args.bitrate else None)
+        except UsageError as exc:  # it names the temporary file; the user knows --out
+            raise UsageError(str(exc).replace(str(staged), f"--out {args.out}")) from None
+        recorder = Recorder(renderer, sink, stills)
+        try:
+            result = session.play(checked, agent, settings, recorder)
+        finally:
+            _finish(sink, args.out)
     width, height = renderer.size
     print(f"{checked.spec.name}: {result.steps} steps (seed {result.seed}, score "
           f"{result.score:g}, frames {result.frames}) -> {out} ({width}x{height}, {fps} fps, "
@@ -88,6 +99,24 @@ def main(args: argparse.Namespace) -> int:
         raise UsageError(f"--still {', '.join(map(str, missing))}: the episode ended after "
                          f"{result.steps} steps")
     return 0
+
+
+def _check_gif_length(args: argparse.Namespace, max_frames: int | None, frameskip: int,
+                      size: tuple[int, int]) -> None:
+    """Refuse a GIF whose frames could not all be held in memory (Pillow writes a GIF only
+    once it has every frame): the frame cap must bound it, at most :data:`MAX_GIF_BYTES`.
+
+    Why: an uncapped Pong episode at --scale 3 is some 20,000 video frames, over 20 GB.
+    """
+    frameskip = max(1, frameskip)
+    allowed = max(1, MAX_GIF_BYTES // (size[0] * size[1]))
+    steps = None if max_frames is None else -(-max_frames // frameskip)
+    if steps is None or steps > allowed:
+        got = "no frame cap" if max_frames is None else f"--max-frames {max_frames}"
+        raise UsageError(f"--out {args.out}: a GIF is held in memory until the episode ends, "
+                         f"at most {allowed} video frames at --scale {args.scale} ({got}); give "
+                         f"--max-frames {allowed * frameskip} or less, a smaller --scale, or "
+                         "write .mp4")
 
 
 def _finish(sink: VideoSink, text: str) -> None:

@@ -24,7 +24,15 @@ from typing import Any
 from pct_core import __version__
 from pct_core.errors import UsageError
 from pct_core.evaluation.plan import EvalPlan
-from pct_core.paths import PROBE_PREFIX, InputFileError, check_output_dir, read_text_file
+from pct_core.paths import (
+    PROBE_PREFIX,
+    TEMP_SUFFIX,
+    InputFileError,
+    check_output_dir,
+    parse_json,
+    read_text_file,
+    write_output,
+)
 from pct_core.play.runner import END_REASONS, ERROR, end_reason
 
 FORMAT = "pctagent-eval/1"
@@ -34,7 +42,6 @@ SUMMARY = "summary.json"
 HISTOGRAM = "scores.png"
 SPEC_COPY = "spec.yaml"
 LOCK = ".lock"
-TEMP_SUFFIX = ".tmp"
 
 FIELDS = ("episode", "seed", "status", "score", "noops", "frames", "steps", "lives_lost",
           "terminated", "truncated", "wall_seconds", "error", "spec_hash", "versions", "worker",
@@ -291,7 +298,7 @@ def requested_episodes(path: Path) -> int | None:
     summary is derived from episodes.csv, so a damaged one is not an error here)."""
     try:
         text = _read_results_file(path / SUMMARY)
-        value = json.loads(text)["requested"] if text is not None else None
+        value = parse_json(text)["requested"] if text is not None else None  # type: ignore[index]
     except (UsageError, ValueError, KeyError, TypeError):
         return None
     return value if _is_whole(value, 1) else None
@@ -303,8 +310,8 @@ def _read_manifest(path: Path) -> dict[str, Any] | None:
     if text is None:
         return None
     try:
-        manifest = json.loads(text)
-    except json.JSONDecodeError as exc:
+        manifest = parse_json(text)
+    except ValueError as exc:
         raise UsageError(f"{file}: corrupt ({' '.join(str(exc).split())}); this is not a "
                          "usable results directory: choose another --out") from None
     if not isinstance(manifest, dict) or manifest.get("format") != FORMAT:
@@ -433,7 +440,12 @@ class DirLock:
             import fcntl
         except ImportError:  # no advisory locks on this platform
             return
-        handle = open(path / LOCK, "a+", encoding="utf-8")
+        try:
+            handle = open(path / LOCK, "a+", encoding="utf-8")
+        except OSError as exc:  # a directory or a read-only file in its place
+            raise UsageError(f"{option} {path}: cannot open its lock file {path / LOCK}: "
+                             f"{exc.strerror or exc}; remove it, or choose another "
+                             f"{option}") from None
         try:
             fcntl.flock(handle.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:
@@ -482,22 +494,5 @@ def _describe_owner(text: str) -> str:
     return f" (process {parts[0]})"
 
 
-def write_atomic(file: Path, text: str | bytes) -> None:
-    """Write ``file`` so that readers see the old or the new content, never a part.
-
-    The temporary file's name is unique, so two writers never share one.
-    """
-    tmp = file.with_name(f".{file.name}.{os.getpid()}.{os.urandom(4).hex()}{TEMP_SUFFIX}")
-    data = text if isinstance(text, bytes) else text.encode("utf-8")
-    try:
-        with open(tmp, "xb") as handle:
-            handle.write(data)
-            handle.flush()
-            os.fsync(handle.fileno())
-        os.replace(tmp, file)
-    except BaseException:
-        try:
-            tmp.unlink()
-        except OSError:
-            pass
-        raise
+write_atomic = write_output
+"""The name this module's writer had before it moved to :mod:`pct_core.paths` (kept)."""

@@ -205,3 +205,319 @@ def test_a_plugin_that_blocks_at_import_fails_alone(tmp_path: Path) -> None:
     assert "PCTAGENT_PLUGIN_IMPORT_SECONDS" in failed[0]
     validated = run_pct("validate", str(PONG), env=env, timeout=HANG_GUARD)
     assert validated.returncode == 0, validated.stderr
+
+
+# --- left by the re-audit, fixed with the third audit -----------------------------------------
+
+OVERFLOW_SPEC = """\
+name: overflow
+env: {id: PongNoFrameskip-v4}
+perception: {plugin: pong}
+units:
+  a: {perception: {signals: {paddle_y: 1.0}}, reference: 0, gain: 1e300}
+  b: {perception: {signals: {paddle_y: 1.0}}, reference: {unit: a}, gain: 1e300, output: sign}
+actuator: {positive: RIGHT, negative: LEFT}
+"""
+
+
+def test_a_unit_that_overflows_ends_the_episode_naming_the_unit(tmp_path: Path) -> None:
+    """Gains of 1e300 made unit b's drive -inf, which `sign` turned back into a press: the
+    episode played to its end on nonsense (exit 0)."""
+    spec = tmp_path / "overflow.yaml"
+    spec.write_text(OVERFLOW_SPEC)
+    line = one_line_error(run_pct("run", str(spec), "--max-frames", "200", timeout=HANG_GUARD),
+                          code=1)
+    assert "unit 'b'" in line and "is -inf" in line and "finite" in line, line
+    out = tmp_path / "e"
+    result = run_pct("eval", str(spec), "--protocol", "spec", "--episodes", "1",
+                     "--max-frames", "200", "--workers", "1", "--no-plot", "--out", str(out),
+                     timeout=HANG_GUARD)
+    assert result.returncode == 1 and "Traceback" not in result.stderr, result.stderr
+    rows = (out / "episodes.csv").read_text()
+    assert "unit 'b'" in rows and ",error," in rows, rows
+
+
+def test_an_output_function_that_overflows_is_caught_too() -> None:
+    """An integrator summing 1e308 per step reaches inf on its own output."""
+    from pct_core.control.units import ControlUnit, Integrator
+    from pct_core.errors import ControlError
+
+    unit = ControlUnit("sum", 1.0, Integrator())
+    unit.step(1e308, 0.0)
+    with pytest.raises(ControlError, match="unit 'sum': its output function turned"):
+        for _ in range(3):
+            unit.step(1e308, 0.0)
+
+
+def test_a_huge_plot_title_is_refused_at_once() -> None:
+    """`pct plot --title` of 100,000 characters took 41 s to lay out."""
+    with pytest.raises(SystemExit) as stop:
+        build_parser().parse_args(["plot", "t.csv", "--out", "t.png", "--title", "x" * 100_000])
+    assert stop.value.code == 2
+    assert build_parser().parse_args(["plot", "t.csv", "--out", "t.png", "--title",
+                                      "x" * 300]).title == "x" * 300
+
+
+def _linked(tmp_path: Path, name: str, target: str | Path) -> Path:
+    link = tmp_path / name
+    link.symlink_to(target)
+    return link
+
+
+@pytest.mark.parametrize("command, name", [
+    (["record", str(PONG), "--max-frames", "30"], "v.mp4"),
+    (["trace", str(PONG), "--max-frames", "30"], "t.csv"),
+    (["draw", str(PONG)], "d.png"),
+    (["draw", str(PONG)], "d.dot"),
+])
+def test_every_command_writes_through_a_link_to_a_full_disk(tmp_path: Path, command: list[str],
+                                                            name: str) -> None:
+    """`pct record` replaced a link to /dev/full with a new video; trace, plot and draw wrote
+    through it and reported the full disk. Now all do the latter, and keep the link."""
+    link = _linked(tmp_path, name, "/dev/full")
+    line = one_line_error(run_pct(*command, "--out", str(link), "--force", timeout=HANG_GUARD),
+                          code=1 if command[0] in ("record", "trace") else 2)
+    assert "No space left on device" in line and name in line, line
+    assert link.is_symlink()
+
+
+def test_record_writes_through_a_link_to_a_file(tmp_path: Path) -> None:
+    """The link stays; its target gets the video (OpenCV used to remove the link first)."""
+    target = tmp_path / "elsewhere" / "video.mp4"
+    target.parent.mkdir()
+    target.write_bytes(b"old")
+    link = _linked(tmp_path, "v.mp4", target)
+    result = run_pct("record", str(PONG), "--max-frames", "30", "--out", str(link), "--force",
+                     timeout=HANG_GUARD)
+    assert result.returncode == 0, result.stderr
+    assert link.is_symlink() and target.stat().st_size > 1000
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["elsewhere", "v.mp4"]
+    assert sorted(p.name for p in target.parent.iterdir()) == ["video.mp4"]  # no temporary left
+
+
+def test_eval_writes_through_links_in_its_directory(tmp_path: Path) -> None:
+    """`pct eval` replaced DIR/summary.json (a link to /dev/full) with a regular file; now the
+    full disk is one line and the link is kept, and a link to a file gets the new summary."""
+    out = tmp_path / "e"
+    args = ["eval", str(PONG), "--protocol", "spec", "--episodes", "1", "--max-frames", "60",
+            "--workers", "1", "--no-plot", "--out", str(out)]
+    assert run_pct(*args, timeout=HANG_GUARD).returncode == 0
+    (out / "summary.json").unlink()
+    link = _linked(out, "summary.json", "/dev/full")
+    line = one_line_error(run_pct(*args, timeout=HANG_GUARD), code=1)
+    assert "summary.json: No space left on device" in line and link.is_symlink(), line
+    link.unlink()
+    kept = tmp_path / "kept.json"
+    _linked(out, "summary.json", kept)
+    assert run_pct(*args, timeout=HANG_GUARD).returncode == 0
+    assert (out / "summary.json").is_symlink() and '"spec_hash"' in kept.read_text()
+
+
+def test_trace_into_a_pipe_nobody_reads_is_one_line(tmp_path: Path) -> None:
+    """`pct trace --out FIFO --force` blocked for ever in open() waiting for a reader."""
+    fifo = tmp_path / "t.csv"
+    os.mkfifo(fifo)
+    line = one_line_error(run_pct("trace", str(PONG), "--max-frames", "30", "--out", str(fifo),
+                                  "--force", timeout=HANG_GUARD))
+    assert "a pipe no program reads from" in line, line
+
+
+# --- found by the third audit -------------------------------------------------------------------
+
+@pytest.mark.parametrize("entry, expected", [
+    ("a" * 5000 + "/pong.yaml", "File name too long"),
+    ("/dev/zero", "is not a regular file"),
+])
+def test_a_bench_manifest_entry_no_file_system_can_read_is_a_spec_problem(
+        tmp_path: Path, entry: str, expected: str) -> None:
+    """A 5,000-character spec path in a manifest ended with exit code 1 and an OSError line that
+    named neither the manifest nor the line; /dev/zero was said not to exist."""
+    manifest = tmp_path / "bench.yaml"
+    manifest.write_text(f"games:\n  Pong: {entry}\n")
+    line = one_line_error(run_pct("bench", "--manifest", str(manifest), "--protocol", "paper",
+                                  "--episodes", "1", "--out", str(tmp_path / "b"),
+                                  timeout=HANG_GUARD))
+    assert line.startswith(f"{manifest}:2: games.Pong: ") and expected in line, line
+
+
+def test_thousands_of_problems_print_the_first_twenty(tmp_path: Path) -> None:
+    """A manifest of 5,000 missing specs printed 5,000 lines."""
+    manifest = tmp_path / "bench.yaml"
+    manifest.write_text("games:\n" + "".join(f"  Pong{i}: x.yaml\n" for i in range(5000)))
+    result = run_pct("bench", "--manifest", str(manifest), "--protocol", "paper", "--episodes",
+                     "1", "--out", str(tmp_path / "b"), timeout=HANG_GUARD)
+    lines = result.stderr.splitlines()
+    assert result.returncode == 2 and len(lines) == 21, lines[-3:]
+    assert lines[-1] == f"{manifest}: 4980 more problem(s) not shown; fix these first"
+
+
+def test_a_results_file_nested_too_deeply_is_one_line(tmp_path: Path) -> None:
+    """`[[[[...` 100,000 deep as run.json gave a RecursionError traceback in `pct report`."""
+    out = tmp_path / "e"
+    made = run_pct("eval", "Pong", "--agent", "random", "--protocol", "paper", "--episodes", "1",
+                   "--max-frames", "60", "--workers", "1", "--no-plot", "--out", str(out))
+    assert made.returncode == 0, made.stderr
+    (out / "run.json").write_text("[" * 100_000 + "]" * 100_000)
+    line = one_line_error(run_pct("report", str(out), timeout=HANG_GUARD))
+    assert "run.json" in line and "nested too deeply" in line, line
+
+
+REORGANISING_PONG = PONG.read_text() + """
+reorganisation:
+  units: [distance]
+  parameters: {gain: {low: 0.01, high: 10}}
+"""
+
+
+@pytest.mark.parametrize("name", ["reorganise.csv", "run.json"])
+def test_reorganise_reads_its_files_with_a_size_cap(tmp_path: Path, name: str) -> None:
+    """DIR/reorganise.csv or DIR/run.json linked to /dev/zero was read without end (4.6 GB
+    resident in 20 s)."""
+    spec = tmp_path / "pong.yaml"
+    spec.write_text(REORGANISING_PONG)
+    args = ["reorganise", str(spec), "--protocol", "spec", "--episodes", "1", "--max-frames",
+            "60", "--out", str(tmp_path / "r")]
+    assert run_pct(*args).returncode == 0
+    file = tmp_path / "r" / name
+    file.unlink()
+    file.symlink_to("/dev/zero")
+    line = one_line_error(run_pct(*args[:5], "2", *args[6:], timeout=HANG_GUARD))
+    assert "a device, socket or pipe" in line, line
+
+
+@pytest.mark.parametrize("game, words", [
+    ("CartPole-v1", "'CartPole-v1' is not an ALE Atari game"),
+    ("A" * 300, "is neither a spec file nor a game"),
+])
+def test_the_random_agent_refuses_what_is_not_an_atari_game(tmp_path: Path, game: str,
+                                                             words: str) -> None:
+    """`pct eval CartPole-v1 --agent random` played every episode into an error row (exit 1);
+    a 300-character name ended in `File name too long` with exit code 1."""
+    line = one_line_error(run_pct("eval", game, "--agent", "random", "--protocol", "paper",
+                                  "--episodes", "1", "--out", str(tmp_path / "e"),
+                                  timeout=HANG_GUARD))
+    assert words in line, line
+    assert not (tmp_path / "e").exists()
+
+
+@pytest.fixture(scope="module")
+def short_trace(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    trace = tmp_path_factory.mktemp("trace") / "t.csv"
+    made = run_pct("trace", str(PONG), "--max-frames", "60", "--out", str(trace))
+    assert made.returncode == 0, made.stderr
+    return trace
+
+
+def test_a_title_matplotlib_cannot_parse_is_one_line(short_trace: Path, tmp_path: Path) -> None:
+    """`pct plot --title '$\\undefined$'` ended in matplotlib's ParseException traceback."""
+    line = one_line_error(run_pct("plot", str(short_trace), "--out", str(tmp_path / "p.png"),
+                                  "--title", "$\\undefinedcommand$", timeout=HANG_GUARD))
+    assert line.startswith("pct plot: error: --title") and "write a literal $ as \\$" in line
+    assert not (tmp_path / "p.png").exists()
+
+
+def test_a_still_on_a_full_disk_names_the_still_not_the_episode(tmp_path: Path) -> None:
+    """`pct record --still 2` with the still linked to /dev/full said `episode with seed 0
+    failed at step 2: OSError: [Errno 28] ...`, as if the game had failed."""
+    _linked(tmp_path, "v-step2.png", "/dev/full")
+    line = one_line_error(run_pct("record", str(PONG), "--max-frames", "30", "--out",
+                                  str(tmp_path / "v.mp4"), "--still", "2", timeout=HANG_GUARD),
+                          code=1)
+    assert line == f"pct record: error: {tmp_path / 'v-step2.png'}: No space left on device"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["v-step2.png"]  # no video, no temporary
+
+
+SWITCHED = """\
+name: switched
+env: {id: PongNoFrameskip-v4}
+perception: {plugin: pong}
+units:
+  pick: {switch: {function: selector, by: {signal: paddle_y}, inputs: [100, 150]}}
+  move: {perception: paddle_y, reference: {unit: pick}, gain: 1}
+actuator: {positive: RIGHT, negative: LEFT, input: move}
+"""
+
+
+def test_tune_refuses_a_parameter_of_a_switch(tmp_path: Path) -> None:
+    """`--param units.pick.gain=0:1` on a switch was taken, and every trial's candidate was then
+    refused (`a switch has no ... gain`): exit 1 after all the trials, no score."""
+    spec = tmp_path / "switched.yaml"
+    spec.write_text(SWITCHED)
+    line = one_line_error(run_pct("tune", str(spec), "--protocol", "spec", "--episodes", "1",
+                                  "--trials", "2", "--param", "units.pick.gain=0:1", "--out",
+                                  str(tmp_path / "t"), timeout=HANG_GUARD))
+    assert "units.pick is a switch: it has no gain to tune" in line, line
+
+
+def test_a_spec_path_of_thousands_of_characters_is_shown_cut(tmp_path: Path) -> None:
+    """`pct run aaaa...(5,000).yaml` printed the whole name in its one line."""
+    line = one_line_error(run_pct("run", "a" * 5000 + ".yaml", cwd=tmp_path))
+    assert len(line) < 300 and "(5005 characters)" in line and "File name too long" in line
+
+
+def test_a_gif_longer_than_memory_allows_is_refused_up_front(tmp_path: Path) -> None:
+    """`pct record pong.yaml --out x.gif` kept every frame in memory (1.8 GB resident after
+    1,500 frames, a whole episode tens of GB); it is refused before playing, with the cap."""
+    out = tmp_path / "x.gif"
+    line = one_line_error(run_pct("record", str(PONG), "--out", str(out), timeout=HANG_GUARD))
+    assert "a GIF is held in memory until the episode ends, at most 968 video frames at " \
+        "--scale 3 (no frame cap); give --max-frames 968 or less" in line, line
+    assert not out.exists()
+    line = one_line_error(run_pct("record", str(PONG), "--out", str(out), "--max-frames", "969",
+                                  timeout=HANG_GUARD))
+    assert "(--max-frames 969)" in line
+
+
+@pytest.mark.parametrize("command", [
+    ["run", str(PONG)],
+    ["eval", str(PONG), "--protocol", "spec"],
+    ["bench", str(PONG), "--protocol", "paper"],
+    ["tune", str(PONG), "--protocol", "spec", "--param", "units.distance.gain=0.05:0.2"],
+])
+def test_the_last_episode_s_seed_must_be_a_seed_too(tmp_path: Path, command: list[str]) -> None:
+    """`--seed 4294967295 --episodes 2` played seed 2**32, which `pct run --seed` (the replay of
+    one episode) refuses."""
+    line = one_line_error(run_pct(*command, "--seed", "4294967295", "--episodes", "2",
+                                  *([] if command[0] == "run" else ["--out", str(tmp_path / "o")]),
+                                  timeout=HANG_GUARD))
+    assert "the last would play seed 4294967296, past the largest seed 4294967295; choose " \
+        "--seed 4294967294 or less" in line, line
+    assert not (tmp_path / "o").exists()
+
+
+def test_a_directory_in_place_of_the_lock_file_is_one_line(tmp_path: Path) -> None:
+    """`DIR/.lock` as a directory ended in `IsADirectoryError` with exit code 1."""
+    (tmp_path / "e" / ".lock").mkdir(parents=True)
+    line = one_line_error(run_pct("eval", str(PONG), "--protocol", "spec", "--episodes", "1",
+                                  "--max-frames", "60", "--workers", "1", "--out",
+                                  str(tmp_path / "e"), timeout=HANG_GUARD))
+    assert "cannot open its lock file" in line and "Is a directory" in line, line
+
+
+def test_a_ray_address_nobody_listens_on_is_one_line_at_once(tmp_path: Path) -> None:
+    """`--backend ray --address 127.0.0.1:1` retried for more than 120 s before failing."""
+    pytest.importorskip("ray")
+    line = one_line_error(run_pct("eval", str(PONG), "--protocol", "spec", "--episodes", "1",
+                                  "--max-frames", "60", "--backend", "ray", "--address",
+                                  "127.0.0.1:1", "--out", str(tmp_path / "e"),
+                                  timeout=HANG_GUARD))
+    assert "--address 127.0.0.1:1: no Ray cluster answers there" in line, line
+
+
+def test_record_removes_what_a_killed_record_left(tmp_path: Path) -> None:
+    """A `pct record` killed by SIGKILL half way leaves its temporary video beside --out (it
+    never truncates --out itself); the next record of that --out removes it, and keeps the
+    temporary of a writer still alive."""
+    import subprocess
+    import sys
+
+    gone = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"],
+                          capture_output=True, text=True, check=True).stdout.strip()
+    stale = tmp_path / f".v.mp4.{gone}.0badcafe.tmp.mp4"
+    alive = tmp_path / f".v.mp4.{os.getpid()}.0badcafe.tmp.mp4"
+    stale.write_bytes(b"half a video")
+    alive.write_bytes(b"being written")
+    result = run_pct("record", str(PONG), "--max-frames", "30", "--out", str(tmp_path / "v.mp4"),
+                     timeout=HANG_GUARD)
+    assert result.returncode == 0, result.stderr
+    assert not stale.exists() and alive.exists() and (tmp_path / "v.mp4").stat().st_size > 1000
