@@ -1,4 +1,5 @@
-"""Helpers every test module may import: the repository's paths and `pct` as a subprocess.
+"""Helpers every test module may import: the repository's paths and `pct`, run in this process
+or as a subprocess.
 
 (They live here, not in conftest.py: a test directory with its own conftest.py would
 shadow a ``from support import ...``.)
@@ -6,9 +7,16 @@ shadow a ``from support import ...``.)
 
 from __future__ import annotations
 
+import contextlib
+import faulthandler
+import io
+import logging
 import os
+import signal
 import subprocess
 import sys
+import traceback
+from collections.abc import Iterator
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -23,10 +31,96 @@ def pct_command() -> list[str]:
 
 def run_pct(*args: str, env: dict[str, str] | None = None, cwd: Path | None = None,
             timeout: float = 120) -> subprocess.CompletedProcess[str]:
-    """Run `pct ARGS...` as a real subprocess and capture its output."""
+    """Run `pct ARGS...` as a real subprocess and capture its output.
+
+    For the tests where the process is the point: signals, a closed or piped standard
+    stream, a plugin installed on a PYTHONPATH, what native code prints on stderr, the console
+    script itself. Every other test runs `pct` with :func:`pct_inprocess` (0.5-1 s quicker).
+    """
     full_env = {**os.environ, **(env or {})}
     return subprocess.run([*pct_command(), *args], capture_output=True, text=True,
                           env=full_env, cwd=cwd or ROOT, timeout=timeout)
+
+
+_SIGNALS = (signal.SIGALRM, signal.SIGTERM, signal.SIGINT, signal.SIGPIPE)
+
+
+def _process_state() -> tuple[object, ...]:
+    """What a command run in this process must leave as it found it: the signal handlers, the
+    interval timer (a watchdog's SIGALRM left armed would interrupt a later test) and the root
+    logger's handlers."""
+    return ([signal.getsignal(s) for s in _SIGNALS], signal.getitimer(signal.ITIMER_REAL)[0] > 0,
+            list(logging.getLogger().handlers))
+
+
+@contextlib.contextmanager
+def _environment(env: dict[str, str] | None, cwd: Path) -> Iterator[None]:
+    """``env`` added to os.environ and ``cwd`` entered while the block runs, both put back."""
+    saved, where = dict(os.environ), os.getcwd()
+    os.environ.update(env or {})
+    os.chdir(cwd)
+    try:
+        yield
+    finally:
+        os.chdir(where)
+        os.environ.clear()
+        os.environ.update(saved)
+
+
+def _text(stream: io.TextIOWrapper) -> str:
+    """What was written to ``stream``, decoded as ``subprocess.run(text=True)`` decodes a pipe
+    (universal newlines: a progress bar's ``\r`` reads as a line end)."""
+    stream.flush()
+    data = stream.buffer.getvalue()  # type: ignore[attr-defined]
+    return io.TextIOWrapper(io.BytesIO(data), encoding="utf-8", newline=None).read()
+
+
+def pct_inprocess(*args: str, env: dict[str, str] | None = None, cwd: Path | None = None,
+                  timeout: float = 120) -> subprocess.CompletedProcess[str]:
+    """Run `pct ARGS...` in this process, as :func:`run_pct` runs it in a new one.
+
+    ``pct_core.cli.main`` is called with standard output and error captured (text streams over
+    bytes, like pipes); its return value or ``SystemExit`` code is the return code, and an
+    exception it lets through is printed as Python would print it, with return code 1. The
+    environment and working directory are put back afterwards, and the run must leave the
+    signal handlers and the interval timer as it found them (else the test fails: a leak would
+    change later tests). A run still going after ``timeout`` seconds ends the test process with
+    a traceback of every thread, as a hung subprocess would fail its test.
+
+    A plugin installed on a PYTHONPATH is not seen in this process: such tests use run_pct.
+    """
+    if env and "PYTHONPATH" in env:
+        raise ValueError("pct_inprocess cannot change PYTHONPATH (the modules are already "
+                         "imported here); use run_pct")
+    from pct_core.cli import main
+
+    out = io.TextIOWrapper(io.BytesIO(), encoding="utf-8", write_through=True)
+    err = io.TextIOWrapper(io.BytesIO(), encoding="utf-8", write_through=True)
+    before = _process_state()
+    with _environment(env, cwd or ROOT):
+        faulthandler.dump_traceback_later(timeout, exit=True)
+        try:
+            with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+                try:
+                    code = main(list(args))
+                except SystemExit as exc:
+                    code = _exit_code(exc.code, err)
+                except Exception:  # what the interpreter would print before exiting with 1
+                    traceback.print_exc(file=err)
+                    code = 1
+        finally:
+            faulthandler.cancel_dump_traceback_later()
+    after = _process_state()
+    assert after == before, f"pct {' '.join(args)} left the process changed: {before} -> {after}"
+    return subprocess.CompletedProcess(["pct", *args], int(code or 0), _text(out), _text(err))
+
+
+def _exit_code(code: object, err: io.TextIOWrapper) -> int:
+    """The exit status of ``sys.exit(code)``: a message is printed on stderr, status 1."""
+    if code is None or isinstance(code, int):
+        return int(code or 0)
+    print(code, file=err)
+    return 1
 
 
 ALE_BANNER = ("A.L.E: Arcade Learning Environment", "[Powered by Stella]")

@@ -1,13 +1,17 @@
-"""`pct` as a user runs it: a real subprocess on the real emulator."""
+"""`pct` as a user runs it, on the real emulator: the console script as a real subprocess (a
+few smoke tests, and the check that running `pct` in this process gives what the console script
+gives), then each behaviour in this process."""
 
 import re
 
 import pytest
-from support import HIERARCHIES, run_pct
+from support import ALE_BANNER, HIERARCHIES, pct_inprocess, run_pct
 
 from pct_core import __version__
 
 EPISODE = re.compile(r"episode 1: seed (\d+)  score (-?\d+)  frames (\d+)")
+WALL = re.compile(r"\d+\.\d+ s\b|\(\d+ frames/s\)")
+"""The wall time a run prints (it differs between two runs)."""
 
 
 @pytest.mark.parametrize("game", ["breakout", "pong"])
@@ -21,10 +25,26 @@ def test_run_plays_a_short_episode_and_reports_the_score(game):
     assert "summary: 1 episode(s)" in result.stdout
 
 
+@pytest.mark.parametrize("args", [
+    ["run", str(HIERARCHIES / "pong.yaml"), "--max-frames", "300", "--seed", "3"],
+    ["validate", str(HIERARCHIES / "breakout.yaml"), "no-such.yaml"],
+    ["run", str(HIERARCHIES / "breakout.yaml"), "--episodes", "0"],
+])
+def test_in_process_pct_gives_what_the_console_script_gives(args):
+    """What the tests run with pct_inprocess holds for the console script too: the same exit
+    code, standard output (but the wall time) and standard error (but ALE's banner, which
+    native code prints)."""
+    process, inprocess = run_pct(*args), pct_inprocess(*args)
+    assert process.returncode == inprocess.returncode
+    assert WALL.sub("", process.stdout) == WALL.sub("", inprocess.stdout)
+    assert [line for line in process.stderr.splitlines() if not line.startswith(ALE_BANNER)] \
+        == inprocess.stderr.splitlines()
+
+
 def test_same_spec_and_seed_give_the_same_score():
     args = ("run", str(HIERARCHIES / "breakout.yaml"), "--seed", "7", "--max-frames", "3000",
             "--noop-max", "30")
-    first, second = run_pct(*args), run_pct(*args)
+    first, second = pct_inprocess(*args), pct_inprocess(*args)
     assert first.returncode == second.returncode == 0
     assert EPISODE.search(first.stdout).groups() == EPISODE.search(second.stdout).groups()
 
@@ -36,7 +56,7 @@ def test_version():
 
 @pytest.mark.parametrize("command", [[], ["run"], ["validate"], ["schema"], ["plugins"]])
 def test_help_explains_every_option(command):
-    result = run_pct(*command, "--help")
+    result = pct_inprocess(*command, "--help")
     assert result.returncode == 0
     assert "usage: pct" in result.stdout
     if command == ["run"]:
@@ -45,15 +65,15 @@ def test_help_explains_every_option(command):
 
 
 def test_render_without_a_display_is_a_one_line_error():
-    result = run_pct("run", str(HIERARCHIES / "breakout.yaml"), "--render",
-                     env={"DISPLAY": "", "WAYLAND_DISPLAY": ""})
+    result = pct_inprocess("run", str(HIERARCHIES / "breakout.yaml"), "--render",
+                           env={"DISPLAY": "", "WAYLAND_DISPLAY": ""})
     assert result.returncode == 2
     assert result.stderr.strip().count("\n") == 0
     assert "--render needs a display" in result.stderr
 
 
 def test_missing_spec_file_is_a_one_line_error():
-    result = run_pct("run", "no-such.yaml")
+    result = pct_inprocess("run", "no-such.yaml")
     assert result.returncode == 2
     assert result.stderr.strip() == "no-such.yaml: (top level): file not found"
 
@@ -63,14 +83,14 @@ def test_missing_spec_file_is_a_one_line_error():
     (["--seed", "x"], "argument --seed: expected a whole number from 0 to 4294967295, got 'x'"),
 ])
 def test_bad_arguments_name_the_option_and_value(args, message):
-    result = run_pct("run", str(HIERARCHIES / "breakout.yaml"), *args)
+    result = pct_inprocess("run", str(HIERARCHIES / "breakout.yaml"), *args)
     assert result.returncode == 2
     assert message in result.stderr and "Traceback" not in result.stderr
 
 
 def test_schema_is_json_with_the_top_level_keys():
     import json
-    result = run_pct("schema")
+    result = pct_inprocess("schema")
     schema = json.loads(result.stdout)
     assert set(schema["properties"]) >= {"env", "perception", "units", "actuator", "run"}
     assert schema["additionalProperties"] is False

@@ -2,8 +2,10 @@
 
 Each test failed on the audited main (372b398) and passes since its fix (`pct report`'s
 incomplete and empty runs are tested in tests/eval/test_report.py). They drive
-the real `pct` (a subprocess where a hang or a process-wide state is at stake, the parser
-in-process where that is enough) on short real ALE episodes.
+the real `pct` on short real ALE episodes: in this process (a command that would hang runs
+into the time limit of `pct_inprocess`, which ends the test process), as a subprocess where a
+process-wide state is at stake (a plugin on PYTHONPATH, a closed standard output), the parser
+alone where that is enough.
 """
 
 from __future__ import annotations
@@ -14,7 +16,7 @@ from pathlib import Path
 import pytest
 
 from distributions import make_distribution, pip_install
-from support import HIERARCHIES, one_line_error, run_pct
+from support import HIERARCHIES, one_line_error, pct_inprocess, run_pct
 
 from pct_core.cli import build_parser
 
@@ -45,7 +47,7 @@ def test_validate_of_a_fifo_is_one_line_not_a_hang(tmp_path: Path) -> None:
     """`pct validate FIFO` (also run, trace, bench --manifest) blocked for ever on the open."""
     fifo = tmp_path / "spec.yaml"
     os.mkfifo(fifo)
-    result = run_pct("validate", str(fifo), timeout=HANG_GUARD)
+    result = pct_inprocess("validate", str(fifo), timeout=HANG_GUARD)
     assert result.returncode == 2, result.stderr
     assert str(fifo) in result.stderr and "Traceback" not in result.stderr
 
@@ -53,7 +55,7 @@ def test_validate_of_a_fifo_is_one_line_not_a_hang(tmp_path: Path) -> None:
 def test_plot_of_a_fifo_is_one_line_not_a_hang(tmp_path: Path) -> None:
     fifo = tmp_path / "trace.csv"
     os.mkfifo(fifo)
-    result = run_pct("plot", str(fifo), "--out", str(tmp_path / "t.png"), timeout=HANG_GUARD)
+    result = pct_inprocess("plot", str(fifo), "--out", str(tmp_path / "t.png"), timeout=HANG_GUARD)
     assert str(fifo) in one_line_error(result)
 
 
@@ -61,8 +63,8 @@ def test_plot_of_a_fifo_is_one_line_not_a_hang(tmp_path: Path) -> None:
 
 def test_record_with_a_huge_scale_is_one_line(tmp_path: Path) -> None:
     """--scale 100000 ended in numpy's _ArrayMemoryError traceback (917 TiB canvas)."""
-    result = run_pct("record", str(PONG), "--max-frames", "50", "--scale", "100000",
-                     "--out", str(tmp_path / "v.mp4"), timeout=HANG_GUARD)
+    result = pct_inprocess("record", str(PONG), "--max-frames", "50", "--scale", "100000",
+                           "--out", str(tmp_path / "v.mp4"), timeout=HANG_GUARD)
     assert "--scale" in one_line_error(result)
 
 
@@ -70,11 +72,11 @@ def test_record_with_a_huge_scale_is_one_line(tmp_path: Path) -> None:
 
 def test_plot_to_a_full_disk_names_the_file(tmp_path: Path) -> None:
     trace = tmp_path / "t.csv"
-    made = run_pct("trace", str(PONG), "--max-frames", "60", "--out", str(trace))
+    made = pct_inprocess("trace", str(PONG), "--max-frames", "60", "--out", str(trace))
     assert made.returncode == 0, made.stderr
     full = tmp_path / "full.png"
     full.symlink_to("/dev/full")
-    result = run_pct("plot", str(trace), "--out", str(full))
+    result = pct_inprocess("plot", str(trace), "--out", str(full))
     error = [line for line in result.stderr.splitlines() if line.startswith("pct ")]
     assert result.returncode != 0 and "Traceback" not in result.stderr
     assert len(error) == 1 and "standard output" not in error[0] and str(full) in error[0], error
@@ -84,9 +86,9 @@ def test_plot_to_a_full_disk_names_the_file(tmp_path: Path) -> None:
 
 def test_eval_out_empty_is_refused(tmp_path: Path) -> None:
     """explore refuses --out ''; eval silently wrote pct-eval/<spec>-... under the cwd."""
-    result = run_pct("eval", str(PONG), "--protocol", "spec", "--episodes", "1",
-                     "--max-frames", "60", "--workers", "1", "--no-plot", "--out", "",
-                     cwd=tmp_path)
+    result = pct_inprocess("eval", str(PONG), "--protocol", "spec", "--episodes", "1",
+                           "--max-frames", "60", "--workers", "1", "--no-plot", "--out", "",
+                           cwd=tmp_path)
     assert not (tmp_path / "pct-eval").exists()
     assert "--out" in one_line_error(result)
 

@@ -1,8 +1,9 @@
 """Bad paths and options: one line, exit 2, before any episode is played (issue 10, items 7, 10).
 
-Every command runs as a real subprocess. The commands that play are given full-length
-episodes (no --max-frames) where the point is that they fail before playing: if they
-played first they would run into the subprocess timeout.
+The commands run in this process (a subprocess where the process is the point: a pipe on
+standard input or output, a full device as standard output). The commands that play are given
+full-length episodes (no --max-frames) where the point is that they fail before playing: if
+they played first they would run into the time limit (which ends the test process).
 """
 
 from __future__ import annotations
@@ -12,7 +13,7 @@ import tempfile
 from pathlib import Path
 
 import pytest
-from support import ALE_BANNER, HIERARCHIES, one_line_error, pct_command, run_pct
+from support import ALE_BANNER, HIERARCHIES, one_line_error, pct_command, pct_inprocess
 
 from pct_core.play.runner import noop_count
 
@@ -52,7 +53,7 @@ def unwritable(tmp_path):
 @pytest.fixture(scope="module")
 def trace_file(tmp_path_factory):
     out = tmp_path_factory.mktemp("trace") / "trace.csv"
-    result = run_pct("trace", BREAKOUT, "--max-frames", "60", "--out", str(out))
+    result = pct_inprocess("trace", BREAKOUT, "--max-frames", "60", "--out", str(out))
     assert result.returncode == 0, result.stderr
     return out
 
@@ -79,7 +80,7 @@ def test_an_output_in_a_read_only_directory_is_refused_before_playing(command, u
                                                                       trace_file):
     where = unwritable / "sub" if command in BELOW_READ_ONLY else unwritable
     out = where / NAMES[command]
-    result = run_pct(*commands(trace_file)[command], "--out", str(out), timeout=QUICK)
+    result = pct_inprocess(*commands(trace_file)[command], "--out", str(out), timeout=QUICK)
     line = one_line_error(result)
     what = "cannot create" if command in BELOW_READ_ONLY else f"cannot write in {unwritable}"
     assert line.startswith(f"pct {command.split('-')[0]}: error: --out {out}: {what}"), line
@@ -91,7 +92,7 @@ def test_an_output_below_a_file_is_refused(command, tmp_path, trace_file):
     blocker = tmp_path / "notes.txt"
     blocker.write_text("mine")
     out = blocker / "sub" / NAMES[command]
-    result = run_pct(*commands(trace_file)[command], "--out", str(out), timeout=QUICK)
+    result = pct_inprocess(*commands(trace_file)[command], "--out", str(out), timeout=QUICK)
     assert one_line_error(result).endswith(f"--out {out}: {blocker} is a file, not a directory")
     assert blocker.read_text() == "mine"
 
@@ -99,7 +100,7 @@ def test_an_output_below_a_file_is_refused(command, tmp_path, trace_file):
 def test_eval_into_an_existing_file_is_refused(tmp_path, trace_file):
     blocker = tmp_path / "notes.txt"
     blocker.write_text("mine")
-    result = run_pct(*commands(trace_file)["eval"], "--out", str(blocker), timeout=QUICK)
+    result = pct_inprocess(*commands(trace_file)["eval"], "--out", str(blocker), timeout=QUICK)
     assert one_line_error(result).endswith(f"--out {blocker}: is a file, not a directory")
     assert blocker.read_text() == "mine"
 
@@ -108,19 +109,19 @@ def test_eval_into_an_existing_file_is_refused(tmp_path, trace_file):
 def test_an_output_that_is_a_directory_is_refused(command, tmp_path, trace_file):
     out = tmp_path / NAMES[command]
     out.mkdir()
-    result = run_pct(*commands(trace_file)[command], "--out", str(out), timeout=QUICK)
+    result = pct_inprocess(*commands(trace_file)[command], "--out", str(out), timeout=QUICK)
     assert one_line_error(result).endswith(f"--out {out}: is a directory; give a file name")
 
 
 def test_a_device_or_a_huge_file_as_input_is_refused_at_once(tmp_path):
     huge = tmp_path / "huge.yaml"
     huge.write_text("# " + "x" * (2 * 1024 * 1024) + "\n")
-    result = run_pct("validate", "/dev/zero", timeout=QUICK)
+    result = pct_inprocess("validate", "/dev/zero", timeout=QUICK)
     assert one_line_error(result) == "/dev/zero: (top level): a device or socket, not a YAML file"
-    result = run_pct("validate", str(huge), timeout=QUICK)
+    result = pct_inprocess("validate", str(huge), timeout=QUICK)
     assert one_line_error(result) == (f"{huge}: (top level): {huge.stat().st_size} bytes, "
                                       "larger than the 1 MiB a YAML file may have")
-    result = run_pct("plot", "/dev/zero", "--out", str(tmp_path / "p.png"), timeout=QUICK)
+    result = pct_inprocess("plot", "/dev/zero", "--out", str(tmp_path / "p.png"), timeout=QUICK)
     assert one_line_error(result) == ("pct plot: error: /dev/zero: a device or socket, not a "
                                       "trace file")
 
@@ -134,7 +135,7 @@ def test_validate_reads_a_spec_from_a_pipe():
 
 
 def test_noop_max_has_the_bounds_of_the_spec():
-    result = run_pct("run", BREAKOUT, "--noop-max", "100000000", timeout=QUICK)
+    result = pct_inprocess("run", BREAKOUT, "--noop-max", "100000000", timeout=QUICK)
     assert one_line_error(result) == (
         "pct run: error: argument --noop-max: expected a whole number from 0 to 1000, "
         "got 100000000 (see 'pct run --help')")
@@ -143,8 +144,8 @@ def test_noop_max_has_the_bounds_of_the_spec():
 def test_the_no_op_start_stops_at_max_frames():
     seed = 2
     assert noop_count(seed, 1000) > 100
-    result = run_pct("run", BREAKOUT, "--seed", str(seed), "--noop-max", "1000",
-                     "--max-frames", "100", timeout=QUICK)
+    result = pct_inprocess("run", BREAKOUT, "--seed", str(seed), "--noop-max", "1000",
+                           "--max-frames", "100", timeout=QUICK)
     assert result.returncode == 0, result.stderr
     assert f"seed {seed}  score 0  frames 100  " in result.stdout
 

@@ -1,4 +1,5 @@
-"""`pct record / trace / plot / draw` as a user runs them: real subprocesses, short real episodes."""
+"""`pct record / trace / plot / draw` as a user runs them, on short real episodes: in this
+process, and as a subprocess where the process matters (matplotlib shadowed on PYTHONPATH)."""
 
 from __future__ import annotations
 
@@ -10,7 +11,7 @@ from pathlib import Path
 
 import cv2
 import pytest
-from support import HIERARCHIES, ROOT, one_line_error, run_pct
+from support import HIERARCHIES, ROOT, one_line_error, pct_inprocess, run_pct
 
 from pct_core.binding.check import load_checked_spec
 from pct_core.observe.trace import STEP_COLUMNS, UNIT_QUANTITIES
@@ -52,7 +53,7 @@ def traced(request, tmp_path_factory):
     """A short real episode of each game traced to CSV (shared by the trace and plot tests)."""
     game = request.param
     out = tmp_path_factory.mktemp(f"trace-{game}") / "trace.csv"
-    result = run_pct("trace", str(spec(game)), "--max-frames", str(FRAMES), "--out", str(out))
+    result = pct_inprocess("trace", str(spec(game)), "--max-frames", str(FRAMES), "--out", str(out))
     assert result.returncode == 0, result.stderr
     return game, out, result
 
@@ -61,8 +62,8 @@ def traced(request, tmp_path_factory):
 def breakout_trace(tmp_path_factory):
     """One short Breakout trace for the tests of options and errors."""
     out = tmp_path_factory.mktemp("trace") / "breakout.csv"
-    result = run_pct("trace", str(spec("breakout")), "--max-frames", str(FRAMES), "--out",
-                     str(out))
+    result = pct_inprocess("trace", str(spec("breakout")), "--max-frames", str(FRAMES), "--out",
+                           str(out))
     assert result.returncode == 0, result.stderr
     return out
 
@@ -72,8 +73,8 @@ def breakout_trace(tmp_path_factory):
 @pytest.mark.parametrize("game", GAMES)
 def test_record_writes_an_mp4_with_one_frame_per_step(game, tmp_path):
     out = tmp_path / "videos" / f"{game}.mp4"  # the directory is created
-    result = run_pct("record", str(spec(game)), "--max-frames", str(FRAMES), "--out", str(out),
-                     "--still", "100")
+    result = pct_inprocess("record", str(spec(game)), "--max-frames", str(FRAMES), "--out",
+                           str(out), "--still", "100")
     assert result.returncode == 0, result.stderr
     steps = steps_of(result)
     assert steps == FRAMES  # NoFrameskip: one agent step per emulator frame, no no-op start
@@ -99,8 +100,8 @@ def test_record_writes_an_mp4_with_one_frame_per_step(game, tmp_path):
 
 def test_record_scale_sets_the_video_size(tmp_path):
     out = tmp_path / "small.mp4"
-    result = run_pct("record", str(spec("breakout")), "--max-frames", "30", "--scale", "2",
-                     "--fps", "30", "--out", str(out))
+    result = pct_inprocess("record", str(spec("breakout")), "--max-frames", "30", "--scale", "2",
+                           "--fps", "30", "--out", str(out))
     assert result.returncode == 0, result.stderr
     capture = cv2.VideoCapture(str(out))
     assert (int(capture.get(cv2.CAP_PROP_FRAME_WIDTH)),
@@ -114,8 +115,8 @@ def test_record_writes_an_animated_gif(tmp_path):
     from PIL import Image
 
     out = tmp_path / "clip.gif"
-    result = run_pct("record", str(spec("breakout")), "--max-frames", "40", "--scale", "2",
-                     "--out", str(out))
+    result = pct_inprocess("record", str(spec("breakout")), "--max-frames", "40", "--scale", "2",
+                           "--out", str(out))
     assert result.returncode == 0, result.stderr
     with Image.open(out) as gif:
         assert gif.format == "GIF" and gif.is_animated
@@ -124,20 +125,20 @@ def test_record_writes_an_animated_gif(tmp_path):
 
 
 def test_record_bad_extension_is_a_one_line_error(tmp_path):
-    line = one_line_error(run_pct("record", str(spec("breakout")), "--out",
-                                  str(tmp_path / "video.avi")))
+    line = one_line_error(pct_inprocess("record", str(spec("breakout")), "--out",
+                                        str(tmp_path / "video.avi")))
     assert "unknown extension '.avi'" in line and "(allowed: .mp4, .gif)" in line
 
 
 def test_record_still_after_the_end_is_a_one_line_error(tmp_path):
-    result = run_pct("record", str(spec("breakout")), "--max-frames", "20", "--still", "50",
-                     "--out", str(tmp_path / "v.mp4"))
+    result = pct_inprocess("record", str(spec("breakout")), "--max-frames", "20", "--still", "50",
+                           "--out", str(tmp_path / "v.mp4"))
     line = one_line_error(result)
     assert "--still 50: the episode ended after 20 steps" in line
 
 
 def test_record_needs_out():
-    result = run_pct("record", str(spec("breakout")))
+    result = pct_inprocess("record", str(spec("breakout")))
     line = one_line_error(result)
     assert "--out" in line
 
@@ -192,7 +193,7 @@ def test_trace_columns_are_the_ones_docs_observing_names(traced):
 
 def test_trace_score_matches_pct_run(traced):
     game, out, result = traced
-    run = run_pct("run", str(spec(game)), "--max-frames", str(FRAMES))
+    run = pct_inprocess("run", str(spec(game)), "--max-frames", str(FRAMES))
     assert run.returncode == 0, run.stderr
     run_score = float(re.search(r"score (-?[\d.]+)", run.stdout).group(1))
     with open(out, newline="", encoding="utf-8") as stream:
@@ -204,14 +205,14 @@ def test_trace_score_matches_pct_run(traced):
 def test_trace_is_deterministic(tmp_path):
     first, second = tmp_path / "a.csv", tmp_path / "b.csv"
     for out in (first, second):
-        result = run_pct("trace", str(spec("breakout")), "--max-frames", "200", "--seed", "3",
-                         "--noop-max", "30", "--out", str(out))
+        result = pct_inprocess("trace", str(spec("breakout")), "--max-frames", "200", "--seed", "3",
+                               "--noop-max", "30", "--out", str(out))
         assert result.returncode == 0, result.stderr
     assert first.read_bytes() == second.read_bytes()
 
 
 def test_trace_to_standard_output():
-    result = run_pct("trace", str(spec("breakout")), "--max-frames", "20", "--out", "-")
+    result = pct_inprocess("trace", str(spec("breakout")), "--max-frames", "20", "--out", "-")
     assert result.returncode == 0, result.stderr
     lines = result.stdout.splitlines()
     assert lines[0].startswith("step,frame,action,action_meaning,")
@@ -220,7 +221,7 @@ def test_trace_to_standard_output():
 
 
 def test_trace_missing_spec_is_a_one_line_error(tmp_path):
-    line = one_line_error(run_pct("trace", "no-such.yaml", "--out", str(tmp_path / "t.csv")))
+    line = one_line_error(pct_inprocess("trace", "no-such.yaml", "--out", str(tmp_path / "t.csv")))
     assert line == "no-such.yaml: (top level): file not found"
 
 
@@ -230,7 +231,7 @@ def test_trace_missing_spec_is_a_one_line_error(tmp_path):
 def test_plot_writes_a_png_with_one_panel_per_level(traced, tmp_path):
     game, trace, _ = traced
     out = tmp_path / "signals.png"
-    result = run_pct("plot", str(trace), "--out", str(out))
+    result = pct_inprocess("plot", str(trace), "--out", str(out))
     assert result.returncode == 0, result.stderr
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     image = cv2.imread(str(out))
@@ -243,7 +244,7 @@ def test_plot_writes_a_png_with_one_panel_per_level(traced, tmp_path):
 def test_plot_a_range_of_steps_as_svg(breakout_trace, tmp_path):
     trace = breakout_trace
     out = tmp_path / "zoom.svg"
-    result = run_pct("plot", str(trace), "--start", "50", "--end", "150", "--out", str(out))
+    result = pct_inprocess("plot", str(trace), "--start", "50", "--end", "150", "--out", str(out))
     assert result.returncode == 0, result.stderr
     assert "<svg" in out.read_text(encoding="utf-8")[:500]
     assert "101 steps" in result.stdout
@@ -252,14 +253,14 @@ def test_plot_a_range_of_steps_as_svg(breakout_trace, tmp_path):
 @needs_matplotlib
 def test_plot_empty_range_is_a_one_line_error(breakout_trace, tmp_path):
     trace = breakout_trace
-    line = one_line_error(run_pct("plot", str(trace), "--start", "5000", "--out",
-                                  str(tmp_path / "x.png")))
+    line = one_line_error(pct_inprocess("plot", str(trace), "--start", "5000", "--out",
+                                        str(tmp_path / "x.png")))
     assert "no steps in the range 5000..end" in line
 
 
 def test_plot_missing_trace_is_a_one_line_error(tmp_path):
-    line = one_line_error(run_pct("plot", str(tmp_path / "none.csv"), "--out",
-                                  str(tmp_path / "x.png")))
+    line = one_line_error(pct_inprocess("plot", str(tmp_path / "none.csv"), "--out",
+                                        str(tmp_path / "x.png")))
     if HAVE_MATPLOTLIB:
         assert line.endswith("none.csv: file not found")
 
@@ -268,13 +269,13 @@ def test_plot_missing_trace_is_a_one_line_error(tmp_path):
 def test_plot_of_a_file_that_is_not_a_trace_is_a_one_line_error(tmp_path):
     bogus = tmp_path / "bogus.csv"
     bogus.write_text("a,b\n1,2\n", encoding="utf-8")
-    line = one_line_error(run_pct("plot", str(bogus), "--out", str(tmp_path / "x.png")))
+    line = one_line_error(pct_inprocess("plot", str(bogus), "--out", str(tmp_path / "x.png")))
     assert "bogus.csv: not a pct trace" in line
 
 
 def test_plot_bad_extension_is_a_one_line_error(breakout_trace, tmp_path):
     trace = breakout_trace
-    line = one_line_error(run_pct("plot", str(trace), "--out", str(tmp_path / "x.jpg")))
+    line = one_line_error(pct_inprocess("plot", str(trace), "--out", str(tmp_path / "x.jpg")))
     assert "unknown extension '.jpg'" in line and "(allowed: .png, .svg, .pdf)" in line
 
 
@@ -333,7 +334,7 @@ def dot_edges(text: str) -> set[tuple[str, str, str]]:
 def test_draw_dot_has_the_golden_shape(write_yaml, tmp_path):
     path = write_yaml(WIRED)
     out = tmp_path / "tree.dot"
-    result = run_pct("draw", str(path), "--out", str(out))
+    result = pct_inprocess("draw", str(path), "--out", str(out))
     assert result.returncode == 0, result.stderr
     text = out.read_text(encoding="utf-8")
     assert text.startswith('digraph "wired" {') and text.rstrip().endswith("}")
@@ -369,7 +370,7 @@ def test_draw_dot_has_the_golden_shape(write_yaml, tmp_path):
 @pytest.mark.parametrize("game", GAMES)
 def test_draw_markdown_holds_a_mermaid_chart(game, tmp_path):
     out = tmp_path / "tree.md"
-    result = run_pct("draw", str(spec(game)), "--out", str(out))
+    result = pct_inprocess("draw", str(spec(game)), "--out", str(out))
     assert result.returncode == 0, result.stderr
     text = out.read_text(encoding="utf-8")
     assert "```mermaid\nflowchart TD\n" in text and text.rstrip().endswith("```")
@@ -384,7 +385,7 @@ def test_draw_markdown_holds_a_mermaid_chart(game, tmp_path):
 @pytest.mark.parametrize("game", GAMES)
 def test_draw_png(game, tmp_path):
     out = tmp_path / "tree.png"
-    result = run_pct("draw", str(spec(game)), "--out", str(out), "--engine", "matplotlib")
+    result = pct_inprocess("draw", str(spec(game)), "--out", str(out), "--engine", "matplotlib")
     assert result.returncode == 0, result.stderr
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     image = cv2.imread(str(out))
@@ -393,14 +394,14 @@ def test_draw_png(game, tmp_path):
 
 
 def test_draw_bad_extension_is_a_one_line_error(tmp_path):
-    line = one_line_error(run_pct("draw", str(spec("breakout")), "--out",
-                                  str(tmp_path / "tree.jpeg")))
+    line = one_line_error(pct_inprocess("draw", str(spec("breakout")), "--out",
+                                        str(tmp_path / "tree.jpeg")))
     assert "unknown extension '.jpeg'" in line
     assert "(allowed: .dot, .gv, .md, .mmd, .png, .svg)" in line
 
 
 @pytest.mark.parametrize("command", [["record"], ["trace"], ["plot"], ["draw"]])
 def test_help_explains_the_command(command):
-    result = run_pct(*command, "--help")
+    result = pct_inprocess(*command, "--help")
     assert result.returncode == 0
     assert "usage: pct" in result.stdout and "--out" in result.stdout
