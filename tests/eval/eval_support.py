@@ -16,7 +16,7 @@ import csv
 from pathlib import Path
 
 from distributions import make_distribution, pip_install
-from support import HIERARCHIES, run_pct
+from support import HIERARCHIES, pct_inprocess, run_pct
 
 BREAKOUT = HIERARCHIES / "breakout.yaml"
 SHORT = ("--max-frames", "1200")
@@ -30,10 +30,15 @@ PLAYED = ("episode", "seed", "status", "score", "noops", "frames", "steps", "liv
 def pct_eval(spec: Path, out: Path, *args: str, env: dict[str, str] | None = None,
              protocol: str = "paper", episodes: int = 4, plot: bool = False,
              timeout: float = 180):
-    """`pct eval` of short episodes; without the histogram unless ``plot`` (it costs a second)."""
-    return run_pct("eval", str(spec), "--episodes", str(episodes), "--protocol", protocol,
-                   "--out", str(out), *SHORT, *args, *(() if plot else ("--no-plot",)),
-                   env=env, timeout=timeout)
+    """`pct eval` of short episodes; without the histogram unless ``plot`` (it costs a second).
+
+    It runs in this process, but as a subprocess when ``env`` sets PYTHONPATH: a plugin
+    installed there, or a module shadowed there, is seen only by a new process.
+    """
+    runner = run_pct if env and "PYTHONPATH" in env else pct_inprocess
+    return runner("eval", str(spec), "--episodes", str(episodes), "--protocol", protocol,
+                  "--out", str(out), *SHORT, *args, *(() if plot else ("--no-plot",)),
+                  env=env, timeout=timeout)
 
 
 def rows(out: Path) -> list[dict[str, str]]:

@@ -1,4 +1,6 @@
-"""`pct eval` as a user runs it: real subprocesses, the real emulator, short episodes."""
+"""`pct eval` as a user runs it: the real emulator, short episodes; in this process, and as a
+subprocess where the process is the point (Ctrl-C, a plugin or a shadowed module on
+PYTHONPATH)."""
 
 from __future__ import annotations
 
@@ -19,7 +21,7 @@ from eval_support import (
     rows,
     shadow_module,
 )
-from support import pct_command, run_pct
+from support import pct_command, pct_inprocess
 
 from pct_core.play.runner import noop_count
 
@@ -78,7 +80,7 @@ def test_pct_run_replays_one_episode_alone(tmp_path):
     out = tmp_path / "results"
     assert pct_eval(BREAKOUT, out, "--workers", "2", episodes=3).returncode == 0
     episode = rows(out)[2]
-    result = run_pct("run", str(out / "spec.yaml"), "--seed", episode["seed"])
+    result = pct_inprocess("run", str(out / "spec.yaml"), "--seed", episode["seed"])
     assert result.returncode == 0, result.stderr
     assert (f"seed {episode['seed']}  score {float(episode['score']):g}  "
             f"frames {episode['frames']}  lives lost {episode['lives_lost']}") in result.stdout
@@ -121,7 +123,7 @@ def test_a_foreign_directory_is_refused(serial_run, args, message):
     base = ["eval", str(BREAKOUT), "--episodes", "4", "--out", str(out), "--max-frames", "1200"]
     if "--protocol" not in args:
         base += ["--protocol", "paper"]
-    result = run_pct(*base, *args)
+    result = pct_inprocess(*base, *args)
     assert result.returncode == 2
     assert message in one_line_error(result)
 
@@ -201,7 +203,7 @@ def test_a_directory_in_use_by_another_evaluation_is_refused(serial_run, tmp_pat
      "--backend serial plays in this process: --workers must be 1"),
 ])
 def test_bad_arguments_are_one_line_errors(tmp_path, args, message):
-    result = run_pct("eval", str(BREAKOUT), "--out", str(tmp_path / "r"), *args)
+    result = pct_inprocess("eval", str(BREAKOUT), "--out", str(tmp_path / "r"), *args)
     assert result.returncode == 2
     assert message in result.stderr
     assert result.stderr.strip().count("\n") == 0, result.stderr
@@ -209,8 +211,8 @@ def test_bad_arguments_are_one_line_errors(tmp_path, args, message):
 
 
 def test_a_missing_spec_is_a_one_line_error(tmp_path):
-    result = run_pct("eval", "no-such.yaml", "--episodes", "1", "--protocol", "paper",
-                     "--out", str(tmp_path / "r"))
+    result = pct_inprocess("eval", "no-such.yaml", "--episodes", "1", "--protocol", "paper",
+                           "--out", str(tmp_path / "r"))
     assert result.returncode == 2
     assert result.stderr.strip() == "no-such.yaml: (top level): file not found"
 

@@ -17,7 +17,7 @@ from pathlib import Path
 
 import gymnasium as gym
 import pytest
-from support import HIERARCHIES, one_line_error, run_pct
+from support import HIERARCHIES, one_line_error, pct_inprocess
 
 from pct_core.binding.check import check_spec, load_checked_spec
 from pct_core.binding.envs import make_env
@@ -175,14 +175,14 @@ def test_a_run_resumes_after_its_last_finished_episode(tmp_path):
     original = spec.read_text(encoding="utf-8")
     common = ("--protocol", "paper", "--seed", "1000", "--max-frames", str(FRAMES))
     whole, parts = tmp_path / "whole", tmp_path / "parts"
-    result = run_pct("reorganise", str(spec), *common, "--episodes", "2", "--out", str(whole),
-                     timeout=300)
+    result = pct_inprocess("reorganise", str(spec), *common, "--episodes", "2", "--out", str(whole),
+                           timeout=300)
     assert result.returncode == 0, result.stderr
-    assert run_pct("reorganise", str(spec), *common, "--episodes", "1", "--out", str(parts),
-                   timeout=300).returncode == 0
+    assert pct_inprocess("reorganise", str(spec), *common, "--episodes", "1", "--out", str(parts),
+                         timeout=300).returncode == 0
     assert len(_rows(parts)) == 2  # the header and episode 0
-    resumed = run_pct("reorganise", str(spec), *common, "--episodes", "2", "--out", str(parts),
-                      timeout=300)
+    resumed = pct_inprocess("reorganise", str(spec), *common, "--episodes", "2", "--out",
+                            str(parts), timeout=300)
     assert resumed.returncode == 0, resumed.stderr
     assert "resuming after episode 0" in resumed.stdout
     assert _rows(parts) == _rows(whole)
@@ -193,13 +193,13 @@ def test_a_run_resumes_after_its_last_finished_episode(tmp_path):
     for unit in ("distance", "direction", "position", "press"):
         assert learnt.units[unit].gain == float(rows[-1][header.index(f"{unit}.gain")])
     # a different run into the same directory is refused, in one line
-    other = run_pct("reorganise", str(spec), *common, "--episodes", "3", "--walk-seed", "9",
-                    "--out", str(whole))
+    other = pct_inprocess("reorganise", str(spec), *common, "--episodes", "3", "--walk-seed", "9",
+                          "--out", str(whole))
     assert "walk_seed" in one_line_error(other)
     # the learnt spec is a spec pct eval plays
-    played = run_pct("eval", str(whole / LEARNT_FILE), "--protocol", "paper", "--episodes", "1",
-                     "--max-frames", "300", "--workers", "1", "--out", str(tmp_path / "eval"),
-                     "--no-plot", timeout=300)
+    played = pct_inprocess("eval", str(whole / LEARNT_FILE), "--protocol", "paper",
+                           "--episodes", "1", "--max-frames", "300", "--workers", "1", "--out",
+                           str(tmp_path / "eval"), "--no-plot", timeout=300)
     assert played.returncode == 0, played.stderr
 
 
@@ -230,7 +230,7 @@ def test_bad_values_are_one_line_errors(tmp_path, section, key, words):
         args = ((command, str(spec)) if command == "validate" else
                 (command, str(spec), "--protocol", "paper", "--episodes", "1", "--out",
                  str(tmp_path / "out")))
-        message = one_line_error(run_pct(*args))
+        message = one_line_error(pct_inprocess(*args))
         assert message.startswith(f"{spec}:"), message
         where, _, rest = message.partition(": ")
         assert int(where.rsplit(":", 1)[1]) >= line - 1, message
@@ -240,8 +240,8 @@ def test_bad_values_are_one_line_errors(tmp_path, section, key, words):
 
 
 def test_a_spec_without_the_section_cannot_reorganise(tmp_path):
-    message = one_line_error(run_pct("reorganise", str(BREAKOUT), "--protocol", "paper",
-                                     "--episodes", "1", "--out", str(tmp_path / "out")))
+    message = one_line_error(pct_inprocess("reorganise", str(BREAKOUT), "--protocol", "paper",
+                                           "--episodes", "1", "--out", str(tmp_path / "out")))
     assert "no reorganisation: section" in message
 
 
@@ -298,21 +298,22 @@ def test_eval_agent_reorganising_plays_what_pct_reorganise_plays(tmp_path):
     spec's values: its episode with seed 0 is episode 0 of `pct reorganise --seed 0`."""
     spec = spec_file(tmp_path)
     frames = ("--max-frames", str(FRAMES))
-    run = run_pct("reorganise", str(spec), "--protocol", "paper", "--episodes", "1", "--seed",
-                  "0", *frames, "--out", str(tmp_path / "reorg"), timeout=300)
+    run = pct_inprocess("reorganise", str(spec), "--protocol", "paper", "--episodes", "1", "--seed",
+                        "0", *frames, "--out", str(tmp_path / "reorg"), timeout=300)
     assert run.returncode == 0, run.stderr
     header, row = _rows(tmp_path / "reorg")
-    played = run_pct("eval", "--agent", "reorganising", str(spec), "--protocol", "paper",
-                     "--episodes", "1", "--seed", "0", *frames, "--workers", "1", "--out",
-                     str(tmp_path / "eval"), "--no-plot", timeout=300)
+    played = pct_inprocess("eval", "--agent", "reorganising", str(spec), "--protocol", "paper",
+                           "--episodes", "1", "--seed", "0", *frames, "--workers", "1", "--out",
+                           str(tmp_path / "eval"), "--no-plot", timeout=300)
     assert played.returncode == 0, played.stderr
     with open(tmp_path / "eval" / "episodes.csv", newline="", encoding="utf-8") as handle:
         (episode,) = list(csv.DictReader(handle))
     assert float(episode["score"]) == float(row[header.index("score")])
     assert int(episode["frames"]) == int(row[header.index("frames")])
     # its spec hash is not the hierarchy's: the section changes how it plays
-    plain = run_pct("eval", str(spec), "--protocol", "paper", "--episodes", "1", "--seed", "0",
-                    *frames, "--workers", "1", "--out", str(tmp_path / "eval"), "--no-plot")
+    plain = pct_inprocess("eval", str(spec), "--protocol", "paper", "--episodes", "1", "--seed",
+                          "0", *frames, "--workers", "1", "--out", str(tmp_path / "eval"),
+                          "--no-plot")
     assert plain.returncode == 2 and "Traceback" not in plain.stderr
 
 
