@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 from distributions import make_distribution, pip_install
-from support import ROOT, run_pct
+from support import ROOT, pct_inprocess, run_pct
 
 EXAMPLE = ROOT / "docs" / "examples" / "kaboom"
 
@@ -39,7 +39,7 @@ def pythonpath(site: Path) -> dict[str, str]:
 
 
 def test_plugins_lists_builtins_with_distribution_version_and_signals():
-    result = run_pct("plugins")
+    result = pct_inprocess("plugins")
     assert result.returncode == 0, result.stderr
     out = result.stdout
     for name in ("breakout", "pong"):

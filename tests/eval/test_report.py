@@ -3,13 +3,13 @@
 from __future__ import annotations
 
 from eval_support import BREAKOUT, pct_eval, rows
-from support import run_pct
+from support import pct_inprocess
 
 
 def test_report_puts_a_run_beside_the_published_agents(tmp_path):
     out = tmp_path / "paper"
     assert pct_eval(BREAKOUT, out, "--backend", "serial", episodes=2).returncode == 0
-    result = run_pct("report", str(out))
+    result = pct_inprocess("report", str(out))
     assert result.returncode == 0, result.stderr
     text = result.stdout
     assert "## Breakout" in text and "## Pong" not in text
@@ -28,11 +28,11 @@ def test_report_puts_a_run_beside_the_published_agents(tmp_path):
 
 
 def test_report_of_a_directory_that_is_not_a_results_directory(tmp_path):
-    result = run_pct("report", str(tmp_path))
+    result = pct_inprocess("report", str(tmp_path))
     assert result.returncode == 2
     assert result.stderr.strip() == (f"pct report: error: {tmp_path}: not a pct eval results "
                                      "directory (no run.json)")
-    missing = run_pct("report", str(tmp_path / "nothing"))
+    missing = pct_inprocess("report", str(tmp_path / "nothing"))
     assert missing.returncode == 2 and "no such results directory" in missing.stderr
 
 
@@ -52,7 +52,7 @@ def test_a_machado_run_is_listed_with_the_sticky_action_anchors_first(tmp_path):
     result = pct_eval(BREAKOUT, out, "--backend", "serial", "--force", protocol="machado",
                       episodes=1)
     assert result.returncode == 0, result.stderr
-    report = run_pct("report", str(out))
+    report = pct_inprocess("report", str(out))
     assert report.returncode == 0, report.stderr
     table = _table_rows(report.stdout, "### Breakout, machado protocol")
     agents = [line.split(" | ")[0].lstrip("| ") for line in table]
@@ -76,7 +76,7 @@ def test_a_machado_run_is_listed_with_the_sticky_action_anchors_first(tmp_path):
 def test_a_paper_run_has_the_paper_row_first_and_no_sticky_rows_as_like_for_like(tmp_path):
     out = tmp_path / "paper"
     assert pct_eval(BREAKOUT, out, "--backend", "serial", episodes=1).returncode == 0
-    report = run_pct("report", str(out))
+    report = pct_inprocess("report", str(out))
     table = _table_rows(report.stdout, "### Breakout, paper protocol")
     assert table[1].startswith("| PCT agent (the paper)")
     dreamer = next(line for line in table if line.startswith("| DreamerV3"))

@@ -3,12 +3,12 @@
 from __future__ import annotations
 
 from distributions import pip_install
-from support import run_pct
+from support import pct_inprocess, run_pct
 
 
 def test_new_plugin_installs_validates_and_plays(tmp_path):
     project = tmp_path / "pct-catcher"
-    made = run_pct("new", "catcher", "--env", "BreakoutNoFrameskip-v4", "--out", str(project))
+    made = pct_inprocess("new", "catcher", "--env", "BreakoutNoFrameskip-v4", "--out", str(project))
     assert made.returncode == 0, made.stderr
     plugin = (project / "pct_catcher" / "plugin.py").read_text()
     assert "from pct_core.api import EnvInfo, PerceptionProvider, hookimpl" in plugin
@@ -29,18 +29,18 @@ def test_new_plugin_installs_validates_and_plays(tmp_path):
 
 def test_new_plugin_without_fire_disables_launch(tmp_path):
     project = tmp_path / "pct-bags"
-    made = run_pct("new", "bags", "--env", "ALE/LostLuggage-v5", "--out", str(project))
+    made = pct_inprocess("new", "bags", "--env", "ALE/LostLuggage-v5", "--out", str(project))
     assert made.returncode == 0, made.stderr
     assert "launch: {enabled: false}" in (project / "hierarchies" / "bags.yaml").read_text()
 
 
 def test_new_rejects_a_bad_name_and_a_used_directory_in_one_line(tmp_path):
-    bad = run_pct("new", "My-Game", "--out", str(tmp_path / "x"))
+    bad = pct_inprocess("new", "My-Game", "--out", str(tmp_path / "x"))
     assert bad.returncode == 2 and len(bad.stderr.strip().splitlines()) == 1
     assert "lower-case letters and digits" in bad.stderr
     used = tmp_path / "used"
     used.mkdir()
     (used / "keep.txt").write_text("mine")
-    again = run_pct("new", "game", "--out", str(used))
+    again = pct_inprocess("new", "game", "--out", str(used))
     assert again.returncode == 2 and "not an empty directory" in again.stderr
     assert (used / "keep.txt").read_text() == "mine"

@@ -1,4 +1,5 @@
-"""`pct tune` end to end, as a subprocess on short real episodes: outputs, and resuming a killed study."""
+"""`pct tune` end to end on short real episodes: its outputs (in this process), and resuming a
+study killed with SIGKILL (a subprocess: the kill is the point)."""
 
 from __future__ import annotations
 
@@ -10,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from support import HIERARCHIES, ROOT, pct_command, run_pct
+from support import HIERARCHIES, ROOT, pct_command, pct_inprocess
 
 optuna = pytest.importorskip("optuna")
 
@@ -38,8 +39,8 @@ def test_tune_writes_the_best_spec_trials_and_curve(tmp_path):
     method = "ecoli"
     out = tmp_path / "out"
     original = V5.read_text(encoding="utf-8")
-    result = run_pct("tune", str(V5), *TINY, "--trials", "3", "--method", method,
-                     "--out", str(out))
+    result = pct_inprocess("tune", str(V5), *TINY, "--trials", "3", "--method", method,
+                           "--out", str(out))
     assert result.returncode == 0, result.stderr
     assert V5.read_text(encoding="utf-8") == original
     rows = _rows(out)
@@ -57,9 +58,9 @@ def test_tune_writes_the_best_spec_trials_and_curve(tmp_path):
     assert (out / "study.db").exists()
     # the tuned copy is a valid spec whose episodes score what its trial scored
     winner = next(r for r in rows if float(r["score"]) == best)
-    replay = run_pct("eval", str(tuned), "--protocol", "machado", "--episodes", "2",
-                     "--max-frames", "400", "--workers", "1", "--no-plot",
-                     "--out", str(tmp_path / "replay"))
+    replay = pct_inprocess("eval", str(tuned), "--protocol", "machado", "--episodes", "2",
+                           "--max-frames", "400", "--workers", "1", "--no-plot",
+                           "--out", str(tmp_path / "replay"))
     assert replay.returncode == 0, replay.stderr
     assert f"mean {float(winner['score']):.2f}" in replay.stdout
     assert f"best: trial {winner['trial']}, mean score {best:.2f}" in result.stdout
@@ -68,8 +69,8 @@ def test_tune_writes_the_best_spec_trials_and_curve(tmp_path):
 @pytest.mark.parametrize("method", ["tpe", "cmaes"])
 def test_optuna_samplers_start_from_the_spec_and_search_the_ranges(tmp_path, method):
     out = tmp_path / "out"
-    result = run_pct("tune", str(V5), *TINY, "--trials", "2", "--method", method,
-                     "--out", str(out))
+    result = pct_inprocess("tune", str(V5), *TINY, "--trials", "2", "--method", method,
+                           "--out", str(out))
     assert result.returncode == 0, result.stderr
     rows = _rows(out)
     assert len(rows) == 2
