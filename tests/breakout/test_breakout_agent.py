@@ -6,7 +6,7 @@ import re
 
 import gymnasium as gym
 import numpy as np
-from support import HIERARCHIES, run_pct
+from support import HIERARCHIES, pct_inprocess
 
 FRAMES = 3000
 EPISODE = re.compile(r"episode 1: seed (\d+)  score (\d+)  frames (\d+)  lives lost (\d+)")
@@ -31,8 +31,8 @@ def random_score(frames: int, seed: int) -> float:
 
 
 def test_a_short_episode_clears_bricks_and_keeps_the_ball():
-    result = run_pct("run", str(HIERARCHIES / "breakout.yaml"), "--max-frames", str(FRAMES),
-                     "--noop-max", "30", "--seed", "3")
+    result = pct_inprocess("run", str(HIERARCHIES / "breakout.yaml"), "--max-frames", str(FRAMES),
+                           "--noop-max", "30", "--seed", "3")
     assert result.returncode == 0, result.stderr
     match = EPISODE.search(result.stdout)
     assert match, result.stdout

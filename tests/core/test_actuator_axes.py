@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 from core.fixtures import registry
-from support import run_pct
+from support import pct_inprocess
 
 from pct_core.binding.check import check_spec
 from pct_core.cli import main
@@ -201,7 +201,7 @@ def test_validate_exits_2_on_a_missing_combination(write_yaml):
     text = (spec_text(env="BreakoutNoFrameskip-v4").replace("plugin: dict", "plugin: breakout")
             .replace("perception: a,", "perception: paddle_x,")
             .replace("perception: b,", "perception: landing_x,"))
-    result = run_pct("validate", str(write_yaml(text)))
+    result = pct_inprocess("validate", str(write_yaml(text)))
     assert result.returncode == 2
     (line,) = result.stderr.strip().splitlines()
     assert ":8: actuator.axes: the axes combine into RIGHTFIRE, LEFTFIRE" in line

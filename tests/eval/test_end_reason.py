@@ -6,7 +6,7 @@ import csv
 import json
 
 from eval_support import BREAKOUT, pct_eval, rows
-from support import run_pct
+from support import pct_inprocess
 
 from pct_core.evaluation.store import FIELDS, LEGACY_FIELDS
 
@@ -40,7 +40,7 @@ def test_a_file_without_the_end_reason_column_is_reported_and_resumed(tmp_path):
     old = _strip_end_reason(out)
     assert (out / "episodes.csv").read_text().splitlines()[0] == ",".join(LEGACY_FIELDS)
 
-    report = run_pct("report", str(out))
+    report = pct_inprocess("report", str(out))
     assert report.returncode == 0, report.stderr
     assert "| 2 |" in next(line for line in report.stdout.splitlines() if "(this run)" in line)
 
@@ -56,6 +56,6 @@ def test_a_file_without_the_end_reason_column_is_reported_and_resumed(tmp_path):
 
 
 def test_pct_run_prints_the_end_reason():
-    result = run_pct("run", str(BREAKOUT), "--max-frames", "600")
+    result = pct_inprocess("run", str(BREAKOUT), "--max-frames", "600")
     assert result.returncode == 0, result.stderr
     assert "frames 600" in result.stdout and "(max frames)" in result.stdout

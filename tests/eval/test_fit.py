@@ -6,7 +6,7 @@ import shutil
 
 import pytest
 from eval_support import BREAKOUT, one_line_error
-from support import HIERARCHIES, run_pct
+from support import HIERARCHIES, pct_inprocess
 
 from pct_core.evaluation.fit import written_for_frameskip
 
@@ -22,8 +22,8 @@ from pct_core.evaluation.fit import written_for_frameskip
 def test_a_spec_for_another_frameskip_is_refused_naming_the_one_that_fits(tmp_path, spec,
                                                                           protocol, message):
     out = tmp_path / "r"
-    result = run_pct("eval", str(HIERARCHIES / spec), "--protocol", protocol, "--episodes", "1",
-                     "--out", str(out))
+    result = pct_inprocess("eval", str(HIERARCHIES / spec), "--protocol", protocol,
+                           "--episodes", "1", "--out", str(out))
     assert result.returncode == 2
     assert one_line_error(result).endswith(message.format(dir=HIERARCHIES))
     assert not out.exists()
@@ -32,8 +32,8 @@ def test_a_spec_for_another_frameskip_is_refused_naming_the_one_that_fits(tmp_pa
 def test_a_spec_with_no_fitting_neighbour_says_so(tmp_path):
     alone = tmp_path / "breakout.yaml"
     shutil.copy(BREAKOUT, alone)
-    result = run_pct("eval", str(alone), "--protocol", "machado", "--episodes", "1",
-                     "--out", str(tmp_path / "r"))
+    result = pct_inprocess("eval", str(alone), "--protocol", "machado", "--episodes", "1",
+                           "--out", str(tmp_path / "r"))
     assert result.returncode == 2
     assert one_line_error(result).endswith(
         "the machado protocol plays frameskip 4: no spec beside it is; --force plays it anyway")
@@ -44,9 +44,9 @@ def test_specs_written_for_the_protocols_frameskip_are_played(tmp_path):
     assert written_for_frameskip("ALE/Breakout-v5", {}) == 4
     assert written_for_frameskip("ALE/Breakout-v5", {"frameskip": 1}) == 1
     assert written_for_frameskip("Breakout-v4", {}) is None  # a random frameskip: not checked
-    result = run_pct("eval", str(HIERARCHIES / "breakout-v5.yaml"), "--protocol", "machado",
-                     "--episodes", "1", "--max-frames", "400", "--no-plot", "--backend", "serial",
-                     "--out", str(tmp_path / "r"))
+    result = pct_inprocess("eval", str(HIERARCHIES / "breakout-v5.yaml"), "--protocol",
+                           "machado", "--episodes", "1", "--max-frames", "400", "--no-plot",
+                           "--backend", "serial", "--out", str(tmp_path / "r"))
     assert result.returncode == 0, result.stderr
     assert "written for frameskip" not in result.stderr
 

@@ -7,7 +7,7 @@ import json
 
 import pytest
 from eval_support import BREAKOUT, one_line_error, pct_eval, rows
-from support import run_pct
+from support import pct_inprocess
 
 from pct_core.evaluation.store import EPISODES, FIELDS, MAX_ERROR_CHARS, RowWriter, parse_row
 
@@ -63,7 +63,7 @@ def test_report_and_resume_refuse_a_damaged_results_directory(finished_run, tmp_
                                                               message):
     out = damaged_copy(finished_run, tmp_path / "results", **damage)
     before = {name: (out / name).read_bytes() for name in ("run.json", EPISODES)}
-    report = run_pct("report", str(out))
+    report = pct_inprocess("report", str(out))
     assert report.returncode == 2
     assert f"{out}/{message}" in one_line_error(report)
     resume = pct_eval(BREAKOUT, out, "--backend", "serial", episodes=2)

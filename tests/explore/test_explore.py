@@ -12,7 +12,7 @@ from __future__ import annotations
 import json
 
 import pytest
-from support import run_pct
+from support import pct_inprocess
 
 from pct_core.explore.analysis import explore
 from pct_core.explore.script import run_script
@@ -60,7 +60,7 @@ def test_explore_finds_what_moves_by_itself():
 
 def test_pct_explore_writes_a_report_and_a_yaml_that_validates(tmp_path):
     out = tmp_path / "breakout"
-    result = run_pct("explore", "BreakoutNoFrameskip-v4", "--out", str(out))
+    result = pct_inprocess("explore", "BreakoutNoFrameskip-v4", "--out", str(out))
     assert result.returncode == 0, result.stderr
     assert "player: colours [[200, 72, 72]], rows 189-192, moves along x" in result.stdout
     report = (out / "report.md").read_text()
@@ -68,18 +68,18 @@ def test_pct_explore_writes_a_report_and_a_yaml_that_validates(tmp_path):
     assert list(out.glob("frame-*.png"))
     data = json.loads((out / "explore.json").read_text())
     assert data["player"]["axis"] == "x" and data["suggestion"]["launch"] == "FIRE"
-    validate = run_pct("validate", str(out / "suggested.yaml"))
+    validate = pct_inprocess("validate", str(out / "suggested.yaml"))
     assert validate.returncode == 0, validate.stderr
 
 
 def test_pct_explore_rejects_an_unknown_env_in_one_line(tmp_path):
-    result = run_pct("explore", "ALE/NoSuchGame-v5", "--out", str(tmp_path / "x"))
+    result = pct_inprocess("explore", "ALE/NoSuchGame-v5", "--out", str(tmp_path / "x"))
     assert result.returncode == 2
     assert len(result.stderr.strip().splitlines()) == 1 and "unknown environment id" in result.stderr
 
 
 def test_pct_explore_rejects_a_bad_option_value_in_one_line(tmp_path):
-    result = run_pct("explore", "ALE/Kaboom-v5", "--press", "0", "--out", str(tmp_path / "x"))
+    result = pct_inprocess("explore", "ALE/Kaboom-v5", "--press", "0", "--out", str(tmp_path / "x"))
     assert result.returncode == 2
     assert len(result.stderr.strip().splitlines()) == 1 and "expected a whole number from 1 to 500, got 0" in result.stderr
     assert not (tmp_path / "x").exists()

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import re
 
-from support import HIERARCHIES, run_pct
+from support import HIERARCHIES, pct_inprocess
 
 from pct_core.binding.check import load_checked_spec
 from pct_core.binding.envs import make_env
@@ -15,8 +15,8 @@ EPISODE = re.compile(r"episode 1: seed (\d+)  score (-?\d+)  frames (\d+)")
 
 
 def test_pct_run_plays_pong_and_scores():
-    result = run_pct("run", str(HIERARCHIES / "pong.yaml"), "--max-frames", "3000",
-                     "--noop-max", "30", "--seed", "5")
+    result = pct_inprocess("run", str(HIERARCHIES / "pong.yaml"), "--max-frames", "3000",
+                           "--noop-max", "30", "--seed", "5")
     assert result.returncode == 0, result.stderr
     match = EPISODE.search(result.stdout)
     assert match, result.stdout

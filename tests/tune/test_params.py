@@ -11,7 +11,7 @@ from pct_core.cli import main
 from pct_core.spec.load import load_spec
 from pct_core.tuning.params import parse_path, parse_range_option, tunable_params
 from pct_core.tuning.spec_text import format_number, replace_values
-from support import HIERARCHIES, run_pct
+from support import HIERARCHIES, pct_inprocess
 
 V5 = HIERARCHIES / "breakout-v5.yaml"
 
@@ -82,9 +82,9 @@ def test_nothing_to_tune_is_an_error(tmp_path, capsys):
 
 def test_the_tune_section_is_ignored_by_the_other_commands(tmp_path):
     spec = _spec_with_tune(tmp_path, "  units.distance.gain: {low: 0.1, high: 1.0, log: true}\n")
-    result = run_pct("run", str(spec), "--max-frames", "200")
+    result = pct_inprocess("run", str(spec), "--max-frames", "200")
     assert result.returncode == 0, result.stderr
-    plain = run_pct("run", str(V5), "--max-frames", "200")
+    plain = pct_inprocess("run", str(V5), "--max-frames", "200")
     assert result.stdout.split("score")[1].split()[0] == plain.stdout.split("score")[1].split()[0]
 
 
