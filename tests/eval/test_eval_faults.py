@@ -1,6 +1,7 @@
 """Fault tests of `pct eval`: SIGKILL of the evaluation or of one worker mid-run, then resume.
 
-Real subprocesses on short real episodes (Breakout under the Machado protocol: sticky
+Real subprocesses for the runs that are killed (the uninterrupted reference and the resumes
+run in this process), on short real episodes (Breakout under the Machado protocol: sticky
 actions make the scores differ from seed to seed, and an episode ends in game over
 is cut at 5000 frames, a fraction of a second). What must hold: the workers die with the
 evaluation, the results directory is never left locked, and a resume keeps every
@@ -21,7 +22,7 @@ from pathlib import Path
 
 import pytest
 from eval_support import BREAKOUT, PLAYED, played, rows
-from support import pct_command, run_pct
+from support import pct_command, pct_inprocess
 
 pytestmark = pytest.mark.skipif(not sys.platform.startswith("linux"),
                                 reason="finds the workers through /proc")
@@ -38,7 +39,7 @@ def eval_args(out: Path, episodes: int = EPISODES) -> list[str]:
 @pytest.fixture(scope="module")
 def uninterrupted(tmp_path_factory):
     out = tmp_path_factory.mktemp("uninterrupted") / "results"
-    result = run_pct(*eval_args(out), timeout=120)
+    result = pct_inprocess(*eval_args(out), timeout=120)
     assert result.returncode == 0, result.stderr
     return played(out)
 
@@ -105,7 +106,7 @@ def kept_rows(out: Path) -> list[dict[str, str]]:
 
 
 def resume_and_check(out: Path, kept: list[dict[str, str]], uninterrupted) -> None:
-    resumed = run_pct(*eval_args(out), timeout=120)
+    resumed = pct_inprocess(*eval_args(out), timeout=120)
     assert resumed.returncode == 0, resumed.stderr
     assert "Traceback" not in resumed.stderr
     finished = sum(1 for r in kept if r["status"] == "ok")
