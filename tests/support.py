@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import contextlib
 import faulthandler
+import importlib
 import io
 import logging
 import os
@@ -54,22 +55,56 @@ def _process_state() -> tuple[object, ...]:
 
 
 @contextlib.contextmanager
-def _environment(env: dict[str, str] | None, cwd: Path) -> Iterator[None]:
-    """``env`` added to os.environ and ``cwd`` entered while the block runs, both put back."""
-    saved, where = dict(os.environ), os.getcwd()
+def _environment(args: tuple[str, ...], env: dict[str, str] | None,
+                 cwd: Path) -> Iterator[None]:
+    """While the block runs: ``env`` added to os.environ, ``cwd`` entered, ``sys.argv`` what the
+    console script would see, and ``env``'s PYTHONPATH in front of sys.path as a new process
+    would have it. Afterwards all is put back, and the modules imported from those PYTHONPATH
+    directories are forgotten, so that the next run imports them afresh as a new process does."""
+    saved, where, argv, path = dict(os.environ), os.getcwd(), sys.argv, list(sys.path)
+    extra = [entry for entry in (env or {}).get("PYTHONPATH", "").split(os.pathsep)
+             if entry and entry not in sys.path]  # (those on sys.path already are here)
+    _refuse_shadowing(extra)
     os.environ.update(env or {})
     os.chdir(cwd)
+    sys.argv = [str(Path(sys.executable).with_name("pct")), *args]
+    sys.path[:0] = extra
+    importlib.invalidate_caches()
     try:
         yield
     finally:
+        sys.path[:] = path
+        for name in [name for name, module in sys.modules.items() if _under(module, extra)]:
+            del sys.modules[name]
+        importlib.invalidate_caches()
+        sys.argv = argv
         os.chdir(where)
         os.environ.clear()
         os.environ.update(saved)
 
 
+def _under(module: object, directories: list[str]) -> bool:
+    """Whether ``module`` was loaded from a file in one of ``directories``."""
+    file = getattr(module, "__file__", None)
+    return bool(file and directories) and any(
+        Path(file).resolve().is_relative_to(Path(d).resolve()) for d in directories)
+
+
+def _refuse_shadowing(directories: list[str]) -> None:
+    """A PYTHONPATH directory holding a module this process has already imported (a fake
+    ``matplotlib`` that hides the real one) would not shadow it here: such tests use run_pct."""
+    for directory in map(Path, directories):
+        names = {p.stem if p.suffix == ".py" else p.name for p in directory.glob("*")
+                 if p.suffix == ".py" or (p / "__init__.py").exists()}
+        taken = sorted(names & set(sys.modules))
+        if taken:
+            raise ValueError(f"{directory} shadows {', '.join(taken)}, already imported in "
+                             "this process; run this test's pct with run_pct")
+
+
 def _text(stream: io.TextIOWrapper) -> str:
     """What was written to ``stream``, decoded as ``subprocess.run(text=True)`` decodes a pipe
-    (universal newlines: a progress bar's ``\r`` reads as a line end)."""
+    (universal newlines: a progress bar's carriage return reads as a line end)."""
     stream.flush()
     data = stream.buffer.getvalue()  # type: ignore[attr-defined]
     return io.TextIOWrapper(io.BytesIO(data), encoding="utf-8", newline=None).read()
@@ -87,17 +122,16 @@ def pct_inprocess(*args: str, env: dict[str, str] | None = None, cwd: Path | Non
     change later tests). A run still going after ``timeout`` seconds ends the test process with
     a traceback of every thread, as a hung subprocess would fail its test.
 
-    A plugin installed on a PYTHONPATH is not seen in this process: such tests use run_pct.
+    A plugin installed in a directory on ``env``'s PYTHONPATH is found through its entry
+    points, as a new process finds it (see :func:`_environment`); a directory meant to hide a
+    module already imported here is refused (those tests use run_pct).
     """
-    if env and "PYTHONPATH" in env:
-        raise ValueError("pct_inprocess cannot change PYTHONPATH (the modules are already "
-                         "imported here); use run_pct")
     from pct_core.cli import main
 
     out = io.TextIOWrapper(io.BytesIO(), encoding="utf-8", write_through=True)
     err = io.TextIOWrapper(io.BytesIO(), encoding="utf-8", write_through=True)
     before = _process_state()
-    with _environment(env, cwd or ROOT):
+    with _environment(args, env, cwd or ROOT):
         faulthandler.dump_traceback_later(timeout, exit=True)
         try:
             with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 from distributions import pip_install
-from support import ROOT, run_pct
+from support import ROOT, pct_inprocess
 
 EXAMPLE = ROOT / "docs" / "examples" / "space_invaders"
 SPEC = EXAMPLE / "space_invaders.yaml"
@@ -31,9 +31,10 @@ def test_the_example_is_written_only_with_the_public_api():
 
 
 def test_the_example_validates_and_plays_with_combined_actions(site, tmp_path: Path):
-    assert run_pct("validate", str(SPEC), env=site).returncode == 0
+    assert pct_inprocess("validate", str(SPEC), env=site).returncode == 0
     trace = tmp_path / "trace.csv"
-    result = run_pct("trace", str(SPEC), "--max-frames", "2500", "--out", str(trace), env=site)
+    result = pct_inprocess("trace", str(SPEC), "--max-frames", "2500", "--out", str(trace),
+                           env=site)
     assert result.returncode == 0, result.stderr
     rows = list(csv.DictReader(trace.open()))
     actions = {row["action_meaning"] for row in rows}
@@ -44,7 +45,7 @@ def test_the_example_validates_and_plays_with_combined_actions(site, tmp_path: P
 
 def test_the_example_drawing_shows_both_axes(site, tmp_path: Path):
     out = tmp_path / "tree.dot"
-    result = run_pct("draw", str(SPEC), "--out", str(out), env=site)
+    result = pct_inprocess("draw", str(SPEC), "--out", str(out), env=site)
     assert result.returncode == 0, result.stderr
     dot = out.read_text()
     assert 'unit_move -> actuator [' in dot and 'label="horizontal"' in dot

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 from distributions import make_distribution, pip_install
-from support import ROOT, run_pct
+from support import ROOT, pct_inprocess
 
 GRAPH_DOC = ROOT / "docs" / "graph.md"
 
@@ -53,7 +53,7 @@ def spec_with(tmp_path: Path, output: str) -> Path:
 
 
 def test_plugin_functions_are_listed_and_a_clash_fails_that_plugin_only(site):
-    result = run_pct("plugins", env=env(site))
+    result = pct_inprocess("plugins", env=env(site))
     assert result.returncode == 0, result.stderr
     assert "output function 'dead_zone': gain*error, 0 near 0." in result.stdout
     assert ("FAILED clashing_functions  (clashing-functions): output function 'sign' is already "
@@ -62,16 +62,16 @@ def test_plugin_functions_are_listed_and_a_clash_fails_that_plugin_only(site):
 
 def test_a_spec_uses_a_plugin_function_and_its_parameters_are_checked(site, tmp_path):
     good = spec_with(tmp_path, "{function: dead_zone, width: 0.25}")
-    result = run_pct("run", str(good), "--max-frames", "1500", env=env(site))
+    result = pct_inprocess("run", str(good), "--max-frames", "1500", env=env(site))
     assert result.returncode == 0, result.stderr
     assert "score" in result.stdout
     bad = spec_with(tmp_path, "{function: dead_zone, width: -1}")
-    result = run_pct("validate", str(bad), env=env(site))
+    result = pct_inprocess("validate", str(bad), env=env(site))
     assert result.returncode == 2
     line = result.stderr.strip().splitlines()[0]
     assert re.match(rf"{re.escape(str(bad))}:\d+: units\.position\.output\.width: -1 is out of "
                     r"range \(allowed: at least 0", line), line
     assert "Traceback" not in result.stderr
-    result = run_pct("validate", str(good))  # without the plugin: the name is unknown
+    result = pct_inprocess("validate", str(good))  # without the plugin: the name is unknown
     assert result.returncode == 2 and "invalid value 'dead_zone' (allowed: proportional" in \
         result.stderr

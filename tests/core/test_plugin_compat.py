@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 from distributions import pip_install
-from support import ROOT, run_pct
+from support import ROOT, pct_inprocess
 
 FROZEN = ROOT / "tests" / "data" / "kaboom_0_1"
 
@@ -22,7 +22,7 @@ def site(tmp_path_factory) -> dict[str, str]:
 
 
 def test_the_0_1_plugin_is_listed_with_its_version(site):
-    result = run_pct("plugins", env=site)
+    result = pct_inprocess("plugins", env=site)
     assert result.returncode == 0, result.stderr
     assert "kaboom  (pct-kaboom-example 0.1.0)" in result.stdout
     assert "FAILED" not in result.stdout
@@ -30,8 +30,8 @@ def test_the_0_1_plugin_is_listed_with_its_version(site):
 
 def test_the_0_1_plugin_and_its_yaml_play_unchanged(site):
     spec = FROZEN / "kaboom.yaml"
-    assert run_pct("validate", str(spec), env=site).returncode == 0
-    result = run_pct("run", str(spec), "--max-frames", "3000", env=site)
+    assert pct_inprocess("validate", str(spec), env=site).returncode == 0
+    result = pct_inprocess("run", str(spec), "--max-frames", "3000", env=site)
     assert result.returncode == 0, result.stderr
     assert "episode 1: seed 0  score" in result.stdout
 
@@ -48,7 +48,7 @@ def test_a_0_1_perceiver_that_refuses_its_frames_fails_in_one_line(site, write_y
     """The 0.1 plugin cannot declare requires_obs_type; its own refusal is still one line, exit 1."""
     spec = (FROZEN / "kaboom.yaml").read_text().replace(
         "repeat_action_probability: 0.0}", "repeat_action_probability: 0.0, obs_type: grayscale}")
-    result = run_pct("run", str(write_yaml(spec)), "--max-frames", "100", env=site)
+    result = pct_inprocess("run", str(write_yaml(spec)), "--max-frames", "100", env=site)
     assert result.returncode == 1
     assert result.stderr.strip() == ("pct run: error: perception 'kaboom' could not be built: "
                                      "ValueError: the Kaboom example perceives RGB frames "

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import pytest
 from distributions import make_distribution, pip_install
-from support import HIERARCHIES, run_pct
+from support import HIERARCHIES, pct_inprocess
 
 from pct_core.plugins.registry import load_order, load_plugins
 
@@ -60,23 +60,23 @@ def site(tmp_path_factory) -> dict[str, str]:
 
 
 def test_a_plugin_exiting_at_import_is_one_failure_and_prints_nothing(site):
-    result = run_pct("plugins", env=site)
+    result = pct_inprocess("plugins", env=site)
     assert result.returncode == 0, result.stderr
     assert result.stderr == ""  # its usage lines are held back
     assert ("FAILED exits_at_import  (exits-at-import): failed to import exits_at_import: it "
             "called sys.exit(2) (it printed: 'theirs: error: unrecognized arguments: plugins')"
             ) in result.stdout
-    validate = run_pct("validate", str(HIERARCHIES / "pong.yaml"), env=site)
+    validate = pct_inprocess("validate", str(HIERARCHIES / "pong.yaml"), env=site)
     assert validate.returncode == 0 and validate.stderr == "", validate.stderr
 
 
 def test_a_third_party_cannot_displace_a_builtin_perception(site):
-    result = run_pct("plugins", env=site)
+    result = pct_inprocess("plugins", env=site)
     assert "breakout  (pctagent " in result.stdout
     failed = [line for line in result.stdout.splitlines() if line.startswith("FAILED abreakout")]
     assert failed == ["FAILED abreakout  (abreakout): perception 'breakout' is already provided "
                       "by plugin 'breakout' (pctagent); this plugin is left out"]
-    validate = run_pct("validate", str(HIERARCHIES / "breakout.yaml"), env=site)
+    validate = pct_inprocess("validate", str(HIERARCHIES / "breakout.yaml"), env=site)
     assert validate.returncode == 0, validate.stderr
     assert validate.stderr == ""
 
@@ -86,7 +86,8 @@ def test_a_third_party_cannot_displace_a_builtin_perception(site):
 def test_a_failing_perceiver_factory_is_one_line_and_exit_1(command, extra, site, tmp_path):
     spec = tmp_path / "boom.yaml"
     spec.write_text(BOOM_SPEC)
-    result = run_pct(command, str(spec), "--max-frames", "100", *extra, env=site, cwd=tmp_path)
+    result = pct_inprocess(command, str(spec), "--max-frames", "100", *extra, env=site,
+                           cwd=tmp_path)
     assert result.returncode == 1, result.stderr
     assert result.stderr == (f"pct {command}: error: perception 'boom' could not be built: "
                              "ValueError: no camera attached\n")

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 from distributions import make_distribution, pip_install
-from support import ROOT, pct_inprocess, run_pct
+from support import ROOT, pct_inprocess
 
 EXAMPLE = ROOT / "docs" / "examples" / "kaboom"
 
@@ -49,7 +49,7 @@ def test_plugins_lists_builtins_with_distribution_version_and_signals():
 
 
 def test_third_party_plugin_is_discovered_through_its_entry_point(site):
-    result = run_pct("plugins", env=pythonpath(site))
+    result = pct_inprocess("plugins", env=pythonpath(site))
     assert result.returncode == 0, result.stderr
     assert "kaboom  (pct-kaboom-example 0.2.0)" in result.stdout
     assert "bucket_x" in result.stdout
@@ -57,38 +57,39 @@ def test_third_party_plugin_is_discovered_through_its_entry_point(site):
 
 
 def test_failed_plugins_are_reported_by_name_and_do_not_break_other_commands(site):
-    result = run_pct("plugins", env=pythonpath(site))
+    result = pct_inprocess("plugins", env=pythonpath(site))
     assert result.returncode == 0
     assert "FAILED broken_import  (broken-import): failed to import broken_import" in result.stdout
     assert "no such thing" in result.stdout
     assert "FAILED misspelled_hook  (misspelled-hook)" in result.stdout
     assert "pct_register_perception" in result.stdout  # check_pending names the unknown hook
-    validate = run_pct("validate", str(ROOT / "hierarchies" / "breakout.yaml"), env=pythonpath(site))
+    validate = pct_inprocess("validate", str(ROOT / "hierarchies" / "breakout.yaml"),
+                             env=pythonpath(site))
     assert validate.returncode == 0, validate.stderr
 
 
 def test_the_example_hierarchy_plays_with_the_installed_plugin(site):
-    result = run_pct("run", str(EXAMPLE / "kaboom.yaml"), "--max-frames", "3000",
-                     env=pythonpath(site))
+    result = pct_inprocess("run", str(EXAMPLE / "kaboom.yaml"), "--max-frames", "3000",
+                           env=pythonpath(site))
     assert result.returncode == 0, result.stderr
     assert "episode 1: seed 0  score" in result.stdout
 
 
 def test_disabling_autoload_keeps_only_the_builtins(site):
     env = {**pythonpath(site), "PCTAGENT_DISABLE_PLUGIN_AUTOLOAD": "1"}
-    result = run_pct("plugins", env=env)
+    result = pct_inprocess("plugins", env=env)
     assert result.returncode == 0
     assert "breakout  (pctagent" in result.stdout
     assert "kaboom  (" not in result.stdout and "FAILED" not in result.stdout
     assert "not loaded" in result.stdout and "kaboom" in result.stdout
-    enabled = run_pct("plugins", env={**env, "PCTAGENT_PLUGINS": "kaboom"})
+    enabled = pct_inprocess("plugins", env={**env, "PCTAGENT_PLUGINS": "kaboom"})
     assert "kaboom  (pct-kaboom-example 0.2.0)" in enabled.stdout
 
 
 def test_unknown_plugin_error_mentions_failed_plugins(site, write_yaml):
     spec = (ROOT / "docs" / "examples" / "kaboom" / "kaboom.yaml").read_text()
     path = write_yaml(spec.replace("plugin: kaboom", "plugin: broken_import"))
-    result = run_pct("validate", str(path), env=pythonpath(site))
+    result = pct_inprocess("validate", str(path), env=pythonpath(site))
     assert result.returncode == 2
     assert "unknown perception plugin 'broken_import'" in result.stderr
     assert "plugins that failed to load: broken_import" in result.stderr
@@ -111,7 +112,7 @@ def test_a_grayscale_spec_for_the_rgb_example_fails_validate_in_one_line(site, w
     path = write_yaml(spec.replace("repeat_action_probability: 0.0}",
                                    "repeat_action_probability: 0.0, obs_type: grayscale}"))
     for command in ("validate", "run"):
-        result = run_pct(command, str(path), env=pythonpath(site))
+        result = pct_inprocess(command, str(path), env=pythonpath(site))
         assert result.returncode == 2, result.stdout
         (line,) = result.stderr.strip().splitlines()
         assert line.startswith(f"{path}:6: env.kwargs.obs_type: perception 'kaboom' of plugin "

@@ -4,8 +4,8 @@ Each test failed on the audited main (372b398) and passes since its fix (`pct re
 incomplete and empty runs are tested in tests/eval/test_report.py). They drive
 the real `pct` on short real ALE episodes: in this process (a command that would hang runs
 into the time limit of `pct_inprocess`, which ends the test process), as a subprocess where a
-process-wide state is at stake (a plugin on PYTHONPATH, a closed standard output), the parser
-alone where that is enough.
+process-wide state is at stake (a closed standard output), the parser alone where that is
+enough.
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ from pathlib import Path
 import pytest
 
 from distributions import make_distribution, pip_install
-from support import HIERARCHIES, one_line_error, pct_inprocess, run_pct
+from support import HIERARCHIES, one_line_error, pct_inprocess
 
 from pct_core.cli import build_parser
 
@@ -145,8 +145,8 @@ def test_a_blocking_factory_ends_at_the_episode_time_limit(slow_factory, tmp_pat
     else:
         args = ["eval", str(spec), "--protocol", "spec", "--episodes", "1", "--max-frames",
                 "200", "--backend", backend, "--no-plot", "--out", str(tmp_path / "e")]
-    result = run_pct(*args, "--episode-timeout", "2", "--step-timeout", "2", env=env,
-                     timeout=HANG_GUARD)
+    result = pct_inprocess(*args, "--episode-timeout", "2", "--step-timeout", "2", env=env,
+                           timeout=HANG_GUARD)
     assert "time limit" in result.stderr + result.stdout, result.stderr
 
 
@@ -200,10 +200,10 @@ def test_a_plugin_that_blocks_at_import_fails_alone(tmp_path: Path) -> None:
     site = pip_install(tmp_path / "site", make_distribution(tmp_path, "pct-sleepyimport",
                                                             SLEEPY_IMPORT, version="0.0.1"))
     env = {"PYTHONPATH": str(site), "PCTAGENT_PLUGIN_IMPORT_SECONDS": "2"}
-    listed = run_pct("plugins", env=env, timeout=HANG_GUARD)
+    listed = pct_inprocess("plugins", env=env, timeout=HANG_GUARD)
     assert listed.returncode == 0, listed.stderr
     failed = [line for line in (listed.stdout + listed.stderr).splitlines() if "FAILED" in line]
     assert len(failed) == 1 and "importing it took longer than its time limit of 2 s" in failed[0]
     assert "PCTAGENT_PLUGIN_IMPORT_SECONDS" in failed[0]
-    validated = run_pct("validate", str(PONG), env=env, timeout=HANG_GUARD)
+    validated = pct_inprocess("validate", str(PONG), env=env, timeout=HANG_GUARD)
     assert validated.returncode == 0, validated.stderr

@@ -29,13 +29,14 @@ PLAYED = ("episode", "seed", "status", "score", "noops", "frames", "steps", "liv
 
 def pct_eval(spec: Path, out: Path, *args: str, env: dict[str, str] | None = None,
              protocol: str = "paper", episodes: int = 4, plot: bool = False,
-             timeout: float = 180):
+             timeout: float = 180, process: bool = False):
     """`pct eval` of short episodes; without the histogram unless ``plot`` (it costs a second).
 
-    It runs in this process, but as a subprocess when ``env`` sets PYTHONPATH: a plugin
-    installed there, or a module shadowed there, is seen only by a new process.
+    It runs in this process, or with ``process`` as a subprocess: for a module shadowed on
+    PYTHONPATH (only a new process imports it from there) or a Ray driver whose workers must
+    find a plugin through PYTHONPATH.
     """
-    runner = run_pct if env and "PYTHONPATH" in env else pct_inprocess
+    runner = run_pct if process else pct_inprocess
     return runner("eval", str(spec), "--episodes", str(episodes), "--protocol", protocol,
                   "--out", str(out), *SHORT, *args, *(() if plot else ("--no-plot",)),
                   env=env, timeout=timeout)

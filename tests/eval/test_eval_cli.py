@@ -1,6 +1,5 @@
 """`pct eval` as a user runs it: the real emulator, short episodes; in this process, and as a
-subprocess where the process is the point (Ctrl-C, a plugin or a shadowed module on
-PYTHONPATH)."""
+subprocess where the process is the point (Ctrl-C, a module shadowed on PYTHONPATH)."""
 
 from __future__ import annotations
 
@@ -293,7 +292,7 @@ def test_interrupting_keeps_finished_episodes_and_resume_completes(tmp_path):
 def test_without_matplotlib_the_histogram_is_skipped_and_nothing_else_fails(tmp_path):
     out = tmp_path / "results"
     result = pct_eval(BREAKOUT, out, "--backend", "serial", episodes=1, plot=True,
-                      env=shadow_module(tmp_path, "matplotlib"))
+                      env=shadow_module(tmp_path, "matplotlib"), process=True)
     assert result.returncode == 0, result.stderr
     assert "matplotlib is not installed, so the score histogram was skipped" in result.stderr
     assert not (out / "scores.png").exists()
@@ -302,7 +301,7 @@ def test_without_matplotlib_the_histogram_is_skipped_and_nothing_else_fails(tmp_
 
 def test_without_ray_the_ray_backend_is_a_one_line_error(tmp_path):
     result = pct_eval(BREAKOUT, tmp_path / "r", "--backend", "ray",
-                      env=shadow_module(tmp_path, "ray"))
+                      env=shadow_module(tmp_path, "ray"), process=True)
     assert result.returncode == 2
     assert "--backend ray needs Ray, which is not installed" in one_line_error(result)
     assert "pip install 'pctagent[ray]'" in result.stderr

@@ -124,7 +124,7 @@ def test_a_ray_task_past_its_episode_limit_is_cancelled_and_the_others_play(tmp_
     out = tmp_path / "results"
     result = pct_eval(spec, out, "--backend", "ray", "--workers", "2", "--step-timeout", "0",
                       "--episode-timeout", "15", episodes=3, timeout=150,
-                      env={"PYTHONPATH": str(site), "RAY_ADDRESS": ""})
+                      env={"PYTHONPATH": str(site), "RAY_ADDRESS": ""}, process=True)
     assert result.returncode == 1, result.stderr
     assert "Traceback" not in result.stderr
     recorded = rows(out)

@@ -14,7 +14,7 @@ import time
 
 import pytest
 from eval_support import crashy_spec, install_crashy, pct_eval, rows
-from support import run_pct
+from support import pct_inprocess
 
 from pct_core.commands.options import seconds_option
 from pct_core.limits import EpisodeTimeout, TimeLimits, Watchdog
@@ -99,8 +99,8 @@ def test_a_hung_episode_ends_as_timeout_and_the_others_play(crashy_site, tmp_pat
 
 def test_pct_run_stops_a_hung_episode_with_one_line(crashy_site, tmp_path):
     spec, _ = crashy_spec(tmp_path, "hang")
-    result = run_pct("run", str(spec), "--episodes", "1", "--step-timeout", "1",
-                     env={"PYTHONPATH": str(crashy_site)}, timeout=60)
+    result = pct_inprocess("run", str(spec), "--episodes", "1", "--step-timeout", "1",
+                           env={"PYTHONPATH": str(crashy_site)}, timeout=60)
     assert result.returncode == 1
     assert "Traceback" not in result.stderr
     assert "stopped in step 31: a step took longer than its time limit of 1 s" in result.stderr

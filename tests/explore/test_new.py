@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from distributions import pip_install
-from support import pct_inprocess, run_pct
+from support import pct_inprocess
 
 
 def test_new_plugin_installs_validates_and_plays(tmp_path):
@@ -17,12 +17,12 @@ def test_new_plugin_installs_validates_and_plays(tmp_path):
                for line in imports), imports  # the plugin API only (besides numpy, pydantic)
     site = pip_install(tmp_path / "site", project)
     env = {"PYTHONPATH": str(site)}
-    listed = run_pct("plugins", env=env)
+    listed = pct_inprocess("plugins", env=env)
     assert "catcher  (pct-catcher 0.1.0)" in listed.stdout
     spec = project / "hierarchies" / "catcher.yaml"
-    validate = run_pct("validate", str(spec), env=env)
+    validate = pct_inprocess("validate", str(spec), env=env)
     assert validate.returncode == 0, validate.stderr
-    played = run_pct("run", str(spec), "--max-frames", "1500", env=env)
+    played = pct_inprocess("run", str(spec), "--max-frames", "1500", env=env)
     assert played.returncode == 0, played.stderr
     assert "episode 1: seed 0  score" in played.stdout
 
