@@ -15,3 +15,12 @@ def write_yaml(tmp_path: Path):
         path.write_text(text, encoding="utf-8")
         return path
     return write
+
+
+@pytest.fixture(scope="session")
+def crashy_site(tmp_path_factory):
+    """The test plugin that crashes one episode (tests/eval/eval_support.py), installed once for
+    every module of this test process that plays it."""
+    from eval_support import install_crashy
+
+    return install_crashy(tmp_path_factory.mktemp("crashy"))

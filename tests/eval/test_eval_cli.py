@@ -13,7 +13,6 @@ import pytest
 from eval_support import (
     BREAKOUT,
     crashy_spec,
-    install_crashy,
     one_line_error,
     pct_eval,
     played,
@@ -31,11 +30,6 @@ def serial_run(tmp_path_factory):
     result = pct_eval(BREAKOUT, out, "--backend", "serial", plot=True)
     assert result.returncode == 0, result.stderr
     return out, result
-
-
-@pytest.fixture(scope="module")
-def crashy_site(tmp_path_factory):
-    return install_crashy(tmp_path_factory.mktemp("crashy"))
 
 
 def test_serial_run_records_every_episode_with_its_seed_and_no_op_start(serial_run):

@@ -112,14 +112,15 @@ def test_tune_on_a_local_ray_scores_as_on_local_processes(tmp_path, monkeypatch,
     assert not ray.is_initialized()  # the session tune started is over
 
 
-def test_a_ray_task_past_its_episode_limit_is_cancelled_and_the_others_play(tmp_path):
+def test_a_ray_task_past_its_episode_limit_is_cancelled_and_the_others_play(tmp_path,
+                                                                          crashy_site):
     """The perceiver hangs deaf to the worker's own watchdog (as native code would): the driver
     cancels the task at the episode limit, records a timeout row, and plays the rest. The
     driver counts from the task's submission (a fresh Ray worker's start-up included), so the
     limit is set well above a loaded machine's start-up."""
-    from eval_support import crashy_spec, install_crashy, rows
+    from eval_support import crashy_spec, rows
 
-    site = install_crashy(tmp_path / "crashy")
+    site = crashy_site
     spec, _ = crashy_spec(tmp_path, "deaf")
     out = tmp_path / "results"
     result = pct_eval(spec, out, "--backend", "ray", "--workers", "2", "--step-timeout", "0",

@@ -13,16 +13,11 @@ import threading
 import time
 
 import pytest
-from eval_support import crashy_spec, install_crashy, pct_eval, rows
+from eval_support import crashy_spec, pct_eval, rows
 from support import pct_inprocess
 
 from pct_core.commands.options import seconds_option
 from pct_core.limits import EpisodeTimeout, TimeLimits, Watchdog
-
-
-@pytest.fixture(scope="module")
-def crashy_site(tmp_path_factory):
-    return install_crashy(tmp_path_factory.mktemp("crashy"))
 
 
 def test_a_step_without_progress_raises_after_the_step_limit():
