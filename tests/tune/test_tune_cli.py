@@ -1,5 +1,5 @@
 """`pct tune` end to end on short real episodes: its outputs (in this process), and resuming a
-study killed with SIGKILL (a subprocess: the kill is the point)."""
+study killed with SIGKILL (the killed run is a subprocess; the resume runs in this process)."""
 
 from __future__ import annotations
 
@@ -103,7 +103,7 @@ def test_a_killed_study_resumes_without_redoing_finished_trials(tmp_path, method
     assert 2 <= len(before) < 5
     started = {t.number: t.datetime_start for t in before}
 
-    again = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=120)
+    again = pct_inprocess(*command[len(pct_command()):], timeout=120)  # the resume, in-process
     assert again.returncode == 0, again.stderr
     assert f"{len(before)} of 5 trial(s) already finished" in again.stdout
     played = [line for line in again.stdout.splitlines() if line.startswith("trial ")]
