@@ -1,6 +1,7 @@
 """Ray as a tested engine (issue 25): a killed worker costs nothing, a killed driver leaves no
-Ray process behind once the resume ends. Real local Ray clusters, real subprocesses (the
-processes are the point here)."""
+Ray process behind once the resume ends. Real local Ray clusters; the drivers that are killed,
+or whose Ray workers must find a plugin through PYTHONPATH, are real subprocesses, the others
+run in this process."""
 
 from __future__ import annotations
 
@@ -12,7 +13,7 @@ from pathlib import Path
 
 import pytest
 from eval_support import BREAKOUT, pct_eval, played
-from support import pct_command
+from support import pct_command, pct_inprocess
 
 ray = pytest.importorskip("ray", reason="Ray is not installed (pip install 'pctagent[ray]')")
 
@@ -79,9 +80,9 @@ def test_a_killed_ray_worker_is_retried_and_a_killed_driver_leaves_nothing(tmp_p
     (session,) = _sessions() - before
     # (the killed driver's Ray is left running; another pctagent starting a local Ray meanwhile,
     # e.g. a test on another worker, may already have stopped it)
-    resume = _eval(out)
-    stdout, stderr = resume.communicate(timeout=300)
-    assert resume.returncode == 0, stderr
+    resume = pct_inprocess("eval", str(BREAKOUT), *EPISODES, "--backend", "ray", "--workers",
+                           "1", "--out", str(out), env={"RAY_ADDRESS": ""}, timeout=300)
+    assert resume.returncode == 0, resume.stderr
     assert _processes_of(session.name) == []  # the orphans were stopped
     for new in _sessions() - before - {session}:
         assert _processes_of(new.name) == []  # and the resume's own Ray ended with it
