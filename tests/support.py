@@ -35,8 +35,9 @@ def run_pct(*args: str, env: dict[str, str] | None = None, cwd: Path | None = No
     """Run `pct ARGS...` as a real subprocess and capture its output.
 
     For the tests where the process is the point: signals, a closed or piped standard
-    stream, a plugin installed on a PYTHONPATH, what native code prints on stderr, the console
-    script itself. Every other test runs `pct` with :func:`pct_inprocess` (0.5-1 s quicker).
+    stream, a module shadowed on PYTHONPATH, a memory blow-up, a Ray driver whose workers need
+    PYTHONPATH, what native code prints on stderr, the console script itself. Every other test
+    runs `pct` with :func:`pct_inprocess` (0.5-1 s of imports quicker each time).
     """
     full_env = {**os.environ, **(env or {})}
     return subprocess.run([*pct_command(), *args], capture_output=True, text=True,
