@@ -94,8 +94,9 @@ def test_a_hung_episode_ends_as_timeout_and_the_others_play(crashy_site, tmp_pat
 
 def test_pct_run_stops_a_hung_episode_with_one_line(crashy_site, tmp_path):
     spec, _ = crashy_spec(tmp_path, "hang")
-    result = pct_inprocess("run", str(spec), "--episodes", "1", "--step-timeout", "1",
+    # (3 s, as above: with 1 s the reset and first step of a loaded machine ran into the limit)
+    result = pct_inprocess("run", str(spec), "--episodes", "1", "--step-timeout", "3",
                            env={"PYTHONPATH": str(crashy_site)}, timeout=60)
     assert result.returncode == 1
     assert "Traceback" not in result.stderr
-    assert "stopped in step 31: a step took longer than its time limit of 1 s" in result.stderr
+    assert "stopped in step 31: a step took longer than its time limit of 3 s" in result.stderr
