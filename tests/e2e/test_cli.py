@@ -41,6 +41,17 @@ def test_in_process_pct_gives_what_the_console_script_gives(args):
         == inprocess.stderr.splitlines()
 
 
+def test_in_process_pct_refuses_a_pythonpath_that_would_shadow_an_imported_module(tmp_path):
+    """A directory on PYTHONPATH that hides an installed module works in a new process only
+    (the module is imported here already): pct_inprocess says so rather than run unshadowed."""
+    import yaml  # noqa: F401  (imported here, as pct imports it)
+
+    (tmp_path / "yaml").mkdir()
+    (tmp_path / "yaml" / "__init__.py").write_text("raise ImportError('hidden')\n")
+    with pytest.raises(ValueError, match="shadows yaml, already imported"):
+        pct_inprocess("schema", env={"PYTHONPATH": str(tmp_path)})
+
+
 def test_same_spec_and_seed_give_the_same_score():
     args = ("run", str(HIERARCHIES / "breakout.yaml"), "--seed", "7", "--max-frames", "3000",
             "--noop-max", "30")

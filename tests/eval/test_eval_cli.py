@@ -242,6 +242,19 @@ def test_a_crashed_episode_becomes_an_error_row_and_is_retried_on_resume(crashy_
     assert json.loads((out / "summary.json").read_text())["n"] == 3
 
 
+def test_in_process_pct_sees_a_pythonpath_plugin_only_while_it_runs(crashy_site):
+    """pct_inprocess (tests/support.py) gives `pct` the PYTHONPATH a new process would have, and
+    afterwards forgets the plugin's modules and path, so the next run is a new process again."""
+    import sys
+
+    listed = pct_inprocess("plugins", env={"PYTHONPATH": str(crashy_site)})
+    assert listed.returncode == 0, listed.stderr
+    assert "perception 'crashy'" in listed.stdout
+    assert str(crashy_site) not in sys.path and "pct_crashy" not in sys.modules
+    alone = pct_inprocess("plugins")
+    assert alone.returncode == 0 and "crashy" not in alone.stdout
+
+
 def test_a_killed_worker_costs_only_its_episode(crashy_site, tmp_path):
     spec, token = crashy_spec(tmp_path, "kill")
     out = tmp_path / "results"
