@@ -1,4 +1,5 @@
-"""`pct eval` as a user runs it: real subprocesses, the real emulator, short episodes."""
+"""`pct eval` as a user runs it: the real emulator, short episodes; in this process, and as a
+subprocess where the process is the point (Ctrl-C, a module shadowed on PYTHONPATH)."""
 
 from __future__ import annotations
 
@@ -12,14 +13,13 @@ import pytest
 from eval_support import (
     BREAKOUT,
     crashy_spec,
-    install_crashy,
     one_line_error,
     pct_eval,
     played,
     rows,
     shadow_module,
 )
-from support import pct_command, run_pct
+from support import pct_command, pct_inprocess
 
 from pct_core.play.runner import noop_count
 
@@ -30,11 +30,6 @@ def serial_run(tmp_path_factory):
     result = pct_eval(BREAKOUT, out, "--backend", "serial", plot=True)
     assert result.returncode == 0, result.stderr
     return out, result
-
-
-@pytest.fixture(scope="module")
-def crashy_site(tmp_path_factory):
-    return install_crashy(tmp_path_factory.mktemp("crashy"))
 
 
 def test_serial_run_records_every_episode_with_its_seed_and_no_op_start(serial_run):
@@ -78,7 +73,7 @@ def test_pct_run_replays_one_episode_alone(tmp_path):
     out = tmp_path / "results"
     assert pct_eval(BREAKOUT, out, "--workers", "2", episodes=3).returncode == 0
     episode = rows(out)[2]
-    result = run_pct("run", str(out / "spec.yaml"), "--seed", episode["seed"])
+    result = pct_inprocess("run", str(out / "spec.yaml"), "--seed", episode["seed"])
     assert result.returncode == 0, result.stderr
     assert (f"seed {episode['seed']}  score {float(episode['score']):g}  "
             f"frames {episode['frames']}  lives lost {episode['lives_lost']}") in result.stdout
@@ -121,7 +116,7 @@ def test_a_foreign_directory_is_refused(serial_run, args, message):
     base = ["eval", str(BREAKOUT), "--episodes", "4", "--out", str(out), "--max-frames", "1200"]
     if "--protocol" not in args:
         base += ["--protocol", "paper"]
-    result = run_pct(*base, *args)
+    result = pct_inprocess(*base, *args)
     assert result.returncode == 2
     assert message in one_line_error(result)
 
@@ -201,7 +196,7 @@ def test_a_directory_in_use_by_another_evaluation_is_refused(serial_run, tmp_pat
      "--backend serial plays in this process: --workers must be 1"),
 ])
 def test_bad_arguments_are_one_line_errors(tmp_path, args, message):
-    result = run_pct("eval", str(BREAKOUT), "--out", str(tmp_path / "r"), *args)
+    result = pct_inprocess("eval", str(BREAKOUT), "--out", str(tmp_path / "r"), *args)
     assert result.returncode == 2
     assert message in result.stderr
     assert result.stderr.strip().count("\n") == 0, result.stderr
@@ -209,8 +204,8 @@ def test_bad_arguments_are_one_line_errors(tmp_path, args, message):
 
 
 def test_a_missing_spec_is_a_one_line_error(tmp_path):
-    result = run_pct("eval", "no-such.yaml", "--episodes", "1", "--protocol", "paper",
-                     "--out", str(tmp_path / "r"))
+    result = pct_inprocess("eval", "no-such.yaml", "--episodes", "1", "--protocol", "paper",
+                           "--out", str(tmp_path / "r"))
     assert result.returncode == 2
     assert result.stderr.strip() == "no-such.yaml: (top level): file not found"
 
@@ -245,6 +240,19 @@ def test_a_crashed_episode_becomes_an_error_row_and_is_retried_on_resume(crashy_
     assert "2 of 3 episode(s) already finished, 1 to play" in again.stdout
     assert len(rows(out)) == 4 and rows(out)[-1]["status"] == "ok"
     assert json.loads((out / "summary.json").read_text())["n"] == 3
+
+
+def test_in_process_pct_sees_a_pythonpath_plugin_only_while_it_runs(crashy_site):
+    """pct_inprocess (tests/support.py) gives `pct` the PYTHONPATH a new process would have, and
+    afterwards forgets the plugin's modules and path, so the next run is a new process again."""
+    import sys
+
+    listed = pct_inprocess("plugins", env={"PYTHONPATH": str(crashy_site)})
+    assert listed.returncode == 0, listed.stderr
+    assert "perception 'crashy'" in listed.stdout
+    assert str(crashy_site) not in sys.path and "pct_crashy" not in sys.modules
+    alone = pct_inprocess("plugins")
+    assert alone.returncode == 0 and "crashy" not in alone.stdout
 
 
 def test_a_killed_worker_costs_only_its_episode(crashy_site, tmp_path):
@@ -291,7 +299,7 @@ def test_interrupting_keeps_finished_episodes_and_resume_completes(tmp_path):
 def test_without_matplotlib_the_histogram_is_skipped_and_nothing_else_fails(tmp_path):
     out = tmp_path / "results"
     result = pct_eval(BREAKOUT, out, "--backend", "serial", episodes=1, plot=True,
-                      env=shadow_module(tmp_path, "matplotlib"))
+                      env=shadow_module(tmp_path, "matplotlib"), process=True)
     assert result.returncode == 0, result.stderr
     assert "matplotlib is not installed, so the score histogram was skipped" in result.stderr
     assert not (out / "scores.png").exists()
@@ -300,7 +308,7 @@ def test_without_matplotlib_the_histogram_is_skipped_and_nothing_else_fails(tmp_
 
 def test_without_ray_the_ray_backend_is_a_one_line_error(tmp_path):
     result = pct_eval(BREAKOUT, tmp_path / "r", "--backend", "ray",
-                      env=shadow_module(tmp_path, "ray"))
+                      env=shadow_module(tmp_path, "ray"), process=True)
     assert result.returncode == 2
     assert "--backend ray needs Ray, which is not installed" in one_line_error(result)
     assert "pip install 'pctagent[ray]'" in result.stderr

@@ -1,6 +1,7 @@
 """Ray as a tested engine (issue 25): a killed worker costs nothing, a killed driver leaves no
-Ray process behind once the resume ends. Real local Ray clusters, real subprocesses (the
-processes are the point here)."""
+Ray process behind once the resume ends. Real local Ray clusters; the drivers that are killed,
+or whose Ray workers must find a plugin through PYTHONPATH, are real subprocesses, the others
+run in this process."""
 
 from __future__ import annotations
 
@@ -12,7 +13,7 @@ from pathlib import Path
 
 import pytest
 from eval_support import BREAKOUT, pct_eval, played
-from support import pct_command
+from support import pct_command, pct_inprocess
 
 ray = pytest.importorskip("ray", reason="Ray is not installed (pip install 'pctagent[ray]')")
 
@@ -79,9 +80,9 @@ def test_a_killed_ray_worker_is_retried_and_a_killed_driver_leaves_nothing(tmp_p
     (session,) = _sessions() - before
     # (the killed driver's Ray is left running; another pctagent starting a local Ray meanwhile,
     # e.g. a test on another worker, may already have stopped it)
-    resume = _eval(out)
-    stdout, stderr = resume.communicate(timeout=300)
-    assert resume.returncode == 0, stderr
+    resume = pct_inprocess("eval", str(BREAKOUT), *EPISODES, "--backend", "ray", "--workers",
+                           "1", "--out", str(out), env={"RAY_ADDRESS": ""}, timeout=300)
+    assert resume.returncode == 0, resume.stderr
     assert _processes_of(session.name) == []  # the orphans were stopped
     for new in _sessions() - before - {session}:
         assert _processes_of(new.name) == []  # and the resume's own Ray ended with it
@@ -112,19 +113,20 @@ def test_tune_on_a_local_ray_scores_as_on_local_processes(tmp_path, monkeypatch,
     assert not ray.is_initialized()  # the session tune started is over
 
 
-def test_a_ray_task_past_its_episode_limit_is_cancelled_and_the_others_play(tmp_path):
+def test_a_ray_task_past_its_episode_limit_is_cancelled_and_the_others_play(tmp_path,
+                                                                          crashy_site):
     """The perceiver hangs deaf to the worker's own watchdog (as native code would): the driver
     cancels the task at the episode limit, records a timeout row, and plays the rest. The
     driver counts from the task's submission (a fresh Ray worker's start-up included), so the
     limit is set well above a loaded machine's start-up."""
-    from eval_support import crashy_spec, install_crashy, rows
+    from eval_support import crashy_spec, rows
 
-    site = install_crashy(tmp_path / "crashy")
+    site = crashy_site
     spec, _ = crashy_spec(tmp_path, "deaf")
     out = tmp_path / "results"
     result = pct_eval(spec, out, "--backend", "ray", "--workers", "2", "--step-timeout", "0",
                       "--episode-timeout", "15", episodes=3, timeout=150,
-                      env={"PYTHONPATH": str(site), "RAY_ADDRESS": ""})
+                      env={"PYTHONPATH": str(site), "RAY_ADDRESS": ""}, process=True)
     assert result.returncode == 1, result.stderr
     assert "Traceback" not in result.stderr
     recorded = rows(out)
