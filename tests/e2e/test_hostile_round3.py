@@ -16,7 +16,7 @@ from pathlib import Path
 import pytest
 
 from distributions import make_distribution, pip_install
-from support import HIERARCHIES, one_line_error, pct_inprocess
+from support import HIERARCHIES, one_line_error, pct_inprocess, run_pct
 
 from pct_core.cli import build_parser
 
@@ -227,11 +227,11 @@ def test_a_unit_that_overflows_ends_the_episode_naming_the_unit(tmp_path: Path) 
     episode played to its end on nonsense (exit 0)."""
     spec = tmp_path / "overflow.yaml"
     spec.write_text(OVERFLOW_SPEC)
-    line = one_line_error(run_pct("run", str(spec), "--max-frames", "200", timeout=HANG_GUARD),
+    line = one_line_error(pct_inprocess("run", str(spec), "--max-frames", "200", timeout=HANG_GUARD),
                           code=1)
     assert "unit 'b'" in line and "is -inf" in line and "finite" in line, line
     out = tmp_path / "e"
-    result = run_pct("eval", str(spec), "--protocol", "spec", "--episodes", "1",
+    result = pct_inprocess("eval", str(spec), "--protocol", "spec", "--episodes", "1",
                      "--max-frames", "200", "--workers", "1", "--no-plot", "--out", str(out),
                      timeout=HANG_GUARD)
     assert result.returncode == 1 and "Traceback" not in result.stderr, result.stderr
@@ -277,7 +277,7 @@ def test_every_command_writes_through_a_link_to_a_full_disk(tmp_path: Path, comm
     """`pct record` replaced a link to /dev/full with a new video; trace, plot and draw wrote
     through it and reported the full disk. Now all do the latter, and keep the link."""
     link = _linked(tmp_path, name, "/dev/full")
-    line = one_line_error(run_pct(*command, "--out", str(link), "--force", timeout=HANG_GUARD),
+    line = one_line_error(pct_inprocess(*command, "--out", str(link), "--force", timeout=HANG_GUARD),
                           code=1 if command[0] in ("record", "trace") else 2)
     assert "No space left on device" in line and name in line, line
     assert link.is_symlink()
@@ -289,7 +289,7 @@ def test_record_writes_through_a_link_to_a_file(tmp_path: Path) -> None:
     target.parent.mkdir()
     target.write_bytes(b"old")
     link = _linked(tmp_path, "v.mp4", target)
-    result = run_pct("record", str(PONG), "--max-frames", "30", "--out", str(link), "--force",
+    result = pct_inprocess("record", str(PONG), "--max-frames", "30", "--out", str(link), "--force",
                      timeout=HANG_GUARD)
     assert result.returncode == 0, result.stderr
     assert link.is_symlink() and target.stat().st_size > 1000
@@ -303,15 +303,15 @@ def test_eval_writes_through_links_in_its_directory(tmp_path: Path) -> None:
     out = tmp_path / "e"
     args = ["eval", str(PONG), "--protocol", "spec", "--episodes", "1", "--max-frames", "60",
             "--workers", "1", "--no-plot", "--out", str(out)]
-    assert run_pct(*args, timeout=HANG_GUARD).returncode == 0
+    assert pct_inprocess(*args, timeout=HANG_GUARD).returncode == 0
     (out / "summary.json").unlink()
     link = _linked(out, "summary.json", "/dev/full")
-    line = one_line_error(run_pct(*args, timeout=HANG_GUARD), code=1)
+    line = one_line_error(pct_inprocess(*args, timeout=HANG_GUARD), code=1)
     assert "summary.json: No space left on device" in line and link.is_symlink(), line
     link.unlink()
     kept = tmp_path / "kept.json"
     _linked(out, "summary.json", kept)
-    assert run_pct(*args, timeout=HANG_GUARD).returncode == 0
+    assert pct_inprocess(*args, timeout=HANG_GUARD).returncode == 0
     assert (out / "summary.json").is_symlink() and '"spec_hash"' in kept.read_text()
 
 
@@ -319,7 +319,7 @@ def test_trace_into_a_pipe_nobody_reads_is_one_line(tmp_path: Path) -> None:
     """`pct trace --out FIFO --force` blocked for ever in open() waiting for a reader."""
     fifo = tmp_path / "t.csv"
     os.mkfifo(fifo)
-    line = one_line_error(run_pct("trace", str(PONG), "--max-frames", "30", "--out", str(fifo),
+    line = one_line_error(pct_inprocess("trace", str(PONG), "--max-frames", "30", "--out", str(fifo),
                                   "--force", timeout=HANG_GUARD))
     assert "a pipe no program reads from" in line, line
 
@@ -336,7 +336,7 @@ def test_a_bench_manifest_entry_no_file_system_can_read_is_a_spec_problem(
     named neither the manifest nor the line; /dev/zero was said not to exist."""
     manifest = tmp_path / "bench.yaml"
     manifest.write_text(f"games:\n  Pong: {entry}\n")
-    line = one_line_error(run_pct("bench", "--manifest", str(manifest), "--protocol", "paper",
+    line = one_line_error(pct_inprocess("bench", "--manifest", str(manifest), "--protocol", "paper",
                                   "--episodes", "1", "--out", str(tmp_path / "b"),
                                   timeout=HANG_GUARD))
     assert line.startswith(f"{manifest}:2: games.Pong: ") and expected in line, line
@@ -346,7 +346,7 @@ def test_thousands_of_problems_print_the_first_twenty(tmp_path: Path) -> None:
     """A manifest of 5,000 missing specs printed 5,000 lines."""
     manifest = tmp_path / "bench.yaml"
     manifest.write_text("games:\n" + "".join(f"  Pong{i}: x.yaml\n" for i in range(5000)))
-    result = run_pct("bench", "--manifest", str(manifest), "--protocol", "paper", "--episodes",
+    result = pct_inprocess("bench", "--manifest", str(manifest), "--protocol", "paper", "--episodes",
                      "1", "--out", str(tmp_path / "b"), timeout=HANG_GUARD)
     lines = result.stderr.splitlines()
     assert result.returncode == 2 and len(lines) == 21, lines[-3:]
@@ -356,11 +356,11 @@ def test_thousands_of_problems_print_the_first_twenty(tmp_path: Path) -> None:
 def test_a_results_file_nested_too_deeply_is_one_line(tmp_path: Path) -> None:
     """`[[[[...` 100,000 deep as run.json gave a RecursionError traceback in `pct report`."""
     out = tmp_path / "e"
-    made = run_pct("eval", "Pong", "--agent", "random", "--protocol", "paper", "--episodes", "1",
+    made = pct_inprocess("eval", "Pong", "--agent", "random", "--protocol", "paper", "--episodes", "1",
                    "--max-frames", "60", "--workers", "1", "--no-plot", "--out", str(out))
     assert made.returncode == 0, made.stderr
     (out / "run.json").write_text("[" * 100_000 + "]" * 100_000)
-    line = one_line_error(run_pct("report", str(out), timeout=HANG_GUARD))
+    line = one_line_error(pct_inprocess("report", str(out), timeout=HANG_GUARD))
     assert "run.json" in line and "nested too deeply" in line, line
 
 
@@ -379,11 +379,11 @@ def test_reorganise_reads_its_files_with_a_size_cap(tmp_path: Path, name: str) -
     spec.write_text(REORGANISING_PONG)
     args = ["reorganise", str(spec), "--protocol", "spec", "--episodes", "1", "--max-frames",
             "60", "--out", str(tmp_path / "r")]
-    assert run_pct(*args).returncode == 0
+    assert pct_inprocess(*args).returncode == 0
     file = tmp_path / "r" / name
     file.unlink()
     file.symlink_to("/dev/zero")
-    line = one_line_error(run_pct(*args[:5], "2", *args[6:], timeout=HANG_GUARD))
+    line = one_line_error(pct_inprocess(*args[:5], "2", *args[6:], timeout=HANG_GUARD))
     assert "a device, socket or pipe" in line, line
 
 
@@ -395,7 +395,7 @@ def test_the_random_agent_refuses_what_is_not_an_atari_game(tmp_path: Path, game
                                                              words: str) -> None:
     """`pct eval CartPole-v1 --agent random` played every episode into an error row (exit 1);
     a 300-character name ended in `File name too long` with exit code 1."""
-    line = one_line_error(run_pct("eval", game, "--agent", "random", "--protocol", "paper",
+    line = one_line_error(pct_inprocess("eval", game, "--agent", "random", "--protocol", "paper",
                                   "--episodes", "1", "--out", str(tmp_path / "e"),
                                   timeout=HANG_GUARD))
     assert words in line, line
@@ -405,14 +405,14 @@ def test_the_random_agent_refuses_what_is_not_an_atari_game(tmp_path: Path, game
 @pytest.fixture(scope="module")
 def short_trace(tmp_path_factory: pytest.TempPathFactory) -> Path:
     trace = tmp_path_factory.mktemp("trace") / "t.csv"
-    made = run_pct("trace", str(PONG), "--max-frames", "60", "--out", str(trace))
+    made = pct_inprocess("trace", str(PONG), "--max-frames", "60", "--out", str(trace))
     assert made.returncode == 0, made.stderr
     return trace
 
 
 def test_a_title_matplotlib_cannot_parse_is_one_line(short_trace: Path, tmp_path: Path) -> None:
     """`pct plot --title '$\\undefined$'` ended in matplotlib's ParseException traceback."""
-    line = one_line_error(run_pct("plot", str(short_trace), "--out", str(tmp_path / "p.png"),
+    line = one_line_error(pct_inprocess("plot", str(short_trace), "--out", str(tmp_path / "p.png"),
                                   "--title", "$\\undefinedcommand$", timeout=HANG_GUARD))
     assert line.startswith("pct plot: error: --title") and "write a literal $ as \\$" in line
     assert not (tmp_path / "p.png").exists()
@@ -422,7 +422,7 @@ def test_a_still_on_a_full_disk_names_the_still_not_the_episode(tmp_path: Path) 
     """`pct record --still 2` with the still linked to /dev/full said `episode with seed 0
     failed at step 2: OSError: [Errno 28] ...`, as if the game had failed."""
     _linked(tmp_path, "v-step2.png", "/dev/full")
-    line = one_line_error(run_pct("record", str(PONG), "--max-frames", "30", "--out",
+    line = one_line_error(pct_inprocess("record", str(PONG), "--max-frames", "30", "--out",
                                   str(tmp_path / "v.mp4"), "--still", "2", timeout=HANG_GUARD),
                           code=1)
     assert line == f"pct record: error: {tmp_path / 'v-step2.png'}: No space left on device"
@@ -445,7 +445,7 @@ def test_tune_refuses_a_parameter_of_a_switch(tmp_path: Path) -> None:
     refused (`a switch has no ... gain`): exit 1 after all the trials, no score."""
     spec = tmp_path / "switched.yaml"
     spec.write_text(SWITCHED)
-    line = one_line_error(run_pct("tune", str(spec), "--protocol", "spec", "--episodes", "1",
+    line = one_line_error(pct_inprocess("tune", str(spec), "--protocol", "spec", "--episodes", "1",
                                   "--trials", "2", "--param", "units.pick.gain=0:1", "--out",
                                   str(tmp_path / "t"), timeout=HANG_GUARD))
     assert "units.pick is a switch: it has no gain to tune" in line, line
@@ -453,7 +453,7 @@ def test_tune_refuses_a_parameter_of_a_switch(tmp_path: Path) -> None:
 
 def test_a_spec_path_of_thousands_of_characters_is_shown_cut(tmp_path: Path) -> None:
     """`pct run aaaa...(5,000).yaml` printed the whole name in its one line."""
-    line = one_line_error(run_pct("run", "a" * 5000 + ".yaml", cwd=tmp_path))
+    line = one_line_error(pct_inprocess("run", "a" * 5000 + ".yaml", cwd=tmp_path))
     assert len(line) < 300 and "(5005 characters)" in line and "File name too long" in line
 
 
@@ -461,11 +461,11 @@ def test_a_gif_longer_than_memory_allows_is_refused_up_front(tmp_path: Path) -> 
     """`pct record pong.yaml --out x.gif` kept every frame in memory (1.8 GB resident after
     1,500 frames, a whole episode tens of GB); it is refused before playing, with the cap."""
     out = tmp_path / "x.gif"
-    line = one_line_error(run_pct("record", str(PONG), "--out", str(out), timeout=HANG_GUARD))
+    line = one_line_error(pct_inprocess("record", str(PONG), "--out", str(out), timeout=HANG_GUARD))
     assert "a GIF is held in memory until the episode ends, at most 968 video frames at " \
         "--scale 3 (no frame cap); give --max-frames 968 or less" in line, line
     assert not out.exists()
-    line = one_line_error(run_pct("record", str(PONG), "--out", str(out), "--max-frames", "969",
+    line = one_line_error(pct_inprocess("record", str(PONG), "--out", str(out), "--max-frames", "969",
                                   timeout=HANG_GUARD))
     assert "(--max-frames 969)" in line
 
@@ -479,7 +479,7 @@ def test_a_gif_longer_than_memory_allows_is_refused_up_front(tmp_path: Path) -> 
 def test_the_last_episode_s_seed_must_be_a_seed_too(tmp_path: Path, command: list[str]) -> None:
     """`--seed 4294967295 --episodes 2` played seed 2**32, which `pct run --seed` (the replay of
     one episode) refuses."""
-    line = one_line_error(run_pct(*command, "--seed", "4294967295", "--episodes", "2",
+    line = one_line_error(pct_inprocess(*command, "--seed", "4294967295", "--episodes", "2",
                                   *([] if command[0] == "run" else ["--out", str(tmp_path / "o")]),
                                   timeout=HANG_GUARD))
     assert "the last would play seed 4294967296, past the largest seed 4294967295; choose " \
@@ -490,7 +490,7 @@ def test_the_last_episode_s_seed_must_be_a_seed_too(tmp_path: Path, command: lis
 def test_a_directory_in_place_of_the_lock_file_is_one_line(tmp_path: Path) -> None:
     """`DIR/.lock` as a directory ended in `IsADirectoryError` with exit code 1."""
     (tmp_path / "e" / ".lock").mkdir(parents=True)
-    line = one_line_error(run_pct("eval", str(PONG), "--protocol", "spec", "--episodes", "1",
+    line = one_line_error(pct_inprocess("eval", str(PONG), "--protocol", "spec", "--episodes", "1",
                                   "--max-frames", "60", "--workers", "1", "--out",
                                   str(tmp_path / "e"), timeout=HANG_GUARD))
     assert "cannot open its lock file" in line and "Is a directory" in line, line
@@ -519,7 +519,7 @@ def test_record_removes_what_a_killed_record_left(tmp_path: Path) -> None:
     alive = tmp_path / f".v.mp4.{os.getpid()}.0badcafe.tmp.mp4"
     stale.write_bytes(b"half a video")
     alive.write_bytes(b"being written")
-    result = run_pct("record", str(PONG), "--max-frames", "30", "--out", str(tmp_path / "v.mp4"),
+    result = pct_inprocess("record", str(PONG), "--max-frames", "30", "--out", str(tmp_path / "v.mp4"),
                      timeout=HANG_GUARD)
     assert result.returncode == 0, result.stderr
     assert not stale.exists() and alive.exists() and (tmp_path / "v.mp4").stat().st_size > 1000

@@ -310,7 +310,7 @@ def test_error_of_measures_every_walk_on_the_units_it_names(tmp_path, registry):
     assert walk.group_errors() == {"all": 4.0}  # distance's error alone, not press's
     assert [k.name for k in walk.knobs] == ["distance.gain", "press.gain"]
     bad = spec_file(tmp_path, section.replace("[distance]\n", "[nowhere]\n"), "bad.yaml")
-    message = one_line_error(run_pct("validate", str(bad)))
+    message = one_line_error(pct_inprocess("validate", str(bad)))
     assert "reorganisation.error_of[0]" in message and "unknown unit 'nowhere'" in message
 
 
