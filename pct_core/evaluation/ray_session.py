@@ -24,6 +24,7 @@ from pathlib import Path
 from typing import Any
 
 from pct_core.errors import UsageError, exception_line
+from pct_core.paths import pid_alive
 
 RAY_MISSING = ("--backend ray needs Ray, which is not installed here; install it with "
                "pip install 'pctagent[ray]' (or use --backend process)")
@@ -58,16 +59,6 @@ def _quiet_stderr() -> Iterator[None]:
 
 MARK = "pctagent-driver"
 """The file in a Ray session directory that says which pctagent process started it."""
-
-
-def _alive(pid: int) -> bool:
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    except PermissionError:  # someone else's process: alive
-        return True
-    return True
 
 
 def _ray_root() -> Path:
@@ -126,7 +117,7 @@ def reap_orphans(root: Path | None = None) -> list[int]:
             pid = int(mark.read_text(encoding="utf-8").split()[0])
         except (OSError, ValueError, IndexError):
             continue
-        if _alive(pid):
+        if pid_alive(pid):
             continue
         pids = _processes_of(mark.parent.name)
         stopped.extend(pids)
@@ -137,9 +128,9 @@ def reap_orphans(root: Path | None = None) -> list[int]:
                 except OSError:
                     pass
             deadline = time.monotonic() + 3.0
-            while any(_alive(p) for p in pids) and time.monotonic() < deadline:
+            while any(pid_alive(p) for p in pids) and time.monotonic() < deadline:
                 time.sleep(0.05)
-            pids = [p for p in pids if _alive(p)]
+            pids = [p for p in pids if pid_alive(p)]
             if not pids:
                 break
         try:

@@ -14,6 +14,7 @@ from pathlib import Path
 from typing import Any
 
 from pct_core.errors import UsageError
+from pct_core.paths import pid_alive
 from pct_core.tuning.params import TunableParam
 
 OPTUNA_MISSING = ("pct tune needs Optuna, which is not installed here; install it with "
@@ -128,16 +129,6 @@ def owner_attrs() -> dict[str, Any]:
     return {"host": socket.gethostname(), "pid": os.getpid()}
 
 
-def _alive(pid: int) -> bool:
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    except PermissionError:
-        return True
-    return True
-
-
 def fail_abandoned(study: Any) -> int:
     """Mark as failed the running trials whose process on this host is gone (a killed run)."""
     optuna = import_optuna()
@@ -146,7 +137,7 @@ def fail_abandoned(study: Any) -> int:
     for trial in study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.RUNNING,)):
         attrs = trial.user_attrs
         if attrs.get("host") == host and isinstance(attrs.get("pid"), int) \
-                and attrs["pid"] != os.getpid() and not _alive(attrs["pid"]):
+                and attrs["pid"] != os.getpid() and not pid_alive(attrs["pid"]):
             study.tell(trial.number, state=optuna.trial.TrialState.FAIL)
             failed += 1
     return failed
