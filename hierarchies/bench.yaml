@@ -19,3 +19,4 @@ games:
   Riverraid: riverraid.yaml
   Gopher: gopher.yaml
   NameThisGame: namethisgame.yaml
+  Tennis: tennis.yaml
