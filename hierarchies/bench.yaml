@@ -20,3 +20,4 @@ games:
   Gopher: gopher.yaml
   NameThisGame: namethisgame.yaml
   Tennis: tennis.yaml
+  SpaceInvaders: spaceinvaders.yaml
