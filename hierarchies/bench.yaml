@@ -19,3 +19,5 @@ games:
   Riverraid: riverraid.yaml
   Gopher: gopher.yaml
   NameThisGame: namethisgame.yaml
+  Tennis: tennis.yaml
+  SpaceInvaders: spaceinvaders.yaml
