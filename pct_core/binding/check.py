@@ -403,6 +403,8 @@ def _check_env(loaded: LoadedSpec, provider: PerceptionProvider | None,
     if (provider is not None and launch_requested(actuator.launch, provider)
             and launch_action is not None):
         checks.append((("actuator", "launch", "action"), launch_action))
+        if actuator.launch.between is not None:
+            checks.append((("actuator", "launch", "between"), actuator.launch.between))
     for path, action in checks:
         if action not in meanings:
             problems.append(located.problem(path, f"action {action!r} is not one of "

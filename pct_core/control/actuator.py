@@ -188,7 +188,8 @@ class Actuator:
     Each step (see :meth:`act`):
 
     1. if launching is enabled and the launch signal is > 0.5, press the launch
-       action on one step in ``every`` (neutral otherwise); every axis is held
+       action on one step in ``every`` (``between``, by default neutral, on the others);
+       every axis is held
        (its count resets and its press rate decays towards 0);
     2. else every axis presses its direction for its drive (:class:`Axis`);
     3. the directions are combined into the action whose meaning is their
@@ -199,7 +200,7 @@ class Actuator:
     """
 
     __slots__ = ("axes", "launch_signal", "launch_every", "_first", "_table", "_strides",
-                 "_neutral", "_launch", "_launch_key", "launch_count", "action")
+                 "_neutral", "_launch", "_between", "_launch_key", "launch_count", "action")
 
     def __init__(self, spec: ActuatorSpec, action_meanings: Sequence[str],
                  launch_action: str | None, launch_signal: str | None,
@@ -212,6 +213,8 @@ class Actuator:
         self._table, self._strides = self._build_table(spec, axis_specs, action_meanings, index)
         enabled = spec.launch.enabled and launch_action is not None and launch_signal is not None
         self._launch = index[launch_action] if enabled else None
+        between = spec.launch.between
+        self._between = index[between] if between is not None else self._neutral
         self.launch_signal = launch_signal if enabled else None
         self._launch_key: Hashable | None = self.launch_signal
         """``launch_signal`` as this step's signals are read: by name, or by position."""
@@ -270,7 +273,7 @@ class Actuator:
             for axis in self.axes:
                 axis.hold()
             pressing = (self.launch_count - 1) % self.launch_every == 0
-            self.action = self._launch if pressing else self._neutral  # type: ignore[assignment]
+            self.action = self._launch if pressing else self._between  # type: ignore[assignment]
             return True
         self.launch_count = 0
         return False

@@ -345,7 +345,7 @@ class LaunchSpec(StrictModel):
     """Pressing an action while a signal says a ball must be launched or served.
 
     While the `when` signal is > 0.5 the actuator presses `action` on one step in
-    `every` and the neutral action on the others; it ignores the drive, resets the
+    `every` and the neutral action (or `between`) on the others; it ignores the drive, resets the
     press count, and lets `press_rate` decay towards 0 (launch presses are not
     counted as presses). A perception without launch helpers (`pct plugins` shows
     them) plays without launching unless `when` and `action` are set here.
@@ -361,6 +361,9 @@ class LaunchSpec(StrictModel):
     every: int = Field(2, ge=1, description="Press on one step in `every` (1 = hold), the "
                        "neutral action on the others; a held button does not re-trigger in "
                        "some games.")
+    between: str | None = Field(None, description="Action meaning pressed on the other "
+                                "steps (default: the neutral action): e.g. FIRE, which "
+                                "releases the plunger that DOWN pulls in Video Pinball.")
 
 
 def _press_limit_not_one(press_limit: int) -> None:
