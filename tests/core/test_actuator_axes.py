@@ -124,6 +124,19 @@ def test_launch_overrides_every_axis_and_holds_their_integrators(hier):
     assert play(h, meanings, [(2, 2)]) == ["RIGHTFIRE"]
 
 
+def test_launch_between_is_pressed_on_the_other_steps_instead_of_noop(hier):
+    """A plunger pulled by one action and released by another (Video Pinball: DOWN, FIRE)."""
+    h, meanings = hier(launch="true, action: RIGHT, between: LEFTFIRE")
+    assert play(h, meanings, [(0, 0)] * 4, go=1.0) == ["RIGHT", "LEFTFIRE"] * 2
+    assert play(h, meanings, [(-2, 0)]) == ["LEFT"]  # no launch: the axes again
+
+
+def test_a_launch_between_that_is_no_action_of_the_game_is_one_line(tmp_path):
+    found = problems(tmp_path, spec_text(launch="true, between: UPRIGHT"))
+    assert len(found) == 1 and "actuator.launch.between" in found[0] \
+        and "'UPRIGHT' is not one of" in found[0] and "LEFTFIRE" in found[0]
+
+
 def test_reset_clears_every_axis(hier):
     h, meanings = hier()
     play(h, meanings, [(2, 2)] * 3)
