@@ -76,7 +76,7 @@ units:
 actuator:
   axes:
     flip: {input: press, positive: RIGHT, negative: LEFT, dead_band: 0.5,
-           dead_band_units: {wait: 0.3, nudge: -20.0}, press_rate_slow: 1}
+           dead_band_units: {wait: 0.5, nudge: -20.0}, press_rate_slow: 1}
     nudge: {input: nudge, positive: FIRE, dead_band: 0.5}
   launch: {action: DOWN, when: rest_present, every: 2, between: FIRE}
 run:
