@@ -55,6 +55,7 @@ import yaml
 
 from pct_core.binding.check import CheckedSpec, check_spec
 from pct_core.binding.envs import describe_env, make_env
+from pct_core.evaluation.plan import make_plan
 from pct_core.play.agent import Agent
 from pct_core.play.runner import PlayState, play
 from pct_core.plugins.registry import load_plugins
@@ -216,10 +217,20 @@ def param_suffix(overrides: list[str]) -> str:
 
 
 def measure(spec_path: str, *, frames: int = 3000, rounds: int = 20, seed: int = 0,
-            params: list[str] | None = None, verbose: bool = True) -> dict:
-    """Measure one spec (see the module docstring); the result as written to JSON."""
+            params: list[str] | None = None, verbose: bool = True,
+            protocol: str | None = None) -> dict:
+    """Measure one spec (see the module docstring); the result as written to JSON.
+
+    With ``protocol`` (``paper``, ``machado``) the spec plays in that protocol's environment,
+    as ``pct eval --protocol`` plays it, and the bare emulator is that environment too.
+    """
     params = list(params or [])
-    checked = load_with_params(spec_path, params)
+    if protocol is not None:
+        if params:
+            raise SystemExit("--param and a protocol together are not supported")
+        _, checked = make_plan(spec_path, protocol)
+    else:
+        checked = load_with_params(spec_path, params)
     spec = checked.spec
     env = make_env(spec.env)
     frameskip = describe_env(env, spec.env.id).frameskip
@@ -256,6 +267,7 @@ def measure(spec_path: str, *, frames: int = 3000, rounds: int = 20, seed: int =
     identical, stretches = replay_runner.identical, replay_runner.stretches
     result = {
         "spec": str(spec_path),
+        "protocol": protocol,
         "name": spec.name,
         "env_id": spec.env.id,
         "env_kwargs": spec.env.kwargs.model_dump(exclude_none=True),

@@ -6,8 +6,10 @@ Usage::
 
 Runs :func:`throughput.measure` (see ``benchmarks/throughput.py``: the whole agent against
 the emulator alone replaying the agent's own actions, alternated round by round, medians)
-for each spec (default: every ``hierarchies/*.yaml`` but the bench manifest), each in the
-environment its spec writes (id and kwargs), one after the other in this process. Prints one
+for each spec (default: every ``hierarchies/*.yaml`` but the bench manifest) under each
+evaluation protocol it is written for (``paper``: frameskip 1, ``machado``: frameskip 4,
+sticky actions; the environment ``pct eval --protocol`` plays, id and kwargs), one after the
+other in this process. Prints one
 line per spec and a table with the ratio (agent frames per second over the bare emulator's)
 and whether it is at least ``--target`` (0.95, issue 27); writes
 ``benchmarks/results/throughput-all.json``.
@@ -24,9 +26,20 @@ from pathlib import Path
 
 from throughput import RESULTS, measure
 
+from pct_core.evaluation.fit import written_for
+from pct_core.evaluation.protocols import PROTOCOLS
+from pct_core.spec.load import load_spec
+
 ROOT = Path(__file__).resolve().parents[1]
 NOT_SPECS = ("bench.yaml",)
 """Files in hierarchies/ that are not hierarchies."""
+
+
+def protocols_of(spec: Path) -> list[str]:
+    """The evaluation protocols whose frameskip the spec is written for."""
+    fits = written_for(load_spec(spec).spec.env) or ()
+    return [name for name in ("paper", "machado")
+            if (PROTOCOLS[name].kwargs or {}).get("frameskip") in fits]
 
 
 def shipped_specs() -> list[Path]:
@@ -45,21 +58,23 @@ def main(argv: list[str] | None = None) -> int:
     rows = []
     for spec in args.specs or shipped_specs():
         name = spec.relative_to(ROOT) if spec.is_absolute() else spec
-        result = measure(str(name), frames=args.frames, rounds=args.rounds, verbose=False)
-        rows.append(result)
-        print(f"{name}: frameskip {result['frameskip']}, agent {result['agent_frames_per_s']:.0f} "
-              f"frames/s, bare {result['same_game_frames_per_s']:.0f}, ratio "
-              f"{result['ratio_same_game']:.3f} (replay identical "
-              f"{result['same_game_stretches_identical']}/{result['same_game_stretches']})",
-              flush=True)
-    print(f"\n| spec | frameskip | agent frames/s | bare frames/s | ratio | >= {args.target} |")
+        for protocol in protocols_of(spec):
+            result = measure(str(name), frames=args.frames, rounds=args.rounds, verbose=False,
+                             protocol=protocol)
+            rows.append(result)
+            print(f"{name} ({protocol}): agent {result['agent_frames_per_s']:.0f} frames/s, bare "
+                  f"{result['same_game_frames_per_s']:.0f}, ratio "
+                  f"{result['ratio_same_game']:.3f} (replay identical "
+                  f"{result['same_game_stretches_identical']}/{result['same_game_stretches']})",
+                  flush=True)
+    print(f"\n| spec | protocol | agent frames/s | bare frames/s | ratio | >= {args.target} |")
     print("|---|---|---|---|---|---|")
     for r in rows:
-        print(f"| `{Path(r['spec']).name}` | {r['frameskip']} | {r['agent_frames_per_s']:.0f} | "
+        print(f"| `{Path(r['spec']).name}` | {r['protocol']} | {r['agent_frames_per_s']:.0f} | "
               f"{r['same_game_frames_per_s']:.0f} | {r['ratio_same_game']:.3f} | "
               f"{'yes' if r['ratio_same_game'] >= args.target else 'no'} |")
     meeting = sum(r["ratio_same_game"] >= args.target for r in rows)
-    print(f"\n{meeting} of {len(rows)} specs at >= {args.target} of the bare emulator's speed; "
+    print(f"\n{meeting} of {len(rows)} spec-protocol pairs at >= {args.target} of the bare emulator's speed; "
           f"load average {[round(x, 2) for x in os.getloadavg()]}")
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps({
