@@ -279,6 +279,12 @@ def _target(file: Path) -> tuple[Path, bool]:
     return target, stat.S_ISREG(info.st_mode)
 
 
+def is_regular_output(file: str | Path) -> bool:
+    """Whether writing ``file`` lands on a regular file (or a new one), links followed: what
+    may be written as a temporary and then renamed, rather than streamed through."""
+    return _target(Path(file))[1]
+
+
 def _temporary_beside(target: Path) -> Path:
     """A fresh name beside ``target``: unique per process and call, so two writers never share
     one; ``.NAME.PID.RANDOM.tmp`` (``pct eval`` removes stale ones of its directory)."""
@@ -303,10 +309,26 @@ def open_output(file: str | Path, mode: str = "w",
     return open(fd, mode, **options)  # type: ignore[call-overload,no-any-return]
 
 
-def write_output(file: str | Path, data: str | bytes) -> None:
+def _publish(tmp: Path, target: Path, file: Path, replace: bool) -> None:
+    """``tmp`` becomes ``target`` in one step: renamed onto it, or with ``replace=False``
+    linked to its name only if no file has it (two runs started together on one new ``--out``:
+    the second is told, its output is not written over the first's)."""
+    if replace:
+        os.replace(tmp, target)
+        return
+    try:
+        os.link(tmp, target)
+    except FileExistsError:
+        raise OutputError(errno.EEXIST, "another run wrote it while this one played; give "
+                          "--force to replace it", str(file)) from None
+    _remove(tmp)
+
+
+def write_output(file: str | Path, data: str | bytes, *, replace: bool = True) -> None:
     """Write ``data`` (text as UTF-8) to ``file``: atomically (a temporary file beside the
     target, fsynced, then renamed onto it) when it is or will be a regular file; straight
-    through when it is a device or a pipe. A link is followed, never replaced."""
+    through when it is a device or a pipe. A link is followed, never replaced. With
+    ``replace=False`` a regular file that appeared meanwhile is kept (:func:`_publish`)."""
     file = Path(file)
     payload = data if isinstance(data, bytes) else data.encode("utf-8")
     target, regular = _target(file)
@@ -321,14 +343,14 @@ def write_output(file: str | Path, data: str | bytes) -> None:
                 handle.write(payload)
                 handle.flush()
                 os.fsync(handle.fileno())
-            os.replace(tmp, target)
+            _publish(tmp, target, file, replace)
     except BaseException:
         _remove(tmp)
         raise
 
 
 @contextmanager
-def staged_output(file: str | Path) -> Iterator[Path]:
+def staged_output(file: str | Path, *, replace: bool = True) -> Iterator[Path]:
     """A temporary path to write ``file``'s content to with a library that takes a file name
     (OpenCV, Pillow); when the block ends without an error it becomes ``file`` the way
     :func:`write_output` does, and it is removed in any case.
@@ -336,7 +358,8 @@ def staged_output(file: str | Path) -> Iterator[Path]:
     Why: OpenCV removes the path it is given before it writes, so a link (to ``/dev/full``,
     or to a file elsewhere) was silently replaced by a new file; and a video killed half way
     is left as a temporary, not as a truncated ``file``. The temporary keeps ``file``'s
-    extension, which such libraries read the format from.
+    extension, which such libraries read the format from. ``replace`` as in
+    :func:`write_output`.
     """
     file = Path(file)
     target, regular = _target(file)
@@ -349,7 +372,7 @@ def staged_output(file: str | Path) -> Iterator[Path]:
             if regular:
                 with open(tmp, "rb") as handle:
                     os.fsync(handle.fileno())
-                os.replace(tmp, target)
+                _publish(tmp, target, file, replace)
             else:
                 with open(tmp, "rb") as source, open_output(file, "wb") as sink:
                     shutil.copyfileobj(source, sink, 1024 * 1024)

@@ -33,6 +33,7 @@ from pct_core.errors import EnvError, EnvIdError, Problem, SpecError, allowed
 from pct_core.plugins.registry import PluginRegistry, load_plugins
 from pct_core.spec.load import LoadedSpec, load_spec, pydantic_problems
 from pct_core.spec.model import ActuatorSpec, HierarchySpec, LaunchSpec, ReferenceInput
+from pct_core.spec.switches import SWITCH as SWITCH_KIND
 
 @dataclass(frozen=True)
 class CheckedSpec:
@@ -268,11 +269,15 @@ def _check_reorganisation(loaded: LoadedSpec,
             if level not in known:
                 problems.append(located.problem((*root, "levels", i), f"no unit is at level "
                                                 f"{level}" + allowed(known)))
-            named += [((*root, "levels", i), n) for n in spec.units if levels.get(n) == level]
+            named += [((*root, "levels", i), n) for n in spec.units
+                      if levels.get(n) == level and spec.units[n].kind != SWITCH_KIND]
     for i, name in enumerate(section.units or ()):
         if name not in spec.units:
             problems.append(located.problem((*root, "units", i), f"unknown unit {name!r}"
                                             + allowed(spec.units)))
+        elif spec.units[name].kind == SWITCH_KIND:
+            problems.append(located.problem((*root, "units", i), f"unit {name!r} is a switch: "
+                                            "it has no gain, limit or weights to reorganise"))
         else:
             named.append(((*root, "units", i), name))
     for i, name in enumerate(section.error_of or ()):

@@ -44,13 +44,13 @@ def main(args: argparse.Namespace) -> int:
     how = suffix.lstrip(".")
     try:
         if suffix in (".dot", ".gv"):
-            write_output(out, to_dot(graph))
+            write_output(out, to_dot(graph), replace=args.force)
         elif suffix == ".mmd":
-            write_output(out, to_mermaid(graph))
+            write_output(out, to_mermaid(graph), replace=args.force)
         elif suffix == ".md":
-            write_output(out, to_markdown(graph, args.spec))
+            write_output(out, to_markdown(graph, args.spec), replace=args.force)
         else:
-            how = f"{how} via {render_picture(graph, out, args.engine)}"
+            how = f"{how} via {render_picture(graph, out, args.engine, replace=args.force)}"
     except OSError as exc:
         raise UsageError(f"--out {args.out}: cannot write: {exc.strerror}") from None
     units = sum(1 for n in graph.nodes.values() if n.kind == "unit")

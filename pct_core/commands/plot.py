@@ -43,7 +43,8 @@ def main(args: argparse.Namespace) -> int:
     out = check_output_file(args.out, PLOT_EXTENSIONS, replace=args.force)
     require_matplotlib()
     trace = read_trace(args.trace)
-    rows = plot_trace(trace, out, start=args.start, end=args.end, title=args.title)
+    rows = plot_trace(trace, out, start=args.start, end=args.end, title=args.title,
+                      replace=args.force)
     levels = len(trace.levels)
     print(f"{args.trace}: {rows} steps, {levels} level(s) -> {out}")
     return 0

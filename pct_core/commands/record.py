@@ -76,7 +76,7 @@ def main(args: argparse.Namespace) -> int:
     if out.suffix.lower() == ".gif":
         _check_gif_length(args, settings.max_frames, info.frameskip, renderer.size)
     stills = {step: out.with_name(f"{out.stem}-step{step}.png") for step in args.still}
-    with staged_output(out) as staged:  # the video becomes --out only once it is complete
+    with staged_output(out, replace=args.force) as staged:  # the video becomes --out only once it is complete
         try:
             sink = open_sink(staged, fps, renderer.size,
                              args.bitrate * 1000 if args.bitrate else None)

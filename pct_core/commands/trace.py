@@ -4,13 +4,20 @@ from __future__ import annotations
 
 import argparse
 import sys
+from contextlib import nullcontext
 
 from pct_core.commands import summary
 from pct_core.commands.options import add_episode_arguments, episode_settings
 from pct_core.errors import UsageError
 from pct_core.observe import session
 from pct_core.observe.trace import TraceWriter
-from pct_core.paths import check_output_file, naming, open_output
+from pct_core.paths import (
+    check_output_file,
+    is_regular_output,
+    naming,
+    open_output,
+    staged_output,
+)
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -33,19 +40,24 @@ def main(args: argparse.Namespace) -> int:
     out = None if to_stdout else check_output_file(args.out, replace=args.force)
     checked, agent = session.load(args.spec)
     settings = episode_settings(checked.spec.run, args)
-    try:
-        stream = sys.stdout if out is None else open_output(out, "w", newline="",
-                                                                encoding="utf-8")
-    except OSError as exc:
-        raise UsageError(f"--out {args.out}: cannot write: {exc.strerror}") from None
-    try:
-        writer = TraceWriter(stream, agent, checked.env_info.action_meanings,
-                             None if out is None else args.out)
-        result = session.play(checked, agent, settings, writer)
-    finally:
-        if out is not None:
-            with naming(args.out):  # the last rows reach the disk here
-                stream.close()
+    # A file is written as a temporary that becomes --out once the episode is over, so an
+    # interrupted trace keeps the file it would replace; a pipe or a device gets the rows live.
+    staged = (staged_output(out, replace=args.force) if out is not None
+              and is_regular_output(out) else nullcontext(out))
+    with staged as target:
+        try:
+            stream = sys.stdout if target is None else open_output(target, "w", newline="",
+                                                                       encoding="utf-8")
+        except OSError as exc:
+            raise UsageError(f"--out {args.out}: cannot write: {exc.strerror}") from None
+        try:
+            writer = TraceWriter(stream, agent, checked.env_info.action_meanings,
+                                 None if out is None else args.out)
+            result = session.play(checked, agent, settings, writer)
+        finally:
+            if target is not None:
+                with naming(args.out):  # the last rows reach the disk here
+                    stream.close()
     print(f"{checked.spec.name}: {result.steps} steps (seed {result.seed}, score "
           f"{result.score:g}, frames {result.frames}) -> {args.out} ({writer.rows} rows)",
           file=sys.stderr if to_stdout else sys.stdout)

@@ -32,7 +32,7 @@ walk that never moves plays exactly what the spec as written plays.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Collection, Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -160,11 +160,14 @@ class Reorganiser:
     """
 
     def __init__(self, spec: ReorganisationSpec, hierarchy: Hierarchy, *,
-                 seed: int | None = None) -> None:
+                 seed: int | None = None, fixed: Collection[str] = ()) -> None:
+        """``fixed``: units that never reorganise (the spec's switches: a switch's gain is
+        its comparison's sign, not a parameter), left out of a level's walk."""
         self.spec, self.hierarchy = spec, hierarchy
         self.seed = spec.seed if seed is None else seed
         self._walks: list[_Walk] = []
         for name, units in groups_of(spec, hierarchy).items():
+            units = tuple(u for u in units if u not in fixed)
             knobs = [k for unit in units
                      for k in knobs_of(spec, hierarchy, unit, strict=spec.units is not None)]
             if not knobs:

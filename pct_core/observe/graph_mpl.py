@@ -85,7 +85,7 @@ def _positions(graph: Graph) -> tuple[dict[str, tuple[float, float]], int]:
     return pos, unit_rows
 
 
-def draw_with_matplotlib(graph: Graph, out: Path) -> None:
+def draw_with_matplotlib(graph: Graph, out: Path, *, replace: bool = True) -> None:
     """Write the graph as a PNG or SVG picture to ``out``."""
     Figure = require_matplotlib("drawing a PNG or SVG")
     pos, unit_rows = _positions(graph)
@@ -166,4 +166,4 @@ def draw_with_matplotlib(graph: Graph, out: Path) -> None:
                     zorder=2)
     buffer = io.BytesIO()  # then the one checked writer: links followed, atomic, one line
     fig.savefig(buffer, format=Path(out).suffix.lower().lstrip(".") or "png")
-    write_output(out, buffer.getvalue())
+    write_output(out, buffer.getvalue(), replace=replace)

@@ -20,8 +20,9 @@ def graphviz_available() -> bool:
     return shutil.which("dot") is not None
 
 
-def render_picture(graph: Graph, out: Path, engine: str = "auto") -> str:
-    """Write a PNG or SVG; returns the engine used (``graphviz`` or ``matplotlib``)."""
+def render_picture(graph: Graph, out: Path, engine: str = "auto", *, replace: bool = True) -> str:
+    """Write a PNG or SVG; returns the engine used (``graphviz`` or ``matplotlib``).
+    ``replace=False``: a file another run wrote meanwhile is kept (``write_output``)."""
     if engine == "graphviz" or (engine == "auto" and graphviz_available()):
         if not graphviz_available():
             raise UsageError("--engine graphviz: the 'dot' program is not on the PATH "
@@ -32,12 +33,12 @@ def render_picture(graph: Graph, out: Path, engine: str = "auto") -> str:
         if done.returncode != 0:
             message = " ".join(done.stderr.decode(errors="replace").split())
             raise UsageError(f"dot failed: {message}")
-        write_output(out, done.stdout)  # the one checked writer: links followed, atomic
+        write_output(out, done.stdout, replace=replace)  # the one checked writer
         return "graphviz"
     units = sum(1 for node in graph.nodes.values() if node.kind == "unit")
     if units > MATPLOTLIB_MAX_UNITS:
         raise UsageError(f"--engine matplotlib lays out at most {MATPLOTLIB_MAX_UNITS} units, and "
                          f"this hierarchy has {units}: install Graphviz (--engine graphviz), or "
                          "write .dot, .md or .mmd")
-    draw_with_matplotlib(graph, out)
+    draw_with_matplotlib(graph, out, replace=replace)
     return "matplotlib"

@@ -55,8 +55,9 @@ def select(trace: Trace, start: int | None, end: int | None) -> np.ndarray:
 
 
 def plot_trace(trace: Trace, out: Path, *, start: int | None = None, end: int | None = None,
-               title: str | None = None, dpi: int = 110) -> int:
-    """Draw ``trace`` into ``out`` (PNG, SVG or PDF by extension); returns the rows drawn."""
+               title: str | None = None, dpi: int = 110, replace: bool = True) -> int:
+    """Draw ``trace`` into ``out`` (PNG, SVG or PDF by extension); returns the rows drawn.
+    ``replace=False``: a file another run wrote meanwhile is kept (``write_output``)."""
     Figure = require_matplotlib()
     mask = select(trace, start, end)
     rows = int(mask.sum())
@@ -127,7 +128,7 @@ def plot_trace(trace: Trace, out: Path, *, start: int | None = None, end: int | 
         reason = " ".join(str(exc).split())[:120]
         raise UsageError(f"--title {title!r:.80}: matplotlib cannot draw it as math text "
                          f"({reason}); write a literal $ as \\$") from None
-    write_output(out, buffer.getvalue())
+    write_output(out, buffer.getvalue(), replace=replace)
     return rows
 
 

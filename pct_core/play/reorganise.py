@@ -13,6 +13,12 @@ from pct_core.control.reorganise import Reorganiser
 from pct_core.limits import DEFAULT_LIMITS, TimeLimits
 from pct_core.play.agent import Agent
 from pct_core.play.runner import EpisodeResult, run_episode
+from pct_core.spec.switches import SWITCH
+
+
+def switch_units(checked: CheckedSpec) -> frozenset[str]:
+    """The spec's switches: units a reorganisation leaves as they are."""
+    return frozenset(name for name, unit in checked.spec.units.items() if unit.kind == SWITCH)
 
 
 def play_reorganising(env: gym.Env, agent: Agent, reorganiser: Reorganiser, seed: int,
@@ -53,7 +59,7 @@ class ReorganisingAgent:
             raise ValueError("the spec has no reorganisation: section")
         self.agent = Agent(checked)
         self.hierarchy = self.agent.hierarchy
-        self.reorganiser = Reorganiser(section, self.hierarchy)
+        self.reorganiser = Reorganiser(section, self.hierarchy, fixed=switch_units(checked))
         self._start = self.reorganiser.values()
 
     def reset(self, frame: np.ndarray, seed: int | None = None) -> None:

@@ -45,7 +45,7 @@ from pct_core.evaluation.store import MAX_RESULTS_BYTES, DirLock, write_atomic
 from pct_core.paths import InputFileError, parse_json, read_text_file
 from pct_core.limits import DEFAULT_LIMITS, TimeLimits
 from pct_core.play.agent import Agent
-from pct_core.play.reorganise import play_reorganising
+from pct_core.play.reorganise import play_reorganising, switch_units
 from pct_core.plugins.registry import PluginRegistry, load_plugins
 from pct_core.spec.load import LoadedSpec, load_spec
 from pct_core.tuning.spec_text import format_number, replace_values
@@ -134,7 +134,8 @@ class Reorganisation:
 
     def _new_reorganiser(self, agent: Agent) -> Reorganiser:
         try:
-            return Reorganiser(self.section, agent.hierarchy, seed=self.walk_seed)
+            return Reorganiser(self.section, agent.hierarchy, seed=self.walk_seed,
+                               fixed=switch_units(self.checked))
         except ValueError as exc:
             raise UsageError(f"{self.settings.spec}: reorganisation: {exc}") from None
 

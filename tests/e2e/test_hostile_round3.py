@@ -523,3 +523,51 @@ def test_record_removes_what_a_killed_record_left(tmp_path: Path) -> None:
                      timeout=HANG_GUARD)
     assert result.returncode == 0, result.stderr
     assert not stale.exists() and alive.exists() and (tmp_path / "v.mp4").stat().st_size > 1000
+
+
+# --- found by the fourth audit ------------------------------------------------------------------
+
+def test_a_file_that_appears_while_a_run_plays_is_kept_without_force(tmp_path: Path) -> None:
+    """Two `pct trace` (record, draw, plot) runs started together on one new --out both passed
+    the up-front check, and the second silently wrote over the first's file."""
+    from pct_core.paths import OutputError, staged_output, write_output
+
+    first = tmp_path / "first.csv"
+    first.write_text("the first run's rows\n")
+    with pytest.raises(OutputError, match="another run wrote it while this one played"):
+        write_output(first, "the second run's rows\n", replace=False)
+    with pytest.raises(OutputError, match="give --force to replace it"):
+        with staged_output(first, replace=False) as staged:
+            staged.write_text("the second run's rows\n")
+    assert first.read_text() == "the first run's rows\n"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["first.csv"]  # no temporary left
+    write_output(first, "replaced\n")  # with --force (replace=True) it is replaced
+    assert first.read_text() == "replaced\n"
+
+
+def test_an_interrupted_trace_keeps_the_file_it_would_replace(tmp_path: Path) -> None:
+    """`pct trace --force` over a complete trace, interrupted, left a partial trace instead."""
+    import signal
+    import subprocess
+    import time
+
+    from support import pct_command
+
+    out = tmp_path / "t.csv"
+    out.write_text("a complete earlier trace\n")
+    run = subprocess.Popen([*pct_command(), "trace", str(PONG), "--out", str(out), "--force"],
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        deadline = time.monotonic() + HANG_GUARD
+        while not any(p.name.startswith(".t.csv.") for p in tmp_path.iterdir()):
+            assert run.poll() is None and time.monotonic() < deadline, run.communicate()
+            time.sleep(0.05)
+        time.sleep(0.5)  # rows are being written to the temporary
+        run.send_signal(signal.SIGINT)
+        _, err = run.communicate(timeout=HANG_GUARD)
+    finally:
+        if run.poll() is None:
+            run.kill()
+    assert run.returncode == 130, err
+    assert out.read_text() == "a complete earlier trace\n"
+    assert [p.name for p in tmp_path.iterdir()] == ["t.csv"]  # the temporary is gone too

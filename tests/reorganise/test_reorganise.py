@@ -222,6 +222,9 @@ def test_a_run_resumes_after_its_last_finished_episode(tmp_path):
      "reorganisation", "give exactly one of units, levels"),
     ("units: [press]\n  parameters: {gain: {low: 0.01, high: 2}}\n  every: 0",
      "reorganisation.every", "out of range"),
+    # a switch's gain is its comparison's sign: the learnt copy would not load (issue 25 audit)
+    ("units: [loop]\n  parameters: {gain: {low: 0.01, high: 2}}", "reorganisation.units[0]",
+     "unit 'loop' is a switch"),
 ])
 def test_bad_values_are_one_line_errors(tmp_path, section, key, words):
     spec = spec_file(tmp_path, f"\nreorganisation:\n  {section}\n")
@@ -329,6 +332,19 @@ def test_levels_and_together_group_the_units(tmp_path, registry):
     walk = Reorganiser(checked.spec.reorganisation, Agent(checked).hierarchy)
     assert list(walk.group_errors()) == [f"level{top}"]
     assert {k.unit for k in walk.knobs} == {u for u, level in levels.items() if level == top}
+
+
+def test_a_level_s_switches_do_not_reorganise(tmp_path, registry):
+    from pct_core.play.reorganise import switch_units
+
+    checked = check_spec(load_spec(spec_file(tmp_path, "\nreorganisation:\n  levels: [1]\n"
+                                             "  parameters: {gain: {low: 0.001, high: 100.0}}\n")),
+                         registry)
+    switches = switch_units(checked)
+    levels = Agent(checked).hierarchy.levels
+    assert "loop" in switches and levels["loop"] == 1
+    walk = Reorganiser(checked.spec.reorganisation, Agent(checked).hierarchy, fixed=switches)
+    assert walk.knobs and not {k.unit for k in walk.knobs} & switches
 
 
 def test_eval_agent_reorganising_plays_what_pct_reorganise_plays(tmp_path):
