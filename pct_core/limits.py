@@ -22,7 +22,8 @@ import math
 import signal
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 from types import TracebackType
 from typing import Any, TypeVar
@@ -176,3 +177,23 @@ def frame_counter(env: Any) -> Callable[[], int] | None:
     ``None`` for an environment without one."""
     ale = getattr(getattr(env, "unwrapped", env), "ale", None)
     return getattr(ale, "getFrameNumber", None)
+
+
+def _interrupt(signum: int, frame: Any) -> None:
+    raise KeyboardInterrupt
+
+
+@contextmanager
+def sigterm_interrupts() -> Iterator[None]:
+    """Inside the block SIGTERM (``kill``, a batch system ending the job) stops the command
+    as Ctrl-C does: ``finally`` blocks run, so a temporary output is removed and the file it
+    would have replaced is kept; the earlier handler is put back after. Outside the main
+    thread (where no handler can be set) the block runs as it is."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.signal(signal.SIGTERM, _interrupt)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)

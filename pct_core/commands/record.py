@@ -12,6 +12,7 @@ from pct_core.commands.options import (
     whole_number,
 )
 from pct_core.errors import UsageError
+from pct_core.limits import sigterm_interrupts
 from pct_core.observe import session
 from pct_core.observe.video import (
     MP4_CODEC,
@@ -76,7 +77,8 @@ def main(args: argparse.Namespace) -> int:
     if out.suffix.lower() == ".gif":
         _check_gif_length(args, settings.max_frames, info.frameskip, renderer.size)
     stills = {step: out.with_name(f"{out.stem}-step{step}.png") for step in args.still}
-    with staged_output(out, replace=args.force) as staged:  # the video becomes --out only once it is complete
+    # the video becomes --out only once it is complete; SIGTERM, like Ctrl-C, removes it
+    with sigterm_interrupts(), staged_output(out, replace=args.force) as staged:
         try:
             sink = open_sink(staged, fps, renderer.size,
                              args.bitrate * 1000 if args.bitrate else None)

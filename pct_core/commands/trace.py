@@ -9,6 +9,7 @@ from contextlib import nullcontext
 from pct_core.commands import summary
 from pct_core.commands.options import add_episode_arguments, episode_settings
 from pct_core.errors import UsageError
+from pct_core.limits import sigterm_interrupts
 from pct_core.observe import session
 from pct_core.observe.trace import TraceWriter
 from pct_core.paths import (
@@ -44,7 +45,7 @@ def main(args: argparse.Namespace) -> int:
     # interrupted trace keeps the file it would replace; a pipe or a device gets the rows live.
     staged = (staged_output(out, replace=args.force) if out is not None
               and is_regular_output(out) else nullcontext(out))
-    with staged as target:
+    with sigterm_interrupts(), staged as target:  # SIGTERM, like Ctrl-C, keeps the old file
         try:
             stream = sys.stdout if target is None else open_output(target, "w", newline="",
                                                                        encoding="utf-8")

@@ -545,29 +545,33 @@ def test_a_file_that_appears_while_a_run_plays_is_kept_without_force(tmp_path: P
     assert first.read_text() == "replaced\n"
 
 
-def test_an_interrupted_trace_keeps_the_file_it_would_replace(tmp_path: Path) -> None:
-    """`pct trace --force` over a complete trace, interrupted, left a partial trace instead."""
+@pytest.mark.parametrize("command, name", [("trace", "t.csv"), ("record", "v.mp4")])
+@pytest.mark.parametrize("stop", ["SIGINT", "SIGTERM"])
+def test_an_interrupted_trace_or_record_keeps_the_file_it_would_replace(
+        tmp_path: Path, stop: str, command: str, name: str) -> None:
+    """`pct trace --force` over a complete trace, interrupted, left a partial trace instead;
+    after SIGTERM a trace or a record left its temporary behind."""
     import signal
     import subprocess
     import time
 
     from support import pct_command
 
-    out = tmp_path / "t.csv"
-    out.write_text("a complete earlier trace\n")
-    run = subprocess.Popen([*pct_command(), "trace", str(PONG), "--out", str(out), "--force"],
+    out = tmp_path / name
+    out.write_text("a complete earlier output\n")
+    run = subprocess.Popen([*pct_command(), command, str(PONG), "--out", str(out), "--force"],
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
         deadline = time.monotonic() + HANG_GUARD
-        while not any(p.name.startswith(".t.csv.") for p in tmp_path.iterdir()):
+        while not any(p.name.startswith(f".{name}.") for p in tmp_path.iterdir()):
             assert run.poll() is None and time.monotonic() < deadline, run.communicate()
             time.sleep(0.05)
-        time.sleep(0.5)  # rows are being written to the temporary
-        run.send_signal(signal.SIGINT)
+        time.sleep(0.5)  # the temporary is being written
+        run.send_signal(getattr(signal, stop))
         _, err = run.communicate(timeout=HANG_GUARD)
     finally:
         if run.poll() is None:
             run.kill()
     assert run.returncode == 130, err
-    assert out.read_text() == "a complete earlier trace\n"
-    assert [p.name for p in tmp_path.iterdir()] == ["t.csv"]  # the temporary is gone too
+    assert out.read_text() == "a complete earlier output\n"
+    assert [p.name for p in tmp_path.iterdir()] == [name]  # the temporary is gone too
