@@ -3,10 +3,9 @@
 from __future__ import annotations
 
 import json
-import signal
 import sys
-import threading
 import time
+from contextlib import ExitStack
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, TextIO
@@ -26,7 +25,7 @@ from pct_core.evaluation.store import (
     write_atomic,
 )
 from pct_core.games import game_facts
-from pct_core.limits import DEFAULT_LIMITS, TimeLimits
+from pct_core.limits import DEFAULT_LIMITS, TimeLimits, sigterm_interrupts
 from pct_core.play.runner import describe_end
 
 SUMMARY_EVERY_SECONDS = 2.0
@@ -125,17 +124,6 @@ def summary_document(plan: EvalPlan, results: ResultsDir, episodes: list[Episode
     }
 
 
-def _raise_interrupt(signum: int, frame: Any) -> None:
-    raise KeyboardInterrupt
-
-
-def _sigterm_interrupts() -> Any:
-    """Make SIGTERM (a batch system stopping the job) stop the run like Ctrl-C; return the old handler."""
-    if threading.current_thread() is not threading.main_thread():
-        return None
-    return signal.signal(signal.SIGTERM, _raise_interrupt)
-
-
 def evaluate(plan: EvalPlan, out: str | Path, episodes: int, *, backend: str = "process",
              workers: int = 1, address: str | None = None, bar: bool | None = None,
              stdout: TextIO | None = None, plot: bool = True,
@@ -187,7 +175,8 @@ def _evaluate(plan: EvalPlan, results: ResultsDir, episodes: int, *, engine: bac
         last_summary[0] = time.monotonic()
         return document
 
-    previous_sigterm = _sigterm_interrupts()
+    sigterm = ExitStack()  # SIGTERM (a batch system stopping the job) stops it like Ctrl-C
+    sigterm.enter_context(sigterm_interrupts())
     if shared is not None:
         progress = shared
     else:
@@ -217,8 +206,7 @@ def _evaluate(plan: EvalPlan, results: ResultsDir, episodes: int, *, engine: bac
         interrupted = True
         raise
     finally:
-        if previous_sigterm is not None:
-            signal.signal(signal.SIGTERM, previous_sigterm)
+        sigterm.close()
         play_seconds = time.perf_counter() - play_start
         writer.close()
         if progress is not None and shared is None:
