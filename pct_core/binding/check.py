@@ -18,7 +18,7 @@ from typing import Any
 from pydantic import BaseModel, ValidationError
 
 from pct_core.api import EnvInfo, PerceptionProvider
-from pct_core.binding.envs import ale_game, describe_env, make_env
+from pct_core.binding.envs import ale_game, env_info
 from pct_core.control.actuator import missing_combinations, parts_of
 from pct_core.control.functions import FunctionParams, FunctionRegistry, OutputFunctionEntry
 from pct_core.control.reorganise import LIMITED_FUNCTIONS
@@ -392,15 +392,11 @@ def _check_env(loaded: LoadedSpec, provider: PerceptionProvider | None,
                problems: list[Problem]) -> EnvInfo | None:
     spec, located = loaded.spec, loaded.located
     try:
-        env = make_env(spec.env)
+        info = env_info(spec.env)
     except EnvError as exc:
         key = ("env", "id") if isinstance(exc, EnvIdError) else ("env", "kwargs")
         problems.append(located.problem(key, str(exc)))
         return None
-    try:
-        info = describe_env(env, spec.env.id)
-    finally:
-        env.close()
     meanings = info.action_meanings
     actuator = spec.actuator
     launch_action = actuator.launch.action or (provider.launch_action if provider else None)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import difflib
+from functools import lru_cache
 from typing import Any
 
 import gymnasium as gym
@@ -60,20 +61,53 @@ def env_kwargs(spec: EnvSpec) -> dict[str, Any]:
 
 def make_env(spec: EnvSpec, render_mode: str | None = None) -> gym.Env:
     """Create the environment described by ``spec``; raise :class:`EnvError` on failure."""
-    register_ale()
-    if spec.id not in gym.registry:
-        raise EnvIdError(f"unknown environment id {spec.id!r} (did you mean: "
-                         f"{', '.join(suggest_env_ids(spec.id))}?)")
-    if not _is_ale(spec.id):
-        raise EnvIdError(f"{spec.id!r} is not an ALE Atari environment: only ALE Atari games "
-                         "are supported (e.g. BreakoutNoFrameskip-v4, ALE/Pong-v5)")
     kwargs = env_kwargs(spec)
     if render_mode is not None:
         kwargs["render_mode"] = render_mode
+    return _create(spec.id, kwargs)
+
+
+def _create(env_id: str, kwargs: dict[str, Any]) -> gym.Env:
+    register_ale()
+    if env_id not in gym.registry:
+        raise EnvIdError(f"unknown environment id {env_id!r} (did you mean: "
+                         f"{', '.join(suggest_env_ids(env_id))}?)")
+    if not _is_ale(env_id):
+        raise EnvIdError(f"{env_id!r} is not an ALE Atari environment: only ALE Atari games "
+                         "are supported (e.g. BreakoutNoFrameskip-v4, ALE/Pong-v5)")
     try:
-        return gym.make(spec.id, disable_env_checker=True, **kwargs)
+        return gym.make(env_id, disable_env_checker=True, **kwargs)
     except Exception as exc:  # gymnasium/ALE raise many types; all become one line
-        raise EnvError(f"cannot create {spec.id!r}: {' '.join(str(exc).split())}") from None
+        raise EnvError(f"cannot create {env_id!r}: {' '.join(str(exc).split())}") from None
+
+
+def env_info(spec: EnvSpec) -> EnvInfo:
+    """The facts of the environment ``spec`` describes; raise :class:`EnvError` as
+    :func:`make_env` does.
+
+    Creating an ALE environment loads its ROM (about 0.1 s), and the facts depend only on the
+    id and the keyword arguments, so each distinct pair is created once per process (a failure
+    is not remembered: it is raised again on the next call).
+    """
+    items = tuple(sorted(env_kwargs(spec).items()))
+    try:
+        hash(items)
+    except TypeError:  # a value that cannot be a key (none of the ALE's kwargs): no memo
+        return _described(spec.id, dict(items))
+    return _env_info(spec.id, items)
+
+
+@lru_cache(maxsize=64)
+def _env_info(env_id: str, items: tuple[tuple[str, Any], ...]) -> EnvInfo:
+    return _described(env_id, dict(items))
+
+
+def _described(env_id: str, kwargs: dict[str, Any]) -> EnvInfo:
+    env = _create(env_id, kwargs)
+    try:
+        return describe_env(env, env_id)
+    finally:
+        env.close()
 
 
 def describe_env(env: gym.Env, env_id: str) -> EnvInfo:

@@ -24,8 +24,10 @@ What a spec file may contain, and what it may not (each a one-line problem):
 
 from __future__ import annotations
 
+import copy
 import re
 from dataclasses import dataclass, field
+from functools import lru_cache
 from typing import Any
 
 import yaml
@@ -80,7 +82,18 @@ class LocatedData:
 
 
 def load_yaml(text: str, file: str) -> LocatedData:
-    """Parse ``text``; raise :class:`SpecError` listing every problem found."""
+    """Parse ``text``; raise :class:`SpecError` listing every problem found.
+
+    The result is a pure function of ``text`` and ``file``, and parsing is PyYAML's pure-Python
+    parser (a few tens of ms for a shipped spec), so the last texts parsed are remembered and
+    each call gets its own copy of their data (a failure is not remembered).
+    """
+    parsed = _parsed(text, file)
+    return LocatedData(copy.deepcopy(parsed.data), file, dict(parsed.lines), text)
+
+
+@lru_cache(maxsize=16)
+def _parsed(text: str, file: str) -> LocatedData:
     located = LocatedData(None, file, {(): 1}, text)
     try:
         loader = _SpecLoader(text)

@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 
 from pct_perception.trajectory import reflect
 
@@ -111,11 +112,8 @@ class ShotTable:
             raise ValueError("need lo <= hi")
         self.shots = shots
         self.lo, self.hi = lo, hi
-        low, high = paddle_top_range
         self.margins: list[list[float]] = [
-            [opponent_margin(float(row), s.vy, model)
-             if low <= row - s.offset <= high else INFEASIBLE for s in shots]
-            for row in range(lo, hi + 1)]
+            list(row) for row in _margins(tuple(shots), model, lo, hi, *paddle_top_range)]
         """``margins[row - lo][i]``: the opponent's miss margin for ``shots[i]``."""
 
     def row_margins(self, ball_top: float) -> list[float]:
@@ -127,3 +125,13 @@ class ShotTable:
     def margin(self, ball_top: float, shot: int) -> float:
         """The opponent's miss margin for ``shot`` at a contact with the ball's top at ``ball_top``."""
         return self.row_margins(ball_top)[shot]
+
+
+@lru_cache(maxsize=16)
+def _margins(shots: tuple[Shot, ...], model: OpponentModel, lo: int, hi: int, low: float,
+             high: float) -> tuple[tuple[float, ...], ...]:
+    """:class:`ShotTable`'s margins: a pure function of its arguments, computed once per
+    process for each distinct table (about 0.07 s; every Pong perceiver builds one)."""
+    return tuple(tuple(opponent_margin(float(row), s.vy, model)
+                       if low <= row - s.offset <= high else INFEASIBLE for s in shots)
+                 for row in range(lo, hi + 1))
