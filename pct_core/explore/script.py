@@ -72,34 +72,30 @@ def run_script(env_id: str, *, noops: int = 60, press: int = 12, release: int = 
                              ("frameskip", frameskip, 1)):
         if value < low:
             raise UsageError(f"--{name} must be >= {low}, got {value}")
-    frames: dict[str, list[np.ndarray]] = {}
-    meanings: tuple[str, ...] = ()
-    steps: list[str] = []
-    windows: list[Window] = []
-    rewards = 0.0
-    for obs_type in ("rgb", "grayscale"):
-        spec = EnvSpec(id=env_id, kwargs=EnvKwargs(obs_type=obs_type, frameskip=frameskip,
-                                                    repeat_action_probability=0.0))
-        try:
-            env = make_env(spec)
-        except EnvError as exc:  # an unknown id is bad input (exit 2), not a failure of a run
-            raise UsageError(str(exc)) from None
-        try:
-            meanings = tuple(env.unwrapped.get_action_meanings())
-            steps, windows = script_actions(meanings, noops, press, release)
-            obs, _ = env.reset(seed=seed)
-            kept = [obs]
-            total = 0.0
-            for meaning in steps:
-                obs, reward, terminated, truncated, _ = env.step(meanings.index(meaning))
-                kept.append(obs)
-                total += float(reward)
-                if terminated or truncated:
-                    break
-            frames[obs_type] = kept
-            rewards = total
-        finally:
-            env.close()
+    # One game, both pictures: the grayscale frame is the emulator's own
+    # (``getScreenGrayscale``, what an ``obs_type="grayscale"`` environment returns)
+    spec = EnvSpec(id=env_id, kwargs=EnvKwargs(obs_type="rgb", frameskip=frameskip,
+                                                repeat_action_probability=0.0))
+    try:
+        env = make_env(spec)
+    except EnvError as exc:  # an unknown id is bad input (exit 2), not a failure of a run
+        raise UsageError(str(exc)) from None
+    try:
+        ale = env.unwrapped.ale
+        meanings = tuple(env.unwrapped.get_action_meanings())
+        steps, windows = script_actions(meanings, noops, press, release)
+        obs, _ = env.reset(seed=seed)
+        frames = {"rgb": [obs], "grayscale": [ale.getScreenGrayscale()]}
+        rewards = 0.0
+        for meaning in steps:
+            obs, reward, terminated, truncated, _ = env.step(meanings.index(meaning))
+            frames["rgb"].append(obs)
+            frames["grayscale"].append(ale.getScreenGrayscale())
+            rewards += float(reward)
+            if terminated or truncated:
+                break
+    finally:
+        env.close()
     count = min(len(frames["rgb"]), len(frames["grayscale"]))
     return ScriptedRun(env_id, frameskip, meanings, np.stack(frames["rgb"][:count]),
                        np.stack(frames["grayscale"][:count]), tuple(steps[:count - 1]), noops,

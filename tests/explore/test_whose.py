@@ -87,17 +87,20 @@ def explored(request) -> tuple[str, Exploration]:
     return env_id, explore(run, control)
 
 
-def ram_at(env_id: str, actions: tuple[str, ...], frame: int) -> np.ndarray:
-    """The RAM after the script's first ``frame`` steps (the script replayed: it is
-    deterministic without sticky actions)."""
+def rams_at(env_id: str, actions: tuple[str, ...], frames: list[int]) -> dict[int, np.ndarray]:
+    """The RAM after each of the script's first ``frames`` steps (the script replayed once:
+    it is deterministic without sticky actions)."""
     env = make_env(EnvSpec(id=env_id, kwargs=EnvKwargs(frameskip=1,
                                                         repeat_action_probability=0.0)))
     try:
         meanings = env.unwrapped.get_action_meanings()
         env.reset(seed=0)
-        for action in actions[:frame]:
+        rams = {0: env.unwrapped.ale.getRAM().copy()} if 0 in frames else {}
+        for step, action in enumerate(actions[:max(frames)], start=1):
             env.step(meanings.index(action))
-        return env.unwrapped.ale.getRAM().copy()
+            if step in frames:
+                rams[step] = env.unwrapped.ale.getRAM().copy()
+        return rams
     finally:
         env.close()
 
@@ -126,8 +129,10 @@ def test_the_named_object_is_where_the_ram_says_the_player_is(explored):
              if f > run.noops // 2}  # (the first frames can be drawn before the RAM is set)
     frames = sorted(parts)
     checked = 0
-    for frame in frames[::max(1, len(frames) // 4)][:4]:
-        x, y, w, h = known.oracle(ram_at(env_id, run.actions, frame))
+    chosen = frames[::max(1, len(frames) // 4)][:4]
+    rams = rams_at(env_id, run.actions, chosen)
+    for frame in chosen:
+        x, y, w, h = known.oracle(rams[frame])
         # the oracle against the pixels: the object's colour is drawn in its box
         window = run.rgb[frame][max(0, y):y + h, max(0, x):x + w]
         assert (window == known.colour).all(axis=2).sum() >= 4, (frame, (x, y, w, h))
