@@ -114,7 +114,7 @@ def play(jobs: list[Job], episodes: int, *, backend: str, workers: int | None,
             outcomes.append(evaluate(job.plan, job.out, episodes, backend=backend,
                                      workers=workers, address=address, bar=bar, stdout=stdout,
                                      plot=False, prepared=job.prepared, progress=progress,
-                                     limits=limits))
+                                     limits=limits, command="pct bench"))
     finally:
         progress.close()
     return outcomes

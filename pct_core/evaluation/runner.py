@@ -129,14 +129,15 @@ def evaluate(plan: EvalPlan, out: str | Path, episodes: int, *, backend: str = "
              stdout: TextIO | None = None, plot: bool = True,
              prepared: tuple[Any, str] | None = None,
              progress: Progress | None = None,
-             limits: TimeLimits = DEFAULT_LIMITS) -> EvalOutcome:
+             limits: TimeLimits = DEFAULT_LIMITS, command: str = "pct eval") -> EvalOutcome:
     """Make sure episodes 0..episodes-1 of ``plan`` are in ``out``; play the missing ones.
 
     ``prepared`` is what the plan's agent kind prepares (for a hierarchy, its
     checked spec) and the versions string, already made in this process (see
     :class:`~pct_core.evaluation.episode.EpisodePlayer`). ``progress`` is a
     display shared with other evaluations (``pct bench``): it is updated, not
-    made or closed, here. ``limits``: see :mod:`pct_core.limits`.
+    made or closed, here. ``limits``: see :mod:`pct_core.limits`. ``command`` names the
+    command in what is printed to stderr (``pct tune`` and ``pct bench`` evaluate too).
     """
     stdout = stdout or sys.stdout
     engine = backends.backend_named(backend)
@@ -145,7 +146,7 @@ def evaluate(plan: EvalPlan, out: str | Path, episodes: int, *, backend: str = "
     try:
         return _evaluate(plan, results, episodes, engine=engine, workers=workers,
                          address=address, bar=bar, stdout=stdout, plot=plot, prepared=prepared,
-                         shared=progress, limits=limits)
+                         shared=progress, limits=limits, command=command)
     finally:
         results.close()
 
@@ -153,7 +154,7 @@ def evaluate(plan: EvalPlan, out: str | Path, episodes: int, *, backend: str = "
 def _evaluate(plan: EvalPlan, results: ResultsDir, episodes: int, *, engine: backends.Backend,
               workers: int, address: str | None, bar: bool | None, stdout: TextIO, plot: bool,
               prepared: tuple[Any, str] | None, shared: Progress | None,
-              limits: TimeLimits) -> EvalOutcome:
+              limits: TimeLimits, command: str) -> EvalOutcome:
     write_atomic(results.path / SPEC_COPY, plan.spec_yaml(episodes))
     finished = results.finished()
     todo = [(i, plan.seed + i) for i in range(episodes) if i not in finished]
@@ -218,10 +219,10 @@ def _evaluate(plan: EvalPlan, results: ResultsDir, episodes: int, *, engine: bac
         drawn = plot and write_histogram(results.path / HISTOGRAM, scores, document, title,
                                          lowest=game_facts(plan.game).min_score)
         if plot and not drawn:
-            print(f"pct eval: {MATPLOTLIB_MISSING}", file=sys.stderr)
+            print(f"{command}: {MATPLOTLIB_MISSING}", file=sys.stderr)
         if interrupted:
             kept = sum(1 for r in latest.values() if r.ok)
-            print(f"pct eval: {kept} finished episode(s) are kept in {results.path / EPISODES}; "
+            print(f"{command}: {kept} finished episode(s) are kept in {results.path / EPISODES}; "
                   "run the same command again to resume", file=sys.stderr)
     failed = [latest[i] for i in range(episodes) if i in latest and not latest[i].ok]
     return EvalOutcome(results, document, ran, skipped, drawn, failed, frames_played,

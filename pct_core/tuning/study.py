@@ -175,7 +175,7 @@ class Tuner:
                            workers=s.workers, address=s.address, bar=False,
                            stdout=io.StringIO(), plot=False,
                            prepared=(checked, versions_of(checked, self.registry)),
-                           limits=s.limits)
+                           limits=s.limits, command="pct tune")
         wall = time.monotonic() - start
         if outcome.failed:
             row = outcome.failed[0]

@@ -7,6 +7,7 @@ import csv
 import os
 import signal
 import subprocess
+import time
 from pathlib import Path
 
 import pytest
@@ -113,3 +114,34 @@ def test_a_killed_study_resumes_without_redoing_finished_trials(tmp_path, method
     assert {t.number: t.datetime_start for t in after if t.number in started} == started
     assert len(_rows(out)) == 5
     assert f"played {5 - len(before)} trial(s) now, {len(before)} resumed" in again.stdout
+
+
+def test_ctrl_c_of_a_study_says_pct_tune_and_how_to_resume(tmp_path):
+    """Ctrl-C in the middle of a trial: exit 130, and every line on stderr is pct tune's (the
+    trial's evaluation used to say "pct eval: ... kept in" under pct tune)."""
+    out = tmp_path / "out"
+    command = [*pct_command(), "tune", str(V5), *TINY, "--trials", "5", "--backend", "serial",
+               "--max-frames", "4000",  # (the last one counts: a trial of about a second)
+               "--out", str(out)]
+    proc = subprocess.Popen(command, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True, start_new_session=True)
+    try:
+        for line in proc.stdout:
+            if line.startswith("trial 0:"):
+                break
+        deadline = time.monotonic() + 60  # until trial 1's evaluation has opened its results
+        while time.monotonic() < deadline and len(list(out.glob("trials/*/episodes/"
+                                                                 "episodes.csv"))) < 2:
+            time.sleep(0.02)
+        os.killpg(proc.pid, signal.SIGINT)  # Ctrl-C reaches the whole process group
+        _, stderr = proc.communicate(timeout=60)
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+    if proc.returncode == 0:
+        pytest.skip("the study finished before it could be interrupted")
+    assert proc.returncode == 130, stderr
+    lines = stderr.splitlines()
+    assert lines and all(line.startswith("pct tune: ") for line in lines), stderr
+    assert "pct tune: interrupted" in lines
