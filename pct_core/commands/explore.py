@@ -65,6 +65,7 @@ def main(args: argparse.Namespace) -> int:
     if args.out is not None and not args.out.strip():
         raise UsageError("--out '': give a directory name (an empty one would write into the "
                          "current directory)")
+    _check_env_id(args.env_id)  # before --out is made: an unknown id leaves nothing behind
     out = check_output_dir(args.out or f"explore-{file_stem(args.env_id)}")
     earlier = [name for name in OUTPUTS if (out / name).exists()]
     if earlier and not args.force:
@@ -101,3 +102,15 @@ def main(args: argparse.Namespace) -> int:
               + ", ".join(f"{k} {v:g}" for k, v in suggestion.trials) + ")")
     print(f"wrote {out / 'report.md'}, {out / 'explore.json'}, {out / 'suggested.yaml'}")
     return 0
+
+
+def _check_env_id(env_id: str) -> None:
+    """An id gymnasium does not know, or not an ALE game: the usage error explore's run gives."""
+    from pct_core.binding.envs import env_info
+    from pct_core.errors import EnvError
+    from pct_core.spec.model import EnvSpec
+
+    try:
+        env_info(EnvSpec(id=env_id))
+    except EnvError as exc:
+        raise UsageError(str(exc)) from None

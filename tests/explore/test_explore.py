@@ -76,6 +76,7 @@ def test_pct_explore_rejects_an_unknown_env_in_one_line(tmp_path):
     result = pct_inprocess("explore", "ALE/NoSuchGame-v5", "--out", str(tmp_path / "x"))
     assert result.returncode == 2
     assert len(result.stderr.strip().splitlines()) == 1 and "unknown environment id" in result.stderr
+    assert not (tmp_path / "x").exists()  # refused before --out is made
 
 
 def test_pct_explore_rejects_a_bad_option_value_in_one_line(tmp_path):
