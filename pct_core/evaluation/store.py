@@ -161,7 +161,9 @@ class ResultsDir:
         """Open an existing results directory read-only (for ``pct report``)."""
         path = Path(path)
         if not path.is_dir():
-            raise UsageError(f"{path}: no such results directory")
+            what = ("is a file, not a results directory (pct report reads the directory pct "
+                    "eval or pct bench wrote)" if path.exists() else "no such results directory")
+            raise UsageError(f"{path}: {what}")
         manifest = _read_manifest(path)
         if manifest is None:
             raise UsageError(f"{path}: not a pct eval results directory (no {MANIFEST})")

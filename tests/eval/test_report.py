@@ -34,6 +34,10 @@ def test_report_of_a_directory_that_is_not_a_results_directory(tmp_path):
                                      "directory (no run.json)")
     missing = pct_inprocess("report", str(tmp_path / "nothing"))
     assert missing.returncode == 2 and "no such results directory" in missing.stderr
+    (tmp_path / "episodes.csv").write_text("episode\n")
+    a_file = pct_inprocess("report", str(tmp_path / "episodes.csv"))
+    assert a_file.returncode == 2 and a_file.stderr.count("\n") == 1
+    assert f"{tmp_path / 'episodes.csv'}: is a file, not a results directory" in a_file.stderr
 
 
 def _table_rows(text: str, heading: str) -> list[str]:
