@@ -15,7 +15,7 @@ from pct_core.observe.graph import (
     to_mermaid,
 )
 from pct_core.observe.graph_picture import render_picture
-from pct_core.paths import check_output_file, write_output
+from pct_core.paths import OutputError, check_output_file, write_output
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -51,6 +51,8 @@ def main(args: argparse.Namespace) -> int:
             write_output(out, to_markdown(graph, args.spec), replace=args.force)
         else:
             how = f"{how} via {render_picture(graph, out, args.engine, replace=args.force)}"
+    except OutputError:  # e.g. another run wrote it meanwhile: as every command says it
+        raise
     except OSError as exc:
         raise UsageError(f"--out {args.out}: cannot write: {exc.strerror}") from None
     units = sum(1 for n in graph.nodes.values() if n.kind == "unit")

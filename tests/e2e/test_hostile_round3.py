@@ -575,3 +575,22 @@ def test_an_interrupted_trace_or_record_keeps_the_file_it_would_replace(
     assert run.returncode == 130, err
     assert out.read_text() == "a complete earlier output\n"
     assert [p.name for p in tmp_path.iterdir()] == [name]  # the temporary is gone too
+
+
+def test_draw_tells_a_write_race_as_every_command_does(tmp_path: Path, monkeypatch) -> None:
+    """`pct draw` said a file another run wrote meanwhile was a usage error (exit 2, its own
+    words); it is an output error like trace's, record's and plot's: exit 1, the same line."""
+    from pct_core.commands import draw
+
+    out = tmp_path / "tree.dot"
+    real = draw.hierarchy_graph
+
+    def another_run_writes_first(checked):
+        out.write_text("the other run's drawing\n")
+        return real(checked)
+
+    monkeypatch.setattr(draw, "hierarchy_graph", another_run_writes_first)
+    result = pct_inprocess("draw", str(PONG), "--out", str(out), timeout=HANG_GUARD)
+    line = one_line_error(result, code=1)
+    assert f"{out}: another run wrote it while this one played; give --force" in line, line
+    assert out.read_text() == "the other run's drawing\n"
