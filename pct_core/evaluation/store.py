@@ -125,8 +125,16 @@ def _describe_difference(recorded: dict[str, Any], current: dict[str, Any]) -> s
     parts = []
     for key, value in current.items():
         if recorded.get(key) != value:
-            parts.append(f"{key.replace('_', ' ')} {recorded.get(key)!r} here, {value!r} now")
+            parts.append(f"{key.replace('_', ' ')} {_shown(key, recorded.get(key))} here, "
+                         f"{_shown(key, value)} now")
     return "; ".join(parts)
+
+
+def _shown(key: str, value: Any) -> str:
+    """A recorded identity value as the user gave it (no frame cap rather than None)."""
+    if key == "max_frames" and value is None:
+        return "none (no frame cap)"
+    return repr(value)
 
 
 @dataclass

@@ -121,6 +121,15 @@ def test_a_foreign_directory_is_refused(serial_run, args, message):
     assert message in one_line_error(result)
 
 
+def test_a_run_without_the_frame_cap_is_refused_in_words(serial_run):
+    out, _ = serial_run
+    result = pct_inprocess("eval", str(BREAKOUT), "--episodes", "4", "--out", str(out),
+                           "--protocol", "paper")
+    assert result.returncode == 2
+    assert ("holds another evaluation (max frames 1200 here, none (no frame cap) now)"
+            in one_line_error(result))
+
+
 def test_a_different_spec_is_refused(serial_run, write_yaml):
     out, _ = serial_run
     other = write_yaml(BREAKOUT.read_text().replace("gain: 0.5", "gain: 0.4"))
