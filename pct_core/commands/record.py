@@ -37,6 +37,11 @@ MAX_HISTORY = 10_000
 """The longest strip-chart history: more steps than a panel has pixels to show them."""
 
 
+MAX_BITRATE_KBPS = 1_000_000
+"""The highest --bitrate (1 Gbit/s): OpenCV's encoder takes a 32-bit number of bit/s, and it
+is already far above what any frame size here needs."""
+
+
 def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("record", help=summary("record"),
                        description="Play one episode and write a video with one frame per agent "
@@ -53,9 +58,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    "(default: 3)")
     p.add_argument("--fps", type=whole_number(1, 1000), metavar="N",
                    help="frames per second of the video (default: real time, 60 / frameskip)")
-    p.add_argument("--bitrate", type=positive_int, metavar="KBPS",
-                   help="MP4 bit rate in kbit/s (default: 0.15 bit per pixel, about 5000 at "
-                   "60 fps and scale 3)")
+    p.add_argument("--bitrate", type=whole_number(1, MAX_BITRATE_KBPS), metavar="KBPS",
+                   help=f"MP4 bit rate in kbit/s, 1-{MAX_BITRATE_KBPS} (default: 0.15 bit per "
+                   "pixel, about 5000 at 60 fps and scale 3)")
     p.add_argument("--history", type=whole_number(1, MAX_HISTORY), default=120, metavar="N",
                    help=f"steps shown in the panel's strip charts, 1-{MAX_HISTORY} (default: 120)")
     p.add_argument("--still", type=positive_int, action="append", default=[], metavar="STEP",

@@ -68,6 +68,14 @@ def test_record_with_a_huge_scale_is_one_line(tmp_path: Path) -> None:
     assert "--scale" in one_line_error(result)
 
 
+def test_record_with_a_bitrate_no_encoder_takes_is_one_line(tmp_path: Path) -> None:
+    """--bitrate 99999999999 (kbit/s) was taken, and OpenCV quietly clamped it."""
+    result = pct_inprocess("record", str(PONG), "--max-frames", "50", "--bitrate",
+                           "99999999999", "--out", str(tmp_path / "v.mp4"), timeout=HANG_GUARD)
+    assert "--bitrate: expected a whole number from 1 to 1000000" in one_line_error(result)
+    assert not (tmp_path / "v.mp4").exists()
+
+
 # --- a full disk under a picture: the error names standard output, not the file --------------
 
 def test_plot_to_a_full_disk_names_the_file(tmp_path: Path) -> None:
