@@ -1,7 +1,7 @@
 # Breakout under the machado protocol (frameskip 4, sticky actions 0.25): the four-level tree and
 # aim units of breakout.yaml with numbers for frameskip 4 (one press moves the paddle 22-25 px),
 # the dead band by paddle width, a target that leads the landing point, and the `contact` unit
-# that chooses the likeliest catch in the last two steps (perception: catch_chances).
+# that chooses the likeliest catch in the last two steps (the look-ahead `catch`).
 # Why these numbers: docs/results.md, "Breakout in detail".
 name: breakout-v5
 description: Meet the ball where the paddle sends it towards the bricks.
@@ -13,7 +13,13 @@ perception:
   params:
     aim_spread: 2.0            # a path hits a brick only if it does from every start +-2 px
     bounces_keep_speed: true   # a bounce inside a step keeps the ball's speed (see above)
-    catch_chances: true        # the chance of a catch for each press now (see contact)
+lookahead:
+  # the chance that the paddle meets the ball within two steps, for each press now (each then
+  # followed by the best press): the paddle's response to sticky presses (pct_breakout.contact)
+  catch:
+    model: paddle_response
+    candidates: {rest: 0, right: 1, left: -1}
+    horizon: 2
 units:
   # the aim: where on the paddle to meet the ball (game-specific, above the shared tree)
   loop:
@@ -57,8 +63,8 @@ units:
     description: 0 leaves the tree's press; 1 rest, 2 RIGHT, 3 LEFT, whichever is likeliest to meet the ball in the last two steps (not while the loop breaker aims or lets go)
     switch:
       function: choose
-      scores: [-1, {signal: catch_rest}, {signal: catch_right}, {signal: catch_left}]
-      enable: {signals: {contact_near: 1.0}, units: {loop: -0.5}, value: -0.5}
+      scores: [-1, {signal: catch.rest}, {signal: catch.right}, {signal: catch.left}]
+      enable: {signals: {catch.active: 1.0}, units: {loop: -0.5}, value: -0.5}
   push:
     description: the press contact wants, as a press-rate reference far beyond the tree's own (+-3); +20 RIGHT, -20 LEFT, else 0
     switch: {function: selector, by: {unit: contact}, inputs: [0, 0, 20, -20]}

@@ -95,6 +95,14 @@ import numpy as np
 import pluggy
 from pydantic import BaseModel
 
+from pct_core.control.lookahead import (  # noqa: F401  (re-exported for plugins)
+    ForwardModel,
+    Lookahead,
+    Plan,
+    best_scores,
+    follow_ups,
+)
+
 PROJECT_NAME = "pctagent"
 """The entry-point group and pluggy project name."""
 
@@ -225,11 +233,49 @@ class PerceptionProvider:
     was retired and where its meaning went, instead of "unknown signal".
     """
 
+    states: Mapping[str, str] = field(default_factory=dict)
+    """States its perceivers report for forward models (added after 0.3): kind -> one-line
+    description. A perceiver of a provider with states offers ``model_state(kind)``
+    (:class:`StateReportingPerceiver`); a spec's ``lookahead:`` may use a forward model
+    that reads one of these kinds. Empty: none."""
+
     def signals_of(self, params: Any) -> Mapping[str, str]:
         """The signals a perceiver built from ``params`` returns."""
         if self.signals_for is None:
             return self.signals
         return self.signals_for(params)
+
+
+@runtime_checkable
+class StateReportingPerceiver(Protocol):
+    """A perceiver that reports a state for forward models (optional; see "Look-ahead" in
+    docs/plugins.md)."""
+
+    def model_state(self, kind: str) -> Any:
+        """The state of kind ``kind`` (one of its provider's ``states``) as of the frame just
+        perceived: what is (positions, velocities, the presses made), never a choice. Called
+        after every ``perceive``; it may return the same object each step, updated."""
+        ...
+
+
+@dataclass(frozen=True)
+class ForwardModelEntry:
+    """A forward model a plugin contributes (``pct_register_forward_models``), selected in a
+    spec's ``lookahead:`` by ``name``.
+
+    ``factory(params, env)`` builds a :class:`~pct_core.control.lookahead.ForwardModel`
+    from validated parameters (an instance of ``params_model``, or None) for one
+    environment. The model reads the state of kind ``state`` that the perceiver reports.
+    """
+
+    name: str
+    summary: str
+    """One line: what the model predicts and what its score means."""
+    state: str
+    """The kind of state it reads (a perception provider's ``states`` key)."""
+    factory: Callable[[Any, EnvInfo], ForwardModel]
+    params_model: type[BaseModel] | None = None
+    """Pydantic model of the look-ahead's ``params``; ``None`` accepts no parameters."""
 
 
 # --- overlay shapes (optional annotations() of a perceiver) -------------------
@@ -363,4 +409,15 @@ def pct_register_functions(register: Callable[[Any], None]) -> None:
     A YAML unit then selects it with ``output: {function: NAME, ...params}``.
     The name must not be one of the built-ins or another plugin's. See
     docs/graph.md, "Output functions from a plugin".
+    """
+
+
+@hookspec
+def pct_register_forward_models(register: Callable[[ForwardModelEntry], None]) -> None:
+    """Contribute forward models for look-ahead (optional hook, added after 0.3).
+
+    Call ``register(entry)`` once for each :class:`ForwardModelEntry` the plugin
+    offers. A spec's ``lookahead:`` section selects one by its ``name``; the core
+    then scores the candidate presses with it every step. The name must not be
+    another plugin's. See docs/plugins.md, "Look-ahead".
     """

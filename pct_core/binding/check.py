@@ -17,10 +17,11 @@ from typing import Any
 
 from pydantic import BaseModel, ValidationError
 
-from pct_core.api import EnvInfo, PerceptionProvider
+from pct_core.api import EnvInfo, ForwardModelEntry, PerceptionProvider
 from pct_core.binding.envs import ale_game, describe_env, make_env
 from pct_core.control.actuator import missing_combinations, parts_of
 from pct_core.control.functions import FunctionParams, FunctionRegistry, OutputFunctionEntry
+from pct_core.control.lookahead import ACTIVE, signal_name
 from pct_core.control.reorganise import LIMITED_FUNCTIONS
 from pct_core.control.signals import (  # noqa: F401  (re-exported: the 0.2 names)
     CORE_SIGNALS,
@@ -32,8 +33,35 @@ from pct_core.control.signals import (  # noqa: F401  (re-exported: the 0.2 name
 from pct_core.errors import EnvError, EnvIdError, Problem, SpecError, allowed
 from pct_core.plugins.registry import PluginRegistry, load_plugins
 from pct_core.spec.load import LoadedSpec, load_spec, pydantic_problems
-from pct_core.spec.model import ActuatorSpec, HierarchySpec, LaunchSpec, ReferenceInput
+from pct_core.spec.model import (
+    ActuatorSpec,
+    HierarchySpec,
+    LaunchSpec,
+    LookaheadSpec,
+    ReferenceInput,
+)
 from pct_core.spec.switches import SWITCH as SWITCH_KIND
+
+
+@dataclass(frozen=True)
+class CheckedLookahead:
+    """One look-ahead of a spec, resolved: its section, forward model and validated params."""
+
+    name: str
+    spec: LookaheadSpec
+    entry: ForwardModelEntry
+    params: Any
+
+    @property
+    def signals(self) -> dict[str, str]:
+        """The signals it adds (``<name>.active``, then one per candidate) -> description."""
+        out = {signal_name(self.name, ACTIVE): f"1 while look-ahead {self.name!r} "
+               f"({self.entry.name}) has something to score, else 0 (its scores are then 0)"}
+        for candidate, press in self.spec.candidates.items():
+            out[signal_name(self.name, candidate)] = (
+                f"look-ahead {self.name!r}: the best score of {self.entry.name} over the "
+                f"{self.spec.horizon}-step plans that press {press} now ({self.entry.summary})")
+        return out
 
 @dataclass(frozen=True)
 class CheckedSpec:
@@ -53,6 +81,13 @@ class CheckedSpec:
     """Units in perception order (bottom-up): every unit after the units it perceives."""
     signals: Mapping[str, str] = field(default_factory=dict)
     """The provider's signals for these parameters (:meth:`PerceptionProvider.signals_of`)."""
+    lookahead: tuple[CheckedLookahead, ...] = ()
+    """The spec's look-aheads, in file order (their signals follow the provider's)."""
+
+    @property
+    def lookahead_signals(self) -> dict[str, str]:
+        """Every look-ahead's signals -> description, in order."""
+        return {name: text for item in self.lookahead for name, text in item.signals.items()}
 
 
 def check_spec(loaded: LoadedSpec, registry: PluginRegistry) -> CheckedSpec:
@@ -64,11 +99,18 @@ def check_spec(loaded: LoadedSpec, registry: PluginRegistry) -> CheckedSpec:
     outputs = _check_outputs(loaded, registry.functions, problems)
     signals = core_signals(spec.actuator)
     provided: Mapping[str, str] = {}
-    if provider is not None and (params is not None or provider.params_model is None):
+    ready = provider is not None and (params is not None or provider.params_model is None)
+    if ready:
         provided = provider.signals_of(params)
         _check_reserved_signals(loaded, registry, provider, provided, problems)
         signals = {**signals, **provided}
-        _check_signals(loaded, signals, provider, outputs, problems)
+    lookahead = _check_lookahead(loaded, registry, provider, signals, problems)
+    if ready:
+        # a look-ahead with a problem of its own still names its signals (no second error)
+        signals = {**signals, **{signal_name(name, c): "" for name, section
+                                 in spec.lookahead.items()
+                                 for c in (ACTIVE, *section.candidates)}}
+        _check_signals(loaded, signals, provider, outputs, problems)  # type: ignore[arg-type]
     order, levels = _check_wiring(loaded, outputs, problems)
     perception_order = _check_perceptual_wiring(loaded, problems)
     _check_reorganisation(loaded, outputs, levels, problems)
@@ -79,7 +121,59 @@ def check_spec(loaded: LoadedSpec, registry: PluginRegistry) -> CheckedSpec:
     if problems or provider is None or env_info is None:
         raise SpecError(problems)
     return CheckedSpec(spec, located.file, provider, params, env_info, order, levels, outputs,
-                       perception_order, dict(provided))
+                       perception_order, dict(provided), lookahead)
+
+
+def _check_lookahead(loaded: LoadedSpec, registry: PluginRegistry,
+                     provider: PerceptionProvider | None, signals: Mapping[str, str],
+                     problems: list[Problem]) -> tuple[CheckedLookahead, ...]:
+    """Each look-ahead: a registered forward model, parameters its model accepts, a state the
+    perception reports, and signal names no other signal has."""
+    located = loaded.located
+    models = registry.forward_models
+    out: list[CheckedLookahead] = []
+    taken = set(signals)
+    for name, section in loaded.spec.lookahead.items():
+        path = ("lookahead", name)
+        entry = models.get(section.model)
+        if entry is None:
+            problems.append(located.problem((*path, "model"), f"unknown forward model "
+                            f"{section.model!r}" + allowed(sorted(models))))
+            continue
+        if provider is not None and entry.state not in provider.states:
+            reads = sorted(m for m, e in models.items() if e.state in provider.states)
+            problems.append(located.problem((*path, "model"), f"forward model {entry.name!r} "
+                            f"reads state {entry.state!r}, which perception '{provider.name}' "
+                            "does not report" + (allowed(reads) if reads else
+                                                 " (it reports no state for forward models)")))
+            continue
+        params = _check_model_params(entry, section.params, loaded, path, problems)
+        if params is None and entry.params_model is not None:
+            continue
+        item = CheckedLookahead(name, section, entry, params)
+        clash = [signal for signal in item.signals if signal in taken]
+        if clash:
+            problems.append(located.problem(path, f"look-ahead {name!r} gives signal "
+                            f"{clash[0]!r}, which another signal already has"))
+            continue
+        taken.update(item.signals)
+        out.append(item)
+    return tuple(out)
+
+
+def _check_model_params(entry: ForwardModelEntry, params: dict[str, Any], loaded: LoadedSpec,
+                        path: tuple, problems: list[Problem]) -> Any:
+    model: type[BaseModel] | None = entry.params_model
+    if model is None:
+        for key in params:
+            problems.append(loaded.located.problem((*path, "params", key),
+                            f"forward model '{entry.name}' takes no parameters"))
+        return None
+    try:
+        return model.model_validate(params)
+    except ValidationError as exc:
+        problems.extend(pydantic_problems(exc, loaded.located, model, (*path, "params")))
+        return None
 
 
 def _check_outputs(loaded: LoadedSpec, functions: FunctionRegistry, problems: list[Problem]

@@ -37,8 +37,17 @@ def main(args: argparse.Namespace) -> int:
                 print("    parameters:")
                 for field_name, field in provider.params_model.model_fields.items():
                     print(f"      {field_name} = {field.default!r}  {field.description or ''}")
+            for kind, text in provider.states.items():
+                print(f"    state '{kind}': {text}")
         for entry in info.functions:
             print(f"  output function '{entry.name}': {entry.summary}")
+        for model in info.forward_models:
+            print(f"  forward model '{model.name}' (reads state '{model.state}'): "
+                  f"{model.summary}")
+            if args.params and model.params_model is not None:
+                print("    parameters:")
+                for field_name, field in model.params_model.model_fields.items():
+                    print(f"      {field_name} = {field.default!r}  {field.description or ''}")
     print("core signals (every hierarchy):")
     for name, text in CORE_SIGNALS.items():
         print(f"    {name:18s} {text}")

@@ -120,10 +120,12 @@ def spec_hash(spec_data: dict[str, Any]) -> str:
 
     Names, descriptions, ``run`` defaults, ``tune`` ranges, the ``reorganisation`` section
     (which only `pct reorganise` and `pct eval --agent reorganising` read) and a unit's
-    ``kind`` are left out, so editing a comment or a description, or writing a unit as the
+    ``kind`` are left out (and an empty ``lookahead``), so editing a comment or a description, or writing a unit as the
     switch it is, does not make a results directory foreign.
     """
     behaviour = {k: v for k, v in spec_data.items() if k not in _NOT_BEHAVIOUR}
+    if not behaviour.get("lookahead"):  # added after 0.3: a spec without one hashes as before
+        behaviour.pop("lookahead", None)
     units = behaviour.get("units")
     if isinstance(units, dict):  # a unit written as a switch plays as the unit it stands for
         behaviour["units"] = {name: {k: v for k, v in unit.items() if k != "kind"}

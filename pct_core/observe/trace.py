@@ -61,8 +61,10 @@ def trace_columns(agent: Agent) -> list[str]:
 
 
 def signal_names(agent: Agent) -> list[str]:
-    """The perception's declared signals, then the core ones (``press_rate``, ``press_rate_<axis>``)."""
+    """The perception's declared signals, the look-aheads' (``lookahead:``), then the core ones
+    (``press_rate``, ``press_rate_<axis>``)."""
     names = list(agent.checked.signals or agent.checked.provider.signals)
+    names += [name for name in agent.checked.lookahead_signals if name not in names]
     return names + [name for name in core_signals(agent.checked.spec.actuator) if name not in names]
 
 

@@ -11,6 +11,7 @@ import numpy as np
 from pct_core.api import Perceiver
 from pct_core.binding.check import CheckedSpec
 from pct_core.control.hierarchy import Hierarchy
+from pct_core.control.lookahead import Lookahead, follow_ups
 from pct_core.errors import PerceptionError, exception_line
 
 
@@ -28,6 +29,11 @@ class Agent:
     hierarchy reads the values where they are and no dict is built per step;
     :attr:`signals` builds the dict only when it is asked for (tracing,
     recording), with the same names, values and order.
+
+    A spec's look-aheads (``lookahead:``) run after the perceiver, every step: each asks the
+    perceiver for the state its forward model reads (``model_state``), scores its candidates
+    (:class:`~pct_core.control.lookahead.Lookahead`) and adds its signals after the
+    perceiver's, before the hierarchy steps.
     """
 
     def __init__(self, checked: CheckedSpec) -> None:
@@ -44,13 +50,50 @@ class Agent:
         self._order = self._signal_order(provider.name, names)
         """The perceiver's ``signal_order`` if it hands its values back by position, else None."""
         self._count = len(names)
-        self.hierarchy = Hierarchy(checked, self._order)
+        self._lookaheads = self._build_lookaheads()
+        """The spec's look-aheads, each with the perceiver's state getter."""
+        self._look_names = extra = tuple(n for look, _ in self._lookaheads
+                                         for n in look.signal_names)
+        self.hierarchy = Hierarchy(checked, None if self._order is None
+                                   else (*self._order, *extra))
         self._signals: dict[str, float] | None = {}
         note = getattr(self.perceiver, "note_action", None)
         self._note = note if callable(note) else None
         """The perceiver's ``note_action`` (its own presses, optional), or None."""
         if self._order is not None:
             self.act = self._act_by_position  # type: ignore[method-assign]
+
+    def _build_lookaheads(self) -> tuple[tuple[Lookahead, object], ...]:
+        """Each look-ahead of the spec with its model built, and the perceiver's
+        ``model_state``."""
+        checked, perceiver = self.checked, self.perceiver
+        if not checked.lookahead:
+            return ()
+        state = getattr(perceiver, "model_state", None)
+        if not callable(state):
+            raise PerceptionError(f"perception '{checked.provider.name}' declares states but "
+                                  "its perceiver has no model_state(kind) method")
+        out = []
+        for item in checked.lookahead:
+            try:
+                model = item.entry.factory(item.params, checked.env_info)
+            except (Exception, SystemExit) as exc:  # the plugin's code: one line, exit code 1
+                raise PerceptionError(f"forward model '{item.entry.name}' of look-ahead "
+                                      f"'{item.name}' could not be built: "
+                                      f"{exception_line(exc)}") from None
+            section = item.spec
+            follow = () if section.follow is None else follow_ups(section.follow,
+                                                                   section.horizon)
+            out.append((Lookahead(item.name, model, tuple(section.candidates.items()),
+                                  section.horizon, item.entry.state, follow), state))
+        return tuple(out)
+
+    def _look(self) -> list[float]:
+        """This step's look-ahead signals, every look-ahead's in order."""
+        values: list[float] = []
+        for look, state in self._lookaheads:
+            values += look.values(state(look.state))  # type: ignore[operator]
+        return values
 
     def _signal_order(self, name: str, declared: tuple[str, ...]) -> tuple[str, ...] | None:
         """The perceiver's ``signal_order`` (checked: the declared signals, each once), or None
@@ -104,6 +147,8 @@ class Agent:
                 self._check_each(signals)
         except (KeyError, TypeError, AttributeError):
             self._check_each(signals)
+        if self._lookaheads:
+            signals.update(zip(self._look_names, self._look()))
         action = self.hierarchy.step(signals)
         if self._note is not None:
             self._note(action)
@@ -120,6 +165,8 @@ class Agent:
                 self._check_values(values)
         except TypeError:
             self._check_values(values)
+        if self._lookaheads:
+            values = [*values, *self._look()]
         action = self.hierarchy.step_values(values)
         if self._note is not None:
             self._note(action)

@@ -35,7 +35,7 @@ import pluggy
 from pydantic import BaseModel
 
 from pct_core import api
-from pct_core.api import PerceptionProvider
+from pct_core.api import ForwardModelEntry, PerceptionProvider
 from pct_core.control.functions import (
     FunctionParams,
     FunctionRegistry,
@@ -61,6 +61,8 @@ class PluginInfo:
     providers: tuple[PerceptionProvider, ...]
     functions: tuple[OutputFunctionEntry, ...] = ()
     """Output functions from the ``pct_register_functions`` hook."""
+    forward_models: tuple[ForwardModelEntry, ...] = ()
+    """Forward models from the ``pct_register_forward_models`` hook."""
 
 
 @dataclass(frozen=True)
@@ -93,6 +95,11 @@ class PluginRegistry:
             for entry in info.functions:
                 registry.register(entry)
         return registry
+
+    @property
+    def forward_models(self) -> dict[str, ForwardModelEntry]:
+        """Forward models by name, from every loaded plugin."""
+        return {m.name: m for info in self.plugins for m in info.forward_models}
 
     def provider_owner(self, name: str) -> PluginInfo | None:
         for info in self.plugins:
@@ -222,6 +229,9 @@ def provider_problem(provider: PerceptionProvider) -> str | None:
         ("games", _strings(provider.games), "a tuple of game names"),
         ("signals_for", provider.signals_for is None or callable(provider.signals_for),
          "None or callable (params) -> signals"),
+        ("states", isinstance(provider.states, Mapping) and all(
+            isinstance(k, str) and isinstance(v, str) for k, v in provider.states.items()),
+         "a mapping of state kind -> description (both strings)"),
     )
     for field_name, ok, wanted in checks:
         if not ok:
@@ -242,6 +252,27 @@ def function_problem(entry: OutputFunctionEntry) -> str | None:
                 f"{entry.params!r:.60}")
     if not callable(entry.factory):
         return f"output function {entry.name!r}: factory must be callable, got {_kind_of(entry.factory)}"
+    return None
+
+
+def forward_model_problem(entry: ForwardModelEntry) -> str | None:
+    """What is wrong with a registered forward model's fields (None: nothing), in one line."""
+    name = entry.name
+    if not isinstance(name, str) or not name:
+        return f"a forward model's name must be a non-empty string, got {name!r}"
+    checks: tuple[tuple[str, bool, str], ...] = (
+        ("summary", isinstance(entry.summary, str), "a string"),
+        ("state", isinstance(entry.state, str) and bool(entry.state), "a state kind (a string)"),
+        ("factory", callable(entry.factory), "callable (params, env) -> forward model"),
+        ("params_model", entry.params_model is None or (
+            isinstance(entry.params_model, type) and issubclass(entry.params_model, BaseModel)),
+         "None or a pydantic model class"),
+    )
+    for field_name, ok, wanted in checks:
+        if not ok:
+            value = getattr(entry, field_name)
+            return (f"forward model {name!r}: {field_name} must be {wanted}, got "
+                    f"{_kind_of(value)} {value!r:.60}")
     return None
 
 
@@ -283,6 +314,12 @@ def functions_of(plugin: object, name: str) -> tuple[OutputFunctionEntry, ...]:
                     function_problem)
 
 
+def forward_models_of(plugin: object, name: str) -> tuple[ForwardModelEntry, ...]:
+    """The forward models one plugin registers through ``pct_register_forward_models``."""
+    return _collect(_manager(plugin, name), "pct_register_forward_models", ForwardModelEntry,
+                    forward_model_problem)
+
+
 def _load_one(ep: metadata.EntryPoint, dist_name: str, version: str,
               registry: PluginRegistry) -> PluginInfo | PluginFailure:
     out, err = io.StringIO(), io.StringIO()
@@ -305,6 +342,7 @@ def _load_one(ep: metadata.EntryPoint, dist_name: str, version: str,
     try:
         providers = providers_of(plugin, ep.name)
         functions = functions_of(plugin, ep.name)
+        models = forward_models_of(plugin, ep.name)
     except PluginError as exc:
         return PluginFailure(ep.name, dist_name, str(exc))
     known = registry.functions
@@ -313,6 +351,12 @@ def _load_one(ep: metadata.EntryPoint, dist_name: str, version: str,
             return PluginFailure(ep.name, dist_name, f"output function '{entry.name}' is already "
                                  "registered (a built-in or another plugin's)")
         known.register(entry)
+    known_models = registry.forward_models
+    for model in models:
+        if model.name in known_models:
+            return PluginFailure(ep.name, dist_name, f"forward model '{model.name}' is already "
+                                 "registered by another plugin; this plugin is left out")
+        known_models[model.name] = model
     taken = registry.providers
     for provider in providers:
         if provider.name in taken:
@@ -320,4 +364,4 @@ def _load_one(ep: metadata.EntryPoint, dist_name: str, version: str,
             by = f"plugin '{owner.name}' ({owner.distribution})" if owner else "another plugin"
             return PluginFailure(ep.name, dist_name, f"perception '{provider.name}' is already "
                                  f"provided by {by}; this plugin is left out")
-    return PluginInfo(ep.name, dist_name, version, providers, functions)
+    return PluginInfo(ep.name, dist_name, version, providers, functions, models)

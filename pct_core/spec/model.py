@@ -677,6 +677,63 @@ reorganisation:
         return self
 
 
+MAX_HORIZON = 4
+"""Most steps a look-ahead searches: the plans scored grow as (follow-up presses)^(horizon-1)."""
+RESERVED_CANDIDATE = "active"
+"""The name of a look-ahead's own signal (``<name>.active``), not a candidate's."""
+
+
+class LookaheadSpec(StrictModel):
+    """A look-ahead: the core scores candidate presses with a forward model every step.
+
+    The model (registered by a plugin, see `pct plugins`) reads the state the perception
+    reports. For each candidate, the core takes the best score over the plans that begin
+    with its press this step and go on with any `horizon - 1` presses of `follow` (default:
+    the candidates' presses), and writes it into the signal `<name>.<candidate>`; the signal
+    `<name>.active` is 1 while the model saw something to score (else every score is 0). A
+    `choose` switch then picks among them (docs/plugins.md, "Look-ahead").
+    """
+
+    doc_example: ClassVar[str] = """
+The chance that Breakout's paddle meets the ball in the next two steps, for resting, RIGHT
+and LEFT this step (each then followed by the best press), picked by a `choose` switch
+(`hierarchies/breakout-v5.yaml`):
+
+```yaml
+lookahead:
+  catch:
+    model: paddle_response
+    candidates: {rest: 0, right: 1, left: -1}
+    horizon: 2
+units:
+  contact:
+    switch:
+      function: choose
+      scores: [-1, {signal: catch.rest}, {signal: catch.right}, {signal: catch.left}]
+      enable: {signals: {catch.active: 1.0}, value: -0.5}
+```
+"""
+
+    model: str = Field(description="Name of a forward model (see `pct plugins`).")
+    params: dict[str, Any] = Field(default_factory=dict, description="The model's parameters; "
+                                   "checked against the model's own model (see `pct plugins`).")
+    candidates: dict[UnitName, int] = Field(
+        min_length=1, description="Candidate name -> its press this step (for a button axis "
+        "+1, -1 or 0). Each gives the signal `<name>.<candidate>`; `active` is taken.")
+    horizon: int = Field(1, ge=1, le=MAX_HORIZON, description="Steps each plan looks ahead: "
+                         "this step's press and `horizon - 1` follow-up presses.")
+    follow: list[int] | None = Field(
+        None, min_length=1, description="The presses a follow-up step may make (default: the "
+        "candidates' presses, in their order).")
+
+    @model_validator(mode="after")
+    def _candidates_named(self) -> LookaheadSpec:
+        if RESERVED_CANDIDATE in self.candidates:
+            raise ValueError(f"a candidate may not be named {RESERVED_CANDIDATE!r} (the "
+                             f"signal <name>.{RESERVED_CANDIDATE} is the look-ahead's own)")
+        return self
+
+
 class HierarchySpec(StrictModel):
     """A complete PCT agent: environment, perception, control units, actuator, run options."""
 
@@ -691,6 +748,9 @@ class HierarchySpec(StrictModel):
         "1 + the highest level among the units its reference (and output function) reads; "
         "units that read no unit are level 1.")
     actuator: ActuatorSpec
+    lookahead: dict[UnitName, LookaheadSpec] = Field(
+        default_factory=dict, description="Look-aheads by name (see LookaheadSpec): each adds "
+        "the signals `<name>.active` and `<name>.<candidate>` that units may read.")
     run: RunSpec = Field(default_factory=RunSpec)
     tune: dict[str, TuneRange] | None = Field(
         None, description="Parameters `pct tune` may change, by dotted path (e.g. "

@@ -1,34 +1,42 @@
-"""The chance that the paddle meets the ball, for each press this step (``catch_chances``).
+"""Breakout's look-ahead: the ``paddle_response`` forward model, and the ``catch_chances`` alias.
 
-At frameskip 4 one press moves Breakout's paddle 22-25 px against a catch window of +-6 or
-+-8 px, and where the paddle is at the frames of contact depends on the presses of the last
-two steps and on the sticky frames that delayed them (docs/results.md, "Breakout in
-detail"). While the descending ball will reach the paddle's rows within ``catch_steps``
-steps, :class:`CatchChances` reports, for resting, RIGHT and LEFT this step (each followed by
-the best presses after it), the chance that some frame of contact finds the ball over the
-paddle. It is a perception of consequences: the game's paddle response
-(:class:`pct_perception.paddle_response.PaddleResponse`, from the presses the agent reports
-having made and the paddle positions seen) and the ball's own path; which press to make is
-for the hierarchy to choose.
+The Breakout perceiver reports the state ``paddle_ball``
+(:class:`pct_perception.paddle_contact.PaddleBallState`: the presses made, the paddle
+positions seen, its width, the ball, the field's geometry) and chooses nothing. The forward
+model ``paddle_response`` (:data:`FORWARD_MODEL`, registered through the plugin API) gives the
+chance that a plan of presses meets the ball; the core's look-ahead (a spec's ``lookahead:``)
+scores each candidate press with the best follow-up presses, and a ``choose`` switch picks::
 
-What was measured (throw-away scripts, RAM as the oracle only): the ball is met in every
-frame in which its centre is at or below ``landing_y`` and at most ``contact_depth`` rows
-lower and the ball's 2 columns overlap the paddle's (ball centre within +-w/2 of the paddle
-centre); the drawn paddle's centre stays within ``field_left + (w-1)/2`` and
-``paddle_left_max + (w-1)/2``.
+    lookahead:
+      catch: {model: paddle_response, candidates: {rest: 0, right: 1, left: -1}, horizon: 2}
+
+``catch_chances: true`` (the 0.3 perception parameter) still works, as an alias of that
+look-ahead: the perceiver then also reports ``contact_near``, ``catch_rest``,
+``catch_right`` and ``catch_left``, the same numbers the section gives as ``catch.active``,
+``catch.rest``, ``catch.right`` and ``catch.left``, computed by the same search
+(:class:`pct_core.api.Lookahead`).
 """
 
 from __future__ import annotations
 
-import itertools
-from collections import deque
-from collections.abc import Sequence
+from pydantic import BaseModel, ConfigDict, Field
 
+from pct_core.api import EnvInfo, ForwardModelEntry, Lookahead
+from pct_perception.paddle_contact import PaddleBallState, PaddleContact, press_of
 from pct_perception.paddle_response import PaddleResponse
+
+__all__ = ["CATCH_SIGNALS", "FORWARD_MODEL", "CatchChances", "PaddleResponseParams", "press_of"]
+
+STATE = "paddle_ball"
+"""The kind of state the Breakout perceiver reports for the model."""
+STATES = {STATE: "the paddle's presses made (as the agent reports them) and positions seen, "
+          "its width, the ball's centre and velocity, and where the paddle meets the ball "
+          "(pct_perception.paddle_contact.PaddleBallState)"}
 
 CATCH_SIGNALS: dict[str, str] = {
     "contact_near": "1 while the descending ball reaches the paddle's rows within catch_steps "
-                    "steps (the catch chances are computed), else 0 (needs catch_chances: true)",
+                    "steps (the catch chances are computed), else 0 (needs catch_chances: true; "
+                    "the same as a lookahead's <name>.active)",
     "catch_rest": "chance (0..1) that the paddle meets the ball if this step rests (NOOP) and "
                   "the next steps press as well as they can; 0 unless contact_near "
                   "(needs catch_chances: true)",
@@ -37,89 +45,64 @@ CATCH_SIGNALS: dict[str, str] = {
 }
 """The signals ``catch_chances: true`` adds."""
 
-HISTORY_STEPS = 8
-"""Presses (and positions) remembered: enough for the paddle's lag to be forgotten."""
+CANDIDATES = (("rest", 0), ("right", 1), ("left", -1))
+"""The alias's candidates, in the order of :data:`CATCH_SIGNALS`."""
 
 
-def press_of(meaning: str) -> int:
-    """+1 for an action that holds RIGHT, -1 for LEFT, 0 for any other."""
-    if "RIGHT" in meaning:
-        return 1
-    if "LEFT" in meaning:
-        return -1
-    return 0
+class PaddleResponseParams(BaseModel):
+    """Parameters of the ``paddle_response`` forward model (defaults: Breakout's, measured)."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True, strict=True, allow_inf_nan=False)
+
+    step_px: float = Field(5.5, gt=0, description="px the paddle's set-point moves per frame "
+                           "of a held button")
+    follow: float = Field(0.5, gt=0, le=1, description="share of its gap to the set-point the "
+                          "drawn paddle closes each frame")
+    sticky: float | None = Field(None, ge=0, lt=1, description="the chance that a frame "
+                                 "repeats the previous input; null: the environment's "
+                                 "repeat_action_probability (ALE v5: 0.25)")
+    max_delay: int = Field(4, ge=0, le=16, description="longest sticky delay of a change "
+                           "considered (frames)")
+    motion_sigma: float = Field(1.5, gt=0, description="px: spread of a step's seen motion "
+                                "around the model's, for weighing past delays")
+    min_probability: float = Field(1e-4, ge=0, lt=1, description="paths less likely than "
+                                   "this are dropped")
+
+
+def paddle_model(step_px: float, follow: float, sticky: float | None, env: EnvInfo | None,
+                 frameskip: int, **more: float) -> PaddleContact:
+    """The forward model for one environment (``sticky`` None: the environment's)."""
+    if sticky is None:
+        sticky = env.repeat_action_probability if env is not None else 0.0
+    return PaddleContact(PaddleResponse(step_px, follow, frameskip, sticky, **more))  # type: ignore[arg-type]
+
+
+def make_forward_model(params: PaddleResponseParams | None, env: EnvInfo) -> PaddleContact:
+    """The registered factory of ``paddle_response``."""
+    p = params or PaddleResponseParams()
+    return paddle_model(p.step_px, p.follow, p.sticky, env, max(1, env.frameskip),
+                        max_delay=p.max_delay, motion_sigma=p.motion_sigma,
+                        min_probability=p.min_probability)
+
+
+FORWARD_MODEL = ForwardModelEntry(
+    name="paddle_response",
+    summary="the chance (0..1) that a plan of presses meets the ball: a lagging two-stage "
+            "paddle under sticky actions against the ball's straight path off the side walls",
+    state=STATE,
+    factory=make_forward_model,
+    params_model=PaddleResponseParams,
+)
 
 
 class CatchChances:
-    """The paddle's recent presses and positions, and the catch chance of each press now."""
+    """``catch_chances: true``: the look-ahead ``catch`` run by the perceiver itself, for the
+    specs written before ``lookahead:`` (the same model and the core's same search)."""
 
-    def __init__(self, response: PaddleResponse, action_meanings: Sequence[str], *,
-                 landing_y: float, contact_depth: float, steps: int, x_min: float,
-                 x_max: float, left_min: int, left_max: int) -> None:
-        self.response = response
-        self.presses_of = [press_of(m) for m in action_meanings]
-        self.landing_y, self.depth, self.steps = landing_y, contact_depth, steps
-        self.x_min, self.x_max = x_min, x_max
-        self.left_min, self.left_max = left_min, left_max
-        self.done: deque[int] = deque(maxlen=HISTORY_STEPS)
-        self.seen: deque[float] = deque(maxlen=HISTORY_STEPS + 1)
-        self.noted = 0
-        self.follow = list(itertools.product((0, 1, -1), repeat=steps - 1))
-        """The presses after this step's, each sequence tried for the best."""
+    def __init__(self, model: PaddleContact, steps: int) -> None:
+        self.model = model
+        self.look = Lookahead("catch", model, CANDIDATES, steps, STATE)
 
-    def reset(self) -> None:
-        """Forget the presses and positions (a new episode)."""
-        self.done.clear()
-        self.seen.clear()
-        self.noted = 0
-
-    def note_action(self, action: int) -> None:
-        """The action the agent chose on the last frame (its press is what the paddle got)."""
-        presses = self.presses_of
-        self.noted = presses[action] if 0 <= action < len(presses) else 0
-
-    def update(self, paddle_x: float, paddle_width: int, ball: tuple[float, float, float, float]
-               | None) -> list[float]:
-        """``[contact_near, catch_rest, catch_right, catch_left]`` for this frame.
-
-        ``ball``: the ball's centre and velocity per step, or None when it is not in play.
-        """
-        if self.seen:  # the step since the last frame: its press (rest if none was noted)
-            self.done.append(self.noted)
-        self.noted = 0
-        self.seen.append(paddle_x)
-        values = [0.0, 0.0, 0.0, 0.0]
-        if ball is None or ball[3] <= 0:
-            return values
-        frames = self._ball_frames(*ball)
-        if not any(meet for meet, _ in frames):
-            return values
-        half = paddle_width / 2.0
-        low = self.left_min + (paddle_width - 1) / 2.0
-        high = self.left_max + (paddle_width - 1) / 2.0
-        response = self.response
-        history = response.states(list(self.done), list(self.seen))
-        targets = [bx if meet else None for meet, bx in frames]
-        values[0] = 1.0
-        for index, press in enumerate((0, 1, -1)):
-            best = max(response.hit_probability(history, (press, *rest), targets, half, low, high)
-                       for rest in self.follow)
-            values[index + 1] = min(1.0, best)
-        return values
-
-    def _ball_frames(self, x: float, y: float, vx: float, vy: float) -> list[tuple[bool, float]]:
-        """For each frame of the next ``steps`` steps: is the ball in the rows where the paddle
-        meets it, and its centre x (straight, off the side walls)."""
-        fs = self.response.frameskip
-        fx, fy = vx / fs, vy / fs
-        x_min, x_max = self.x_min, self.x_max
-        top, bottom = self.landing_y, self.landing_y + self.depth
-        out = []
-        for _ in range(fs * self.steps):
-            x, y = x + fx, y + fy
-            if x < x_min:
-                x, fx = 2 * x_min - x, -fx
-            elif x > x_max:
-                x, fx = 2 * x_max - x, -fx
-            out.append((top <= y <= bottom, x))
-        return out
+    def values(self, state: PaddleBallState) -> list[float]:
+        """``[contact_near, catch_rest, catch_right, catch_left]`` for this frame."""
+        return self.look.values(state)

@@ -87,7 +87,7 @@ import cv2
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from pct_breakout.contact import CATCH_SIGNALS, CatchChances
+from pct_breakout.contact import CATCH_SIGNALS, STATE, CatchChances, paddle_model
 from pct_breakout.landing import BrickField, march, path_hits
 from pct_core.api import (
     CYAN,
@@ -101,7 +101,7 @@ from pct_core.api import (
 from pct_perception.grid import expand_cells, filled_cells
 from pct_perception.image import byte_plane
 from pct_perception.objects import SizeFilter, find_objects, nearest
-from pct_perception.paddle_response import PaddleResponse
+from pct_perception.paddle_contact import ContactGeometry, PaddleBallState, PaddleHistory
 from pct_perception.tracking import ObjectTracker
 from pct_perception.trajectory import crossing_horizontal
 
@@ -211,11 +211,12 @@ class BreakoutParams(BaseModel):
 
     catch_chances: bool = Field(False, description="also report contact_near, catch_rest, "
                                 "catch_right and catch_left: the chance that the paddle meets "
-                                "the ball for each press this step, from a model of the "
-                                "paddle's response (pct_breakout.contact); the agent's own "
-                                "presses reach the perceiver through note_action")
+                                "the ball for each press this step (the 0.3 form of a "
+                                "lookahead with model paddle_response and candidates rest 0, "
+                                "right 1, left -1, horizon catch_steps; pct_breakout.contact)")
     paddle_step_px: float = Field(5.5, gt=0, description="px the paddle's set-point moves per "
-                                  "frame of a held button (catch_chances; measured)")
+                                  "frame of a held button (catch_chances; measured; a "
+                                  "lookahead sets its model's step_px)")
     paddle_follow: float = Field(0.5, gt=0, le=1, description="share of its gap to the "
                                  "set-point the drawn paddle closes each frame (catch_chances)")
     sticky_probability: float | None = Field(None, ge=0, lt=1, description="the chance that "
@@ -223,9 +224,11 @@ class BreakoutParams(BaseModel):
                                              "(catch_chances); null: the environment's "
                                              "repeat_action_probability (ALE v5: 0.25)")
     paddle_left_max: int = Field(144, description="the paddle's left column stops here at the "
-                                 "right wall (catch_chances; at the left wall: field_left)")
+                                 "right wall (reported in the paddle_ball state; at the left "
+                                 "wall: field_left)")
     contact_depth: float = Field(5.0, ge=0, description="rows below landing_y in which the "
-                                 "ball's centre can still be met by the paddle (catch_chances)")
+                                 "ball's centre can still be met by the paddle (reported in "
+                                 "the paddle_ball state)")
     catch_steps: int = Field(2, ge=1, le=3, description="steps ahead the catch chances look "
                              "(catch_chances): contact_near is 1 while the ball reaches the "
                              "paddle's rows within them")
@@ -295,17 +298,19 @@ class BreakoutPerceiver:
         self._bl = self._br = 0  # the field's byte columns
         self._box_rows = self._area[:2]
         self._frame_shape: tuple[int, ...] = ()
+        self.history = PaddleHistory(env.action_meanings if env is not None
+                                     else MINIMAL_ACTIONS)
+        """The presses the agent reports (``note_action``) and the paddle positions seen."""
+        self.note_action = self.history.note_action
+        self.state = PaddleBallState(self.history, ContactGeometry(
+            contact_top=p.landing_y, contact_bottom=p.landing_y + p.contact_depth,
+            wall_left=p.ball_x_min, wall_right=p.ball_x_max, left_min=p.field_left,
+            left_max=p.paddle_left_max))
+        """What the ``paddle_response`` forward model reads (:meth:`model_state`)."""
         self.catch: CatchChances | None = None
         if p.catch_chances:
-            self.catch = CatchChances(
-                PaddleResponse(p.paddle_step_px, p.paddle_follow, fs,
-                               p.sticky_probability if p.sticky_probability is not None
-                               else env.repeat_action_probability if env is not None else 0.0),
-                env.action_meanings if env is not None else MINIMAL_ACTIONS,
-                landing_y=p.landing_y, contact_depth=p.contact_depth, steps=p.catch_steps,
-                x_min=p.ball_x_min, x_max=p.ball_x_max, left_min=p.field_left,
-                left_max=p.paddle_left_max)
-            self.note_action = self.catch.note_action
+            self.catch = CatchChances(paddle_model(p.paddle_step_px, p.paddle_follow,
+                                                   p.sticky_probability, env, fs), p.catch_steps)
         self.reset(None)
 
     # ------------------------------------------------------------------ state
@@ -338,8 +343,7 @@ class BreakoutPerceiver:
         self.last_box: tuple[int, int, int, int] | None = None
         self.landing_x = (p.field_left + p.field_right) / 2.0
         self.steps_to_landing = p.max_prediction_steps
-        if self.catch is not None:
-            self.catch.reset()
+        self.history.reset()
         if frame is not None:
             plane = self._setup(frame)
             self._rebuild_bricks(plane)
@@ -659,11 +663,21 @@ class BreakoutPerceiver:
             "left_path_bricks": float(self.left_path_bricks),
             "right_path_bricks": float(self.right_path_bricks),
         }
+        self.history.update(px)
+        state = self.state
+        state.width = self.paddle_width
+        state.ball = None if absent else (bx, by, vx, vy)
         if self.catch is not None:
-            chances = self.catch.update(px, self.paddle_width,
-                                        None if absent else (bx, by, vx, vy))
-            signals.update(zip(CATCH_SIGNALS, chances))
+            signals.update(zip(CATCH_SIGNALS, self.catch.values(state)))
         return signals
+
+    def model_state(self, kind: str) -> PaddleBallState:
+        """The state of kind ``paddle_ball`` as of the last :meth:`perceive` (the same object,
+        updated each frame): what the ``paddle_response`` forward model reads."""
+        if kind != STATE:
+            raise ValueError(f"the Breakout perceiver reports no state {kind!r} (allowed: "
+                             f"{STATE})")
+        return self.state
 
     def annotations(self) -> list[Annotation]:
         """What the last :meth:`perceive` saw: paddle, ball, predicted path, landing point.

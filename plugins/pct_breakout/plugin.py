@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from pct_breakout.contact import CATCH_SIGNALS
+from pct_breakout.contact import CATCH_SIGNALS, FORWARD_MODEL, STATES
 from pct_breakout.perception import (
     RETIRED_SIGNALS,
     SIGNALS,
@@ -12,7 +12,7 @@ from pct_breakout.perception import (
     make_perceiver,
     signals_for,
 )
-from pct_core.api import PerceptionProvider, hookimpl
+from pct_core.api import ForwardModelEntry, PerceptionProvider, hookimpl
 
 PROVIDER = PerceptionProvider(
     name="breakout",
@@ -27,6 +27,7 @@ PROVIDER = PerceptionProvider(
     launch_signal="ball_absent",
     retired_signals=RETIRED_SIGNALS,
     games=("breakout",),
+    states=STATES,
 )
 
 
@@ -34,3 +35,9 @@ PROVIDER = PerceptionProvider(
 def pct_register_perceptions(register: Callable[[PerceptionProvider], None]) -> None:
     """Contribute the ``breakout`` perception."""
     register(PROVIDER)
+
+
+@hookimpl
+def pct_register_forward_models(register: Callable[[ForwardModelEntry], None]) -> None:
+    """Contribute the ``paddle_response`` forward model (a lagging paddle meeting the ball)."""
+    register(FORWARD_MODEL)

@@ -1,4 +1,4 @@
-"""The catch chances (``catch_chances``) on the real emulator, with the RAM as the oracle.
+"""The catch chances (the look-ahead ``catch`` of breakout-v5.yaml) on the real emulator, with the RAM as the oracle.
 
 * The paddle model (pct_perception.paddle_response) predicts where the game draws the paddle a
   step ahead, from the presses made and the positions seen.
@@ -74,16 +74,16 @@ def test_the_agent_reports_each_action_it_takes() -> None:
     meanings = env.unwrapped.get_action_meanings()
     frame, _ = env.reset(seed=5)
     agent.reset(frame, 5)
-    catch = agent.perceiver.catch
+    history = agent.perceiver.history
     presses = []
     for _ in range(120):
         action = agent.act(frame)
-        assert catch.noted == press_of(meanings[action])
-        presses.append(catch.noted)
+        assert history.noted == press_of(meanings[action])
+        presses.append(history.noted)
         frame, *_ = env.step(action)
     agent.act(frame)  # this frame's perception books the last step's press
     env.close()
-    assert list(catch.done) == presses[-len(catch.done):]
+    assert list(history.done) == presses[-len(history.done):]
     assert {1, -1} <= set(presses)  # it moved both ways
 
 
@@ -105,8 +105,8 @@ def contacts() -> list[tuple[list[float], int, bool]]:
     for _ in range(1500):
         action = agent.act(frame)
         s = agent.signals
-        if s["contact_near"] == 1.0:
-            pending.append(([s["catch_rest"], s["catch_right"], s["catch_left"]],
+        if s["catch.active"] == 1.0:
+            pending.append(([s["catch.rest"], s["catch.right"], s["catch.left"]],
                             press_of(meanings[action])))
         frame, _, terminated, truncated, _ = env.step(action)
         y = int(ale.getRAM()[101]) + 9
@@ -148,6 +148,6 @@ def test_the_model_takes_the_environments_sticky_probability(env_id: str, sticky
     env.close()
     assert info.repeat_action_probability == sticky
     perceiver = BreakoutPerceiver(BreakoutParams(catch_chances=True), info)
-    assert perceiver.catch.response.sticky == sticky
+    assert perceiver.catch.model.response.sticky == sticky
     given = BreakoutPerceiver(BreakoutParams(catch_chances=True, sticky_probability=0.1), info)
-    assert given.catch.response.sticky == 0.1
+    assert given.catch.model.response.sticky == 0.1
