@@ -13,7 +13,14 @@ from __future__ import annotations
 
 from typing import Annotated, Any, ClassVar, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    ValidationError,
+    field_validator,
+    model_validator,
+)
 from pydantic_core import InitErrorDetails
 
 from pct_core.spec import switches
@@ -726,12 +733,13 @@ units:
         None, min_length=1, description="The presses a follow-up step may make (default: the "
         "candidates' presses, in their order).")
 
-    @model_validator(mode="after")
-    def _candidates_named(self) -> LookaheadSpec:
-        if RESERVED_CANDIDATE in self.candidates:
+    @field_validator("candidates")
+    @classmethod
+    def _candidates_named(cls, candidates: dict[str, int]) -> dict[str, int]:
+        if RESERVED_CANDIDATE in candidates:
             raise ValueError(f"a candidate may not be named {RESERVED_CANDIDATE!r} (the "
                              f"signal <name>.{RESERVED_CANDIDATE} is the look-ahead's own)")
-        return self
+        return candidates
 
 
 class HierarchySpec(StrictModel):

@@ -35,6 +35,26 @@ def case(old: str, new: str) -> str:
     return VALID.replace(old, new, 1)
 
 
+LOOKAHEAD = """\
+lookahead:
+  catch:
+    model: paddle_response
+    candidates: {rest: 0, right: 1, left: -1}
+    horizon: 2
+"""
+
+
+def look(line: str) -> str:
+    """VALID with a look-ahead whose line starting like ``line`` is replaced by it."""
+    key = line.split(":")[0]
+    lines = LOOKAHEAD.splitlines(keepends=True)
+    if any(old.startswith(key + ":") for old in lines):
+        lines = [line if old.startswith(key + ":") else old for old in lines]
+    else:
+        lines.append(line)
+    return VALID + "".join(lines)
+
+
 CASES = {
     "yaml syntax": (case("  plugin: breakout\n", "  plugin: [breakout\n"), "",
                     "YAML syntax error"),
@@ -139,6 +159,29 @@ CASES = {
                        "NOOP, FIRE, RIGHT, LEFT)"),
     "bad unit name": (case("  press:\n", "  2press:  # <-\n").replace("{unit: distance}", "0"),
                       "units.2press", "invalid name '2press'"),
+    # look-ahead (lookahead:)
+    "unknown forward model": (look("    model: paddle_respons  # <-\n"), "lookahead.catch.model",
+                              "unknown forward model 'paddle_respons' (allowed: "
+                              "paddle_response)"),
+    "bad forward model parameter": (look("    params: {step_px: -2}  # <-\n"),
+                                    "lookahead.catch.params.step_px",
+                                    "-2 is out of range (allowed: more than 0)"),
+    "unknown forward model parameter": (look("    params: {stepx: 5}  # <-\n"),
+                                        "lookahead.catch.params.stepx",
+                                        "unknown key (allowed: step_px, follow, sticky, "),
+    "horizon too long": (look("    horizon: 9  # <-\n"), "lookahead.catch.horizon",
+                         "9 is out of range (allowed: 1 to 4)"),
+    "no candidates": (look("    candidates: {}  # <-\n"), "lookahead.catch.candidates",
+                      "at least 1"),
+    "candidate named active": (look("    candidates: {active: 0, right: 1}  # <-\n"),
+                               "lookahead.catch.candidates",
+                               "a candidate may not be named 'active'"),
+    "candidate press not a number": (look("    candidates: {rest: none}  # <-\n"),
+                                     "lookahead.catch.candidates.rest", "expected an integer"),
+    "look-ahead signal that is not a candidate": (
+        case("    reference: 0\n", "    reference: {signal: catch.up}  # <-\n")
+        + LOOKAHEAD, "units.distance.reference.signal",
+        "unknown signal 'catch.up' of perception 'breakout' (allowed: "),
 }
 
 

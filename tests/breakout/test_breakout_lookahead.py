@@ -1,0 +1,100 @@
+"""Breakout's catch as a look-ahead of the core, on the real emulator (issue 27).
+
+``breakout-v5.yaml`` now writes the catch as ``lookahead: {catch: {model: paddle_response,
+...}}``: the perceiver only reports the paddle and the ball (state ``paddle_ball``), and the
+core scores rest, RIGHT and LEFT. A spec written the 0.3 way (``catch_chances: true`` and the
+signals ``contact_near``, ``catch_rest``, ...) still plays: the two play the same actions,
+step for step, with the same numbers; and each score is the best of the plans that begin
+with its press, every plan enumerated here.
+"""
+
+from __future__ import annotations
+
+import itertools
+
+import pytest
+from support import ROOT
+
+from pct_core.binding.check import check_spec, load_checked_spec
+from pct_core.binding.envs import make_env
+from pct_core.play.agent import Agent
+from pct_core.plugins.registry import load_plugins
+from pct_core.spec.load import load_spec
+
+SPEC = ROOT / "hierarchies" / "breakout-v5.yaml"
+STEPS = 700
+
+SECTION = """\
+lookahead:
+  # the chance that the paddle meets the ball within two steps, for each press now (each then
+  # followed by the best press): the paddle's response to sticky presses (pct_breakout.contact)
+  catch:
+    model: paddle_response
+    candidates: {rest: 0, right: 1, left: -1}
+    horizon: 2
+"""
+OLD_NAMES = {"catch.active": "contact_near", "catch.rest": "catch_rest",
+             "catch.right": "catch_right", "catch.left": "catch_left"}
+
+
+def old_form(text: str) -> str:
+    """breakout-v5.yaml as it was written before ``lookahead:`` (``catch_chances: true``)."""
+    assert SECTION in text
+    text = text.replace(SECTION, "").replace(
+        "    bounces_keep_speed: true", "    catch_chances: true\n    bounces_keep_speed: true")
+    for new, old in OLD_NAMES.items():
+        assert new in text
+        text = text.replace(new, old)
+    return text
+
+
+@pytest.fixture(scope="module")
+def played(tmp_path_factory) -> list[tuple[int, int, list[float], list[float], list[float]]]:
+    """Each step of both forms from one seed: (action new, action old, catch signals new,
+    old, and the best of every enumerated plan for each press)."""
+    old_path = tmp_path_factory.mktemp("old") / "breakout-v5-0.3.yaml"
+    old_path.write_text(old_form(SPEC.read_text(encoding="utf-8")), encoding="utf-8")
+    new = load_checked_spec(SPEC)
+    old = check_spec(load_spec(old_path), load_plugins())
+    agents = [Agent(new), Agent(old)]
+    envs = [make_env(new.spec.env), make_env(old.spec.env)]
+    frames = [env.reset(seed=4)[0] for env in envs]
+    for agent, frame in zip(agents, frames):
+        agent.reset(frame, 4)
+    model = agents[0]._lookaheads[0][0].model
+    rows = []
+    for _ in range(STEPS):
+        actions = [agent.act(frame) for agent, frame in zip(agents, frames)]
+        new_signals, old_signals = agents[0].signals, agents[1].signals
+        state = agents[0].perceiver.model_state("paddle_ball")
+        situation = model.situation(state, 2)
+        every = [0.0, 0.0, 0.0] if situation is None else [
+            max(model.score(situation, plan) for plan in itertools.product((0, 1, -1), repeat=2)
+                if plan[0] == first) for first in (0, 1, -1)]
+        rows.append((actions[0], actions[1], [new_signals[n] for n in OLD_NAMES],
+                     [old_signals[n] for n in OLD_NAMES.values()], every))
+        steps = [env.step(action) for env, action in zip(envs, actions)]
+        frames = [step[0] for step in steps]
+        if any(step[2] or step[3] for step in steps):
+            break
+    for env in envs:
+        env.close()
+    return rows
+
+
+def test_the_lookahead_plays_the_same_actions_as_catch_chances(played):
+    assert len(played) == STEPS
+    assert [row[0] for row in played] == [row[1] for row in played]
+    assert [row[2] for row in played] == [row[3] for row in played]
+
+
+def test_the_catch_is_scored_near_contact_and_chosen(played):
+    active = [row for row in played if row[2][0] == 1.0]
+    assert len(active) > 40
+    assert all(0.0 <= value <= 1.0 for row in active for value in row[2][1:])
+    assert all(row[2] == [0.0, 0.0, 0.0, 0.0] for row in played if row[2][0] == 0.0)
+    assert any(max(row[2][1:]) > min(row[2][1:]) for row in active)  # the presses differ
+
+
+def test_each_score_is_the_best_of_every_plan_beginning_with_its_press(played):
+    assert all(row[2][1:] == row[4] for row in played)
