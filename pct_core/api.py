@@ -53,14 +53,25 @@ calls it with every action it takes, right after choosing it and before the
 emulator plays it (an index into the environment's action set:
 ``EnvInfo.action_meanings[action]`` is its meaning); the next ``perceive`` sees
 the frame that action led to. It is an efference copy, for a perceiver that
-models the consequences of the agent's own presses (Breakout's
-``catch_chances``: where the paddle will be at the ball's contact frames,
-given the presses already made); the perceiver still chooses nothing. A
+models the consequences of the agent's own presses (Breakout's perceiver
+keeps the presses made and reports them in its ``paddle_ball`` state, for the
+``paddle_response`` forward model); the perceiver still chooses nothing. A
 perceiver without it is stepped exactly as before. It is not called for the
 no-op starts of a protocol (they are played before ``reset``). Example::
 
     def note_action(self, action):
         self.last_press = self.press_of_meaning[action]
+
+**Look-ahead** (optional, added after 0.3). A plugin may also register forward
+models (hook :func:`pct_register_forward_models`, :class:`ForwardModelEntry`). A
+model reads a *state* that a perceiver reports: the provider lists the kinds in
+``states`` and its perceivers offer ``model_state(kind)``
+(:class:`StateReportingPerceiver`), what is, never a choice. A spec's
+``lookahead:`` section names the model, candidate presses and a horizon; every step
+the core scores each candidate by the best plan that begins with its press
+(:class:`Lookahead`, :func:`best_scores`) and adds the signals
+``<name>.<candidate>`` and ``<name>.active`` for a ``choose`` switch to pick from.
+See docs/plugins.md, "Look-ahead".
 
 **Overlays.** A perceiver may also offer the optional method ``annotations()
 -> list[Annotation]`` describing what its last ``perceive`` call found, as
