@@ -23,6 +23,7 @@ the environment and the perception plugin. Edges:
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 
 from pct_core.binding.check import CheckedSpec, core_signals
@@ -31,6 +32,12 @@ from pct_core.spec.model import ActuatorSpec, PerceptionInput, ReferenceInput, U
 TEXT_EXTENSIONS = (".dot", ".gv", ".md", ".mmd")
 PICTURE_EXTENSIONS = (".png", ".svg")
 DRAW_EXTENSIONS = (".dot", ".gv", ".md", ".mmd", ".png", ".svg")
+
+
+def _node_id(kind: str, name: str) -> str:
+    """``<kind>_<name>``, a valid DOT and Mermaid id: a character other than a letter, digit or
+    ``_`` (the ``.`` of a look-ahead's ``catch.rest``) is written as ``_<hex>_``."""
+    return f"{kind}_" + re.sub(r"[^A-Za-z0-9_]", lambda m: f"_{ord(m.group()):x}_", name)
 
 
 @dataclass(frozen=True)
@@ -190,19 +197,20 @@ def hierarchy_graph(checked: CheckedSpec) -> Graph:
                     used.append(source)
                 label = " ".join(p for p in ("reference", scaling,
                                              "" if weight == 1 else _weight(weight)) if p)
-                graph.edges.append(Edge(f"{kind}_{source}", target, "reference", label))
+                graph.edges.append(Edge(_node_id(kind, source), target, "reference", label))
         for source, weight in unit.perception.units.items():
             graph.edges.append(Edge(f"unit_{source}", target, "perception",
                                     "perception" + ("" if abs(weight) == 1 else
                                                     " " + _weight(weight))))
         for signal, weight in unit.perception.signals.items():
             used.append(signal)
-            graph.edges.append(Edge(f"signal_{signal}", target, "perception",
+            graph.edges.append(Edge(_node_id("signal", signal), target, "perception",
                                     "" if abs(weight) == 1 else _weight(weight)))
         params = checked.outputs[name][1]
         for path, signal in params.signals():
             used.append(signal)
-            graph.edges.append(Edge(f"signal_{signal}", target, "perception", str(path[0])))
+            graph.edges.append(Edge(_node_id("signal", signal), target, "perception",
+                                    str(path[0])))
         for path, reference in params.references():
             label = " ".join(str(p) for p in path)
             for kind, weights in (("unit", reference.unit_weights()),
@@ -210,7 +218,7 @@ def hierarchy_graph(checked: CheckedSpec) -> Graph:
                 for source in weights:
                     if kind == "signal":
                         used.append(source)
-                    graph.edges.append(Edge(f"{kind}_{source}", target, "reference", label))
+                    graph.edges.append(Edge(_node_id(kind, source), target, "reference", label))
     actuator = spec.actuator
     launch = actuator.launch
     launch_action = launch.action or checked.provider.launch_action
@@ -221,7 +229,8 @@ def hierarchy_graph(checked: CheckedSpec) -> Graph:
         used.append(launch_signal)
     graph.add(Node("actuator", "actuator", "actuator", tuple(lines), graph.max_level + 1))
     if launch.enabled and launch_action and launch_signal:
-        graph.edges.append(Edge(f"signal_{launch_signal}", "actuator", "perception", "launch"))
+        graph.edges.append(Edge(_node_id("signal", launch_signal), "actuator", "perception",
+                                "launch"))
     if actuator.axes is None:
         input_unit = actuator.input or list(spec.units)[-1]
         graph.edges.append(Edge(f"unit_{input_unit}", "actuator", "drive", "output"))
@@ -229,8 +238,10 @@ def hierarchy_graph(checked: CheckedSpec) -> Graph:
         graph.edges.append(Edge(f"unit_{axis.input}", "actuator", "drive", name))
     env_level = graph.max_level + 2
     graph.add(Node("env", "env", spec.env.id, ("the game (ALE)",), env_level))
+    looks = tuple(f"look-ahead {item.name}: {item.entry.name}, horizon {item.spec.horizon}"
+                  for item in checked.lookahead)
     graph.add(Node("perception", "perception", f"perception '{checked.provider.name}'",
-                   ("from pixels",), env_level))
+                   ("from pixels", *looks), env_level))
     graph.edges.append(Edge("actuator", "env", "action", "action"))
     graph.edges.append(Edge("env", "perception", "frames", "frame"))
     seen: set[str] = set()
@@ -239,9 +250,9 @@ def hierarchy_graph(checked: CheckedSpec) -> Graph:
         if signal in seen:
             continue
         seen.add(signal)
-        graph.add(Node(f"signal_{signal}", "signal", signal, ()))
+        graph.add(Node(_node_id("signal", signal), "signal", signal, ()))
         source = "actuator" if signal in core else "perception"
-        graph.edges.append(Edge(source, f"signal_{signal}", "signals", ""))
+        graph.edges.append(Edge(source, _node_id("signal", signal), "signals", ""))
     # Signal nodes sit one row below the first unit that uses them.
     first_use: dict[str, int] = {}
     for edge in graph.edges:

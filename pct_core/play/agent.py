@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from operator import itemgetter
 
 import numpy as np
@@ -63,36 +63,22 @@ class Agent:
         if self._order is not None:
             self.act = self._act_by_position  # type: ignore[method-assign]
 
-    def _build_lookaheads(self) -> tuple[tuple[Lookahead, object], ...]:
-        """Each look-ahead of the spec with its model built, and the perceiver's
-        ``model_state``."""
-        checked, perceiver = self.checked, self.perceiver
+    def _build_lookaheads(self) -> tuple[tuple[Lookahead, Callable[[str], object]], ...]:
+        """Each look-ahead of the spec, with the perceiver's ``model_state``."""
+        checked = self.checked
         if not checked.lookahead:
             return ()
-        state = getattr(perceiver, "model_state", None)
+        state = getattr(self.perceiver, "model_state", None)
         if not callable(state):
             raise PerceptionError(f"perception '{checked.provider.name}' declares states but "
                                   "its perceiver has no model_state(kind) method")
-        out = []
-        for item in checked.lookahead:
-            try:
-                model = item.entry.factory(item.params, checked.env_info)
-            except (Exception, SystemExit) as exc:  # the plugin's code: one line, exit code 1
-                raise PerceptionError(f"forward model '{item.entry.name}' of look-ahead "
-                                      f"'{item.name}' could not be built: "
-                                      f"{exception_line(exc)}") from None
-            section = item.spec
-            follow = () if section.follow is None else follow_ups(section.follow,
-                                                                   section.horizon)
-            out.append((Lookahead(item.name, model, tuple(section.candidates.items()),
-                                  section.horizon, item.entry.state, follow), state))
-        return tuple(out)
+        return tuple((look, state) for look in lookaheads_of(checked))
 
     def _look(self) -> list[float]:
         """This step's look-ahead signals, every look-ahead's in order."""
         values: list[float] = []
         for look, state in self._lookaheads:
-            values += look.values(state(look.state))  # type: ignore[operator]
+            values += look.values(state(look.state))
         return values
 
     def _signal_order(self, name: str, declared: tuple[str, ...]) -> tuple[str, ...] | None:
@@ -210,3 +196,21 @@ class Agent:
         if not math.isfinite(value):
             raise PerceptionError(f"perception '{name}' returned {value} for signal "
                                   f"'{signal}' (signals must be finite numbers)")
+
+
+def lookaheads_of(checked: CheckedSpec) -> tuple[Lookahead, ...]:
+    """The spec's look-aheads, each with its forward model built for the spec's environment
+    (a model that cannot be built: :class:`~pct_core.errors.PerceptionError`, one line)."""
+    out = []
+    for item in checked.lookahead:
+        try:
+            model = item.entry.factory(item.params, checked.env_info)
+        except (Exception, SystemExit) as exc:  # the plugin's code: one line, exit code 1
+            raise PerceptionError(f"forward model '{item.entry.name}' of look-ahead "
+                                  f"'{item.name}' could not be built: "
+                                  f"{exception_line(exc)}") from None
+        section = item.spec
+        follow = () if section.follow is None else follow_ups(section.follow, section.horizon)
+        out.append(Lookahead(item.name, model, tuple(section.candidates.items()),
+                             section.horizon, item.entry.state, follow))
+    return tuple(out)

@@ -74,7 +74,8 @@ def paddle_model(step_px: float, follow: float, sticky: float | None, env: EnvIn
     """The forward model for one environment (``sticky`` None: the environment's)."""
     if sticky is None:
         sticky = env.repeat_action_probability if env is not None else 0.0
-    return PaddleContact(PaddleResponse(step_px, follow, frameskip, sticky, **more))  # type: ignore[arg-type]
+    response = PaddleResponse(step_px, follow, frameskip, sticky, **more)  # type: ignore[arg-type]
+    return PaddleContact(response)
 
 
 def make_forward_model(params: PaddleResponseParams | None, env: EnvInfo) -> PaddleContact:

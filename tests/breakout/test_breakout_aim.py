@@ -10,6 +10,7 @@ from pct_breakout.perception import BreakoutParams, BreakoutPerceiver
 from pct_core.api import EnvInfo
 from pct_core.binding.check import check_spec
 from pct_core.control.hierarchy import Hierarchy
+from pct_core.play.agent import lookaheads_of
 from pct_core.plugins.registry import load_plugins
 from pct_core.spec.load import load_spec
 
@@ -83,8 +84,10 @@ def test_the_aim_units_break_a_loop_after_1500_frames_and_let_go_after_4000(name
     """A ball that falls forever without a brick: offset 0, then +-3 (aim), then 30 (let go)."""
     h = _aim_units(name)
     h.reset(0)
-    params = check_spec(load_spec(HIERARCHIES / name), load_plugins()).params  # the spec's own
+    checked = check_spec(load_spec(HIERARCHIES / name), load_plugins())
+    params = checked.params  # the spec's own
     perceiver = _perceiver(frameskip, **{**params.model_dump(), "brick_rows": 0})
+    looks = lookaheads_of(checked)  # breakout-v5's catch, as the agent runs it
     frame = np.zeros((210, 160), np.uint8)
     frame[189:193, 72:88] = 200  # the paddle
     perceiver.reset(frame)
@@ -95,6 +98,8 @@ def test_the_aim_units_break_a_loop_after_1500_frames_and_let_go_after_4000(name
         top = int(y)
         f[top:top + 4, 60:62] = 200  # the ball, bouncing between y 100 and the paddle
         s = perceiver.perceive(f)
+        for look in looks:
+            s.update(zip(look.signal_names, look.values(perceiver.model_state(look.state))))
         h.step({**s, "press_rate": 0.0})
         aim = h.units["aim"].output
         offsets.append((s["steps_since_brick"] * frameskip, aim, s["final_descent"]))

@@ -289,3 +289,18 @@ def test_a_third_party_cannot_take_a_built_in_models_name(tmp_path, monkeypatch)
         "forward model 'paddle_response' is already registered by another plugin; this plugin "
         "is left out"]
     assert loaded.forward_models["paddle_response"].summary != "theirs"
+
+
+def test_a_forward_model_that_cannot_be_built_is_one_line(tmp_path):
+    def broken(params, env):
+        raise RuntimeError("no model today")
+
+    spec = checked(tmp_path)
+    item = spec.lookahead[0]
+    spec = spec.__class__(**{**spec.__dict__, "lookahead": (
+        item.__class__(item.name, item.spec, ForwardModelEntry("reach", "", "target", broken),
+                       item.params),)})
+    with pytest.raises(PerceptionError) as caught:
+        Agent(spec)
+    assert str(caught.value) == ("forward model 'reach' of look-ahead 'step' could not be "
+                                 "built: RuntimeError: no model today")

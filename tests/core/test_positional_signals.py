@@ -106,7 +106,8 @@ SHIPPED = ["hierarchies/breakout.yaml", "hierarchies/pong.yaml", "hierarchies/br
 @pytest.mark.parametrize("path", SHIPPED)
 def test_a_shipped_hierarchy_reads_by_position_as_it_reads_by_name(path):
     checked_spec = load_checked_spec(ROOT / path, load_plugins())
-    assert_same_steps(checked_spec, list(checked_spec.signals or checked_spec.provider.signals))
+    assert_same_steps(checked_spec, list(checked_spec.signals or checked_spec.provider.signals)
+                      + list(checked_spec.lookahead_signals))
 
 
 AXES = """\
