@@ -23,11 +23,18 @@ the drawn paddle's centre stays within ``left_min + (w-1)/2`` and ``left_max + (
 
 from __future__ import annotations
 
+import functools
+import math
 from collections import deque
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
+import numpy as np
+
 from pct_perception.paddle_response import History, PaddleResponse
+
+INSTALL = ("the compiled paddle_response kernel needs numba: pip install 'pctagent[fast]' (or "
+           "kernel: python)")
 
 HISTORY_STEPS = 8
 """Presses (and positions) remembered: enough for the paddle's lag to be forgotten."""
@@ -115,11 +122,32 @@ Situation = tuple[History, list[float | None], float, float, float]
 frame it can be met (else None), the reach and the paddle centre's bounds."""
 
 
+def compiled_kernel() -> Callable[..., float]:
+    """The compiled hit probability (numba compiles it at its first call, or loads it from its
+    on-disk cache); ImportError with what to install when numba is missing."""
+    try:
+        from pct_perception import _paddle_kernel
+    except ImportError as exc:
+        if exc.name != "numba":
+            raise
+        raise ImportError(INSTALL) from None
+    return _paddle_kernel.hit_probability
+
+
 @dataclass(frozen=True)
 class PaddleContact:
-    """The forward model: the chance that a plan of presses meets the ball."""
+    """The forward model: the chance that a plan of presses meets the ball.
+
+    With ``compiled`` the hit probability runs in a numba kernel on arrays
+    (:mod:`pct_perception._paddle_kernel`), with the same numbers bit for bit.
+    """
 
     response: PaddleResponse
+    compiled: bool = False
+
+    def __post_init__(self) -> None:
+        if self.compiled:
+            compiled_kernel()  # numba missing: the one-line ImportError now, not mid-episode
 
     def situation(self, state: PaddleBallState, horizon: int) -> Situation | None:
         """The ball's frames of contact within ``horizon`` steps and the paddle's history;
@@ -135,12 +163,37 @@ class PaddleContact:
         low = geometry.left_min + (width - 1) / 2.0
         high = geometry.left_max + (width - 1) / 2.0
         history = self.response.states(list(state.history.done), list(state.history.seen))
-        return (history, [bx if meet else None for meet, bx in frames], width / 2.0, low, high)
+        targets = [bx if meet else None for meet, bx in frames]
+        if self.compiled:
+            return _CompiledSituation(history, targets, width / 2.0, low, high)  # type: ignore[return-value]
+        return (history, targets, width / 2.0, low, high)
 
     def score(self, situation: Situation, plan: tuple[int, ...]) -> float:
         """The chance (0..1) that some frame of contact finds the ball over the paddle."""
+        if self.compiled:
+            return min(1.0, self._compiled_score(situation, plan))  # type: ignore[arg-type]
         history, targets, reach, low, high = situation
         return min(1.0, self.response.hit_probability(history, plan, targets, reach, low, high))
+
+    def _compiled_score(self, situation: _CompiledSituation, plan: tuple[int, ...]) -> float:
+        """:meth:`PaddleResponse.hit_probability` through the compiled kernel."""
+        response = self.response
+        end = min(situation.last_target + 1, response.frameskip * len(plan))
+        frames, chances = self._plan_arrays(tuple(plan), situation.history.last, end)
+        return _kernel()(situation.weights, situation.drawn, situation.setpoints,
+                         situation.history.seen, frames, chances, situation.targets,
+                         situation.reach, situation.low, situation.high, response.step_px,
+                         response.follow, response.min_probability)
+
+    @functools.lru_cache(maxsize=4096)  # noqa: B019 (the model is frozen and hashable)
+    def _plan_arrays(self, plan: tuple[int, ...], last: int | None,
+                     end: int) -> tuple[np.ndarray, np.ndarray]:
+        """The sticky outcomes of a plan (``PaddleResponse._plan_inputs``) as arrays: per-frame
+        inputs (one row each) and their probabilities."""
+        combos = self.response._plan_inputs(plan, last, end)
+        frames = np.array([inputs for inputs, _ in combos], dtype=np.float64).reshape(
+            len(combos), end)
+        return frames, np.array([q for _, q in combos], dtype=np.float64)
 
     def ball_frames(self, ball: Ball, geometry: ContactGeometry,
                     steps: int) -> list[tuple[bool, float]]:
@@ -160,3 +213,27 @@ class PaddleContact:
                 x, fx = 2 * x_max - x, -fx
             out.append((top <= y <= bottom, x))
         return out
+
+
+@functools.cache
+def _kernel() -> Callable[..., float]:
+    return compiled_kernel()
+
+
+class _CompiledSituation:
+    """A situation as the compiled kernel takes it: the history's states and the targets as
+    float64 arrays (NaN: no target in that frame)."""
+
+    __slots__ = ("history", "targets", "reach", "low", "high", "weights", "drawn", "setpoints",
+                 "last_target")
+
+    def __init__(self, history: History, targets: list[float | None], reach: float,
+                 low: float, high: float) -> None:
+        self.history, self.reach, self.low, self.high = history, reach, low, high
+        states = history.states
+        self.weights = np.array([w for w, _, _ in states], dtype=np.float64)
+        self.drawn = np.array([d for _, d, _ in states], dtype=np.float64)
+        self.setpoints = np.array([s for _, _, s in states], dtype=np.float64)
+        self.targets = np.array([math.nan if t is None else t for t in targets],
+                                dtype=np.float64)
+        self.last_target = max(k for k, t in enumerate(targets) if t is not None)

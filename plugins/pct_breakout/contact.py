@@ -19,6 +19,8 @@ look-ahead: the perceiver then also reports ``contact_near``, ``catch_rest``,
 
 from __future__ import annotations
 
+from typing import Literal
+
 from pydantic import BaseModel, ConfigDict, Field
 
 from pct_core.api import EnvInfo, ForwardModelEntry, Lookahead
@@ -67,22 +69,25 @@ class PaddleResponseParams(BaseModel):
                                 "around the model's, for weighing past delays")
     min_probability: float = Field(1e-4, ge=0, lt=1, description="paths less likely than "
                                    "this are dropped")
+    kernel: Literal["python", "numba"] = Field(
+        "python", description="python: plain Python (no extra dependency); numba: the same "
+        "hit probabilities, bit for bit, from a compiled kernel (pip install 'pctagent[fast]')")
 
 
 def paddle_model(step_px: float, follow: float, sticky: float | None, env: EnvInfo | None,
-                 frameskip: int, **more: float) -> PaddleContact:
+                 frameskip: int, compiled: bool = False, **more: float) -> PaddleContact:
     """The forward model for one environment (``sticky`` None: the environment's)."""
     if sticky is None:
         sticky = env.repeat_action_probability if env is not None else 0.0
     response = PaddleResponse(step_px, follow, frameskip, sticky, **more)  # type: ignore[arg-type]
-    return PaddleContact(response)
+    return PaddleContact(response, compiled)
 
 
 def make_forward_model(params: PaddleResponseParams | None, env: EnvInfo) -> PaddleContact:
     """The registered factory of ``paddle_response``."""
     p = params or PaddleResponseParams()
     return paddle_model(p.step_px, p.follow, p.sticky, env, max(1, env.frameskip),
-                        max_delay=p.max_delay, motion_sigma=p.motion_sigma,
+                        p.kernel == "numba", max_delay=p.max_delay, motion_sigma=p.motion_sigma,
                         min_probability=p.min_probability)
 
 

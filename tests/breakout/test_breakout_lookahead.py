@@ -11,6 +11,7 @@ with its press, every plan enumerated here.
 from __future__ import annotations
 
 import itertools
+import sys
 
 import pytest
 from support import ROOT
@@ -46,6 +47,12 @@ def old_form(text: str) -> str:
         assert new in text
         text = text.replace(new, old)
     return text
+
+
+def compiled_form(text: str) -> str:
+    """breakout-v5.yaml with the model's compiled kernel (``kernel: numba``)."""
+    assert "    horizon: 2\n" in text
+    return text.replace("    horizon: 2\n", "    horizon: 2\n    params: {kernel: numba}\n", 1)
 
 
 @pytest.fixture(scope="module")
@@ -98,3 +105,49 @@ def test_the_catch_is_scored_near_contact_and_chosen(played):
 
 def test_each_score_is_the_best_of_every_plan_beginning_with_its_press(played):
     assert all(row[2][1:] == row[4] for row in played)
+
+
+def test_the_compiled_kernel_gives_the_same_chances_bit_for_bit(tmp_path):
+    """``kernel: numba``: the same catch signals and actions, step for step, as plain Python."""
+    pytest.importorskip("numba")
+    path = tmp_path / "breakout-v5-numba.yaml"
+    path.write_text(compiled_form(SPEC.read_text(encoding="utf-8")), encoding="utf-8")
+    specs = [load_checked_spec(SPEC), check_spec(load_spec(path), load_plugins())]
+    assert specs[1].lookahead[0].params.kernel == "numba"
+    agents = [Agent(spec) for spec in specs]
+    envs = [make_env(spec.spec.env) for spec in specs]
+    frames = [env.reset(seed=9)[0] for env in envs]
+    for agent, frame in zip(agents, frames):
+        agent.reset(frame, 9)
+    names = list(OLD_NAMES)
+    active = 0
+    for _ in range(STEPS):
+        actions = [agent.act(frame) for agent, frame in zip(agents, frames)]
+        python, compiled = ([agent.signals[n] for n in names] for agent in agents)
+        assert compiled == python and actions[0] == actions[1]
+        active += python[0] == 1.0
+        steps = [env.step(action) for env, action in zip(envs, actions)]
+        frames = [step[0] for step in steps]
+        if any(step[2] or step[3] for step in steps):
+            break
+    for env in envs:
+        env.close()
+    assert active > 40
+
+
+def test_without_numba_the_compiled_kernel_is_one_line_saying_what_to_install(monkeypatch):
+    from pct_breakout.contact import PaddleResponseParams, make_forward_model
+
+    import pct_perception
+    from pct_core.api import EnvInfo
+
+    monkeypatch.setitem(sys.modules, "numba", None)  # import numba: ImportError
+    monkeypatch.delitem(sys.modules, "pct_perception._paddle_kernel", raising=False)
+    monkeypatch.delattr(pct_perception, "_paddle_kernel", raising=False)
+    env = EnvInfo("ALE/Breakout-v5", (210, 160), "grayscale", 4, ("NOOP", "FIRE", "RIGHT",
+                                                                  "LEFT"), 0.25)
+    with pytest.raises(ImportError) as caught:
+        make_forward_model(PaddleResponseParams(kernel="numba"), env)
+    assert str(caught.value) == ("the compiled paddle_response kernel needs numba: pip install "
+                                 "'pctagent[fast]' (or kernel: python)")
+    assert make_forward_model(PaddleResponseParams(), env).response.sticky == 0.25
