@@ -47,7 +47,10 @@ no other colour of the game has in that channel.
   contact row and each shot (``shots``: offset and outgoing speed), by how many
   px the opponent would miss it. ``shot_margin_<i>`` is that margin for shot
   ``i`` at the predicted crossing (-1000 for a shot our paddle cannot reach,
-  or that is not given).
+  or that is not given). The shipped hierarchies now get the same margins from
+  the core's look-ahead (forward model ``opponent_margin``, :mod:`pct_pong.shots`,
+  on the state ``ball_crossing`` this perceiver reports); the signals stay for
+  the specs written before it.
 
 The perceiver chooses nothing: which shot to play, keeping it near contact,
 and varying the safe shot from return to return are units of the hierarchy
@@ -79,6 +82,7 @@ from pct_core.api import (
 )
 from pct_perception.anchored import AnchoredAxis
 from pct_perception.image import Region, byte_plane
+from pct_pong.shots import STATE, CrossingState
 from pct_pong.strategy import INFEASIBLE, OpponentModel, Shot, ShotTable
 
 Colour = Annotated[tuple[int, int, int], Strict(False)]
@@ -327,6 +331,9 @@ class PongPerceiver:
                               reach_frames=p.opponent_reach_frames)
         self.table = ShotTable(self.shots, model, math.floor(p.wall_top),
                                math.ceil(p.wall_bottom), paddle_top_range=p.paddle_top_range)
+        self.state = CrossingState(model, (math.floor(p.wall_top), math.ceil(p.wall_bottom)),
+                                   p.paddle_top_range)
+        """What the ``opponent_margin`` forward model reads (:meth:`model_state`)."""
         self._missing_shots = [INFEASIBLE] * (MAX_SHOTS - len(self.shots))
         self._half_paddle = (p.paddle_height - 1) / 2.0
         self._half_ball = (p.ball_height - 1) / 2.0
@@ -354,7 +361,7 @@ class PongPerceiver:
         self._turn = (0, self.ball_x, self.ball_top)
         self._tracking = False
         self._absent_since = 0
-        self.crossing_top = self.ball_top
+        self.crossing_top = self.state.crossing_top = self.ball_top
         self.steps_to_crossing = 0.0
         self.rally_hits = 0
         """Returns by our paddle since the ball was served."""
@@ -487,7 +494,7 @@ class PongPerceiver:
                 steps = 0.0
                 crossing = self.ball_top
         self.ball_vx, self.ball_vy = vx, vy
-        self.crossing_top = crossing
+        self.crossing_top = self.state.crossing_top = crossing
         self.steps_to_crossing = steps
         margins = self.table.row_margins(crossing)
         signals = {
@@ -511,6 +518,13 @@ class PongPerceiver:
         for i, margin in enumerate(margins + self._missing_shots):
             signals[f"shot_margin_{i}"] = margin
         return signals
+
+    def model_state(self, kind: str) -> CrossingState:
+        """The state of kind ``ball_crossing`` as of the last :meth:`perceive` (the same
+        object, updated each frame): what the ``opponent_margin`` forward model reads."""
+        if kind != STATE:
+            raise ValueError(f"the Pong perceiver reports no state {kind!r} (allowed: {STATE})")
+        return self.state
 
     def annotations(self) -> list[Annotation]:
         """What the last frame showed, for ``pct record`` (never called on the hot path)."""

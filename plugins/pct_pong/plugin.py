@@ -4,8 +4,9 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from pct_core.api import PerceptionProvider, hookimpl
+from pct_core.api import ForwardModelEntry, PerceptionProvider, hookimpl
 from pct_pong.perception import RETIRED_SIGNALS, SIGNALS, PongParams, make_perceiver
+from pct_pong.shots import FORWARD_MODEL, STATES
 
 PROVIDER = PerceptionProvider(
     name="pong",
@@ -19,6 +20,7 @@ PROVIDER = PerceptionProvider(
     launch_signal="serve_needed",
     retired_signals=RETIRED_SIGNALS,
     games=("pong",),
+    states=STATES,
 )
 
 
@@ -26,3 +28,10 @@ PROVIDER = PerceptionProvider(
 def pct_register_perceptions(register: Callable[[PerceptionProvider], None]) -> None:
     """Contribute the ``pong`` perception."""
     register(PROVIDER)
+
+
+@hookimpl
+def pct_register_forward_models(register: Callable[[ForwardModelEntry], None]) -> None:
+    """Contribute the ``opponent_margin`` forward model (by how much the opponent misses a
+    shot)."""
+    register(FORWARD_MODEL)
