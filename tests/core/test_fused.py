@@ -223,7 +223,7 @@ def test_a_shipped_hierarchy_steps_as_the_general_path_on_random_signals(path):
     perceptions = {n: make_input_function(spec.units[n].perception, general.units)
                    for n in spec.units}
     rng = np.random.default_rng(7)
-    names = list(checked.provider.signals)
+    names = list(checked.provider.signals) + list(checked.lookahead_signals)
     for step in range(400):  # values around the thresholds the units compare with, and some far
         signals = {n: float(rng.choice([rng.uniform(-2, 2), rng.uniform(-200, 200),
                                         rng.integers(0, 3), rng.uniform(1400, 4100)]))
