@@ -77,6 +77,12 @@ class Lookahead:
         if not self.follow:
             object.__setattr__(self, "follow",
                                follow_ups([press for _, press in self.candidates], self.horizon))
+        plans = tuple(tuple((first, *rest) for rest in self.follow) for _, first in self.candidates)
+        object.__setattr__(self, "_plans", plans)
+        """Every candidate's plans, built once: :func:`best_scores` without building tuples."""
+        object.__setattr__(self, "_single", tuple(p[0] for p in plans)
+                           if all(len(p) == 1 for p in plans) else None)
+        """With one plan per candidate (horizon 1): those plans, scored with no max."""
 
     @property
     def signal_names(self) -> tuple[str, ...]:
@@ -90,8 +96,12 @@ class Lookahead:
         situation = model.situation(state, self.horizon)
         if situation is None:
             return [0.0] * (len(self.candidates) + 1)
-        scores = best_scores(model.score, situation, [p for _, p in self.candidates], self.follow)
-        return [1.0, *(float(s) for s in scores)]
+        score = model.score
+        single = self._single  # type: ignore[attr-defined]
+        if single is not None:
+            return [1.0, *[score(situation, plan) for plan in single]]
+        return [1.0, *[max(score(situation, plan) for plan in plans)  # as best_scores does
+                       for plans in self._plans]]  # type: ignore[attr-defined]
 
 
 def signal_name(lookahead: str, candidate: str) -> str:

@@ -75,11 +75,35 @@ class Agent:
         return tuple((look, state) for look in lookaheads_of(checked))
 
     def _look(self) -> list[float]:
-        """This step's look-ahead signals, every look-ahead's in order."""
-        values: list[float] = []
-        for look, state in self._lookaheads:
-            values += look.values(state(look.state))
+        """This step's look-ahead signals, every look-ahead's in order, checked as the
+        perceiver's are (one sum; a score that is not a finite number stops the episode)."""
+        looks = self._lookaheads
+        if len(looks) == 1:
+            look, state = looks[0]
+            values = look.values(state(look.state))
+        else:
+            values = []
+            for look, state in looks:
+                values += look.values(state(look.state))
+        try:
+            total = sum(values)
+            if total - total != 0.0:
+                self._check_look(values)
+        except TypeError:
+            self._check_look(values)
         return values
+
+    def _check_look(self, values: list[object]) -> None:
+        """Raise naming the look-ahead signal whose value is not a finite number."""
+        for name, value in zip(self._look_names, values):
+            if isinstance(value, str) or not isinstance(value, (int, float, np.number)) \
+                    or not math.isfinite(value):
+                look = name.split(".", 1)[0]
+                model = next(item.entry.name for item in self.checked.lookahead
+                             if item.name == look)
+                raise PerceptionError(f"look-ahead '{look}' (forward model '{model}') gave "
+                                      f"{value!r:.40} for signal '{name}' (scores must be "
+                                      "finite numbers)")
 
     def _signal_order(self, name: str, declared: tuple[str, ...]) -> tuple[str, ...] | None:
         """The perceiver's ``signal_order`` (checked: the declared signals, each once), or None

@@ -73,16 +73,18 @@ class OpponentMargin:
 
     def __init__(self, shots: list[Shot]) -> None:
         self.shots = shots
-        self._tables: dict[tuple, ShotTable] = {}
-        """The shot table of each field seen (one per perceiver, in practice)."""
+        self._field: tuple | None = None
+        self._table: ShotTable | None = None
+        """The shot table of the last field seen (one per perceiver, in practice)."""
 
     def situation(self, state: CrossingState, horizon: int) -> list[float]:
         """Every shot's margin at the predicted crossing (always something to score)."""
-        key = (state.opponent, state.rows, state.paddle_top_range)
-        table = self._tables.get(key)
-        if table is None:
-            table = self._tables[key] = ShotTable(self.shots, state.opponent, *state.rows,
-                                                  paddle_top_range=state.paddle_top_range)
+        field = (state.opponent, state.rows, state.paddle_top_range)
+        table = self._table
+        if table is None or field != self._field:  # a tuple of the same objects: cheap
+            table = self._table = ShotTable(self.shots, state.opponent, *state.rows,
+                                            paddle_top_range=state.paddle_top_range)
+            self._field = field
         return table.row_margins(state.crossing_top)
 
     def score(self, situation: list[float], plan: tuple[int, ...]) -> float:

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import importlib.metadata as metadata
 import itertools
+import math
 import sys
 import zlib
 
@@ -232,8 +233,8 @@ def test_the_shipped_model_on_a_perception_without_its_state_is_one_line(write_y
     assert main(["validate", str(path)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert f"{path}:5: lookahead.catch.model: forward model 'paddle_response' reads state " \
-           "'paddle_ball', which perception 'pong' does not report (it reports no state for " \
-           "forward models)" in err
+           "'paddle_ball', which perception 'pong' does not report (allowed: opponent_margin)" \
+           in err
 
 
 # --- the hook -----------------------------------------------------------------------------
@@ -304,3 +305,41 @@ def test_a_forward_model_that_cannot_be_built_is_one_line(tmp_path):
         Agent(spec)
     assert str(caught.value) == ("forward model 'reach' of look-ahead 'step' could not be "
                                  "built: RuntimeError: no model today")
+
+
+@pytest.mark.parametrize("bad", [math.nan, math.inf, "high"])
+def test_a_score_that_is_not_a_finite_number_stops_the_episode_naming_the_signal(tmp_path, bad):
+    class Broken(Reach):
+        def score(self, situation, plan):
+            return bad if plan[0] == 1 else 0.0
+
+    spec = checked(tmp_path)
+    item = spec.lookahead[0]
+    entry = ForwardModelEntry("reach", "", "target", lambda params, env: Broken())
+    spec = spec.__class__(**{**spec.__dict__, "lookahead": (
+        item.__class__(item.name, item.spec, entry, item.params),)})
+    env = make_env(spec.spec.env)
+    frame, _ = env.reset(seed=1)
+    env.close()
+    agent = Agent(spec)
+    agent.reset(frame, 1)
+    agent.act(frame)  # no target: nothing scored
+    agent.perceiver.values["a"] = 2.0
+    with pytest.raises(PerceptionError) as caught:
+        agent.act(frame)
+    assert str(caught.value) == (f"look-ahead 'step' (forward model 'reach') gave {bad!r} for "
+                                 "signal 'step.up' (scores must be finite numbers)")
+
+
+@given(PRESSES, st.integers(1, 4), st.integers(0, 2**32 - 1))
+def test_a_lookahead_scores_as_best_scores(presses, horizon, seed):
+    class Table:
+        def situation(self, state, horizon):
+            return state
+
+        score = staticmethod(table(seed))
+
+    look = Lookahead("t", Table(), tuple((f"c{i}", p) for i, p in enumerate(presses)), horizon,
+                     "s")
+    assert look.values("now") == [1.0, *best_scores(table(seed), "now", presses,
+                                                    follow_ups(presses, horizon))]
