@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import itertools
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, Protocol, runtime_checkable
 
 Plan = tuple[int, ...]
@@ -72,6 +72,10 @@ class Lookahead:
     """The kind of state the model reads from the perceiver (``model_state(state)``)."""
     follow: tuple[Plan, ...] = ()
     """The follow-up presses searched (:func:`follow_ups`); empty: of the candidates' presses."""
+    _plans: tuple[tuple[Plan, ...], ...] = field(init=False, repr=False, compare=False)
+    """Every candidate's plans, built once: :func:`best_scores` without building tuples."""
+    _single: tuple[Plan, ...] | None = field(init=False, repr=False, compare=False)
+    """With one plan per candidate (horizon 1): those plans, scored with no max."""
 
     def __post_init__(self) -> None:
         if not self.follow:
@@ -79,10 +83,8 @@ class Lookahead:
                                follow_ups([press for _, press in self.candidates], self.horizon))
         plans = tuple(tuple((first, *rest) for rest in self.follow) for _, first in self.candidates)
         object.__setattr__(self, "_plans", plans)
-        """Every candidate's plans, built once: :func:`best_scores` without building tuples."""
         object.__setattr__(self, "_single", tuple(p[0] for p in plans)
                            if all(len(p) == 1 for p in plans) else None)
-        """With one plan per candidate (horizon 1): those plans, scored with no max."""
 
     @property
     def signal_names(self) -> tuple[str, ...]:
@@ -97,11 +99,11 @@ class Lookahead:
         if situation is None:
             return [0.0] * (len(self.candidates) + 1)
         score = model.score
-        single = self._single  # type: ignore[attr-defined]
+        single = self._single
         if single is not None:
             return [1.0, *[score(situation, plan) for plan in single]]
         return [1.0, *[max(score(situation, plan) for plan in plans)  # as best_scores does
-                       for plans in self._plans]]  # type: ignore[attr-defined]
+                       for plans in self._plans]]
 
 
 def signal_name(lookahead: str, candidate: str) -> str:
