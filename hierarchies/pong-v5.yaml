@@ -10,18 +10,12 @@ env:
 perception:
   plugin: pong
   params:
+    shots:                       # aimed contact offset (ball top - paddle top, px) -> speed out
+      - {name: middle, offset: 6, vy: 0}         # the safe return
+      - {name: top_edge, offset: 2, vy: -2}      # towards the top edge (steep up)
+      - {name: bottom_edge, offset: 9.5, vy: 2}  # towards the bottom edge (steep down)
     away_target: centre
     opponent_reach_frames: 4     # the opponent still meets the ball up to 4 px past its column
-lookahead:
-  # by how many px the opponent would miss each shot at the predicted crossing (pct_pong.shots)
-  shot_margin:
-    model: opponent_margin
-    params:
-      shots:                     # aimed contact offset (ball top - paddle top, px) -> speed out
-        - {offset: 6, vy: 0}       # middle: the safe return
-        - {offset: 2, vy: -2}      # top_edge: towards the top edge (steep up)
-        - {offset: 9.5, vy: 2}     # bottom_edge: towards the bottom edge (steep down)
-    candidates: {middle: 0, top_edge: 1, bottom_edge: 2}
 units:
   # the shot: where on the paddle to meet the ball (game-specific, above the shared tree)
   lock:
@@ -38,9 +32,9 @@ units:
     switch:
       function: choose
       scores:
-        - {signal: shot_margin.middle}
-        - {signals: {shot_margin.top_edge: 1.0}, units: {urgency: 1.0}}
-        - {signals: {shot_margin.bottom_edge: 1.0}, units: {urgency: 1.0}}
+        - {signal: shot_margin_0}
+        - {signals: {shot_margin_1: 1.0}, units: {urgency: 1.0}}
+        - {signals: {shot_margin_2: 1.0}, units: {urgency: 1.0}}
       minimum: 2.0                # px an edge shot must beat the opponent by (4 before round 5)
       keep_above: 2.0             # a chosen edge shot is kept while it still does
       keep_while: {unit: lock}    # ... and near contact whatever the prediction says

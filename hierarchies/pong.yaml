@@ -1,6 +1,6 @@
 # Pong: the same four-level PCT tree as Breakout, from raw pixels, no training. Above the tree,
-# the shot: the units choose the shot the opponent misses by most (the look-ahead
-# shot_margin) and where on the paddle to meet the ball.
+# the shot: the units choose the shot the opponent misses by most (from the perceiver's
+# shot_margin_i) and where on the paddle to meet the ball.
 # Why these numbers: docs/results.md, "Pong in detail".
 name: pong
 description: Meet the ball at the paddle offset that sends it past the opponent.
@@ -9,16 +9,11 @@ env:
   kwargs: {obs_type: grayscale}
 perception:
   plugin: pong
-lookahead:
-  # by how many px the opponent would miss each shot at the predicted crossing (pct_pong.shots)
-  shot_margin:
-    model: opponent_margin
-    params:
-      shots:                     # aimed contact offset (ball top - paddle top, px) -> speed out
-        - {offset: 6, vy: 0}       # middle: the safe return
-        - {offset: 0, vy: -2}      # top_edge: steep up (the paddle's top 3 px)
-        - {offset: 12, vy: 2}      # bottom_edge: steep down (its bottom 4 px)
-    candidates: {middle: 0, top_edge: 1, bottom_edge: 2}
+  params:
+    shots:                       # aimed contact offset (ball top - paddle top, px) -> speed out
+      - {name: middle, offset: 6, vy: 0}         # the safe return
+      - {name: top_edge, offset: 0, vy: -2}      # steep up (the paddle's top 3 px)
+      - {name: bottom_edge, offset: 12, vy: 2}   # steep down (its bottom 4 px)
 units:
   # the shot: where on the paddle to meet the ball (game-specific, above the shared tree)
   lock:
@@ -28,7 +23,7 @@ units:
     description: the shot to play (0 safe); the one the opponent misses most, kept near contact
     switch:
       function: choose
-      scores: [{signal: shot_margin.middle}, {signal: shot_margin.top_edge}, {signal: shot_margin.bottom_edge}]
+      scores: [{signal: shot_margin_0}, {signal: shot_margin_1}, {signal: shot_margin_2}]
       minimum: 1.0                # px an edge shot must beat the opponent by
       keep_above: 1.0             # a chosen edge shot is kept while it still does
       keep_while: {unit: lock}    # ... and near contact whatever the prediction says

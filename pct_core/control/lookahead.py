@@ -44,6 +44,11 @@ class ForwardModel(Protocol):
         ...
 
 
+# Optional, for speed: ``score_plans(situation, plans) -> Sequence[float]``, the score of each
+# plan of ``plans`` (the same numbers ``score`` gives, in order). A model that has it is called
+# once per step for every plan of every candidate instead of once per plan.
+
+
 def follow_ups(presses: Sequence[int], horizon: int) -> tuple[Plan, ...]:
     """Every sequence of ``horizon - 1`` presses from ``presses`` (in their order, the last
     varying fastest): what may follow a candidate's first press. ``((),)`` for horizon 1."""
@@ -76,6 +81,11 @@ class Lookahead:
     """Every candidate's plans, built once: :func:`best_scores` without building tuples."""
     _single: tuple[Plan, ...] | None = field(init=False, repr=False, compare=False)
     """With one plan per candidate (horizon 1): those plans, scored with no max."""
+    _flat: tuple[Plan, ...] = field(init=False, repr=False, compare=False)
+    """Every candidate's plans, one after the other (for the model's ``score_plans``)."""
+    _batch: Callable[[Any, Sequence[Plan]], Sequence[float]] | None = field(
+        init=False, repr=False, compare=False)
+    """The model's optional ``score_plans``, or None."""
 
     def __post_init__(self) -> None:
         if not self.follow:
@@ -85,6 +95,9 @@ class Lookahead:
         object.__setattr__(self, "_plans", plans)
         object.__setattr__(self, "_single", tuple(p[0] for p in plans)
                            if all(len(p) == 1 for p in plans) else None)
+        object.__setattr__(self, "_flat", tuple(plan for group in plans for plan in group))
+        batch = getattr(self.model, "score_plans", None)
+        object.__setattr__(self, "_batch", batch if callable(batch) else None)
 
     @property
     def signal_names(self) -> tuple[str, ...]:
@@ -98,6 +111,16 @@ class Lookahead:
         situation = model.situation(state, self.horizon)
         if situation is None:
             return [0.0] * (len(self.candidates) + 1)
+        batch = self._batch
+        if batch is not None:  # one call for every plan, then the same max per candidate
+            scores = batch(situation, self._flat)
+            if self._single is not None:
+                return [1.0, *scores]
+            values, start = [1.0], 0
+            for plans in self._plans:
+                values.append(max(scores[start:start + len(plans)]))
+                start += len(plans)
+            return values
         score = model.score
         single = self._single
         if single is not None:

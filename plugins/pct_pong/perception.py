@@ -47,10 +47,9 @@ no other colour of the game has in that channel.
   contact row and each shot (``shots``: offset and outgoing speed), by how many
   px the opponent would miss it. ``shot_margin_<i>`` is that margin for shot
   ``i`` at the predicted crossing (-1000 for a shot our paddle cannot reach,
-  or that is not given). The shipped hierarchies now get the same margins from
-  the core's look-ahead (forward model ``opponent_margin``, :mod:`pct_pong.shots`,
-  on the state ``ball_crossing`` this perceiver reports); the signals stay for
-  the specs written before it.
+  or that is not given). A spec may get the same margins from the core's
+  look-ahead instead (forward model ``opponent_margin``, :mod:`pct_pong.shots`,
+  on the state ``ball_crossing`` this perceiver reports).
 
 The perceiver chooses nothing: which shot to play, keeping it near contact,
 and varying the safe shot from return to return are units of the hierarchy

@@ -15,11 +15,14 @@ index in ``shots``; the core writes the margins, and a ``choose`` switch picks::
         params: {shots: [{offset: 6, vy: 0}, {offset: 2, vy: -2}, {offset: 9.5, vy: 2}]}
         candidates: {middle: 0, top_edge: 1, bottom_edge: 2}
 
-``shot.<candidate>`` is then exactly the perceiver's ``shot_margin_<i>`` for the same shots
-(which the perceiver still reports, for the specs written before ``lookahead:``).
+``shot.<candidate>`` is then exactly the perceiver's ``shot_margin_<i>`` for the same shots.
+The shipped Pong specs read ``shot_margin_<i>`` (a look-up the perceiver makes anyway; the
+look-ahead adds a few microseconds a step).
 """
 
 from __future__ import annotations
+
+from collections.abc import Sequence
 
 from pydantic import BaseModel, ConfigDict, Field
 
@@ -91,6 +94,12 @@ class OpponentMargin:
         """The margin of shot ``plan[0]`` (later steps do not change it)."""
         shot = plan[0]
         return situation[shot] if 0 <= shot < len(situation) else INFEASIBLE
+
+    def score_plans(self, situation: list[float], plans: Sequence[tuple[int, ...]]
+                    ) -> list[float]:
+        """:meth:`score` of each plan, in one call (the core's batch form, for speed)."""
+        n = len(situation)
+        return [situation[plan[0]] if 0 <= plan[0] < n else INFEASIBLE for plan in plans]
 
 
 def make_forward_model(params: OpponentMarginParams, env: EnvInfo) -> OpponentMargin:

@@ -343,3 +343,27 @@ def test_a_lookahead_scores_as_best_scores(presses, horizon, seed):
                      "s")
     assert look.values("now") == [1.0, *best_scores(table(seed), "now", presses,
                                                     follow_ups(presses, horizon))]
+
+
+@given(PRESSES, st.integers(1, 4), st.integers(0, 2**32 - 1))
+def test_a_model_that_scores_plans_in_one_call_gives_the_same_values(presses, horizon, seed):
+    score = table(seed)
+
+    class One:
+        def situation(self, state, horizon):
+            return state
+
+        def score(self, situation, plan):
+            return score(situation, plan)
+
+    class Batch(One):
+        calls = 0
+
+        def score_plans(self, situation, plans):
+            Batch.calls += 1
+            return [score(situation, plan) for plan in plans]
+
+    candidates = tuple((f"c{i}", p) for i, p in enumerate(presses))
+    one, batch = (Lookahead("t", model, candidates, horizon, "s") for model in (One(), Batch()))
+    assert batch.values("now") == one.values("now")
+    assert Batch.calls == 1

@@ -1,11 +1,12 @@
 """Pong's shot margins as a look-ahead of the core, on the real emulator (issue 27).
 
-``pong.yaml`` and ``pong-v5.yaml`` now write the shots as ``lookahead: {shot_margin: {model:
-opponent_margin, params: {shots: ...}, candidates: ...}}``: the perceiver reports where the
-ball will cross and what is known of the opponent (state ``ball_crossing``), and the core
-scores each shot. The same spec written the old way (``shots`` in the perception's
-parameters, the signals ``shot_margin_<i>``) plays the same actions, step for step, with the
-same margins.
+The forward model ``opponent_margin`` (state ``ball_crossing``, which the Pong perceiver
+reports: where the ball will cross and what is known of the opponent) scores each shot by how
+many px the opponent would miss it. ``pong.yaml`` and ``pong-v5.yaml`` written with
+``lookahead: {shot_margin: {model: opponent_margin, params: {shots: ...}, candidates: ...}}``
+play the same actions, step for step, with the same margins as the shipped specs, which read
+the perceiver's ``shot_margin_<i>`` (they keep that form: a table look-up the perceiver makes
+anyway, where the look-ahead costs a few microseconds a step).
 """
 
 from __future__ import annotations
@@ -25,31 +26,29 @@ from pct_core.spec.load import load_spec
 STEPS = 600
 
 
-def old_form(path) -> tuple[str, dict[str, str]]:
-    """The spec as written before ``lookahead:`` (shots in perception.params), and each new
-    signal's old name."""
+def lookahead_form(path) -> tuple[str, dict[str, str]]:
+    """The spec with its shots as a look-ahead (moved from perception.params), and each new
+    signal's name -> the perceiver's signal it replaces."""
     data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    look = data.pop("lookahead")["shot_margin"]
-    assert look["model"] == "opponent_margin"
-    names = list(look["candidates"])
-    assert [look["candidates"][name] for name in names] == list(range(len(names)))
-    data["perception"].setdefault("params", {})["shots"] = [
-        {"name": name, **shot} for name, shot in zip(names, look["params"]["shots"])]
+    shots = data["perception"]["params"].pop("shots")
+    names = [shot.pop("name") for shot in shots]
+    data["lookahead"] = {"shot_margin": {"model": "opponent_margin", "params": {"shots": shots},
+                                         "candidates": {n: i for i, n in enumerate(names)}}}
     renamed = {f"shot_margin.{name}": f"shot_margin_{i}" for i, name in enumerate(names)}
     units = json.dumps(data["units"])
     for new, old in renamed.items():
-        assert new in units
-        units = units.replace(f'"{new}"', f'"{old}"')
+        assert f'"{old}"' in units
+        units = units.replace(f'"{old}"', f'"{new}"')
     data["units"] = json.loads(units)
     return yaml.safe_dump(data, sort_keys=False), renamed
 
 
 @pytest.mark.parametrize("name", ["pong.yaml", "pong-v5.yaml"])
-def test_the_lookahead_plays_as_the_perceivers_shot_margins_did(name, tmp_path):
+def test_the_lookahead_plays_as_the_perceivers_shot_margins(name, tmp_path):
     path = ROOT / "hierarchies" / name
-    text, renamed = old_form(path)
+    text, renamed = lookahead_form(path)
     (tmp_path / name).write_text(text, encoding="utf-8")
-    specs = [load_checked_spec(path), check_spec(load_spec(tmp_path / name), load_plugins())]
+    specs = [check_spec(load_spec(tmp_path / name), load_plugins()), load_checked_spec(path)]
     assert "shot_margin.middle" in specs[0].lookahead_signals and not specs[1].lookahead
     agents = [Agent(spec) for spec in specs]
     envs = [make_env(spec.spec.env) for spec in specs]
@@ -86,3 +85,19 @@ def test_the_model_reads_the_shot_a_plan_begins_with():
     assert model.score(situation, (2,)) == model.score(situation, (-1,)) == INFEASIBLE
     state.crossing_top = 10.0  # row 31 at the wall: 10 px above it the paddle cannot reach
     assert model.score(model.situation(state, 1), (1,)) == INFEASIBLE
+
+
+def test_the_batch_form_scores_as_each_plan_alone():
+    from pct_pong.shots import CrossingState, OpponentMarginParams, make_forward_model
+    from pct_pong.strategy import OpponentModel
+
+    model = make_forward_model(OpponentMarginParams.model_validate(
+        {"shots": [{"offset": 6, "vy": 0}, {"offset": 10, "vy": -2}, {"offset": 12, "vy": 2}]}),
+        None)
+    state = CrossingState(OpponentModel(1.75, -1.0, 16, 2, 31.0, 192.0, 60), (31, 192),
+                          (24.0, 190.0))
+    plans = [(0,), (1,), (2,), (3,), (-1,), (2, 0)]
+    for top in (10.0, 40.0, 100.5, 185.0, 300.0):
+        state.crossing_top = top
+        situation = model.situation(state, 1)
+        assert model.score_plans(situation, plans) == [model.score(situation, p) for p in plans]

@@ -173,12 +173,8 @@ def test_the_shot_units_choose_the_best_margin_keep_it_near_contact_and_vary_the
     h.reset(0)
     base = {name: 0.0 for name in SIGNALS} | {"press_rate": 0.0, "crossing_y": 61.5,
                                                "ball_approaching": 1.0}
-    # the margins come from the look-ahead shot_margin (model opponent_margin) since issue 27
-    looked = {"shot_margin_0": "shot_margin.middle", "shot_margin_1": "shot_margin.top_edge",
-              "shot_margin_2": "shot_margin.bottom_edge"}
-    base |= {name: 0.0 for name in looked.values()} | {"shot_margin.active": 1.0}
     def step(**values):
-        h.step(base | {looked.get(name, name): value for name, value in values.items()})
+        h.step(base | values)
         return h.units["shot"].output, h.units["contact"].output
     far = {"steps_to_crossing": 50.0}
     assert step(shot_margin_0=-5.0, shot_margin_1=-3.0, shot_margin_2=4.0, **far) == (2.0, 48.0)
