@@ -53,14 +53,25 @@ calls it with every action it takes, right after choosing it and before the
 emulator plays it (an index into the environment's action set:
 ``EnvInfo.action_meanings[action]`` is its meaning); the next ``perceive`` sees
 the frame that action led to. It is an efference copy, for a perceiver that
-models the consequences of the agent's own presses (Breakout's
-``catch_chances``: where the paddle will be at the ball's contact frames,
-given the presses already made); the perceiver still chooses nothing. A
+models the consequences of the agent's own presses (Breakout's perceiver
+keeps the presses made and reports them in its ``paddle_ball`` state, for the
+``paddle_response`` forward model); the perceiver still chooses nothing. A
 perceiver without it is stepped exactly as before. It is not called for the
 no-op starts of a protocol (they are played before ``reset``). Example::
 
     def note_action(self, action):
         self.last_press = self.press_of_meaning[action]
+
+**Look-ahead** (optional, added after 0.3). A plugin may also register forward
+models (hook :func:`pct_register_forward_models`, :class:`ForwardModelEntry`). A
+model reads a *state* that a perceiver reports: the provider lists the kinds in
+``states`` and its perceivers offer ``model_state(kind)``
+(:class:`StateReportingPerceiver`), what is, never a choice. A spec's
+``lookahead:`` section names the model, candidate presses and a horizon; every step
+the core scores each candidate by the best plan that begins with its press
+(:class:`Lookahead`, :func:`best_scores`) and adds the signals
+``<name>.<candidate>`` and ``<name>.active`` for a ``choose`` switch to pick from.
+See docs/plugins.md, "Look-ahead".
 
 **Overlays.** A perceiver may also offer the optional method ``annotations()
 -> list[Annotation]`` describing what its last ``perceive`` call found, as
@@ -94,6 +105,14 @@ from typing import Any, Literal, Protocol, runtime_checkable
 import numpy as np
 import pluggy
 from pydantic import BaseModel
+
+from pct_core.control.lookahead import (  # noqa: F401  (re-exported for plugins)
+    ForwardModel,
+    Lookahead,
+    Plan,
+    best_scores,
+    follow_ups,
+)
 
 PROJECT_NAME = "pctagent"
 """The entry-point group and pluggy project name."""
@@ -225,11 +244,49 @@ class PerceptionProvider:
     was retired and where its meaning went, instead of "unknown signal".
     """
 
+    states: Mapping[str, str] = field(default_factory=dict)
+    """States its perceivers report for forward models (added after 0.3): kind -> one-line
+    description. A perceiver of a provider with states offers ``model_state(kind)``
+    (:class:`StateReportingPerceiver`); a spec's ``lookahead:`` may use a forward model
+    that reads one of these kinds. Empty: none."""
+
     def signals_of(self, params: Any) -> Mapping[str, str]:
         """The signals a perceiver built from ``params`` returns."""
         if self.signals_for is None:
             return self.signals
         return self.signals_for(params)
+
+
+@runtime_checkable
+class StateReportingPerceiver(Protocol):
+    """A perceiver that reports a state for forward models (optional; see "Look-ahead" in
+    docs/plugins.md)."""
+
+    def model_state(self, kind: str) -> Any:
+        """The state of kind ``kind`` (one of its provider's ``states``) as of the frame just
+        perceived: what is (positions, velocities, the presses made), never a choice. Called
+        after every ``perceive``; it may return the same object each step, updated."""
+        ...
+
+
+@dataclass(frozen=True)
+class ForwardModelEntry:
+    """A forward model a plugin contributes (``pct_register_forward_models``), selected in a
+    spec's ``lookahead:`` by ``name``.
+
+    ``factory(params, env)`` builds a :class:`~pct_core.control.lookahead.ForwardModel`
+    from validated parameters (an instance of ``params_model``, or None) for one
+    environment. The model reads the state of kind ``state`` that the perceiver reports.
+    """
+
+    name: str
+    summary: str
+    """One line: what the model predicts and what its score means."""
+    state: str
+    """The kind of state it reads (a perception provider's ``states`` key)."""
+    factory: Callable[[Any, EnvInfo], ForwardModel]
+    params_model: type[BaseModel] | None = None
+    """Pydantic model of the look-ahead's ``params``; ``None`` accepts no parameters."""
 
 
 # --- overlay shapes (optional annotations() of a perceiver) -------------------
@@ -363,4 +420,15 @@ def pct_register_functions(register: Callable[[Any], None]) -> None:
     A YAML unit then selects it with ``output: {function: NAME, ...params}``.
     The name must not be one of the built-ins or another plugin's. See
     docs/graph.md, "Output functions from a plugin".
+    """
+
+
+@hookspec
+def pct_register_forward_models(register: Callable[[ForwardModelEntry], None]) -> None:
+    """Contribute forward models for look-ahead (optional hook, added after 0.3).
+
+    Call ``register(entry)`` once for each :class:`ForwardModelEntry` the plugin
+    offers. A spec's ``lookahead:`` section selects one by its ``name``; the core
+    then scores the candidate presses with it every step. The name must not be
+    another plugin's. See docs/plugins.md, "Look-ahead".
     """

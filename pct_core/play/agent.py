@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from operator import itemgetter
 
 import numpy as np
@@ -11,6 +11,7 @@ import numpy as np
 from pct_core.api import Perceiver
 from pct_core.binding.check import CheckedSpec
 from pct_core.control.hierarchy import Hierarchy
+from pct_core.control.lookahead import Lookahead, follow_ups
 from pct_core.errors import PerceptionError, exception_line
 
 
@@ -28,6 +29,11 @@ class Agent:
     hierarchy reads the values where they are and no dict is built per step;
     :attr:`signals` builds the dict only when it is asked for (tracing,
     recording), with the same names, values and order.
+
+    A spec's look-aheads (``lookahead:``) run after the perceiver, every step: each asks the
+    perceiver for the state its forward model reads (``model_state``), scores its candidates
+    (:class:`~pct_core.control.lookahead.Lookahead`) and adds its signals after the
+    perceiver's, before the hierarchy steps.
     """
 
     def __init__(self, checked: CheckedSpec) -> None:
@@ -44,13 +50,60 @@ class Agent:
         self._order = self._signal_order(provider.name, names)
         """The perceiver's ``signal_order`` if it hands its values back by position, else None."""
         self._count = len(names)
-        self.hierarchy = Hierarchy(checked, self._order)
+        self._lookaheads = self._build_lookaheads()
+        """The spec's look-aheads, each with the perceiver's state getter."""
+        self._look_names = extra = tuple(n for look, _ in self._lookaheads
+                                         for n in look.signal_names)
+        self.hierarchy = Hierarchy(checked, None if self._order is None
+                                   else (*self._order, *extra))
         self._signals: dict[str, float] | None = {}
         note = getattr(self.perceiver, "note_action", None)
         self._note = note if callable(note) else None
         """The perceiver's ``note_action`` (its own presses, optional), or None."""
         if self._order is not None:
             self.act = self._act_by_position  # type: ignore[method-assign]
+
+    def _build_lookaheads(self) -> tuple[tuple[Lookahead, Callable[[str], object]], ...]:
+        """Each look-ahead of the spec, with the perceiver's ``model_state``."""
+        checked = self.checked
+        if not checked.lookahead:
+            return ()
+        state = getattr(self.perceiver, "model_state", None)
+        if not callable(state):
+            raise PerceptionError(f"perception '{checked.provider.name}' declares states but "
+                                  "its perceiver has no model_state(kind) method")
+        return tuple((look, state) for look in lookaheads_of(checked))
+
+    def _look(self) -> list[float]:
+        """This step's look-ahead signals, every look-ahead's in order, checked as the
+        perceiver's are (one sum; a score that is not a finite number stops the episode)."""
+        looks = self._lookaheads
+        if len(looks) == 1:
+            look, state = looks[0]
+            values = look.values(state(look.state))
+        else:
+            values = []
+            for look, state in looks:
+                values += look.values(state(look.state))
+        try:
+            total = sum(values)
+            if total - total != 0.0:
+                self._check_look(values)
+        except TypeError:
+            self._check_look(values)
+        return values
+
+    def _check_look(self, values: list[object]) -> None:
+        """Raise naming the look-ahead signal whose value is not a finite number."""
+        for name, value in zip(self._look_names, values):
+            if isinstance(value, str) or not isinstance(value, (int, float, np.number)) \
+                    or not math.isfinite(value):
+                look = name.split(".", 1)[0]
+                model = next(item.entry.name for item in self.checked.lookahead
+                             if item.name == look)
+                raise PerceptionError(f"look-ahead '{look}' (forward model '{model}') gave "
+                                      f"{value!r:.40} for signal '{name}' (scores must be "
+                                      "finite numbers)")
 
     def _signal_order(self, name: str, declared: tuple[str, ...]) -> tuple[str, ...] | None:
         """The perceiver's ``signal_order`` (checked: the declared signals, each once), or None
@@ -104,6 +157,8 @@ class Agent:
                 self._check_each(signals)
         except (KeyError, TypeError, AttributeError):
             self._check_each(signals)
+        if self._lookaheads:
+            signals.update(zip(self._look_names, self._look()))
         action = self.hierarchy.step(signals)
         if self._note is not None:
             self._note(action)
@@ -120,6 +175,8 @@ class Agent:
                 self._check_values(values)
         except TypeError:
             self._check_values(values)
+        if self._lookaheads:
+            values = [*values, *self._look()]
         action = self.hierarchy.step_values(values)
         if self._note is not None:
             self._note(action)
@@ -163,3 +220,21 @@ class Agent:
         if not math.isfinite(value):
             raise PerceptionError(f"perception '{name}' returned {value} for signal "
                                   f"'{signal}' (signals must be finite numbers)")
+
+
+def lookaheads_of(checked: CheckedSpec) -> tuple[Lookahead, ...]:
+    """The spec's look-aheads, each with its forward model built for the spec's environment
+    (a model that cannot be built: :class:`~pct_core.errors.PerceptionError`, one line)."""
+    out = []
+    for item in checked.lookahead:
+        try:
+            model = item.entry.factory(item.params, checked.env_info)
+        except (Exception, SystemExit) as exc:  # the plugin's code: one line, exit code 1
+            raise PerceptionError(f"forward model '{item.entry.name}' of look-ahead "
+                                  f"'{item.name}' could not be built: "
+                                  f"{exception_line(exc)}") from None
+        section = item.spec
+        follow = () if section.follow is None else follow_ups(section.follow, section.horizon)
+        out.append(Lookahead(item.name, model, tuple(section.candidates.items()),
+                             section.horizon, item.entry.state, follow))
+    return tuple(out)
