@@ -182,6 +182,10 @@ def _check_signals(loaded: LoadedSpec, signals: dict[str, str], provider: Percep
             need(signal, ("units", unit_name, "perception", "signals", signal))
         for path, signal in _reads(loaded, outputs, unit_name, "signal"):
             need(signal, path)
+    gate = spec.reorganisation.gate if spec.reorganisation is not None else None
+    if gate is not None:
+        for path, signal in _reference_reads(("reorganisation", "gate"), gate.source(), "signal"):
+            need(signal, path)
     actuator = spec.actuator
     for name in actuator.dead_band_signals:
         need(name, ("actuator", "dead_band_signals", name))
@@ -284,6 +288,11 @@ def _check_reorganisation(loaded: LoadedSpec,
         if name not in spec.units:
             problems.append(located.problem((*root, "error_of", i), f"unknown unit {name!r}"
                                             + allowed(spec.units)))
+    if section.gate is not None:
+        for path, name in _reference_reads((*root, "gate"), section.gate.source(), "unit"):
+            if name not in spec.units:
+                problems.append(located.problem(path, f"unknown unit {name!r}"
+                                                + allowed(spec.units)))
     parameters = section.parameters
     for path, name in named:
         unit = spec.units[name]

@@ -236,6 +236,12 @@ class Hierarchy:
             return self._inputs[unit].signals[key]  # type: ignore[index]
         raise ValueError(f"unknown parameter kind {kind!r} (allowed: gain, limit, weight)")
 
+    def reader(self, source: ReferenceInput) -> Getter:
+        """A reader of ``source`` (written as a reference is: a signal, a unit's output, or a
+        sum) at the last step: what an observer of the hierarchy (a reorganisation's gate)
+        reads after :meth:`step`, without changing anything."""
+        return _source_getter(source, self.units, self._step, self._keys)
+
     def input_of(self, unit: str) -> PerceptionInput:
         """``unit``'s input function as it is now (:meth:`retune` may have changed its weights)."""
         return self._inputs[unit]

@@ -32,7 +32,7 @@ walk that never moves plays exactly what the spec as written plays.
 from __future__ import annotations
 
 import math
-from collections.abc import Collection, Mapping, Sequence
+from collections.abc import Callable, Collection, Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -130,6 +130,16 @@ def groups_of(spec: ReorganisationSpec, hierarchy: Hierarchy) -> dict[str, tuple
             for level in spec.levels or ()}
 
 
+def gate_of(spec: ReorganisationSpec, hierarchy: Hierarchy) -> Callable[[], bool] | None:
+    """Whether this step's measure is taken: the section's ``gate`` compiled against the
+    hierarchy (its input read from this step's signals and units), or None (every step)."""
+    gate = spec.gate
+    if gate is None:
+        return None
+    read, opens = hierarchy.reader(gate.source()), gate.opens
+    return lambda: opens(read())
+
+
 class _Walk:
     """One group's e-coli walk: the units whose errors it measures (its own, or the section's
     ``error_of``), its parameters, position, heading and measure."""
@@ -184,8 +194,10 @@ class Reorganiser:
         if not self._walks:
             raise ValueError("no unit has a parameter that may reorganise")
         self._absolute = spec.measure == "absolute"
+        self._gate = gate_of(spec, hierarchy)
         self._rng = np.random.default_rng([self.seed, 0])
         self._count = 0
+        self._measured = 0
         self._error_sum = 0.0
         self.reorganisations = 0
 
@@ -223,6 +235,7 @@ class Reorganiser:
         heading from the generator of ``(seed, episode)``; the parameters carry on."""
         self._rng = np.random.default_rng([self.seed, episode])
         self._count = 0
+        self._measured = 0
         self._error_sum = 0.0
         self.reorganisations = 0
         for walk in self._walks:
@@ -236,24 +249,36 @@ class Reorganiser:
         return self._count
 
     @property
+    def measured_steps(self) -> int:
+        """Steps the measures were updated on since :meth:`start_episode`: the steps the gate
+        opened (every step without a gate)."""
+        return self._measured
+
+    @property
     def tumbles(self) -> int:
         """Tumbles of every group since :meth:`start_episode`."""
         return sum(walk.tumbles for walk in self._walks)
 
     @property
     def mean_error(self) -> float:
-        """The episode's intrinsic error so far: the mean over its steps of the sum of every
-        reorganising unit's squared (or absolute) error (0 before the first step)."""
-        return self._error_sum / self._count if self._count else 0.0
+        """The episode's intrinsic error so far: the mean over its measured steps (every step,
+        or those the gate opened) of the sum of every reorganising unit's squared (or
+        absolute) error (0 before the first)."""
+        return self._error_sum / self._measured if self._measured else 0.0
 
     def group_errors(self) -> dict[str, float]:
         """Each group's share of :attr:`mean_error`: its mean squared (or absolute) error this
-        episode."""
-        count = max(self._count, 1)
+        episode (over its measured steps)."""
+        count = max(self._measured, 1)
         return {walk.name: walk.total / count for walk in self._walks}
 
     def observe(self) -> None:
-        """One control step has run: update the measures; every ``every`` steps, reorganise."""
+        """One control step has run: update the measures (if the gate, when there is one, is
+        open); every ``every`` measured steps, reorganise."""
+        self._count += 1
+        gate = self._gate
+        if gate is not None and not gate():
+            return
         leak, total, absolute = self.spec.leak, 0.0, self._absolute
         for walk in self._walks:
             term = 0.0
@@ -265,8 +290,8 @@ class Reorganiser:
             measure = walk.measure
             walk.measure = term if measure is None else measure + leak * (term - measure)
         self._error_sum += total
-        self._count += 1
-        if self._count % self.spec.every == 0:
+        self._measured += 1
+        if self._measured % self.spec.every == 0:
             self._reorganise()
 
     def _heading(self, size: int) -> np.ndarray:

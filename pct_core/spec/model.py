@@ -593,6 +593,58 @@ class ReorganisationParameters(StrictModel):
         return self
 
 
+class ReorganisationGate(StrictModel):
+    """When the running measure of a reorganisation is updated: on the steps where one input is
+    above (or below) a threshold, e.g. ``{signal: steps_to_landing, below: 1.5}`` (the steps
+    the ball reaches the paddle's row) or ``{unit: near, above: 0.5}`` (a switch's output).
+
+    The input is written as a reference is: ``signal: NAME`` (a perception signal), ``unit:
+    NAME`` (a unit's output of this step, e.g. a switch's +1/-1), or a weighted sum
+    ``signals: {...}`` / ``units: {...}``; the threshold as a comparison switch writes it. The
+    gate reads no score, reward or life count (the reorganiser never sees them), only what
+    the hierarchy perceives and computes.
+    """
+
+    signal: str | None = Field(None, description="A perception signal compared with the "
+                               "threshold.")
+    unit: str | None = Field(None, description="A unit whose output (of this step) is compared "
+                             "with the threshold, e.g. a switch's +1 / -1.")
+    signals: dict[str, float] = Field(default_factory=dict, description="Instead: signal name "
+                                      "-> weight, the weighted sum compared.")
+    units: dict[str, float] = Field(default_factory=dict, description="Instead: unit name -> "
+                                    "weight of its output in the sum compared.")
+    above: float | None = Field(None, allow_inf_nan=False, description="Measure on the steps "
+                                "the input is above this.")
+    below: float | None = Field(None, allow_inf_nan=False, description="Measure on the steps "
+                                "the input is below this (give one of above, below).")
+
+    @model_validator(mode="after")
+    def _one_input_one_threshold(self) -> ReorganisationGate:
+        self.source()  # one input, written as a reference is
+        sides = [k for k in ("above", "below") if getattr(self, k) is not None]
+        if len(sides) != 1:
+            raise ValueError("give exactly one of above, below (the threshold)"
+                             + (f" (got: {', '.join(sides)})" if sides else ""))
+        return self
+
+    def source(self) -> ReferenceInput:
+        """The gate's input, as the reference it is written like (ValueError if none or two)."""
+        single = [k for k in ("signal", "unit") if getattr(self, k) is not None]
+        if self.units or self.signals:
+            if single:
+                raise ValueError(f"a sum takes units: and signals: mappings, not {single[0]}: "
+                                 f"(write {single[0]}s: {{{getattr(self, single[0])}: 1.0}})")
+        elif len(single) != 1:
+            raise ValueError("give the gate's input: exactly one of signal, unit, or a sum of "
+                             "signals and units" + (" (got: signal, unit)" if single else ""))
+        return ReferenceInput(unit=self.unit, signal=self.signal, units=self.units,
+                              signals=self.signals)
+
+    def opens(self, value: float) -> bool:
+        """Whether a step whose input is ``value`` updates the measure."""
+        return value > self.above if self.above is not None else value < self.below  # type: ignore[operator]
+
+
 class ReorganisationSpec(StrictModel):
     """Online reorganisation (`pct reorganise`): PCT's own learning, driven by the units' error.
 
@@ -663,6 +715,11 @@ reorganisation:
                              "changing (0: every error drives it).")
     seed: int = Field(0, ge=0, le=MAX_SEED, description="Seed of the random directions "
                       "(`pct reorganise --seed` overrides it).")
+    gate: ReorganisationGate | None = Field(
+        None, description="Update the running measure only on the steps this gate opens (an "
+        "input above or below a threshold), e.g. `{signal: steps_to_landing, below: 1.5}`: the "
+        "walk then sees the error at the moments that matter, not its mean over every step. "
+        "`every` counts these steps. Default: every step.")
 
     @model_validator(mode="after")
     def _units_or_levels(self) -> ReorganisationSpec:

@@ -73,8 +73,13 @@ def registry():
     return load_plugins()
 
 
-def test_zeroed_reward_learns_the_same_parameters(tmp_path, registry):
-    spec = spec_file(tmp_path)
+GATE = "  gate: {signal: steps_to_landing, below: 1.5}\n  every: 2\n"
+"""Measured only on the steps the ball reaches the paddle's row, an e-coli step every 2 of them."""
+
+
+@pytest.mark.parametrize("gate", ["", GATE], ids=["every-step", "gated"])
+def test_zeroed_reward_learns_the_same_parameters(tmp_path, registry, gate):
+    spec = spec_file(tmp_path, SECTION.replace("  every: 10\n", "") + gate if gate else SECTION)
     real = Reorganisation(settings(spec, tmp_path / "real", 2), registry).run()
     zero = Reorganisation(settings(spec, tmp_path / "zero", 2), registry,
                           env_wrapper=ZeroReward).run()
@@ -315,6 +320,72 @@ def test_error_of_measures_every_walk_on_the_units_it_names(tmp_path, registry):
     bad = spec_file(tmp_path, section.replace("[distance]\n", "[nowhere]\n"), "bad.yaml")
     message = one_line_error(pct_inprocess("validate", str(bad)))
     assert "reorganisation.error_of[0]" in message and "unknown unit 'nowhere'" in message
+
+
+def test_the_gate_measures_only_the_steps_it_opens_and_every_counts_them(tmp_path, registry):
+    section = ("\nreorganisation:\n  units: [press]\n  parameters: {gain: {low: 0.01, high: "
+               "100.0}}\n  measure: absolute\n  leak: 1.0\n  every: 2\n  rate: 0.3\n"
+               "  error_scale: 1.0\n  gate: {unit: loop, above: 0.5}\n")
+    checked = check_spec(load_spec(spec_file(tmp_path, section)), registry)
+    agent = Agent(checked)
+    walk = Reorganiser(checked.spec.reorganisation, agent.hierarchy)
+    walk.start_episode(0)
+    units = agent.hierarchy.units
+    start = units["press"].gain
+    # (the switch loop's output, press's error): closed, open, closed (a huge error), open
+    for output, error in ((-1.0, 50.0), (1.0, 1.0), (0.0, 99.0), (1.0, 3.0)):
+        units["loop"].output, units["press"].error = output, error
+        walk.observe()
+    assert walk.steps == 4 and walk.measured_steps == 2
+    assert walk.mean_error == pytest.approx(2.0)  # (1 + 3) / 2: the closed steps are not seen
+    assert walk.reorganisations == 1  # every: 2 counts the measured steps
+    # leak 1: the measure is the last open step's error, 3: a step of 0.3 * 3 / 4
+    assert abs(math.log(units["press"].gain / start)) == pytest.approx(0.3 * 3 / 4)
+
+
+def test_a_signal_gate_opens_on_the_steps_its_signal_says(tmp_path, registry):
+    section = SECTION.replace("  every: 10\n", "") + GATE
+    checked = check_spec(load_spec(spec_file(tmp_path, section)), registry)
+    agent = Agent(checked)
+    walk = Reorganiser(checked.spec.reorganisation, agent.hierarchy)
+    act, opened = agent.act, []
+
+    def counting(frame):  # noqa: ANN001, ANN202 - the signal as the perceiver gave it
+        action = act(frame)
+        opened.append(agent.signals["steps_to_landing"] < 1.5)
+        return action
+    agent.act = counting  # type: ignore[method-assign]
+    env = make_env(checked.spec.env)
+    try:
+        play_reorganising(env, agent, walk, 1000, 0, noop_max=30, max_frames=FRAMES)
+    finally:
+        env.close()
+    assert 0 < walk.measured_steps == sum(opened) < walk.steps == len(opened)
+    assert walk.reorganisations == walk.measured_steps // 2
+
+
+@pytest.mark.parametrize("gate, key, words", [
+    ("{signal: nope, below: 1}", "reorganisation.gate.signal", "unknown signal 'nope'"),
+    ("{unit: nope, above: 0}", "reorganisation.gate.unit", "unknown unit 'nope'"),
+    ("{signals: {ball_x: 1, nope: 1}, above: 0}", "reorganisation.gate.signals.nope",
+     "unknown signal 'nope'"),
+    ("{signal: ball_x}", "reorganisation.gate", "give exactly one of above, below"),
+    ("{signal: ball_x, unit: loop, above: 1}", "reorganisation.gate",
+     "exactly one of signal, unit, or a sum"),
+    ("{signal: ball_x, above: 1, below: 2}", "reorganisation.gate", "(got: above, below)"),
+    ("{signal: ball_x, abve: 1}", "reorganisation.gate.abve", ""),
+    ("{signal: ball_x, above: yes}", "reorganisation.gate.above", ""),
+])
+def test_bad_gates_are_one_line_errors(tmp_path, gate, key, words):
+    spec = spec_file(tmp_path, SECTION + f"  gate: {gate}\n")
+    line = len(BREAKOUT.read_text(encoding="utf-8").splitlines()) + len(SECTION.splitlines()) + 1
+    result = pct_inprocess("validate", str(spec))
+    assert result.returncode == 2
+    message = one_line_error(result)
+    where, _, rest = message.partition(": ")
+    assert where == f"{spec}:{line}", message
+    assert rest.startswith(key + ":") or rest.startswith(key + " "), message
+    assert words in message, message
 
 
 def test_levels_and_together_group_the_units(tmp_path, registry):
