@@ -53,7 +53,7 @@ reorganisation:
   leak: {leak}
   every: {every}
   rate: {rate}
-  seed: 0
+  seed: 0{gate}
 """
 TRAINING_SEED = 1000
 
@@ -111,6 +111,14 @@ def main() -> int:
     parser.add_argument("--error-of", metavar="UNITS",
                         help="comma-separated units whose errors drive the walks (default: "
                         "each walk's own units)")
+    parser.add_argument("--gate", metavar="MAPPING",
+                        help="the section's gate, as YAML: e.g. '{signal: steps_to_landing, "
+                        "below: 1.5}' (the measure only on the steps the ball reaches the "
+                        "paddle's row)")
+    parser.add_argument("--gate-name", default="gated", help="names the gate in the work "
+                        "directory (default: gated)")
+    parser.add_argument("--no-online", action="store_true", help="skip the two evaluations "
+                        "that reorganise while they play")
     parser.add_argument("--together", action="store_true",
                         help="one walk of the four gains on the sum of their units' errors")
     parser.add_argument("--work", type=Path, default=ROOT / "pct-reorganise" / "benchmark")
@@ -123,13 +131,17 @@ def main() -> int:
                         + (f"-ref{args.reference:g}" if args.reference else "")
                         + ("-together" if args.together else "")
                         + ("-squared" if args.measure == "squared" else "")
-                        + (f"-of-{args.error_of.replace(',', '-')}" if args.error_of else ""))
+                        + (f"-of-{args.error_of.replace(',', '-')}" if args.error_of else "")
+                        + (f"-leak{args.leak:g}" if args.leak != 0.02 else "")
+                        + (f"-every{args.every}" if args.every != 50 else "")
+                        + (f"-{args.gate_name}" if args.gate else ""))
     work.mkdir(parents=True, exist_ok=True)
     detuned = work / f"{args.game}-detuned.yaml"
     detuned.write_text(detuned_text(ROOT / hand, args.factor, REORGANISATION.format(
         leak=args.leak, every=args.every, rate=args.rate, error_scale=args.error_scale,
         reference=args.reference, together=str(args.together).lower(), measure=args.measure,
-        error_of=f"\n  error_of: [{args.error_of}]" if args.error_of else "")),
+        error_of=f"\n  error_of: [{args.error_of}]" if args.error_of else "",
+        gate=f"\n  gate: {args.gate}" if args.gate else "")),
         encoding="utf-8")
     print(f"detuned spec (gains of {', '.join(TREE)} x {args.factor:g}): {detuned}")
 
@@ -138,9 +150,11 @@ def main() -> int:
                      "leak": args.leak, "every": args.every, "rate": args.rate,
                      "error_scale": args.error_scale, "reference": args.reference,
                      "together": args.together, "error_of": args.error_of,
-                     "measure": args.measure}
-    results["hand"] = evaluate(hand, work / "eval-hand", args)
-    results["before"] = evaluate(str(detuned), work / "eval-before", args)
+                     "measure": args.measure, "gate": args.gate}
+    # the hand-tuned and detuned evaluations do not depend on the walk's settings: shared
+    shared = args.work / f"{args.game}-{args.protocol}-cap{args.max_frames}-eval{args.eval_episodes}"
+    results["hand"] = evaluate(hand, shared / "eval-hand", args)
+    results["before"] = evaluate(str(detuned), shared / f"eval-before-x{args.factor:g}", args)
     reorg = work / "reorganise"
     seconds = pct("reorganise", str(detuned), "--protocol", args.protocol, "--episodes",
                   str(args.episodes), "--seed", str(TRAINING_SEED), "--max-frames",
@@ -159,10 +173,11 @@ def main() -> int:
     }
     results["after"] = evaluate(str(reorg / "learnt.yaml"), work / "eval-after", args)
     # the same two specs reorganising while they play (each episode from the spec's values)
-    results["online_before"] = evaluate(str(detuned), work / "eval-online-before", args,
-                                        "reorganising")
-    results["online_after"] = evaluate(str(reorg / "learnt.yaml"), work / "eval-online-after",
-                                       args, "reorganising")
+    if not args.no_online:
+        results["online_before"] = evaluate(str(detuned), work / "eval-online-before", args,
+                                            "reorganising")
+        results["online_after"] = evaluate(str(reorg / "learnt.yaml"),
+                                           work / "eval-online-after", args, "reorganising")
 
     hand_mean = results["hand"]["mean"]
     scores, errors = results["reorganise"]["scores"], results["reorganise"]["intrinsic_error"]
@@ -174,6 +189,8 @@ def main() -> int:
                        ("after", "learnt (after reorganising)"),
                        ("online_before", "detuned, reorganising online"),
                        ("online_after", "learnt, reorganising online")):
+        if key not in results:
+            continue
         r = results[key]
         print(f"  {label:30s} mean {r['mean']:8.1f}  median {r['median']:8.1f}  "
               f"({100 * r['mean'] / hand_mean:5.1f}% of hand-tuned)" if hand_mean else "")
