@@ -53,7 +53,7 @@ reorganisation:
   leak: {leak}
   every: {every}
   rate: {rate}
-  seed: 0{gate}
+  seed: {walk_seed}{gate}
 """
 TRAINING_SEED = 1000
 
@@ -117,6 +117,8 @@ def main() -> int:
                         "paddle's row)")
     parser.add_argument("--gate-name", default="gated", help="names the gate in the work "
                         "directory (default: gated)")
+    parser.add_argument("--walk-seed", type=int, default=0, help="seed of the walk's "
+                        "directions (the section's seed)")
     parser.add_argument("--no-online", action="store_true", help="skip the two evaluations "
                         "that reorganise while they play")
     parser.add_argument("--together", action="store_true",
@@ -134,14 +136,15 @@ def main() -> int:
                         + (f"-of-{args.error_of.replace(',', '-')}" if args.error_of else "")
                         + (f"-leak{args.leak:g}" if args.leak != 0.02 else "")
                         + (f"-every{args.every}" if args.every != 50 else "")
-                        + (f"-{args.gate_name}" if args.gate else ""))
+                        + (f"-{args.gate_name}" if args.gate else "")
+                        + (f"-walk{args.walk_seed}" if args.walk_seed else ""))
     work.mkdir(parents=True, exist_ok=True)
     detuned = work / f"{args.game}-detuned.yaml"
     detuned.write_text(detuned_text(ROOT / hand, args.factor, REORGANISATION.format(
         leak=args.leak, every=args.every, rate=args.rate, error_scale=args.error_scale,
         reference=args.reference, together=str(args.together).lower(), measure=args.measure,
         error_of=f"\n  error_of: [{args.error_of}]" if args.error_of else "",
-        gate=f"\n  gate: {args.gate}" if args.gate else "")),
+        gate=f"\n  gate: {args.gate}" if args.gate else "", walk_seed=args.walk_seed)),
         encoding="utf-8")
     print(f"detuned spec (gains of {', '.join(TREE)} x {args.factor:g}): {detuned}")
 
@@ -150,7 +153,8 @@ def main() -> int:
                      "leak": args.leak, "every": args.every, "rate": args.rate,
                      "error_scale": args.error_scale, "reference": args.reference,
                      "together": args.together, "error_of": args.error_of,
-                     "measure": args.measure, "gate": args.gate}
+                     "measure": args.measure, "gate": args.gate,
+                     "walk_seed": args.walk_seed}
     # the hand-tuned and detuned evaluations do not depend on the walk's settings: shared
     shared = args.work / f"{args.game}-{args.protocol}-cap{args.max_frames}-eval{args.eval_episodes}"
     results["hand"] = evaluate(hand, shared / "eval-hand", args)
