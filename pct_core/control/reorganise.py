@@ -272,6 +272,11 @@ class Reorganiser:
         count = max(self._measured, 1)
         return {walk.name: walk.total / count for walk in self._walks}
 
+    def measures(self) -> dict[str, float | None]:
+        """Each group's running measure now (what its next e-coli step compares; None before
+        its first measured step)."""
+        return {walk.name: walk.measure for walk in self._walks}
+
     def observe(self) -> None:
         """One control step has run: update the measures (if the gate, when there is one, is
         open); every ``every`` measured steps, reorganise."""

@@ -13,6 +13,7 @@ from typing import Any
 import numpy as np
 
 from pct_core.errors import UsageError
+from pct_core.observe.reorganising import reorganisation_columns
 from pct_core.observe.trace import Trace
 from pct_core.paths import write_output
 
@@ -67,10 +68,14 @@ def plot_trace(trace: Trace, out: Path, *, start: int | None = None, end: int | 
                          f" (the trace has steps {int(trace.steps[0])}..{int(trace.steps[-1])})")
     steps = trace.steps[mask]
     levels = trace.levels
-    n_panels = len(levels) + 1
-    fig = Figure(figsize=(12, 2.1 * len(levels) + 1.9), dpi=dpi, layout="constrained")
+    measures, parameters = reorganisation_columns(trace.columns)
+    extra = 2 if measures or parameters else 0
+    """Two panels for a reorganising trace: the walks' measures, the parameters."""
+    n_panels = len(levels) + extra + 1
+    fig = Figure(figsize=(12, 2.1 * (len(levels) + extra) + 1.9), dpi=dpi,
+                 layout="constrained")
     axes = fig.subplots(n_panels, 1, sharex=True,
-                        gridspec_kw={"height_ratios": [1.0] * len(levels) + [0.8]})
+                        gridspec_kw={"height_ratios": [1.0] * (len(levels) + extra) + [0.8]})
     lost = life_loss_steps(trace)
     lost = lost[(lost >= steps[0]) & (lost <= steps[-1])]
     rewards = trace.columns["reward"][mask]
@@ -89,6 +94,9 @@ def plot_trace(trace: Trace, out: Path, *, start: int | None = None, end: int | 
         ax.legend(loc="lower right", bbox_to_anchor=(1.0, 1.0), fontsize=7,
                   ncols=2 * len(units), frameon=False, borderaxespad=0.1)
         ax.grid(alpha=0.25)
+    if extra:
+        _plot_reorganisation(axes[len(levels)], axes[len(levels) + 1], steps, mask, measures,
+                             parameters)
     events = axes[-1]
     score = trace.columns["score"][mask] if "score" in trace.columns else np.cumsum(rewards)
     events.step(steps, score, where="post", color="black", linewidth=1.0, label="score")
@@ -130,6 +138,34 @@ def plot_trace(trace: Trace, out: Path, *, start: int | None = None, end: int | 
                          f"({reason}); write a literal $ as \\$") from None
     write_output(out, buffer.getvalue(), replace=replace)
     return rows
+
+
+def _plot_reorganisation(measure_ax: Any, parameter_ax: Any, steps: np.ndarray,
+                         mask: np.ndarray, measures: dict[str, np.ndarray],
+                         parameters: dict[str, np.ndarray]) -> None:
+    """The walks' running measures of their intrinsic error, and the reorganised parameters
+    (on a log scale when they are all positive: gains and limits move by factors)."""
+    for k, (group, values) in enumerate(measures.items()):
+        measure_ax.plot(steps, values[mask], color=UNIT_COLOURS[k % len(UNIT_COLOURS)],
+                        linewidth=1.0, label=f"{group} measure")
+    measure_ax.set_ylabel("intrinsic error")
+    measure_ax.set_title("reorganisation: each walk's running measure of its error", loc="left",
+                         fontsize=9)
+    positive = True
+    for k, (name, values) in enumerate(parameters.items()):
+        shown = values[mask]
+        positive = positive and bool(np.all(shown > 0))
+        parameter_ax.plot(steps, shown, color=UNIT_COLOURS[k % len(UNIT_COLOURS)],
+                          linewidth=1.0, label=name)
+    if positive and parameters:
+        parameter_ax.set_yscale("log")
+    parameter_ax.set_ylabel("parameters")
+    parameter_ax.set_title("reorganisation: the parameters", loc="left", fontsize=9)
+    for ax in (measure_ax, parameter_ax):
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(loc="lower right", bbox_to_anchor=(1.0, 1.0), fontsize=7,
+                      ncols=max(1, len(parameters)), frameon=False, borderaxespad=0.1)
+        ax.grid(alpha=0.25)
 
 
 def _mark_events(ax: Any, lost: np.ndarray, gained: np.ndarray, penalised: np.ndarray) -> None:

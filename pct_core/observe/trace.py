@@ -25,7 +25,7 @@ import re
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import IO, Any
+from typing import IO, Any, Protocol
 
 import numpy as np
 
@@ -66,6 +66,17 @@ def signal_names(agent: Agent) -> list[str]:
     return names + [name for name in core_signals(agent.checked.spec.actuator) if name not in names]
 
 
+class ExtraColumns(Protocol):
+    """More columns after the signals, e.g. a reorganisation's
+    (:class:`~pct_core.observe.reorganising.ReorganisationColumns`)."""
+
+    columns: list[str]
+
+    def values(self) -> list[float]:
+        """This step's values, one per column."""
+        ...
+
+
 class TraceWriter:
     """A run_episode observer that writes one CSV row per step to ``stream``.
 
@@ -74,17 +85,21 @@ class TraceWriter:
     """
 
     def __init__(self, stream: IO[str], agent: Agent, action_meanings: Sequence[str],
-                 name: str | None = None) -> None:
+                 name: str | None = None, extra: ExtraColumns | None = None) -> None:
         self._stream = stream
         self._name = name
         """The file ``stream`` writes, for errors (None: standard output)."""
-        csv.writer(stream, lineterminator="\n").writerow(trace_columns(agent))
+        self._extra = extra
+        """Columns after the signals (none by default)."""
+        csv.writer(stream, lineterminator="\n").writerow(
+            trace_columns(agent) + (list(extra.columns) if extra is not None else []))
         hierarchy = agent.hierarchy
         self._units = [hierarchy.units[name] for name in hierarchy.order]
         self._actuator = hierarchy.actuator
         self._signals = signal_names(agent)
         self._meanings = list(action_meanings)
-        number_fields = 4 * len(self._units) + len(self._signals)
+        number_fields = (4 * len(self._units) + len(self._signals)
+                         + (len(extra.columns) if extra is not None else 0))
         self._template = "%d,%d,%d,%s,%.6g,%.6g,%d,%d" + ",%.6g" * number_fields + "\n"
         self.score = 0.0
         self.rows = 0
@@ -98,11 +113,12 @@ class TraceWriter:
         for unit in self._units:
             values += (unit.reference, unit.perception, unit.error, unit.output)
         signals = agent.signals
+        more = self._extra.values() if self._extra is not None else []
         try:
             values += [signals[name] for name in self._signals]
-            line = self._template % tuple(values)
+            line = self._template % tuple(values + more)
         except (KeyError, TypeError):
-            line = self._slow_row(values[:8 + 4 * len(self._units)], signals)
+            line = self._slow_row(values[:8 + 4 * len(self._units)], signals, more)
         try:
             self._stream.write(line)
         except BrokenPipeError:  # the reader has gone: the command ends quietly
@@ -111,12 +127,14 @@ class TraceWriter:
             raise OutputError(exc.errno, exc.strerror, self._name) from None
         self.rows += 1
 
-    def _slow_row(self, values: list[Any], signals: dict[str, float]) -> str:
+    def _slow_row(self, values: list[Any], signals: dict[str, float],
+                  more: list[float]) -> str:
         fields = [str(v) for v in values[:4]] + [_number(v) for v in values[4:6]]
         fields += [str(int(v)) for v in values[6:8]] + [_number(v) for v in values[8:]]
         for name in self._signals:
             value = signals.get(name)
             fields.append("" if value is None else _number(value))
+        fields += [_number(v) for v in more]
         return ",".join(fields) + "\n"
 
 

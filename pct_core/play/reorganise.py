@@ -12,7 +12,7 @@ from pct_core.binding.check import CheckedSpec
 from pct_core.control.reorganise import Reorganiser
 from pct_core.limits import DEFAULT_LIMITS, TimeLimits
 from pct_core.play.agent import Agent
-from pct_core.play.runner import EpisodeResult, run_episode
+from pct_core.play.runner import EpisodeResult, StepObserver, run_episode
 from pct_core.spec.switches import SWITCH
 
 
@@ -35,13 +35,18 @@ def play_reorganising(env: gym.Env, agent: Agent, reorganiser: Reorganiser, seed
     if reorganiser.hierarchy is not agent.hierarchy:
         raise ValueError("the reorganiser must be built on the agent's own hierarchy")
     reorganiser.start_episode(episode)
+    return run_episode(env, agent, seed, noop_max=noop_max, max_frames=max_frames,
+                       observer=observing(reorganiser), limits=limits, heartbeat=heartbeat)
+
+
+def observing(reorganiser: Reorganiser) -> StepObserver:
+    """A step observer that tells ``reorganiser`` a step has run. The loop hands it the step's
+    reward and info; it drops them: the reorganiser reads only the units' errors."""
     observe = reorganiser.observe
 
     def observer(*_: object) -> None:  # step, frame, action, reward, info, agent: none used
         observe()
-
-    return run_episode(env, agent, seed, noop_max=noop_max, max_frames=max_frames,
-                       observer=observer, limits=limits, heartbeat=heartbeat)
+    return observer
 
 
 class ReorganisingAgent:
