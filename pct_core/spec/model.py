@@ -703,8 +703,8 @@ reorganisation:
     leak: float = Field(0.02, gt=0.0, le=1.0, description="Leak of the running measure, per "
                         "step: measure += leak * (error term - measure) (1/leak steps is its "
                         "memory).")
-    every: int = Field(50, ge=1, le=MAX_EPISODE_FRAMES, description="Steps between two "
-                       "e-coli steps.")
+    every: int = Field(50, ge=1, le=MAX_EPISODE_FRAMES, description="Measured steps (every "
+                       "step, or with `gate` the steps it opens) between two e-coli steps.")
     rate: float = Field(0.05, ge=0.0, le=10.0, description="Largest step, in the parameters' "
                         "scale (log for gain and limit: 0.05 is about 5%; linear for weights).")
     error_scale: float = Field(1.0, gt=0.0, description="The error (rms, or mean absolute) "
