@@ -11,7 +11,9 @@ values), updated every control step::
 
     measure += leak * (sum of error**2 - measure)
 
-and every ``every`` steps each group takes one e-coli step in its own parameter space
+(with a ``gate``, only on the steps it opens: e.g. those the ball reaches the paddle's row,
+where the error is the miss itself; ``every`` then counts those steps), and every ``every``
+steps each group takes one e-coli step in its own parameter space
 (``log |gain|``, ``log`` of an output limit's half-width, a perception weight as it is):
 
 - if its measure rose since its last step, it tumbles: a new direction, uniform on the
