@@ -286,7 +286,7 @@ def test_every_command_writes_through_a_link_to_a_full_disk(tmp_path: Path, comm
     through it and reported the full disk. Now all do the latter, and keep the link."""
     link = _linked(tmp_path, name, "/dev/full")
     line = one_line_error(pct_inprocess(*command, "--out", str(link), "--force", timeout=HANG_GUARD),
-                          code=1 if command[0] in ("record", "trace") else 2)
+                          code=1)  # an output's failure, as every command says it (draw too)
     assert "No space left on device" in line and name in line, line
     assert link.is_symlink()
 
