@@ -88,12 +88,23 @@ def load_yaml(text: str, file: str) -> LocatedData:
     parser (a few tens of ms for a shipped spec), so the last texts parsed are remembered and
     each call gets its own copy of their data (a failure is not remembered).
     """
+    if len(text) > MEMO_CHARS:  # a spec no one writes by hand: parsed, not remembered
+        return _parse(text, file)
     parsed = _parsed(text, file)
     return LocatedData(copy.deepcopy(parsed.data), file, dict(parsed.lines), text)
 
 
-@lru_cache(maxsize=16)
+MEMO_CHARS = 64 * 1024
+"""Texts up to this long are remembered (the shipped specs are under 10 KiB); with at most 8
+of them (each at most :data:`MAX_VALUES` values) the memo stays small whatever a process reads."""
+
+
+@lru_cache(maxsize=8)
 def _parsed(text: str, file: str) -> LocatedData:
+    return _parse(text, file)
+
+
+def _parse(text: str, file: str) -> LocatedData:
     located = LocatedData(None, file, {(): 1}, text)
     try:
         loader = _SpecLoader(text)
