@@ -55,6 +55,7 @@ import yaml
 
 from pct_core.binding.check import CheckedSpec, check_spec
 from pct_core.binding.envs import describe_env, make_env
+from pct_core.errors import SpecError
 from pct_core.evaluation.plan import make_plan
 from pct_core.play.agent import Agent
 from pct_core.play.runner import PlayState, play
@@ -308,8 +309,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", type=Path, help="JSON result file "
                         "(default benchmarks/results/throughput-<spec name>[-<params>].json)")
     args = parser.parse_args(argv)
-    result = measure(args.spec, frames=args.frames, rounds=args.rounds, seed=args.seed,
-                     params=args.param)
+    try:
+        result = measure(args.spec, frames=args.frames, rounds=args.rounds, seed=args.seed,
+                         params=args.param)
+    except SpecError as exc:  # e.g. a --param the perception does not have: its one line
+        print(f"throughput.py: error: {exc}", file=sys.stderr)
+        return 2
     spec_name = result["name"]
     identical, stretches = result["same_game_stretches_identical"], result["same_game_stretches"]
     print(f"{spec_name}: agent {result['agent_frames_per_s']:.0f} frames/s "
