@@ -190,3 +190,19 @@ class RamPlayer:
 
     def choose(self, ram) -> int:
         raise NotImplementedError
+
+
+def hook_plugin(hook: str, item: object) -> object:
+    """A plugin object whose one hook ``hook`` registers ``item`` (for the registry's checks of
+    what a plugin registers, without installing a distribution)."""
+    from pct_core.api import hookimpl
+
+    class Plugin:
+        pass
+
+    def register_all(register):
+        register(item)
+
+    register_all.__name__ = hook
+    setattr(Plugin, hook, staticmethod(hookimpl(register_all)))
+    return Plugin()

@@ -22,8 +22,9 @@ import pytest
 from core.fixtures import SIGNALS, DictPerceiver
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from support import hook_plugin
 
-from pct_core.api import ForwardModelEntry, Lookahead, PerceptionProvider, hookimpl
+from pct_core.api import ForwardModelEntry, Lookahead, PerceptionProvider
 from pct_core.binding.check import check_spec
 from pct_core.binding.envs import make_env
 from pct_core.cli import main
@@ -239,20 +240,8 @@ def test_the_shipped_model_on_a_perception_without_its_state_is_one_line(write_y
 
 # --- the hook -----------------------------------------------------------------------------
 
-def _plugin(hook: str, item: object) -> object:
-    class Plugin:
-        pass
-
-    def register_all(register):
-        register(item)
-
-    register_all.__name__ = hook
-    setattr(Plugin, hook, staticmethod(hookimpl(register_all)))
-    return Plugin()
-
-
 def test_a_plugin_registers_forward_models_through_the_hook():
-    assert forward_models_of(_plugin("pct_register_forward_models", REACH), "theirs") == (REACH,)
+    assert forward_models_of(hook_plugin("pct_register_forward_models", REACH), "theirs") == (REACH,)
     shipped = load_plugins().forward_models
     assert shipped["paddle_response"].state == "paddle_ball"
 
@@ -266,13 +255,13 @@ def test_a_plugin_registers_forward_models_through_the_hook():
 def test_a_forward_model_with_a_field_of_the_wrong_type_is_refused(field, value, message):
     entry = ForwardModelEntry(**{**REACH.__dict__, field: value})
     with pytest.raises(PluginError) as caught:
-        forward_models_of(_plugin("pct_register_forward_models", entry), "theirs")
+        forward_models_of(hook_plugin("pct_register_forward_models", entry), "theirs")
     assert "\n" not in str(caught.value) and message in str(caught.value)
 
 
 def test_a_misspelled_hook_is_caught():
     with pytest.raises(PluginError, match="pct_register_forward_model"):
-        forward_models_of(_plugin("pct_register_forward_model", REACH), "theirs")
+        forward_models_of(hook_plugin("pct_register_forward_model", REACH), "theirs")
 
 
 def test_a_third_party_cannot_take_a_built_in_models_name(tmp_path, monkeypatch):

@@ -9,24 +9,13 @@ from __future__ import annotations
 
 import pytest
 from pydantic import BaseModel
+from support import hook_plugin
 
-from pct_core.api import OutputFunctionEntry, PerceptionProvider, hookimpl
+from pct_core.api import OutputFunctionEntry, PerceptionProvider
 from pct_core.control.functions import FunctionParams
 from pct_core.plugins.registry import PluginError, functions_of, providers_of
 
 GOOD = {"name": "p", "signals": {"x": "a signal"}, "factory": lambda params, env: None}
-
-
-def _plugin(hook: str, item: object) -> object:
-    class Plugin:
-        pass
-
-    def register_all(register):
-        register(item)
-
-    register_all.__name__ = hook
-    setattr(Plugin, hook, staticmethod(hookimpl(register_all)))
-    return Plugin()
 
 
 @pytest.mark.parametrize("field, value, message", [
@@ -45,7 +34,7 @@ def test_a_provider_with_a_field_of_the_wrong_type_is_refused_in_one_line(field,
                                                                           message):
     provider = PerceptionProvider(**{**GOOD, field: value})
     with pytest.raises(PluginError) as caught:
-        providers_of(_plugin("pct_register_perceptions", provider), "theirs")
+        providers_of(hook_plugin("pct_register_perceptions", provider), "theirs")
     text = str(caught.value)
     assert "\n" not in text and message in text
     assert text.startswith("pct_register_perceptions registered a bad PerceptionProvider: ")
@@ -56,7 +45,7 @@ def test_a_well_formed_provider_loads():
         k: int = 1
 
     provider = PerceptionProvider(**GOOD, params_model=Params, games=["breakout"])
-    assert providers_of(_plugin("pct_register_perceptions", provider), "theirs") == (provider,)
+    assert providers_of(hook_plugin("pct_register_perceptions", provider), "theirs") == (provider,)
 
 
 def test_an_output_function_with_a_wrong_params_model_is_refused():
@@ -66,6 +55,6 @@ def test_an_output_function_with_a_wrong_params_model_is_refused():
     entry = OutputFunctionEntry("f", "a summary", NotParams, lambda params, context: None)
     with pytest.raises(PluginError, match="output function 'f': params must be a "
                                           "FunctionParams subclass"):
-        functions_of(_plugin("pct_register_functions", entry), "theirs")
+        functions_of(hook_plugin("pct_register_functions", entry), "theirs")
     good = OutputFunctionEntry("f", "a summary", FunctionParams, lambda params, context: None)
-    assert functions_of(_plugin("pct_register_functions", good), "theirs") == (good,)
+    assert functions_of(hook_plugin("pct_register_functions", good), "theirs") == (good,)
