@@ -31,6 +31,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from pct_perception import optional
 from pct_perception.paddle_response import History, PaddleResponse
 
 INSTALL = ("the compiled paddle_response kernel needs numba: pip install 'pctagent[fast]' (or "
@@ -125,13 +126,7 @@ frame it can be met (else None), the reach and the paddle centre's bounds."""
 def compiled_kernel() -> Callable[..., float]:
     """The compiled hit probability (numba compiles it at its first call, or loads it from its
     on-disk cache); ImportError with what to install when numba is missing."""
-    try:
-        from pct_perception import _paddle_kernel
-    except ImportError as exc:
-        if exc.name != "numba":
-            raise
-        raise ImportError(INSTALL) from None
-    return _paddle_kernel.hit_probability
+    return optional.compiled("pct_perception._paddle_kernel", "hit_probability", INSTALL)
 
 
 @dataclass(frozen=True)

@@ -48,6 +48,8 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from pct_perception import optional
+
 if TYPE_CHECKING:
     from pct_objects.detect import Detector
 
@@ -59,13 +61,7 @@ INSTALL = "the compiled detector needs numba: pip install 'pctagent[fast]' (or d
 def kernel() -> Any:
     """The compiled ``locate`` function (numba compiles it at its first call, or loads it from
     its on-disk cache; Python's import keeps the module, so this is cheap after the first)."""
-    try:
-        from pct_objects import _kernel
-    except ImportError as exc:
-        if exc.name != "numba":
-            raise
-        raise ImportError(INSTALL) from None
-    return _kernel.locate
+    return optional.compiled("pct_objects._kernel", "locate", INSTALL)
 
 
 class CompiledFinder:
