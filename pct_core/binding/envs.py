@@ -9,6 +9,7 @@ from typing import Any
 import gymnasium as gym
 
 from pct_core.api import EnvInfo
+from pct_core.binding.seeded_reset import QuickSeededReset
 from pct_core.errors import EnvError, EnvIdError
 from pct_core.spec.model import EnvSpec
 
@@ -76,9 +77,10 @@ def _create(env_id: str, kwargs: dict[str, Any]) -> gym.Env:
         raise EnvIdError(f"{env_id!r} is not an ALE Atari environment: only ALE Atari games "
                          "are supported (e.g. BreakoutNoFrameskip-v4, ALE/Pong-v5)")
     try:
-        return gym.make(env_id, disable_env_checker=True, **kwargs)
+        env = gym.make(env_id, disable_env_checker=True, **kwargs)
     except Exception as exc:  # gymnasium/ALE raise many types; all become one line
         raise EnvError(f"cannot create {env_id!r}: {' '.join(str(exc).split())}") from None
+    return QuickSeededReset(env) if QuickSeededReset.applies_to(env) else env
 
 
 def env_info(spec: EnvSpec) -> EnvInfo:
