@@ -13,6 +13,7 @@ import os
 import sys
 from collections.abc import Sequence
 
+from pct_core.binding.env_pool import pooled_envs
 from pct_core.commands import COMMANDS
 from pct_core.errors import EnvError, SpecError, UsageError
 from pct_core.paths import shown_path
@@ -77,7 +78,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser([verb] if verb else [])
     args = parser.parse_args(argv)
     try:
-        code = int(args.handler(args) or 0)
+        with pooled_envs():  # a ROM is loaded once for the environments of one game
+            code = int(args.handler(args) or 0)
         sys.stdout.flush()  # a full disk under stdout fails here, not in Python's exit
         return code
     except SpecError as exc:

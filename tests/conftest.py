@@ -24,3 +24,15 @@ def crashy_site(tmp_path_factory):
     from eval_support import install_crashy
 
     return install_crashy(tmp_path_factory.mktemp("crashy"))
+
+
+@pytest.fixture(scope="session", autouse=True)
+def pooled_environments():
+    """One pool of idle environments for the test process, as every `pct` command has its own:
+    a test that makes an environment of a game another test closed reuses it instead of
+    loading the ROM again (0.2 s). A reused environment plays exactly as a new one
+    (tests/core/test_seeded_reset.py)."""
+    from pct_core.binding.env_pool import pooled_envs
+
+    with pooled_envs() as pool:
+        yield pool

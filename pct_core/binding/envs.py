@@ -9,6 +9,7 @@ from typing import Any
 import gymnasium as gym
 
 from pct_core.api import EnvInfo
+from pct_core.binding.env_pool import current_pool
 from pct_core.binding.seeded_reset import QuickSeededReset
 from pct_core.errors import EnvError, EnvIdError
 from pct_core.spec.model import EnvSpec
@@ -61,14 +62,36 @@ def env_kwargs(spec: EnvSpec) -> dict[str, Any]:
 
 
 def make_env(spec: EnvSpec, render_mode: str | None = None) -> gym.Env:
-    """Create the environment described by ``spec``; raise :class:`EnvError` on failure."""
+    """Create the environment described by ``spec``; raise :class:`EnvError` on failure.
+
+    Inside :func:`~pct_core.binding.env_pool.pooled_envs` (every ``pct`` command) an
+    environment of the same id, kwargs and render mode closed earlier is handed out again
+    instead of loading the ROM once more.
+    """
     kwargs = env_kwargs(spec)
     if render_mode is not None:
         kwargs["render_mode"] = render_mode
     return _create(spec.id, kwargs)
 
 
+def _pool_key(env_id: str, kwargs: dict[str, Any]) -> tuple[Any, ...] | None:
+    """The key environments are pooled by (None: this one is not pooled)."""
+    if kwargs.get("render_mode") not in (None, "rgb_array"):
+        return None  # a window on the screen belongs to its one run
+    key = (env_id, tuple(sorted(kwargs.items())))
+    try:
+        hash(key)
+    except TypeError:
+        return None
+    return key
+
+
 def _create(env_id: str, kwargs: dict[str, Any]) -> gym.Env:
+    pool = current_pool()
+    key = _pool_key(env_id, kwargs) if pool is not None else None
+    idle = pool.take(key) if key is not None else None
+    if idle is not None:
+        return QuickSeededReset(idle.env, pool=pool, key=key, idle=idle)
     register_ale()
     if env_id not in gym.registry:
         raise EnvIdError(f"unknown environment id {env_id!r} (did you mean: "
@@ -80,7 +103,9 @@ def _create(env_id: str, kwargs: dict[str, Any]) -> gym.Env:
         env = gym.make(env_id, disable_env_checker=True, **kwargs)
     except Exception as exc:  # gymnasium/ALE raise many types; all become one line
         raise EnvError(f"cannot create {env_id!r}: {' '.join(str(exc).split())}") from None
-    return QuickSeededReset(env) if QuickSeededReset.applies_to(env) else env
+    if not QuickSeededReset.applies_to(env):
+        return env
+    return QuickSeededReset(env, pool=pool if key is not None else None, key=key)
 
 
 def env_info(spec: EnvSpec) -> EnvInfo:

@@ -12,17 +12,18 @@ So the state just after the first load (``cloneState(include_rng=True)``) is kep
 seed's state is that one with the generator's text replaced by the seed's. Restoring it and
 then resetting the game runs the same emulation as the reload would.
 
-The format is checked, not assumed: the first seeded reset of an environment reloads the ROM
-as ale-py does, and only if the generator's text we compute for its seed is found, once, at the
-end of the emulator's part of the saved state, do later seeded resets take the quick way.
-Otherwise (another ALE, another C++ library's text) every seeded reset reloads, as before.
+The format is checked, not assumed: the state is learnt from the load that created the
+environment, and only if the generator's text we compute for that load's seed is found, once,
+at the end of the emulator's part of the saved state, do seeded resets take the quick way.
+Otherwise (another ALE, another C++ library's text) every seeded reset reloads, as before; so
+does one after an ALE setting a load reads has changed.
 ``tests/core/test_seeded_reset.py`` compares the two ways state for state on the emulator.
 """
 
 from __future__ import annotations
 
 import struct
-from typing import Any
+from typing import Any, NamedTuple
 
 import gymnasium as gym
 
@@ -74,16 +75,58 @@ def _ale_seed(seeds: Any) -> int:
     return int(seeds[1]) & 0xFFFFFFFF
 
 
-class QuickSeededReset(gym.Wrapper):
-    """``reset(seed=s)`` as ale-py's, without reloading the ROM after the first seeded reset.
+_SETTINGS = ("repeat_action_probability", "frame_skip", "max_num_frames_per_episode",
+             "system_random_seed", "color_averaging", "truncate_on_loss_of_life")
+"""The ALE settings a ROM load reads: if one changes, the next seeded reset reloads."""
 
-    Everything else (steps, unseeded resets, attributes) passes through unchanged.
+
+def _settings(ale: Any) -> tuple[Any, ...]:
+    values = []
+    for name in _SETTINGS:
+        try:
+            values.append(ale.getString(name))
+        except Exception:  # an ALE without the setting
+            values.append(None)
+    return tuple(values)
+
+
+class IdleEnv(NamedTuple):
+    """A closed environment kept by a pool, with what its quick resets learnt."""
+
+    env: gym.Env
+    loaded: _LoadedState | None
+    settings: tuple[Any, ...]
+
+    def close(self) -> None:
+        self.env.close()
+
+
+class _Released:
+    """What a :class:`QuickSeededReset` wraps once it has returned its environment to a pool."""
+
+    def __getattr__(self, name: str) -> Any:
+        raise RuntimeError("this environment was closed (its emulator now plays elsewhere)")
+
+
+class QuickSeededReset(gym.Wrapper):
+    """``reset(seed=s)`` as ale-py's, without reloading the ROM.
+
+    The state a ROM load leaves is learnt from the load that created the environment (or
+    handed over with it from a pool). Everything else (steps, unseeded resets, attributes)
+    passes through unchanged. With a ``pool``, ``close()`` returns the environment to it.
     """
 
-    def __init__(self, env: gym.Env) -> None:
+    def __init__(self, env: gym.Env, *, pool: Any = None, key: Any = None,
+                 idle: IdleEnv | None = None) -> None:
         super().__init__(env)
-        self._loaded: _LoadedState | None = None
-        self._quick = True
+        self._pool, self._key = pool, key
+        self._closed = False
+        if idle is not None:
+            self._loaded, self._settings = idle.loaded, idle.settings
+        else:  # just made: the emulator is as the ROM load left it
+            self._loaded, self._settings = None, ()
+            ale = env.unwrapped.ale
+            self._learn(_ale_seed((None, ale.getInt("random_seed"))))
 
     @staticmethod
     def applies_to(env: gym.Env) -> bool:
@@ -93,17 +136,16 @@ class QuickSeededReset(gym.Wrapper):
 
     def reset(self, *, seed: int | None = None,
               options: dict[str, Any] | None = None) -> tuple[Any, dict[str, Any]]:
-        if seed is None or not self._quick:
-            return self.env.reset(seed=seed, options=options)
+        if seed is None:
+            return self.env.reset(options=options)
         ale_env = self.env.unwrapped
         gym.Env.reset(ale_env, seed=seed)  # what ale-py's reset does first: the env's own seed
         seeds = ale_env.seed_game(seed)
         ale_seed = _ale_seed(seeds)
-        if ale_seed == 0xFFFFFFFF:  # the ALE reads it as -1: "seed from the clock"
+        if (self._loaded is None or ale_seed == 0xFFFFFFFF  # the ALE reads it as -1: the clock
+                or _settings(ale_env.ale) != self._settings):
             ale_env.load_game()
-        elif self._loaded is None:
-            ale_env.load_game()
-            self._learn(ale_env, ale_seed)
+            self._learn(ale_seed)
         else:
             import ale_py
 
@@ -112,9 +154,28 @@ class QuickSeededReset(gym.Wrapper):
         info["seeds"] = seeds
         return obs, info
 
-    def _learn(self, ale_env: Any, ale_seed: int) -> None:
+    def _learn(self, ale_seed: int) -> None:
+        """Keep the state the ROM load just left (None if its layout is not the expected one:
+        then every seeded reset reloads the ROM)."""
+        ale = self.env.unwrapped.ale
+        self._settings = _settings(ale)
         try:
-            serialized = ale_env.ale.cloneState(include_rng=True).serialize()
+            serialized = ale.cloneState(include_rng=True).serialize()
             self._loaded = _LoadedState(bytes(serialized), ale_seed)
-        except Exception:  # another ALE's layout: every seeded reset reloads the ROM
-            self._quick = False
+        except Exception:  # another ALE's layout
+            self._loaded = None
+
+    @property
+    def quick(self) -> bool:
+        """Whether the next seeded reset restores a state instead of reloading the ROM."""
+        return self._loaded is not None
+
+    def close(self) -> None:
+        if self._closed:
+            return
+        self._closed = True
+        idle = IdleEnv(self.env, self._loaded, self._settings)
+        if self._pool is not None and self._pool.give(self._key, idle):
+            self.env = _Released()  # type: ignore[assignment]
+            return
+        self.env.close()
