@@ -7,6 +7,18 @@ from pathlib import Path
 import pytest
 
 
+def pytest_collection_modifyitems(config, items):
+    """The modules marked ``slow(seconds=N)`` first, the slowest first; the others after them in
+    their own order. A module's tests stay together (``--dist loadfile``), so handing out the
+    long modules first lets the workers end together instead of one playing a long module
+    while the other has finished."""
+    def seconds(item) -> float:
+        marker = item.get_closest_marker("slow")
+        return float(marker.kwargs.get("seconds", 0)) if marker else 0.0
+
+    items.sort(key=lambda item: -seconds(item))
+
+
 @pytest.fixture
 def write_yaml(tmp_path: Path):
     """Write YAML text to a file in the test's directory and return its path."""

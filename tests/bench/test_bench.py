@@ -6,10 +6,14 @@ import csv
 import json
 from pathlib import Path
 
+import pytest
+
 from support import HIERARCHIES
 
 from pct_core.bench.manifest import load_manifest
 from pct_core.cli import main
+
+pytestmark = pytest.mark.slow(seconds=10)
 
 MANIFEST = HIERARCHIES / "bench.yaml"
 SHORT = ("--episodes", "2", "--max-frames", "300", "--backend", "serial")

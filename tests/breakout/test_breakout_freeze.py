@@ -11,12 +11,15 @@ RAM[76], RAM[77]) at the last step before the freeze.
 from __future__ import annotations
 
 import numpy as np
+import pytest
 from support import RamPlayer
 
 from pct_core.binding.envs import make_env
 from pct_core.games import game_facts
 from pct_core.play.runner import FROZEN, run_episode
 from pct_core.spec.model import EnvSpec
+
+pytestmark = pytest.mark.slow(seconds=13)
 
 NOOP, FIRE, RIGHT, LEFT = 0, 1, 2, 3
 SERVE_FROM = 64_000

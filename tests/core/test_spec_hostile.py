@@ -18,6 +18,8 @@ from pct_core.binding.check import check_spec, load_checked_spec
 from pct_core.cli import main
 from pct_core.spec.load import load_spec
 
+pytestmark = pytest.mark.slow(seconds=16)
+
 BREAKOUT = (HIERARCHIES / "breakout.yaml").read_text()
 PONG = (HIERARCHIES / "pong.yaml").read_text()
 LINE = re.compile(r"^(?P<file>[^:]+)(?::(?P<line>\d+))?: (?P<key>\(top level\)|\S+): "

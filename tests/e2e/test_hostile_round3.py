@@ -20,6 +20,8 @@ from support import HIERARCHIES, one_line_error, pct_inprocess, run_pct
 
 from pct_core.cli import build_parser
 
+pytestmark = pytest.mark.slow(seconds=35)
+
 PONG = HIERARCHIES / "pong.yaml"
 
 HANG_GUARD = 60

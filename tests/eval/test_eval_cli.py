@@ -23,6 +23,8 @@ from support import pct_command, pct_inprocess
 
 from pct_core.play.runner import noop_count
 
+pytestmark = pytest.mark.slow(seconds=50)
+
 
 @pytest.fixture(scope="module")
 def serial_run(tmp_path_factory):

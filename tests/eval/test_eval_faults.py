@@ -24,8 +24,9 @@ import pytest
 from eval_support import BREAKOUT, PLAYED, played, rows
 from support import pct_command, pct_inprocess
 
-pytestmark = pytest.mark.skipif(not sys.platform.startswith("linux"),
-                                reason="finds the workers through /proc")
+pytestmark = [pytest.mark.slow(seconds=30),
+              pytest.mark.skipif(not sys.platform.startswith("linux"),
+                                 reason="finds the workers through /proc")]
 
 EPISODES = 6
 

@@ -19,6 +19,8 @@ from support import pct_inprocess
 from pct_core.commands.options import seconds_option
 from pct_core.limits import EpisodeTimeout, TimeLimits, Watchdog
 
+pytestmark = pytest.mark.slow(seconds=16)
+
 
 def test_a_step_without_progress_raises_after_the_step_limit():
     start = time.monotonic()

@@ -34,6 +34,8 @@ from pct_core.explore.suggest import best_of, candidates, other_player
 from pct_core.explore.trial import trial_score
 from pct_core.spec.model import EnvKwargs, EnvSpec
 
+pytestmark = pytest.mark.slow(seconds=30)
+
 Box = tuple[int, int, int, int]  # x, y, w, h
 PRESS, RELEASE, STARTS = 8, 8, 2
 TREE = ("distance", "direction", "position", "press")

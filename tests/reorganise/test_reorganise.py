@@ -35,6 +35,8 @@ from pct_core.reorganisation.session import (
 )
 from pct_core.spec.load import load_spec
 
+pytestmark = pytest.mark.slow(seconds=16)
+
 BREAKOUT = HIERARCHIES / "breakout.yaml"
 SECTION = """
 reorganisation:

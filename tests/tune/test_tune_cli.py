@@ -14,6 +14,8 @@ import pytest
 
 from support import HIERARCHIES, ROOT, pct_command, pct_inprocess
 
+pytestmark = pytest.mark.slow(seconds=25)
+
 optuna = pytest.importorskip("optuna")
 
 V5 = HIERARCHIES / "breakout-v5.yaml"
