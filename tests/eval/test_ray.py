@@ -81,13 +81,15 @@ def test_a_killed_ray_worker_is_retried_and_a_killed_driver_leaves_nothing(tmp_p
             driver.kill()
     (session,) = _sessions() - before
     # (the killed driver's Ray is left running; another pctagent starting a local Ray meanwhile,
-    # e.g. a test on another worker, may already have stopped it)
+    # e.g. a test on another worker, may already have stopped it, and may still be running its
+    # own)
     resume = pct_inprocess("eval", str(BREAKOUT), *EPISODES, "--backend", "ray", "--workers",
                            "1", "--out", str(out), env={"RAY_ADDRESS": ""}, timeout=300)
     assert resume.returncode == 0, resume.stderr
     assert _processes_of(session.name) == []  # the orphans were stopped
     for new in _sessions() - before - {session}:
-        assert _processes_of(new.name) == []  # and the resume's own Ray ended with it
+        if new.name.endswith(f"_{os.getpid()}"):  # the resume's (a session is named after the
+            assert _processes_of(new.name) == []  # process that started it): it ended with it
     serial = tmp_path / "serial"
     reference = pct_eval(BREAKOUT, serial, "--backend", "serial", "--max-frames", FRAMES,
                          episodes=3)
