@@ -22,7 +22,7 @@ import sys
 import threading
 import time
 from collections import deque
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from typing import Any, Protocol
 
@@ -356,9 +356,21 @@ def run_processes(plan: EvalPlan, todo: list[Task], emit: Emit, workers: int,
 # -- Ray --------------------------------------------------------------------------------------
 
 
-def _ray_play(plan: EvalPlan, index: int, seed: int, limits: TimeLimits) -> dict[str, Any]:
+STARTED = "started"
+"""What a Ray task yields first, the moment it starts playing: its episode limit counts from
+then, not from its submission (a fresh Ray worker's start-up can take seconds)."""
+
+START_SECONDS = 120.0
+"""How long past its limit a task that never reports its start is given before it is
+cancelled (a worker that cannot start, or a cluster with no free CPU)."""
+
+
+def _ray_play(plan: EvalPlan, index: int, seed: int,
+              limits: TimeLimits) -> Iterator[str | dict[str, Any]]:
+    """A Ray generator task: :data:`STARTED`, then the episode's row."""
+    yield STARTED
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    return play_cached(plan, index, seed, limits)
+    yield play_cached(plan, index, seed, limits)
 
 
 class RayBackend:
@@ -396,50 +408,72 @@ def _run_ray_tasks(ray: Any, plan: EvalPlan, todo: list[Task], emit: Emit,
                    workers: int | None, limits: TimeLimits = DEFAULT_LIMITS) -> None:
     """Keep at most ``workers`` (default: the cluster's CPUs) episodes in flight; emit each row.
 
-    A task older than the episode limit (and a margin) is cancelled, its worker
-    process killed, and recorded as a ``timeout`` row.
+    Each task is a generator that reports its start (:data:`STARTED`) and then its row. A task
+    playing for longer than the episode limit (and a margin) is cancelled, its worker process
+    killed, and recorded as a ``timeout`` row; so is one that has not started
+    :data:`START_SECONDS` after that.
     """
     capacity = workers or max(1, int(ray.cluster_resources().get("CPU", 1)))
     remote = ray.remote(num_cpus=1, max_retries=RAY_RETRIES)(_ray_play)
     plan_ref = ray.put(plan)
     pending = deque(todo)
     inflight: dict[Any, Task] = {}
+    submitted: dict[Any, float] = {}
     started: dict[Any, float] = {}
     episode = limits.episode_seconds
     wait_seconds = limits.tick_seconds if episode is not None else None
+
+    def forget(task: Any) -> tuple[int, int]:
+        submitted.pop(task, None)
+        started.pop(task, None)
+        return inflight.pop(task)
+
     try:
         while pending or inflight:
             while pending and len(inflight) < capacity:
                 task = pending.popleft()
-                ref = remote.remote(plan_ref, *task, limits)
-                inflight[ref], started[ref] = task, time.monotonic()
-            done, _ = ray.wait(list(inflight), num_returns=1, timeout=wait_seconds)
+                generator = remote.remote(plan_ref, *task, limits)
+                inflight[generator], submitted[generator] = task, time.monotonic()
+            ready, _ = ray.wait(list(inflight), num_returns=1, timeout=wait_seconds)
+            for generator in ready:
+                try:
+                    value = ray.get(next(generator))
+                except StopIteration:  # ended without a row (not one of our tasks' ways)
+                    index, seed = forget(generator)
+                    emit(error_row(plan, index, seed, "Ray task ended without a result"))
+                    continue
+                except Exception as exc:  # a worker lost more often than retried: its error
+                    index, seed = forget(generator)
+                    emit(error_row(plan, index, seed, f"Ray task failed: {one_line(exc)}"))
+                    continue
+                if value == STARTED:
+                    started[generator] = time.monotonic()
+                    continue
+                forget(generator)
+                emit(value)
             if episode is not None:
-                now = time.monotonic()
-                for ref in [r for r in inflight if r not in done
-                            and now - started[r] > episode + outside_margin(episode, limits)]:
-                    index, seed = inflight.pop(ref)
-                    started.pop(ref)
+                now, margin = time.monotonic(), outside_margin(episode, limits)
+                for generator in [g for g in inflight if _overdue(
+                        now, started.get(g), submitted[g], episode + margin)]:
+                    index, seed = forget(generator)
                     try:
-                        ray.cancel(ref, force=True)
+                        ray.cancel(generator, force=True)
                     except Exception:
                         pass
                     emit(error_row(plan, index, seed, "Ray task cancelled: " + limit_message(
                         "the episode", episode, EPISODE_OPTION), end_reason=TIMEOUT))
-            for ref in done:
-                index, seed = inflight.pop(ref)
-                started.pop(ref, None)
-                try:
-                    row = ray.get(ref)
-                except Exception as exc:  # a worker lost more often than retried: its error
-                    row = error_row(plan, index, seed, f"Ray task failed: {one_line(exc)}")
-                emit(row)
     finally:
-        for ref in inflight:
+        for generator in inflight:
             try:
-                ray.cancel(ref, force=True)
+                ray.cancel(generator, force=True)
             except Exception:
                 pass
+
+
+def _overdue(now: float, started: float | None, submitted: float, limit: float) -> bool:
+    if started is not None:
+        return now - started > limit
+    return now - submitted > limit + START_SECONDS
 
 
 BACKENDS: dict[str, Backend] = {b.name: b for b in (ProcessBackend(), RayBackend(),

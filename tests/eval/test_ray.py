@@ -120,17 +120,16 @@ def test_tune_on_a_local_ray_scores_as_on_local_processes(tmp_path, monkeypatch,
 def test_a_ray_task_past_its_episode_limit_is_cancelled_and_the_others_play(tmp_path,
                                                                           crashy_site):
     """The perceiver hangs deaf to the worker's own watchdog (as native code would): the driver
-    cancels the task at the episode limit, records a timeout row, and plays the rest. The
-    driver counts from the task's submission (a fresh Ray worker's start-up included), so the
-    limit is set well above a loaded machine's start-up (15 s was not: under a load of 4-6 a
-    fresh Ray worker took longer to start than that)."""
+    cancels the task at the episode limit, records a timeout row, and plays the rest. The limit
+    counts from the task's start (its first yield), not its submission, so a fresh Ray
+    worker's start-up on a loaded machine does not count against it."""
     from eval_support import crashy_spec, rows
 
     site = crashy_site
     spec, _ = crashy_spec(tmp_path, "deaf")
     out = tmp_path / "results"
     result = pct_eval(spec, out, "--backend", "ray", "--workers", "2", "--step-timeout", "0",
-                      "--episode-timeout", "30", episodes=3, timeout=180,
+                      "--episode-timeout", "8", episodes=3, timeout=180,
                       env={"PYTHONPATH": str(site), "RAY_ADDRESS": ""}, process=True)
     assert result.returncode == 1, result.stderr
     assert "Traceback" not in result.stderr
