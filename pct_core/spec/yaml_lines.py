@@ -95,11 +95,16 @@ def load_yaml(text: str, file: str) -> LocatedData:
 
 
 MEMO_CHARS = 64 * 1024
-"""Texts up to this long are remembered (the shipped specs are under 10 KiB); with at most 8
-of them (each at most :data:`MAX_VALUES` values) the memo stays small whatever a process reads."""
+"""Texts up to this long are remembered (the shipped specs are under 10 KiB); with at most
+:data:`MEMO_TEXTS` of them (each at most :data:`MAX_VALUES` values) the memo stays small
+whatever a process reads."""
+
+MEMO_TEXTS = 32
+"""Enough for every spec of a `pct bench` table (22 files now), each read several times: by the
+manifest's check, the evaluation, the random agent's and the table's."""
 
 
-@lru_cache(maxsize=8)
+@lru_cache(maxsize=MEMO_TEXTS)
 def _parsed(text: str, file: str) -> LocatedData:
     return _parse(text, file)
 
