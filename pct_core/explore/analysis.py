@@ -88,10 +88,15 @@ class Track:
 
     id: int
     parts: dict[int, Component] = field(default_factory=dict)
+    """Its blob in each frame it was seen, added in frame order."""
+
+    @property
+    def last_frame(self) -> int:
+        return next(reversed(self.parts))
 
     @property
     def last(self) -> Component:
-        return self.parts[max(self.parts)]
+        return self.parts[self.last_frame]
 
     def colour_counts(self) -> dict[tuple[int, int, int], int]:
         """Its colours with their pixel counts over all frames, most first."""
@@ -155,7 +160,11 @@ def changing_mask(run: ScriptedRun, background: int) -> np.ndarray:
     more often than that.
     """
     last = run.rgb[-1]
-    same = (run.rgb == last).all(axis=3).mean(axis=0)
+    # channel by channel: an ``.all(axis=3)`` over the 3 channels is a slow reduction
+    unchanged = run.rgb[..., 0] == last[..., 0]
+    for channel in (1, 2):
+        unchanged &= run.rgb[..., channel] == last[..., channel]
+    same = np.count_nonzero(unchanged, axis=0) / len(run.rgb)
     return (same < SCENERY) | (pack_rgb(last) == background)
 
 
@@ -185,6 +194,7 @@ def track_objects(run: ScriptedRun, background: int) -> list[Track]:
     changing = changing_mask(run, background)
     tracks: list[Track] = []
     active: list[Track] = []
+    born: list[Track] = []
     for index, frame in enumerate(run.rgb):
         packed = pack_rgb(frame)
         parts = frame_components(packed, index, (packed != background) & changing)
@@ -203,9 +213,12 @@ def track_objects(run: ScriptedRun, background: int) -> list[Track]:
             if best is None:
                 best = Track(len(tracks))
                 tracks.append(best)
+                born.append(best)
             best.parts[index] = part
             taken.add(best.id)
-        active = [t for t in tracks if index - max(t.parts) <= 2]
+        # a track left out here is never active again: only active tracks gain parts
+        active = [t for t in active + born if index - t.last_frame <= 2]
+        born = []
     return tracks
 
 
