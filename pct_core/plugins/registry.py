@@ -138,10 +138,19 @@ def _distribution(ep: metadata.EntryPoint) -> tuple[str, str]:
 
 def load_order(entry_points: list[metadata.EntryPoint]) -> list[metadata.EntryPoint]:
     """The pctagent distribution's entry points first, then the others; each by name."""
-    def key(ep: metadata.EntryPoint) -> tuple[bool, str, str, str]:
-        dist_name = _distribution(ep)[0]
+    return [ep for ep, _ in _in_load_order(entry_points)]
+
+
+def _in_load_order(entry_points: list[metadata.EntryPoint]
+                   ) -> list[tuple[metadata.EntryPoint, tuple[str, str]]]:
+    """Each entry point with its distribution's (name, version), in :func:`load_order` (a
+    distribution's metadata is read once: it is a file to parse)."""
+    named = [(ep, _distribution(ep)) for ep in entry_points]
+
+    def key(item: tuple[metadata.EntryPoint, tuple[str, str]]) -> tuple[bool, str, str, str]:
+        ep, (dist_name, _) = item
         return dist_name != OWN_DISTRIBUTION, ep.name, dist_name, ep.value
-    return sorted(entry_points, key=key)
+    return sorted(named, key=key)
 
 
 def load_plugins(entry_points: list[metadata.EntryPoint] | None = None) -> PluginRegistry:
@@ -152,8 +161,7 @@ def load_plugins(entry_points: list[metadata.EntryPoint] | None = None) -> Plugi
     no_autoload = _autoload_disabled()
     enabled = _explicitly_enabled()
     seen: dict[str, tuple[str, str]] = {}
-    for ep in load_order(entry_points):
-        dist_name, version = _distribution(ep)
+    for ep, (dist_name, version) in _in_load_order(entry_points):
         if ep.name in seen:
             if seen[ep.name] != (dist_name, ep.value):  # not just the same one listed twice
                 first = seen[ep.name][0]
@@ -339,10 +347,14 @@ def _load_one(ep: metadata.EntryPoint, dist_name: str, version: str,
         return PluginFailure(ep.name, dist_name, f"failed to import {ep.value}: {what}{said_text}")
     sys.stdout.write(out.getvalue())
     sys.stderr.write(err.getvalue())
-    try:
-        providers = providers_of(plugin, ep.name)
-        functions = functions_of(plugin, ep.name)
-        models = forward_models_of(plugin, ep.name)
+    try:  # one manager for the plugin's three hooks
+        manager = _manager(plugin, ep.name)
+        providers = _collect(manager, "pct_register_perceptions", PerceptionProvider,
+                             provider_problem)
+        functions = _collect(manager, "pct_register_functions", OutputFunctionEntry,
+                             function_problem)
+        models = _collect(manager, "pct_register_forward_models", ForwardModelEntry,
+                          forward_model_problem)
     except PluginError as exc:
         return PluginFailure(ep.name, dist_name, str(exc))
     known = registry.functions
