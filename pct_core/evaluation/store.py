@@ -459,8 +459,7 @@ class DirLock:
         try:
             fcntl.flock(handle.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:
-            handle.seek(0)
-            owner = _describe_owner(handle.read())
+            owner = _describe_owner(_holder_text(handle))
             handle.close()
             raise UsageError(f"{option} {path}: in use by another {holder}{owner}; wait for it "
                              f"to finish or choose another {option}") from None
@@ -492,6 +491,22 @@ def _drop_in_child(held: weakref.ref[DirLock]) -> None:
         except OSError:
             pass
         lock.handle = None
+
+
+OWNER_WAIT_SECONDS = 0.5
+"""How long a refused process waits for the holder, which takes the lock and then writes its
+id, to have written it (so the busy message can name it)."""
+
+
+def _holder_text(handle: Any) -> str:
+    """The lock file's text once the holder has written it (empty if it has not in time)."""
+    deadline = time.monotonic() + OWNER_WAIT_SECONDS
+    while True:
+        handle.seek(0)
+        text = handle.read()
+        if text.strip() or time.monotonic() >= deadline:
+            return text
+        time.sleep(0.01)
 
 
 def _describe_owner(text: str) -> str:

@@ -122,14 +122,16 @@ def test_a_ray_task_past_its_episode_limit_is_cancelled_and_the_others_play(tmp_
     """The perceiver hangs deaf to the worker's own watchdog (as native code would): the driver
     cancels the task at the episode limit, records a timeout row, and plays the rest. The limit
     counts from the task's start (its first yield), not its submission, so a fresh Ray
-    worker's start-up on a loaded machine does not count against it."""
+    worker's start-up does not count against it; what does (the worker's imports of the plugin,
+    the ROM load, the first episode) took longer than 8 s on this 2-core machine with two
+    Ray clusters and other jobs running, so the limit is 15 s."""
     from eval_support import crashy_spec, rows
 
     site = crashy_site
     spec, _ = crashy_spec(tmp_path, "deaf")
     out = tmp_path / "results"
     result = pct_eval(spec, out, "--backend", "ray", "--workers", "2", "--step-timeout", "0",
-                      "--episode-timeout", "8", episodes=3, timeout=180,
+                      "--episode-timeout", "15", episodes=3, timeout=180,
                       env={"PYTHONPATH": str(site), "RAY_ADDRESS": ""}, process=True)
     assert result.returncode == 1, result.stderr
     assert "Traceback" not in result.stderr
