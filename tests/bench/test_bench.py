@@ -13,7 +13,7 @@ from support import HIERARCHIES
 from pct_core.bench.manifest import load_manifest
 from pct_core.cli import main
 
-pytestmark = pytest.mark.slow(seconds=10)
+pytestmark = pytest.mark.slow(seconds=18)
 
 MANIFEST = HIERARCHIES / "bench.yaml"
 SHORT = ("--episodes", "2", "--max-frames", "300", "--backend", "serial")

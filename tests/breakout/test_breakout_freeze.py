@@ -19,7 +19,7 @@ from pct_core.games import game_facts
 from pct_core.play.runner import FROZEN, run_episode
 from pct_core.spec.model import EnvSpec
 
-pytestmark = pytest.mark.slow(seconds=13)
+pytestmark = pytest.mark.slow(seconds=14)
 
 NOOP, FIRE, RIGHT, LEFT = 0, 1, 2, 3
 SERVE_FROM = 64_000

@@ -18,7 +18,7 @@ from pct_core.binding.check import check_spec, load_checked_spec
 from pct_core.cli import main
 from pct_core.spec.load import load_spec
 
-pytestmark = pytest.mark.slow(seconds=16)
+pytestmark = pytest.mark.slow(seconds=15)
 
 BREAKOUT = (HIERARCHIES / "breakout.yaml").read_text()
 PONG = (HIERARCHIES / "pong.yaml").read_text()

@@ -9,6 +9,8 @@ from support import ALE_BANNER, HIERARCHIES, pct_inprocess, run_pct
 
 from pct_core import __version__
 
+pytestmark = pytest.mark.slow(seconds=13)
+
 EPISODE = re.compile(r"episode 1: seed (\d+)  score (-?\d+)  frames (\d+)")
 WALL = re.compile(r"\d+\.\d+ s\b|\(\d+ frames/s\)")
 """The wall time a run prints (it differs between two runs)."""

@@ -20,7 +20,7 @@ from support import HIERARCHIES, one_line_error, pct_inprocess, run_pct
 
 from pct_core.cli import build_parser
 
-pytestmark = pytest.mark.slow(seconds=35)
+pytestmark = pytest.mark.slow(seconds=30)
 
 PONG = HIERARCHIES / "pong.yaml"
 

@@ -23,7 +23,7 @@ from support import pct_command, pct_inprocess
 
 from pct_core.play.runner import noop_count
 
-pytestmark = pytest.mark.slow(seconds=50)
+pytestmark = pytest.mark.slow(seconds=21)
 
 
 @pytest.fixture(scope="module")

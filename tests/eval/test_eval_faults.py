@@ -24,7 +24,7 @@ import pytest
 from eval_support import BREAKOUT, PLAYED, played, rows
 from support import pct_command, pct_inprocess
 
-pytestmark = [pytest.mark.slow(seconds=30),
+pytestmark = [pytest.mark.slow(seconds=26),
               pytest.mark.skipif(not sys.platform.startswith("linux"),
                                  reason="finds the workers through /proc")]
 

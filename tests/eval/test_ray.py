@@ -19,7 +19,7 @@ ray = pytest.importorskip("ray", reason="Ray is not installed (pip install 'pcta
 
 from pct_core.evaluation.ray_session import _processes_of  # noqa: E402
 
-pytestmark = pytest.mark.slow(seconds=100)
+pytestmark = pytest.mark.slow(seconds=65)
 
 FRAMES = "6000"
 """Long enough an episode (a few seconds) to kill its worker in the middle."""

@@ -34,7 +34,7 @@ from pct_core.explore.suggest import best_of, candidates, other_player
 from pct_core.explore.trial import trial_score
 from pct_core.spec.model import EnvKwargs, EnvSpec
 
-pytestmark = pytest.mark.slow(seconds=30)
+pytestmark = pytest.mark.slow(seconds=10)
 
 Box = tuple[int, int, int, int]  # x, y, w, h
 PRESS, RELEASE, STARTS = 8, 8, 2

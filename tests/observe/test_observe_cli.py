@@ -16,7 +16,7 @@ from support import HIERARCHIES, ROOT, one_line_error, pct_inprocess, run_pct
 from pct_core.binding.check import load_checked_spec
 from pct_core.observe.trace import STEP_COLUMNS, UNIT_QUANTITIES
 
-pytestmark = pytest.mark.slow(seconds=25)
+pytestmark = pytest.mark.slow(seconds=20)
 
 FRAMES = 300
 GAMES = ["breakout", "pong"]

@@ -26,7 +26,7 @@ from pct_core.play.freeze import FreezeRule
 from pct_core.play.runner import FROZEN, PlayState, play, run_episode
 from pct_core.spec.model import EnvSpec
 
-pytestmark = pytest.mark.slow(seconds=11)
+pytestmark = pytest.mark.slow(seconds=12)
 
 UP, DOWN, NOOP = 2, 3, 0  # PongNoFrameskip-v4's minimal action set: RIGHT moves up, LEFT down
 

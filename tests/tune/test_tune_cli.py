@@ -14,7 +14,7 @@ import pytest
 
 from support import HIERARCHIES, ROOT, pct_command, pct_inprocess
 
-pytestmark = pytest.mark.slow(seconds=25)
+pytestmark = pytest.mark.slow(seconds=22)
 
 optuna = pytest.importorskip("optuna")
 
