@@ -1,12 +1,23 @@
 """Does online reorganisation (`pct reorganise`, issue 28) recover a detuned hierarchy?
 
-Starts from a shipped hierarchy with every gain of the four-level tree (distance, direction,
-position, press) multiplied by a factor (0.3 by default) and a ``reorganisation:`` section
-(``REORGANISATION`` below) added, written to ``WORK/<game>-detuned.yaml``. Then, every step a
-`pct` command run as a subprocess (each printed, so every number can be re-made by hand):
+Starts from a shipped hierarchy with the gains of the four-level tree (distance, direction,
+position, press) set by ``--start`` and a ``reorganisation:`` section (``REORGANISATION``
+below) added, written to ``WORK/<game>-<start>.yaml``. The starts (``STARTS``):
 
-1. the hand-tuned spec and the detuned one on the evaluation seeds 0..E-1 (`pct eval`);
-2. `pct reorganise` on the detuned spec for N episodes on the training seeds 1000..1000+N-1
+- ``factor`` (the default): every gain of the tree times ``--factor`` (0.3 by default), written
+  to ``WORK/<game>-detuned.yaml``;
+- ``explore``: every gain of the tree replaced by the one `pct explore ENV_ID` writes for that
+  unit in its ``suggested.yaml``, the gains a new user starts from (issue 28's second target).
+  The file is ``--explore PATH``, else the stored ``benchmarks/results/explore/*/suggested.yaml``
+  of the spec's environment id, else the script runs ``pct explore ENV_ID --trial-frames 0``
+  (no trial game: the gains are the same in every candidate) into ``WORK/explore-<game>``.
+  Written to ``WORK/<game>-explore.yaml``.
+
+Then, every step a `pct` command run as a subprocess (each printed, so every number can be
+re-made by hand):
+
+1. the hand-tuned spec and the start on the evaluation seeds 0..E-1 (`pct eval`);
+2. `pct reorganise` on the start spec for N episodes on the training seeds 1000..1000+N-1
    (disjoint from the evaluation seeds), no score signal entering it;
 3. the learnt spec (``learnt.yaml``) on the evaluation seeds, as written (its values fixed);
 4. the detuned and the learnt spec on the evaluation seeds reorganising *while they play*
@@ -22,7 +33,8 @@ reorganisation and reuses finished evaluations (`pct eval` resumes too).
 Usage::
 
     nice -n 10 .venv/bin/python benchmarks/reorganise.py [--game breakout] [--protocol paper] \\
-        [--episodes 50] [--eval-episodes 30] [--max-frames 20000] [--factor 0.3]
+        [--episodes 50] [--eval-episodes 30] [--max-frames 20000] [--factor 0.3] \\
+        [--start explore [--explore DIR/suggested.yaml]]
 """
 
 from __future__ import annotations
@@ -35,7 +47,10 @@ import shlex
 import subprocess
 import sys
 import time
+from collections.abc import Callable, Mapping
 from pathlib import Path
+
+import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 PCT = str(Path(sys.executable).with_name("pct"))
@@ -66,18 +81,71 @@ def pct(*args: str) -> float:
     return time.monotonic() - start
 
 
-def detuned_text(spec: Path, factor: float, section: str) -> str:
-    """``spec``'s text with the tree's gains times ``factor`` and ``section`` appended."""
+def with_gains(spec: Path, gain: Callable[[str, float], float], suffix: str,
+               section: str) -> str:
+    """``spec``'s text with each tree unit's gain ``g`` written as ``gain(unit, g)``, its name
+    ending in ``-suffix`` and ``section`` appended; every other line (comments too) kept."""
     text = spec.read_text(encoding="utf-8")
     for unit in TREE:
         pattern = re.compile(rf"(\n  {unit}:\n(?:    .*\n)*?    gain: )(-?[0-9.eE+-]+)")
         match = pattern.search(text)
         if match is None:
             raise SystemExit(f"{spec}: no gain written for unit {unit}")
-        value = float(match.group(2)) * factor
+        value = gain(unit, float(match.group(2)))
         text = text[:match.start(2)] + f"{value:.6g}" + text[match.end(2):]
-    text = re.sub(r"^name: (.*)$", r"name: \1-detuned", text, count=1, flags=re.M)
+    text = re.sub(r"^name: (.*)$", rf"name: \1-{suffix}", text, count=1, flags=re.M)
     return text + section
+
+
+def detuned_text(spec: Path, factor: float, section: str) -> str:
+    """``spec``'s text with the tree's gains times ``factor`` and ``section`` appended."""
+    return with_gains(spec, lambda _unit, value: value * factor, "detuned", section)
+
+
+def suggested_gains(suggested: Path) -> dict[str, float]:
+    """The tree's gains in a ``suggested.yaml`` of `pct explore` (every unit of ``TREE``)."""
+    units = (yaml.safe_load(suggested.read_text(encoding="utf-8")) or {}).get("units") or {}
+    missing = [u for u in TREE if not isinstance(units.get(u), dict) or "gain" not in units[u]]
+    if missing:
+        raise SystemExit(f"{suggested}: no gain for unit(s) {', '.join(missing)} "
+                         f"(a suggested tree has {', '.join(TREE)})")
+    return {u: float(units[u]["gain"]) for u in TREE}
+
+
+def explore_text(spec: Path, suggested: Path, section: str) -> str:
+    """``spec``'s text with every tree gain replaced by ``suggested``'s for the same unit."""
+    gains = suggested_gains(suggested)
+    return with_gains(spec, lambda unit, _value: gains[unit], "explore", section)
+
+
+def stored_suggestion(env_id: str, stored: Path = ROOT / "benchmarks" / "results" / "explore"
+                      ) -> Path | None:
+    """The stored ``suggested.yaml`` that `pct explore ENV_ID` wrote (its first line names
+    the command), or None."""
+    for path in sorted(stored.glob("*/suggested.yaml")):
+        with open(path, encoding="utf-8") as handle:
+            if f"`pct explore {env_id}`" in handle.readline():
+                return path
+    return None
+
+
+def suggestion(spec: Path, args: argparse.Namespace, work: Path) -> Path:
+    """The ``suggested.yaml`` the explore start reads: ``--explore``, the stored one of the
+    spec's environment, or a fresh `pct explore` of it (no trial game)."""
+    if args.explore is not None:
+        return args.explore
+    env_id = yaml.safe_load(spec.read_text(encoding="utf-8"))["env"]["id"]
+    stored = stored_suggestion(env_id)
+    if stored is not None:
+        return stored
+    out = work / f"explore-{args.game}"
+    if not (out / "suggested.yaml").exists():
+        pct("explore", env_id, "--out", str(out), "--trial-frames", "0", "--force")
+    return out / "suggested.yaml"
+
+
+# each --start: the suffix of its spec file (and of the spec's name)
+STARTS: Mapping[str, str] = {"factor": "detuned", "explore": "explore"}
 
 
 def evaluate(spec: str, out: Path, args: argparse.Namespace, agent: str = "hierarchy") -> dict:
@@ -100,7 +168,12 @@ def main() -> int:
     parser.add_argument("--episodes", type=int, default=50)
     parser.add_argument("--eval-episodes", type=int, default=30)
     parser.add_argument("--max-frames", type=int, default=20_000)
+    parser.add_argument("--start", choices=tuple(STARTS), default="factor",
+                        help="the start's gains: the shipped tree's x --factor (default), or "
+                        "what `pct explore` suggests for each unit (see the module's doc)")
     parser.add_argument("--factor", type=float, default=0.3)
+    parser.add_argument("--explore", type=Path, metavar="SUGGESTED_YAML",
+                        help="with --start explore: the suggested.yaml to read the gains from")
     parser.add_argument("--leak", type=float, default=0.02)
     parser.add_argument("--every", type=int, default=50)
     parser.add_argument("--rate", type=float, default=0.1)
@@ -128,7 +201,8 @@ def main() -> int:
                         "benchmarks/results/reorganise-<game>-<protocol>.json)")
     args = parser.parse_args()
     hand = f"hierarchies/{args.game}.yaml"
-    work = args.work / (f"{args.game}-{args.protocol}-x{args.factor:g}-rate{args.rate:g}"
+    label = f"x{args.factor:g}" if args.start == "factor" else args.start
+    work = args.work / (f"{args.game}-{args.protocol}-{label}-rate{args.rate:g}"
                         + (f"-scale{args.error_scale:g}" if args.error_scale != 5.0 else "")
                         + (f"-ref{args.reference:g}" if args.reference else "")
                         + ("-together" if args.together else "")
@@ -139,16 +213,25 @@ def main() -> int:
                         + (f"-{args.gate_name}" if args.gate else "")
                         + (f"-walk{args.walk_seed}" if args.walk_seed else ""))
     work.mkdir(parents=True, exist_ok=True)
-    detuned = work / f"{args.game}-detuned.yaml"
-    detuned.write_text(detuned_text(ROOT / hand, args.factor, REORGANISATION.format(
+    detuned = work / f"{args.game}-{STARTS[args.start]}.yaml"
+    section = REORGANISATION.format(
         leak=args.leak, every=args.every, rate=args.rate, error_scale=args.error_scale,
         reference=args.reference, together=str(args.together).lower(), measure=args.measure,
         error_of=f"\n  error_of: [{args.error_of}]" if args.error_of else "",
-        gate=f"\n  gate: {args.gate}" if args.gate else "", walk_seed=args.walk_seed)),
-        encoding="utf-8")
-    print(f"detuned spec (gains of {', '.join(TREE)} x {args.factor:g}): {detuned}")
+        gate=f"\n  gate: {args.gate}" if args.gate else "", walk_seed=args.walk_seed)
+    if args.start == "factor":
+        detuned.write_text(detuned_text(ROOT / hand, args.factor, section), encoding="utf-8")
+        print(f"detuned spec (gains of {', '.join(TREE)} x {args.factor:g}): {detuned}")
+    else:
+        suggested = suggestion(ROOT / hand, args, args.work)
+        detuned.write_text(explore_text(ROOT / hand, suggested, section), encoding="utf-8")
+        print(f"start spec (gains of {', '.join(TREE)} from {suggested}: "
+              f"{suggested_gains(suggested)}): {detuned}")
 
-    results: dict = {"game": args.game, "protocol": args.protocol, "factor": args.factor,
+    results: dict = {"game": args.game, "protocol": args.protocol, "start": args.start,
+                     "factor": args.factor if args.start == "factor" else None,
+                     "start_gains": {u: float(yaml.safe_load(detuned.read_text())["units"][u]
+                                              ["gain"]) for u in TREE},
                      "max_frames": args.max_frames, "episodes": args.episodes,
                      "leak": args.leak, "every": args.every, "rate": args.rate,
                      "error_scale": args.error_scale, "reference": args.reference,
@@ -158,7 +241,7 @@ def main() -> int:
     # the hand-tuned and detuned evaluations do not depend on the walk's settings: shared
     shared = args.work / f"{args.game}-{args.protocol}-cap{args.max_frames}-eval{args.eval_episodes}"
     results["hand"] = evaluate(hand, shared / "eval-hand", args)
-    results["before"] = evaluate(str(detuned), shared / f"eval-before-x{args.factor:g}", args)
+    results["before"] = evaluate(str(detuned), shared / f"eval-before-{label}", args)
     reorg = work / "reorganise"
     seconds = pct("reorganise", str(detuned), "--protocol", args.protocol, "--episodes",
                   str(args.episodes), "--seed", str(TRAINING_SEED), "--max-frames",
@@ -186,17 +269,19 @@ def main() -> int:
     hand_mean = results["hand"]["mean"]
     scores, errors = results["reorganise"]["scores"], results["reorganise"]["intrinsic_error"]
     tenth = max(1, len(scores) // 10)
-    print(f"\n{args.game}, protocol {args.protocol}, gains x {args.factor:g}, "
+    start = (f"gains x {args.factor:g}" if args.start == "factor"
+             else "gains from pct explore's suggestion")
+    print(f"\n{args.game}, protocol {args.protocol}, {start}, "
           f"episodes capped at {args.max_frames} frames; evaluation seeds 0-"
           f"{args.eval_episodes - 1}:")
-    for key, label in (("hand", "hand-tuned"), ("before", "detuned, before"),
-                       ("after", "learnt (after reorganising)"),
-                       ("online_before", "detuned, reorganising online"),
-                       ("online_after", "learnt, reorganising online")):
+    for key, name in (("hand", "hand-tuned"), ("before", "start (before)"),
+                      ("after", "learnt (after reorganising)"),
+                      ("online_before", "start, reorganising online"),
+                      ("online_after", "learnt, reorganising online")):
         if key not in results:
             continue
         r = results[key]
-        print(f"  {label:30s} mean {r['mean']:8.1f}  median {r['median']:8.1f}  "
+        print(f"  {name:30s} mean {r['mean']:8.1f}  median {r['median']:8.1f}  "
               f"({100 * r['mean'] / hand_mean:5.1f}% of hand-tuned)" if hand_mean else "")
     print(f"  reorganising: {len(scores)} episodes (seeds {TRAINING_SEED}-"
           f"{TRAINING_SEED + len(scores) - 1}), {results['reorganise']['frames']:,} frames; "
@@ -206,7 +291,8 @@ def main() -> int:
     print("  learnt gains: " + ", ".join(f"{u} {results['reorganise']['gains'][u][-1]:.4g}"
                                          for u in TREE))
     out = args.results or (ROOT / "benchmarks" / "results" /
-                           f"reorganise-{args.game}-{args.protocol}.json")
+                           f"reorganise-{args.game}-{args.protocol}"
+                           f"{'' if args.start == 'factor' else '-' + args.start}.json")
     out.write_text(json.dumps(results, indent=2) + "\n")
     print(f"results: {out}")
     return 0
