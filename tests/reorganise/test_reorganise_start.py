@@ -1,0 +1,89 @@
+"""The start specs of ``benchmarks/reorganise.py`` (issue 28's benchmarks), on shipped specs.
+
+- ``--start explore``: every gain of the four-level tree is the one `pct explore` wrote for
+  that unit in its stored ``suggested.yaml``; every other line of the shipped spec (comments,
+  other units' gains) is kept, and the result, with its ``reorganisation:`` section, validates;
+- the stored suggestion is found by the environment id its first line names;
+- a suggestion without the tree is refused in one line naming the file;
+- ``--start factor`` (the default) still writes the shipped gains times the factor.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+from pathlib import Path
+
+import pytest
+import yaml
+from support import HIERARCHIES, ROOT
+
+from pct_core.binding.check import load_checked_spec
+
+
+def _benchmark():
+    """benchmarks/reorganise.py as a module (benchmarks/ is not a package)."""
+    spec = importlib.util.spec_from_file_location("_reorganise_benchmark",
+                                                  ROOT / "benchmarks" / "reorganise.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+BENCH = _benchmark()
+SECTION = BENCH.REORGANISATION.format(
+    together="true", error_of="\n  error_of: [distance]", measure="absolute", error_scale=5.0,
+    reference=2.0, leak=0.02, every=50, rate=0.1, walk_seed=0,
+    gate="\n  gate: {unit: blocked, above: 0.5}")
+
+
+def _units(text: str) -> dict:
+    return yaml.safe_load(text)["units"]
+
+
+@pytest.mark.parametrize(("game", "env_id"), [("freeway", "ALE/Freeway-v5"),
+                                              ("skiing", "ALE/Skiing-v5")])
+def test_explore_start_takes_the_suggested_tree_gains_and_keeps_the_rest(
+        tmp_path: Path, game: str, env_id: str) -> None:
+    suggested = BENCH.stored_suggestion(env_id)
+    assert suggested == ROOT / "benchmarks" / "results" / "explore" / game / "suggested.yaml"
+    gains = BENCH.suggested_gains(suggested)
+    shipped = (HIERARCHIES / f"{game}.yaml").read_text(encoding="utf-8")
+    section = SECTION if game == "freeway" else SECTION.replace(
+        "\n  gate: {unit: blocked, above: 0.5}", "")
+    text = BENCH.explore_text(HIERARCHIES / f"{game}.yaml", suggested, section)
+    written, original = _units(text), _units(shipped)
+    assert {u: written[u]["gain"] for u in BENCH.TREE} == gains
+    assert any(written[u]["gain"] != original[u]["gain"] for u in BENCH.TREE)
+    for name, unit in original.items():  # everything but the tree's gains is as shipped
+        assert {k: v for k, v in written[name].items() if not (name in BENCH.TREE and k == "gain")} \
+            == {k: v for k, v in unit.items() if not (name in BENCH.TREE and k == "gain")}
+    assert [line for line in text.splitlines() if line.startswith("#")] == \
+        [line for line in shipped.splitlines() if line.startswith("#")] + [
+            line for line in section.splitlines() if line.startswith("#")]
+    path = tmp_path / f"{game}-explore.yaml"
+    path.write_text(text, encoding="utf-8")
+    checked = load_checked_spec(path)
+    assert checked.spec.name == f"{game}-explore"
+    assert checked.spec.reorganisation is not None
+
+
+def test_a_stored_suggestion_is_found_only_for_its_own_environment() -> None:
+    assert BENCH.stored_suggestion("ALE/NoSuchGame-v5") is None
+    assert BENCH.stored_suggestion("ALE/Freeway-v5") != BENCH.stored_suggestion("ALE/Skiing-v5")
+
+
+def test_a_suggestion_without_the_tree_is_one_line_naming_the_file(tmp_path: Path) -> None:
+    suggested = tmp_path / "suggested.yaml"
+    suggested.write_text("units:\n  distance: {perception: distance, reference: 0, gain: 0.5}\n",
+                         encoding="utf-8")
+    with pytest.raises(SystemExit, match=rf"{suggested}: no gain for unit\(s\) direction, "
+                                         r"position, press"):
+        BENCH.suggested_gains(suggested)
+
+
+def test_the_factor_start_is_the_shipped_gains_times_the_factor() -> None:
+    text = BENCH.detuned_text(HIERARCHIES / "breakout.yaml", 0.3, "")
+    written, original = _units(text), _units((HIERARCHIES / "breakout.yaml").read_text())
+    for unit in BENCH.TREE:
+        assert written[unit]["gain"] == pytest.approx(original[unit]["gain"] * 0.3, rel=1e-5)
+    assert yaml.safe_load(text)["name"] == "breakout-detuned"
