@@ -200,6 +200,10 @@ def main() -> int:
     parser.add_argument("--results", type=Path, help="the JSON file written (default: "
                         "benchmarks/results/reorganise-<game>-<protocol>.json)")
     args = parser.parse_args()
+    if args.explore is not None and args.start != "explore":
+        parser.error("--explore is read only with --start explore")
+    if args.explore is not None and not args.explore.is_file():
+        parser.error(f"--explore: no such file: {args.explore}")
     hand = f"hierarchies/{args.game}.yaml"
     label = f"x{args.factor:g}" if args.start == "factor" else args.start
     work = args.work / (f"{args.game}-{args.protocol}-{label}-rate{args.rate:g}"
