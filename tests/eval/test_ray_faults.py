@@ -57,11 +57,12 @@ def _eval(out: Path) -> subprocess.Popen:
 
 def _sessions() -> set[Path]:
     root = Path(os.environ.get("RAY_TMPDIR") or "/tmp") / "ray"
-    return set(root.glob("session_*")) if root.is_dir() else set()
+    # (not session_latest: a link to the newest session, whoever started it)
+    return {p for p in root.glob("session_*") if not p.is_symlink()} if root.is_dir() else set()
 
 
 def _session_of(pid: int) -> Path | None:
-    """The Ray session the process ``pid`` started (a session is named after that process)."""
+    """The local Ray session the process ``pid`` started (Ray names a session after it)."""
     return next((s for s in _sessions() if s.name.endswith(f"_{pid}")), None)
 
 
@@ -103,9 +104,8 @@ def test_a_killed_ray_worker_is_retried_and_a_killed_driver_leaves_nothing(tmp_p
                            "1", "--out", str(out), env={"RAY_ADDRESS": ""}, timeout=300)
     assert resume.returncode == 0, resume.stderr
     assert _processes_of(session.name) == []  # the orphans were stopped
-    for new in _sessions() - before - {session}:
-        if new.name.endswith(f"_{os.getpid()}"):  # the resume's: it ended with it
-            assert _processes_of(new.name) == []
+    resumed = [s for s in _sessions() - before if s.name.endswith(f"_{os.getpid()}")]
+    assert len(resumed) == 1 and _processes_of(resumed[0].name) == []  # it ended with the resume
     serial = tmp_path / "serial"
     reference = pct_eval(BREAKOUT, serial, "--backend", "serial", "--max-frames", FRAMES,
                          episodes=3)
