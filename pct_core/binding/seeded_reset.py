@@ -71,8 +71,9 @@ class _LoadedState:
         return self._head + _INT.pack(len(inner)) + inner + self._tail
 
 
-def _ale_seed(seeds: Any) -> int:
-    return int(seeds[1]) & 0xFFFFFFFF
+def _uint32(value: Any) -> int:
+    """The ALE seed as the emulator seeds its generator with it (an int32 setting, cast)."""
+    return int(value) & 0xFFFFFFFF
 
 
 _SETTINGS = ("repeat_action_probability", "frame_skip", "max_num_frames_per_episode",
@@ -126,7 +127,7 @@ class QuickSeededReset(gym.Wrapper):
         else:  # just made: the emulator is as the ROM load left it
             self._loaded, self._settings = None, ()
             ale = env.unwrapped.ale
-            self._learn(_ale_seed((None, ale.getInt("random_seed"))))
+            self._learn(_uint32(ale.getInt("random_seed")))
 
     @staticmethod
     def applies_to(env: gym.Env) -> bool:
@@ -141,7 +142,7 @@ class QuickSeededReset(gym.Wrapper):
         ale_env = self.env.unwrapped
         gym.Env.reset(ale_env, seed=seed)  # what ale-py's reset does first: the env's own seed
         seeds = ale_env.seed_game(seed)
-        ale_seed = _ale_seed(seeds)
+        ale_seed = _uint32(seeds[1])
         if (self._loaded is None or ale_seed == 0xFFFFFFFF  # the ALE reads it as -1: the clock
                 or _settings(ale_env.ale) != self._settings):
             ale_env.load_game()

@@ -423,10 +423,11 @@ def _run_ray_tasks(ray: Any, plan: EvalPlan, todo: list[Task], emit: Emit,
     episode = limits.episode_seconds
     wait_seconds = limits.tick_seconds if episode is not None else None
 
-    def forget(task: Any) -> tuple[int, int]:
-        submitted.pop(task, None)
-        started.pop(task, None)
-        return inflight.pop(task)
+    def forget(generator: Any) -> tuple[int, int]:
+        """Stop following a task; its (index, seed)."""
+        submitted.pop(generator, None)
+        started.pop(generator, None)
+        return inflight.pop(generator)
 
     try:
         while pending or inflight:
