@@ -56,9 +56,9 @@ ROOT = Path(__file__).resolve().parents[1]
 PCT = str(Path(sys.executable).with_name("pct"))
 TREE = ("distance", "direction", "position", "press")
 REORGANISATION = """
-# added by benchmarks/reorganise.py: each unit of the four-level tree reorganises its gain
+# added by benchmarks/reorganise.py: the units of the four-level tree reorganise their gains
 reorganisation:
-  units: [distance, direction, position, press]
+  units: [{units}]
   together: {together}{error_of}
   parameters:
     gain: {{low: 0.005, high: 20.0}}
@@ -174,6 +174,9 @@ def main() -> int:
     parser.add_argument("--factor", type=float, default=0.3)
     parser.add_argument("--explore", type=Path, metavar="SUGGESTED_YAML",
                         help="with --start explore: the suggested.yaml to read the gains from")
+    parser.add_argument("--units", type=lambda text: tuple(text.split(",")), default=TREE,
+                        help="comma-separated units of the tree that reorganise (default: all "
+                        "four; leave out one of gain 0, which a walk of factors cannot move)")
     parser.add_argument("--leak", type=float, default=0.02)
     parser.add_argument("--every", type=int, default=50)
     parser.add_argument("--rate", type=float, default=0.1)
@@ -200,6 +203,9 @@ def main() -> int:
     parser.add_argument("--results", type=Path, help="the JSON file written (default: "
                         "benchmarks/results/reorganise-<game>-<protocol>.json)")
     args = parser.parse_args()
+    if not args.units or not set(args.units) <= set(TREE):
+        parser.error(f"--units: {','.join(args.units)!r} is not a list of the tree's units "
+                     f"({', '.join(TREE)})")
     if args.explore is not None and args.start != "explore":
         parser.error("--explore is read only with --start explore")
     if args.explore is not None and not args.explore.is_file():
@@ -215,14 +221,16 @@ def main() -> int:
                         + (f"-leak{args.leak:g}" if args.leak != 0.02 else "")
                         + (f"-every{args.every}" if args.every != 50 else "")
                         + (f"-{args.gate_name}" if args.gate else "")
-                        + (f"-walk{args.walk_seed}" if args.walk_seed else ""))
+                        + (f"-walk{args.walk_seed}" if args.walk_seed else "")
+                        + (f"-units-{'-'.join(args.units)}" if args.units != TREE else ""))
     work.mkdir(parents=True, exist_ok=True)
     detuned = work / f"{args.game}-{STARTS[args.start]}.yaml"
     section = REORGANISATION.format(
         leak=args.leak, every=args.every, rate=args.rate, error_scale=args.error_scale,
         reference=args.reference, together=str(args.together).lower(), measure=args.measure,
         error_of=f"\n  error_of: [{args.error_of}]" if args.error_of else "",
-        gate=f"\n  gate: {args.gate}" if args.gate else "", walk_seed=args.walk_seed)
+        gate=f"\n  gate: {args.gate}" if args.gate else "", walk_seed=args.walk_seed,
+        units=", ".join(args.units))
     if args.start == "factor":
         detuned.write_text(detuned_text(ROOT / hand, args.factor, section), encoding="utf-8")
         print(f"detuned spec (gains of {', '.join(TREE)} x {args.factor:g}): {detuned}")
@@ -241,7 +249,7 @@ def main() -> int:
                      "error_scale": args.error_scale, "reference": args.reference,
                      "together": args.together, "error_of": args.error_of,
                      "measure": args.measure, "gate": args.gate,
-                     "walk_seed": args.walk_seed}
+                     "walk_seed": args.walk_seed, "units": list(args.units)}
     # the hand-tuned and detuned evaluations do not depend on the walk's settings: shared
     shared = args.work / f"{args.game}-{args.protocol}-cap{args.max_frames}-eval{args.eval_episodes}"
     results["hand"] = evaluate(hand, shared / "eval-hand", args)
@@ -260,7 +268,7 @@ def main() -> int:
         "frames": sum(int(r["frames"]) for r in rows),
         "scores": [float(r["score"]) for r in rows],
         "intrinsic_error": [float(r["intrinsic_error"]) for r in rows],
-        "gains": {u: [float(r[f"{u}.gain"]) for r in rows] for u in TREE},
+        "gains": {u: [float(r[f"{u}.gain"]) for r in rows] for u in args.units},
     }
     results["after"] = evaluate(str(reorg / "learnt.yaml"), work / "eval-after", args)
     # the same two specs reorganising while they play (each episode from the spec's values)
@@ -293,7 +301,7 @@ def main() -> int:
           f"{sum(scores[-tenth:]) / tenth:.1f}; intrinsic error {sum(errors[:tenth]) / tenth:.4g}"
           f" / {sum(errors[-tenth:]) / tenth:.4g}")
     print("  learnt gains: " + ", ".join(f"{u} {results['reorganise']['gains'][u][-1]:.4g}"
-                                         for u in TREE))
+                                         for u in args.units))
     out = args.results or (ROOT / "benchmarks" / "results" /
                            f"reorganise-{args.game}-{args.protocol}"
                            f"{'' if args.start == 'factor' else '-' + args.start}.json")
