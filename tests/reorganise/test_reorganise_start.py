@@ -33,7 +33,7 @@ BENCH = _benchmark()
 SECTION = BENCH.REORGANISATION.format(
     together="true", error_of="\n  error_of: [distance]", measure="absolute", error_scale=5.0,
     reference=2.0, leak=0.02, every=50, rate=0.1, walk_seed=0,
-    gate="\n  gate: {unit: blocked, above: 0.5}")
+    gate="\n  gate: {unit: blocked, above: 0.5}", units=", ".join(BENCH.TREE))
 
 
 def _units(text: str) -> dict:
