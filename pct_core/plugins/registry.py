@@ -306,26 +306,29 @@ def _collect(manager: pluggy.PluginManager, hook: str, kind: type,
     return tuple(items)
 
 
+PERCEPTIONS_HOOK = ("pct_register_perceptions", PerceptionProvider, provider_problem)
+FUNCTIONS_HOOK = ("pct_register_functions", OutputFunctionEntry, function_problem)
+FORWARD_MODELS_HOOK = ("pct_register_forward_models", ForwardModelEntry, forward_model_problem)
+"""Each ``register`` hook with the kind it registers and the check of one registered item."""
+
+
 def providers_of(plugin: object, name: str) -> tuple[PerceptionProvider, ...]:
     """Register one plugin object with pluggy, check its hooks, and collect its providers.
 
     Raises :class:`PluginError` when a hook name is unknown (``check_pending``) or
     ``pct_register_perceptions`` fails or registers something that is not a provider.
     """
-    return _collect(_manager(plugin, name), "pct_register_perceptions", PerceptionProvider,
-                    provider_problem)
+    return _collect(_manager(plugin, name), *PERCEPTIONS_HOOK)
 
 
 def functions_of(plugin: object, name: str) -> tuple[OutputFunctionEntry, ...]:
     """The output functions one plugin registers through ``pct_register_functions``."""
-    return _collect(_manager(plugin, name), "pct_register_functions", OutputFunctionEntry,
-                    function_problem)
+    return _collect(_manager(plugin, name), *FUNCTIONS_HOOK)
 
 
 def forward_models_of(plugin: object, name: str) -> tuple[ForwardModelEntry, ...]:
     """The forward models one plugin registers through ``pct_register_forward_models``."""
-    return _collect(_manager(plugin, name), "pct_register_forward_models", ForwardModelEntry,
-                    forward_model_problem)
+    return _collect(_manager(plugin, name), *FORWARD_MODELS_HOOK)
 
 
 def _load_one(ep: metadata.EntryPoint, dist_name: str, version: str,
@@ -349,12 +352,8 @@ def _load_one(ep: metadata.EntryPoint, dist_name: str, version: str,
     sys.stderr.write(err.getvalue())
     try:  # one manager for the plugin's three hooks
         manager = _manager(plugin, ep.name)
-        providers = _collect(manager, "pct_register_perceptions", PerceptionProvider,
-                             provider_problem)
-        functions = _collect(manager, "pct_register_functions", OutputFunctionEntry,
-                             function_problem)
-        models = _collect(manager, "pct_register_forward_models", ForwardModelEntry,
-                          forward_model_problem)
+        providers, functions, models = (_collect(manager, *hook) for hook in (
+            PERCEPTIONS_HOOK, FUNCTIONS_HOOK, FORWARD_MODELS_HOOK))
     except PluginError as exc:
         return PluginFailure(ep.name, dist_name, str(exc))
     known = registry.functions

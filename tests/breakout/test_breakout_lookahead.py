@@ -38,6 +38,12 @@ OLD_NAMES = {"catch.active": "contact_near", "catch.rest": "catch_rest",
              "catch.right": "catch_right", "catch.left": "catch_left"}
 
 
+def step_all(envs, actions) -> tuple[list, bool]:
+    """Each environment stepped with its action: the frames, and whether an episode ended."""
+    steps = [env.step(action) for env, action in zip(envs, actions)]
+    return [step[0] for step in steps], any(step[2] or step[3] for step in steps)
+
+
 def old_form(text: str) -> str:
     """breakout-v5.yaml as it was written before ``lookahead:`` (``catch_chances: true``)."""
     assert SECTION in text
@@ -80,9 +86,8 @@ def played(tmp_path_factory) -> list[tuple[int, int, list[float], list[float], l
                 if plan[0] == first) for first in (0, 1, -1)]
         rows.append((actions[0], actions[1], [new_signals[n] for n in OLD_NAMES],
                      [old_signals[n] for n in OLD_NAMES.values()], every))
-        steps = [env.step(action) for env, action in zip(envs, actions)]
-        frames = [step[0] for step in steps]
-        if any(step[2] or step[3] for step in steps):
+        frames, ended = step_all(envs, actions)
+        if ended:
             break
     for env in envs:
         env.close()
@@ -126,9 +131,8 @@ def test_the_compiled_kernel_gives_the_same_chances_bit_for_bit(tmp_path):
         python, compiled = ([agent.signals[n] for n in names] for agent in agents)
         assert compiled == python and actions[0] == actions[1]
         active += python[0] == 1.0
-        steps = [env.step(action) for env, action in zip(envs, actions)]
-        frames = [step[0] for step in steps]
-        if any(step[2] or step[3] for step in steps):
+        frames, ended = step_all(envs, actions)
+        if ended:
             break
     for env in envs:
         env.close()
