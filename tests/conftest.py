@@ -3,9 +3,20 @@
 from __future__ import annotations
 
 import os
+import signal
 from pathlib import Path
 
 import pytest
+
+
+def pytest_configure(config):
+    """SIGINT as an interactive shell leaves it, for the `pct` processes the tests interrupt.
+
+    A shell starts a background job (``pytest &``, a CI step) with SIGINT ignored, its children
+    inherit that, and a Python started with SIGINT ignored never raises KeyboardInterrupt: a
+    test sending SIGINT to a `pct` it started then saw the run finish with exit 0."""
+    if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+        signal.signal(signal.SIGINT, signal.default_int_handler)
 
 
 def pytest_xdist_auto_num_workers(config):

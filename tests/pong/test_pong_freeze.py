@@ -8,8 +8,8 @@ on screen (RAM[13] the computer's, RAM[14] ours).
 
 The player is scripted (it reads the RAM, which only tests may do): it returns
 the ball while it is not ahead and lets the opponent score while it is, so
-the game stays close and is still going at frame 65,210 (about 65,000 steps
-of emulation at frameskip 1, some seconds).
+the game stays close and is still going at frame 65,210. Its first 65,000 frames are
+restored from a saved state (tests/freeze_states.py); the rest plays through the episode loop.
 """
 
 from __future__ import annotations
@@ -18,15 +18,14 @@ import math
 
 import numpy as np
 import pytest
+from freeze_states import Saved, reach
 from support import RamPlayer
 
 from pct_core.binding.envs import make_env
 from pct_core.games import game_facts
 from pct_core.play.freeze import FreezeRule
-from pct_core.play.runner import FROZEN, PlayState, play, run_episode
+from pct_core.play.runner import FROZEN, PlayState, end_reason, play
 from pct_core.spec.model import EnvSpec
-
-pytestmark = pytest.mark.slow(seconds=12)
 
 UP, DOWN, NOOP = 2, 3, 0  # PongNoFrameskip-v4's minimal action set: RIGHT moves up, LEFT down
 
@@ -48,28 +47,36 @@ def on_screen(ram: np.ndarray) -> tuple[int, int]:
     return int(ram[14]), int(ram[13])
 
 
+ENV = EnvSpec(id="PongNoFrameskip-v4", kwargs={"obs_type": "grayscale"})
+SAVED = Saved("pong-65000", ENV.id, 65_000)
+PLAYER = ClosePlayer
+
+
 @pytest.fixture(scope="module")
 def frozen_game():
-    env = make_env(EnvSpec(id="PongNoFrameskip-v4", kwargs={"obs_type": "grayscale"}))
-    player = ClosePlayer(env)
-    seen: dict = {"points": None, "state": None}
+    """The seed-0 game from frame 65,000 (saved) on to its freeze, through the episode loop."""
+    env = make_env(ENV)
+    player = PLAYER(env)
     ale = env.unwrapped.ale
+    result = reach(env, player, SAVED)
+    points = on_screen(ale.getRAM())
+    assert result.score == points[0] - points[1]  # what the loop counted is what the screen shows
+    seen: dict = {"points": points,
+                  "state": (ale.cloneState(), result.lives, result.frame)}
 
     def watch(step, frame, action, reward, info, agent) -> None:
         seen["points"] = on_screen(ale.getRAM())
-        if seen["state"] is None and info["episode_frame_number"] >= 65_000:
-            seen["state"] = (ale.cloneState(), info["lives"], frame)
 
-    result = run_episode(env, player, seed=0, observer=watch)
+    play(env, player, result, observer=watch)  # the freeze rule of the env's game
     yield env, player, result, seen
     env.close()
 
 
 def test_pong_game_ends_frozen_at_the_freeze_frame(frozen_game):
     _, _, result, seen = frozen_game
-    assert result.frozen and result.end_reason == FROZEN
+    assert result.frozen and end_reason(result.terminated, result.truncated, result.frozen) == FROZEN
     assert not result.terminated and not result.truncated
-    assert result.frames == game_facts("Pong").freeze_frame == 65_210
+    assert result.frame_number == game_facts("Pong").freeze_frame == 65_210
     ours, theirs = seen["points"]
     assert ours + theirs >= 3, "the game must be under way at the freeze"
 
