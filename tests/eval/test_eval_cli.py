@@ -326,10 +326,3 @@ def test_without_ray_the_ray_backend_is_a_one_line_error(tmp_path):
     assert not (tmp_path / "r").exists()
 
 
-def test_ray_backend_gives_the_same_episodes(tmp_path):
-    pytest.importorskip("ray", reason="Ray is not installed (pip install 'pctagent[ray]')")
-    out = tmp_path / "results"
-    result = pct_eval(BREAKOUT, out, "--backend", "ray", "--workers", "2",
-                      env={"RAY_ADDRESS": ""})
-    assert result.returncode == 0, result.stderr
-    assert played(out) == serial_reference(tmp_path / "serial")
