@@ -1,7 +1,7 @@
 """Starting Ray for `pct eval` / `pct tune`, and cleaning up after a driver that was killed.
 
-``ray.init()`` without an address starts a local Ray (a GCS server, a raylet and a few
-monitors) as children of the driver. When the driver ends normally, ``ray.shutdown()`` stops
+``ray.init(address="local")`` starts a local Ray (a GCS server, a raylet and a few monitors)
+as children of the driver. When the driver ends normally, ``ray.shutdown()`` stops
 them; when it is killed (SIGKILL, the OOM killer) they stay behind, holding memory and CPUs.
 So each local Ray that pctagent starts is marked: a file ``pctagent-driver`` in the Ray
 session's directory holds the driver's process id. The next pctagent that starts a local Ray
@@ -206,9 +206,12 @@ class RaySession:
             reap_orphans()
             if self.workers:
                 options["num_cpus"] = self.workers
+        # "local": a Ray of its own. Ray's default (no address) joins the newest `ray start`
+        # cluster of this machine, where the run's num_cpus is refused; that cluster is joined
+        # with --address auto or its address.
         try:
             with _quiet_stderr():  # Ray's C++ core warns there while it retries a cluster
-                ray.init(address=self.address, **options)
+                ray.init(address=self.address or "local", **options)
         except Exception as exc:
             where = f"the Ray cluster at {self.address}" if self.address else "a local Ray"
             raise UsageError(f"cannot start or reach {where}: {exception_line(exc)}") from None
