@@ -4,9 +4,19 @@ from __future__ import annotations
 
 import os
 import signal
+import sys
 from pathlib import Path
 
 import pytest
+
+# Bytecode caches, as Python writes them by default (``__pycache__``, ignored by git), also
+# where PYTHONDONTWRITEBYTECODE is set (this project's development machines set it): the suite
+# starts about a hundred Python processes that import pctagent (`pct` subprocesses, Ray
+# workers, spawned workers), and without caches each compiled its sources again (about 0.2
+# CPU-seconds a process) and each test worker rewrote every test module's asserts again. Set
+# here, before the test workers start, so that they and every process they start inherit it.
+os.environ.pop("PYTHONDONTWRITEBYTECODE", None)
+sys.dont_write_bytecode = False
 
 
 def pytest_configure(config):

@@ -16,7 +16,7 @@ from pct_core.cli import main
 pytestmark = pytest.mark.slow(seconds=18)
 
 MANIFEST = HIERARCHIES / "bench.yaml"
-SHORT = ("--episodes", "2", "--max-frames", "300", "--backend", "serial")
+SHORT = ("--episodes", "2", "--max-frames", "120", "--backend", "serial")
 BENCH = (*SHORT, "--no-plot")
 
 
@@ -72,7 +72,7 @@ def test_bench_writes_one_row_per_game_and_the_aggregate_then_resumes(tmp_path, 
     assert aggregate["above_random_here"] == sum(1 for g in document["games"]
                                                  if g["atari57"] and g["above_random_here"])
     assert f"Across {len(atari)} of the 57 Atari-57 games" in markdown
-    assert "300 emulator frames: not a full-length evaluation" in markdown
+    assert "120 emulator frames: not a full-length evaluation" in markdown
 
     # The same command again plays nothing, and `pct report DIR` shows the same table.
     assert main(["bench", "--protocol", "paper", "--manifest", str(MANIFEST), "--out", str(out),
