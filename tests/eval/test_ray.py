@@ -1,16 +1,14 @@
-"""Ray as a tested engine (issue 25), on real Ray clusters.
+"""Ray as a tested engine, on a real Ray cluster that every command joins with ``--address``, as
+a cluster beyond one machine is joined: `pct tune` scores as on local processes, `pct eval`
+plays the same episodes as serially, and a task past its episode limit is cancelled while the
+others play.
 
-A cluster that every command joins with ``--address``, as a cluster beyond one machine is
-joined: `pct tune` scores as on local processes, `pct eval` plays the same episodes as
-serially, and a task past its episode limit is cancelled while the others play. The module
-starts it once (``ray start --head --block``, its own GCS and raylet on a free port) with the
-crashing test plugin on its PYTHONPATH, so that its workers find the plugin as the workers of a
-real cluster find what is installed on its nodes: one start instead of one per test (a Ray
-start-up costs about 7 CPU-seconds on this machine).
-
-A Ray that `pct` starts itself (no address), while that cluster runs on the same machine: a
-killed worker costs nothing, and a killed driver leaves no Ray process behind once the resume
-ends. The driver that is killed is a real subprocess; the resume runs in this process.
+The module starts the cluster once (``ray start --head --block``, its own GCS and raylet on a
+free port) with the crashing test plugin on its PYTHONPATH, so that the cluster's workers find
+the plugin as the workers of a real cluster find what is installed on its nodes. One start
+instead of one per test: a Ray's start-up costs about 7 CPU-seconds on this machine. (A Ray
+that `pct` starts itself, a killed worker and a killed driver: test_ray_faults.py, a module of
+its own so that the suite's workers run the two at once.)
 """
 
 from __future__ import annotations
@@ -25,70 +23,15 @@ from pathlib import Path
 
 import pytest
 from eval_support import BREAKOUT, crashy_spec, pct_eval, played, rows
-from support import pct_command, pct_inprocess
 
 ray = pytest.importorskip("ray", reason="Ray is not installed (pip install 'pctagent[ray]')")
 
 from pct_core.evaluation.ray_session import _processes_of  # noqa: E402
 
-pytestmark = pytest.mark.slow(seconds=80)
+pytestmark = pytest.mark.slow(seconds=50)
 
 START_SECONDS = 120.0
 """How long the cluster is given to accept connections (a loaded 2-core machine: tens of s)."""
-FRAMES = "6000"
-"""Long enough an episode (a few seconds) to kill its worker in the middle."""
-EPISODES = ["--episodes", "3", "--protocol", "paper", "--max-frames", FRAMES, "--no-plot"]
-
-
-def _commands() -> dict[int, str]:
-    """pid -> command line of every process (Linux /proc)."""
-    found = {}
-    for entry in Path("/proc").iterdir():
-        if entry.name.isdigit():
-            try:
-                found[int(entry.name)] = (entry / "cmdline").read_bytes().replace(b"\0", b" ") \
-                    .decode(errors="replace")
-            except OSError:
-                pass
-    return found
-
-
-def _wait_for(predicate, timeout: float = 90.0) -> bool:
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        if predicate():
-            return True
-        time.sleep(0.2)
-    return False
-
-
-def _eval(out: Path) -> subprocess.Popen:
-    env = {**os.environ, "RAY_ADDRESS": ""}
-    return subprocess.Popen([*pct_command(), "eval", str(BREAKOUT), *EPISODES, "--backend",
-                             "ray", "--workers", "1", "--out", str(out)], env=env,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-
-
-def _sessions() -> set[Path]:
-    root = Path(os.environ.get("RAY_TMPDIR") or "/tmp") / "ray"
-    # (not session_latest: a link to the newest session, whoever started it)
-    return {p for p in root.glob("session_*") if not p.is_symlink()} if root.is_dir() else set()
-
-
-def _session_of(pid: int) -> Path | None:
-    """The local Ray session the process ``pid`` started (Ray names a session after it)."""
-    return next((s for s in _sessions() if s.name.endswith(f"_{pid}")), None)
-
-
-def _playing_worker(driver: subprocess.Popen) -> int | None:
-    """A worker process of ``driver``'s own Ray that is playing an episode (a test on another
-    worker may be running a Ray of its own), or None."""
-    session = _session_of(driver.pid)
-    if session is None:
-        return None
-    commands = _commands()
-    return next((pid for pid in _processes_of(session.name)
-                 if "ray::_ray_play" in commands.get(pid, "")), None)
 
 
 def _free_port() -> int:
@@ -103,6 +46,13 @@ def _answers(port: int) -> bool:
             return True
     except OSError:
         return False
+
+
+def _session_of(pid: int) -> str | None:
+    """The name of the Ray session the process ``pid`` started (Ray names it after it)."""
+    root = Path(os.environ.get("RAY_TMPDIR") or "/tmp") / "ray"
+    found = [p.name for p in root.glob(f"session_*_{pid}") if not p.is_symlink()]
+    return found[0] if found else None
 
 
 @pytest.fixture(scope="module")
@@ -126,7 +76,6 @@ def cluster(tmp_path_factory, crashy_site):
         yield f"127.0.0.1:{port}"
     finally:
         session = _session_of(head.pid)
-        session = session.name if session else None
         head.send_signal(signal.SIGTERM)  # --block: stops what it started, then exits
         try:
             head.wait(timeout=60)
@@ -161,53 +110,19 @@ def test_tune_on_a_ray_cluster_scores_as_on_local_processes(tmp_path, cluster, c
     assert not ray.is_initialized()  # the connection tune opened is closed
 
 
-def test_eval_on_a_ray_cluster_gives_the_same_episodes_as_serial(tmp_path, cluster):
-    out = tmp_path / "results"
-    result = pct_eval(BREAKOUT, out, "--backend", "ray", "--workers", "2", "--address", cluster)
-    assert result.returncode == 0, result.stderr
-    serial = tmp_path / "serial"
-    reference = pct_eval(BREAKOUT, serial, "--backend", "serial")
-    assert reference.returncode == 0, reference.stderr
-    assert played(out) == played(serial)
-    assert not ray.is_initialized()
-
-
-@pytest.mark.skipif(not Path("/proc").is_dir(), reason="needs /proc to see processes")
-def test_a_killed_ray_worker_is_retried_and_a_killed_driver_leaves_nothing(tmp_path, cluster):
-    """Started while the module's `ray start` cluster runs: the drivers start Ray of their
-    own (Ray's default would join that cluster and refuse their number of CPUs)."""
-    out = tmp_path / "results"
-    before = _sessions()
-    driver = _eval(out)
-    try:
-        # a worker of this driver's Ray playing an episode: kill it; Ray plays that episode again
-        assert _wait_for(lambda: _playing_worker(driver) is not None), \
-            driver.communicate(timeout=5)
-        os.kill(_playing_worker(driver), signal.SIGKILL)
-        # then the driver itself, once its first episode is recorded
-        rows = out / "episodes.csv"
-        assert _wait_for(lambda: rows.exists() and len(rows.read_text().splitlines()) >= 2)
-        driver.send_signal(signal.SIGKILL)
-        driver.wait(timeout=30)
-    finally:
-        if driver.poll() is None:
-            driver.kill()
-    session = _session_of(driver.pid)
-    assert session is not None and session not in before
-    # (the killed driver's Ray is left running; another pctagent starting a local Ray meanwhile,
-    # e.g. a test on another worker, may already have stopped it, and may still be running its
-    # own)
-    resume = pct_inprocess("eval", str(BREAKOUT), *EPISODES, "--backend", "ray", "--workers",
-                           "1", "--out", str(out), env={"RAY_ADDRESS": ""}, timeout=300)
-    assert resume.returncode == 0, resume.stderr
-    assert _processes_of(session.name) == []  # the orphans were stopped
-    resumed = [s for s in _sessions() - before if s.name.endswith(f"_{os.getpid()}")]
-    assert len(resumed) == 1 and _processes_of(resumed[0].name) == []  # it ended with the resume
-    serial = tmp_path / "serial"
-    reference = pct_eval(BREAKOUT, serial, "--backend", "serial", "--max-frames", FRAMES,
-                         episodes=3)
-    assert reference.returncode == 0, reference.stderr
-    assert played(out) == played(serial)
+def test_eval_on_a_ray_cluster_and_on_its_own_ray_gives_the_same_episodes_as_serial(
+        tmp_path, cluster):
+    """`pct eval --backend ray` joining the cluster, and without an address while the cluster
+    runs on the same machine: that one starts a Ray of its own (Ray's default would join the
+    cluster, and refuse the run's number of CPUs). Both play what the serial backend plays."""
+    runs = {"cluster": ["--address", cluster], "own": [], "serial": None}
+    for name, where in runs.items():
+        backend = ["--backend", "serial"] if where is None else ["--backend", "ray", "--workers",
+                                                                 "2", *where]
+        result = pct_eval(BREAKOUT, tmp_path / name, *backend, env={"RAY_ADDRESS": ""})
+        assert result.returncode == 0, (name, result.stderr)
+        assert not ray.is_initialized()
+    assert played(tmp_path / "cluster") == played(tmp_path / "own") == played(tmp_path / "serial")
 
 
 def test_a_ray_task_past_its_episode_limit_is_cancelled_and_the_others_play(tmp_path, cluster,
