@@ -19,7 +19,10 @@ re-made by hand):
 1. the hand-tuned spec and the start on the evaluation seeds 0..E-1 (`pct eval`);
 2. `pct reorganise` on the start spec for N episodes on the training seeds 1000..1000+N-1
    (disjoint from the evaluation seeds), no score signal entering it;
-3. the learnt spec (``learnt.yaml``) on the evaluation seeds, as written (its values fixed);
+3. the learnt spec (``learnt.yaml``: where the last episode ended) and the walk's best point
+   (``best.yaml``: the episode of lowest intrinsic error) on the evaluation seeds, as written
+   (their values fixed); ``--score best`` or ``--score learnt`` scores one of them only, and
+   a best.yaml with the learnt values (the last episode was the best) reuses learnt's score;
 4. the detuned and the learnt spec on the evaluation seeds reorganising *while they play*
    (`pct eval --agent reorganising`: every episode from the spec's values, nothing carried
    over between episodes).
@@ -197,6 +200,9 @@ def main() -> int:
                         "directions (the section's seed)")
     parser.add_argument("--no-online", action="store_true", help="skip the two evaluations "
                         "that reorganise while they play")
+    parser.add_argument("--score", choices=("both", "best", "learnt"), default="both",
+                        help="which spec of the run to score on the evaluation seeds: "
+                        "best.yaml, learnt.yaml or both (default)")
     parser.add_argument("--together", action="store_true",
                         help="one walk of the four gains on the sum of their units' errors")
     parser.add_argument("--work", type=Path, default=ROOT / "pct-reorganise" / "benchmark")
@@ -269,8 +275,17 @@ def main() -> int:
         "scores": [float(r["score"]) for r in rows],
         "intrinsic_error": [float(r["intrinsic_error"]) for r in rows],
         "gains": {u: [float(r[f"{u}.gain"]) for r in rows] for u in args.units},
+        "best": json.loads((reorg / "run.json").read_text())["best"],
     }
-    results["after"] = evaluate(str(reorg / "learnt.yaml"), work / "eval-after", args)
+    if args.score in ("both", "learnt"):
+        results["after"] = evaluate(str(reorg / "learnt.yaml"), work / "eval-after", args)
+    best = results["reorganise"]["best"]
+    if args.score in ("both", "best") and best is not None:
+        last = {u: results["reorganise"]["gains"][u][-1] for u in args.units}
+        if "after" in results and best["values"] == {f"{u}.gain": g for u, g in last.items()}:
+            results["best"] = dict(results["after"], same_as="after")  # the same values
+        else:
+            results["best"] = evaluate(str(reorg / "best.yaml"), work / "eval-best", args)
     # the same two specs reorganising while they play (each episode from the spec's values)
     if not args.no_online:
         results["online_before"] = evaluate(str(detuned), work / "eval-online-before", args,
@@ -288,6 +303,7 @@ def main() -> int:
           f"{args.eval_episodes - 1}:")
     for key, name in (("hand", "hand-tuned"), ("before", "start (before)"),
                       ("after", "learnt (after reorganising)"),
+                      ("best", "best (lowest intrinsic error)"),
                       ("online_before", "start, reorganising online"),
                       ("online_after", "learnt, reorganising online")):
         if key not in results:
@@ -302,6 +318,10 @@ def main() -> int:
           f" / {sum(errors[-tenth:]) / tenth:.4g}")
     print("  learnt gains: " + ", ".join(f"{u} {results['reorganise']['gains'][u][-1]:.4g}"
                                          for u in args.units))
+    if best is not None:
+        print(f"  best: episode {best['episode']} (intrinsic error "
+              f"{best['intrinsic_error']:.4g}), gains "
+              + ", ".join(f"{u} {best['values'][f'{u}.gain']:.4g}" for u in args.units))
     out = args.results or (ROOT / "benchmarks" / "results" /
                            f"reorganise-{args.game}-{args.protocol}"
                            f"{'' if args.start == 'factor' else '-' + args.start}.json")

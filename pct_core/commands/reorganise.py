@@ -18,7 +18,9 @@ from pct_core.commands.options import (
 from pct_core.evaluation.fit import check_fit
 from pct_core.evaluation.protocols import PROTOCOLS
 from pct_core.paths import check_output_dir
+from pct_core.reorganisation.best import best_row
 from pct_core.reorganisation.session import (
+    BEST_FILE,
     CSV_FILE,
     LEARNT_FILE,
     Reorganisation,
@@ -34,8 +36,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "spec's reorganisation: section names change their parameters by e-coli steps driven "
         "by their own error (no score, reward or life signal), carrying the learnt values "
         "from one episode to the next. Writes DIR/reorganise.csv (a row per episode) and "
-        "DIR/learnt.yaml (the spec with the learnt values; the original is untouched), which "
-        "pct eval plays. Running the same command again continues after the last finished "
+        "DIR/learnt.yaml (the spec with the values the last episode ended with; the original is "
+        "untouched) and DIR/best.yaml (the values of the episode of lowest intrinsic error), "
+        "which pct eval plays. Running the same command again continues after the last finished "
         "episode. See docs/reorganisation.md.")
     p.add_argument("spec", metavar="SPEC", help="hierarchy YAML file with a reorganisation: "
                    "section")
@@ -82,4 +85,8 @@ def main(args: argparse.Namespace) -> int:
         print(f"intrinsic error {first.intrinsic_error:.4g} (episode 0) -> "
               f"{last.intrinsic_error:.4g} (episode {last.episode}); results: "
               f"{out / CSV_FILE}, {out / LEARNT_FILE}")
+        best = best_row(rows)
+        if best is not None:
+            print(f"best: episode {best.episode} (intrinsic error {best.intrinsic_error:.4g}, "
+                  f"the lowest): {out / BEST_FILE}")
     return 0

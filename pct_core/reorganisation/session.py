@@ -10,9 +10,11 @@ atomically:
   error measure, and every reorganised parameter's value at its end);
 - ``learnt.yaml``: the spec with the learnt values written in (its comments kept; the
   original file is untouched), which `pct eval` plays like any spec;
+- ``best.yaml``: the same copy with the values of the walk's best point, the episode of
+  lowest intrinsic error (:mod:`pct_core.reorganisation.best`), not the last one;
 - ``run.json``: what the run is (spec, protocol, seeds, walk seed, frame cap), so that the
   same command run again continues after the last finished episode, with its parameters,
-  and a different one is refused.
+  and a different one is refused; and which episode ``best.yaml`` comes from.
 
 The directory is locked (``DIR/.lock``) while a run plays into it.
 
@@ -46,6 +48,7 @@ from pct_core.paths import InputFileError, parse_json, read_text_file
 from pct_core.limits import DEFAULT_LIMITS, TimeLimits
 from pct_core.play.agent import Agent
 from pct_core.play.reorganise import play_reorganising, switch_units
+from pct_core.reorganisation.best import best_row
 from pct_core.plugins.registry import PluginRegistry, load_plugins
 from pct_core.spec.load import LoadedSpec, load_spec
 from pct_core.tuning.spec_text import format_number, replace_values
@@ -55,10 +58,14 @@ MAX_RUN_BYTES = 16 * 1024 * 1024
 
 CSV_FILE = "reorganise.csv"
 LEARNT_FILE = "learnt.yaml"
+BEST_FILE = "best.yaml"
 RUN_FILE = "run.json"
 FIXED_COLUMNS = ("episode", "seed", "score", "frames", "steps", "end_reason",
-                 "intrinsic_error", "tumbles", "reorganisations")
+                 "intrinsic_error", "tumbles", "reorganisations", "measured")
 """The CSV's first columns; every reorganised parameter's value follows (by :attr:`Knob.name`)."""
+OLD_FIXED_COLUMNS = FIXED_COLUMNS[:-1]
+"""The first columns of a run written before ``measured``: read (its rows' ``measured`` None)
+and resumed."""
 
 EnvWrapper = Callable[[gym.Env], gym.Env]
 
@@ -96,11 +103,15 @@ class EpisodeRow:
     values: dict[str, float] = field(default_factory=dict)
     errors: dict[str, float] = field(default_factory=dict)
     """Each group's mean squared error (columns ``error.<group>``)."""
+    measured: int | None = None
+    """The steps the episode measured (the gate's open steps; every step without a gate);
+    None for a row of a run written before the column (its cell empty)."""
 
     def cells(self, names: list[str], groups: list[str]) -> list[str]:
         return [str(self.episode), str(self.seed), repr(self.score), str(self.frames),
                 str(self.steps), self.end_reason, repr(self.intrinsic_error), str(self.tumbles),
-                str(self.reorganisations), *(repr(self.errors[g]) for g in groups),
+                str(self.reorganisations), "" if self.measured is None else str(self.measured),
+                *(repr(self.errors[g]) for g in groups),
                 *(repr(self.values[n]) for n in names)]
 
 
@@ -173,15 +184,35 @@ class Reorganisation:
     def _write(self, rows: list[EpisodeRow], values: dict[tuple[str, str, str | None], Any]
                ) -> None:
         self.out.mkdir(parents=True, exist_ok=True)
-        write_atomic(self.out / RUN_FILE, json.dumps(
-            {"identity": self.identity(), "spec": self.settings.spec,
-             "command": self.settings.command}, indent=2) + "\n")
         text = io.StringIO()
         writer = csv.writer(text, lineterminator="\n")
         writer.writerow(columns(self.names, self.groups))
         writer.writerows(row.cells(self.names, self.groups) for row in rows)
         write_atomic(self.out / CSV_FILE, text.getvalue())
         write_atomic(self.out / LEARNT_FILE, self.learnt_text(rows, values))
+        self._write_best(rows)
+
+    def _write_best(self, rows: list[EpisodeRow]) -> None:
+        """``best.yaml`` from the rows (none if no episode measured a step) and ``run.json``
+        saying which episode it comes from."""
+        best = best_row(rows)
+        if best is not None:
+            write_atomic(self.out / BEST_FILE, self.best_text(rows, best))
+        write_atomic(self.out / RUN_FILE, json.dumps(
+            {"identity": self.identity(), "spec": self.settings.spec,
+             "command": self.settings.command, "best": best_summary(best)}, indent=2) + "\n")
+
+    def best_text(self, rows: list[EpisodeRow], best: EpisodeRow) -> str:
+        """The spec's text with the values episode ``best`` ended with written in: put into a
+        fresh agent as a resumed episode starts from them, so a limit keeps its centre."""
+        agent = Agent(self.checked)
+        reorganiser = self._new_reorganiser(agent)
+        reorganiser.set_values(best.values)
+        header = (f"# The walk's best point: the values episode {best.episode} (seed "
+                  f"{best.seed}) ended with, the lowest intrinsic error "
+                  f"({best.intrinsic_error:.6g}) of episodes 0..{rows[-1].episode}; a score "
+                  "played no part in the choice.\n")
+        return header + self.learnt_text(rows, learnt_values(agent, self.knobs))
 
     def learnt_text(self, rows: list[EpisodeRow],
                     values: dict[tuple[str, str, str | None], Any]) -> str:
@@ -234,6 +265,8 @@ class Reorganisation:
         if len(rows) >= self.settings.episodes:
             print(f"{len(rows)} episode(s) already finished in {self.out}: nothing to play",
                   file=stdout, flush=True)
+            if rows and not (self.out / BEST_FILE).exists():
+                self._write_best(rows)  # a run finished before best.yaml existed
             return rows
         if rows:
             print(f"resuming after episode {rows[-1].episode} ({len(rows)} finished)",
@@ -267,7 +300,8 @@ class Reorganisation:
                          steps=result.steps, end_reason=result.end_reason,
                          intrinsic_error=reorganiser.mean_error, tumbles=reorganiser.tumbles,
                          reorganisations=reorganiser.reorganisations,
-                         values=reorganiser.values(), errors=reorganiser.group_errors())
+                         values=reorganiser.values(), errors=reorganiser.group_errors(),
+                         measured=reorganiser.measured_steps)
         return row, learnt_values(agent, reorganiser.knobs)
 
 
@@ -284,9 +318,19 @@ def learnt_values(agent: Agent, knobs: list[Knob]) -> dict[tuple[str, str, str |
     return values
 
 
-def columns(names: list[str], groups: list[str]) -> list[str]:
+def best_summary(best: EpisodeRow | None) -> dict[str, Any] | None:
+    """What run.json says of the episode ``best.yaml`` comes from (None: no best.yaml)."""
+    if best is None:
+        return None
+    return {"file": BEST_FILE, "episode": best.episode, "seed": best.seed,
+            "intrinsic_error": best.intrinsic_error, "measured": best.measured,
+            "values": dict(best.values)}
+
+
+def columns(names: list[str], groups: list[str], fixed: tuple[str, ...] = FIXED_COLUMNS
+            ) -> list[str]:
     """The CSV's columns: the fixed ones, each group's error, each parameter's value."""
-    return [*FIXED_COLUMNS, *(f"error.{g}" for g in groups), *names]
+    return [*fixed, *(f"error.{g}" for g in groups), *names]
 
 
 def read_rows(file: Path, names: list[str], groups: list[str]) -> list[EpisodeRow]:
@@ -299,14 +343,17 @@ def read_rows(file: Path, names: list[str], groups: list[str]) -> list[EpisodeRo
     except (InputFileError, csv.Error) as exc:
         raise UsageError(f"{file}: {' '.join(str(exc).split())}; fix or remove the file "
                          "(or choose another --out)") from None
-    if header != columns(names, groups):
+    known = next((f for f in (FIXED_COLUMNS, OLD_FIXED_COLUMNS)
+                  if header == columns(names, groups, f)), None)
+    if known is None:
         raise UsageError(f"{file}: its columns are not this run's (choose another --out)")
     rows = []
     for number, cells in enumerate(lines, start=2):
         try:
-            fixed = dict(zip(FIXED_COLUMNS, cells))
-            errors = {g: float(v) for g, v in zip(groups, cells[len(FIXED_COLUMNS):])}
-            values = {n: float(v) for n, v in zip(names, cells[len(FIXED_COLUMNS) + len(groups):])}
+            fixed = dict(zip(known, cells))
+            errors = {g: float(v) for g, v in zip(groups, cells[len(known):])}
+            values = {n: float(v) for n, v in zip(names, cells[len(known) + len(groups):])}
+            measured = fixed.get("measured", "")
             if len(cells) != len(header) or not all(map(math.isfinite, values.values())):
                 raise ValueError("wrong number of cells")
             rows.append(EpisodeRow(
@@ -314,7 +361,8 @@ def read_rows(file: Path, names: list[str], groups: list[str]) -> list[EpisodeRo
                 score=float(fixed["score"]), frames=int(fixed["frames"]),
                 steps=int(fixed["steps"]), end_reason=fixed["end_reason"],
                 intrinsic_error=float(fixed["intrinsic_error"]), tumbles=int(fixed["tumbles"]),
-                reorganisations=int(fixed["reorganisations"]), values=values, errors=errors))
+                reorganisations=int(fixed["reorganisations"]), values=values, errors=errors,
+                measured=int(measured) if measured else None))
         except ValueError as exc:
             raise UsageError(f"{file}:{number}: not a row of this run ({exc})") from None
         if rows[-1].episode != len(rows) - 1:
@@ -331,4 +379,4 @@ def describe_row(row: EpisodeRow, knobs: list[Knob]) -> str:
             f"{row.reorganisations} step(s); {values}")
 
 
-__all__ = ["EpisodeRow", "Reorganisation", "ReorganiseSettings", "read_rows"]
+__all__ = ["BEST_FILE", "EpisodeRow", "Reorganisation", "ReorganiseSettings", "read_rows"]

@@ -1,10 +1,12 @@
 """Online reorganisation on the real emulator (short Breakout episodes).
 
-- it reads no reward: the same run with the reward zeroed learns the same parameters;
+- it reads no reward: the same run with the reward zeroed learns the same parameters, and
+  keeps the same best point (best.yaml);
 - a spec without the section plays exactly as before, and so does a retuned hierarchy
   whose values did not move; a retuned gain, limit or weight plays what a spec written
   with that value plays;
-- a run resumes after its last finished episode and ends as an uninterrupted one does;
+- a run resumes after its last finished episode and ends as an uninterrupted one does, its
+  best point too (a run written before the ``measured`` column included);
   its learnt spec is a copy that `pct eval` plays;
 - bad ``reorganisation:`` values are one-line errors naming file:line:key.
 """
@@ -12,6 +14,7 @@
 from __future__ import annotations
 
 import csv
+import json
 import math
 from pathlib import Path
 
@@ -27,9 +30,13 @@ from pct_core.play.agent import Agent
 from pct_core.play.reorganise import play_reorganising
 from pct_core.play.runner import run_episode
 from pct_core.plugins.registry import load_plugins
+from pct_core.reorganisation.best import best_row
 from pct_core.reorganisation.session import (
+    BEST_FILE,
     CSV_FILE,
     LEARNT_FILE,
+    RUN_FILE,
+    EpisodeRow,
     Reorganisation,
     ReorganiseSettings,
 )
@@ -89,6 +96,9 @@ def test_zeroed_reward_learns_the_same_parameters(tmp_path, registry, gate):
     assert all(row.score == 0 for row in zero)  # ... the zeroed one none
     assert [row.values for row in zero] == [row.values for row in real]
     assert [row.intrinsic_error for row in zero] == [row.intrinsic_error for row in real]
+    assert (tmp_path / "zero" / BEST_FILE).read_text() == (tmp_path / "real" / BEST_FILE
+                                                           ).read_text()
+    assert _best(tmp_path / "zero") == _best(tmp_path / "real")
     written = load_spec(spec).spec.units
     assert real[-1].values != {f"{u}.gain": written[u].gain
                                for u in ("distance", "direction", "position", "press")}
@@ -177,6 +187,13 @@ def _rows(out: Path) -> list[list[str]]:
         return list(csv.reader(handle))
 
 
+def _best(out: Path) -> dict:
+    return json.loads((out / RUN_FILE).read_text(encoding="utf-8"))["best"]
+
+
+TREE_GAINS = tuple(f"{u}.gain" for u in ("distance", "direction", "position", "press"))
+
+
 def test_a_run_resumes_after_its_last_finished_episode(tmp_path):
     spec = spec_file(tmp_path)
     original = spec.read_text(encoding="utf-8")
@@ -194,8 +211,20 @@ def test_a_run_resumes_after_its_last_finished_episode(tmp_path):
     assert "resuming after episode 0" in resumed.stdout
     assert _rows(parts) == _rows(whole)
     assert (parts / LEARNT_FILE).read_text() == (whole / LEARNT_FILE).read_text()
-    assert spec.read_text(encoding="utf-8") == original  # the original untouched
+    # the best point is the row of lowest intrinsic error, kept across the resume: here it is
+    # episode 0, played before the resume, not the last (the case this checks)
     header, *rows = _rows(whole)
+    errors = [float(row[header.index("intrinsic_error")]) for row in rows]
+    best = errors.index(min(errors))
+    assert best < len(rows) - 1
+    assert _best(parts) == _best(whole) and _best(whole)["episode"] == best
+    assert (parts / BEST_FILE).read_text() == (whole / BEST_FILE).read_text()
+    kept = load_spec(whole / BEST_FILE).spec
+    for name in TREE_GAINS:
+        unit = name.split(".")[0]
+        assert kept.units[unit].gain == float(rows[best][header.index(name)])
+    assert f"best: episode {best} " in result.stdout
+    assert spec.read_text(encoding="utf-8") == original  # the original untouched
     learnt = load_spec(whole / LEARNT_FILE).spec
     for unit in ("distance", "direction", "position", "press"):
         assert learnt.units[unit].gain == float(rows[-1][header.index(f"{unit}.gain")])
@@ -208,6 +237,54 @@ def test_a_run_resumes_after_its_last_finished_episode(tmp_path):
                            "--episodes", "1", "--max-frames", "300", "--workers", "1", "--out",
                            str(tmp_path / "eval"), "--no-plot", timeout=300)
     assert played.returncode == 0, played.stderr
+    played = pct_inprocess("eval", str(whole / BEST_FILE), "--protocol", "paper",
+                           "--episodes", "1", "--max-frames", "300", "--workers", "1", "--out",
+                           str(tmp_path / "eval-best"), "--no-plot", timeout=300)
+    assert played.returncode == 0, played.stderr
+
+
+def test_a_run_written_before_the_measured_column_resumes_and_gets_its_best(tmp_path):
+    spec = spec_file(tmp_path)
+    common = ("--protocol", "paper", "--seed", "1000", "--max-frames", str(FRAMES))
+    whole, old = tmp_path / "whole", tmp_path / "old"
+    for out, episodes in ((whole, "2"), (old, "1")):
+        assert pct_inprocess("reorganise", str(spec), *common, "--episodes", episodes, "--out",
+                             str(out), timeout=300).returncode == 0
+    # make ``old`` what a run before best.yaml wrote: no measured column, no best.yaml
+    header, *rows = _rows(old)
+    drop = header.index("measured")
+    with open(old / CSV_FILE, "w", newline="", encoding="utf-8") as handle:
+        csv.writer(handle, lineterminator="\n").writerows(
+            [cell for i, cell in enumerate(row) if i != drop] for row in (header, *rows))
+    (old / BEST_FILE).unlink()
+    again = pct_inprocess("reorganise", str(spec), *common, "--episodes", "1", "--out",
+                          str(old), timeout=300)
+    assert again.returncode == 0 and "nothing to play" in again.stdout, again.stderr
+    assert _best(old)["episode"] == 0 and _best(old)["measured"] is None
+    assert (old / BEST_FILE).exists()
+    resumed = pct_inprocess("reorganise", str(spec), *common, "--episodes", "2", "--out",
+                            str(old), timeout=300)
+    assert resumed.returncode == 0, resumed.stderr
+    assert (old / BEST_FILE).read_text() == (whole / BEST_FILE).read_text()
+    assert [row[:drop] + row[drop + 1:] for row in _rows(old)[1:]] == \
+        [row[:drop] + row[drop + 1:] for row in _rows(whole)[1:]]
+    assert _rows(old)[1][drop] == "" and _rows(old)[2][drop] == _rows(whole)[2][drop]
+
+
+def _row(episode: int, error: float, measured: int | None) -> EpisodeRow:
+    return EpisodeRow(episode=episode, seed=1000 + episode, score=0.0, frames=10, steps=10,
+                      end_reason="max_frames", intrinsic_error=error, tumbles=0,
+                      reorganisations=0, measured=measured)
+
+
+def test_the_best_point_is_the_lowest_error_of_an_episode_that_measured_a_step():
+    # episode 1 measured nothing (its error 0.0 says nothing); of the equal 2.0, the earliest
+    rows = [_row(0, 3.0, 40), _row(1, 0.0, 0), _row(2, 2.0, 5), _row(3, 2.0, 9),
+            _row(4, 2.5, None)]
+    assert best_row(rows).episode == 2
+    assert best_row(rows[:2]).episode == 0
+    assert best_row([_row(0, 1.0, None)]).episode == 0  # a row from before the column counts
+    assert best_row([_row(0, 0.0, 0)]) is None
 
 
 @pytest.mark.parametrize("section, key, words", [
