@@ -48,8 +48,8 @@ from pct_core.paths import InputFileError, parse_json, read_text_file
 from pct_core.limits import DEFAULT_LIMITS, TimeLimits
 from pct_core.play.agent import Agent
 from pct_core.play.reorganise import play_reorganising, switch_units
-from pct_core.reorganisation.best import best_row
 from pct_core.plugins.registry import PluginRegistry, load_plugins
+from pct_core.reorganisation.best import best_row
 from pct_core.spec.load import LoadedSpec, load_spec
 from pct_core.tuning.spec_text import format_number, replace_values
 
