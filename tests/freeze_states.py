@@ -1,5 +1,5 @@
-"""Saved emulator states a few hundred frames before the freezes, so that the freeze tests need
-not emulate the 65,000 frames before them every time.
+"""Saved emulator states shortly before the freezes, so that the freeze tests need not emulate
+the 65,000 frames before them every time.
 
 A freeze test needs a game still under way near episode frame 65,000. A scripted player gets
 there from ``reset(seed=0)`` in about 7 s of emulation alone (the emulator's own cost, about
@@ -32,7 +32,7 @@ SEED = 0
 
 @dataclass(frozen=True)
 class Saved:
-    """Where a saved state comes from: the game, the stop frame, the scripted player."""
+    """A saved state: its file name, the environment id and the frame it was saved at."""
 
     name: str
     env_id: str
