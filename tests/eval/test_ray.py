@@ -1,7 +1,7 @@
 """Ray as a tested engine, on a real Ray cluster that every command joins with ``--address``, as
 a cluster beyond one machine is joined: `pct tune` scores as on local processes, `pct eval`
-plays the same episodes as serially, and a task past its episode limit is cancelled while the
-others play.
+plays the same episodes as serially (and, without an address, on a Ray of its own started
+beside the cluster), and a task past its episode limit is cancelled while the others play.
 
 The module starts the cluster once (``ray start --head --block``, its own GCS and raylet on a
 free port) with the crashing test plugin on its PYTHONPATH, so that the cluster's workers find
