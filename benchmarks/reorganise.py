@@ -281,9 +281,8 @@ def main() -> int:
         results["after"] = evaluate(str(reorg / "learnt.yaml"), work / "eval-after", args)
     best = results["reorganise"]["best"]
     if args.score in ("both", "best") and best is not None:
-        last = {u: results["reorganise"]["gains"][u][-1] for u in args.units}
-        if "after" in results and best["values"] == {f"{u}.gain": g for u, g in last.items()}:
-            results["best"] = dict(results["after"], same_as="after")  # the same values
+        if "after" in results and best["episode"] == len(rows) - 1:
+            results["best"] = dict(results["after"], same_as="after")  # the last episode's
         else:
             results["best"] = evaluate(str(reorg / "best.yaml"), work / "eval-best", args)
     # the same two specs reorganising while they play (each episode from the spec's values)
