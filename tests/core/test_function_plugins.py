@@ -10,7 +10,7 @@ import re
 from pathlib import Path
 
 import pytest
-from distributions import make_distribution, pip_install
+from distributions import install_made, make_distribution
 from support import ROOT, pct_inprocess
 
 GRAPH_DOC = ROOT / "docs" / "graph.md"
@@ -35,7 +35,7 @@ def site(tmp_path_factory) -> Path:
             register(OutputFunctionEntry("sign", "a second sign", SignParams,
                                          lambda p, c: Sign(p.dead_band)))
         """)
-    return pip_install(root / "site", example, clash)
+    return install_made(root / "site", example, clash)
 
 
 def env(site: Path) -> dict[str, str]:

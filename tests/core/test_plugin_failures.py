@@ -1,6 +1,6 @@
 """Plugins that misbehave (issue 10): each is that plugin's one-line failure, nothing more.
 
-Three real distributions are installed with pip into a temporary directory on
+Three real distributions are installed (tests/distributions.py) into a directory on
 PYTHONPATH: one that calls ``parse_args()`` at import (SystemExit), one that
 offers a perception named ``breakout`` under an entry-point name sorting before
 the built-in's, and one whose perceiver factory raises.
@@ -13,7 +13,7 @@ import sys
 from pathlib import Path
 
 import pytest
-from distributions import make_distribution, pip_install
+from distributions import install_made, make_distribution
 from support import HIERARCHIES, pct_inprocess
 
 from pct_core.plugins.registry import load_order, load_plugins
@@ -56,7 +56,7 @@ def site(tmp_path_factory) -> dict[str, str]:
     projects = [make_distribution(root, "exits-at-import", EXITS),
                 make_distribution(root, "abreakout", SHADOW),
                 make_distribution(root, "boom-factory", BOOM)]
-    return {"PYTHONPATH": str(pip_install(root / "site", *projects))}
+    return {"PYTHONPATH": str(install_made(root / "site", *projects))}
 
 
 def test_a_plugin_exiting_at_import_is_one_failure_and_prints_nothing(site):

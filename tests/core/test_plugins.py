@@ -8,10 +8,11 @@ distribution: through its ``pctagent`` entry points.
 
 from __future__ import annotations
 
+import importlib.metadata as metadata
 from pathlib import Path
 
 import pytest
-from distributions import make_distribution, pip_install
+from distributions import install_made, make_distribution, pip_install
 from support import ROOT, pct_inprocess
 
 EXAMPLE = ROOT / "docs" / "examples" / "kaboom"
@@ -32,6 +33,25 @@ def site(tmp_path_factory) -> Path:
     target = root / "site"
     pip_install(target, EXAMPLE, broken_import, misspelled)
     return target
+
+
+def test_a_made_distribution_installs_as_pip_installs_it(site, tmp_path):
+    """tests/distributions.py's ``install_made`` (the fault tests' plugins) writes what pip
+    wrote for the same project into ``site``: the same files, metadata and entry points."""
+    project = make_distribution(tmp_path, "misspelled-hook", (site / "misspelled_hook" /
+                                                              "__init__.py").read_text())
+    made = install_made(tmp_path / "made", project)
+
+    def installed(path: Path) -> tuple[object, ...]:
+        [dist] = [d for d in metadata.distributions(path=[str(path)])
+                  if d.metadata["Name"] == "misspelled-hook"]
+        files = sorted(str(f) for f in dist.files or () if "__pycache__" not in str(f)
+                       and f.name != "direct_url.json")
+        sources = {f: (path / f).read_bytes() for f in files if not f.startswith(
+            "misspelled_hook-9.9.9.dist-info/") or f.endswith(("entry_points.txt", "METADATA"))}
+        return (dist.metadata["Name"], dist.version, sorted(dist.entry_points), files, sources)
+
+    assert installed(made) == installed(site)
 
 
 def pythonpath(site: Path) -> dict[str, str]:

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import pytest
 
-from distributions import make_distribution, pip_install
+from distributions import install_made, make_distribution
 from support import HIERARCHIES, one_line_error, pct_inprocess, run_pct
 
 from pct_core.cli import build_parser
@@ -136,7 +136,7 @@ actuator: {positive: RIGHT, negative: LEFT, launch: {enabled: false}}
 @pytest.fixture(scope="module")
 def slow_factory(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, dict[str, str]]:
     root = tmp_path_factory.mktemp("slowfactory")
-    site = pip_install(root / "site", make_distribution(root, "pct-slowfactory", SLOW_FACTORY,
+    site = install_made(root / "site", make_distribution(root, "pct-slowfactory", SLOW_FACTORY,
                                                         version="0.0.1"))
     spec = root / "slow.yaml"
     spec.write_text(SLOW_SPEC)
@@ -207,7 +207,7 @@ time.sleep(3600)
 def test_a_plugin_that_blocks_at_import_fails_alone(tmp_path: Path) -> None:
     """`pct plugins` and every command that loads the plugins hung on a plugin module that never
     finished importing; it is one FAILED line after the import time limit, the rest plays."""
-    site = pip_install(tmp_path / "site", make_distribution(tmp_path, "pct-sleepyimport",
+    site = install_made(tmp_path / "site", make_distribution(tmp_path, "pct-sleepyimport",
                                                             SLEEPY_IMPORT, version="0.0.1"))
     env = {"PYTHONPATH": str(site), "PCTAGENT_PLUGIN_IMPORT_SECONDS": "2"}
     listed = pct_inprocess("plugins", env=env, timeout=HANG_GUARD)

@@ -1,6 +1,6 @@
 """Helpers for the `pct eval` tests: running evals, reading results, a plugin that crashes.
 
-The crashing plugin is a real distribution installed with pip into a temporary
+The crashing plugin is a real distribution installed (tests/distributions.py) into a temporary
 directory put on PYTHONPATH, found by `pct` through its ``pctagent`` entry point
 exactly like any third-party plugin. The first perceiver to claim a token file
 (atomically, across processes) fails after a few steps, by raising or by
@@ -15,7 +15,7 @@ from __future__ import annotations
 import csv
 from pathlib import Path
 
-from distributions import make_distribution, pip_install
+from distributions import install_made, make_distribution
 from support import HIERARCHIES, pct_inprocess, run_pct
 
 BREAKOUT = HIERARCHIES / "breakout.yaml"
@@ -130,7 +130,7 @@ actuator: {{positive: RIGHT, negative: LEFT, launch: {{enabled: false}}}}
 def install_crashy(root: Path) -> Path:
     """Install the crashing plugin into ``root/site``; return that directory."""
     project = make_distribution(root, "pct-crashy", CRASHY_MODULE, version="0.0.1")
-    return pip_install(root / "site", project)
+    return install_made(root / "site", project)
 
 
 def crashy_spec(directory: Path, mode: str) -> tuple[Path, Path]:
