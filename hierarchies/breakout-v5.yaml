@@ -1,7 +1,7 @@
 # Breakout under the machado protocol (frameskip 4, sticky actions 0.25): the four-level tree and
 # aim units of breakout.yaml with numbers for frameskip 4 (one press moves the paddle 22-25 px),
 # the dead band by paddle width, a target that leads the landing point, and the `contact` unit
-# that chooses the likeliest catch in the last two steps (the look-ahead `catch`).
+# that chooses the likeliest catch in the last four steps (the look-ahead `catch`).
 # Why these numbers: docs/results.md, "Breakout in detail".
 name: breakout-v5
 description: Meet the ball where the paddle sends it towards the bricks.
@@ -14,12 +14,13 @@ perception:
     aim_spread: 2.0            # a path hits a brick only if it does from every start +-2 px
     bounces_keep_speed: true   # a bounce inside a step keeps the ball's speed (see above)
 lookahead:
-  # the chance that the paddle meets the ball within two steps, for each press now (each then
-  # followed by the best press): the paddle's response to sticky presses (pct_breakout.contact)
+  # the chance that the paddle meets the ball within four steps, for each press now (each then
+  # followed by the best presses): the paddle's response to sticky presses (pct_breakout.contact)
   catch:
     model: paddle_response
     candidates: {rest: 0, right: 1, left: -1}
-    horizon: 2
+    horizon: 4
+    params: {kernel: numba}    # the same chances as kernel: python, about 6 times faster
 units:
   # the aim: where on the paddle to meet the ball (game-specific, above the shared tree)
   loop:
@@ -58,9 +59,9 @@ units:
     perception: ball_dx
     reference: {unit: choice}
     output: {function: latch, trigger: final_descent, sample: {unit: choice}, release: true}
-  # the last two steps before contact: the press most likely to meet the ball
+  # the last four steps before contact: the press most likely to meet the ball
   contact:
-    description: 0 leaves the tree's press; 1 rest, 2 RIGHT, 3 LEFT, whichever is likeliest to meet the ball in the last two steps (not while the loop breaker aims or lets go)
+    description: 0 leaves the tree's press; 1 rest, 2 RIGHT, 3 LEFT, whichever is likeliest to meet the ball in the last four steps (not while the loop breaker aims or lets go)
     switch:
       function: choose
       scores: [-1, {signal: catch.rest}, {signal: catch.right}, {signal: catch.left}]

@@ -3,8 +3,9 @@ numba is installed; ``kernel: numba`` of the ``paddle_response`` forward model).
 
 :func:`hit_probability` is :meth:`pct_perception.paddle_response.PaddleResponse.hit_probability`
 on arrays: the same operations on the same float64 values in the same order (no fast-math,
-so no reassociation or fused multiply-adds), hence the same result bit for bit. A module-level
-function, so numba caches its machine code on disk beside this file.
+so no reassociation or fused multiply-adds), hence the same result bit for bit.
+:func:`hit_probabilities` does it for many plans in one call (the look-ahead's every plan of a
+step). Module-level functions, so numba caches their machine code on disk beside this file.
 """
 
 from __future__ import annotations
@@ -46,3 +47,19 @@ def hit_probability(weights: np.ndarray, drawn: np.ndarray, setpoints: np.ndarra
                         total += p
                         break
     return total
+
+
+@numba.njit(cache=True)
+def hit_probabilities(weights: np.ndarray, drawn: np.ndarray, setpoints: np.ndarray,
+                      seen: float, frames: np.ndarray, chances: np.ndarray,
+                      offsets: np.ndarray, targets: np.ndarray, reach: float, low: float,
+                      high: float, step: float, follow: float,
+                      floor: float) -> np.ndarray:  # pragma: no cover (compiled; tested)
+    """:func:`hit_probability` of each plan: plan ``j``'s sticky outcomes are the rows
+    ``offsets[j]`` to ``offsets[j + 1]`` of ``frames`` and ``chances``."""
+    out = np.empty(offsets.shape[0] - 1)
+    for j in range(offsets.shape[0] - 1):
+        out[j] = hit_probability(weights, drawn, setpoints, seen, frames[offsets[j]:offsets[j + 1]],
+                                 chances[offsets[j]:offsets[j + 1]], targets, reach, low, high,
+                                 step, follow, floor)
+    return out

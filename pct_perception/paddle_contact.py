@@ -170,6 +170,34 @@ class PaddleContact:
         history, targets, reach, low, high = situation
         return min(1.0, self.response.hit_probability(history, plan, targets, reach, low, high))
 
+    def score_plans(self, situation: Situation, plans: Sequence[tuple[int, ...]]) -> list[float]:
+        """:meth:`score` of each plan, in order (the look-ahead's every plan of a step); with
+        ``compiled`` in one call of the kernel, the same numbers bit for bit."""
+        if not self.compiled:
+            return [self.score(situation, plan) for plan in plans]
+        compiled: _CompiledSituation = situation  # type: ignore[assignment]
+        response = self.response
+        ends = {min(compiled.last_target + 1, response.frameskip * len(plan)) for plan in plans}
+        if len(ends) != 1:  # plans of different lengths: one kernel call each
+            return [self.score(situation, plan) for plan in plans]
+        frames, chances, offsets = self._plans_arrays(tuple(plans), compiled.history.last,
+                                                      ends.pop())
+        scores = _batch_kernel()(compiled.weights, compiled.drawn, compiled.setpoints,
+                                 compiled.history.seen, frames, chances, offsets,
+                                 compiled.targets, compiled.reach, compiled.low, compiled.high,
+                                 response.step_px, response.follow, response.min_probability)
+        return [min(1.0, float(value)) for value in scores]
+
+    @functools.lru_cache(maxsize=1024)  # noqa: B019 (the model is frozen and hashable)
+    def _plans_arrays(self, plans: tuple[tuple[int, ...], ...], last: int | None,
+                      end: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """:meth:`_plan_arrays` of every plan, one after the other, and where each begins."""
+        arrays = [self._plan_arrays(plan, last, end) for plan in plans]
+        offsets = np.zeros(len(arrays) + 1, dtype=np.int64)
+        offsets[1:] = np.cumsum([len(chances) for _, chances in arrays])
+        return (np.concatenate([frames for frames, _ in arrays]).reshape(-1, end),
+                np.concatenate([chances for _, chances in arrays]), offsets)
+
     def _compiled_score(self, situation: _CompiledSituation, plan: tuple[int, ...]) -> float:
         """:meth:`PaddleResponse.hit_probability` through the compiled kernel."""
         response = self.response
@@ -180,14 +208,21 @@ class PaddleContact:
                          situation.reach, situation.low, situation.high, response.step_px,
                          response.follow, response.min_probability)
 
-    @functools.lru_cache(maxsize=4096)  # noqa: B019 (the model is frozen and hashable)
+    @functools.lru_cache(maxsize=16384)  # noqa: B019 (the model is frozen and hashable)
     def _plan_arrays(self, plan: tuple[int, ...], last: int | None,
                      end: int) -> tuple[np.ndarray, np.ndarray]:
         """The sticky outcomes of a plan (``PaddleResponse._plan_inputs``) as arrays: per-frame
-        inputs (one row each) and their probabilities."""
-        combos = self.response._plan_inputs(plan, last, end)
+        inputs (one row each, the first ``end`` frames) and their probabilities."""
+        frames, chances = self._plan_full_arrays(plan, last)
+        return np.ascontiguousarray(frames[:, :end]), chances
+
+    @functools.lru_cache(maxsize=1024)  # noqa: B019 (the model is frozen and hashable)
+    def _plan_full_arrays(self, plan: tuple[int, ...],
+                          last: int | None) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`_plan_arrays` over the plan's every frame."""
+        combos = self.response._plan_outcomes(plan, last)
         frames = np.array([inputs for inputs, _ in combos], dtype=np.float64).reshape(
-            len(combos), end)
+            len(combos), self.response.frameskip * len(plan))
         return frames, np.array([q for _, q in combos], dtype=np.float64)
 
     def ball_frames(self, ball: Ball, geometry: ContactGeometry,
@@ -213,6 +248,11 @@ class PaddleContact:
 @functools.cache
 def _kernel() -> Callable[..., float]:
     return compiled_kernel()
+
+
+@functools.cache
+def _batch_kernel() -> Callable[..., np.ndarray]:
+    return optional.compiled("pct_perception._paddle_kernel", "hit_probabilities", INSTALL)
 
 
 class _CompiledSituation:

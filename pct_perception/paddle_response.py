@@ -188,18 +188,34 @@ class PaddleResponse:
                         break
         return total
 
-    @functools.lru_cache(maxsize=4096)  # noqa: B019 (the model is frozen and hashable)
+    @functools.lru_cache(maxsize=16384)  # noqa: B019 (the model is frozen and hashable)
     def _plan_inputs(self, plan: tuple[int, ...], last: int | None,
                      end: int) -> tuple[tuple[list[int], float], ...]:
         """Each sticky outcome of a plan's changes (``last``: the press before it, None for
-        none): its first ``end`` per-frame inputs and its probability. A pure function of the
-        model and the plan, so kept."""
+        none) that can matter: its first ``end`` per-frame inputs and its probability. A pure
+        function of the model and the plan, so kept (for every ``end`` of a four-step plan:
+        81 plans x 4 presses before x 16 ends)."""
+        return tuple((inputs[:end], q) for inputs, q in self._plan_outcomes(plan, last))
+
+    @functools.lru_cache(maxsize=1024)  # noqa: B019 (the model is frozen and hashable)
+    def _plan_outcomes(self, plan: tuple[int, ...],
+                       last: int | None) -> tuple[tuple[list[int], float], ...]:
+        """:meth:`_plan_inputs` over the plan's every frame.
+
+        An outcome less likely than ``min_probability`` is left out: every use weighs it by a
+        history state's weight (at most 1) and drops it below that floor, so leaving it out
+        changes no number. A change of four-step plans has up to 5**4 sticky outcomes, of
+        which a few dozen are above the floor."""
         before = plan[0] if last is None else last
         full = (before, *plan)
         changes = sum(1 for a, b in zip(full, full[1:]) if a != b)
-        return tuple((self.inputs(plan, [k for k, _ in combo], before)[:end],
-                      math.prod(q for _, q in combo))
-                     for combo in itertools.product(self.delays(), repeat=changes))
+        floor = self.min_probability
+        outcomes = []
+        for combo in itertools.product(self.delays(), repeat=changes):
+            q = math.prod(q for _, q in combo)
+            if q >= floor:
+                outcomes.append((self.inputs(plan, [k for k, _ in combo], before), q))
+        return tuple(outcomes)
 
     def _likelihood(self, path: Sequence[float], seen: Sequence[float]) -> float:
         """How well a modelled path explains the last two steps' seen motion."""

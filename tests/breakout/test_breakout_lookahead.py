@@ -1,17 +1,21 @@
 """Breakout's catch as a look-ahead of the core, on the real emulator (issue 27).
 
-``breakout-v5.yaml`` now writes the catch as ``lookahead: {catch: {model: paddle_response,
+``breakout-v5.yaml`` writes the catch as ``lookahead: {catch: {model: paddle_response,
 ...}}``: the perceiver only reports the paddle and the ball (state ``paddle_ball``), and the
 core scores rest, RIGHT and LEFT. A spec written the 0.3 way (``catch_chances: true`` and the
 signals ``contact_near``, ``catch_rest``, ...) still plays: the two play the same actions,
 step for step, with the same numbers; and each score is the best of the plans that begin
-with its press, every plan enumerated here.
+with its press, every plan enumerated here. The 0.3 way only knew two steps, so these tests
+play breakout-v5.yaml at ``horizon: 2`` with the plain Python kernel, as it was shipped then
+(it now looks four steps ahead with the compiled kernel: :func:`two_step_form`).
 """
 
 from __future__ import annotations
 
 import itertools
 import sys
+
+from pathlib import Path
 
 import pytest
 from support import ROOT
@@ -22,7 +26,7 @@ from pct_core.play.agent import Agent
 from pct_core.plugins.registry import load_plugins
 from pct_core.spec.load import load_spec
 
-SPEC = ROOT / "hierarchies" / "breakout-v5.yaml"
+SHIPPED = ROOT / "hierarchies" / "breakout-v5.yaml"
 STEPS = 700
 
 SECTION = """\
@@ -36,6 +40,21 @@ lookahead:
 """
 OLD_NAMES = {"catch.active": "contact_near", "catch.rest": "catch_rest",
              "catch.right": "catch_right", "catch.left": "catch_left"}
+
+
+def two_step_form(text: str) -> str:
+    """breakout-v5.yaml with the catch it had up to 0.4: two steps, the plain Python kernel."""
+    start, end = text.index("lookahead:\n"), text.index("units:\n")
+    assert "    horizon: 4\n" in text[start:end]
+    return text[:start] + SECTION + text[end:]
+
+
+@pytest.fixture(scope="module")
+def two_step(tmp_path_factory) -> Path:
+    """The two-step form of breakout-v5.yaml, written to a file."""
+    path = tmp_path_factory.mktemp("two_step") / "breakout-v5.yaml"
+    path.write_text(two_step_form(SHIPPED.read_text(encoding="utf-8")), encoding="utf-8")
+    return path
 
 
 def step_all(envs, actions) -> tuple[list, bool]:
@@ -62,12 +81,12 @@ def compiled_form(text: str) -> str:
 
 
 @pytest.fixture(scope="module")
-def played(tmp_path_factory) -> list[tuple[int, int, list[float], list[float], list[float]]]:
+def played(tmp_path_factory, two_step) -> list[tuple[int, int, list[float], list[float], list[float]]]:
     """Each step of both forms from one seed: (action new, action old, catch signals new,
     old, and the best of every enumerated plan for each press)."""
     old_path = tmp_path_factory.mktemp("old") / "breakout-v5-0.3.yaml"
-    old_path.write_text(old_form(SPEC.read_text(encoding="utf-8")), encoding="utf-8")
-    new = load_checked_spec(SPEC)
+    old_path.write_text(old_form(two_step.read_text(encoding="utf-8")), encoding="utf-8")
+    new = load_checked_spec(two_step)
     old = check_spec(load_spec(old_path), load_plugins())
     agents = [Agent(new), Agent(old)]
     envs = [make_env(new.spec.env), make_env(old.spec.env)]
@@ -112,12 +131,12 @@ def test_each_score_is_the_best_of_every_plan_beginning_with_its_press(played):
     assert all(row[2][1:] == row[4] for row in played)
 
 
-def test_the_compiled_kernel_gives_the_same_chances_bit_for_bit(tmp_path):
+def test_the_compiled_kernel_gives_the_same_chances_bit_for_bit(tmp_path, two_step):
     """``kernel: numba``: the same catch signals and actions, step for step, as plain Python."""
     pytest.importorskip("numba")
     path = tmp_path / "breakout-v5-numba.yaml"
-    path.write_text(compiled_form(SPEC.read_text(encoding="utf-8")), encoding="utf-8")
-    specs = [load_checked_spec(SPEC), check_spec(load_spec(path), load_plugins())]
+    path.write_text(compiled_form(two_step.read_text(encoding="utf-8")), encoding="utf-8")
+    specs = [load_checked_spec(two_step), check_spec(load_spec(path), load_plugins())]
     assert specs[1].lookahead[0].params.kernel == "numba"
     agents = [Agent(spec) for spec in specs]
     envs = [make_env(spec.spec.env) for spec in specs]
