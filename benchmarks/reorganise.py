@@ -71,7 +71,7 @@ reorganisation:
   leak: {leak}
   every: {every}
   rate: {rate}
-  seed: {walk_seed}{gate}
+  seed: {walk_seed}{gate}{settle}
 """
 TRAINING_SEED = 1000
 
@@ -164,6 +164,14 @@ def evaluate(spec: str, out: Path, args: argparse.Namespace, agent: str = "hiera
                        f"--workers 1 --out {out}"}
 
 
+def settle_label(text: str) -> str:
+    """``--settle '{near: 1.5, episodes: 2}'`` as a part of the work directory's name: 1.5x2."""
+    settle = yaml.safe_load(text)
+    if not isinstance(settle, dict) or set(settle) != {"near", "episodes"}:
+        raise SystemExit(f"--settle {text!r}: give a mapping {{near: X, episodes: N}}")
+    return f"{settle['near']:g}x{settle['episodes']:g}"
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--game", default="breakout", help="hierarchies/<game>.yaml")
@@ -194,6 +202,10 @@ def main() -> int:
                         help="the section's gate, as YAML: e.g. '{signal: steps_to_landing, "
                         "below: 1.5}' (the measure only on the steps the ball reaches the "
                         "paddle's row)")
+    parser.add_argument("--settle", metavar="MAPPING",
+                        help="the section's settle, as YAML: e.g. '{near: 1.5, episodes: 2}' "
+                        "(each episode's rate / (1 + k / episodes), k the episodes in a row "
+                        "within 1.5 x the run's lowest intrinsic error)")
     parser.add_argument("--gate-name", default="gated", help="names the gate in the work "
                         "directory (default: gated)")
     parser.add_argument("--walk-seed", type=int, default=0, help="seed of the walk's "
@@ -227,6 +239,7 @@ def main() -> int:
                         + (f"-leak{args.leak:g}" if args.leak != 0.02 else "")
                         + (f"-every{args.every}" if args.every != 50 else "")
                         + (f"-{args.gate_name}" if args.gate else "")
+                        + (f"-settle{settle_label(args.settle)}" if args.settle else "")
                         + (f"-walk{args.walk_seed}" if args.walk_seed else "")
                         + (f"-units-{'-'.join(args.units)}" if args.units != TREE else ""))
     work.mkdir(parents=True, exist_ok=True)
@@ -235,7 +248,8 @@ def main() -> int:
         leak=args.leak, every=args.every, rate=args.rate, error_scale=args.error_scale,
         reference=args.reference, together=str(args.together).lower(), measure=args.measure,
         error_of=f"\n  error_of: [{args.error_of}]" if args.error_of else "",
-        gate=f"\n  gate: {args.gate}" if args.gate else "", walk_seed=args.walk_seed,
+        gate=f"\n  gate: {args.gate}" if args.gate else "",
+        settle=f"\n  settle: {args.settle}" if args.settle else "", walk_seed=args.walk_seed,
         units=", ".join(args.units))
     if args.start == "factor":
         detuned.write_text(detuned_text(ROOT / hand, args.factor, section), encoding="utf-8")
@@ -254,7 +268,7 @@ def main() -> int:
                      "leak": args.leak, "every": args.every, "rate": args.rate,
                      "error_scale": args.error_scale, "reference": args.reference,
                      "together": args.together, "error_of": args.error_of,
-                     "measure": args.measure, "gate": args.gate,
+                     "measure": args.measure, "gate": args.gate, "settle": args.settle,
                      "walk_seed": args.walk_seed, "units": list(args.units)}
     # the hand-tuned and detuned evaluations do not depend on the walk's settings: shared
     shared = args.work / f"{args.game}-{args.protocol}-cap{args.max_frames}-eval{args.eval_episodes}"

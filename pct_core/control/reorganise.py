@@ -198,6 +198,7 @@ class Reorganiser:
         self._absolute = spec.measure == "absolute"
         self._gate = gate_of(spec, hierarchy)
         self._rng = np.random.default_rng([self.seed, 0])
+        self._rate = spec.rate
         self._count = 0
         self._measured = 0
         self._error_sum = 0.0
@@ -232,9 +233,14 @@ class Reorganiser:
         if changes:
             self.hierarchy.retune(changes)
 
-    def start_episode(self, episode: int) -> None:
+    def start_episode(self, episode: int, rate_factor: float = 1.0) -> None:
         """Begin episode number ``episode``: the measures start again, every group draws a new
-        heading from the generator of ``(seed, episode)``; the parameters carry on."""
+        heading from the generator of ``(seed, episode)``; the parameters carry on.
+        ``rate_factor`` (in (0, 1]) multiplies the section's ``rate`` for this episode: what
+        ``settle`` asks for (:mod:`pct_core.reorganisation.settle`)."""
+        if not 0.0 < rate_factor <= 1.0:
+            raise ValueError(f"rate_factor must be in (0, 1], got {rate_factor:g}")
+        self._rate = self.spec.rate * rate_factor
         self._rng = np.random.default_rng([self.seed, episode])
         self._count = 0
         self._measured = 0
@@ -244,6 +250,11 @@ class Reorganiser:
             walk.measure = walk.last = None
             walk.tumbles, walk.total = 0, 0.0
             walk.direction = self._heading(len(walk.knobs))
+
+    @property
+    def rate(self) -> float:
+        """The largest step of this episode: the section's ``rate`` times its rate factor."""
+        return self._rate
 
     @property
     def steps(self) -> int:
@@ -320,7 +331,7 @@ class Reorganiser:
             walk.last = measure
             error = measure if self._absolute else math.sqrt(measure)
             above = max(error - spec.reference, 0.0)  # what the intrinsic reference leaves
-            size = spec.rate * above / (above + spec.error_scale)
+            size = self._rate * above / (above + spec.error_scale)
             moved = np.clip(walk.x + size * walk.direction, walk.low, walk.high)
             if size > 0.0 and np.array_equal(moved, walk.x):  # a bound stops it: tumble
                 walk.direction = self._heading(len(walk.knobs))

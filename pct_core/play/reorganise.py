@@ -22,19 +22,20 @@ def switch_units(checked: CheckedSpec) -> frozenset[str]:
 
 
 def play_reorganising(env: gym.Env, agent: Agent, reorganiser: Reorganiser, seed: int,
-                      episode: int, *, noop_max: int = 0, max_frames: int | None = None,
+                      episode: int, *, rate_factor: float = 1.0, noop_max: int = 0, max_frames: int | None = None,
                       limits: TimeLimits = DEFAULT_LIMITS,
                       heartbeat: Callable[[float], None] | None = None) -> EpisodeResult:
     """Play one episode (as :func:`~pct_core.play.runner.run_episode`) with ``reorganiser``
     observing every control step of ``agent``'s hierarchy.
 
-    ``episode`` numbers the episode in its run (it seeds the walk's directions). The
+    ``episode`` numbers the episode in its run (it seeds the walk's directions);
+    ``rate_factor`` multiplies the walk's rate for the episode (``settle``). The
     observer is handed the step's reward and info by the loop and drops them: the
     reorganiser reads only the units' errors.
     """
     if reorganiser.hierarchy is not agent.hierarchy:
         raise ValueError("the reorganiser must be built on the agent's own hierarchy")
-    reorganiser.start_episode(episode)
+    reorganiser.start_episode(episode, rate_factor)
     return run_episode(env, agent, seed, noop_max=noop_max, max_frames=max_frames,
                        observer=observing(reorganiser), limits=limits, heartbeat=heartbeat)
 

@@ -50,6 +50,7 @@ from pct_core.play.agent import Agent
 from pct_core.play.reorganise import play_reorganising, switch_units
 from pct_core.plugins.registry import PluginRegistry, load_plugins
 from pct_core.reorganisation.best import best_row
+from pct_core.reorganisation.settle import rate_factor
 from pct_core.spec.load import LoadedSpec, load_spec
 from pct_core.tuning.spec_text import format_number, replace_values
 
@@ -277,7 +278,7 @@ class Reorganisation:
             env = self.env_wrapper(env)
         try:
             for episode in range(len(rows), self.settings.episodes):
-                row, learnt = self._play(env, episode, current)
+                row, learnt = self._play(env, episode, current, rows)
                 rows.append(row)
                 current = dict(row.values)
                 self._write(rows, learnt)
@@ -286,15 +287,19 @@ class Reorganisation:
             env.close()
         return rows
 
-    def _play(self, env: gym.Env, episode: int, values: dict[str, float]
+    def _play(self, env: gym.Env, episode: int, values: dict[str, float],
+              before: list[EpisodeRow]
               ) -> tuple[EpisodeRow, dict[tuple[str, str, str | None], Any]]:
-        """Episode ``episode`` from the parameters ``values`` (empty: the spec's own)."""
+        """Episode ``episode`` from the parameters ``values`` (empty: the spec's own), its rate
+        settled by the episodes ``before`` it (the section's ``settle``)."""
         agent = Agent(self.checked)
         reorganiser = self._new_reorganiser(agent)
         reorganiser.set_values(values)
         seed = self.plan.seed + episode
+        factor = rate_factor(self.section.settle,
+                             [(row.intrinsic_error, row.measured) for row in before])
         result = play_reorganising(env, agent, reorganiser, seed, episode,
-                                   noop_max=self.plan.noop_max, max_frames=self.plan.max_frames,
+                                   rate_factor=factor, noop_max=self.plan.noop_max, max_frames=self.plan.max_frames,
                                    limits=self.settings.limits)
         row = EpisodeRow(episode=episode, seed=seed, score=result.score, frames=result.frames,
                          steps=result.steps, end_reason=result.end_reason,

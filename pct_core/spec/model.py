@@ -652,6 +652,28 @@ class ReorganisationGate(StrictModel):
         return value > self.above if self.above is not None else value < self.below  # type: ignore[operator]
 
 
+class ReorganisationSettle(StrictModel):
+    """How a `pct reorganise` run's walk settles once it plays well: each episode's ``rate``
+    is divided by ``1 + k / episodes``, k the number of consecutive episodes just before it
+    whose intrinsic error was at most ``near`` times the lowest of the run so far.
+
+    The floor is the walk's own: no fixed number says what "good" is. A walk that keeps
+    playing near its best slows down, so the values it ends with are the ones it played
+    well with; an episode far above the floor (it slipped off) ends the streak and the
+    next one steps at the full rate again. Only the run's own intrinsic errors (the
+    ``intrinsic_error`` column of ``reorganise.csv``) enter it; an episode that measured no
+    step is never near. `pct eval --agent reorganising` plays each episode without a run
+    before it, at the full rate.
+    """
+
+    near: float = Field(gt=1.0, le=100.0, allow_inf_nan=False, description="An episode is "
+                        "near the floor when its intrinsic error is at most this times the "
+                        "lowest intrinsic error of the run's episodes so far (> 1).")
+    episodes: float = Field(gt=0.0, le=1000.0, allow_inf_nan=False, description="The number "
+                            "of consecutive episodes near the floor that halves the rate: "
+                            "rate / (1 + k / episodes).")
+
+
 class ReorganisationSpec(StrictModel):
     """Online reorganisation (`pct reorganise`): PCT's own learning, driven by the units' error.
 
@@ -727,6 +749,11 @@ reorganisation:
         "input above or below a threshold), e.g. `{signal: steps_to_landing, below: 1.5}`: the "
         "walk then sees the error at the moments that matter, not its mean over every step. "
         "`every` counts these steps. Default: every step.")
+    settle: ReorganisationSettle | None = Field(
+        None, description="Slow the walk down while it plays near its own best: each "
+        "episode of `pct reorganise` steps at `rate / (1 + k / episodes)`, k the consecutive "
+        "episodes before it whose intrinsic error was within `near` times the run's lowest. "
+        "Default: every episode at the full rate.")
 
     @model_validator(mode="after")
     def _units_or_levels(self) -> ReorganisationSpec:

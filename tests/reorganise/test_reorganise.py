@@ -8,6 +8,7 @@
 - a run resumes after its last finished episode and ends as an uninterrupted one does, its
   best point too (a run written before the ``measured`` column included);
   its learnt spec is a copy that `pct eval` plays;
+- ``settle`` slows the walk after episodes near its own floor, reading no reward;
 - bad ``reorganisation:`` values are one-line errors naming file:line:key.
 """
 
@@ -543,3 +544,58 @@ def test_limits_and_weights_reorganise_and_are_written_into_the_learnt_spec(tmp_
     agent = Agent(checked)
     assert agent.hierarchy.parameter("distance", "limit") == pytest.approx(
         row.values["distance.limit"])
+
+
+SETTLED = "  settle: {near: 100.0, episodes: 0.001}\n"
+"""Every measured episode after the first is near the floor: the rate falls a thousandfold."""
+
+
+def test_settle_slows_the_walk_after_episodes_near_its_floor_and_reads_no_reward(tmp_path,
+                                                                                registry):
+    free = Reorganisation(settings(spec_file(tmp_path), tmp_path / "free", 2), registry).run()
+    spec = spec_file(tmp_path, SECTION + SETTLED, "settled.yaml")
+    settled = Reorganisation(settings(spec, tmp_path / "settled", 2), registry).run()
+    zero = Reorganisation(settings(spec, tmp_path / "zero", 2), registry,
+                          env_wrapper=ZeroReward).run()
+    assert settled[0] == free[0]  # nothing before episode 0: the full rate
+    assert all(row.measured for row in settled)
+
+    def moved(row: EpisodeRow, start: dict[str, float]) -> float:
+        return max(abs(math.log(abs(row.values[k]) / abs(start[k]))) for k in start)
+    # episode 1 steps at rate 0.2 / 1001: each of its e-coli steps moves by at most that
+    bound = settled[1].reorganisations * 0.2 / 1001
+    assert 0 < moved(settled[1], settled[0].values) <= bound * (1 + 1e-9)
+    assert moved(free[1], free[0].values) > 10 * bound  # at the full rate it moves far more
+    # no reward in it: the zeroed run learns the same, step for step
+    assert sum(row.score for row in settled) > 0 and all(row.score == 0 for row in zero)
+    assert [row.values for row in zero] == [row.values for row in settled]
+
+
+@pytest.mark.parametrize(("history", "expected"), [
+    ([], 0),
+    ([(10.0, 5)], 1),
+    ([(10.0, 5), (14.0, 5), (12.0, 5)], 3),  # all within 1.5 x 10
+    ([(10.0, 5), (16.0, 5), (12.0, 5)], 1),  # 16 > 15 ends the streak
+    ([(10.0, 5), (0.0, 0), (12.0, 5)], 1),  # an episode that measured nothing is never near
+    ([(20.0, None), (8.0, 3)], 1),  # the floor is the lowest so far, not the first
+])
+def test_the_streak_counts_the_last_episodes_near_the_run_s_floor(history, expected):
+    from pct_core.reorganisation.settle import rate_factor, streak
+    from pct_core.spec.model import ReorganisationSettle
+    settle = ReorganisationSettle(near=1.5, episodes=2.0)
+    assert streak(settle, history) == expected
+    assert rate_factor(settle, history) == pytest.approx(1.0 / (1.0 + expected / 2.0))
+    assert rate_factor(None, history) == 1.0
+
+
+@pytest.mark.parametrize(("settle", "key", "words"), [
+    ("{near: 1.0, episodes: 2}", "reorganisation.settle.near", "out of range"),
+    ("{near: 1.5, episodes: 0}", "reorganisation.settle.episodes", "out of range"),
+    ("{near: 1.5}", "reorganisation.settle.episodes", "required"),
+    ("{near: 1.5, episodes: 2, after: 3}", "reorganisation.settle.after", "unknown key"),
+])
+def test_bad_settles_are_one_line_errors(tmp_path, settle, key, words):
+    spec = spec_file(tmp_path, SECTION + f"  settle: {settle}\n")
+    message = one_line_error(pct_inprocess("validate", str(spec)))
+    assert message.startswith(f"{spec}:") and f" {key}: " in message, message
+    assert words in message, message
