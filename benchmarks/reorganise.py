@@ -165,11 +165,11 @@ def evaluate(spec: str, out: Path, args: argparse.Namespace, agent: str = "hiera
 
 
 def settle_label(text: str) -> str:
-    """``--settle '{near: 1.5, episodes: 2}'`` as a part of the work directory's name: 1.5x2."""
+    """``--settle '{below: 5, episodes: 0.5}'`` as a part of the work directory's name: 5x0.5."""
     settle = yaml.safe_load(text)
-    if not isinstance(settle, dict) or set(settle) != {"near", "episodes"}:
-        raise SystemExit(f"--settle {text!r}: give a mapping {{near: X, episodes: N}}")
-    return f"{settle['near']:g}x{settle['episodes']:g}"
+    if not isinstance(settle, dict) or set(settle) != {"below", "episodes"}:
+        raise SystemExit(f"--settle {text!r}: give a mapping {{below: X, episodes: N}}")
+    return f"{settle['below']:g}x{settle['episodes']:g}"
 
 
 def main() -> int:
@@ -203,9 +203,9 @@ def main() -> int:
                         "below: 1.5}' (the measure only on the steps the ball reaches the "
                         "paddle's row)")
     parser.add_argument("--settle", metavar="MAPPING",
-                        help="the section's settle, as YAML: e.g. '{near: 1.5, episodes: 2}' "
+                        help="the section's settle, as YAML: e.g. '{below: 5, episodes: 0.5}' "
                         "(each episode's rate / (1 + k / episodes), k the episodes in a row "
-                        "within 1.5 x the run's lowest intrinsic error)")
+                        "whose intrinsic error was below 5)")
     parser.add_argument("--gate-name", default="gated", help="names the gate in the work "
                         "directory (default: gated)")
     parser.add_argument("--walk-seed", type=int, default=0, help="seed of the walk's "

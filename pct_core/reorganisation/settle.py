@@ -1,14 +1,13 @@
 """How fast the next episode of a run steps: the ``settle`` key of the ``reorganisation:`` section.
 
-A walk whose step shrinks only when its error is at a fixed intrinsic reference never rests
-when that reference cannot be reached (under sticky actions Breakout's hand-tuned tree
-misses by 3.4 px at contact, docs/reorganisation.md), so the values it ends with are
-wherever it wandered last. With ``settle``, the walk's own floor says what good is: the
-longer the run has played near the lowest intrinsic error it has seen, the slower it steps
-(Powers' reorganisation slows as intrinsic error falls), and an episode far above the floor
-restores the full rate. Computed from the rows of ``reorganise.csv`` alone (the intrinsic
-error and measured steps of each finished episode), so a resumed run steps exactly as an
-uninterrupted one; no score enters it.
+A walk whose step shrinks only as its error nears the intrinsic reference never rests where
+that reference is not reached (under sticky actions Breakout's hand-tuned tree misses by
+3.4 px at contact, docs/reorganisation.md), so the values it ends with are wherever it
+wandered last. With ``settle``, the longer the run has played with its intrinsic error below
+``below``, the slower it steps (Powers' reorganisation slows as intrinsic error falls), and
+one episode above it restores the full rate. Computed from the rows of ``reorganise.csv``
+alone (each finished episode's intrinsic error and measured steps), so a resumed run steps
+exactly as an uninterrupted one; no score enters it.
 """
 
 from __future__ import annotations
@@ -18,22 +17,18 @@ from collections.abc import Sequence
 from pct_core.spec.model import ReorganisationSettle
 
 
-def measured(error: float, steps: int | None) -> bool:
-    """Whether an episode's intrinsic error counts: it measured at least one step (a row
-    written before the ``measured`` column, ``steps`` None, counts)."""
-    return steps is None or steps > 0
+def counts(settle: ReorganisationSettle, error: float, steps: int | None) -> bool:
+    """Whether an episode counts towards settling: it measured a step (a row written before
+    the ``measured`` column, ``steps`` None, did) and its error is below ``settle.below``."""
+    return (steps is None or steps > 0) and error < settle.below
 
 
 def streak(settle: ReorganisationSettle, history: Sequence[tuple[float, int | None]]) -> int:
-    """How many of the last episodes in a row were near the floor: ``history`` is each
-    finished episode's (intrinsic error, measured steps), oldest first."""
-    errors = [e for e, steps in history if measured(e, steps)]
-    if not errors:
-        return 0
-    ceiling = settle.near * min(errors)
+    """How many of the last episodes in a row count: ``history`` is each finished episode's
+    (intrinsic error, measured steps), oldest first."""
     count = 0
     for error, steps in reversed(history):
-        if not measured(error, steps) or error > ceiling:
+        if not counts(settle, error, steps):
             break
         count += 1
     return count

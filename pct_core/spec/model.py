@@ -655,22 +655,23 @@ class ReorganisationGate(StrictModel):
 class ReorganisationSettle(StrictModel):
     """How a `pct reorganise` run's walk settles once it plays well: each episode's ``rate``
     is divided by ``1 + k / episodes``, k the number of consecutive episodes just before it
-    whose intrinsic error was at most ``near`` times the lowest of the run so far.
+    whose intrinsic error was below ``below``.
 
-    The floor is the walk's own: no fixed number says what "good" is. A walk that keeps
-    playing near its best slows down, so the values it ends with are the ones it played
-    well with; an episode far above the floor (it slipped off) ends the streak and the
-    next one steps at the full rate again. Only the run's own intrinsic errors (the
+    A walk whose step shrinks only as its error nears the intrinsic ``reference`` never
+    rests where that reference is not reached, so the values it ends with are wherever it
+    wandered last. A walk that keeps playing below ``below`` slows down, so it ends on
+    values it played well with; one episode above it (it slipped off) ends the streak and
+    the next steps at the full rate again. Only the run's own intrinsic errors (the
     ``intrinsic_error`` column of ``reorganise.csv``) enter it; an episode that measured no
-    step is never near. `pct eval --agent reorganising` plays each episode without a run
+    step never counts. `pct eval --agent reorganising` plays each episode without a run
     before it, at the full rate.
     """
 
-    near: float = Field(gt=1.0, le=100.0, allow_inf_nan=False, description="An episode is "
-                        "near the floor when its intrinsic error is at most this times the "
-                        "lowest intrinsic error of the run's episodes so far (> 1).")
+    below: float = Field(gt=0.0, allow_inf_nan=False, description="An episode counts towards "
+                         "settling when its intrinsic error (the `intrinsic_error` column) is "
+                         "below this.")
     episodes: float = Field(gt=0.0, le=1000.0, allow_inf_nan=False, description="The number "
-                            "of consecutive episodes near the floor that halves the rate: "
+                            "of consecutive counted episodes that halves the rate: "
                             "rate / (1 + k / episodes).")
 
 
@@ -750,9 +751,9 @@ reorganisation:
         "walk then sees the error at the moments that matter, not its mean over every step. "
         "`every` counts these steps. Default: every step.")
     settle: ReorganisationSettle | None = Field(
-        None, description="Slow the walk down while it plays near its own best: each "
+        None, description="Slow the walk down while it plays well: each "
         "episode of `pct reorganise` steps at `rate / (1 + k / episodes)`, k the consecutive "
-        "episodes before it whose intrinsic error was within `near` times the run's lowest. "
+        "episodes before it whose intrinsic error was below `below`. "
         "Default: every episode at the full rate.")
 
     @model_validator(mode="after")

@@ -8,7 +8,8 @@
 - a run resumes after its last finished episode and ends as an uninterrupted one does, its
   best point too (a run written before the ``measured`` column included);
   its learnt spec is a copy that `pct eval` plays;
-- ``settle`` slows the walk after episodes near its own floor, reading no reward;
+- ``settle`` slows the walk after episodes below its threshold, reading no reward, and
+  resumes as an uninterrupted run;
 - bad ``reorganisation:`` values are one-line errors naming file:line:key.
 """
 
@@ -546,12 +547,12 @@ def test_limits_and_weights_reorganise_and_are_written_into_the_learnt_spec(tmp_
         row.values["distance.limit"])
 
 
-SETTLED = "  settle: {near: 100.0, episodes: 0.001}\n"
-"""Every measured episode after the first is near the floor: the rate falls a thousandfold."""
+SETTLED = "  settle: {below: 1000000.0, episodes: 0.001}\n"
+"""Every measured episode counts: after the first the rate falls a thousandfold."""
 
 
-def test_settle_slows_the_walk_after_episodes_near_its_floor_and_reads_no_reward(tmp_path,
-                                                                                registry):
+def test_settle_slows_the_walk_after_episodes_below_its_threshold_and_reads_no_reward(
+        tmp_path, registry):
     free = Reorganisation(settings(spec_file(tmp_path), tmp_path / "free", 2), registry).run()
     spec = spec_file(tmp_path, SECTION + SETTLED, "settled.yaml")
     settled = Reorganisation(settings(spec, tmp_path / "settled", 2), registry).run()
@@ -566,6 +567,9 @@ def test_settle_slows_the_walk_after_episodes_near_its_floor_and_reads_no_reward
     bound = settled[1].reorganisations * 0.2 / 1001
     assert 0 < moved(settled[1], settled[0].values) <= bound * (1 + 1e-9)
     assert moved(free[1], free[0].values) > 10 * bound  # at the full rate it moves far more
+    # a threshold the episode's error is above: it does not count, the full rate again
+    above = spec_file(tmp_path, SECTION + SETTLED.replace("1000000.0", "0.001"), "above.yaml")
+    assert Reorganisation(settings(above, tmp_path / "above", 2), registry).run() == free
     # no reward in it: the zeroed run learns the same, step for step
     assert sum(row.score for row in settled) > 0 and all(row.score == 0 for row in zero)
     assert [row.values for row in zero] == [row.values for row in settled]
@@ -573,29 +577,38 @@ def test_settle_slows_the_walk_after_episodes_near_its_floor_and_reads_no_reward
 
 @pytest.mark.parametrize(("history", "expected"), [
     ([], 0),
-    ([(10.0, 5)], 1),
-    ([(10.0, 5), (14.0, 5), (12.0, 5)], 3),  # all within 1.5 x 10
-    ([(10.0, 5), (16.0, 5), (12.0, 5)], 1),  # 16 > 15 ends the streak
-    ([(10.0, 5), (0.0, 0), (12.0, 5)], 1),  # an episode that measured nothing is never near
-    ([(20.0, None), (8.0, 3)], 1),  # the floor is the lowest so far, not the first
+    ([(4.0, 5)], 1),
+    ([(9.0, 5), (4.0, 5), (4.9, 5)], 2),  # 9 is not below 5: the streak starts after it
+    ([(4.0, 5), (5.0, 5)], 0),  # below, not at
+    ([(4.0, 5), (0.0, 0), (3.0, 5)], 1),  # an episode that measured nothing never counts
+    ([(3.0, None), (4.0, 3)], 2),  # a row written before the measured column counts
 ])
-def test_the_streak_counts_the_last_episodes_near_the_run_s_floor(history, expected):
+def test_the_streak_counts_the_last_episodes_below_the_threshold(history, expected):
     from pct_core.reorganisation.settle import rate_factor, streak
     from pct_core.spec.model import ReorganisationSettle
-    settle = ReorganisationSettle(near=1.5, episodes=2.0)
+    settle = ReorganisationSettle(below=5.0, episodes=2.0)
     assert streak(settle, history) == expected
     assert rate_factor(settle, history) == pytest.approx(1.0 / (1.0 + expected / 2.0))
     assert rate_factor(None, history) == 1.0
 
 
 @pytest.mark.parametrize(("settle", "key", "words"), [
-    ("{near: 1.0, episodes: 2}", "reorganisation.settle.near", "out of range"),
-    ("{near: 1.5, episodes: 0}", "reorganisation.settle.episodes", "out of range"),
-    ("{near: 1.5}", "reorganisation.settle.episodes", "required"),
-    ("{near: 1.5, episodes: 2, after: 3}", "reorganisation.settle.after", "unknown key"),
+    ("{below: 0, episodes: 2}", "reorganisation.settle.below", "out of range"),
+    ("{below: 5, episodes: 0}", "reorganisation.settle.episodes", "out of range"),
+    ("{below: 5}", "reorganisation.settle.episodes", "required"),
+    ("{below: 5, episodes: 2, near: 3}", "reorganisation.settle.near", "unknown key"),
 ])
 def test_bad_settles_are_one_line_errors(tmp_path, settle, key, words):
     spec = spec_file(tmp_path, SECTION + f"  settle: {settle}\n")
     message = one_line_error(pct_inprocess("validate", str(spec)))
     assert message.startswith(f"{spec}:") and f" {key}: " in message, message
     assert words in message, message
+
+
+def test_a_settled_run_resumes_as_an_uninterrupted_one(tmp_path, registry):
+    spec = spec_file(tmp_path, SECTION + SETTLED, "settled.yaml")
+    whole = Reorganisation(settings(spec, tmp_path / "whole", 2), registry).run()
+    Reorganisation(settings(spec, tmp_path / "parts", 1), registry).run()
+    parts = Reorganisation(settings(spec, tmp_path / "parts", 2), registry).run()  # resumes
+    assert parts == whole  # episode 1's rate comes from episode 0's row, read back
+    assert _rows(tmp_path / "parts") == _rows(tmp_path / "whole")
