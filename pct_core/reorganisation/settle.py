@@ -4,8 +4,8 @@ A walk whose step shrinks only as its error nears the intrinsic reference never 
 that reference is not reached (under sticky actions Breakout's hand-tuned tree misses by
 3.4 px at contact, docs/reorganisation.md), so the values it ends with are wherever it
 wandered last. With ``settle``, the longer the run has played with its intrinsic error below
-``below``, the slower it steps (Powers' reorganisation slows as intrinsic error falls), and
-one episode above it restores the full rate. Computed from the rows of ``reorganise.csv``
+``below``, the slower it steps (Powers' reorganisation slows as intrinsic error falls); an
+episode above it halves the count, so a few in a row restore the full rate. Computed from the rows of ``reorganise.csv``
 alone (each finished episode's intrinsic error and measured steps), so a resumed run steps
 exactly as an uninterrupted one; no score enters it.
 """
@@ -24,13 +24,13 @@ def counts(settle: ReorganisationSettle, error: float, steps: int | None) -> boo
 
 
 def streak(settle: ReorganisationSettle, history: Sequence[tuple[float, int | None]]) -> int:
-    """How many of the last episodes in a row count: ``history`` is each finished episode's
-    (intrinsic error, measured steps), oldest first."""
+    """k after the episodes ``history`` (each finished episode's (intrinsic error, measured
+    steps), oldest first): from 0, an episode that counts adds one, one that does not halves
+    it (rounding down). One noisy episode does not undo a long streak, a real slip (a few in
+    a row) does."""
     count = 0
-    for error, steps in reversed(history):
-        if not counts(settle, error, steps):
-            break
-        count += 1
+    for error, steps in history:
+        count = count + 1 if counts(settle, error, steps) else count // 2
     return count
 
 

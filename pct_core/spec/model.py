@@ -654,14 +654,15 @@ class ReorganisationGate(StrictModel):
 
 class ReorganisationSettle(StrictModel):
     """How a `pct reorganise` run's walk settles once it plays well: each episode's ``rate``
-    is divided by ``1 + k / episodes``, k the number of consecutive episodes just before it
-    whose intrinsic error was below ``below``.
+    is divided by ``1 + k / episodes``, k a count over the episodes before it: from 0, one
+    whose intrinsic error was below ``below`` adds 1, one that was not halves k (rounding
+    down).
 
     A walk whose step shrinks only as its error nears the intrinsic ``reference`` never
     rests where that reference is not reached, so the values it ends with are wherever it
     wandered last. A walk that keeps playing below ``below`` slows down, so it ends on
-    values it played well with; one episode above it (it slipped off) ends the streak and
-    the next steps at the full rate again. Only the run's own intrinsic errors (the
+    values it played well with; one noisy episode above it halves the count, and a few in a
+    row (it slipped off) bring back the full rate. Only the run's own intrinsic errors (the
     ``intrinsic_error`` column of ``reorganise.csv``) enter it; an episode that measured no
     step never counts. `pct eval --agent reorganising` plays each episode without a run
     before it, at the full rate.
@@ -671,7 +672,7 @@ class ReorganisationSettle(StrictModel):
                          "settling when its intrinsic error (the `intrinsic_error` column) is "
                          "below this.")
     episodes: float = Field(gt=0.0, le=1000.0, allow_inf_nan=False, description="The number "
-                            "of consecutive counted episodes that halves the rate: "
+                            "of counted episodes (k) that halves the rate: "
                             "rate / (1 + k / episodes).")
 
 
@@ -752,8 +753,8 @@ reorganisation:
         "`every` counts these steps. Default: every step.")
     settle: ReorganisationSettle | None = Field(
         None, description="Slow the walk down while it plays well: each "
-        "episode of `pct reorganise` steps at `rate / (1 + k / episodes)`, k the consecutive "
-        "episodes before it whose intrinsic error was below `below`. "
+        "episode of `pct reorganise` steps at `rate / (1 + k / episodes)`, k counting the "
+        "episodes before it whose intrinsic error was below `below` (one above halves k). "
         "Default: every episode at the full rate.")
 
     @model_validator(mode="after")

@@ -578,12 +578,14 @@ def test_settle_slows_the_walk_after_episodes_below_its_threshold_and_reads_no_r
 @pytest.mark.parametrize(("history", "expected"), [
     ([], 0),
     ([(4.0, 5)], 1),
-    ([(9.0, 5), (4.0, 5), (4.9, 5)], 2),  # 9 is not below 5: the streak starts after it
-    ([(4.0, 5), (5.0, 5)], 0),  # below, not at
-    ([(4.0, 5), (0.0, 0), (3.0, 5)], 1),  # an episode that measured nothing never counts
+    ([(9.0, 5), (4.0, 5), (4.9, 5)], 2),  # 9 is not below 5: it halves 0
+    ([(4.0, 5), (5.0, 5)], 0),  # below, not at: 1 // 2
+    ([(4.0, 5)] * 5 + [(9.0, 5)], 2),  # one episode above halves 5 ...
+    ([(4.0, 5)] * 5 + [(9.0, 5)] * 3, 0),  # ... a few in a row end it
+    ([(4.0, 5), (4.0, 5), (0.0, 0), (3.0, 5)], 2),  # one that measured nothing never counts
     ([(3.0, None), (4.0, 3)], 2),  # a row written before the measured column counts
 ])
-def test_the_streak_counts_the_last_episodes_below_the_threshold(history, expected):
+def test_the_count_adds_episodes_below_the_threshold_and_halves_on_one_above(history, expected):
     from pct_core.reorganisation.settle import rate_factor, streak
     from pct_core.spec.model import ReorganisationSettle
     settle = ReorganisationSettle(below=5.0, episodes=2.0)
