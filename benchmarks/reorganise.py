@@ -71,7 +71,7 @@ reorganisation:
   leak: {leak}
   every: {every}
   rate: {rate}
-  seed: {walk_seed}{gate}{settle}
+  seed: {walk_seed}{gate}
 """
 TRAINING_SEED = 1000
 
@@ -248,9 +248,8 @@ def main() -> int:
         leak=args.leak, every=args.every, rate=args.rate, error_scale=args.error_scale,
         reference=args.reference, together=str(args.together).lower(), measure=args.measure,
         error_of=f"\n  error_of: [{args.error_of}]" if args.error_of else "",
-        gate=f"\n  gate: {args.gate}" if args.gate else "",
-        settle=f"\n  settle: {args.settle}" if args.settle else "", walk_seed=args.walk_seed,
-        units=", ".join(args.units))
+        gate=f"\n  gate: {args.gate}" if args.gate else "", walk_seed=args.walk_seed,
+        units=", ".join(args.units)) + (f"  settle: {args.settle}\n" if args.settle else "")
     if args.start == "factor":
         detuned.write_text(detuned_text(ROOT / hand, args.factor, section), encoding="utf-8")
         print(f"detuned spec (gains of {', '.join(TREE)} x {args.factor:g}): {detuned}")
