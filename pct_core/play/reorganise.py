@@ -22,7 +22,8 @@ def switch_units(checked: CheckedSpec) -> frozenset[str]:
 
 
 def play_reorganising(env: gym.Env, agent: Agent, reorganiser: Reorganiser, seed: int,
-                      episode: int, *, rate_factor: float = 1.0, noop_max: int = 0, max_frames: int | None = None,
+                      episode: int, *, rate_factor: float = 1.0, noop_max: int = 0,
+                      max_frames: int | None = None,
                       limits: TimeLimits = DEFAULT_LIMITS,
                       heartbeat: Callable[[float], None] | None = None) -> EpisodeResult:
     """Play one episode (as :func:`~pct_core.play.runner.run_episode`) with ``reorganiser``

@@ -299,7 +299,8 @@ class Reorganisation:
         factor = rate_factor(self.section.settle,
                              [(row.intrinsic_error, row.measured) for row in before])
         result = play_reorganising(env, agent, reorganiser, seed, episode,
-                                   rate_factor=factor, noop_max=self.plan.noop_max, max_frames=self.plan.max_frames,
+                                   rate_factor=factor, noop_max=self.plan.noop_max,
+                                   max_frames=self.plan.max_frames,
                                    limits=self.settings.limits)
         row = EpisodeRow(episode=episode, seed=seed, score=result.score, frames=result.frames,
                          steps=result.steps, end_reason=result.end_reason,

@@ -5,9 +5,9 @@ that reference is not reached (under sticky actions Breakout's hand-tuned tree m
 3.4 px at contact, docs/reorganisation.md), so the values it ends with are wherever it
 wandered last. With ``settle``, the longer the run has played with its intrinsic error below
 ``below``, the slower it steps (Powers' reorganisation slows as intrinsic error falls); an
-episode above it halves the count, so a few in a row restore the full rate. Computed from the rows of ``reorganise.csv``
-alone (each finished episode's intrinsic error and measured steps), so a resumed run steps
-exactly as an uninterrupted one; no score enters it.
+episode above it halves the count, so a few in a row restore the full rate. Computed from
+the rows of ``reorganise.csv`` alone (each finished episode's intrinsic error and measured
+steps), so a resumed run steps exactly as an uninterrupted one; no score enters it.
 """
 
 from __future__ import annotations
