@@ -652,6 +652,30 @@ class ReorganisationGate(StrictModel):
         return value > self.above if self.above is not None else value < self.below  # type: ignore[operator]
 
 
+class ReorganisationSettle(StrictModel):
+    """How a `pct reorganise` run's walk settles once it plays well: each episode's ``rate``
+    is divided by ``1 + k / episodes``, k a count over the episodes before it: from 0, one
+    whose intrinsic error was below ``below`` adds 1, one that was not halves k (rounding
+    down).
+
+    A walk whose step shrinks only as its error nears the intrinsic ``reference`` never
+    rests where that reference is not reached, so the values it ends with are wherever it
+    wandered last. A walk that keeps playing below ``below`` slows down, so it ends on
+    values it played well with; one noisy episode above it halves the count, and a few in a
+    row (it slipped off) bring back the full rate. Only the run's own intrinsic errors (the
+    ``intrinsic_error`` column of ``reorganise.csv``) enter it; an episode that measured no
+    step never counts. `pct eval --agent reorganising` plays each episode without a run
+    before it, at the full rate.
+    """
+
+    below: float = Field(gt=0.0, allow_inf_nan=False, description="An episode counts towards "
+                         "settling when its intrinsic error (the `intrinsic_error` column) is "
+                         "below this.")
+    episodes: float = Field(gt=0.0, le=1000.0, allow_inf_nan=False, description="The number "
+                            "of counted episodes (k) that halves the rate: "
+                            "rate / (1 + k / episodes).")
+
+
 class ReorganisationSpec(StrictModel):
     """Online reorganisation (`pct reorganise`): PCT's own learning, driven by the units' error.
 
@@ -727,6 +751,11 @@ reorganisation:
         "input above or below a threshold), e.g. `{signal: steps_to_landing, below: 1.5}`: the "
         "walk then sees the error at the moments that matter, not its mean over every step. "
         "`every` counts these steps. Default: every step.")
+    settle: ReorganisationSettle | None = Field(
+        None, description="Slow the walk down while it plays well: each "
+        "episode of `pct reorganise` steps at `rate / (1 + k / episodes)`, k counting the "
+        "episodes before it whose intrinsic error was below `below` (one above halves k). "
+        "Default: every episode at the full rate.")
 
     @model_validator(mode="after")
     def _units_or_levels(self) -> ReorganisationSpec:
