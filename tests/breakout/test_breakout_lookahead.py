@@ -158,6 +158,37 @@ def test_the_compiled_kernel_gives_the_same_chances_bit_for_bit(tmp_path, two_st
     assert active > 40
 
 
+def test_the_shipped_four_step_catch_scores_as_the_python_kernel(tmp_path):
+    """breakout-v5.yaml as shipped (four steps; ``kernel: numba``, its every plan of a step in
+    one call of the kernel) and with ``kernel: python``: the same catch signals and actions."""
+    pytest.importorskip("numba")
+    text = SHIPPED.read_text(encoding="utf-8")
+    start = text.index("    params: {kernel: numba}")
+    path = tmp_path / "breakout-v5-python.yaml"
+    path.write_text(text[:start] + "    params: {kernel: python}\n"
+                    + text[text.index("\n", start) + 1:], encoding="utf-8")
+    specs = [load_checked_spec(SHIPPED), check_spec(load_spec(path), load_plugins())]
+    assert [spec.lookahead[0].spec.horizon for spec in specs] == [4, 4]
+    assert [spec.lookahead[0].params.kernel for spec in specs] == ["numba", "python"]
+    agents = [Agent(spec) for spec in specs]
+    envs = [make_env(spec.spec.env) for spec in specs]
+    frames = [env.reset(seed=9)[0] for env in envs]
+    for agent, frame in zip(agents, frames):
+        agent.reset(frame, 9)
+    names, active = list(OLD_NAMES), 0
+    for _ in range(400):
+        actions = [agent.act(frame) for agent, frame in zip(agents, frames)]
+        compiled, python = ([agent.signals[n] for n in names] for agent in agents)
+        assert compiled == python and actions[0] == actions[1]
+        active += python[0] == 1.0
+        frames, ended = step_all(envs, actions)
+        if ended:
+            break
+    for env in envs:
+        env.close()
+    assert active > 40
+
+
 def test_without_numba_the_compiled_kernel_is_one_line_saying_what_to_install(monkeypatch):
     from pct_breakout.contact import PaddleResponseParams, make_forward_model
 
