@@ -132,12 +132,13 @@ def test_a_ray_task_past_its_episode_limit_is_cancelled_and_the_others_play(tmp_
     counts from the task's start (its first yield), not its submission, so a fresh Ray
     worker's start-up does not count against it; what does (the worker's imports of the plugin,
     the ROM load, the first episode) took longer than 8 s on this 2-core machine with two
-    Ray clusters and other jobs running, so the limit is 15 s. It runs last: the cancelled
+    Ray clusters and other jobs running, and longer than 15 s (every episode timed out) with
+    the suite beside two other jobs, so the limit is 40 s. It runs last: the cancelled
     worker is killed, and the cluster starts another."""
     spec, _ = crashy_spec(tmp_path, "deaf")
     out = tmp_path / "results"
     result = pct_eval(spec, out, "--backend", "ray", "--workers", "2", "--step-timeout", "0",
-                      "--episode-timeout", "15", "--address", cluster, episodes=3, timeout=180,
+                      "--episode-timeout", "40", "--address", cluster, episodes=3, timeout=240,
                       env={"PYTHONPATH": str(crashy_site)})
     assert result.returncode == 1, result.stderr
     assert "Traceback" not in result.stderr
