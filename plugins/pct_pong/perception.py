@@ -35,6 +35,9 @@ no other colour of the game has in that channel.
   ``contact_x``), with wall reflections, in closed form. A ball moving away is
   assumed to come back from the opponent's column with the same vertical
   velocity (a mirror); the prediction is refined when it is actually returned.
+  ``crossing_vy`` is the approaching ball's vertical velocity at the crossing (its
+  sign flipped by each wall bounce on the way): the game's window for meeting the
+  ball lies a few px lower for a ball rising into the paddle than for one falling.
 * **Scores** - the two scores are drawn above the field in the paddles' colours, each digit
   a 3 x 5 grid of ``digit_block``-px squares (:data:`DIGIT_FONT`). The perceiver samples the
   centre of every square of each digit (the tens digit is blank below 10) and reports
@@ -101,6 +104,9 @@ SIGNALS: dict[str, str] = {
     "crossing_y": "predicted ball centre y where it reaches our paddle's column (px), with wall "
                   "reflections; a ball moving away is mirrored at the opponent's column",
     "steps_to_crossing": "steps until the ball reaches our paddle's column (0 when absent)",
+    "crossing_vy": "the ball's vertical velocity when it reaches our paddle's column (px per "
+                   "step, + is down; after any wall reflection on the way); 0 while it moves "
+                   "away or is absent",
     "opponent_y": "the opponent's (left, orange) paddle centre y (px)",
     "ball_approaching": "1 while the ball moves towards our paddle, else 0",
     **{f"shot_margin_{i}": f"predicted px by which the opponent misses shot {i} of the shots "
@@ -472,6 +478,7 @@ class PongPerceiver:
         serve_needed = absent and t - self._absent_since >= self._serve_wait
 
         # The ball's modelled state now, its crossing of our paddle's column.
+        crossing_vy = 0.0
         if absent:
             crossing = self._centre_y - self._half_ball
             steps = 0.0
@@ -483,7 +490,7 @@ class PongPerceiver:
                 steps = (p.contact_x - self.ball_x) / vx
                 if steps < 0.0:
                     steps = 0.0
-                crossing = self.ball_y_axis.position(t + steps)
+                crossing, crossing_vy = self.ball_y_axis.state(t + steps)
             elif vx < 0.0:  # moving away: mirrored at the opponent's column
                 steps = ((self.ball_x - p.opponent_contact_x)
                          + (p.contact_x - p.opponent_contact_x)) / -vx
@@ -508,6 +515,7 @@ class PongPerceiver:
             "serve_needed": 1.0 if serve_needed else 0.0,
             "crossing_y": crossing + self._half_ball,
             "steps_to_crossing": steps,
+            "crossing_vy": crossing_vy,
             "opponent_y": self.opponent_y,
             "ball_approaching": 1.0 if vx > 0.0 else 0.0,
             "rally_hits": float(self.rally_hits),

@@ -95,6 +95,48 @@ def test_crossing_prediction_matches_the_observed_crossing(which, request):
     assert np.mean(np.abs(near) <= 2.0) > 0.98
 
 
+def crossing_velocities(run: Record, near: float, far: float
+                        ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(predicted, actual, then) vertical velocity of the ball, px per frame, where it reaches our
+    paddle's column (x = 139), for the steps with the ball moving towards us ``near``-``far``
+    px from that column. The actual one is the RAM's ball top over the last step before the
+    crossing, only where no wall bounce falls in that step (the two steps before it agree);
+    ``then`` is the ball's velocity at the step of the prediction."""
+    sig, fs = run.signals["grayscale"], run.frameskip
+    predicted, actual, now = [], [], []
+    for i in range(1, len(sig)):
+        if not (run.in_play(i) and run.in_play(i - 1) and run.ball_x[i] > run.ball_x[i - 1]):
+            continue
+        if not near <= 139 - run.ball_x[i] <= far:
+            continue
+        j = i
+        while (j + 1 < len(sig) and run.in_play(j + 1) and run.ball_x[j] < 139
+               and run.ball_x[j + 1] > run.ball_x[j]):
+            j += 1
+        if run.ball_x[j] != 139 or j - i < 2:
+            continue
+        last, before = (run.ball_top[j] - run.ball_top[j - 1],
+                        run.ball_top[j - 1] - run.ball_top[j - 2])
+        if last != before:
+            continue  # a wall bounce (or a row of drawing noise) near the crossing
+        predicted.append(sig[i]["crossing_vy"] / fs)
+        actual.append(last / fs)
+        now.append(sig[i]["ball_vy"] / fs)
+    return np.array(predicted), np.array(actual), np.array(now)
+
+
+@pytest.mark.parametrize("which", ["fs1_run", "fs4_run"])
+def test_crossing_velocity_is_the_balls_at_the_crossing(which, request):
+    run: Record = request.getfixturevalue(which)
+    predicted, actual, then = crossing_velocities(run, 30, 110)
+    assert len(actual) > 20
+    assert np.mean(np.sign(then) != np.sign(actual)) > 0.1  # a wall bounce on the way, often
+    assert np.mean(np.abs(predicted - actual) <= 0.5) > 0.95
+    sig = run.signals["grayscale"]
+    away = [s["crossing_vy"] for i, s in enumerate(sig) if run.in_play(i) and s["ball_vx"] < 0]
+    assert away and set(away) == {0.0}  # nothing is predicted for a ball moving away
+
+
 def test_steps_to_crossing_counts_down(fs1_run: Record):
     sig = fs1_run.signals["grayscale"]
     pairs = [(a["steps_to_crossing"], b["steps_to_crossing"]) for a, b in zip(sig, sig[1:])
