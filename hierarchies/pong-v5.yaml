@@ -1,6 +1,10 @@
 # Pong under the machado protocol (frameskip 4, sticky actions 0.25): the four-level tree and shot
 # units of pong.yaml; the tree controls where the paddle will come to rest (one press moves it
 # about 21 px, and it coasts 3 steps), and the game clock makes edge shots likelier late on.
+# The game meets a ball rising into the paddle only 2 px above its top but several px below
+# its bottom, and a falling ball the other way round (crossing_vy, the ball's vertical velocity
+# at our column, says which): the edge shot on the narrow side is not played, and the paddle
+# is held still wherever it will meet the ball.
 # Why these numbers: docs/results.md, "Pong in detail".
 name: pong-v5
 description: Pong under sticky actions (frameskip 4), the same tree as pong.yaml.
@@ -27,14 +31,26 @@ units:
     reference: 8000
     gain: -0.001
     output: {function: proportional, limit: [0.0, 8.0]}
+  rising:
+    description: px taken from the top-edge shot's score, 2 per px/step of a ball rising into our paddle (up to 16; never played then)
+    perception: crossing_vy
+    reference: 0
+    gain: -2.0
+    output: {function: proportional, limit: [-16.0, 0.0]}
+  falling:
+    description: px taken from the bottom-edge shot's score, 1 per px/step of a ball falling into our paddle (up to 8)
+    perception: crossing_vy
+    reference: 0
+    gain: 1.0
+    output: {function: proportional, limit: [-8.0, 0.0]}
   shot:
     description: the shot to play (0 safe); the one the opponent misses most, kept near contact
     switch:
       function: choose
       scores:
         - {signal: shot_margin_0}
-        - {signals: {shot_margin_1: 1.0}, units: {urgency: 1.0}}
-        - {signals: {shot_margin_2: 1.0}, units: {urgency: 1.0}}
+        - {signals: {shot_margin_1: 1.0}, units: {urgency: 1.0, rising: 1.0}}
+        - {signals: {shot_margin_2: 1.0}, units: {urgency: 1.0, falling: 1.0}}
       minimum: 2.0                # px an edge shot must beat the opponent by (4 before round 5)
       keep_above: 2.0             # a chosen edge shot is kept while it still does
       keep_while: {unit: lock}    # ... and near contact whatever the prediction says
@@ -60,16 +76,21 @@ units:
   near:
     description: steps until the ball reaches our paddle against 6; +1 in the last 6 steps
     switch: {compare: steps_to_crossing, below: 6}
-  safe:
-    description: +1 while the paddle, left alone, comes to rest where it meets the ball
-    switch:  # it meets the ball for |ball centre - paddle centre| <= 9 px
-      compare: {signals: {crossing_y: 1.0, paddle_y: -1.0, paddle_vy: -0.33, press_rate: -10.6}, transform: abs}
+  safe_top:
+    description: +1 while the paddle, left alone, comes to rest with its top at most 2 px below the ball's (5 px for a ball falling at 2 px a frame)
+    switch:  # ball top - paddle top = crossing_y - rest + 6 > -2 + 0.375 * falling
+      compare: {signals: {crossing_y: 1.0, paddle_y: -1.0, paddle_vy: -0.33, press_rate: -10.6}, units: {falling: -0.375}}
+      above: -8.0
+  safe_bottom:
+    description: +1 while the paddle, left alone, comes to rest with its top less than 14 px above the ball's (17 px for a ball rising at 2 px a frame)
+    switch:  # ball top - paddle top < 14 - 0.1875 * rising
+      compare: {signals: {crossing_y: 1.0, paddle_y: -1.0, paddle_vy: -0.33, press_rate: -10.6}, units: {rising: 0.1875}}
       below: 8.0
   hold:
     description: near contact with a paddle that will meet the ball, the offset that stops the presses
     switch:
       function: selector
-      by: {units: {near: 0.5, safe: 0.5}}
+      by: {units: {near: 0.34, safe_top: 0.33, safe_bottom: 0.33}}
       inputs:
         - 0.0
         - {signals: {paddle_y: 1.0, paddle_vy: 0.33, press_rate: 10.6}, units: {contact: -1.0}, value: -7.5}
