@@ -90,7 +90,7 @@ units:
     description: near contact with a paddle that will meet the ball, the offset that stops the presses
     switch:
       function: selector
-      by: {units: {near: 0.34, safe_top: 0.33, safe_bottom: 0.33}}
+      by: {units: {near: 0.5, safe_top: 0.5, safe_bottom: 0.5}, value: -0.6}  # 1 only if all three are +1
       inputs:
         - 0.0
         - {signals: {paddle_y: 1.0, paddle_vy: 0.33, press_rate: 10.6}, units: {contact: -1.0}, value: -7.5}
