@@ -138,24 +138,31 @@ def test_the_compiled_kernel_gives_the_same_chances_bit_for_bit(tmp_path, two_st
     path.write_text(compiled_form(two_step.read_text(encoding="utf-8")), encoding="utf-8")
     specs = [load_checked_spec(two_step), check_spec(load_spec(path), load_plugins())]
     assert specs[1].lookahead[0].params.kernel == "numba"
+    assert play_alike(specs, STEPS) > 40
+
+
+def play_alike(specs, steps: int) -> int:
+    """Play two specs side by side from seed 9 and check every step that they give the same
+    catch signals and actions; return the steps on which the catch was active."""
     agents = [Agent(spec) for spec in specs]
     envs = [make_env(spec.spec.env) for spec in specs]
     frames = [env.reset(seed=9)[0] for env in envs]
     for agent, frame in zip(agents, frames):
         agent.reset(frame, 9)
-    names = list(OLD_NAMES)
-    active = 0
-    for _ in range(STEPS):
-        actions = [agent.act(frame) for agent, frame in zip(agents, frames)]
-        python, compiled = ([agent.signals[n] for n in names] for agent in agents)
-        assert compiled == python and actions[0] == actions[1]
-        active += python[0] == 1.0
-        frames, ended = step_all(envs, actions)
-        if ended:
-            break
-    for env in envs:
-        env.close()
-    assert active > 40
+    names, active = list(OLD_NAMES), 0
+    try:
+        for _ in range(steps):
+            actions = [agent.act(frame) for agent, frame in zip(agents, frames)]
+            first, second = ([agent.signals[n] for n in names] for agent in agents)
+            assert first == second and actions[0] == actions[1]
+            active += first[0] == 1.0
+            frames, ended = step_all(envs, actions)
+            if ended:
+                break
+    finally:
+        for env in envs:
+            env.close()
+    return active
 
 
 def test_the_shipped_four_step_catch_scores_as_the_python_kernel(tmp_path):
@@ -170,23 +177,7 @@ def test_the_shipped_four_step_catch_scores_as_the_python_kernel(tmp_path):
     specs = [load_checked_spec(SHIPPED), check_spec(load_spec(path), load_plugins())]
     assert [spec.lookahead[0].spec.horizon for spec in specs] == [4, 4]
     assert [spec.lookahead[0].params.kernel for spec in specs] == ["numba", "python"]
-    agents = [Agent(spec) for spec in specs]
-    envs = [make_env(spec.spec.env) for spec in specs]
-    frames = [env.reset(seed=9)[0] for env in envs]
-    for agent, frame in zip(agents, frames):
-        agent.reset(frame, 9)
-    names, active = list(OLD_NAMES), 0
-    for _ in range(400):
-        actions = [agent.act(frame) for agent, frame in zip(agents, frames)]
-        compiled, python = ([agent.signals[n] for n in names] for agent in agents)
-        assert compiled == python and actions[0] == actions[1]
-        active += python[0] == 1.0
-        frames, ended = step_all(envs, actions)
-        if ended:
-            break
-    for env in envs:
-        env.close()
-    assert active > 40
+    assert play_alike(specs, 400) > 40
 
 
 def test_without_numba_the_compiled_kernel_is_one_line_saying_what_to_install(monkeypatch):

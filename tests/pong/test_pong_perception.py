@@ -69,20 +69,28 @@ def crossing_errors(run: Record, near: float, far: float) -> np.ndarray:
     reaches x = 139 before turning back gives the actual crossing.
     """
     sig = run.signals["grayscale"]
-    errors = []
-    for i in range(1, len(sig)):
+    return np.array([sig[i]["crossing_y"] - 1.5 - run.ball_top[j]
+                     for i, j in crossings(run, near, far)])
+
+
+def crossings(run: Record, near: float, far: float) -> list[tuple[int, int]]:
+    """(step, step of the crossing) for every step with the ball moving towards our paddle's
+    column (x = 139) ``near``-``far`` px from it and the step at which it reaches x = 139 (per
+    the RAM) before turning back; a ball that passed it between two frame-skipped steps, or a
+    point that ended, gives none."""
+    out = []
+    for i in range(1, len(run.signals["grayscale"])):
         if not (run.in_play(i) and run.in_play(i - 1) and run.ball_x[i] > run.ball_x[i - 1]):
             continue
         if not near <= 139 - run.ball_x[i] <= far:
             continue
         j = i
-        while (j + 1 < len(sig) and run.in_play(j + 1) and run.ball_x[j] < 139
-               and run.ball_x[j + 1] > run.ball_x[j]):
+        while (j + 1 < len(run.signals["grayscale"]) and run.in_play(j + 1)
+               and run.ball_x[j] < 139 and run.ball_x[j + 1] > run.ball_x[j]):
             j += 1
-        if run.ball_x[j] != 139:
-            continue  # passed it between two frame-skipped steps, or the point ended
-        errors.append(sig[i]["crossing_y"] - 1.5 - run.ball_top[j])
-    return np.array(errors)
+        if run.ball_x[j] == 139:
+            out.append((i, j))
+    return out
 
 
 @pytest.mark.parametrize("which", ["fs1_run", "fs4_run"])
@@ -104,16 +112,8 @@ def crossing_velocities(run: Record, near: float, far: float
     ``then`` is the ball's velocity at the step of the prediction."""
     sig, fs = run.signals["grayscale"], run.frameskip
     predicted, actual, now = [], [], []
-    for i in range(1, len(sig)):
-        if not (run.in_play(i) and run.in_play(i - 1) and run.ball_x[i] > run.ball_x[i - 1]):
-            continue
-        if not near <= 139 - run.ball_x[i] <= far:
-            continue
-        j = i
-        while (j + 1 < len(sig) and run.in_play(j + 1) and run.ball_x[j] < 139
-               and run.ball_x[j + 1] > run.ball_x[j]):
-            j += 1
-        if run.ball_x[j] != 139 or j - i < 2:
+    for i, j in crossings(run, near, far):
+        if j - i < 2:
             continue
         last, before = (run.ball_top[j] - run.ball_top[j - 1],
                         run.ball_top[j - 1] - run.ball_top[j - 2])
