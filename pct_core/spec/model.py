@@ -788,16 +788,17 @@ class LookaheadSpec(StrictModel):
     """
 
     doc_example: ClassVar[str] = """
-The chance that Breakout's paddle meets the ball in the next two steps, for resting, RIGHT
-and LEFT this step (each then followed by the best press), picked by a `choose` switch
-(`hierarchies/breakout-v5.yaml`):
+The chance that Breakout's paddle meets the ball in the next four steps, for resting, RIGHT
+and LEFT this step (each then followed by the best three presses: 81 plans, scored in one call
+of the model's compiled kernel), picked by a `choose` switch (`hierarchies/breakout-v5.yaml`):
 
 ```yaml
 lookahead:
   catch:
     model: paddle_response
     candidates: {rest: 0, right: 1, left: -1}
-    horizon: 2
+    horizon: 4
+    params: {kernel: numba}
 units:
   contact:
     switch:
