@@ -14,6 +14,7 @@ its own so that the suite's workers run the two at once.)
 from __future__ import annotations
 
 import os
+import secrets
 import signal
 import socket
 import subprocess
@@ -61,13 +62,30 @@ def cluster(tmp_path_factory, crashy_site):
     port = _free_port()
     path = os.pathsep.join(filter(None, [str(crashy_site), os.environ.get("PYTHONPATH")]))
     log = tmp_path_factory.mktemp("ray-head") / "head.log"
-    with open(log, "w") as sink:
-        head = subprocess.Popen(
-            [str(Path(sys.executable).with_name("ray")), "start", "--head", "--block",
-             f"--port={port}", "--num-cpus=2", "--include-dashboard=false",
-             "--disable-usage-stats"],
-            env={**os.environ, "PYTHONPATH": path, "RAY_ADDRESS": ""}, stdout=sink,
-            stderr=subprocess.STDOUT, start_new_session=True)
+    with pytest.MonkeyPatch.context() as patch, open(log, "w") as sink:
+        # Ray 2.59 and later start a cluster only with an authentication token, which every
+        # node and every driver then needs (docs/protocols.md): one made for this cluster,
+        # not the user's ~/.ray/auth_token. Older Rays ignore the variable.
+        patch.setenv("RAY_AUTH_TOKEN_PATH", str(_token(tmp_path_factory)))
+        yield from _head(port, path, log, sink)
+
+
+def _token(tmp_path_factory) -> Path:
+    """A fresh authentication token in a file only its owner reads (as `ray get-auth-token
+    --generate` writes one)."""
+    token = tmp_path_factory.mktemp("ray-token") / "auth_token"
+    token.touch(mode=0o600)
+    token.write_text(secrets.token_hex(32), encoding="ascii")
+    return token
+
+
+def _head(port: int, path: str, log: Path, sink):
+    """Starts the head, yields its address once it accepts connections, and stops it."""
+    head = subprocess.Popen(
+        [str(Path(sys.executable).with_name("ray")), "start", "--head", "--block",
+         f"--port={port}", "--num-cpus=2", "--include-dashboard=false", "--disable-usage-stats"],
+        env={**os.environ, "PYTHONPATH": path, "RAY_ADDRESS": ""}, stdout=sink,
+        stderr=subprocess.STDOUT, start_new_session=True)
     try:
         deadline = time.monotonic() + START_SECONDS
         while not _answers(port):
