@@ -3,8 +3,11 @@
 from __future__ import annotations
 
 import os
+import secrets
+import shutil
 import signal
 import sys
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -19,6 +22,25 @@ os.environ.pop("PYTHONDONTWRITEBYTECODE", None)
 sys.dont_write_bytecode = False
 
 
+def _ray_token() -> Path | None:
+    """One Ray authentication token for the whole suite, in a file of its own (the path is
+    set in ``RAY_AUTH_TOKEN_PATH`` before the test workers start, so every Ray the suite starts
+    or joins, and every driver, reads it): Ray 2.59 and later start a cluster only with a
+    token, and a Ray that finds none writes one into the user's ~/.ray. A process caches the
+    token it read first, so a test that set one of its own would break the next Ray the same
+    test process starts. None where the user set a token already. (Older Rays ignore it.)"""
+    if os.environ.get("RAY_AUTH_TOKEN") or os.environ.get("RAY_AUTH_TOKEN_PATH"):
+        return None
+    token = Path(tempfile.mkdtemp(prefix="pctagent-tests-ray-")) / "auth_token"
+    token.touch(mode=0o600)
+    token.write_text(secrets.token_hex(32), encoding="ascii")
+    os.environ["RAY_AUTH_TOKEN_PATH"] = str(token)
+    return token
+
+
+_RAY_TOKEN = _ray_token()
+
+
 def pytest_configure(config):
     """SIGINT as an interactive shell leaves it, for the `pct` processes the tests interrupt.
 
@@ -27,6 +49,12 @@ def pytest_configure(config):
     test sending SIGINT to a `pct` it started then saw the run finish with exit 0."""
     if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
         signal.signal(signal.SIGINT, signal.default_int_handler)
+
+
+def pytest_unconfigure(config):
+    """The suite's Ray token goes with the process that made it."""
+    if _RAY_TOKEN is not None:
+        shutil.rmtree(_RAY_TOKEN.parent, ignore_errors=True)
 
 
 def pytest_xdist_auto_num_workers(config):

@@ -27,7 +27,8 @@ from dataclasses import dataclass
 from typing import Any, Protocol
 
 from pct_core.errors import UsageError
-from pct_core.evaluation.episode import EpisodePlayer, error_row, one_line, play_cached
+from pct_core.evaluation.episode import (EpisodePlayer, cached_player, error_row, one_line,
+                                         play_cached)
 from pct_core.evaluation.plan import EvalPlan
 from pct_core.evaluation.ray_session import RaySession, import_ray
 from pct_core.limits import (
@@ -357,8 +358,9 @@ def run_processes(plan: EvalPlan, todo: list[Task], emit: Emit, workers: int,
 
 
 STARTED = "started"
-"""What a Ray task yields first, the moment it starts playing: its episode limit counts from
-then, not from its submission (a fresh Ray worker's start-up can take seconds)."""
+"""What a Ray task yields first, once its worker is set up for the plan (spec, plugins,
+environment) and the episode is about to begin: its episode limit counts from then, not from
+its submission (a fresh Ray worker's start-up and a ROM load can take seconds)."""
 
 START_SECONDS = 120.0
 """How long past its limit a task that never reports its start is given before it is
@@ -367,9 +369,10 @@ cancelled (a worker that cannot start, or a cluster with no free CPU)."""
 
 def _ray_play(plan: EvalPlan, index: int, seed: int,
               limits: TimeLimits) -> Iterator[str | dict[str, Any]]:
-    """A Ray generator task: :data:`STARTED`, then the episode's row."""
-    yield STARTED
+    """A Ray generator task: :data:`STARTED` once the worker is set up, then the episode's row."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    cached_player(plan, limits).warm()
+    yield STARTED
     yield play_cached(plan, index, seed, limits)
 
 

@@ -89,7 +89,19 @@ class EpisodePlayer:
         self.ready = prepared is not None
         self.checked, self.versions = prepared if prepared is not None else (None, "")
         self.env = None
+        self.failed: BaseException | None = None
         self.worker = f"{socket.gethostname()}:{os.getpid()}"
+
+    def warm(self) -> None:
+        """Make the plan's spec, plugins and environment now (under the step limit), so that
+        the next :meth:`play` measures the episode alone: a Ray task reports its start after
+        this, and its episode limit counts from then. A failure is not raised here: the next
+        :meth:`play` records it as that episode's row."""
+        try:
+            within_step_limit(self.limits, "setting up the worker", self._environment,
+                              self.heartbeat)
+        except Exception as exc:
+            self.failed = exc
 
     def _setup(self) -> None:
         self.checked, self.versions = prepare(self.plan, load_plugins())
@@ -99,6 +111,9 @@ class EpisodePlayer:
         """Play episode ``index`` with ``seed``; never raises for an episode's own failure."""
         start = time.perf_counter()
         try:
+            if self.failed is not None:
+                failed, self.failed = self.failed, None
+                raise failed
             agent = within_step_limit(self.limits, "building the agent", self._agent,
                                       self.heartbeat)
             result = run_episode(self.env, agent, seed,
@@ -119,12 +134,16 @@ class EpisodePlayer:
                 "worker": self.worker, "peak_rss_mb": peak_rss_mb(),
                 "end_reason": result.end_reason}
 
-    def _agent(self) -> Any:
-        """The plan's spec and environment (made once) and a fresh agent for an episode."""
+    def _environment(self) -> None:
+        """The plan's spec and environment, made once."""
         if not self.ready:
             self._setup()
         if self.env is None:
             self.env = make_env(self.kind.env_spec(self.checked, self.plan))
+
+    def _agent(self) -> Any:
+        """The plan's spec and environment (made once) and a fresh agent for an episode."""
+        self._environment()
         return self.kind.build(self.checked, self.env)
 
     def close(self) -> None:
@@ -160,15 +179,21 @@ def peak_rss_mb() -> float | str:
 _PLAYERS: dict[str, EpisodePlayer] = {}
 
 
+def cached_player(plan: EvalPlan, limits: TimeLimits = DEFAULT_LIMITS) -> EpisodePlayer:
+    """This process's player of ``plan`` (for Ray tasks: a worker plays many episodes)."""
+    player = _PLAYERS.get(plan.spec_hash)
+    if player is None or player.plan != plan or player.limits != limits:
+        player = _PLAYERS[plan.spec_hash] = EpisodePlayer(plan, limits=limits)
+    return player
+
+
 def play_cached(plan: EvalPlan, index: int, seed: int,
                 limits: TimeLimits = DEFAULT_LIMITS) -> dict[str, Any]:
     """:meth:`EpisodePlayer.play` with one player per plan and process (for Ray tasks).
 
     A player whose episode timed out is dropped: the next task makes a new one.
     """
-    player = _PLAYERS.get(plan.spec_hash)
-    if player is None or player.plan != plan or player.limits != limits:
-        player = _PLAYERS[plan.spec_hash] = EpisodePlayer(plan, limits=limits)
+    player = cached_player(plan, limits)
     row = player.play(index, seed)
     if player.timed_out:
         player.close()

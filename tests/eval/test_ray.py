@@ -14,7 +14,6 @@ its own so that the suite's workers run the two at once.)
 from __future__ import annotations
 
 import os
-import secrets
 import signal
 import socket
 import subprocess
@@ -62,30 +61,15 @@ def cluster(tmp_path_factory, crashy_site):
     port = _free_port()
     path = os.pathsep.join(filter(None, [str(crashy_site), os.environ.get("PYTHONPATH")]))
     log = tmp_path_factory.mktemp("ray-head") / "head.log"
-    with pytest.MonkeyPatch.context() as patch, open(log, "w") as sink:
-        # Ray 2.59 and later start a cluster only with an authentication token, which every
-        # node and every driver then needs (docs/protocols.md): one made for this cluster,
-        # not the user's ~/.ray/auth_token. Older Rays ignore the variable.
-        patch.setenv("RAY_AUTH_TOKEN_PATH", str(_token(tmp_path_factory)))
-        yield from _head(port, path, log, sink)
-
-
-def _token(tmp_path_factory) -> Path:
-    """A fresh authentication token in a file only its owner reads (as `ray get-auth-token
-    --generate` writes one)."""
-    token = tmp_path_factory.mktemp("ray-token") / "auth_token"
-    token.touch(mode=0o600)
-    token.write_text(secrets.token_hex(32), encoding="ascii")
-    return token
-
-
-def _head(port: int, path: str, log: Path, sink):
-    """Starts the head, yields its address once it accepts connections, and stops it."""
-    head = subprocess.Popen(
-        [str(Path(sys.executable).with_name("ray")), "start", "--head", "--block",
-         f"--port={port}", "--num-cpus=2", "--include-dashboard=false", "--disable-usage-stats"],
-        env={**os.environ, "PYTHONPATH": path, "RAY_ADDRESS": ""}, stdout=sink,
-        stderr=subprocess.STDOUT, start_new_session=True)
+    # (Ray 2.59 and later start a cluster only with an authentication token, which every node
+    # and driver then needs: the suite's own, tests/conftest.py.)
+    with open(log, "w") as sink:
+        head = subprocess.Popen(
+            [str(Path(sys.executable).with_name("ray")), "start", "--head", "--block",
+             f"--port={port}", "--num-cpus=2", "--include-dashboard=false",
+             "--disable-usage-stats"],
+            env={**os.environ, "PYTHONPATH": path, "RAY_ADDRESS": ""}, stdout=sink,
+            stderr=subprocess.STDOUT, start_new_session=True)
     try:
         deadline = time.monotonic() + START_SECONDS
         while not _answers(port):
@@ -147,16 +131,14 @@ def test_a_ray_task_past_its_episode_limit_is_cancelled_and_the_others_play(tmp_
                                                                           crashy_site):
     """The perceiver hangs deaf to the worker's own watchdog (as native code would): the driver
     cancels the task at the episode limit, records a timeout row, and plays the rest. The limit
-    counts from the task's start (its first yield), not its submission, so a fresh Ray
-    worker's start-up does not count against it; what does (the worker's imports of the plugin,
-    the ROM load, the first episode) took longer than 8 s on this 2-core machine with two
-    Ray clusters and other jobs running, and longer than 15 s (every episode timed out) with
-    the suite beside two other jobs, so the limit is 40 s. It runs last: the cancelled
+    counts from the task's start, which it reports once its worker is set up (the plugin's
+    imports, the spec, the ROM load: more than 15 s on this 2-core machine under load, when
+    they counted), so it measures the 1,200-frame episode alone. It runs last: the cancelled
     worker is killed, and the cluster starts another."""
     spec, _ = crashy_spec(tmp_path, "deaf")
     out = tmp_path / "results"
     result = pct_eval(spec, out, "--backend", "ray", "--workers", "2", "--step-timeout", "0",
-                      "--episode-timeout", "40", "--address", cluster, episodes=3, timeout=240,
+                      "--episode-timeout", "8", "--address", cluster, episodes=3, timeout=240,
                       env={"PYTHONPATH": str(crashy_site)})
     assert result.returncode == 1, result.stderr
     assert "Traceback" not in result.stderr
