@@ -89,6 +89,19 @@ def cluster(tmp_path_factory, crashy_site):
                 os.kill(pid, signal.SIGKILL)
             except ProcessLookupError:
                 pass
+        _forget_address(port)
+
+
+def _forget_address(port: int) -> None:
+    """Remove the address `ray start` left for later drivers to find, if it is this cluster's
+    (a stopped ``--block`` head leaves it: a plain ``ray.init()`` then tried to join the dead
+    cluster, the user's own scripts included)."""
+    current = Path(os.environ.get("RAY_TMPDIR") or "/tmp") / "ray" / "ray_current_cluster"
+    try:
+        if current.read_text().strip().endswith(f":{port}"):
+            current.unlink()
+    except OSError:
+        pass
 
 
 def test_tune_on_a_ray_cluster_scores_as_on_local_processes(tmp_path, cluster, capsys):
