@@ -30,9 +30,10 @@ names, with that hierarchy playing (its agent chooses the actions)::
 
     python benchmarks/perception_speed.py hierarchies/kaboom-objects.yaml [--frames 20000]
 
-prints microseconds per ``perceive()``, per control step (the hierarchy and the
-actuator) and per ``env.step`` of the same run, and the fraction of the bare
-emulator's frame rate left, ``step / (step + perceive + control)``; written
+prints microseconds per ``perceive()``, per look-ahead (the spec's ``lookahead:``
+forward models, if any), per control step (the hierarchy and the actuator) and
+per ``env.step`` of the same run, and the fraction of the bare emulator's frame
+rate left, ``step / (step + perceive + look-ahead + control)``; written
 as JSON to ``benchmarks/results/perception-<spec name>.json``.
 """
 
@@ -122,34 +123,44 @@ def spec_speed(spec_path: str, frames: int, repeats: int, seed: int,
     env = make_env(checked.spec.env)
     agent = Agent(checked)
     perceive, control, clock = agent.perceiver.perceive, agent.hierarchy.step, time.perf_counter
-    if agent.hierarchy.signal_layout is not None:  # a perceiver stepped by position, as act() does
+    by_position = agent.hierarchy.signal_layout is not None
+    if by_position:  # a perceiver stepped by position, as act() does
         perceive, control = agent.perceiver.perceive_values, agent.hierarchy.step_values
+    look = agent._look if agent._lookaheads else None  # the spec's look-ahead, as act() runs it
+    names = agent._look_names if look is not None else ()
     steps = max(1, frames // checked.env_info.frameskip)
     runs = []
     for r in range(repeats):
         obs, _ = env.reset(seed=seed + r)
         agent.reset(obs)
-        t_perceive = t_control = t_step = 0.0
+        t_perceive = t_look = t_control = t_step = 0.0
         for _ in range(steps):
             t0 = clock()
             signals = perceive(obs)
             t1 = clock()
-            action = control(signals)
+            if look is not None:
+                scores = look()
+                signals = [*signals, *scores] if by_position else {**signals,
+                                                                   **dict(zip(names, scores))}
             t2 = clock()
-            obs, _, terminated, truncated, _ = env.step(action)
+            action = control(signals)
             t3 = clock()
-            t_perceive, t_control, t_step = t_perceive + t1 - t0, t_control + t2 - t1, t_step + t3 - t2
+            obs, _, terminated, truncated, _ = env.step(action)
+            t4 = clock()
+            t_perceive, t_look = t_perceive + t1 - t0, t_look + t2 - t1
+            t_control, t_step = t_control + t3 - t2, t_step + t4 - t3
             if terminated or truncated:
                 obs, _ = env.reset()
                 agent.reset(obs)
-        runs.append((t_perceive / steps * 1e6, t_control / steps * 1e6, t_step / steps * 1e6))
+        runs.append((t_perceive / steps * 1e6, t_look / steps * 1e6, t_control / steps * 1e6,
+                     t_step / steps * 1e6))
     env.close()
-    p, c, b = (statistics.median(v) for v in zip(*runs))
+    p, la, c, b = (statistics.median(v) for v in zip(*runs))
     return {"spec": spec_path, "name": checked.spec.name, "env_id": checked.spec.env.id,
             "plugin": checked.provider.name, "frameskip": checked.env_info.frameskip,
             "perception_params_set": list(overrides), "steps": steps, "repeats": repeats, "perceive_us_per_step": round(p, 2),
-            "control_us_per_step": round(c, 2), "env_step_us": round(b, 2),
-            "ratio": round(b / (b + p + c), 4),
+            "lookahead_us_per_step": round(la, 2), "control_us_per_step": round(c, 2),
+            "env_step_us": round(b, 2), "ratio": round(b / (b + p + la + c), 4),
             "load_average": [round(x, 2) for x in os.getloadavg()]}
 
 
@@ -173,7 +184,8 @@ def main() -> None:
 
         result = spec_speed(args.spec, args.frames, args.repeats, args.seed, args.param)
         print(f"{result['name']} (perception '{result['plugin']}', {result['env_id']}): "
-              f"perceive {result['perceive_us_per_step']} us/step, control "
+              f"perceive {result['perceive_us_per_step']} us/step, look-ahead "
+              f"{result['lookahead_us_per_step']} us/step, control "
               f"{result['control_us_per_step']} us/step, env.step {result['env_step_us']} us; "
               f"ratio {result['ratio']:.3f} of the bare emulator's frame rate; load average "
               f"{result['load_average']}")
