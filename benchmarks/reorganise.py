@@ -241,6 +241,7 @@ def main() -> int:
                         + (f"-{args.gate_name}" if args.gate else "")
                         + (f"-settle{settle_label(args.settle)}" if args.settle else "")
                         + (f"-walk{args.walk_seed}" if args.walk_seed else "")
+                        + (f"-cap{args.max_frames}" if args.max_frames != 20_000 else "")
                         + (f"-units-{'-'.join(args.units)}" if args.units != TREE else ""))
     work.mkdir(parents=True, exist_ok=True)
     detuned = work / f"{args.game}-{STARTS[args.start]}.yaml"
