@@ -159,9 +159,16 @@ class PaddleContact:
         high = geometry.left_max + (width - 1) / 2.0
         history = self.response.states(list(state.history.done), list(state.history.seen))
         targets = [bx if meet else None for meet, bx in frames]
+        return self.situation_of(history, targets, width / 2.0, low, high)
+
+    def situation_of(self, history: History, targets: list[float | None], reach: float,
+                     low: float, high: float) -> Situation:
+        """The situation :meth:`score` takes, from its parts: the paddle's history, the target
+        position in each frame of contact (else None), the reach and the paddle's bounds (for
+        a game whose frames of contact another model finds, e.g. Pong's ``paddle_window``)."""
         if self.compiled:
-            return _CompiledSituation(history, targets, width / 2.0, low, high)  # type: ignore[return-value]
-        return (history, targets, width / 2.0, low, high)
+            return _CompiledSituation(history, targets, reach, low, high)  # type: ignore[return-value]
+        return (history, targets, reach, low, high)
 
     def score(self, situation: Situation, plan: tuple[int, ...]) -> float:
         """The chance (0..1) that some frame of contact finds the ball over the paddle."""

@@ -53,6 +53,11 @@ no other colour of the game has in that channel.
   or that is not given). A spec may get the same margins from the core's
   look-ahead instead (forward model ``opponent_margin``, :mod:`pct_pong.shots`,
   on the state ``ball_crossing`` this perceiver reports).
+* **The paddle's presses** - the agent reports each action it takes (``note_action``, an
+  efference copy); the perceiver keeps the presses and our paddle's top rows seen after them
+  and, with the ball's crossing, reports them as the state ``paddle_crossing``, which the
+  forward model ``paddle_window`` (:mod:`pct_pong.contact`) reads to give the chance that a
+  plan of presses meets the ball (``pong-v5.yaml``'s look-ahead ``catch``).
 
 The perceiver chooses nothing: which shot to play, keeping it near contact,
 and varying the safe shot from return to return are units of the hierarchy
@@ -84,6 +89,9 @@ from pct_core.api import (
 )
 from pct_perception.anchored import AnchoredAxis
 from pct_perception.image import Region, byte_plane
+from pct_perception.paddle_contact import PaddleHistory
+from pct_pong.contact import STATE as PADDLE_STATE
+from pct_pong.contact import PaddleCrossingState
 from pct_pong.shots import STATE, CrossingState
 from pct_pong.strategy import INFEASIBLE, OpponentModel, Shot, ShotTable
 
@@ -339,6 +347,12 @@ class PongPerceiver:
         self.state = CrossingState(model, (math.floor(p.wall_top), math.ceil(p.wall_bottom)),
                                    p.paddle_top_range)
         """What the ``opponent_margin`` forward model reads (:meth:`model_state`)."""
+        self.history = PaddleHistory(env.action_meanings if env is not None and
+                                     env.action_meanings else ("NOOP",))
+        """The presses the agent reports (``note_action``) and our paddle's top rows seen."""
+        self.note_action = self.history.note_action
+        self.paddle_state = PaddleCrossingState(self.history, p.paddle_top_range)
+        """What the ``paddle_window`` forward model reads (:meth:`model_state`)."""
         self._missing_shots = [INFEASIBLE] * (MAX_SHOTS - len(self.shots))
         self._half_paddle = (p.paddle_height - 1) / 2.0
         self._half_ball = (p.ball_height - 1) / 2.0
@@ -372,6 +386,8 @@ class PongPerceiver:
         """Returns by our paddle since the ball was served."""
         self._score_bytes = b""
         self.our_score = self.opponent_score = 0.0
+        self.history.reset()
+        self.paddle_state.approaching = False
         if frame is not None:
             plane = self._plane(frame)
             self._read_paddles(plane[self.params.field_top:self.params.field_bottom].tobytes())
@@ -502,6 +518,11 @@ class PongPerceiver:
         self.ball_vx, self.ball_vy = vx, vy
         self.crossing_top = self.state.crossing_top = crossing
         self.steps_to_crossing = steps
+        self.history.update(paddle_y - self._half_paddle)
+        paddle_state = self.paddle_state
+        paddle_state.approaching = vx > 0.0
+        paddle_state.crossing_top, paddle_state.steps_to_crossing = crossing, steps
+        paddle_state.crossing_vy = crossing_vy
         margins = self.table.row_margins(crossing)
         signals = {
             "paddle_y": paddle_y,
@@ -526,12 +547,16 @@ class PongPerceiver:
             signals[f"shot_margin_{i}"] = margin
         return signals
 
-    def model_state(self, kind: str) -> CrossingState:
-        """The state of kind ``ball_crossing`` as of the last :meth:`perceive` (the same
-        object, updated each frame): what the ``opponent_margin`` forward model reads."""
-        if kind != STATE:
-            raise ValueError(f"the Pong perceiver reports no state {kind!r} (allowed: {STATE})")
-        return self.state
+    def model_state(self, kind: str) -> CrossingState | PaddleCrossingState:
+        """The state of kind ``ball_crossing`` (what the ``opponent_margin`` forward model
+        reads) or ``paddle_crossing`` (``paddle_window``'s) as of the last :meth:`perceive`
+        (the same object, updated each frame)."""
+        if kind == STATE:
+            return self.state
+        if kind == PADDLE_STATE:
+            return self.paddle_state
+        raise ValueError(f"the Pong perceiver reports no state {kind!r} (allowed: {STATE}, "
+                         f"{PADDLE_STATE})")
 
     def annotations(self) -> list[Annotation]:
         """What the last frame showed, for ``pct record`` (never called on the hot path)."""

@@ -6,6 +6,7 @@ from collections.abc import Callable
 
 from pct_core.api import ForwardModelEntry, PerceptionProvider, hookimpl
 from pct_pong.perception import RETIRED_SIGNALS, SIGNALS, PongParams, make_perceiver
+from pct_pong import contact
 from pct_pong.shots import FORWARD_MODEL, STATES
 
 PROVIDER = PerceptionProvider(
@@ -20,7 +21,7 @@ PROVIDER = PerceptionProvider(
     launch_signal="serve_needed",
     retired_signals=RETIRED_SIGNALS,
     games=("pong",),
-    states=STATES,
+    states={**STATES, **contact.STATES},
 )
 
 
@@ -33,5 +34,6 @@ def pct_register_perceptions(register: Callable[[PerceptionProvider], None]) -> 
 @hookimpl
 def pct_register_forward_models(register: Callable[[ForwardModelEntry], None]) -> None:
     """Contribute the ``opponent_margin`` forward model (by how much the opponent misses a
-    shot)."""
+    shot) and ``paddle_window`` (the chance that a plan of presses meets the ball)."""
     register(FORWARD_MODEL)
+    register(contact.FORWARD_MODEL)
