@@ -4,7 +4,9 @@
 # The game meets a ball rising into the paddle only 2 px above its top but several px below
 # its bottom, and a falling ball the other way round (crossing_vy, the ball's vertical velocity
 # at our column, says which): the edge shot on the narrow side is not played, and the paddle
-# is held still wherever it will meet the ball.
+# is held still wherever it will meet the ball. Only the paddle's outermost px send the ball
+# off steeply (2 px a frame, the only shots the opponent misses): the edge shots aim there.
+# In the last three steps the press most likely to meet the ball is made (look-ahead catch).
 # Why these numbers: docs/results.md, "Pong in detail".
 name: pong-v5
 description: Pong under sticky actions (frameskip 4), the same tree as pong.yaml.
@@ -16,19 +18,27 @@ perception:
   params:
     shots:                       # aimed contact offset (ball top - paddle top, px) -> speed out
       - {name: middle, offset: 6, vy: 0}         # the safe return
-      - {name: top_edge, offset: 2, vy: -2}      # towards the top edge (steep up)
-      - {name: bottom_edge, offset: 9.5, vy: 2}  # towards the bottom edge (steep down)
+      - {name: top_edge, offset: -3, vy: -2}     # towards the top edge (steep up)
+      - {name: bottom_edge, offset: 13, vy: 2}   # towards the bottom edge (steep down)
     away_target: centre
     opponent_reach_frames: 4     # the opponent still meets the ball up to 4 px past its column
+lookahead:
+  # the chance that the paddle meets the ball within three steps, for each press now (each then
+  # followed by the best presses): the paddle's response to sticky presses (pct_pong.contact)
+  catch:
+    model: paddle_window
+    candidates: {rest: 0, up: 1, down: -1}
+    horizon: 3
+    params: {kernel: numba}
 units:
   # the shot: where on the paddle to meet the ball (game-specific, above the shared tree)
   lock:
     description: steps until the ball reaches our paddle against 1.5; +1 near contact
     switch: {compare: steps_to_crossing, below: 1.5}
   urgency:
-    description: px added to the edge shots' scores, 0 before step 8,000, 4 at step 12,000, 8 from 16,000 on
+    description: px added to the edge shots' scores, 0 before step 4,000, 4 at step 8,000, 8 from 12,000 on
     perception: episode_step
-    reference: 8000
+    reference: 4000
     gain: -0.001
     output: {function: proportional, limit: [0.0, 8.0]}
   rising:
@@ -38,11 +48,11 @@ units:
     gain: -2.0
     output: {function: proportional, limit: [-16.0, 0.0]}
   falling:
-    description: px taken from the bottom-edge shot's score, 1 per px/step of a ball falling into our paddle (up to 8)
+    description: px taken from the bottom-edge shot's score, 2 per px/step of a ball falling into our paddle (up to 16; never played then)
     perception: crossing_vy
     reference: 0
-    gain: 1.0
-    output: {function: proportional, limit: [-8.0, 0.0]}
+    gain: 2.0
+    output: {function: proportional, limit: [-16.0, 0.0]}
   shot:
     description: the shot to play (0 safe); the one the opponent misses most, kept near contact
     switch:
@@ -66,7 +76,7 @@ units:
     switch:
       function: selector
       by: {unit: shot}
-      inputs: [{unit: variation, offset: 6.0}, 2.0, 9.5]
+      inputs: [{unit: variation, offset: 6.0}, -3.0, 13.0]
   contact:
     description: our paddle's top wanted at contact, px, within its reach (24-190)
     perception: 0
@@ -76,14 +86,19 @@ units:
   near:
     description: steps until the ball reaches our paddle against 6; +1 in the last 6 steps
     switch: {compare: steps_to_crossing, below: 6}
+  speed:
+    description: the ball's vertical speed at our column, px per step (|crossing_vy|; perceived by the switches below)
+    perception: {signals: {crossing_vy: 1.0}, transform: abs}
+    reference: 0
+    gain: 0.0
   safe_top:
-    description: +1 while the paddle, left alone, comes to rest with its top at most 2 px below the ball's (5 px for a ball falling at 2 px a frame)
-    switch:  # ball top - paddle top = crossing_y - rest + 6 > -2 + 0.375 * falling
-      compare: {signals: {crossing_y: 1.0, paddle_y: -1.0, paddle_vy: -0.33, press_rate: -10.6}, units: {falling: -0.375}}
+    description: +1 while the paddle, left alone, comes to rest with its top at most 2 px below the ball's (for a ball falling at 2 px a frame at least 1 px above it)
+    switch:  # ball top - paddle top = crossing_y - rest + 6 > -2 + 0.1875 * (crossing_vy + speed)
+      compare: {signals: {crossing_y: 1.0, paddle_y: -1.0, paddle_vy: -0.33, press_rate: -10.6, crossing_vy: -0.1875}, units: {speed: -0.1875}}
       above: -8.0
   safe_bottom:
-    description: +1 while the paddle, left alone, comes to rest with its top less than 14 px above the ball's (17 px for a ball rising at 2 px a frame)
-    switch:  # ball top - paddle top < 14 - 0.1875 * rising
+    description: +1 while the paddle, left alone, comes to rest with its top less than 14 px above the ball's (15.5 px for a ball rising at 2 px a frame, 12.5 falling)
+    switch:  # ball top - paddle top < 14 - 0.1875 * crossing_vy (a compare's units are their perceptions: rising's is crossing_vy)
       compare: {signals: {crossing_y: 1.0, paddle_y: -1.0, paddle_vy: -0.33, press_rate: -10.6}, units: {rising: 0.1875}}
       below: 8.0
   hold:
@@ -94,6 +109,19 @@ units:
       inputs:
         - 0.0
         - {signals: {paddle_y: 1.0, paddle_vy: 0.33, press_rate: 10.6}, units: {contact: -1.0}, value: -7.5}
+  # the last three steps before contact: the press most likely to meet the ball
+  catch_press:
+    description: 0 leaves the tree's press; 1 rest, 2 RIGHT (up), 3 LEFT (down), whichever is likeliest to meet the ball in the last three steps (rest unless a press is 2% likelier)
+    switch:
+      function: choose
+      scores: [-1, {signals: {catch.rest: 1.0}, value: 0.02}, {signal: catch.up}, {signal: catch.down}]
+      enable: catch.active
+  push:
+    description: the press catch_press wants, as a press drive far beyond the tree's own (+-3); -20 RIGHT (up), +20 LEFT (down), else 0
+    switch: {function: selector, by: {unit: catch_press}, inputs: [0, 0, -20, 20]}
+  rest:
+    description: 1 while catch_press wants the paddle at rest; it widens the actuator's dead band past any drive
+    switch: {function: selector, by: {unit: catch_press}, inputs: [0, 1, 0, 0]}
   # the paper's four-level tree, shared with Breakout
   distance:
     description: paddle-to-target distance at our paddle's column; its reference the target
@@ -116,7 +144,7 @@ units:
   press:
     description: signed button-press drive, less what the last press still adds to the rest position
     perception: {signals: {press_rate: 1.908}}
-    reference: {unit: position}
+    reference: {units: {position: 1.0, push: 1.0}}
     gain: 1.0
     output: {function: proportional}
 actuator:
@@ -125,6 +153,7 @@ actuator:
   negative: RIGHT
   neutral: NOOP
   dead_band: 1.0
+  dead_band_units: {rest: 100.0}  # catch_press's rest: no drive presses
   press_limit: 0
   press_rate_slow: 1
   launch: {action: FIRE, when: serve_needed, every: 2}
