@@ -234,7 +234,8 @@ def test_the_shipped_model_on_a_perception_without_its_state_is_one_line(write_y
     assert main(["validate", str(path)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert f"{path}:5: lookahead.catch.model: forward model 'paddle_response' reads state " \
-           "'paddle_ball', which perception 'pong' does not report (allowed: opponent_margin)" \
+           "'paddle_ball', which perception 'pong' does not report (allowed: opponent_margin, " \
+           "paddle_window)" \
            in err
 
 

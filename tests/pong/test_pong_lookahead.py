@@ -32,8 +32,9 @@ def lookahead_form(path) -> tuple[str, dict[str, str]]:
     data = yaml.safe_load(path.read_text(encoding="utf-8"))
     shots = data["perception"]["params"].pop("shots")
     names = [shot.pop("name") for shot in shots]
-    data["lookahead"] = {"shot_margin": {"model": "opponent_margin", "params": {"shots": shots},
-                                         "candidates": {n: i for i, n in enumerate(names)}}}
+    data.setdefault("lookahead", {})["shot_margin"] = {  # beside pong-v5.yaml's catch
+        "model": "opponent_margin", "params": {"shots": shots},
+        "candidates": {n: i for i, n in enumerate(names)}}
     renamed = {f"shot_margin.{name}": f"shot_margin_{i}" for i, name in enumerate(names)}
     units = json.dumps(data["units"])
     for new, old in renamed.items():
@@ -49,7 +50,8 @@ def test_the_lookahead_plays_as_the_perceivers_shot_margins(name, tmp_path):
     text, renamed = lookahead_form(path)
     (tmp_path / name).write_text(text, encoding="utf-8")
     specs = [check_spec(load_spec(tmp_path / name), load_plugins()), load_checked_spec(path)]
-    assert "shot_margin.middle" in specs[0].lookahead_signals and not specs[1].lookahead
+    assert "shot_margin.middle" in specs[0].lookahead_signals
+    assert "shot_margin.middle" not in specs[1].lookahead_signals
     agents = [Agent(spec) for spec in specs]
     envs = [make_env(spec.spec.env) for spec in specs]
     frames = [env.reset(seed=2)[0] for env in envs]
