@@ -17,14 +17,16 @@ contact depends on the presses of the last steps and on the sticky frames that d
   themselves come from :class:`pct_perception.paddle_contact.PaddleContact` (the same scoring,
   Python or compiled kernel); only what a frame of contact is differs.
 
-What was measured (throw-away scripts, the RAM as the oracle only): the paddle's hidden
+What was measured (throw-away scripts; the RAM as the oracle only): the paddle's hidden
 set-point moves 6 px a frame of a held button (3 in the first) and the drawn paddle closes half
-its gap every second frame, so one step's press moves it 21 px; the one-frame model that
-predicts the next step's position best (mean error 0.8 px over 424 steps of random presses,
-no sticky frames) has the set-point move 5.5 px a frame and the paddle close 0.4 of its gap. A paddle
-held still meets a ball rising at 2 px a frame from offset (ball top - paddle top, where the
-ball's left column reaches ``contact_x``) -2 to about 17, a falling one from about -9 to 13:
-what a window of -2 to 13.5 px over that frame and the two after it gives.
+its gap every second frame, so one step's press moves it 21 px. The one-frame model that
+predicts the perceived paddle a step ahead best (mean error 0.8 px over 424 steps of random
+presses, no sticky frames) moves the set-point 5.5 px a frame and closes 0.4 of the gap. A
+paddle held still meets a ball rising at 2 px a frame from offset (ball top - paddle top, where
+the ball's left column reaches ``contact_x``) -2 to about 17, a falling one from -9 or less to
+13-14 (docs/results.md, "Pong in detail"); a window of -2 to 13.5 px over that frame and the
+two after it gives -2 to 17.5 and -6 to 13.5 (the falling ball's window kept narrower at its
+top end).
 """
 
 from __future__ import annotations
