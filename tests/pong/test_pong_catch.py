@@ -92,7 +92,7 @@ def test_the_perceiver_reports_the_presses_and_the_crossing():
             assert state.steps_to_crossing == signals["steps_to_crossing"]
             assert state.crossing_vy == signals["crossing_vy"]
     env.close()
-    assert list(state.history.done)[-3:] == [0, 0, 1] or 1 in state.history.done
+    assert list(state.history.done)[-3:] == [0, 0, 1]  # steps 397-399: NOOP, NOOP, RIGHT
     assert approached > 50
     with pytest.raises(ValueError, match="no state 'x'.*ball_crossing, paddle_crossing"):
         perceiver.model_state("x")
