@@ -162,7 +162,7 @@ CASES = {
     # look-ahead (lookahead:)
     "unknown forward model": (look("    model: paddle_respons  # <-\n"), "lookahead.catch.model",
                               "unknown forward model 'paddle_respons' (allowed: "
-                              "opponent_margin, paddle_response)"),
+                              "opponent_margin, paddle_response, paddle_window)"),
     "bad forward model parameter": (look("    params: {step_px: -2}  # <-\n"),
                                     "lookahead.catch.params.step_px",
                                     "-2 is out of range (allowed: more than 0)"),
