@@ -206,6 +206,9 @@ def main() -> int:
                         help="the section's settle, as YAML: e.g. '{below: 5, episodes: 0.5}' "
                         "(each episode's rate / (1 + k / episodes), k the episodes in a row "
                         "whose intrinsic error was below 5)")
+    parser.add_argument("--tumble", choices=("rises", "unless_falls"), default="rises",
+                        help="the section's tumble: when the measure rose (default), or "
+                        "unless it fell (a flat measure tumbles too)")
     parser.add_argument("--gate-name", default="gated", help="names the gate in the work "
                         "directory (default: gated)")
     parser.add_argument("--walk-seed", type=int, default=0, help="seed of the walk's "
@@ -240,6 +243,7 @@ def main() -> int:
                         + (f"-every{args.every}" if args.every != 50 else "")
                         + (f"-{args.gate_name}" if args.gate else "")
                         + (f"-settle{settle_label(args.settle)}" if args.settle else "")
+                        + (f"-tumble-{args.tumble}" if args.tumble != "rises" else "")
                         + (f"-walk{args.walk_seed}" if args.walk_seed else "")
                         + (f"-cap{args.max_frames}" if args.max_frames != 20_000 else "")
                         + (f"-units-{'-'.join(args.units)}" if args.units != TREE else ""))
@@ -250,7 +254,8 @@ def main() -> int:
         reference=args.reference, together=str(args.together).lower(), measure=args.measure,
         error_of=f"\n  error_of: [{args.error_of}]" if args.error_of else "",
         gate=f"\n  gate: {args.gate}" if args.gate else "", walk_seed=args.walk_seed,
-        units=", ".join(args.units)) + (f"  settle: {args.settle}\n" if args.settle else "")
+        units=", ".join(args.units)) + (f"  settle: {args.settle}\n" if args.settle else "") \
+        + (f"  tumble: {args.tumble}\n" if args.tumble != "rises" else "")
     if args.start == "factor":
         detuned.write_text(detuned_text(ROOT / hand, args.factor, section), encoding="utf-8")
         print(f"detuned spec (gains of {', '.join(TREE)} x {args.factor:g}): {detuned}")
@@ -269,6 +274,7 @@ def main() -> int:
                      "error_scale": args.error_scale, "reference": args.reference,
                      "together": args.together, "error_of": args.error_of,
                      "measure": args.measure, "gate": args.gate, "settle": args.settle,
+                     "tumble": args.tumble,
                      "walk_seed": args.walk_seed, "units": list(args.units)}
     # the hand-tuned and detuned evaluations do not depend on the walk's settings: shared
     shared = args.work / f"{args.game}-{args.protocol}-cap{args.max_frames}-eval{args.eval_episodes}"

@@ -17,7 +17,8 @@ steps each group takes one e-coli step in its own parameter space
 (``log |gain|``, ``log`` of an output limit's half-width, a perception weight as it is):
 
 - if its measure rose since its last step, it tumbles: a new direction, uniform on the
-  unit sphere;
+  unit sphere (with ``tumble: unless_falls``: if its measure did not fall, so a flat
+  measure, a plateau where nothing the walk does changes the error, tumbles too);
 - it moves ``rate * d / (d + error_scale)`` along its direction, ``d`` the error above the
   intrinsic ``reference`` (the error: the root of the measure, or the absolute measure
   itself), so the step grows with the error and a group at its reference rests; clipped
@@ -196,6 +197,7 @@ class Reorganiser:
         if not self._walks:
             raise ValueError("no unit has a parameter that may reorganise")
         self._absolute = spec.measure == "absolute"
+        self._tumble_when_flat = spec.tumble == "unless_falls"
         self._gate = gate_of(spec, hierarchy)
         self._rng = np.random.default_rng([self.seed, 0])
         self._rate = spec.rate
@@ -319,13 +321,18 @@ class Reorganiser:
             if norm > 1e-12:
                 return vector / norm
 
+    def _no_progress(self, measure: float, last: float) -> bool:
+        """Whether a walk whose measure went from ``last`` to ``measure`` tumbles: it rose
+        (``tumble: rises``), or it did not fall (``tumble: unless_falls``)."""
+        return measure >= last if self._tumble_when_flat else measure > last
+
     def _reorganise(self) -> None:
         """One e-coli step of every group (see the module docstring)."""
         spec, changes = self.spec, {}
         self.reorganisations += 1
         for walk in self._walks:
             measure = walk.measure if walk.measure is not None else 0.0
-            if walk.last is not None and measure > walk.last:
+            if walk.last is not None and self._no_progress(measure, walk.last):
                 walk.direction = self._heading(len(walk.knobs))
                 walk.tumbles += 1
             walk.last = measure

@@ -683,7 +683,8 @@ class ReorganisationSpec(StrictModel):
     the level's units together), or all of them as one (``together``), keeps a leaky mean of
     its squared error (or its absolute error: ``measure``). Every ``every`` steps each of them
     takes an e-coli step: its parameters move a little in their current random direction; if
-    the measure rose since the last step, it first tumbles to a new random direction. The
+    the measure rose since the last step (with ``tumble: unless_falls``: if it did not fall),
+    it first tumbles to a new random direction. The
     step is ``rate * d / (d + error_scale)``, d the error above the intrinsic ``reference``
     (the error: the square root of the measure, or with ``measure: absolute`` the measure
     itself), so it grows with the error and stops at the reference. Nothing else enters
@@ -751,6 +752,13 @@ reorganisation:
         "input above or below a threshold), e.g. `{signal: steps_to_landing, below: 1.5}`: the "
         "walk then sees the error at the moments that matter, not its mean over every step. "
         "`every` counts these steps. Default: every step.")
+    tumble: Literal["rises", "unless_falls"] = Field(
+        "rises", description="When a walk tumbles to a new random direction: when its measure "
+        "rose since its last step (`rises`), or whenever it did not fall (`unless_falls`, "
+        "Powers' E. coli: a flat measure is no progress either). On a plateau where the error "
+        "is the same every step (an actuator that never moves) `rises` keeps one heading until "
+        "a bound stops it; `unless_falls` tumbles every step there, a random walk that leaves "
+        "the plateau in no preferred direction. Both move the same step size.")
     settle: ReorganisationSettle | None = Field(
         None, description="Slow the walk down while it plays well: each "
         "episode of `pct reorganise` steps at `rate / (1 + k / episodes)`, k counting the "

@@ -614,3 +614,92 @@ def test_a_settled_run_resumes_as_an_uninterrupted_one(tmp_path, registry):
     parts = Reorganisation(settings(spec, tmp_path / "parts", 2), registry).run()  # resumes
     assert parts == whole  # episode 1's rate comes from episode 0's row, read back
     assert _rows(tmp_path / "parts") == _rows(tmp_path / "whole")
+
+
+TUMBLE_SECTION = ("\nreorganisation:\n  units: [press]\n  parameters: {gain: {low: 0.01, high: "
+                  "100.0}}\n  measure: absolute\n  leak: 1.0\n  every: 1\n  rate: 0.3\n"
+                  "  error_scale: 1.0\n")
+"""One walk of press's gain whose measure is the last step's error (leak 1, a step every step)."""
+
+
+def _walk_on(tmp_path: Path, registry, errors: list[float], tumble: str | None,
+             seed: int = 0) -> tuple[Reorganiser, list[float]]:
+    """A walk of press's gain (``tumble`` written in the section, or left out) fed ``errors``
+    one step at a time; the walk and press's gain after each step (the start first)."""
+    section = TUMBLE_SECTION + (f"  tumble: {tumble}\n" if tumble is not None else "")
+    checked = check_spec(load_spec(spec_file(tmp_path, section, f"tumble-{tumble}.yaml")),
+                         registry)
+    agent = Agent(checked)
+    walk = Reorganiser(checked.spec.reorganisation, agent.hierarchy, seed=seed)
+    walk.start_episode(0)
+    press = agent.hierarchy.units["press"]
+    gains = [press.gain]
+    for error in errors:
+        press.error = error
+        walk.observe()
+        gains.append(press.gain)
+    return walk, gains
+
+
+FLAT = [5.0] * 8
+"""A plateau: the same error every step, as a paddle that never moves gives."""
+
+
+def test_a_flat_measure_tumbles_unless_falls_and_keeps_its_heading_under_rises(tmp_path,
+                                                                              registry):
+    rises, kept = _walk_on(tmp_path, registry, FLAT, "rises")
+    flat, tumbled = _walk_on(tmp_path, registry, FLAT, "unless_falls")
+    assert rises.tumbles == 0  # the measure never rose: one heading all along
+    assert flat.tumbles == len(FLAT) - 1  # every step after the first compares an equal one
+    size = 0.3 * 5 / 6  # rate * e / (e + error_scale), the same step under either rule
+    for gains in (kept, tumbled):
+        steps = [math.log(b / a) for a, b in zip(gains, gains[1:])]
+        assert [abs(s) for s in steps] == pytest.approx([size] * len(FLAT))
+    heading = [math.copysign(1.0, math.log(b / a)) for a, b in zip(tumbled, tumbled[1:])]
+    assert len(set(heading)) == 2  # a one-dimensional walk that tumbles turns back sometimes
+    straight = [math.copysign(1.0, math.log(b / a)) for a, b in zip(kept, kept[1:])]
+    assert len(set(straight)) == 1
+
+
+def test_a_falling_measure_keeps_its_heading_and_a_rising_one_tumbles_under_both(tmp_path,
+                                                                                 registry):
+    errors = [4.0, 3.0, 2.0, 1.0, 6.0]
+    for tumble in ("rises", "unless_falls"):
+        walk, gains = _walk_on(tmp_path, registry, errors, tumble)
+        steps = [math.log(b / a) for a, b in zip(gains, gains[1:])]
+        assert all(a * b > 0 for a, b in zip(steps[:4], steps[1:4])), tumble  # falling: kept
+        assert walk.tumbles == 1, tumble  # the rise to 6 only
+
+
+def test_the_default_tumble_is_rises_and_plays_the_same_step_for_step(tmp_path, registry):
+    errors = [2.0, 2.0, 1.0, 1.0, 3.0, 3.0, 0.5, 0.5, 0.5]
+    default, by_default = _walk_on(tmp_path, registry, errors, None, seed=4)
+    rises, by_rises = _walk_on(tmp_path, registry, errors, "rises", seed=4)
+    flat, by_flat = _walk_on(tmp_path, registry, errors, "unless_falls", seed=4)
+    assert load_spec(spec_file(tmp_path, SECTION)).spec.reorganisation.tumble == "rises"
+    assert by_default == by_rises and default.tumbles == rises.tumbles == 1
+    assert flat.tumbles == 1 + 5 and by_flat != by_rises  # the five equal steps tumble too
+    again, replayed = _walk_on(tmp_path, registry, errors, "unless_falls", seed=4)
+    assert replayed == by_flat  # the same seed and episode replay the same walk
+
+
+def test_bad_tumbles_are_one_line_errors(tmp_path):
+    spec = spec_file(tmp_path, SECTION + "  tumble: flat\n")
+    message = one_line_error(pct_inprocess("validate", str(spec)))
+    assert message.startswith(f"{spec}:") and " reorganisation.tumble: " in message, message
+    assert "invalid value 'flat' (allowed: rises, unless_falls)" in message, message
+
+
+def test_a_run_that_tumbles_unless_it_falls_resumes_as_an_uninterrupted_one(tmp_path,
+                                                                            registry):
+    spec = spec_file(tmp_path, SECTION + "  tumble: unless_falls\n", "unless-falls.yaml")
+    whole = Reorganisation(settings(spec, tmp_path / "whole", 2), registry).run()
+    Reorganisation(settings(spec, tmp_path / "parts", 1), registry).run()
+    parts = Reorganisation(settings(spec, tmp_path / "parts", 2), registry).run()  # resumes
+    assert parts == whole
+    assert _rows(tmp_path / "parts") == _rows(tmp_path / "whole")
+    # the same directory with the other rule is another run: refused in one line
+    other = pct_inprocess("reorganise", str(spec_file(tmp_path)), "--protocol", "paper",
+                          "--episodes", "2", "--seed", "1000", "--max-frames", str(FRAMES),
+                          "--out", str(tmp_path / "whole"))
+    assert "reorganisation" in one_line_error(other)
