@@ -209,6 +209,10 @@ def main() -> int:
     parser.add_argument("--tumble", choices=("rises", "unless_falls"), default="rises",
                         help="the section's tumble: when the measure rose (default), or "
                         "unless it fell (a flat measure tumbles too)")
+    parser.add_argument("--revert", type=float, metavar="ABOVE",
+                        help="the section's revert: an episode starts from the best episode's "
+                        "values when the last one's intrinsic error was above ABOVE x the "
+                        "best's")
     parser.add_argument("--gate-name", default="gated", help="names the gate in the work "
                         "directory (default: gated)")
     parser.add_argument("--walk-seed", type=int, default=0, help="seed of the walk's "
@@ -244,6 +248,7 @@ def main() -> int:
                         + (f"-{args.gate_name}" if args.gate else "")
                         + (f"-settle{settle_label(args.settle)}" if args.settle else "")
                         + (f"-tumble-{args.tumble}" if args.tumble != "rises" else "")
+                        + (f"-revert{args.revert:g}" if args.revert is not None else "")
                         + (f"-walk{args.walk_seed}" if args.walk_seed else "")
                         + (f"-cap{args.max_frames}" if args.max_frames != 20_000 else "")
                         + (f"-units-{'-'.join(args.units)}" if args.units != TREE else ""))
@@ -255,7 +260,8 @@ def main() -> int:
         error_of=f"\n  error_of: [{args.error_of}]" if args.error_of else "",
         gate=f"\n  gate: {args.gate}" if args.gate else "", walk_seed=args.walk_seed,
         units=", ".join(args.units)) + (f"  settle: {args.settle}\n" if args.settle else "") \
-        + (f"  tumble: {args.tumble}\n" if args.tumble != "rises" else "")
+        + (f"  tumble: {args.tumble}\n" if args.tumble != "rises" else "") \
+        + (f"  revert: {{above: {args.revert:g}}}\n" if args.revert is not None else "")
     if args.start == "factor":
         detuned.write_text(detuned_text(ROOT / hand, args.factor, section), encoding="utf-8")
         print(f"detuned spec (gains of {', '.join(TREE)} x {args.factor:g}): {detuned}")
@@ -274,7 +280,7 @@ def main() -> int:
                      "error_scale": args.error_scale, "reference": args.reference,
                      "together": args.together, "error_of": args.error_of,
                      "measure": args.measure, "gate": args.gate, "settle": args.settle,
-                     "tumble": args.tumble,
+                     "tumble": args.tumble, "revert": args.revert,
                      "walk_seed": args.walk_seed, "units": list(args.units)}
     # the hand-tuned and detuned evaluations do not depend on the walk's settings: shared
     shared = args.work / f"{args.game}-{args.protocol}-cap{args.max_frames}-eval{args.eval_episodes}"

@@ -44,4 +44,30 @@ def best_row(rows: Sequence[Row]) -> Row | None:
     return min(candidates, key=lambda row: (row.intrinsic_error, row.episode))
 
 
-__all__ = ["best_row"]
+class Reverting(Finished, Protocol):
+    """What :func:`start_row` reads of one finished episode: also its ending values."""
+
+    @property
+    def values(self) -> dict[str, float]: ...
+
+
+Ending = TypeVar("Ending", bound=Reverting)
+
+
+def start_row(rows: Sequence[Ending], above: float | None) -> Ending | None:
+    """The finished episode whose ending values the next episode starts from: the last one,
+    or (``above`` given: the section's ``revert``) the best (:func:`best_row`) when the last
+    episode's intrinsic error was above ``above`` times the best's. None before the first
+    episode (the spec's own values)."""
+    if not rows:
+        return None
+    last = rows[-1]
+    if above is None:
+        return last
+    best = best_row(rows)
+    if best is None or last.intrinsic_error <= above * best.intrinsic_error:
+        return last
+    return best
+
+
+__all__ = ["best_row", "start_row"]

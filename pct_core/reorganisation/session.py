@@ -49,7 +49,7 @@ from pct_core.limits import DEFAULT_LIMITS, TimeLimits
 from pct_core.play.agent import Agent
 from pct_core.play.reorganise import play_reorganising, switch_units
 from pct_core.plugins.registry import PluginRegistry, load_plugins
-from pct_core.reorganisation.best import best_row
+from pct_core.reorganisation.best import best_row, start_row
 from pct_core.reorganisation.settle import rate_factor
 from pct_core.spec.load import LoadedSpec, load_spec
 from pct_core.tuning.spec_text import format_number, replace_values
@@ -272,20 +272,32 @@ class Reorganisation:
         if rows:
             print(f"resuming after episode {rows[-1].episode} ({len(rows)} finished)",
                   file=stdout, flush=True)
-        current = dict(rows[-1].values) if rows else {}
         env = make_env(self.checked.spec.env)
         if self.env_wrapper is not None:
             env = self.env_wrapper(env)
         try:
             for episode in range(len(rows), self.settings.episodes):
-                row, learnt = self._play(env, episode, current, rows)
+                row, learnt = self._play(env, episode, self._start_values(rows, stdout), rows)
                 rows.append(row)
-                current = dict(row.values)
                 self._write(rows, learnt)
                 print(describe_row(row, self.knobs), file=stdout, flush=True)
         finally:
             env.close()
         return rows
+
+    def _start_values(self, rows: list[EpisodeRow], stdout: TextIO) -> dict[str, float]:
+        """The values the next episode starts from (empty: the spec's own): where the last
+        ended, or with the section's ``revert`` the best episode's after a bad last one."""
+        above = self.section.revert.above if self.section.revert is not None else None
+        start = start_row(rows, above)
+        if start is None:
+            return {}
+        if above is not None and start is not rows[-1]:
+            print(f"episode {rows[-1].episode}'s intrinsic error {rows[-1].intrinsic_error:.4g}"
+                  f" is above {above:g} x the best's ({start.intrinsic_error:.4g}): episode "
+                  f"{len(rows)} starts from episode {start.episode}'s values", file=stdout,
+                  flush=True)
+        return dict(start.values)
 
     def _play(self, env: gym.Env, episode: int, values: dict[str, float],
               before: list[EpisodeRow]

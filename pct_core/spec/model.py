@@ -676,6 +676,25 @@ class ReorganisationSettle(StrictModel):
                             "rate / (1 + k / episodes).")
 
 
+class ReorganisationRevert(StrictModel):
+    """When an episode of a `pct reorganise` run starts from the walk's best point instead of
+    where the last episode ended: when the last episode's intrinsic error was above ``above``
+    times the lowest intrinsic error of the episodes so far (the episode ``best.yaml`` keeps).
+
+    A walk that slips off good values onto a plateau (an actuator that never moves, so no
+    change of the walk's parameters changes the error) wanders there at random for many
+    episodes: there is no gradient to follow off it. Reverting puts it back where it played
+    best, and it walks on from there. Only the run's own intrinsic errors (the
+    ``intrinsic_error`` column of ``reorganise.csv``) enter it, no score; an episode that
+    measured no step is never the best. `pct eval --agent reorganising` plays each episode
+    without a run before it, from the spec's values.
+    """
+
+    above: float = Field(gt=1.0, le=1000.0, allow_inf_nan=False, description="The next "
+                         "episode starts from the best episode's values when the last "
+                         "episode's intrinsic error was above this many times the best's.")
+
+
 class ReorganisationSpec(StrictModel):
     """Online reorganisation (`pct reorganise`): PCT's own learning, driven by the units' error.
 
@@ -764,6 +783,12 @@ reorganisation:
         "episode of `pct reorganise` steps at `rate / (1 + k / episodes)`, k counting the "
         "episodes before it whose intrinsic error was below `below` (one above halves k). "
         "Default: every episode at the full rate.")
+    revert: ReorganisationRevert | None = Field(
+        None, description="Start an episode of `pct reorganise` from the walk's best point "
+        "(the values of the episode of lowest intrinsic error so far, as best.yaml) when the "
+        "last episode's intrinsic error was above `above` times the best's, instead of where "
+        "the last episode ended: a walk that slipped off onto a plateau goes back. Default: "
+        "every episode starts where the last ended.")
 
     @model_validator(mode="after")
     def _units_or_levels(self) -> ReorganisationSpec:

@@ -32,7 +32,7 @@ from pct_core.play.agent import Agent
 from pct_core.play.reorganise import play_reorganising
 from pct_core.play.runner import run_episode
 from pct_core.plugins.registry import load_plugins
-from pct_core.reorganisation.best import best_row
+from pct_core.reorganisation.best import best_row, start_row
 from pct_core.reorganisation.session import (
     BEST_FILE,
     CSV_FILE,
@@ -703,3 +703,44 @@ def test_a_run_that_tumbles_unless_it_falls_resumes_as_an_uninterrupted_one(tmp_
                           "--episodes", "2", "--seed", "1000", "--max-frames", str(FRAMES),
                           "--out", str(tmp_path / "whole"))
     assert "reorganisation" in one_line_error(other)
+
+
+def _ending(episode: int, error: float, measured: int | None = 5) -> EpisodeRow:
+    return EpisodeRow(episode=episode, seed=1000 + episode, score=0.0, frames=1, steps=1,
+                      end_reason="game_over", intrinsic_error=error, tumbles=0,
+                      reorganisations=0, measured=measured, values={"press.gain": episode})
+
+
+@pytest.mark.parametrize(("errors", "above", "expected"), [
+    ([], 2.0, None),  # the first episode: the spec's own values
+    ([4.0, 9.0], None, 1),  # no revert: where the last ended
+    ([4.0, 9.0], 2.0, 0),  # 9 > 2 x 4: back to the best
+    ([4.0, 8.0], 2.0, 1),  # 8 is not above 2 x 4
+    ([4.0, 3.0, 70.0, 70.0], 2.0, 1),  # the best so far is episode 1
+    ([0.0, 9.0], 2.0, 1),  # an episode that measured nothing (row 0 below) is never the best
+])
+def test_revert_starts_from_the_best_episode_after_a_bad_last_one(errors, above, expected):
+    rows = [_ending(i, e, 0 if e == 0.0 else 5) for i, e in enumerate(errors)]
+    start = start_row(rows, above)
+    assert (start.episode if start is not None else None) == expected
+
+
+def test_a_reverting_run_reverts_and_resumes_as_an_uninterrupted_one(tmp_path, registry):
+    # above 1.0001: nearly every episode worse than the best starts from the best's values
+    spec = spec_file(tmp_path, SECTION + "  revert: {above: 1.0001}\n", "revert.yaml")
+    whole = Reorganisation(settings(spec, tmp_path / "whole", 3), registry).run()
+    Reorganisation(settings(spec, tmp_path / "parts", 2), registry).run()
+    parts = Reorganisation(settings(spec, tmp_path / "parts", 3), registry).run()  # resumes
+    assert parts == whole
+    assert _rows(tmp_path / "parts") == _rows(tmp_path / "whole")
+    free = Reorganisation(settings(spec_file(tmp_path), tmp_path / "free", 3), registry).run()
+    assert [r.values for r in free[:2]] == [r.values for r in whole[:2]]  # the same so far
+    reverted = start_row(whole[:2], 1.0001)
+    assert reverted is not None and reverted.episode == 0  # episode 1 was worse than 0 ...
+    assert whole[2].values != free[2].values  # ... so episode 2 started elsewhere
+
+
+def test_bad_reverts_are_one_line_errors(tmp_path):
+    spec = spec_file(tmp_path, SECTION + "  revert: {above: 0.5}\n")
+    message = one_line_error(pct_inprocess("validate", str(spec)))
+    assert message.startswith(f"{spec}:") and " reorganisation.revert.above: " in message, message
