@@ -774,10 +774,11 @@ reorganisation:
     tumble: Literal["rises", "unless_falls"] = Field(
         "rises", description="When a walk tumbles to a new random direction: when its measure "
         "rose since its last step (`rises`), or whenever it did not fall (`unless_falls`, "
-        "Powers' E. coli: a flat measure is no progress either). On a plateau where the error "
-        "is the same every step (an actuator that never moves) `rises` keeps one heading until "
-        "a bound stops it; `unless_falls` tumbles every step there, a random walk that leaves "
-        "the plateau in no preferred direction. Both move the same step size.")
+        "Powers' E. coli: a flat measure is no progress either). Under `rises` a measure that "
+        "stays exactly the same keeps one heading until a bound stops it; `unless_falls` "
+        "tumbles at every such step. A measure that moves with the game while the walk's "
+        "parameters change nothing (Pong's gated error while the paddle stands still rises "
+        "every other step) tumbles alike under both. The step size is the same.")
     settle: ReorganisationSettle | None = Field(
         None, description="Slow the walk down while it plays well: each "
         "episode of `pct reorganise` steps at `rate / (1 + k / episodes)`, k counting the "
