@@ -17,8 +17,8 @@ steps each group takes one e-coli step in its own parameter space
 (``log |gain|``, ``log`` of an output limit's half-width, a perception weight as it is):
 
 - if its measure rose since its last step, it tumbles: a new direction, uniform on the
-  unit sphere (with ``tumble: unless_falls``: if its measure did not fall, so a flat
-  measure, a plateau where nothing the walk does changes the error, tumbles too);
+  unit sphere (with ``tumble: unless_falls``: if its measure did not fall, so a measure
+  that stays exactly the same tumbles too);
 - it moves ``rate * d / (d + error_scale)`` along its direction, ``d`` the error above the
   intrinsic ``reference`` (the error: the root of the measure, or the absolute measure
   itself), so the step grows with the error and a group at its reference rests; clipped
