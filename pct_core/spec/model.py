@@ -676,6 +676,25 @@ class ReorganisationSettle(StrictModel):
                             "rate / (1 + k / episodes).")
 
 
+class ReorganisationRevert(StrictModel):
+    """When an episode of a `pct reorganise` run starts from the walk's best point instead of
+    where the last episode ended: when the last episode's intrinsic error was above ``above``
+    times the lowest intrinsic error of the episodes so far (the episode ``best.yaml`` keeps).
+
+    A walk that slips off good values onto a plateau (an actuator that never moves, so no
+    change of the walk's parameters changes the error) wanders there at random for many
+    episodes: there is no gradient to follow off it. Reverting puts it back where it played
+    best, and it walks on from there. Only the run's own intrinsic errors (the
+    ``intrinsic_error`` column of ``reorganise.csv``) enter it, no score; an episode that
+    measured no step is never the best. `pct eval --agent reorganising` plays each episode
+    without a run before it, from the spec's values.
+    """
+
+    above: float = Field(gt=1.0, le=1000.0, allow_inf_nan=False, description="The next "
+                         "episode starts from the best episode's values when the last "
+                         "episode's intrinsic error was above this many times the best's.")
+
+
 class ReorganisationSpec(StrictModel):
     """Online reorganisation (`pct reorganise`): PCT's own learning, driven by the units' error.
 
@@ -683,7 +702,8 @@ class ReorganisationSpec(StrictModel):
     the level's units together), or all of them as one (``together``), keeps a leaky mean of
     its squared error (or its absolute error: ``measure``). Every ``every`` steps each of them
     takes an e-coli step: its parameters move a little in their current random direction; if
-    the measure rose since the last step, it first tumbles to a new random direction. The
+    the measure rose since the last step (with ``tumble: unless_falls``: if it did not fall),
+    it first tumbles to a new random direction. The
     step is ``rate * d / (d + error_scale)``, d the error above the intrinsic ``reference``
     (the error: the square root of the measure, or with ``measure: absolute`` the measure
     itself), so it grows with the error and stops at the reference. Nothing else enters
@@ -751,11 +771,25 @@ reorganisation:
         "input above or below a threshold), e.g. `{signal: steps_to_landing, below: 1.5}`: the "
         "walk then sees the error at the moments that matter, not its mean over every step. "
         "`every` counts these steps. Default: every step.")
+    tumble: Literal["rises", "unless_falls"] = Field(
+        "rises", description="When a walk tumbles to a new random direction: when its measure "
+        "rose since its last step (`rises`), or whenever it did not fall (`unless_falls`, "
+        "Powers' E. coli: a flat measure is no progress either). Under `rises` a measure that "
+        "stays exactly the same keeps one heading until a bound stops it; `unless_falls` "
+        "tumbles at every such step. A measure that moves with the game while the walk's "
+        "parameters change nothing (Pong's gated error while the paddle stands still rises "
+        "every other step) tumbles alike under both. The step size is the same.")
     settle: ReorganisationSettle | None = Field(
         None, description="Slow the walk down while it plays well: each "
         "episode of `pct reorganise` steps at `rate / (1 + k / episodes)`, k counting the "
         "episodes before it whose intrinsic error was below `below` (one above halves k). "
         "Default: every episode at the full rate.")
+    revert: ReorganisationRevert | None = Field(
+        None, description="Start an episode of `pct reorganise` from the walk's best point "
+        "(the values of the episode of lowest intrinsic error so far, as best.yaml) when the "
+        "last episode's intrinsic error was above `above` times the best's, instead of where "
+        "the last episode ended: a walk that slipped off onto a plateau goes back. Default: "
+        "every episode starts where the last ended.")
 
     @model_validator(mode="after")
     def _units_or_levels(self) -> ReorganisationSpec:
