@@ -607,13 +607,21 @@ def test_bad_settles_are_one_line_errors(tmp_path, settle, key, words):
     assert words in message, message
 
 
-def test_a_settled_run_resumes_as_an_uninterrupted_one(tmp_path, registry):
-    spec = spec_file(tmp_path, SECTION + SETTLED, "settled.yaml")
-    whole = Reorganisation(settings(spec, tmp_path / "whole", 2), registry).run()
-    Reorganisation(settings(spec, tmp_path / "parts", 1), registry).run()
-    parts = Reorganisation(settings(spec, tmp_path / "parts", 2), registry).run()  # resumes
-    assert parts == whole  # episode 1's rate comes from episode 0's row, read back
+def _resumed_as_whole(spec: Path, tmp_path: Path, registry, episodes: int) -> list:
+    """Run ``spec`` for ``episodes`` at once (in ``whole``) and in two parts, the second a
+    resume (in ``parts``); assert both give the same rows and CSV; the whole run's rows."""
+    whole = Reorganisation(settings(spec, tmp_path / "whole", episodes), registry).run()
+    Reorganisation(settings(spec, tmp_path / "parts", episodes - 1), registry).run()
+    parts = Reorganisation(settings(spec, tmp_path / "parts", episodes), registry).run()
+    assert parts == whole
     assert _rows(tmp_path / "parts") == _rows(tmp_path / "whole")
+    return whole
+
+
+def test_a_settled_run_resumes_as_an_uninterrupted_one(tmp_path, registry):
+    # episode 1's rate comes from episode 0's row, read back
+    _resumed_as_whole(spec_file(tmp_path, SECTION + SETTLED, "settled.yaml"), tmp_path,
+                      registry, 2)
 
 
 TUMBLE_SECTION = ("\nreorganisation:\n  units: [press]\n  parameters: {gain: {low: 0.01, high: "
@@ -693,11 +701,7 @@ def test_bad_tumbles_are_one_line_errors(tmp_path):
 def test_a_run_that_tumbles_unless_it_falls_resumes_as_an_uninterrupted_one(tmp_path,
                                                                             registry):
     spec = spec_file(tmp_path, SECTION + "  tumble: unless_falls\n", "unless-falls.yaml")
-    whole = Reorganisation(settings(spec, tmp_path / "whole", 2), registry).run()
-    Reorganisation(settings(spec, tmp_path / "parts", 1), registry).run()
-    parts = Reorganisation(settings(spec, tmp_path / "parts", 2), registry).run()  # resumes
-    assert parts == whole
-    assert _rows(tmp_path / "parts") == _rows(tmp_path / "whole")
+    _resumed_as_whole(spec, tmp_path, registry, 2)
     # the same directory with the other rule is another run: refused in one line
     other = pct_inprocess("reorganise", str(spec_file(tmp_path)), "--protocol", "paper",
                           "--episodes", "2", "--seed", "1000", "--max-frames", str(FRAMES),
@@ -728,11 +732,7 @@ def test_revert_starts_from_the_best_episode_after_a_bad_last_one(errors, above,
 def test_a_reverting_run_reverts_and_resumes_as_an_uninterrupted_one(tmp_path, registry):
     # above 1.0001: nearly every episode worse than the best starts from the best's values
     spec = spec_file(tmp_path, SECTION + "  revert: {above: 1.0001}\n", "revert.yaml")
-    whole = Reorganisation(settings(spec, tmp_path / "whole", 3), registry).run()
-    Reorganisation(settings(spec, tmp_path / "parts", 2), registry).run()
-    parts = Reorganisation(settings(spec, tmp_path / "parts", 3), registry).run()  # resumes
-    assert parts == whole
-    assert _rows(tmp_path / "parts") == _rows(tmp_path / "whole")
+    whole = _resumed_as_whole(spec, tmp_path, registry, 3)
     free = Reorganisation(settings(spec_file(tmp_path), tmp_path / "free", 3), registry).run()
     assert [r.values for r in free[:2]] == [r.values for r in whole[:2]]  # the same so far
     reverted = start_row(whole[:2], 1.0001)
