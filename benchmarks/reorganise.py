@@ -12,6 +12,12 @@ below) added, written to ``WORK/<game>-<start>.yaml``. The starts (``STARTS``):
   of the spec's environment id, else the script runs ``pct explore ENV_ID --trial-frames 0``
   (no trial game: the gains are the same in every candidate) into ``WORK/explore-<game>``.
   Written to ``WORK/<game>-explore.yaml``.
+- ``inputs``: the hand-tuned gains, but the perception of each unit named in ``--inputs`` (a
+  YAML mapping, e.g. ``'{position: {ball_x: 1.0, paddle_x: 0.0}}'``) replaced by the weighted
+  signals given: the candidate inputs, a weight of 0 one the unit does not perceive yet. Those
+  units reorganise their perception's weights (from -2 to 2) instead of gains: can a unit find
+  which of its inputs co-varies with what it controls (issue 28's input functions)? Written to
+  ``WORK/<game>-inputs.yaml``.
 
 Then, every step a `pct` command run as a subprocess (each printed, so every number can be
 re-made by hand):
@@ -59,12 +65,12 @@ ROOT = Path(__file__).resolve().parents[1]
 PCT = str(Path(sys.executable).with_name("pct"))
 TREE = ("distance", "direction", "position", "press")
 REORGANISATION = """
-# added by benchmarks/reorganise.py: the units of the four-level tree reorganise their gains
+# added by benchmarks/reorganise.py: the reorganising units and what of them changes
 reorganisation:
   units: [{units}]
   together: {together}{error_of}
   parameters:
-    gain: {{low: 0.005, high: 20.0}}
+    {parameters}
   measure: {measure}
   error_scale: {error_scale}
   reference: {reference}
@@ -74,6 +80,10 @@ reorganisation:
   seed: {walk_seed}{gate}
 """
 TRAINING_SEED = 1000
+GAINS = "gain: {low: 0.005, high: 20.0}"
+"""The section's parameters for the starts that change gains: |gain| from 0.005 to 20."""
+WEIGHTS = "weights: {low: -2.0, high: 2.0}"
+"""... and for the start that changes input functions: every weight from -2 to 2."""
 
 
 def pct(*args: str) -> float:
@@ -103,6 +113,37 @@ def with_gains(spec: Path, gain: Callable[[str, float], float], suffix: str,
 def detuned_text(spec: Path, factor: float, section: str) -> str:
     """``spec``'s text with the tree's gains times ``factor`` and ``section`` appended."""
     return with_gains(spec, lambda _unit, value: value * factor, "detuned", section)
+
+
+def inputs_of(text: str) -> dict[str, dict[str, float]]:
+    """``--inputs``' YAML: unit -> {signal: weight}; a one-line SystemExit when it is not."""
+    try:
+        inputs = yaml.safe_load(text)
+    except yaml.YAMLError as error:
+        raise SystemExit(f"--inputs {text!r}: not YAML ({error.problem})") from None
+    if not isinstance(inputs, dict) or not inputs or not all(
+            isinstance(u, str) and isinstance(w, dict) and w and all(
+                isinstance(s, str) and isinstance(v, (int, float)) and not isinstance(v, bool)
+                for s, v in w.items()) for u, w in inputs.items()):
+        raise SystemExit(f"--inputs {text!r}: give a mapping unit -> {{signal: weight}}, e.g. "
+                         "'{position: {ball_x: 1.0, paddle_x: 0.0}}'")
+    return {u: {s: float(v) for s, v in w.items()} for u, w in inputs.items()}
+
+
+def inputs_text(spec: Path, inputs: Mapping[str, Mapping[str, float]], section: str) -> str:
+    """``spec``'s text with each unit of ``inputs`` perceiving its weighted signals instead of
+    what it perceives (its one-line ``perception:``), its name ending in ``-inputs`` and
+    ``section`` appended; every other line (comments too) kept."""
+    text = spec.read_text(encoding="utf-8")
+    for unit, signals in inputs.items():
+        pattern = re.compile(rf"(\n  {unit}:\n(?:    .*\n)*?    perception: )(.*)\n")
+        match = pattern.search(text)
+        if match is None:
+            raise SystemExit(f"{spec}: no one-line perception written for unit {unit}")
+        written = ", ".join(f"{name}: {weight:g}" for name, weight in signals.items())
+        text = text[:match.start(2)] + f"{{signals: {{{written}}}}}" + text[match.end(2):]
+    text = re.sub(r"^name: (.*)$", r"name: \1-inputs", text, count=1, flags=re.M)
+    return text + section
 
 
 def suggested_gains(suggested: Path) -> dict[str, float]:
@@ -148,7 +189,7 @@ def suggestion(spec: Path, args: argparse.Namespace, work: Path) -> Path:
 
 
 # each --start: the suffix of its spec file (and of the spec's name)
-STARTS: Mapping[str, str] = {"factor": "detuned", "explore": "explore"}
+STARTS: Mapping[str, str] = {"factor": "detuned", "explore": "explore", "inputs": "inputs"}
 
 
 def evaluate(spec: str, out: Path, args: argparse.Namespace, agent: str = "hierarchy") -> dict:
@@ -180,11 +221,15 @@ def main() -> int:
     parser.add_argument("--eval-episodes", type=int, default=30)
     parser.add_argument("--max-frames", type=int, default=20_000)
     parser.add_argument("--start", choices=tuple(STARTS), default="factor",
-                        help="the start's gains: the shipped tree's x --factor (default), or "
-                        "what `pct explore` suggests for each unit (see the module's doc)")
+                        help="the start: the shipped tree's gains x --factor (default), what "
+                        "`pct explore` suggests for each unit, or --inputs' perceptions (see "
+                        "the module's doc)")
     parser.add_argument("--factor", type=float, default=0.3)
     parser.add_argument("--explore", type=Path, metavar="SUGGESTED_YAML",
                         help="with --start explore: the suggested.yaml to read the gains from")
+    parser.add_argument("--inputs", type=inputs_of, metavar="MAPPING",
+                        help="with --start inputs: unit -> {signal: weight}, the candidate "
+                        "inputs those units perceive at the start and reorganise")
     parser.add_argument("--units", type=lambda text: tuple(text.split(",")), default=TREE,
                         help="comma-separated units of the tree that reorganise (default: all "
                         "four; leave out one of gain 0, which a walk of factors cannot move)")
@@ -235,8 +280,15 @@ def main() -> int:
         parser.error("--explore is read only with --start explore")
     if args.explore is not None and not args.explore.is_file():
         parser.error(f"--explore: no such file: {args.explore}")
+    if (args.inputs is not None) != (args.start == "inputs"):
+        parser.error("--start inputs needs --inputs, and --inputs is read only with it")
+    if args.inputs is not None:
+        args.units = tuple(args.inputs)  # the units whose inputs reorganise
     hand = f"hierarchies/{args.game}.yaml"
     label = f"x{args.factor:g}" if args.start == "factor" else args.start
+    if args.inputs is not None:
+        label += "".join(f"-{unit}-" + "-".join(f"{s}{w:g}" for s, w in signals.items())
+                         for unit, signals in args.inputs.items())
     work = args.work / (f"{args.game}-{args.protocol}-{label}-rate{args.rate:g}"
                         + (f"-scale{args.error_scale:g}" if args.error_scale != 5.0 else "")
                         + (f"-ref{args.reference:g}" if args.reference else "")
@@ -251,7 +303,8 @@ def main() -> int:
                         + (f"-revert{args.revert:g}" if args.revert is not None else "")
                         + (f"-walk{args.walk_seed}" if args.walk_seed else "")
                         + (f"-cap{args.max_frames}" if args.max_frames != 20_000 else "")
-                        + (f"-units-{'-'.join(args.units)}" if args.units != TREE else ""))
+                        + (f"-units-{'-'.join(args.units)}" if args.units != TREE
+                           and args.inputs is None else ""))
     work.mkdir(parents=True, exist_ok=True)
     detuned = work / f"{args.game}-{STARTS[args.start]}.yaml"
     section = REORGANISATION.format(
@@ -259,12 +312,17 @@ def main() -> int:
         reference=args.reference, together=str(args.together).lower(), measure=args.measure,
         error_of=f"\n  error_of: [{args.error_of}]" if args.error_of else "",
         gate=f"\n  gate: {args.gate}" if args.gate else "", walk_seed=args.walk_seed,
-        units=", ".join(args.units)) + (f"  settle: {args.settle}\n" if args.settle else "") \
+        units=", ".join(args.units),
+        parameters=WEIGHTS if args.start == "inputs" else GAINS) \
+        + (f"  settle: {args.settle}\n" if args.settle else "") \
         + (f"  tumble: {args.tumble}\n" if args.tumble != "rises" else "") \
         + (f"  revert: {{above: {args.revert:g}}}\n" if args.revert is not None else "")
     if args.start == "factor":
         detuned.write_text(detuned_text(ROOT / hand, args.factor, section), encoding="utf-8")
         print(f"detuned spec (gains of {', '.join(TREE)} x {args.factor:g}): {detuned}")
+    elif args.start == "inputs":
+        detuned.write_text(inputs_text(ROOT / hand, args.inputs, section), encoding="utf-8")
+        print(f"start spec (perceptions {args.inputs}): {detuned}")
     else:
         suggested = suggestion(ROOT / hand, args, args.work)
         detuned.write_text(explore_text(ROOT / hand, suggested, section), encoding="utf-8")
@@ -281,7 +339,8 @@ def main() -> int:
                      "together": args.together, "error_of": args.error_of,
                      "measure": args.measure, "gate": args.gate, "settle": args.settle,
                      "tumble": args.tumble, "revert": args.revert,
-                     "walk_seed": args.walk_seed, "units": list(args.units)}
+                     "walk_seed": args.walk_seed, "units": list(args.units),
+                     "inputs": args.inputs}
     # the hand-tuned and detuned evaluations do not depend on the walk's settings: shared
     shared = args.work / f"{args.game}-{args.protocol}-cap{args.max_frames}-eval{args.eval_episodes}"
     results["hand"] = evaluate(hand, shared / "eval-hand", args)
@@ -300,7 +359,10 @@ def main() -> int:
         "frames": sum(int(r["frames"]) for r in rows),
         "scores": [float(r["score"]) for r in rows],
         "intrinsic_error": [float(r["intrinsic_error"]) for r in rows],
-        "gains": {u: [float(r[f"{u}.gain"]) for r in rows] for u in args.units},
+        "gains": {u: [float(r[f"{u}.gain"]) for r in rows] for u in args.units
+                  if f"{u}.gain" in rows[0]},
+        "weights": {key: [float(r[key]) for r in rows] for key in rows[0]
+                    if key.split(".")[0] in args.units and ".weight." in key},
         "best": json.loads((reorg / "run.json").read_text())["best"],
     }
     if args.score in ("both", "learnt"):
@@ -321,8 +383,8 @@ def main() -> int:
     hand_mean = results["hand"]["mean"]
     scores, errors = results["reorganise"]["scores"], results["reorganise"]["intrinsic_error"]
     tenth = max(1, len(scores) // 10)
-    start = (f"gains x {args.factor:g}" if args.start == "factor"
-             else "gains from pct explore's suggestion")
+    start = {"factor": f"gains x {args.factor:g}", "explore": "gains from pct explore's "
+             "suggestion", "inputs": f"perceptions {args.inputs}"}[args.start]
     print(f"\n{args.game}, protocol {args.protocol}, {start}, "
           f"episodes capped at {args.max_frames} frames; evaluation seeds 0-"
           f"{args.eval_episodes - 1}:")
@@ -341,12 +403,13 @@ def main() -> int:
           f"mean score of the first / last {tenth}: {sum(scores[:tenth]) / tenth:.1f} / "
           f"{sum(scores[-tenth:]) / tenth:.1f}; intrinsic error {sum(errors[:tenth]) / tenth:.4g}"
           f" / {sum(errors[-tenth:]) / tenth:.4g}")
-    print("  learnt gains: " + ", ".join(f"{u} {results['reorganise']['gains'][u][-1]:.4g}"
-                                         for u in args.units))
+    moved = {f"{u}.gain": v for u, v in results["reorganise"]["gains"].items()}
+    moved.update(results["reorganise"]["weights"])
+    print("  learnt: " + ", ".join(f"{key} {values[-1]:.4g}" for key, values in moved.items()))
     if best is not None:
         print(f"  best: episode {best['episode']} (intrinsic error "
-              f"{best['intrinsic_error']:.4g}), gains "
-              + ", ".join(f"{u} {best['values'][f'{u}.gain']:.4g}" for u in args.units))
+              f"{best['intrinsic_error']:.4g}), "
+              + ", ".join(f"{key} {best['values'][key]:.4g}" for key in moved))
     out = args.results or (ROOT / "benchmarks" / "results" /
                            f"reorganise-{args.game}-{args.protocol}"
                            f"{'' if args.start == 'factor' else '-' + args.start}.json")

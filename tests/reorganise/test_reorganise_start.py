@@ -33,7 +33,8 @@ BENCH = _benchmark()
 SECTION = BENCH.REORGANISATION.format(
     together="true", error_of="\n  error_of: [distance]", measure="absolute", error_scale=5.0,
     reference=2.0, leak=0.02, every=50, rate=0.1, walk_seed=0,
-    gate="\n  gate: {unit: blocked, above: 0.5}", units=", ".join(BENCH.TREE))
+    parameters=BENCH.GAINS, gate="\n  gate: {unit: blocked, above: 0.5}",
+    units=", ".join(BENCH.TREE))
 
 
 def _units(text: str) -> dict:
@@ -87,3 +88,28 @@ def test_the_factor_start_is_the_shipped_gains_times_the_factor() -> None:
     for unit in BENCH.TREE:
         assert written[unit]["gain"] == pytest.approx(original[unit]["gain"] * 0.3, rel=1e-5)
     assert yaml.safe_load(text)["name"] == "breakout-detuned"
+
+
+def test_the_inputs_start_replaces_a_units_perception_with_its_candidate_inputs() -> None:
+    """position perceives the ball instead of the paddle, the paddle a candidate at weight 0;
+    the hand-tuned gains and every other unit are kept, and the section moves weights."""
+    inputs = BENCH.inputs_of("{position: {ball_x: 1.0, paddle_x: 0.0}}")
+    section = SECTION.replace(BENCH.GAINS, BENCH.WEIGHTS).replace(
+        "\n  gate: {unit: blocked, above: 0.5}", "")
+    text = BENCH.inputs_text(HIERARCHIES / "breakout.yaml", inputs, section)
+    written, original = _units(text), _units((HIERARCHIES / "breakout.yaml").read_text())
+    assert written["position"]["perception"] == {"signals": {"ball_x": 1.0, "paddle_x": 0.0}}
+    assert {k: v for k, v in written["position"].items() if k != "perception"} == \
+        {k: v for k, v in original["position"].items() if k != "perception"}
+    assert {n: u for n, u in written.items() if n != "position"} == \
+        {n: u for n, u in original.items() if n != "position"}
+    loaded = yaml.safe_load(text)
+    assert loaded["name"] == "breakout-inputs"
+    assert loaded["reorganisation"]["parameters"] == {"weights": {"low": -2.0, "high": 2.0}}
+
+
+@pytest.mark.parametrize("text", ["[position]", "{position: 3}", "{position: {}}",
+                                  "{position: {ball_x: yes}}", "{position: [ball_x"])
+def test_bad_inputs_are_one_line_naming_the_option(text: str) -> None:
+    with pytest.raises(SystemExit, match=r"^--inputs "):
+        BENCH.inputs_of(text)
