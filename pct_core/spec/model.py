@@ -586,7 +586,9 @@ class ReorganisationParameters(StrictModel):
         "`leaky_integrator` units with a `limit`.")
     weights: ReorganiseBounds | None = Field(
         None, description="Bounds of each weight of the unit's perception `signals` (its input "
-        "function): a unit may find which inputs co-vary with what it controls.")
+        "function): a unit may find which inputs co-vary with what it controls. A signal "
+        "written with weight 0 is a candidate input: it adds nothing to the perception until "
+        "the walk moves its weight.")
 
     @model_validator(mode="after")
     def _something(self) -> ReorganisationParameters:

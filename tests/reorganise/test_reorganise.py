@@ -4,7 +4,8 @@
   keeps the same best point (best.yaml);
 - a spec without the section plays exactly as before, and so does a retuned hierarchy
   whose values did not move; a retuned gain, limit or weight plays what a spec written
-  with that value plays;
+  with that value plays; a candidate input written at weight 0 adds nothing until the walk
+  moves its weight;
 - a run resumes after its last finished episode and ends as an uninterrupted one does, its
   best point too (a run written before the ``measured`` column included);
   its learnt spec is a copy that `pct eval` plays;
@@ -545,6 +546,35 @@ def test_limits_and_weights_reorganise_and_are_written_into_the_learnt_spec(tmp_
     agent = Agent(checked)
     assert agent.hierarchy.parameter("distance", "limit") == pytest.approx(
         row.values["distance.limit"])
+
+
+def test_a_candidate_input_of_weight_0_adds_nothing_until_the_walk_moves_it(tmp_path,
+                                                                             registry):
+    """position perceives paddle_x and the candidate ball_x at weight 0: as written it plays
+    what the shipped tree plays; reorganising its weights moves the candidate's off 0, and the
+    learnt spec writes both."""
+    shipped = "    perception: paddle_x\n    reference: {units: {direction: 1.0, aim: -1.0}"
+    candidate = shipped.replace("perception: paddle_x",
+                                "perception: {signals: {paddle_x: 1.0, ball_x: 0.0}}")
+    text = BREAKOUT.read_text(encoding="utf-8")
+    assert text.count(shipped) == 1
+    section = ("\nreorganisation:\n  units: [position]\n  error_of: [distance]\n"
+               "  parameters:\n    weights: {low: -2.0, high: 2.0}\n  measure: absolute\n"
+               "  reference: 2.0\n  every: 4\n  rate: 0.3\n  seed: 0\n"
+               "  gate: {signal: steps_to_landing, below: 1.5}\n")
+    path = tmp_path / "candidates.yaml"
+    path.write_text(text.replace(shipped, candidate), encoding="utf-8")
+    plain = check_spec(load_spec(BREAKOUT), registry)
+    written = check_spec(load_spec(path), registry)
+    assert actions_of(Agent(written), written) == actions_of(Agent(plain), plain)
+    path.write_text(text.replace(shipped, candidate) + section, encoding="utf-8")
+    out = tmp_path / "out"
+    (row,) = Reorganisation(settings(path, out, 1), registry).run()
+    assert set(row.values) == {"position.weight.paddle_x", "position.weight.ball_x"}
+    assert row.values["position.weight.ball_x"] != 0.0
+    learnt = load_spec(out / LEARNT_FILE).spec.units["position"].perception.signals
+    assert learnt == {"paddle_x": row.values["position.weight.paddle_x"],
+                      "ball_x": row.values["position.weight.ball_x"]}
 
 
 SETTLED = "  settle: {below: 1000000.0, episodes: 0.001}\n"
