@@ -258,6 +258,9 @@ def main() -> int:
                         help="the section's revert: an episode starts from the best episode's "
                         "values when the last one's intrinsic error was above ABOVE x the "
                         "best's")
+    parser.add_argument("--revert-below", type=float, metavar="BELOW",
+                        help="with --revert: go back only to a best episode whose intrinsic "
+                        "error was below BELOW (the section's revert.below)")
     parser.add_argument("--gate-name", default="gated", help="names the gate in the work "
                         "directory (default: gated)")
     parser.add_argument("--walk-seed", type=int, default=0, help="seed of the walk's "
@@ -280,6 +283,8 @@ def main() -> int:
         parser.error("--explore is read only with --start explore")
     if args.explore is not None and not args.explore.is_file():
         parser.error(f"--explore: no such file: {args.explore}")
+    if args.revert_below is not None and args.revert is None:
+        parser.error("--revert-below is read only with --revert")
     if (args.inputs is not None) != (args.start == "inputs"):
         parser.error("--start inputs needs --inputs, and --inputs is read only with it")
     if args.inputs is not None:
@@ -301,6 +306,7 @@ def main() -> int:
                         + (f"-settle{settle_label(args.settle)}" if args.settle else "")
                         + (f"-tumble-{args.tumble}" if args.tumble != "rises" else "")
                         + (f"-revert{args.revert:g}" if args.revert is not None else "")
+                        + (f"b{args.revert_below:g}" if args.revert_below is not None else "")
                         + (f"-walk{args.walk_seed}" if args.walk_seed else "")
                         + (f"-cap{args.max_frames}" if args.max_frames != 20_000 else "")
                         + (f"-units-{'-'.join(args.units)}" if args.units != TREE
@@ -316,7 +322,9 @@ def main() -> int:
         parameters=WEIGHTS if args.start == "inputs" else GAINS) \
         + (f"  settle: {args.settle}\n" if args.settle else "") \
         + (f"  tumble: {args.tumble}\n" if args.tumble != "rises" else "") \
-        + (f"  revert: {{above: {args.revert:g}}}\n" if args.revert is not None else "")
+        + (f"  revert: {{above: {args.revert:g}"
+           + (f", below: {args.revert_below:g}" if args.revert_below is not None else "")
+           + "}\n" if args.revert is not None else "")
     if args.start == "factor":
         detuned.write_text(detuned_text(ROOT / hand, args.factor, section), encoding="utf-8")
         print(f"detuned spec (gains of {', '.join(TREE)} x {args.factor:g}): {detuned}")
@@ -339,6 +347,7 @@ def main() -> int:
                      "together": args.together, "error_of": args.error_of,
                      "measure": args.measure, "gate": args.gate, "settle": args.settle,
                      "tumble": args.tumble, "revert": args.revert,
+                     "revert_below": args.revert_below,
                      "walk_seed": args.walk_seed, "units": list(args.units),
                      "inputs": args.inputs}
     # the hand-tuned and detuned evaluations do not depend on the walk's settings: shared

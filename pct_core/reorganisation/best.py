@@ -54,11 +54,12 @@ class Reverting(Finished, Protocol):
 Ending = TypeVar("Ending", bound=Reverting)
 
 
-def start_row(rows: Sequence[Ending], above: float | None) -> Ending | None:
+def start_row(rows: Sequence[Ending], above: float | None,
+              below: float | None = None) -> Ending | None:
     """The finished episode whose ending values the next episode starts from: the last one,
     or (``above`` given: the section's ``revert``) the best (:func:`best_row`) when the last
-    episode's intrinsic error was above ``above`` times the best's. None before the first
-    episode (the spec's own values)."""
+    episode's intrinsic error was above ``above`` times the best's, and (``below`` given)
+    the best's was below ``below``. None before the first episode (the spec's own values)."""
     if not rows:
         return None
     last = rows[-1]
@@ -66,6 +67,8 @@ def start_row(rows: Sequence[Ending], above: float | None) -> Ending | None:
         return last
     best = best_row(rows)
     if best is None or last.intrinsic_error <= above * best.intrinsic_error:
+        return last
+    if below is not None and not best.intrinsic_error < below:
         return last
     return best
 

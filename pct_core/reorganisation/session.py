@@ -288,8 +288,9 @@ class Reorganisation:
     def _start_values(self, rows: list[EpisodeRow], stdout: TextIO) -> dict[str, float]:
         """The values the next episode starts from (empty: the spec's own): where the last
         ended, or with the section's ``revert`` the best episode's after a bad last one."""
-        above = self.section.revert.above if self.section.revert is not None else None
-        start = start_row(rows, above)
+        revert = self.section.revert
+        above, below = (revert.above, revert.below) if revert is not None else (None, None)
+        start = start_row(rows, above, below)
         if start is None:
             return {}
         if above is not None and start is not rows[-1]:

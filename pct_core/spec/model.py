@@ -690,11 +690,19 @@ class ReorganisationRevert(StrictModel):
     ``intrinsic_error`` column of ``reorganise.csv``) enter it, no score; an episode that
     measured no step is never the best. `pct eval --agent reorganising` plays each episode
     without a run before it, from the spec's values.
+
+    ``below`` goes back only to a best point that was itself good: a walk whose best episode
+    so far is on the plateau too (an error below the plateau's by luck, never near the
+    reference) would otherwise be put back onto the plateau after every episode, and never
+    walk off it.
     """
 
     above: float = Field(gt=1.0, le=1000.0, allow_inf_nan=False, description="The next "
                          "episode starts from the best episode's values when the last "
                          "episode's intrinsic error was above this many times the best's.")
+    below: float | None = Field(None, gt=0.0, allow_inf_nan=False, description="Only a best "
+                                "episode whose intrinsic error was below this is gone back to "
+                                "(e.g. `settle`'s `below`); default: any best.")
 
 
 class ReorganisationSpec(StrictModel):

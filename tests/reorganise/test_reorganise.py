@@ -759,6 +759,18 @@ def test_revert_starts_from_the_best_episode_after_a_bad_last_one(errors, above,
     assert (start.episode if start is not None else None) == expected
 
 
+@pytest.mark.parametrize(("errors", "below", "expected"), [
+    ([27.4, 78.5], 4.5, 1),  # the best (27.4) was never good: no going back onto the plateau
+    ([4.0, 9.0], 4.5, 0),  # the best was below 4.5: back to it
+    ([4.5, 9.5], 4.5, 1),  # "below" is strict
+    ([27.4, 78.5], None, 0),  # without below: any best
+])
+def test_revert_below_goes_back_only_to_a_best_that_was_good(errors, below, expected):
+    rows = [_ending(i, e) for i, e in enumerate(errors)]
+    start = start_row(rows, 2.0, below)
+    assert start is not None and start.episode == expected
+
+
 def test_a_reverting_run_reverts_and_resumes_as_an_uninterrupted_one(tmp_path, registry):
     # above 1.0001: nearly every episode worse than the best starts from the best's values
     spec = spec_file(tmp_path, SECTION + "  revert: {above: 1.0001}\n", "revert.yaml")
@@ -770,7 +782,11 @@ def test_a_reverting_run_reverts_and_resumes_as_an_uninterrupted_one(tmp_path, r
     assert whole[2].values != free[2].values  # ... so episode 2 started elsewhere
 
 
-def test_bad_reverts_are_one_line_errors(tmp_path):
-    spec = spec_file(tmp_path, SECTION + "  revert: {above: 0.5}\n")
+@pytest.mark.parametrize(("revert", "key"), [("{above: 0.5}", "above"),
+                                            ("{above: 2, below: -1}", "below"),
+                                            ("{above: 2, below: .nan}", "below")])
+def test_bad_reverts_are_one_line_errors(tmp_path, revert, key):
+    spec = spec_file(tmp_path, SECTION + f"  revert: {revert}\n")
     message = one_line_error(pct_inprocess("validate", str(spec)))
-    assert message.startswith(f"{spec}:") and " reorganisation.revert.above: " in message, message
+    assert message.startswith(f"{spec}:") and f" reorganisation.revert.{key}: " in message, \
+        message
