@@ -100,14 +100,24 @@ def with_gains(spec: Path, gain: Callable[[str, float], float], suffix: str,
     ending in ``-suffix`` and ``section`` appended; every other line (comments too) kept."""
     text = spec.read_text(encoding="utf-8")
     for unit in TREE:
-        pattern = re.compile(rf"(\n  {unit}:\n(?:    .*\n)*?    gain: )(-?[0-9.eE+-]+)")
-        match = pattern.search(text)
-        if match is None:
-            raise SystemExit(f"{spec}: no gain written for unit {unit}")
-        value = gain(unit, float(match.group(2)))
-        text = text[:match.start(2)] + f"{value:.6g}" + text[match.end(2):]
-    text = re.sub(r"^name: (.*)$", rf"name: \1-{suffix}", text, count=1, flags=re.M)
-    return text + section
+        text = with_unit_value(text, spec, unit, "gain", r"-?[0-9.eE+-]+",
+                               lambda written, unit=unit: f"{gain(unit, float(written)):.6g}")
+    return renamed(text, suffix) + section
+
+
+def with_unit_value(text: str, spec: Path, unit: str, key: str, value: str,
+                    new: Callable[[str], str]) -> str:
+    """``text`` with the value (matching the regex ``value``) of ``unit``'s one-line ``key:``
+    written as ``new(old value)``; a one-line SystemExit naming ``spec`` when there is none."""
+    match = re.search(rf"(\n  {unit}:\n(?:    .*\n)*?    {key}: )({value})", text)
+    if match is None:
+        raise SystemExit(f"{spec}: no one-line {key} written for unit {unit}")
+    return text[:match.start(2)] + new(match.group(2)) + text[match.end(2):]
+
+
+def renamed(text: str, suffix: str) -> str:
+    """``text`` with the spec's ``name:`` ending in ``-suffix``."""
+    return re.sub(r"^name: (.*)$", rf"name: \1-{suffix}", text, count=1, flags=re.M)
 
 
 def detuned_text(spec: Path, factor: float, section: str) -> str:
@@ -136,14 +146,10 @@ def inputs_text(spec: Path, inputs: Mapping[str, Mapping[str, float]], section: 
     ``section`` appended; every other line (comments too) kept."""
     text = spec.read_text(encoding="utf-8")
     for unit, signals in inputs.items():
-        pattern = re.compile(rf"(\n  {unit}:\n(?:    .*\n)*?    perception: )(.*)\n")
-        match = pattern.search(text)
-        if match is None:
-            raise SystemExit(f"{spec}: no one-line perception written for unit {unit}")
         written = ", ".join(f"{name}: {weight:g}" for name, weight in signals.items())
-        text = text[:match.start(2)] + f"{{signals: {{{written}}}}}" + text[match.end(2):]
-    text = re.sub(r"^name: (.*)$", r"name: \1-inputs", text, count=1, flags=re.M)
-    return text + section
+        text = with_unit_value(text, spec, unit, "perception", r".*",
+                               lambda _old, written=written: f"{{signals: {{{written}}}}}")
+    return renamed(text, "inputs") + section
 
 
 def suggested_gains(suggested: Path) -> dict[str, float]:
