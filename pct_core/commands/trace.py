@@ -42,7 +42,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="the hierarchy reorganises while it plays, as the spec's reorganisation: "
                    "says and as 'pct eval --agent reorganising' plays the episode of this seed; "
                    "adds the columns reorg.measure.<group> (each walk's running measure of its "
-                   "error), reorg.measured (1 on the steps measured) and reorg.<parameter> "
+                   "error), reorg.measured (1 on the steps the gate opened) and reorg.<parameter> "
                    "(every reorganised value, e.g. reorg.distance.gain)")
     p.set_defaults(handler=main)
 

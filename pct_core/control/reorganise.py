@@ -12,7 +12,9 @@ values), updated every control step::
     measure += leak * (sum of error**2 - measure)
 
 (with a ``gate``, only on the steps it opens: e.g. those the ball reaches the paddle's row,
-where the error is the miss itself; ``every`` then counts those steps), and every ``every``
+where the error is the miss itself; ``every`` then counts those steps; with the gate's
+``outside`` weight w > 0 the closed steps count too, each as w of an open one:
+``measure += leak * w * (sum - measure)``), and every ``every``
 steps each group takes one e-coli step in its own parameter space
 (``log |gain|``, ``log`` of an output limit's half-width, a perception weight as it is):
 
@@ -134,8 +136,9 @@ def groups_of(spec: ReorganisationSpec, hierarchy: Hierarchy) -> dict[str, tuple
 
 
 def gate_of(spec: ReorganisationSpec, hierarchy: Hierarchy) -> Callable[[], bool] | None:
-    """Whether this step's measure is taken: the section's ``gate`` compiled against the
-    hierarchy (its input read from this step's signals and units), or None (every step)."""
+    """Whether this step's gate is open: the section's ``gate`` compiled against the
+    hierarchy (its input read from this step's signals and units), or None (no gate: every
+    step is open)."""
     gate = spec.gate
     if gate is None:
         return None
@@ -158,7 +161,8 @@ class _Walk:
         self.high = np.array([b[1] for b in bounds])
         self.direction = np.zeros(len(knobs))
         self.total = 0.0
-        """The sum over this episode's steps of the group's squared error."""
+        """The weighted sum over this episode's measured steps of the group's squared (or
+        absolute) error (the weights: 1, or the gate's ``outside`` on a closed step)."""
         self.measure: float | None = None
         self.last: float | None = None
         self.tumbles = 0
@@ -199,10 +203,12 @@ class Reorganiser:
         self._absolute = spec.measure == "absolute"
         self._tumble_when_flat = spec.tumble == "unless_falls"
         self._gate = gate_of(spec, hierarchy)
+        self._outside = spec.gate.outside if spec.gate is not None else 0.0
         self._rng = np.random.default_rng([self.seed, 0])
         self._rate = spec.rate
         self._count = 0
         self._measured = 0
+        self._weight = 0.0
         self._error_sum = 0.0
         self.reorganisations = 0
 
@@ -246,6 +252,7 @@ class Reorganiser:
         self._rng = np.random.default_rng([self.seed, episode])
         self._count = 0
         self._measured = 0
+        self._weight = 0.0
         self._error_sum = 0.0
         self.reorganisations = 0
         for walk in self._walks:
@@ -265,8 +272,9 @@ class Reorganiser:
 
     @property
     def measured_steps(self) -> int:
-        """Steps the measures were updated on since :meth:`start_episode`: the steps the gate
-        opened (every step without a gate)."""
+        """Steps the gate opened since :meth:`start_episode` (every step without a gate): the
+        steps ``every`` counts (with the gate's ``outside`` weight the closed steps update the
+        measures too, at that weight)."""
         return self._measured
 
     @property
@@ -277,15 +285,16 @@ class Reorganiser:
     @property
     def mean_error(self) -> float:
         """The episode's intrinsic error so far: the mean over its measured steps (every step,
-        or those the gate opened) of the sum of every reorganising unit's squared (or
-        absolute) error (0 before the first)."""
-        return self._error_sum / self._measured if self._measured else 0.0
+        or those the gate opened; with the gate's ``outside`` weight, every step weighted) of
+        the sum of every reorganising unit's squared (or absolute) error (0 before the
+        first)."""
+        return self._error_sum / self._weight if self._weight else 0.0
 
     def group_errors(self) -> dict[str, float]:
         """Each group's share of :attr:`mean_error`: its mean squared (or absolute) error this
         episode (over its measured steps)."""
-        count = max(self._measured, 1)
-        return {walk.name: walk.total / count for walk in self._walks}
+        weight = self._weight if self._weight else 1.0
+        return {walk.name: walk.total / weight for walk in self._walks}
 
     def measures(self) -> dict[str, float | None]:
         """Each group's running measure now (what its next e-coli step compares; None before
@@ -294,22 +303,28 @@ class Reorganiser:
 
     def observe(self) -> None:
         """One control step has run: update the measures (if the gate, when there is one, is
-        open); every ``every`` measured steps, reorganise."""
+        open; a closed one at its ``outside`` weight, not at all at 0); every ``every`` open
+        steps, reorganise."""
         self._count += 1
         gate = self._gate
-        if gate is not None and not gate():
+        is_open = gate is None or gate()
+        weight = 1.0 if is_open else self._outside
+        if weight == 0.0:
             return
-        leak, total, absolute = self.spec.leak, 0.0, self._absolute
+        leak, total, absolute = self.spec.leak * weight, 0.0, self._absolute
         for walk in self._walks:
             term = 0.0
             for unit in walk.units:
                 error = unit.error
                 term += abs(error) if absolute else error * error
             total += term
-            walk.total += term
+            walk.total += weight * term
             measure = walk.measure
             walk.measure = term if measure is None else measure + leak * (term - measure)
-        self._error_sum += total
+        self._error_sum += weight * total
+        self._weight += weight
+        if not is_open:
+            return
         self._measured += 1
         if self._measured % self.spec.every == 0:
             self._reorganise()

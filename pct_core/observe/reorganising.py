@@ -5,8 +5,9 @@ every step (see docs/observing.md):
 
 * ``reorg.measure.<group>``: each walk's running measure of its intrinsic error (what its
   e-coli steps compare; `nan` before its first measured step);
-* ``reorg.measured``: 1 on the steps the measures were updated (every step, or those the
-  section's ``gate`` opened), else 0;
+* ``reorg.measured``: 1 on the steps the measures were updated and ``every`` counts (every
+  step, or those the section's ``gate`` opened; its ``outside`` weight updates them on the
+  closed steps too, which stay 0 here), else 0;
 * ``reorg.<unit>.<kind>[.<signal>]``: every reorganised parameter's value after the step
   (``reorg.distance.gain``, ``reorg.press.limit``, ``reorg.distance.weight.paddle_x``).
 

@@ -626,6 +626,12 @@ class ReorganisationGate(StrictModel):
                                 "the input is above this.")
     below: float | None = Field(None, allow_inf_nan=False, description="Measure on the steps "
                                 "the input is below this (give one of above, below).")
+    outside: float = Field(0.0, ge=0.0, le=1.0, allow_inf_nan=False, description="The weight "
+                           "of a step the gate keeps closed, against 1 for a step it opens: 0 "
+                           "(the default) measures the open steps only; e.g. 0.05 also counts "
+                           "every other step's error, at a twentieth of the weight, so the "
+                           "measure sees how the units control between the moments the gate "
+                           "picks as well. `every` still counts the open steps.")
 
     @model_validator(mode="after")
     def _one_input_one_threshold(self) -> ReorganisationGate:

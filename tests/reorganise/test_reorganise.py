@@ -9,6 +9,7 @@
 - a run resumes after its last finished episode and ends as an uninterrupted one does, its
   best point too (a run written before the ``measured`` column included);
   its learnt spec is a copy that `pct eval` plays;
+- a gate's ``outside`` weight counts the closed steps at that weight (0: as without it);
 - ``settle`` slows the walk after episodes below its threshold, reading no reward, and
   resumes as an uninterrupted run;
 - bad ``reorganisation:`` values are one-line errors naming file:line:key.
@@ -425,6 +426,50 @@ def test_the_gate_measures_only_the_steps_it_opens_and_every_counts_them(tmp_pat
     assert abs(math.log(units["press"].gain / start)) == pytest.approx(0.3 * 3 / 4)
 
 
+def test_the_gate_s_outside_weight_counts_the_closed_steps_and_every_still_counts_open_ones(
+        tmp_path, registry):
+    section = ("\nreorganisation:\n  units: [press]\n  parameters: {gain: {low: 0.01, high: "
+               "100.0}}\n  measure: absolute\n  leak: 0.5\n  every: 2\n  rate: 0.3\n"
+               "  error_scale: 1.0\n  gate: {unit: loop, above: 0.5, outside: 0.25}\n")
+    checked = check_spec(load_spec(spec_file(tmp_path, section)), registry)
+    agent = Agent(checked)
+    walk = Reorganiser(checked.spec.reorganisation, agent.hierarchy)
+    walk.start_episode(0)
+    units = agent.hierarchy.units
+    start = units["press"].gain
+    # (the switch loop's output, press's error): closed, open, closed, open
+    measures = []
+    for output, error in ((-1.0, 8.0), (1.0, 4.0), (0.0, 12.0), (1.0, 2.0)):
+        units["loop"].output, units["press"].error = output, error
+        walk.observe()
+        measures.append(walk.measures()["press"])
+    assert walk.steps == 4 and walk.measured_steps == 2  # the open steps
+    # weighted: (0.25 * 8 + 4 + 0.25 * 12 + 2) / (0.25 + 1 + 0.25 + 1)
+    assert walk.mean_error == pytest.approx(11.0 / 2.5)
+    assert walk.group_errors() == {"press": pytest.approx(11.0 / 2.5)}
+    # the running measure: the first step sets it, then leak 0.5 times the step's weight
+    assert measures == pytest.approx([8.0, 6.0, 6.75, 4.375])
+    assert walk.reorganisations == 1  # every: 2 counts the open steps
+    assert abs(math.log(units["press"].gain / start)) == pytest.approx(0.3 * 4.375 / 5.375)
+
+
+def test_a_gate_s_outside_of_0_plays_as_the_gate_without_it(tmp_path, registry):
+    runs = []
+    for gate in ("{signal: steps_to_landing, below: 1.5}",
+                 "{signal: steps_to_landing, below: 1.5, outside: 0}"):
+        section = SECTION.replace("  every: 10\n", "") + f"  gate: {gate}\n  every: 2\n"
+        checked = check_spec(load_spec(spec_file(tmp_path, section)), registry)
+        agent = Agent(checked)
+        walk = Reorganiser(checked.spec.reorganisation, agent.hierarchy)
+        env = make_env(checked.spec.env)
+        try:
+            play_reorganising(env, agent, walk, 1000, 0, noop_max=30, max_frames=FRAMES)
+        finally:
+            env.close()
+        runs.append((walk.values(), walk.mean_error, walk.measured_steps, walk.tumbles))
+    assert runs[0] == runs[1] and runs[0][2] > 0
+
+
 def test_a_signal_gate_opens_on_the_steps_its_signal_says(tmp_path, registry):
     section = SECTION.replace("  every: 10\n", "") + GATE
     checked = check_spec(load_spec(spec_file(tmp_path, section)), registry)
@@ -457,6 +502,11 @@ def test_a_signal_gate_opens_on_the_steps_its_signal_says(tmp_path, registry):
     ("{signal: ball_x, above: 1, below: 2}", "reorganisation.gate", "(got: above, below)"),
     ("{signal: ball_x, abve: 1}", "reorganisation.gate.abve", ""),
     ("{signal: ball_x, above: yes}", "reorganisation.gate.above", ""),
+    ("{signal: ball_x, above: 1, outside: 2}", "reorganisation.gate.outside",
+     "2 is out of range (allowed: 0.0 to 1.0)"),
+    ("{signal: ball_x, above: 1, outside: -0.1}", "reorganisation.gate.outside",
+     "out of range (allowed: 0.0 to 1.0)"),
+    ("{signal: ball_x, above: 1, outside: .nan}", "reorganisation.gate.outside", ""),
 ])
 def test_bad_gates_are_one_line_errors(tmp_path, gate, key, words):
     spec = spec_file(tmp_path, SECTION + f"  gate: {gate}\n")
