@@ -267,6 +267,9 @@ def main() -> int:
     parser.add_argument("--revert-below", type=float, metavar="BELOW",
                         help="with --revert: go back only to a best episode whose intrinsic "
                         "error was below BELOW (the section's revert.below)")
+    parser.add_argument("--walk", choices=("play", "episodes"), default="play",
+                        help="the section's walk: e-coli steps while it plays (default), or "
+                        "one between two episodes, on each episode's intrinsic error")
     parser.add_argument("--gate-name", default="gated", help="names the gate in the work "
                         "directory (default: gated)")
     parser.add_argument("--walk-seed", type=int, default=0, help="seed of the walk's "
@@ -311,6 +314,7 @@ def main() -> int:
                         + (f"-{args.gate_name}" if args.gate else "")
                         + (f"-settle{settle_label(args.settle)}" if args.settle else "")
                         + (f"-tumble-{args.tumble}" if args.tumble != "rises" else "")
+                        + ("-between" if args.walk == "episodes" else "")
                         + (f"-revert{args.revert:g}" if args.revert is not None else "")
                         + (f"b{args.revert_below:g}" if args.revert_below is not None else "")
                         + (f"-walk{args.walk_seed}" if args.walk_seed else "")
@@ -328,6 +332,7 @@ def main() -> int:
         parameters=WEIGHTS if args.start == "inputs" else GAINS) \
         + (f"  settle: {args.settle}\n" if args.settle else "") \
         + (f"  tumble: {args.tumble}\n" if args.tumble != "rises" else "") \
+        + (f"  walk: {args.walk}\n" if args.walk != "play" else "") \
         + (f"  revert: {{above: {args.revert:g}"
            + (f", below: {args.revert_below:g}" if args.revert_below is not None else "")
            + "}\n" if args.revert is not None else "")
@@ -353,7 +358,7 @@ def main() -> int:
                      "together": args.together, "error_of": args.error_of,
                      "measure": args.measure, "gate": args.gate, "settle": args.settle,
                      "tumble": args.tumble, "revert": args.revert,
-                     "revert_below": args.revert_below,
+                     "revert_below": args.revert_below, "walk": args.walk,
                      "walk_seed": args.walk_seed, "units": list(args.units),
                      "inputs": args.inputs}
     # the hand-tuned and detuned evaluations do not depend on the walk's settings: shared

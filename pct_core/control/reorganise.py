@@ -204,6 +204,9 @@ class Reorganiser:
         self._tumble_when_flat = spec.tumble == "unless_falls"
         self._gate = gate_of(spec, hierarchy)
         self._outside = spec.gate.outside if spec.gate is not None else 0.0
+        self._during_play = spec.walk == "play"
+        """False under ``walk: episodes``: the measures run, the values stay (the steps are
+        :mod:`pct_core.reorganisation.between`'s)."""
         self._rng = np.random.default_rng([self.seed, 0])
         self._rate = spec.rate
         self._count = 0
@@ -211,6 +214,10 @@ class Reorganiser:
         self._weight = 0.0
         self._error_sum = 0.0
         self.reorganisations = 0
+
+    def groups(self) -> dict[str, list[Knob]]:
+        """Each walk's name (a CSV ``error.<group>`` column) -> its parameters."""
+        return {walk.name: list(walk.knobs) for walk in self._walks}
 
     @property
     def knobs(self) -> list[Knob]:
@@ -326,7 +333,7 @@ class Reorganiser:
         if not is_open:
             return
         self._measured += 1
-        if self._measured % self.spec.every == 0:
+        if self._during_play and self._measured % self.spec.every == 0:
             self._reorganise()
 
     def _heading(self, size: int) -> np.ndarray:

@@ -3,7 +3,8 @@
 Each episode is played under the protocol (as `pct eval` plays it: the protocol's
 environment and no-op start, seeds S, S+1, ...) with a
 :class:`~pct_core.control.reorganise.Reorganiser` observing every control step; it starts
-from the parameters the previous episode ended with. After every episode the run writes,
+from the parameters the previous episode ended with (under ``walk: episodes``, one e-coli
+step from them: :mod:`pct_core.reorganisation.between`). After every episode the run writes,
 atomically:
 
 - ``reorganise.csv``: one row per finished episode (its number, seed, score, the intrinsic
@@ -50,6 +51,7 @@ from pct_core.play.agent import Agent
 from pct_core.play.reorganise import play_reorganising, switch_units
 from pct_core.plugins.registry import PluginRegistry, load_plugins
 from pct_core.reorganisation.best import best_row, start_row
+from pct_core.reorganisation.between import next_values
 from pct_core.reorganisation.settle import rate_factor
 from pct_core.spec.load import LoadedSpec, load_spec
 from pct_core.tuning.spec_text import format_number, replace_values
@@ -143,6 +145,7 @@ class Reorganisation:
         self.knobs = reorganiser.knobs
         self.names = [k.name for k in self.knobs]
         self.groups = list(reorganiser.group_errors())
+        self.group_knobs = reorganiser.groups()
 
     def _new_reorganiser(self, agent: Agent) -> Reorganiser:
         try:
@@ -287,7 +290,8 @@ class Reorganisation:
 
     def _start_values(self, rows: list[EpisodeRow], stdout: TextIO) -> dict[str, float]:
         """The values the next episode starts from (empty: the spec's own): where the last
-        ended, or with the section's ``revert`` the best episode's after a bad last one."""
+        ended, or with the section's ``revert`` the best episode's after a bad last one; under
+        ``walk: episodes``, one e-coli step from there (:mod:`~pct_core.reorganisation.between`)."""
         revert = self.section.revert
         above, below = (revert.above, revert.below) if revert is not None else (None, None)
         start = start_row(rows, above, below)
@@ -298,6 +302,8 @@ class Reorganisation:
                   f" is above {above:g} x the best's ({start.intrinsic_error:.4g}): episode "
                   f"{len(rows)} starts from episode {start.episode}'s values", file=stdout,
                   flush=True)
+        if self.section.walk == "episodes":
+            return next_values(self.section, self.group_knobs, rows, self.walk_seed)
         return dict(start.values)
 
     def _play(self, env: gym.Env, episode: int, values: dict[str, float],

@@ -806,6 +806,15 @@ reorganisation:
         "last episode's intrinsic error was above `above` times the best's, instead of where "
         "the last episode ended: a walk that slipped off onto a plateau goes back. Default: "
         "every episode starts where the last ended.")
+    walk: Literal["play", "episodes"] = Field(
+        "play", description="When the e-coli steps are taken: during play, every `every` "
+        "measured steps (`play`, the default), or once between two episodes of `pct "
+        "reorganise` (`episodes`): the values stay fixed while an episode plays, and after it "
+        "the walk compares that episode's intrinsic error with the error of the episode it "
+        "stepped from (keeping its heading if it fell, tumbling if it rose) and steps `rate * "
+        "d / (d + error_scale)`. A slower timescale of the same loop: each comparison is of "
+        "two whole episodes, not of a few noisy steps. `pct eval --agent reorganising` and "
+        "`pct trace --reorganising`, which play one episode, play the values as written.")
 
     @model_validator(mode="after")
     def _units_or_levels(self) -> ReorganisationSpec:
