@@ -31,25 +31,14 @@ from typing import Protocol
 import numpy as np
 
 from pct_core.control.reorganise import Knob
-from pct_core.reorganisation.best import start_row
+from pct_core.reorganisation.best import Reverting, start_row
 from pct_core.reorganisation.settle import rate_factor
 from pct_core.spec.model import ReorganisationSpec
 
 
-class Episode(Protocol):
-    """What the walk reads of one finished episode (an ``EpisodeRow``)."""
-
-    @property
-    def episode(self) -> int: ...
-
-    @property
-    def intrinsic_error(self) -> float: ...
-
-    @property
-    def measured(self) -> int | None: ...
-
-    @property
-    def values(self) -> dict[str, float]: ...
+class Episode(Reverting, Protocol):
+    """What the walk reads of one finished episode (an ``EpisodeRow``): what ``revert``
+    reads, and each group's error."""
 
     @property
     def errors(self) -> dict[str, float]: ...

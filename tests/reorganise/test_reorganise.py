@@ -405,16 +405,21 @@ def test_error_of_measures_every_walk_on_the_units_it_names(tmp_path, registry):
     assert "reorganisation.error_of[0]" in message and "unknown unit 'nowhere'" in message
 
 
-def test_the_gate_measures_only_the_steps_it_opens_and_every_counts_them(tmp_path, registry):
+def _gated_press_walk(tmp_path: Path, registry, leak: float, gate: str):
+    """A walk of press's gain on its absolute error, gated by the switch ``loop``'s output
+    (``gate``'s other keys added), an e-coli step every 2 open steps; (walk, units, gain)."""
     section = ("\nreorganisation:\n  units: [press]\n  parameters: {gain: {low: 0.01, high: "
-               "100.0}}\n  measure: absolute\n  leak: 1.0\n  every: 2\n  rate: 0.3\n"
-               "  error_scale: 1.0\n  gate: {unit: loop, above: 0.5}\n")
+               f"100.0}}}}\n  measure: absolute\n  leak: {leak}\n  every: 2\n  rate: 0.3\n"
+               f"  error_scale: 1.0\n  gate: {{unit: loop, above: 0.5{gate}}}\n")
     checked = check_spec(load_spec(spec_file(tmp_path, section)), registry)
     agent = Agent(checked)
     walk = Reorganiser(checked.spec.reorganisation, agent.hierarchy)
     walk.start_episode(0)
-    units = agent.hierarchy.units
-    start = units["press"].gain
+    return walk, agent.hierarchy.units, agent.hierarchy.units["press"].gain
+
+
+def test_the_gate_measures_only_the_steps_it_opens_and_every_counts_them(tmp_path, registry):
+    walk, units, start = _gated_press_walk(tmp_path, registry, 1.0, "")
     # (the switch loop's output, press's error): closed, open, closed (a huge error), open
     for output, error in ((-1.0, 50.0), (1.0, 1.0), (0.0, 99.0), (1.0, 3.0)):
         units["loop"].output, units["press"].error = output, error
@@ -428,15 +433,7 @@ def test_the_gate_measures_only_the_steps_it_opens_and_every_counts_them(tmp_pat
 
 def test_the_gate_s_outside_weight_counts_the_closed_steps_and_every_still_counts_open_ones(
         tmp_path, registry):
-    section = ("\nreorganisation:\n  units: [press]\n  parameters: {gain: {low: 0.01, high: "
-               "100.0}}\n  measure: absolute\n  leak: 0.5\n  every: 2\n  rate: 0.3\n"
-               "  error_scale: 1.0\n  gate: {unit: loop, above: 0.5, outside: 0.25}\n")
-    checked = check_spec(load_spec(spec_file(tmp_path, section)), registry)
-    agent = Agent(checked)
-    walk = Reorganiser(checked.spec.reorganisation, agent.hierarchy)
-    walk.start_episode(0)
-    units = agent.hierarchy.units
-    start = units["press"].gain
+    walk, units, start = _gated_press_walk(tmp_path, registry, 0.5, ", outside: 0.25")
     # (the switch loop's output, press's error): closed, open, closed, open
     measures = []
     for output, error in ((-1.0, 8.0), (1.0, 4.0), (0.0, 12.0), (1.0, 2.0)):
