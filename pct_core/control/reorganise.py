@@ -135,6 +135,30 @@ def groups_of(spec: ReorganisationSpec, hierarchy: Hierarchy) -> dict[str, tuple
             for level in spec.levels or ()}
 
 
+def random_heading(rng: np.random.Generator, size: int) -> np.ndarray:
+    """A direction uniform on the unit sphere of ``size`` dimensions, drawn from ``rng``."""
+    while True:
+        vector = rng.standard_normal(size)
+        norm = float(np.linalg.norm(vector))
+        if norm > 1e-12:
+            return vector / norm
+
+
+def no_progress(spec: ReorganisationSpec, measure: float, last: float) -> bool:
+    """Whether a walk whose measure went from ``last`` to ``measure`` tumbles: it rose
+    (``tumble: rises``), or it did not fall (``tumble: unless_falls``)."""
+    return measure >= last if spec.tumble == "unless_falls" else measure > last
+
+
+def step_length(spec: ReorganisationSpec, rate: float, measure: float) -> float:
+    """How far an e-coli step moves: ``rate * d / (d + error_scale)``, ``d`` the error above
+    the intrinsic ``reference`` (the error: the absolute ``measure``, or the root of the
+    squared one)."""
+    error = measure if spec.measure == "absolute" else math.sqrt(measure)
+    above = max(error - spec.reference, 0.0)  # what the intrinsic reference leaves
+    return rate * above / (above + spec.error_scale)
+
+
 def gate_of(spec: ReorganisationSpec, hierarchy: Hierarchy) -> Callable[[], bool] | None:
     """Whether this step's gate is open: the section's ``gate`` compiled against the
     hierarchy (its input read from this step's signals and units), or None (no gate: every
@@ -201,7 +225,6 @@ class Reorganiser:
         if not self._walks:
             raise ValueError("no unit has a parameter that may reorganise")
         self._absolute = spec.measure == "absolute"
-        self._tumble_when_flat = spec.tumble == "unless_falls"
         self._gate = gate_of(spec, hierarchy)
         self._outside = spec.gate.outside if spec.gate is not None else 0.0
         self._during_play = spec.walk == "play"
@@ -337,16 +360,7 @@ class Reorganiser:
             self._reorganise()
 
     def _heading(self, size: int) -> np.ndarray:
-        while True:
-            vector = self._rng.standard_normal(size)
-            norm = float(np.linalg.norm(vector))
-            if norm > 1e-12:
-                return vector / norm
-
-    def _no_progress(self, measure: float, last: float) -> bool:
-        """Whether a walk whose measure went from ``last`` to ``measure`` tumbles: it rose
-        (``tumble: rises``), or it did not fall (``tumble: unless_falls``)."""
-        return measure >= last if self._tumble_when_flat else measure > last
+        return random_heading(self._rng, size)
 
     def _reorganise(self) -> None:
         """One e-coli step of every group (see the module docstring)."""
@@ -354,13 +368,11 @@ class Reorganiser:
         self.reorganisations += 1
         for walk in self._walks:
             measure = walk.measure if walk.measure is not None else 0.0
-            if walk.last is not None and self._no_progress(measure, walk.last):
+            if walk.last is not None and no_progress(spec, measure, walk.last):
                 walk.direction = self._heading(len(walk.knobs))
                 walk.tumbles += 1
             walk.last = measure
-            error = measure if self._absolute else math.sqrt(measure)
-            above = max(error - spec.reference, 0.0)  # what the intrinsic reference leaves
-            size = self._rate * above / (above + spec.error_scale)
+            size = step_length(spec, self._rate, measure)
             moved = np.clip(walk.x + size * walk.direction, walk.low, walk.high)
             if size > 0.0 and np.array_equal(moved, walk.x):  # a bound stops it: tumble
                 walk.direction = self._heading(len(walk.knobs))

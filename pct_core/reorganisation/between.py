@@ -30,7 +30,7 @@ from typing import Protocol
 
 import numpy as np
 
-from pct_core.control.reorganise import Knob
+from pct_core.control.reorganise import Knob, no_progress, random_heading, step_length
 from pct_core.reorganisation.best import Reverting, start_row
 from pct_core.reorganisation.settle import rate_factor
 from pct_core.spec.model import ReorganisationSpec
@@ -44,21 +44,6 @@ class Episode(Reverting, Protocol):
     def errors(self) -> dict[str, float]: ...
 
 
-def _heading(rng: np.random.Generator, size: int) -> np.ndarray:
-    while True:
-        vector = rng.standard_normal(size)
-        norm = float(np.linalg.norm(vector))
-        if norm > 1e-12:
-            return vector / norm
-
-
-def _error(section: ReorganisationSpec, row: Episode, group: str) -> float:
-    """A group's error in an episode, as the step size reads it: the absolute measure, or the
-    root of the squared one."""
-    mean = row.errors[group]
-    return mean if section.measure == "absolute" else math.sqrt(max(mean, 0.0))
-
-
 def next_values(section: ReorganisationSpec, groups: Mapping[str, Sequence[Knob]],
                 rows: Sequence[Episode], seed: int) -> dict[str, float]:
     """The values the episode after ``rows`` plays (empty before the first: the spec's own)."""
@@ -66,7 +51,6 @@ def next_values(section: ReorganisationSpec, groups: Mapping[str, Sequence[Knob]
         return {}
     revert = section.revert
     above, below = (revert.above, revert.below) if revert is not None else (None, None)
-    rises = section.tumble == "unless_falls"
     headings: dict[str, np.ndarray] = {}
     stepped_from: Episode | None = None
     values: dict[str, float] = {}
@@ -78,22 +62,17 @@ def next_values(section: ReorganisationSpec, groups: Mapping[str, Sequence[Knob]
                                               for r in rows[: i + 1]])
         values = dict(base.values)
         for group, knobs in groups.items():
-            error = _error(section, row, group)
-            if stepped_from is None or base is not row:
-                tumble = True
-            else:
-                last = _error(section, stepped_from, group)
-                tumble = error >= last if rises else error > last
+            tumble = (stepped_from is None or base is not row
+                      or no_progress(section, row.errors[group], stepped_from.errors[group]))
             if tumble or group not in headings:
-                headings[group] = _heading(rng, len(knobs))
-            d = max(_error(section, base, group) - section.reference, 0.0)
-            size = section.rate * factor * d / (d + section.error_scale)
+                headings[group] = random_heading(rng, len(knobs))
+            size = step_length(section, section.rate * factor, base.errors[group])
             x = np.array([k.coordinate(base.values[k.name]) for k in knobs])
             low = np.array([k.bounds()[0] for k in knobs])
             high = np.array([k.bounds()[1] for k in knobs])
             moved = np.clip(x + size * headings[group], low, high)
             if size > 0.0 and np.array_equal(moved, x):  # a bound stops it: a new heading
-                headings[group] = _heading(rng, len(knobs))
+                headings[group] = random_heading(rng, len(knobs))
                 moved = np.clip(x + size * headings[group], low, high)
             for k, knob in enumerate(knobs):
                 if moved[k] != x[k]:  # a value that did not move stays as written

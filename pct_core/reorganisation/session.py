@@ -144,8 +144,8 @@ class Reorganisation:
         reorganiser = self._new_reorganiser(Agent(self.checked))
         self.knobs = reorganiser.knobs
         self.names = [k.name for k in self.knobs]
-        self.groups = list(reorganiser.group_errors())
         self.group_knobs = reorganiser.groups()
+        self.groups = list(self.group_knobs)  # the CSV's error.<group> columns, in order
 
     def _new_reorganiser(self, agent: Agent) -> Reorganiser:
         try:
