@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import os
 import socket
+import warnings
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -96,7 +97,13 @@ def _cmaes(seed: int, params: list[TunableParam]) -> Any:
         raise UsageError("--method cmaes needs the cmaes package; install it with "
                          "pip install 'pctagent[tune]'") from None
     x0 = {p.name: min(p.high, max(p.low, p.start)) for p in params}
-    return optuna.samplers.CmaEsSampler(x0=x0, seed=seed)
+    # Optuna 4.9 deprecated x0 (removal planned for 6.0, hence the pin in pyproject.toml) with
+    # no replacement that starts the search at a given point; starting at the spec's values is
+    # what this method promises, so the notice is silenced here, for this call only.
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", message=".*`x0` has been deprecated",
+                                category=FutureWarning)
+        return optuna.samplers.CmaEsSampler(x0=x0, seed=seed)
 
 
 def _ecoli(seed: int, params: list[TunableParam]) -> Any:
