@@ -1,6 +1,6 @@
 """`pct explore` on the real emulator: it names the player and measures its per-frame response.
 
-The known values (docs/results.md, "What pct explore measures") were read off the games'
+The known values (docs/new-game.md, the table under "Explore the game") were read off the games'
 frames: Breakout's paddle is red (200, 72, 72) on rows 189-192 and moves about 6 px per frame
 at frameskip 1; Pong's paddle is green (92, 186, 92) on columns 140-143 and RIGHT moves it UP
 (-y), about 5.5 px per frame averaged over its every-other-frame moves; Kaboom!'s buckets are
