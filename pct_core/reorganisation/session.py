@@ -297,12 +297,13 @@ class Reorganisation:
         start = start_row(rows, above, below)
         if start is None:
             return {}
+        between = self.section.walk == "episodes"
         if above is not None and start is not rows[-1]:
             print(f"episode {rows[-1].episode}'s intrinsic error {rows[-1].intrinsic_error:.4g}"
                   f" is above {above:g} x the best's ({start.intrinsic_error:.4g}): episode "
-                  f"{len(rows)} starts from episode {start.episode}'s values", file=stdout,
-                  flush=True)
-        if self.section.walk == "episodes":
+                  f"{len(rows)} {'steps' if between else 'starts'} from episode "
+                  f"{start.episode}'s values", file=stdout, flush=True)
+        if between:
             return next_values(self.section, self.group_knobs, rows, self.walk_seed)
         return dict(start.values)
 
