@@ -248,7 +248,11 @@ def main() -> int:
                         help="the intrinsic reference: the error the walk rests at")
     parser.add_argument("--error-of", metavar="UNITS",
                         help="comma-separated units whose errors drive the walks (default: "
-                        "each walk's own units)")
+                        "each walk's own units), or the section's error_of as a YAML mapping "
+                        "of factors: e.g. '{distance: {closed: 0}, press: {open: 0}}' (then "
+                        "give --error-name)")
+    parser.add_argument("--error-name", help="names a mapping --error-of in the work "
+                        "directory")
     parser.add_argument("--gate", metavar="MAPPING",
                         help="the section's gate, as YAML: e.g. '{signal: steps_to_landing, "
                         "below: 1.5}' (the measure only on the steps the ball reaches the "
@@ -299,6 +303,11 @@ def main() -> int:
     if args.inputs is not None:
         args.units = tuple(args.inputs)  # the units whose inputs reorganise
     hand = f"hierarchies/{args.game}.yaml"
+    mapping = args.error_of is not None and args.error_of.lstrip().startswith("{")
+    if mapping and not args.error_name:
+        parser.error("a mapping --error-of needs --error-name (it names the work directory)")
+    error_label = args.error_name if mapping else (args.error_of or "").replace(",", "-")
+    error_of = args.error_of if mapping else f"[{args.error_of}]"
     label = f"x{args.factor:g}" if args.start == "factor" else args.start
     if args.inputs is not None:
         label += "".join(f"-{unit}-" + "-".join(f"{s}{w:g}" for s, w in signals.items())
@@ -308,7 +317,7 @@ def main() -> int:
                         + (f"-ref{args.reference:g}" if args.reference else "")
                         + ("-together" if args.together else "")
                         + ("-squared" if args.measure == "squared" else "")
-                        + (f"-of-{args.error_of.replace(',', '-')}" if args.error_of else "")
+                        + (f"-of-{error_label}" if args.error_of else "")
                         + (f"-leak{args.leak:g}" if args.leak != 0.02 else "")
                         + (f"-every{args.every}" if args.every != 50 else "")
                         + (f"-{args.gate_name}" if args.gate else "")
@@ -326,7 +335,7 @@ def main() -> int:
     section = REORGANISATION.format(
         leak=args.leak, every=args.every, rate=args.rate, error_scale=args.error_scale,
         reference=args.reference, together=str(args.together).lower(), measure=args.measure,
-        error_of=f"\n  error_of: [{args.error_of}]" if args.error_of else "",
+        error_of=f"\n  error_of: {error_of}" if args.error_of else "",
         gate=f"\n  gate: {args.gate}" if args.gate else "", walk_seed=args.walk_seed,
         units=", ".join(args.units),
         parameters=WEIGHTS if args.start == "inputs" else GAINS) \

@@ -378,9 +378,12 @@ def _check_reorganisation(loaded: LoadedSpec,
                                             "it has no gain, limit or weights to reorganise"))
         else:
             named.append(((*root, "units", i), name))
-    for i, name in enumerate(section.error_of or ()):
-        if name not in spec.units:
-            problems.append(located.problem((*root, "error_of", i), f"unknown unit {name!r}"
+    written = located.data.get("reorganisation", {}) if isinstance(located.data, dict) else {}
+    listed = written.get("error_of") if isinstance(written, dict) else None
+    for name in section.error_of or ():
+        if name not in spec.units:  # a list's item by its index, a mapping's by its key
+            key = listed.index(name) if isinstance(listed, list) else name
+            problems.append(located.problem((*root, "error_of", key), f"unknown unit {name!r}"
                                             + allowed(spec.units)))
     if section.gate is not None:
         for path, name in _reference_reads((*root, "gate"), section.gate.source(), "unit"):

@@ -23,6 +23,8 @@ SCHEMA_ID = "https://pctagent.invalid/schema/hierarchy.json"
 # The JSON Schema of each short form in pct_core.spec.SHORT_FORMS.
 _SHORT_FORMS: dict[str, dict[str, Any]] = {
     "ReferenceInput": {"type": "number", "description": "a constant reference"},
+    "ReorganisationErrorWeight": {"type": "number", "minimum": 0, "maximum": 1000,
+                                  "description": "one factor at every step"},
     "PerceptionInput": {"type": "string", "description": "a single signal name"},
     "OutputSpec": {"enum": builtin_functions().names,
                    "description": "an output function name with its defaults"},
@@ -83,8 +85,10 @@ def _type_name(annotation: Any) -> str:
     args = typing.get_args(annotation)
     if origin is typing.Literal:
         return " \\| ".join(f"`{a}`" for a in args)
-    if origin is typing.Annotated:
-        return _type_name(args[0])
+    if origin is typing.Annotated:  # a validator that reads another form: the forms written
+        written = [getattr(m, "json_schema_input_type", PydanticUndefined) for m in args[1:]]
+        written = [w for w in written if w is not PydanticUndefined]
+        return _type_name(written[0] if written else args[0])
     if origin in (typing.Union, types.UnionType):
         parts = [_type_name(a) for a in args if a is not type(None)]
         text = " \\| ".join(parts)

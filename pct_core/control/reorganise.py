@@ -14,7 +14,8 @@ values), updated every control step::
 (with a ``gate``, only on the steps it opens: e.g. those the ball reaches the paddle's row,
 where the error is the miss itself; ``every`` then counts those steps; with the gate's
 ``outside`` weight w > 0 the closed steps count too, each as w of an open one:
-``measure += leak * w * (sum - measure)``), and every ``every``
+``measure += leak * w * (sum - measure)``; ``error_of`` may give each unit's error a
+factor in the sum, one at the open steps and one at the closed), and every ``every``
 steps each group takes one e-coli step in its own parameter space
 (``log |gain|``, ``log`` of an output limit's half-width, a perception weight as it is):
 
@@ -174,9 +175,14 @@ class _Walk:
     """One group's e-coli walk: the units whose errors it measures (its own, or the section's
     ``error_of``), its parameters, position, heading and measure."""
 
-    def __init__(self, name: str, units: Sequence[ControlUnit], knobs: Sequence[Knob],
-                 values: Sequence[float]) -> None:
-        self.name, self.units, self.knobs = name, tuple(units), tuple(knobs)
+    def __init__(self, name: str, units: Sequence[tuple[ControlUnit, float, float]],
+                 knobs: Sequence[Knob], values: Sequence[float]) -> None:
+        """``units``: each measured unit with the factors of its error at an open step and at
+        a closed one (``error_of``'s, or 1 and 1)."""
+        self.name, self.knobs = name, tuple(knobs)
+        self.units = tuple(unit for unit, _, _ in units)
+        self.open_factors = tuple(f for _, f, _ in units)
+        self.closed_factors = tuple(f for _, _, f in units)
         self.values = [float(v) for v in values]
         self.signs = [math.copysign(1.0, v) for v in self.values]
         self.x = np.array([k.coordinate(v) for k, v in zip(knobs, self.values)])
@@ -207,6 +213,7 @@ class Reorganiser:
         self.spec, self.hierarchy = spec, hierarchy
         self.seed = spec.seed if seed is None else seed
         self._walks: list[_Walk] = []
+        weights = spec.error_weights()
         for name, units in groups_of(spec, hierarchy).items():
             units = tuple(u for u in units if u not in fixed)
             knobs = [k for unit in units
@@ -214,14 +221,14 @@ class Reorganiser:
             if not knobs:
                 continue
             values = [hierarchy.parameter(k.unit, k.kind, k.key) for k in knobs]
-            measured = spec.error_of if spec.error_of is not None else units
+            measured = weights if weights is not None else {u: (1.0, 1.0) for u in units}
             for knob, value in zip(knobs, values):
                 magnitude = abs(value) if knob.log else value
                 if not knob.low <= magnitude <= knob.high:
                     raise ValueError(f"{knob.name} is {value:g}, outside its bounds "
                                      f"[{knob.low:g}, {knob.high:g}]")
-            self._walks.append(_Walk(name, [hierarchy.units[u] for u in measured], knobs,
-                                     values))
+            self._walks.append(_Walk(name, [(hierarchy.units[u], o, c)
+                                            for u, (o, c) in measured.items()], knobs, values))
         if not self._walks:
             raise ValueError("no unit has a parameter that may reorganise")
         self._absolute = spec.measure == "absolute"
@@ -316,8 +323,8 @@ class Reorganiser:
     def mean_error(self) -> float:
         """The episode's intrinsic error so far: the mean over its measured steps (every step,
         or those the gate opened; with the gate's ``outside`` weight, every step weighted) of
-        the sum of every reorganising unit's squared (or absolute) error (0 before the
-        first)."""
+        the sum of every measured unit's squared (or absolute) error, each times its
+        ``error_of`` factor (0 before the first)."""
         return self._error_sum / self._weight if self._weight else 0.0
 
     def group_errors(self) -> dict[str, float]:
@@ -344,9 +351,10 @@ class Reorganiser:
         leak, total, absolute = self.spec.leak * weight, 0.0, self._absolute
         for walk in self._walks:
             term = 0.0
-            for unit in walk.units:
+            factors = walk.open_factors if is_open else walk.closed_factors
+            for unit, factor in zip(walk.units, factors):
                 error = unit.error
-                term += abs(error) if absolute else error * error
+                term += factor * (abs(error) if absolute else error * error)
             total += term
             walk.total += weight * term
             measure = walk.measure

@@ -228,6 +228,10 @@ def _model_of_loc(root: type[BaseModel], loc: tuple) -> type[BaseModel] | None:
             annotation = args[0]
             args = list(typing.get_args(annotation))
             origin = typing.get_origin(annotation)
+        if origin is typing.Annotated:  # a type with a validator: the type it validates
+            annotation = args[0]
+            args = list(typing.get_args(annotation))
+            origin = typing.get_origin(annotation)
         if origin is dict and len(args) == 2:
             annotation = args[1]
         elif origin in (list, tuple) and args:

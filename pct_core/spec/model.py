@@ -15,6 +15,7 @@ from typing import Annotated, Any, ClassVar, Literal
 
 from pydantic import (
     BaseModel,
+    BeforeValidator,
     ConfigDict,
     Field,
     ValidationError,
@@ -52,6 +53,7 @@ TransformName = Literal["none", "abs", "sign"]
 
 SHORT_FORMS = {
     "ReferenceInput": "a number",
+    "ReorganisationErrorWeight": "a number",
     "PerceptionInput": "a signal name",
     "OutputSpec": "an output function name",
 }
@@ -711,6 +713,51 @@ class ReorganisationRevert(StrictModel):
                                 "(e.g. `settle`'s `below`); default: any best.")
 
 
+class ReorganisationErrorWeight(StrictModel):
+    """How much one unit's error counts in a reorganisation's measure: at the steps the gate
+    opens (``open``) and at those it keeps closed (``closed``; the gate's ``outside`` weighs
+    those steps as a whole, and this factor each unit's share of them). A number is both.
+
+    A measure can then hold different units at different moments: e.g. the task units'
+    errors at contact only (``closed: 0``) and the inner loops' errors only between contacts
+    (``open: 0``), where a loop's excess gain shows as the error of its oscillation.
+    """
+
+    open: float = Field(1.0, ge=0.0, le=1000.0, allow_inf_nan=False, description="The factor "
+                        "of the unit's error at a step the gate opens (every step without a "
+                        "gate).")
+    closed: float = Field(1.0, ge=0.0, le=1000.0, allow_inf_nan=False, description="The factor "
+                          "of the unit's error at a step the gate keeps closed (needs the "
+                          "gate's `outside` above 0).")
+
+    @model_validator(mode="before")
+    @classmethod
+    def _from_number(cls, value: Any) -> Any:
+        if isinstance(value, (int, float)) and not isinstance(value, bool):
+            if not 0.0 <= value <= 1000.0:
+                raise ValueError(f"{value!r} is out of range (allowed: 0.0 to 1000.0)")
+            return {"open": value, "closed": value}
+        return value
+
+
+def _units_at_factor_one(value: Any) -> Any:
+    """``error_of`` written as a list of units: each unit's error at factor 1."""
+    if not isinstance(value, list):
+        return value
+    if not all(isinstance(name, str) for name in value):
+        raise ValueError("expected a list of unit names, or a mapping unit -> factor")
+    if len(set(value)) != len(value):
+        raise ValueError(f"the units must be distinct, got {value}")
+    return {name: 1.0 for name in value}
+
+
+ErrorOf = Annotated[dict[UnitName, ReorganisationErrorWeight], BeforeValidator(
+    _units_at_factor_one,
+    json_schema_input_type=list[UnitName] | dict[UnitName, ReorganisationErrorWeight])]
+"""A reorganisation's ``error_of``: unit -> the factors of its error; a list of units, each at
+factor 1, is read as that mapping."""
+
+
 class ReorganisationSpec(StrictModel):
     """Online reorganisation (`pct reorganise`): PCT's own learning, driven by the units' error.
 
@@ -757,12 +804,15 @@ reorganisation:
                            "while the loop below them is open (an actuator that does not move).")
     parameters: ReorganisationParameters = Field(description="What may change, within which "
                                                  "bounds.")
-    error_of: list[UnitName] | None = Field(
+    error_of: ErrorOf | None = Field(
         None, min_length=1, description="The units whose errors make every walk's measure "
         "(default: each walk's own units). A lower unit's error shrinks when the units above "
         "it ask less of it, so a walk measured on its own units can learn to stop asking; "
         "measured on the top unit's error (e.g. `[distance]`), it is driven by how well the "
-        "hierarchy controls what it controls in the end.")
+        "hierarchy controls what it controls in the end. Instead of a list, a mapping of unit "
+        "-> the factor of its error in the measure: a number, or `{open: F, closed: F}` for "
+        "the steps the gate opens and those it keeps closed (e.g. `{distance: {closed: 0}, "
+        "press: {open: 0}}`: distance's error at the gate's moments, press's between them).")
     measure: Literal["squared", "absolute"] = Field(
         "squared", description="What the running measure averages: each unit's squared error "
         "(`squared`), or its absolute value (`absolute`: less ruled by the large errors of a "
@@ -826,7 +876,29 @@ reorganisation:
             values = getattr(self, key)
             if len(set(values)) != len(values):
                 raise ValueError(f"{key} must be distinct, got {values}")
+        weights = self.error_weights()
+        if weights is not None:
+            if not any(o or c for o, c in weights.values()):
+                raise ValueError("error_of: every factor is 0, so the measure is always 0")
+            split = sorted(n for n, w in self.error_of.items()  # type: ignore[union-attr]
+                           if w.open != w.closed)
+            if split and self.gate is None:
+                raise ValueError(f"error_of: {', '.join(split)}: open and closed factors "
+                                 "differ, but without a gate every step is open: give a gate, "
+                                 "or one number")
+            if self.gate is not None and self.gate.outside == 0.0 and any(
+                    self.error_of[n].closed for n in split):  # type: ignore[index]
+                raise ValueError("error_of: a closed factor above 0 needs the gate's outside "
+                                 "above 0 (at outside 0 no closed step is measured)")
         return self
+
+    def error_weights(self) -> dict[str, tuple[float, float]] | None:
+        """``error_of`` as unit -> (factor at an open step, factor at a closed one): 1 each for
+        a unit listed, the number twice for a number; None without ``error_of`` (each walk
+        measures its own units, each at 1)."""
+        if self.error_of is None:
+            return None
+        return {name: (w.open, w.closed) for name, w in self.error_of.items()}
 
 
 MAX_HORIZON = 4

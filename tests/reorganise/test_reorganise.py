@@ -405,6 +405,51 @@ def test_error_of_measures_every_walk_on_the_units_it_names(tmp_path, registry):
     assert "reorganisation.error_of[0]" in message and "unknown unit 'nowhere'" in message
 
 
+def test_error_of_factors_weigh_each_unit_s_error_at_open_and_closed_steps(tmp_path, registry):
+    section = ("\nreorganisation:\n  units: [press]\n  parameters: {gain: {low: 0.01, high: "
+               "100.0}}\n  measure: absolute\n  leak: 1.0\n  every: 1000\n"
+               "  error_of: {distance: {closed: 0}, press: {open: 0, closed: 2}, position: 0.5}\n"
+               "  gate: {unit: loop, above: 0.5, outside: 0.25}\n")
+    checked = check_spec(load_spec(spec_file(tmp_path, section)), registry)
+    agent = Agent(checked)
+    walk = Reorganiser(checked.spec.reorganisation, agent.hierarchy)
+    walk.start_episode(0)
+    units = agent.hierarchy.units
+    # (loop's output, distance's, press's and position's errors): a closed step, an open one
+    for output, errors in ((-1.0, (-40.0, 3.0, 4.0)), (1.0, (-5.0, 70.0, 2.0))):
+        units["loop"].output = output
+        units["distance"].error, units["press"].error, units["position"].error = errors
+        walk.observe()
+    closed, opened = 2 * 3.0 + 0.5 * 4.0, 5.0 + 0.5 * 2.0  # distance only open, press only closed
+    assert walk.mean_error == pytest.approx((0.25 * closed + opened) / 1.25)
+    assert walk.measures() == {"press": pytest.approx(opened)}  # leak 1: the last step's term
+
+
+@pytest.mark.parametrize("error_of, gate, key, words", [
+    ("{distance: 0, press: 0}", "", "reorganisation", "every factor is 0"),
+    ("{distance: {closed: 0}}", "", "reorganisation",
+     "distance: open and closed factors differ, but without a gate every step is open"),
+    ("{press: {open: 0}}", "\n  gate: {signal: ball_x, above: 1}", "reorganisation",
+     "a closed factor above 0 needs the gate's outside above 0"),
+    ("{nowhere: 1}", "", "reorganisation.error_of.nowhere", "unknown unit 'nowhere'"),
+    ("{distance: -1}", "", "reorganisation.error_of.distance",
+     "-1 is out of range (allowed: 0.0 to 1000.0)"),
+    ("{distance: {opn: 1}}", "", "reorganisation.error_of.distance.opn",
+     "unknown key (allowed: open, closed)"),
+    ("{distance: yes}", "", "reorganisation.error_of.distance",
+     "expected a number or a mapping, got the boolean true"),
+    ("[distance, distance]", "", "reorganisation.error_of", "must be distinct"),
+])
+def test_bad_error_of_factors_are_one_line_errors(tmp_path, error_of, gate, key, words):
+    spec = spec_file(tmp_path, SECTION + f"  error_of: {error_of}{gate}\n")
+    result = pct_inprocess("validate", str(spec))
+    assert result.returncode == 2
+    message = one_line_error(result)
+    _, _, rest = message.partition(": ")
+    assert rest.startswith(key + ":") or rest.startswith(key + " "), message
+    assert words in message, message
+
+
 def _gated_press_walk(tmp_path: Path, registry, leak: float, gate: str):
     """A walk of press's gain on its absolute error, gated by the switch ``loop``'s output
     (``gate``'s other keys added), an e-coli step every 2 open steps; (walk, units, gain)."""
