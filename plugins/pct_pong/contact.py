@@ -3,7 +3,7 @@
 Under sticky actions one press moves Pong's paddle 15-27 px (21 on average) against a window
 of about 19 px in which the game meets the ball, so where the paddle will be in the frames of
 contact depends on the presses of the last steps and on the sticky frames that delayed them
-(docs/results.md, "Pong in detail"). The same two parts as Breakout's catch:
+(docs/games.md, "Pong in detail"). The same two parts as Breakout's catch:
 
 * :class:`PaddleCrossingState` is what *is*: the presses the agent made (its efference copy,
   :class:`pct_perception.paddle_contact.PaddleHistory`) and our paddle's top rows seen after
@@ -24,7 +24,7 @@ predicts the perceived paddle a step ahead best (mean error 0.8 px over 424 step
 presses, no sticky frames) moves the set-point 5.5 px a frame and closes 0.4 of the gap. A
 paddle held still meets a ball rising at 2 px a frame from offset (ball top - paddle top, where
 the ball's left column reaches ``contact_x``) -2 to about 17, a falling one from -9 or less to
-13-14 (docs/results.md, "Pong in detail"); a window of -2 to 13.5 px over that frame and the
+13-14 (docs/games.md, "Pong in detail"); a window of -2 to 13.5 px over that frame and the
 two after it gives -2 to 17.5 and -6 to 13.5 (the falling ball's window kept narrower at its
 top end).
 """
