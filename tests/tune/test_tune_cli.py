@@ -22,6 +22,9 @@ V5 = HIERARCHIES / "breakout-v5.yaml"
 TINY = ("--protocol", "machado", "--episodes", "2", "--max-frames", "400", "--workers", "1",
         "--no-bar", "--param", "units.distance.gain=0.1:2:log",
         "--param", "actuator.dead_band=0.3:1.2")
+SERIAL = ("--backend", "serial")
+"""For a test whose point is not the worker processes: a trial's episodes in this process (a
+process per trial costs about a second; the killed study below keeps them)."""
 
 
 def _rows(out: Path) -> list[dict[str, str]]:
@@ -42,7 +45,7 @@ def test_tune_writes_the_best_spec_trials_and_curve(tmp_path):
     method = "ecoli"
     out = tmp_path / "out"
     original = V5.read_text(encoding="utf-8")
-    result = pct_inprocess("tune", str(V5), *TINY, "--trials", "3", "--method", method,
+    result = pct_inprocess("tune", str(V5), *TINY, *SERIAL, "--trials", "3", "--method", method,
                            "--out", str(out))
     assert result.returncode == 0, result.stderr
     assert V5.read_text(encoding="utf-8") == original
@@ -72,7 +75,7 @@ def test_tune_writes_the_best_spec_trials_and_curve(tmp_path):
 @pytest.mark.parametrize("method", ["tpe", "cmaes"])
 def test_optuna_samplers_start_from_the_spec_and_search_the_ranges(tmp_path, method):
     out = tmp_path / "out"
-    result = pct_inprocess("tune", str(V5), *TINY, "--trials", "2", "--method", method,
+    result = pct_inprocess("tune", str(V5), *TINY, *SERIAL, "--trials", "2", "--method", method,
                            "--out", str(out))
     assert result.returncode == 0, result.stderr
     rows = _rows(out)
