@@ -387,15 +387,21 @@ def test_the_intrinsic_reference_rests_the_walk_and_drives_it_by_the_error_above
     assert abs(math.log(press.gain / start)) == pytest.approx(0.15)
 
 
-def test_error_of_measures_every_walk_on_the_units_it_names(tmp_path, registry):
-    section = ("\nreorganisation:\n  units: [distance, press]\n  together: true\n"
-               "  error_of: [distance]\n  parameters: {gain: {low: 0.001, high: 100.0}}\n"
-               "  measure: absolute\n  leak: 1.0\n  every: 1000\n")
+def _started_walk(tmp_path: Path, registry, section: str):
+    """The reorganiser of the spec with ``section`` appended, its episode 0 started; (walk,
+    the hierarchy's units)."""
     checked = check_spec(load_spec(spec_file(tmp_path, section)), registry)
     agent = Agent(checked)
     walk = Reorganiser(checked.spec.reorganisation, agent.hierarchy)
     walk.start_episode(0)
-    units = agent.hierarchy.units
+    return walk, agent.hierarchy.units
+
+
+def test_error_of_measures_every_walk_on_the_units_it_names(tmp_path, registry):
+    section = ("\nreorganisation:\n  units: [distance, press]\n  together: true\n"
+               "  error_of: [distance]\n  parameters: {gain: {low: 0.001, high: 100.0}}\n"
+               "  measure: absolute\n  leak: 1.0\n  every: 1000\n")
+    walk, units = _started_walk(tmp_path, registry, section)
     units["distance"].error, units["press"].error = -4.0, 100.0
     walk.observe()
     assert walk.group_errors() == {"all": 4.0}  # distance's error alone, not press's
@@ -410,11 +416,7 @@ def test_error_of_factors_weigh_each_unit_s_error_at_open_and_closed_steps(tmp_p
                "100.0}}\n  measure: absolute\n  leak: 1.0\n  every: 1000\n"
                "  error_of: {distance: {closed: 0}, press: {open: 0, closed: 2}, position: 0.5}\n"
                "  gate: {unit: loop, above: 0.5, outside: 0.25}\n")
-    checked = check_spec(load_spec(spec_file(tmp_path, section)), registry)
-    agent = Agent(checked)
-    walk = Reorganiser(checked.spec.reorganisation, agent.hierarchy)
-    walk.start_episode(0)
-    units = agent.hierarchy.units
+    walk, units = _started_walk(tmp_path, registry, section)
     # (loop's output, distance's, press's and position's errors): a closed step, an open one
     for output, errors in ((-1.0, (-40.0, 3.0, 4.0)), (1.0, (-5.0, 70.0, 2.0))):
         units["loop"].output = output
@@ -456,11 +458,8 @@ def _gated_press_walk(tmp_path: Path, registry, leak: float, gate: str):
     section = ("\nreorganisation:\n  units: [press]\n  parameters: {gain: {low: 0.01, high: "
                f"100.0}}}}\n  measure: absolute\n  leak: {leak}\n  every: 2\n  rate: 0.3\n"
                f"  error_scale: 1.0\n  gate: {{unit: loop, above: 0.5{gate}}}\n")
-    checked = check_spec(load_spec(spec_file(tmp_path, section)), registry)
-    agent = Agent(checked)
-    walk = Reorganiser(checked.spec.reorganisation, agent.hierarchy)
-    walk.start_episode(0)
-    return walk, agent.hierarchy.units, agent.hierarchy.units["press"].gain
+    walk, units = _started_walk(tmp_path, registry, section)
+    return walk, units, units["press"].gain
 
 
 def test_the_gate_measures_only_the_steps_it_opens_and_every_counts_them(tmp_path, registry):
