@@ -42,13 +42,13 @@ from __future__ import annotations
 
 import math
 import zlib
-from collections.abc import Sequence
-from typing import TYPE_CHECKING
+from collections.abc import Mapping, Sequence
+from typing import Protocol
 
 import numpy as np
 
 from pct_core.control.actuator import Actuator
-from pct_core.control.functions import Getter
+from pct_core.control.functions import FunctionParams, Getter, OutputFunctionEntry
 from pct_core.control.fused import UnitStep, fuse_unit
 from pct_core.control.readers import (
     SignalFunction,
@@ -62,10 +62,44 @@ from pct_core.control.readers import (
 )
 from pct_core.control.signals import CORE_SIGNALS, axis_press_rate_signals
 from pct_core.control.units import ControlUnit
-from pct_core.spec.model import PerceptionInput, ReferenceInput
+from pct_core.spec.model import HierarchySpec, PerceptionInput, ReferenceInput
 
-if TYPE_CHECKING:  # the checked spec is made above this layer (binding); only its type here
-    from pct_core.binding.check import CheckedSpec
+
+class _EnvFacts(Protocol):
+    @property
+    def frameskip(self) -> int: ...
+    @property
+    def action_meanings(self) -> tuple[str, ...]: ...
+
+
+class _Launcher(Protocol):
+    @property
+    def launch_action(self) -> str | None: ...
+    @property
+    def launch_signal(self) -> str | None: ...
+
+
+class HierarchySource(Protocol):
+    """What a :class:`Hierarchy` is built from, as this layer sees it: the spec and what its
+    checks resolved (control order, levels, each unit's output function and parameters, the
+    environment's frameskip and actions, the perceiver's launch). A checked spec
+    (:class:`pct_core.binding.check.CheckedSpec`, made in the binding layer above this one) is
+    one; the control layer names only what it reads."""
+
+    @property
+    def spec(self) -> HierarchySpec: ...
+    @property
+    def levels(self) -> Mapping[str, int]: ...
+    @property
+    def order(self) -> tuple[str, ...]: ...
+    @property
+    def perception_order(self) -> tuple[str, ...]: ...
+    @property
+    def outputs(self) -> Mapping[str, tuple[OutputFunctionEntry, FunctionParams]]: ...
+    @property
+    def env_info(self) -> _EnvFacts: ...
+    @property
+    def provider(self) -> _Launcher: ...
 
 Signals = dict[str, float]
 
@@ -148,7 +182,8 @@ class Hierarchy:
     that layout first), so both forms give the same numbers.
     """
 
-    def __init__(self, checked: CheckedSpec, signal_order: Sequence[str] | None = None) -> None:
+    def __init__(self, checked: HierarchySource,
+                 signal_order: Sequence[str] | None = None) -> None:
         spec = checked.spec
         self.levels = dict(checked.levels)
         self._step = _Step()
