@@ -19,6 +19,7 @@ from pydantic import (
     ConfigDict,
     Field,
     ValidationError,
+    field_serializer,
     field_validator,
     model_validator,
 )
@@ -718,9 +719,9 @@ class ReorganisationErrorWeight(StrictModel):
     opens (``open``) and at those it keeps closed (``closed``; the gate's ``outside`` weighs
     those steps as a whole, and this factor each unit's share of them). A number is both.
 
-    A measure can then hold different units at different moments: e.g. the task units'
-    errors at contact only (``closed: 0``) and the inner loops' errors only between contacts
-    (``open: 0``), where a loop's excess gain shows as the error of its oscillation.
+    A measure can then hold different units at different moments: e.g. distance's error at
+    contact only (``closed: 0``) beside position's at every step, or a unit's error only
+    between the gate's moments (``open: 0``).
     """
 
     open: float = Field(1.0, ge=0.0, le=1000.0, allow_inf_nan=False, description="The factor "
@@ -891,6 +892,19 @@ reorganisation:
                 raise ValueError("error_of: a closed factor above 0 needs the gate's outside "
                                  "above 0 (at outside 0 no closed step is measured)")
         return self
+
+    @field_serializer("error_of")
+    def _error_of_as_written(self, error_of: dict[str, ReorganisationErrorWeight] | None
+                             ) -> list[str] | dict[str, float | dict[str, float]] | None:
+        """Dumped in its shortest form: a list when every factor is 1 (so a spec written with
+        a list before factors existed dumps, and hashes, as it did), else each unit's number,
+        or ``{open, closed}`` where they differ."""
+        if error_of is None:
+            return None
+        if all(w.open == w.closed == 1.0 for w in error_of.values()):
+            return list(error_of)
+        return {name: w.open if w.open == w.closed else {"open": w.open, "closed": w.closed}
+                for name, w in error_of.items()}
 
     def error_weights(self) -> dict[str, tuple[float, float]] | None:
         """``error_of`` as unit -> (factor at an open step, factor at a closed one): 1 each for

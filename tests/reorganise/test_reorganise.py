@@ -427,6 +427,19 @@ def test_error_of_factors_weigh_each_unit_s_error_at_open_and_closed_steps(tmp_p
     assert walk.measures() == {"press": pytest.approx(opened)}  # leak 1: the last step's term
 
 
+def test_error_of_dumps_in_its_shortest_form_and_reads_back_the_same(tmp_path):
+    for written, dumped in (("[distance, press]", ["distance", "press"]),
+                            ("{distance: 2, press: {open: 0}}",
+                             {"distance": 2.0, "press": {"open": 0.0, "closed": 1.0}})):
+        gate = "{signal: ball_x, above: 1, outside: 0.1}"
+        spec = load_spec(spec_file(tmp_path, SECTION + f"  error_of: {written}\n  gate: {gate}\n"))
+        data = spec.spec.model_dump(mode="json")
+        # a list dumps as the list it was before factors existed: the spec's hash is unchanged
+        assert data["reorganisation"]["error_of"] == dumped
+        section = spec.spec.reorganisation
+        assert type(section).model_validate(data["reorganisation"]) == section
+
+
 @pytest.mark.parametrize("error_of, gate, key, words", [
     ("{distance: 0, press: 0}", "", "reorganisation", "every factor is 0"),
     ("{distance: {closed: 0}}", "", "reorganisation",
