@@ -17,7 +17,8 @@ pytest.importorskip("optuna", reason="pct tune needs optuna (pip install 'pctage
 
 KABOOM = str(HIERARCHIES / "kaboom-objects.yaml")
 QUICK = ["--protocol", "spec", "--episodes", "1", "--max-frames", "40", "--no-bar",
-         "--param", "units.position.gain=0.1:0.3"]
+         "--backend", "serial", "--param", "units.position.gain=0.1:0.3"]
+"""A trial of one 40-frame episode, played in this process (the storage is the point here)."""
 
 
 def _tune(out: Path, *more: str) -> int:
