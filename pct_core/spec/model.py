@@ -743,10 +743,15 @@ class ReorganisationErrorWeight(StrictModel):
 
 def _units_at_factor_one(value: Any) -> Any:
     """``error_of`` written as a list of units: each unit's error at factor 1."""
+    wanted = "expected a list of unit names, or a mapping unit -> factor"
+    if isinstance(value, str):
+        raise ValueError(f"{wanted}, got the string {value!r} (a list: [{value}])")
     if not isinstance(value, list):
+        if not isinstance(value, dict):
+            raise ValueError(wanted)
         return value
     if not all(isinstance(name, str) for name in value):
-        raise ValueError("expected a list of unit names, or a mapping unit -> factor")
+        raise ValueError(wanted)
     if len(set(value)) != len(value):
         raise ValueError(f"the units must be distinct, got {value}")
     return {name: 1.0 for name in value}

@@ -454,6 +454,7 @@ def test_error_of_dumps_in_its_shortest_form_and_reads_back_the_same(tmp_path):
     ("{distance: yes}", "", "reorganisation.error_of.distance",
      "expected a number or a mapping, got the boolean true"),
     ("[distance, distance]", "", "reorganisation.error_of", "must be distinct"),
+    ("distance", "", "reorganisation.error_of", "got the string 'distance' (a list: [distance])"),
 ])
 def test_bad_error_of_factors_are_one_line_errors(tmp_path, error_of, gate, key, words):
     spec = spec_file(tmp_path, SECTION + f"  error_of: {error_of}{gate}\n")
