@@ -714,6 +714,10 @@ class ReorganisationRevert(StrictModel):
                                 "(e.g. `settle`'s `below`); default: any best.")
 
 
+MAX_ERROR_FACTOR = 1000.0
+"""The largest factor of a unit's error in a reorganisation's measure."""
+
+
 class ReorganisationErrorWeight(StrictModel):
     """How much one unit's error counts in a reorganisation's measure: at the steps the gate
     opens (``open``) and at those it keeps closed (``closed``; the gate's ``outside`` weighs
@@ -724,19 +728,20 @@ class ReorganisationErrorWeight(StrictModel):
     between the gate's moments (``open: 0``).
     """
 
-    open: float = Field(1.0, ge=0.0, le=1000.0, allow_inf_nan=False, description="The factor "
-                        "of the unit's error at a step the gate opens (every step without a "
-                        "gate).")
-    closed: float = Field(1.0, ge=0.0, le=1000.0, allow_inf_nan=False, description="The factor "
-                          "of the unit's error at a step the gate keeps closed (needs the "
-                          "gate's `outside` above 0).")
+    open: float = Field(1.0, ge=0.0, le=MAX_ERROR_FACTOR, allow_inf_nan=False,
+                        description="The factor of the unit's error at a step the gate "
+                        "opens (every step without a gate).")
+    closed: float = Field(1.0, ge=0.0, le=MAX_ERROR_FACTOR, allow_inf_nan=False,
+                          description="The factor of the unit's error at a step the gate "
+                          "keeps closed (needs the gate's `outside` above 0).")
 
     @model_validator(mode="before")
     @classmethod
     def _from_number(cls, value: Any) -> Any:
         if isinstance(value, (int, float)) and not isinstance(value, bool):
-            if not 0.0 <= value <= 1000.0:
-                raise ValueError(f"{value!r} is out of range (allowed: 0.0 to 1000.0)")
+            if not 0.0 <= value <= MAX_ERROR_FACTOR:  # (named as written, not as `.open`)
+                raise ValueError(f"{value!r} is out of range (allowed: 0.0 to "
+                                 f"{MAX_ERROR_FACTOR})")
             return {"open": value, "closed": value}
         return value
 
@@ -886,14 +891,13 @@ reorganisation:
         if weights is not None:
             if not any(o or c for o, c in weights.values()):
                 raise ValueError("error_of: every factor is 0, so the measure is always 0")
-            split = sorted(n for n, w in self.error_of.items()  # type: ignore[union-attr]
-                           if w.open != w.closed)
+            split = sorted(n for n, (o, c) in weights.items() if o != c)
             if split and self.gate is None:
                 raise ValueError(f"error_of: {', '.join(split)}: open and closed factors "
                                  "differ, but without a gate every step is open: give a gate, "
                                  "or one number")
             if self.gate is not None and self.gate.outside == 0.0 and any(
-                    self.error_of[n].closed for n in split):  # type: ignore[index]
+                    weights[n][1] for n in split):
                 raise ValueError("error_of: a closed factor above 0 needs the gate's outside "
                                  "above 0 (at outside 0 no closed step is measured)")
         return self
