@@ -25,10 +25,11 @@ re-made by hand):
 1. the hand-tuned spec and the start on the evaluation seeds 0..E-1 (`pct eval`);
 2. `pct reorganise` on the start spec for N episodes on the training seeds 1000..1000+N-1
    (disjoint from the evaluation seeds), no score signal entering it;
-3. the learnt spec (``learnt.yaml``: where the last episode ended) and the walk's best point
-   (``best.yaml``: the episode of lowest intrinsic error) on the evaluation seeds, as written
-   (their values fixed); ``--score best`` or ``--score learnt`` scores one of them only, and
-   a best.yaml with the learnt values (the last episode was the best) reuses learnt's score;
+3. the learnt spec (``learnt.yaml``: where the walk stands after the last episode, the
+   best's values if ``revert`` rejects that episode) and the walk's best point (``best.yaml``:
+   the episode of lowest intrinsic error) on the evaluation seeds, as written (their values
+   fixed); ``--score best`` or ``--score learnt`` scores one of them only, and a best.yaml with
+   the learnt values reuses learnt's score;
 4. the detuned and the learnt spec on the evaluation seeds reorganising *while they play*
    (`pct eval --agent reorganising`: every episode from the spec's values, nothing carried
    over between episodes).
@@ -380,6 +381,7 @@ def main() -> int:
                   str(args.max_frames), "--out", str(reorg))
     with open(reorg / "reorganise.csv", newline="", encoding="utf-8") as handle:
         rows = list(csv.DictReader(handle))
+    run = json.loads((reorg / "run.json").read_text())
     results["reorganise"] = {
         "command": f"pct reorganise {detuned} --protocol {args.protocol} --episodes "
                    f"{args.episodes} --seed {TRAINING_SEED} --max-frames {args.max_frames} "
@@ -392,14 +394,15 @@ def main() -> int:
                   if f"{u}.gain" in rows[0]},
         "weights": {key: [float(r[key]) for r in rows] for key in rows[0]
                     if key.split(".")[0] in args.units and ".weight." in key},
-        "best": json.loads((reorg / "run.json").read_text())["best"],
+        "best": run["best"],
+        "learnt_episode": run.get("learnt_episode", len(rows) - 1),
     }
     if args.score in ("both", "learnt"):
         results["after"] = evaluate(str(reorg / "learnt.yaml"), work / "eval-after", args)
     best = results["reorganise"]["best"]
     if args.score in ("both", "best") and best is not None:
-        if "after" in results and best["episode"] == len(rows) - 1:
-            results["best"] = dict(results["after"], same_as="after")  # the last episode's
+        if "after" in results and best["episode"] == results["reorganise"]["learnt_episode"]:
+            results["best"] = dict(results["after"], same_as="after")  # learnt.yaml's values
         else:
             results["best"] = evaluate(str(reorg / "best.yaml"), work / "eval-best", args)
     # the same two specs reorganising while they play (each episode from the spec's values)
@@ -434,7 +437,9 @@ def main() -> int:
           f" / {sum(errors[-tenth:]) / tenth:.4g}")
     moved = {f"{u}.gain": v for u, v in results["reorganise"]["gains"].items()}
     moved.update(results["reorganise"]["weights"])
-    print("  learnt: " + ", ".join(f"{key} {values[-1]:.4g}" for key, values in moved.items()))
+    home = results["reorganise"]["learnt_episode"]
+    print(f"  learnt: episode {home}, "
+          + ", ".join(f"{key} {values[home]:.4g}" for key, values in moved.items()))
     if best is not None:
         print(f"  best: episode {best['episode']} (intrinsic error "
               f"{best['intrinsic_error']:.4g}), "

@@ -10,7 +10,10 @@ atomically:
 - ``reorganise.csv``: one row per finished episode (its number, seed, score, the intrinsic
   error measure, and every reorganised parameter's value at its end);
 - ``learnt.yaml``: the spec with the learnt values written in (its comments kept; the
-  original file is untouched), which `pct eval` plays like any spec;
+  original file is untouched), which `pct eval` plays like any spec: where the walk stands
+  after its last episode, the values the next episode would start from (before its e-coli
+  step, under ``walk: episodes``). That is where the last episode ended, or with the
+  section's ``revert``, after a last episode the revert rejects, the best episode's values;
 - ``best.yaml``: the same copy with the values of the walk's best point, the episode of
   lowest intrinsic error (:mod:`pct_core.reorganisation.best`), not the last one;
 - ``run.json``: what the run is (spec, protocol, seeds, walk seed, frame cap), so that the
@@ -27,7 +30,6 @@ exactly what an uninterrupted one would.
 from __future__ import annotations
 
 import csv
-import hashlib
 import io
 import json
 import math
@@ -52,6 +54,7 @@ from pct_core.play.reorganise import play_reorganising, switch_units
 from pct_core.plugins.registry import PluginRegistry, load_plugins
 from pct_core.reorganisation.best import best_row, start_row
 from pct_core.reorganisation.between import next_values
+from pct_core.reorganisation.identity import matches_legacy, section_hash
 from pct_core.reorganisation.settle import rate_factor
 from pct_core.spec.load import LoadedSpec, load_spec
 from pct_core.tuning.spec_text import format_number, replace_values
@@ -158,11 +161,10 @@ class Reorganisation:
     def identity(self) -> dict[str, Any]:
         """What two runs must share to be one run (resumable into one directory)."""
         plan: EvalPlan = self.plan
-        section = json.dumps(plan.spec_data.get("reorganisation"), sort_keys=True)
         return {"spec_hash": plan.spec_hash, "protocol": plan.protocol, "seed": plan.seed,
                 "noop_max": plan.noop_max, "max_frames": plan.max_frames,
                 "walk_seed": self.walk_seed,
-                "reorganisation": hashlib.sha256(section.encode()).hexdigest()[:16]}
+                "reorganisation_section": section_hash(self.section)}
 
     def finished(self) -> list[EpisodeRow]:
         """The episodes ``out`` already holds (after checking it is this run's directory)."""
@@ -178,6 +180,14 @@ class Reorganisation:
         except (InputFileError, ValueError, KeyError, TypeError) as exc:
             raise UsageError(f"--out {self.out}: unreadable {RUN_FILE} "
                              f"({' '.join(str(exc).split())})") from None
+        if not isinstance(recorded, dict):
+            raise UsageError(f"--out {self.out}: unreadable {RUN_FILE} (its identity is not a "
+                             "mapping); choose another --out")
+        if "reorganisation" in recorded and matches_legacy(self.section,
+                                                           recorded["reorganisation"]):
+            # written by an earlier release, whose hash counted the keys at their defaults
+            recorded = {**{k: v for k, v in recorded.items() if k != "reorganisation"},
+                        "reorganisation_section": section_hash(self.section)}
         if recorded != self.identity():
             differs = sorted(k for k in set(recorded) | set(self.identity())
                              if recorded.get(k) != self.identity().get(k))
@@ -193,8 +203,32 @@ class Reorganisation:
         writer.writerow(columns(self.names, self.groups))
         writer.writerows(row.cells(self.names, self.groups) for row in rows)
         write_atomic(self.out / CSV_FILE, text.getvalue())
-        write_atomic(self.out / LEARNT_FILE, self.learnt_text(rows, values))
+        home = self._home(rows)
+        if home is None or home is rows[-1]:
+            write_atomic(self.out / LEARNT_FILE, self.learnt_text(rows, values))
+        else:
+            self._write_reverted(rows, home)
         self._write_best(rows)
+
+    def _home(self, rows: list[EpisodeRow]) -> EpisodeRow | None:
+        """Where the walk stands after ``rows``: the row whose values the next episode starts
+        (or steps) from, the last one or, after a last one the section's ``revert`` rejects,
+        the best (:func:`~pct_core.reorganisation.best.start_row`)."""
+        revert = self.section.revert
+        above, below = (revert.above, revert.below) if revert is not None else (None, None)
+        return start_row(rows, above, below)
+
+    def _write_reverted(self, rows: list[EpisodeRow], home: EpisodeRow) -> None:
+        """``learnt.yaml`` after a last episode that the revert sends the walk back from: the
+        values of episode ``home`` (the best), where the walk goes on from."""
+        last, revert = rows[-1], self.section.revert
+        above = f" ({revert.above:g})" if revert is not None else ""
+        header = (f"# The walk went back: episode {last.episode}'s intrinsic error "
+                  f"({last.intrinsic_error:.6g}) is above revert.above{above} x the best's "
+                  f"({home.intrinsic_error:.6g}), so these are the values "
+                  f"episode {home.episode} (seed {home.seed}) ended with, where the walk goes "
+                  "on from; a score played no part in the choice.\n")
+        write_atomic(self.out / LEARNT_FILE, header + self.values_text(rows, home))
 
     def _write_best(self, rows: list[EpisodeRow]) -> None:
         """``best.yaml`` from the rows (none if no episode measured a step) and ``run.json``
@@ -202,21 +236,28 @@ class Reorganisation:
         best = best_row(rows)
         if best is not None:
             write_atomic(self.out / BEST_FILE, self.best_text(rows, best))
+        home = self._home(rows)
         write_atomic(self.out / RUN_FILE, json.dumps(
             {"identity": self.identity(), "spec": self.settings.spec,
-             "command": self.settings.command, "best": best_summary(best)}, indent=2) + "\n")
+             "command": self.settings.command, "best": best_summary(best),
+             "learnt_episode": None if home is None else home.episode},
+            indent=2) + "\n")
 
     def best_text(self, rows: list[EpisodeRow], best: EpisodeRow) -> str:
-        """The spec's text with the values episode ``best`` ended with written in: put into a
-        fresh agent as a resumed episode starts from them, so a limit keeps its centre."""
-        agent = Agent(self.checked)
-        reorganiser = self._new_reorganiser(agent)
-        reorganiser.set_values(best.values)
+        """The spec's text with the values episode ``best`` ended with written in."""
         header = (f"# The walk's best point: the values episode {best.episode} (seed "
                   f"{best.seed}) ended with, the lowest intrinsic error "
                   f"({best.intrinsic_error:.6g}) of episodes 0..{rows[-1].episode}; a score "
                   "played no part in the choice.\n")
-        return header + self.learnt_text(rows, learnt_values(agent, self.knobs))
+        return header + self.values_text(rows, best)
+
+    def values_text(self, rows: list[EpisodeRow], row: EpisodeRow) -> str:
+        """The learnt spec's text with the values episode ``row`` ended with: put into a fresh
+        agent as a resumed episode starts from them, so a limit keeps its centre."""
+        agent = Agent(self.checked)
+        reorganiser = self._new_reorganiser(agent)
+        reorganiser.set_values(row.values)
+        return self.learnt_text(rows, learnt_values(agent, self.knobs))
 
     def learnt_text(self, rows: list[EpisodeRow],
                     values: dict[tuple[str, str, str | None], Any]) -> str:
@@ -269,8 +310,11 @@ class Reorganisation:
         if len(rows) >= self.settings.episodes:
             print(f"{len(rows)} episode(s) already finished in {self.out}: nothing to play",
                   file=stdout, flush=True)
-            if rows and not (self.out / BEST_FILE).exists():
-                self._write_best(rows)  # a run finished before best.yaml existed
+            if rows:
+                home = self._home(rows)
+                if home is not None and home is not rows[-1]:
+                    self._write_reverted(rows, home)  # finished before learnt.yaml went back
+                self._write_best(rows)  # best.yaml and run.json, as the rows say
             return rows
         if rows:
             print(f"resuming after episode {rows[-1].episode} ({len(rows)} finished)",
@@ -292,15 +336,14 @@ class Reorganisation:
         """The values the next episode starts from (empty: the spec's own): where the last
         ended, or with the section's ``revert`` the best episode's after a bad last one; under
         ``walk: episodes``, one e-coli step from there (:mod:`~pct_core.reorganisation.between`)."""
-        revert = self.section.revert
-        above, below = (revert.above, revert.below) if revert is not None else (None, None)
-        start = start_row(rows, above, below)
+        start = self._home(rows)
         if start is None:
             return {}
         between = self.section.walk == "episodes"
-        if above is not None and start is not rows[-1]:
+        revert = self.section.revert
+        if revert is not None and start is not rows[-1]:
             print(f"episode {rows[-1].episode}'s intrinsic error {rows[-1].intrinsic_error:.4g}"
-                  f" is above {above:g} x the best's ({start.intrinsic_error:.4g}): episode "
+                  f" is above {revert.above:g} x the best's ({start.intrinsic_error:.4g}): episode "
                   f"{len(rows)} {'steps' if between else 'starts'} from episode "
                   f"{start.episode}'s values", file=stdout, flush=True)
         if between:

@@ -695,10 +695,11 @@ class ReorganisationRevert(StrictModel):
     A walk that slips off good values onto a plateau (an actuator that never moves, so no
     change of the walk's parameters changes the error) wanders there at random for many
     episodes: there is no gradient to follow off it. Reverting puts it back where it played
-    best, and it walks on from there. Only the run's own intrinsic errors (the
-    ``intrinsic_error`` column of ``reorganise.csv``) enter it, no score; an episode that
-    measured no step is never the best. `pct eval --agent reorganising` plays each episode
-    without a run before it, from the spec's values.
+    best, and it walks on from there; a run whose last episode it rejects writes the best's
+    values to ``learnt.yaml`` too, where the walk goes on from. Only the run's own intrinsic
+    errors (the ``intrinsic_error`` column of ``reorganise.csv``) enter it, no score; an
+    episode that measured no step is never the best. `pct eval --agent reorganising` plays
+    each episode without a run before it, from the spec's values.
 
     ``below`` goes back only to a best point that was itself good: a walk whose best episode
     so far is on the plateau too (an error below the plateau's by luck, never near the

@@ -8,6 +8,8 @@
   moves its weight;
 - a run resumes after its last finished episode and ends as an uninterrupted one does, its
   best point too (a run written before the ``measured`` column included);
+- after a last episode that ``revert`` rejects, learnt.yaml holds the best's values, where
+  the walk goes on from;
   its learnt spec is a copy that `pct eval` plays;
 - a gate's ``outside`` weight counts the closed steps at that weight (0: as without it);
 - ``settle`` slows the walk after episodes below its threshold, reading no reward, and
@@ -885,6 +887,29 @@ def test_a_reverting_run_reverts_and_resumes_as_an_uninterrupted_one(tmp_path, r
     reverted = start_row(whole[:2], 1.0001)
     assert reverted is not None and reverted.episode == 0  # episode 1 was worse than 0 ...
     assert whole[2].values != free[2].values  # ... so episode 2 started elsewhere
+
+
+def test_learnt_yaml_is_where_the_walk_goes_on_from_after_a_revert(tmp_path, registry):
+    # above 1.0001: episode 1 measures worse than episode 0 (the test above), so after two
+    # episodes the walk goes back to episode 0's values, and learnt.yaml says so
+    spec = spec_file(tmp_path, SECTION + "  revert: {above: 1.0001}\n", "revert.yaml")
+    out = tmp_path / "two"
+    rows = Reorganisation(settings(spec, out, 2), registry).run()
+    home = start_row(rows, 1.0001)
+    assert home is not None and home.episode == 0 and rows[1].values != rows[0].values
+    learnt = load_spec(out / LEARNT_FILE).spec
+    for name, value in rows[0].values.items():
+        assert learnt.units[name.split(".")[0]].gain == value  # episode 0's, not the last
+    assert (out / LEARNT_FILE).read_text().startswith("# The walk went back: episode 1's ")
+    assert (out / LEARNT_FILE).read_text().split("\n", 1)[1] == \
+        (out / BEST_FILE).read_text().split("\n", 1)[1]  # the best point's values
+    assert json.loads((out / RUN_FILE).read_text())["learnt_episode"] == 0
+    # a run that wrote the last episode's values (before this rule) gets them mended when
+    # its command is run again, and nothing else changes
+    before = {name: (out / name).read_text() for name in (CSV_FILE, LEARNT_FILE, BEST_FILE)}
+    (out / LEARNT_FILE).write_text("# the last episode's values\n", encoding="utf-8")
+    assert Reorganisation(settings(spec, out, 2), registry).run() == rows
+    assert {name: (out / name).read_text() for name in before} == before
 
 
 @pytest.mark.parametrize(("revert", "key"), [("{above: 0.5}", "above"),

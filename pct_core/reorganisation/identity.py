@@ -1,0 +1,87 @@
+"""Which ``reorganisation:`` section a `pct reorganise` directory was written for.
+
+A run's ``run.json`` records a hash of the section, so that a different section is refused
+rather than resumed into the same directory. Earlier runs (0.2, and 0.3 until this module)
+hashed the section with every key at its value, defaults included. A release that adds a key
+(with a default that plays as before) then changed the hash of every section, and a directory
+written by the earlier release was refused as another run, though nothing the user wrote had
+changed.
+
+:func:`section_hash` hashes only the keys set to something other than their default, which a
+new key leaves alone (and writing a default out, e.g. ``tumble: rises``, is the same run as
+leaving it out). A directory recorded the old way is recognised by :func:`matches_legacy`:
+today's full dump, with up to :data:`MAX_LEGACY_KEYS` of its keys that hold their defaults
+left out, hashes as it did. A default never changes what a section does, so such a match is
+the same section.
+"""
+
+from __future__ import annotations
+
+import copy
+import hashlib
+import json
+from collections.abc import Iterator
+from itertools import combinations
+from typing import Any
+
+from pydantic import BaseModel
+
+MAX_LEGACY_KEYS = 4
+"""At most this many keys added since the run was written (each at its default) are left out
+when a directory recorded the old way is matched: a handful per release, and the search stays
+a few thousand hashes."""
+
+Path = tuple[str, ...]
+
+
+def _digest(data: Any) -> str:
+    return hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()[:16]
+
+
+def section_hash(section: BaseModel) -> str:
+    """The hash of the keys ``section`` sets to something other than their defaults."""
+    return _digest(section.model_dump(mode="json", exclude_defaults=True))
+
+
+def legacy_hash(section: BaseModel) -> str:
+    """The hash earlier runs recorded: every key, defaults included (None left out)."""
+    return _digest(section.model_dump(mode="json", exclude_none=True))
+
+
+def _default_paths(model: BaseModel, prefix: Path = ()) -> Iterator[Path]:
+    """The keys of ``model`` (nested sections included) that hold their non-None defaults."""
+    for name, info in type(model).model_fields.items():
+        value = getattr(model, name)
+        if isinstance(value, BaseModel):
+            yield from _default_paths(value, (*prefix, name))
+        elif value is not None and not info.is_required() and \
+                value == info.get_default(call_default_factory=True):
+            yield (*prefix, name)
+
+
+def _without(data: dict[str, Any], paths: tuple[Path, ...]) -> dict[str, Any]:
+    trimmed = copy.deepcopy(data)
+    for path in paths:
+        node = trimmed
+        for key in path[:-1]:
+            node = node.get(key, {}) if isinstance(node, dict) else {}
+        if isinstance(node, dict):
+            node.pop(path[-1], None)
+    return trimmed
+
+
+def matches_legacy(section: BaseModel, recorded: object) -> bool:
+    """Whether ``recorded``, a hash of the old form, is ``section``'s as an earlier release
+    dumped it: the full dump with some keys that hold their defaults not yet there."""
+    if not isinstance(recorded, str):
+        return False
+    full = section.model_dump(mode="json", exclude_none=True)
+    paths = list(_default_paths(section))
+    for count in range(min(len(paths), MAX_LEGACY_KEYS) + 1):
+        for left_out in combinations(paths, count):
+            if _digest(_without(full, left_out)) == recorded:
+                return True
+    return False
+
+
+__all__ = ["MAX_LEGACY_KEYS", "legacy_hash", "matches_legacy", "section_hash"]
