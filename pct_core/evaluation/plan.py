@@ -27,7 +27,8 @@ from pct_core.evaluation.protocols import (
 from pct_core.games import game_of
 from pct_core.plugins.registry import PluginRegistry, load_plugins
 from pct_core.spec.load import LoadedSpec, load_spec, parse_spec
-from pct_core.spec.model import ONE_AXIS_KEYS, EnvSpec, RunSpec
+from pct_core.spec.model import ONE_AXIS_KEYS, EnvSpec, ReorganisationSpec, RunSpec
+from pct_core.spec.section_hash import matches_legacy
 from pct_core.spec.yaml_lines import LocatedData
 
 _NOT_BEHAVIOUR = {"name", "description", "run", "tune", "reorganisation"}
@@ -50,6 +51,18 @@ class EvalPlan:
     max_frames: int | None
     agent: str = "hierarchy"
     """What picks the actions: a name in :data:`pct_core.evaluation.agents.AGENT_KINDS`."""
+    section_in_hash: bool = False
+    """Whether ``spec_hash`` mixes in the ``reorganisation:`` section (the reorganising
+    agent plays it)."""
+
+    def is_earlier_hash(self, recorded: object) -> bool:
+        """Whether ``recorded`` is this plan's spec hash as an earlier release wrote it: one
+        that mixed in the section with every key at its value, where the keys added since
+        hold their defaults (:mod:`pct_core.spec.section_hash`)."""
+        if not self.section_in_hash or "reorganisation" not in self.spec_data:
+            return False
+        section = ReorganisationSpec.model_validate(self.spec_data["reorganisation"])
+        return matches_legacy(section, recorded, prefix=spec_hash(self.spec_data))
 
     @property
     def env_id(self) -> str:

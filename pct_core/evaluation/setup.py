@@ -6,8 +6,6 @@ evaluation the same way.
 
 from __future__ import annotations
 
-import hashlib
-import json
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
@@ -21,6 +19,7 @@ from pct_core.evaluation.protocols import PROTOCOLS
 from pct_core.play.reorganise import ReorganisingAgent
 from pct_core.plugins.registry import PluginRegistry
 from pct_core.spec.load import LoadedSpec, load_spec
+from pct_core.spec.section_hash import digest, section_text
 
 
 def plan_of(source: str, agent: str, protocol: str, *, seed: int | None,
@@ -51,7 +50,8 @@ def plan_of(source: str, agent: str, protocol: str, *, seed: int | None,
 
 def reorganising_plan(plan: EvalPlan, checked: Any) -> EvalPlan:
     """``plan`` for the reorganising agent: its section is checked and joins the spec hash
-    (it changes how the episodes play)."""
+    (it changes how the episodes play), by the keys it sets away from their defaults
+    (:mod:`pct_core.spec.section_hash`)."""
     if checked.spec.reorganisation is None:
         raise UsageError(f"{plan.spec_file}: --agent {REORGANISING} needs a reorganisation: "
                          "section (see docs/reorganisation.md)")
@@ -59,9 +59,8 @@ def reorganising_plan(plan: EvalPlan, checked: Any) -> EvalPlan:
         ReorganisingAgent(checked)
     except ValueError as exc:
         raise UsageError(f"{plan.spec_file}: reorganisation: {exc}") from None
-    section = json.dumps(plan.spec_data["reorganisation"], sort_keys=True)
-    mixed = hashlib.sha256((plan.spec_hash + section).encode()).hexdigest()[:16]
-    return replace(plan, agent=REORGANISING, spec_hash=mixed)
+    mixed = digest(plan.spec_hash + section_text(checked.spec.reorganisation))
+    return replace(plan, agent=REORGANISING, spec_hash=mixed, section_in_hash=True)
 
 
 def default_out(plan: EvalPlan) -> Path:

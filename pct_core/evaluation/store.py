@@ -228,6 +228,8 @@ class ResultsDir:
 def check_same_evaluation(path: Path, manifest: dict[str, Any], plan: EvalPlan) -> None:
     """Raise a one-line UsageError unless ``manifest`` (of ``path``) records ``plan``'s evaluation."""
     recorded = {key: manifest.get(key, IDENTITY_DEFAULTS.get(key)) for key in plan.identity()}
+    if recorded != plan.identity() and plan.is_earlier_hash(recorded.get("spec_hash")):
+        recorded["spec_hash"] = plan.spec_hash  # an earlier release's hash of the same section
     if recorded != plan.identity():
         raise UsageError(f"--out {path}: holds another evaluation "
                          f"({_describe_difference(recorded, plan.identity())}); "

@@ -54,9 +54,9 @@ from pct_core.play.reorganise import play_reorganising, switch_units
 from pct_core.plugins.registry import PluginRegistry, load_plugins
 from pct_core.reorganisation.best import best_row, start_row
 from pct_core.reorganisation.between import next_values
-from pct_core.reorganisation.identity import matches_legacy, section_hash
 from pct_core.reorganisation.settle import rate_factor
 from pct_core.spec.load import LoadedSpec, load_spec
+from pct_core.spec.section_hash import matches_legacy, section_hash
 from pct_core.tuning.spec_text import format_number, replace_values
 
 MAX_RUN_BYTES = 16 * 1024 * 1024

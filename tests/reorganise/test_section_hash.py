@@ -1,4 +1,5 @@
-"""Which section a `pct reorganise` directory holds (pct_core.reorganisation.identity).
+"""Which section a results directory holds (pct_core.spec.section_hash): `pct reorganise`'s
+run directory and `pct eval --agent reorganising`'s results directory.
 
 - the recorded hash counts only the keys set away from their defaults: a key written at its
   default is the same run as one left out, so a release that adds a key with a default does
@@ -7,7 +8,9 @@
   keys added since hold their defaults, and continues; a different section is still refused
   in one line;
 - the real emulator: a finished run recorded the earlier way runs again as "nothing to play",
-  and its run.json is then written the new way.
+  and its run.json is then written the new way;
+- a reorganising evaluation recorded the earlier way is the same evaluation, another
+  section's is refused in one line.
 """
 
 from __future__ import annotations
@@ -18,14 +21,15 @@ from pathlib import Path
 import pytest
 from support import HIERARCHIES, one_line_error, pct_inprocess
 
-from pct_core.reorganisation.identity import (
-    _digest,
-    legacy_hash,
-    matches_legacy,
-    section_hash,
-)
+from pct_core.errors import UsageError
+from pct_core.evaluation.agents import REORGANISING
+from pct_core.evaluation.plan import spec_hash
+from pct_core.evaluation.setup import plan_of
+from pct_core.evaluation.store import check_same_evaluation
+from pct_core.plugins.registry import load_plugins
 from pct_core.reorganisation.session import RUN_FILE
 from pct_core.spec.model import ReorganisationSpec
+from pct_core.spec.section_hash import digest, legacy_text, matches_legacy, section_hash
 
 SECTION = {"units": ["distance", "press"], "parameters": {"gain": {"low": 0.005, "high": 20.0}},
            "rate": 0.2, "seed": 3, "gate": {"signal": "steps_to_landing", "below": 1.5}}
@@ -35,7 +39,8 @@ def _section(**extra: object) -> ReorganisationSpec:
     return ReorganisationSpec.model_validate({**SECTION, **extra})
 
 
-def _as_released_without(section: ReorganisationSpec, *paths: tuple[str, ...]) -> str:
+def _as_released_without(section: ReorganisationSpec, *paths: tuple[str, ...],
+                         prefix: str = "") -> str:
     """The old-form hash a release that did not yet have the keys ``paths`` recorded."""
     data = section.model_dump(mode="json", exclude_none=True)
     for path in paths:
@@ -43,7 +48,7 @@ def _as_released_without(section: ReorganisationSpec, *paths: tuple[str, ...]) -
         for key in path[:-1]:
             node = node[key]
         del node[path[-1]]
-    return _digest(data)
+    return digest(prefix + json.dumps(data, sort_keys=True))
 
 
 def test_a_key_written_at_its_default_is_the_same_section():
@@ -54,14 +59,14 @@ def test_a_key_written_at_its_default_is_the_same_section():
 
 def test_an_earlier_release_s_hash_is_recognised_when_the_new_keys_hold_their_defaults():
     section = _section()
-    assert matches_legacy(section, legacy_hash(section))  # written by the last release
+    assert matches_legacy(section, digest(legacy_text(section)))  # written by the last release
     # a release before walk and the gate's outside existed
     assert matches_legacy(section, _as_released_without(section, ("walk",),
                                                         ("gate", "outside")))
     # a section that set one of those keys away from its default is another section
     walking = _section(walk="episodes")
     assert not matches_legacy(walking, _as_released_without(section, ("walk",)))
-    assert not matches_legacy(_section(rate=0.3), legacy_hash(section))
+    assert not matches_legacy(_section(rate=0.3), digest(legacy_text(section)))
     assert not matches_legacy(section, None) and not matches_legacy(section, ["a", "list"])
 
 
@@ -96,3 +101,24 @@ def test_a_finished_run_recorded_the_earlier_way_runs_again_and_is_rewritten(tmp
     refused = pct_inprocess(*command, timeout=300)
     assert "holds another reorganisation run" in one_line_error(refused)
     assert json.loads((out / RUN_FILE).read_text(encoding="utf-8"))["identity"] == identity
+
+
+def test_a_reorganising_evaluation_recorded_the_earlier_way_is_the_same_evaluation(tmp_path):
+    registry = load_plugins()
+    spec = tmp_path / "breakout-reorg.yaml"
+    spec.write_text((HIERARCHIES / "breakout.yaml").read_text(encoding="utf-8") + REORG,
+                    encoding="utf-8")
+    plan, _ = plan_of(str(spec), REORGANISING, "paper", seed=0, max_frames=FRAMES, force=False,
+                      registry=registry)
+    assert plan.section_in_hash
+    base = spec_hash(plan.spec_data)  # the spec without the section
+    earlier = dict(plan.identity(), spec_hash=_as_released_without(
+        _section(), ("walk",), ("gate", "outside"), prefix=base))
+    check_same_evaluation(tmp_path, earlier, plan)  # the same evaluation: no error
+    other = dict(earlier, spec_hash=_as_released_without(_section(rate=0.3), ("walk",),
+                                                         prefix=base))
+    with pytest.raises(UsageError, match="holds another evaluation"):
+        check_same_evaluation(tmp_path, other, plan)
+    hierarchy, _ = plan_of(str(spec), "hierarchy", "paper", seed=0, max_frames=FRAMES,
+                           force=False, registry=registry)
+    assert not hierarchy.is_earlier_hash(earlier["spec_hash"])  # the section is not its
