@@ -262,6 +262,9 @@ def main() -> int:
                         help="the section's settle, as YAML: e.g. '{below: 5, episodes: 0.5}' "
                         "(each episode's rate / (1 + k / episodes), k the episodes in a row "
                         "whose intrinsic error was below 5)")
+    parser.add_argument("--at-bounds", choices=("clip", "reflect"), default="clip",
+                        help="the section's at_bounds: a step past a bound is clipped "
+                        "(default) or reflected back inside")
     parser.add_argument("--tumble", choices=("rises", "unless_falls"), default="rises",
                         help="the section's tumble: when the measure rose (default), or "
                         "unless it fell (a flat measure tumbles too)")
@@ -324,6 +327,7 @@ def main() -> int:
                         + (f"-{args.gate_name}" if args.gate else "")
                         + (f"-settle{settle_label(args.settle)}" if args.settle else "")
                         + (f"-tumble-{args.tumble}" if args.tumble != "rises" else "")
+                        + ("-reflect" if args.at_bounds == "reflect" else "")
                         + ("-between" if args.walk == "episodes" else "")
                         + (f"-revert{args.revert:g}" if args.revert is not None else "")
                         + (f"b{args.revert_below:g}" if args.revert_below is not None else "")
@@ -342,6 +346,7 @@ def main() -> int:
         parameters=WEIGHTS if args.start == "inputs" else GAINS) \
         + (f"  settle: {args.settle}\n" if args.settle else "") \
         + (f"  tumble: {args.tumble}\n" if args.tumble != "rises" else "") \
+        + (f"  at_bounds: {args.at_bounds}\n" if args.at_bounds != "clip" else "") \
         + (f"  walk: {args.walk}\n" if args.walk != "play" else "") \
         + (f"  revert: {{above: {args.revert:g}"
            + (f", below: {args.revert_below:g}" if args.revert_below is not None else "")
@@ -367,7 +372,7 @@ def main() -> int:
                      "error_scale": args.error_scale, "reference": args.reference,
                      "together": args.together, "error_of": args.error_of,
                      "measure": args.measure, "gate": args.gate, "settle": args.settle,
-                     "tumble": args.tumble, "revert": args.revert,
+                     "tumble": args.tumble, "at_bounds": args.at_bounds, "revert": args.revert,
                      "revert_below": args.revert_below, "walk": args.walk,
                      "walk_seed": args.walk_seed, "units": list(args.units),
                      "inputs": args.inputs}

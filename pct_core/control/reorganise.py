@@ -25,7 +25,9 @@ steps each group takes one e-coli step in its own parameter space
 - it moves ``rate * d / (d + error_scale)`` along its direction, ``d`` the error above the
   intrinsic ``reference`` (the error: the root of the measure, or the absolute measure
   itself), so the step grows with the error and a group at its reference rests; clipped
-  into its bounds; a move that a bound stops entirely is a tumble too.
+  into its bounds, a move that a bound stops entirely being a tumble too (with
+  ``at_bounds: reflect``: reflected off a bound, that component of its direction turned
+  back, so a walk does not slide along a bound).
 
 Nothing but the units' errors enters it: the reorganiser never sees a score, a reward
 or a life count (it is given the hierarchy, not the game). Every random draw comes from
@@ -143,6 +145,21 @@ def random_heading(rng: np.random.Generator, size: int) -> np.ndarray:
         norm = float(np.linalg.norm(vector))
         if norm > 1e-12:
             return vector / norm
+
+
+def bounded_move(spec: ReorganisationSpec, x: np.ndarray, heading: np.ndarray, size: float,
+                 low: np.ndarray, high: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``x`` moved ``size`` along ``heading`` and kept in ``[low, high]``, and the heading
+    on from there. ``at_bounds: clip``: the move clipped, the heading kept. ``reflect``: a
+    coordinate that would pass a bound comes back inside by as much as it overshot, and that
+    component of the heading turns back, so the walk bounces off the bound rather than
+    resting on it (a step longer than the whole range ends at the far bound)."""
+    target = x + size * heading
+    if spec.at_bounds == "clip":
+        return np.clip(target, low, high), heading
+    below, above = target < low, target > high
+    reflected = np.where(below, 2.0 * low - target, np.where(above, 2.0 * high - target, target))
+    return np.clip(reflected, low, high), np.where(below | above, -heading, heading)
 
 
 def no_progress(spec: ReorganisationSpec, measure: float, last: float) -> bool:
@@ -381,7 +398,8 @@ class Reorganiser:
                 walk.tumbles += 1
             walk.last = measure
             size = step_length(spec, self._rate, measure)
-            moved = np.clip(walk.x + size * walk.direction, walk.low, walk.high)
+            moved, walk.direction = bounded_move(spec, walk.x, walk.direction, size, walk.low,
+                                                 walk.high)
             if size > 0.0 and np.array_equal(moved, walk.x):  # a bound stops it: tumble
                 walk.direction = self._heading(len(walk.knobs))
                 walk.tumbles += 1

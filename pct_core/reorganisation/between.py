@@ -15,7 +15,8 @@ CSV's ``error.<group>``):
 - the next episode's values are the ones it steps from moved ``rate * d / (d +
   error_scale)`` along the heading (``d`` the error above the intrinsic ``reference``, of
   the episode it steps from; ``rate`` times the ``settle`` factor), clipped into the
-  bounds; a move that a bound stops entirely draws a new heading and moves along that.
+  bounds; a move that a bound stops entirely draws a new heading and moves along that (with
+  ``at_bounds: reflect``: reflected off a bound, the heading's component turned back).
 
 Every draw comes from a generator seeded by ``(walk seed, episode, 1)``. The next values are
 computed from the rows of ``reorganise.csv`` alone, replaying every decision from the first
@@ -30,7 +31,13 @@ from typing import Protocol
 
 import numpy as np
 
-from pct_core.control.reorganise import Knob, no_progress, random_heading, step_length
+from pct_core.control.reorganise import (
+    Knob,
+    bounded_move,
+    no_progress,
+    random_heading,
+    step_length,
+)
 from pct_core.reorganisation.best import Reverting, start_row
 from pct_core.reorganisation.settle import rate_factor
 from pct_core.spec.model import ReorganisationSpec
@@ -70,10 +77,11 @@ def next_values(section: ReorganisationSpec, groups: Mapping[str, Sequence[Knob]
             x = np.array([k.coordinate(base.values[k.name]) for k in knobs])
             low = np.array([k.bounds()[0] for k in knobs])
             high = np.array([k.bounds()[1] for k in knobs])
-            moved = np.clip(x + size * headings[group], low, high)
+            moved, headings[group] = bounded_move(section, x, headings[group], size, low, high)
             if size > 0.0 and np.array_equal(moved, x):  # a bound stops it: a new heading
                 headings[group] = random_heading(rng, len(knobs))
-                moved = np.clip(x + size * headings[group], low, high)
+                moved, headings[group] = bounded_move(section, x, headings[group], size, low,
+                                                      high)
             for k, knob in enumerate(knobs):
                 if moved[k] != x[k]:  # a value that did not move stays as written
                     sign = math.copysign(1.0, base.values[knob.name])

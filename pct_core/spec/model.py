@@ -857,6 +857,12 @@ reorganisation:
         "tumbles at every such step. A measure that moves with the game while the walk's "
         "parameters change nothing (Pong's gated error while the paddle stands still rises "
         "every other step) tumbles alike under both. The step size is the same.")
+    at_bounds: Literal["clip", "reflect"] = Field(
+        "clip", description="What a step does that would take a parameter past its bounds: "
+        "`clip` stops the value at the bound (the walk may then slide along it; a step the "
+        "bounds stop entirely draws a new heading), `reflect` bounces it back inside by as "
+        "much as it overshot and turns that component of the heading back, so a walk whose "
+        "measure is flat (a plateau) is not pinned at a bound.")
     settle: ReorganisationSettle | None = Field(
         None, description="Slow the walk down while it plays well: each "
         "episode of `pct reorganise` steps at `rate / (1 + k / episodes)`, k counting the "

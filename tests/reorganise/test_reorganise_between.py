@@ -3,7 +3,8 @@
 - the maths (:func:`next_values`, on rows written by hand): the first step draws a heading,
   one after a fall keeps it, one after a rise tumbles; the step is ``rate * d / (d +
   error_scale)`` long in the walk's space, from the episode stepped from (the best, after a
-  revert); a bound that stops a move draws a heading that moves;
+  revert); a bound that stops a move draws a heading that moves; with ``at_bounds:
+  reflect`` a move bounces off a bound (a property test) and the walk turns back;
 - on the real emulator: an episode plays the values it started with (nothing moves during
   play), the next starts one step away, a resumed run is the uninterrupted one, and the walk
   reads no reward (the same run with the reward zeroed learns the same values);
@@ -17,10 +18,12 @@ import math
 import gymnasium as gym
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from support import HIERARCHIES, one_line_error, pct_inprocess
 
 from pct_core.binding.check import load_checked_spec
-from pct_core.control.reorganise import Knob
+from pct_core.control.reorganise import Knob, bounded_move
 from pct_core.reorganisation.between import next_values
 from pct_core.reorganisation.session import EpisodeRow, Reorganisation, ReorganiseSettings
 from pct_core.spec.model import ReorganisationRevert
@@ -127,15 +130,52 @@ def test_a_bound_that_stops_a_move_draws_a_heading_that_moves(section):
     pytest.fail("no seed of 50 drew a heading out of both bounds")
 
 
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.tuples(st.floats(-5, 5), st.floats(-1, 1)), min_size=1, max_size=4),
+       st.floats(0.0, 20.0))
+def test_a_reflected_move_stays_inside_and_turns_back_what_it_bounced(section, points, size):
+    x = np.clip(np.array([p for p, _ in points]), -1.0, 1.0)
+    heading = np.array([h for _, h in points])
+    low, high = np.full(len(x), -1.0), np.full(len(x), 1.0)
+    reflect = section.model_copy(update={"at_bounds": "reflect"})
+    moved, turned = bounded_move(reflect, x, heading, size, low, high)
+    assert np.all(moved >= low) and np.all(moved <= high)
+    inside = np.abs(x + size * heading) <= 1.0
+    assert np.allclose(moved[inside], (x + size * heading)[inside])  # unbounced: a plain step
+    assert np.array_equal(turned, np.where(inside, heading, -heading))
+    clipped, kept = bounded_move(section, x, heading, size, low, high)  # the default: clip
+    assert np.array_equal(clipped, np.clip(x + size * heading, low, high))
+    assert kept is heading
+
+
+def test_with_reflect_the_walk_between_episodes_bounces_off_a_bound(section):
+    reflect = section.model_copy(update={"at_bounds": "reflect"})
+    at_bound = {"distance.gain": 20.0, "press.gain": 1.0}
+    for seed in range(50):  # a seed whose first heading points past distance's upper bound
+        rows = [_row(0, 11.0, at_bound)]
+        free = next_values(section, _knobs(high=1e6), rows, seed=seed)
+        if free["distance.gain"] > 20.0:
+            bounced = next_values(reflect, _knobs(), rows, seed=seed)
+            over = math.log(free["distance.gain"]) - math.log(20.0)
+            assert math.log(bounced["distance.gain"]) == pytest.approx(math.log(20.0) - over)
+            assert bounced["press.gain"] == pytest.approx(free["press.gain"])
+            # a fall keeps the heading, turned back in distance: the next step goes down too
+            rows.append(_row(1, 6.0, bounced))
+            after = next_values(reflect, _knobs(), rows, seed=seed)
+            assert after["distance.gain"] < bounced["distance.gain"]
+            return
+    pytest.fail("no seed of 50 drew a heading past distance's bound")
+
+
 class ZeroReward(gym.RewardWrapper):
     def reward(self, reward):  # noqa: ANN001, ANN201 - gymnasium's signature
         return 0.0
 
 
 def _run(spec, out, episodes, wrapper=None):
-    settings = ReorganiseSettings(spec=str(spec), protocol="paper", episodes=episodes, out=out,
-                                  seed=1000, max_frames=FRAMES)
-    return Reorganisation(settings, env_wrapper=wrapper).run()
+    run = ReorganiseSettings(spec=str(spec), protocol="paper", episodes=episodes, out=out,
+                             seed=1000, max_frames=FRAMES)
+    return Reorganisation(run, env_wrapper=wrapper).run()
 
 
 @pytest.mark.slow(seconds=12)
