@@ -175,8 +175,7 @@ class Reorganisation:
                                  "pct reorganise directory (choose another --out)")
             return []
         try:
-            recorded = parse_json(read_text_file(run_file, kind="run file", pipes=False,
-                                                 limit=MAX_RUN_BYTES))["identity"]
+            recorded = self._recorded_run()["identity"]
         except (InputFileError, ValueError, KeyError, TypeError) as exc:
             raise UsageError(f"--out {self.out}: unreadable {RUN_FILE} "
                              f"({' '.join(str(exc).split())})") from None
@@ -194,6 +193,11 @@ class Reorganisation:
             raise UsageError(f"--out {self.out} holds another reorganisation run (it differs "
                              f"in: {', '.join(differs)}); choose another --out")
         return read_rows(csv_file, self.names, self.groups) if csv_file.exists() else []
+
+    def _recorded_run(self) -> Any:
+        """``run.json`` as written (InputFileError, ValueError when it cannot be read)."""
+        return parse_json(read_text_file(self.out / RUN_FILE, kind="run file", pipes=False,
+                                         limit=MAX_RUN_BYTES))
 
     def _write(self, rows: list[EpisodeRow], values: dict[tuple[str, str, str | None], Any]
                ) -> None:
@@ -230,16 +234,17 @@ class Reorganisation:
                   "on from; a score played no part in the choice.\n")
         write_atomic(self.out / LEARNT_FILE, header + self.values_text(rows, home))
 
-    def _write_best(self, rows: list[EpisodeRow]) -> None:
+    def _write_best(self, rows: list[EpisodeRow], command: str | None = None) -> None:
         """``best.yaml`` from the rows (none if no episode measured a step) and ``run.json``
-        saying which episode it comes from."""
+        saying which episode it comes from (and ``command``, default this run's)."""
         best = best_row(rows)
         if best is not None:
             write_atomic(self.out / BEST_FILE, self.best_text(rows, best))
         home = self._home(rows)
         write_atomic(self.out / RUN_FILE, json.dumps(
             {"identity": self.identity(), "spec": self.settings.spec,
-             "command": self.settings.command, "best": best_summary(best),
+             "command": self.settings.command if command is None else command,
+             "best": best_summary(best),
              "learnt_episode": None if home is None else home.episode},
             indent=2) + "\n")
 
@@ -314,7 +319,10 @@ class Reorganisation:
                 home = self._home(rows)
                 if home is not None and home is not rows[-1]:
                     self._write_reverted(rows, home)  # finished before learnt.yaml went back
-                self._write_best(rows)  # best.yaml and run.json, as the rows say
+                recorded = self._recorded_run()  # read by finished() a moment ago
+                command = recorded.get("command") if isinstance(recorded, dict) else None
+                # best.yaml and run.json as the rows say, the run's own command kept
+                self._write_best(rows, command if isinstance(command, str) else None)
             return rows
         if rows:
             print(f"resuming after episode {rows[-1].episode} ({len(rows)} finished)",

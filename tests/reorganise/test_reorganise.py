@@ -22,6 +22,7 @@ from __future__ import annotations
 import csv
 import json
 import math
+from dataclasses import replace
 from pathlib import Path
 
 import gymnasium as gym
@@ -907,9 +908,12 @@ def test_learnt_yaml_is_where_the_walk_goes_on_from_after_a_revert(tmp_path, reg
     # a run that wrote the last episode's values (before this rule) gets them mended when
     # its command is run again, and nothing else changes
     before = {name: (out / name).read_text() for name in (CSV_FILE, LEARNT_FILE, BEST_FILE)}
+    command = json.loads((out / RUN_FILE).read_text())["command"]
     (out / LEARNT_FILE).write_text("# the last episode's values\n", encoding="utf-8")
-    assert Reorganisation(settings(spec, out, 2), registry).run() == rows
+    again = replace(settings(spec, out, 2), command="pct reorganise (run again)")
+    assert Reorganisation(again, registry).run() == rows
     assert {name: (out / name).read_text() for name in before} == before
+    assert json.loads((out / RUN_FILE).read_text())["command"] == command  # the run's own
 
 
 @pytest.mark.parametrize(("revert", "key"), [("{above: 0.5}", "above"),
