@@ -36,8 +36,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "spec's reorganisation: section names change their parameters by e-coli steps driven "
         "by their own error (no score, reward or life signal), carrying the learnt values "
         "from one episode to the next. Writes DIR/reorganise.csv (a row per episode) and "
-        "DIR/learnt.yaml (the spec with the values the last episode ended with; the original is "
-        "untouched) and DIR/best.yaml (the values of the episode of lowest intrinsic error), "
+        "DIR/learnt.yaml (the spec with the values the last episode ended with, or with "
+        "revert: after an episode it rejects, the best's, where the walk goes on from; the "
+        "original is untouched) and DIR/best.yaml (the values of the episode of lowest "
+        "intrinsic error), "
         "which pct eval plays. Running the same command again continues after the last finished "
         "episode. See docs/reorganisation.md.")
     p.add_argument("spec", metavar="SPEC", help="hierarchy YAML file with a reorganisation: "
