@@ -61,7 +61,10 @@ class EvalPlan:
         hold their defaults (:mod:`pct_core.spec.section_hash`)."""
         if not self.section_in_hash or "reorganisation" not in self.spec_data:
             return False
-        section = ReorganisationSpec.model_validate(self.spec_data["reorganisation"])
+        try:
+            section = ReorganisationSpec.model_validate(self.spec_data["reorganisation"])
+        except ValueError:  # not a section this release reads back: not the same evaluation
+            return False
         return matches_legacy(section, recorded, prefix=spec_hash(self.spec_data))
 
     @property

@@ -32,7 +32,8 @@ MAX_LEGACY_KEYS = 4
 when a directory recorded the old way is matched: a handful per release, and the search stays
 a few thousand hashes."""
 
-Path = tuple[str, ...]
+KeyPath = tuple[str, ...]
+"""A key inside the section: ("gate", "outside")."""
 
 
 def digest(text: str) -> str:
@@ -54,13 +55,7 @@ def section_hash(section: BaseModel) -> str:
     return digest(section_text(section))
 
 
-def legacy_text(section: BaseModel) -> str:
-    """The section as earlier releases hashed it: every key, defaults included (None left
-    out), as JSON."""
-    return _text(section.model_dump(mode="json", exclude_none=True))
-
-
-def _default_paths(model: BaseModel, prefix: Path = ()) -> Iterator[Path]:
+def _default_paths(model: BaseModel, prefix: KeyPath = ()) -> Iterator[KeyPath]:
     """The keys of ``model`` (nested sections included) that hold their non-None defaults."""
     for name, info in type(model).model_fields.items():
         value = getattr(model, name)
@@ -71,7 +66,7 @@ def _default_paths(model: BaseModel, prefix: Path = ()) -> Iterator[Path]:
             yield (*prefix, name)
 
 
-def _without(data: dict[str, Any], paths: tuple[Path, ...]) -> dict[str, Any]:
+def _without(data: dict[str, Any], paths: tuple[KeyPath, ...]) -> dict[str, Any]:
     trimmed = copy.deepcopy(data)
     for path in paths:
         node = trimmed
@@ -83,9 +78,9 @@ def _without(data: dict[str, Any], paths: tuple[Path, ...]) -> dict[str, Any]:
 
 
 def legacy_texts(section: BaseModel) -> Iterator[str]:
-    """``section`` as an earlier release may have dumped it (:func:`legacy_text` first): its
-    full dump with up to :data:`MAX_LEGACY_KEYS` of the keys that hold their defaults left
-    out, as keys added since would be."""
+    """``section`` as an earlier release may have dumped it: first its full dump (every key,
+    defaults included, None left out), then that with up to :data:`MAX_LEGACY_KEYS` of the
+    keys that hold their defaults left out, as keys added since would be."""
     full = section.model_dump(mode="json", exclude_none=True)
     paths = list(_default_paths(section))
     for count in range(min(len(paths), MAX_LEGACY_KEYS) + 1):
@@ -101,5 +96,5 @@ def matches_legacy(section: BaseModel, recorded: object, prefix: str = "") -> bo
     return any(digest(prefix + text) == recorded for text in legacy_texts(section))
 
 
-__all__ = ["MAX_LEGACY_KEYS", "digest", "legacy_text", "legacy_texts", "matches_legacy",
-           "section_hash", "section_text"]
+__all__ = ["MAX_LEGACY_KEYS", "digest", "legacy_texts", "matches_legacy", "section_hash",
+           "section_text"]

@@ -29,7 +29,7 @@ from pct_core.evaluation.store import check_same_evaluation
 from pct_core.plugins.registry import load_plugins
 from pct_core.reorganisation.session import RUN_FILE
 from pct_core.spec.model import ReorganisationSpec
-from pct_core.spec.section_hash import digest, legacy_text, matches_legacy, section_hash
+from pct_core.spec.section_hash import digest, matches_legacy, section_hash
 
 SECTION = {"units": ["distance", "press"], "parameters": {"gain": {"low": 0.005, "high": 20.0}},
            "rate": 0.2, "seed": 3, "gate": {"signal": "steps_to_landing", "below": 1.5}}
@@ -59,14 +59,14 @@ def test_a_key_written_at_its_default_is_the_same_section():
 
 def test_an_earlier_release_s_hash_is_recognised_when_the_new_keys_hold_their_defaults():
     section = _section()
-    assert matches_legacy(section, digest(legacy_text(section)))  # written by the last release
+    assert matches_legacy(section, _as_released_without(section))  # by the last release
     # a release before walk and the gate's outside existed
     assert matches_legacy(section, _as_released_without(section, ("walk",),
                                                         ("gate", "outside")))
     # a section that set one of those keys away from its default is another section
     walking = _section(walk="episodes")
     assert not matches_legacy(walking, _as_released_without(section, ("walk",)))
-    assert not matches_legacy(_section(rate=0.3), digest(legacy_text(section)))
+    assert not matches_legacy(_section(rate=0.3), _as_released_without(section))
     assert not matches_legacy(section, None) and not matches_legacy(section, ["a", "list"])
 
 
