@@ -51,6 +51,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import hashlib
 import json
 import re
 import shlex
@@ -88,10 +89,14 @@ WEIGHTS = "weights: {low: -2.0, high: 2.0}"
 
 
 def pct(*args: str) -> float:
-    """Run one `pct` command (printed first); return its wall time in seconds."""
+    """Run one `pct` command (printed first); return its wall time in seconds. A command that
+    fails ends the script with one line naming it (its own message is on stderr above)."""
     print("$ pct " + shlex.join(args), flush=True)
     start = time.monotonic()
-    subprocess.run([PCT, *args], check=True, cwd=ROOT, stdout=subprocess.DEVNULL)
+    done = subprocess.run([PCT, *args], cwd=ROOT, stdout=subprocess.DEVNULL)
+    if done.returncode != 0:
+        raise SystemExit(f"pct {args[0]} failed (exit {done.returncode}): pct "
+                         + shlex.join(args))
     return time.monotonic() - start
 
 
@@ -220,7 +225,41 @@ def settle_label(text: str) -> str:
     return f"{settle['below']:g}x{settle['episodes']:g}"
 
 
-def main() -> int:
+def work_name(args: argparse.Namespace, error_label: str) -> str:
+    """The run's directory under ``--work``: every option that changes the walk or its start is
+    in it (an option at its default is left out), so that a different run never resumes
+    another's directory (``pct reorganise`` would go on with its episodes, and ``pct eval``
+    refuse its evaluation)."""
+    label = f"x{args.factor:g}" if args.start == "factor" else args.start
+    if args.inputs is not None:
+        label += "".join(f"-{unit}-" + "-".join(f"{s}{w:g}" for s, w in signals.items())
+                         for unit, signals in args.inputs.items())
+    if args.explore is not None:  # another suggestion is another start
+        label += "-" + hashlib.sha256(args.explore.read_bytes()).hexdigest()[:8]
+    return (f"{args.game}-{args.protocol}-{label}-rate{args.rate:g}"
+            + (f"-scale{args.error_scale:g}" if args.error_scale != 5.0 else "")
+            + (f"-ref{args.reference:g}" if args.reference else "")
+            + ("-together" if args.together else "")
+            + ("-squared" if args.measure == "squared" else "")
+            + (f"-of-{error_label}" if args.error_of else "")
+            + (f"-leak{args.leak:g}" if args.leak != 0.02 else "")
+            + (f"-every{args.every}" if args.every != 50 else "")
+            + (f"-{args.gate_name}" if args.gate else "")
+            + (f"-settle{settle_label(args.settle)}" if args.settle else "")
+            + (f"-tumble-{args.tumble}" if args.tumble != "rises" else "")
+            + ("-reflect" if args.at_bounds == "reflect" else "")
+            + ("-between" if args.walk == "episodes" else "")
+            + (f"-revert{args.revert:g}" if args.revert is not None else "")
+            + (f"b{args.revert_below:g}" if args.revert_below is not None else "")
+            + (f"-walk{args.walk_seed}" if args.walk_seed else "")
+            + (f"-cap{args.max_frames}" if args.max_frames != 20_000 else "")
+            + (f"-ep{args.episodes}" if args.episodes != 50 else "")
+            + (f"-units-{'-'.join(args.units)}" if args.units != TREE
+               and args.inputs is None else ""))
+
+
+def options() -> argparse.ArgumentParser:
+    """The script's command line."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--game", default="breakout", help="hierarchies/<game>.yaml")
     parser.add_argument("--protocol", default="paper")
@@ -292,6 +331,11 @@ def main() -> int:
     parser.add_argument("--work", type=Path, default=ROOT / "pct-reorganise" / "benchmark")
     parser.add_argument("--results", type=Path, help="the JSON file written (default: "
                         "benchmarks/results/reorganise-<game>-<protocol>.json)")
+    return parser
+
+
+def main() -> int:
+    parser = options()
     args = parser.parse_args()
     if not args.units or not set(args.units) <= set(TREE):
         parser.error(f"--units: {','.join(args.units)!r} is not a list of the tree's units "
@@ -312,29 +356,7 @@ def main() -> int:
         parser.error("a mapping --error-of needs --error-name (it names the work directory)")
     error_label = args.error_name if mapping else (args.error_of or "").replace(",", "-")
     error_of = args.error_of if mapping else f"[{args.error_of}]"
-    label = f"x{args.factor:g}" if args.start == "factor" else args.start
-    if args.inputs is not None:
-        label += "".join(f"-{unit}-" + "-".join(f"{s}{w:g}" for s, w in signals.items())
-                         for unit, signals in args.inputs.items())
-    work = args.work / (f"{args.game}-{args.protocol}-{label}-rate{args.rate:g}"
-                        + (f"-scale{args.error_scale:g}" if args.error_scale != 5.0 else "")
-                        + (f"-ref{args.reference:g}" if args.reference else "")
-                        + ("-together" if args.together else "")
-                        + ("-squared" if args.measure == "squared" else "")
-                        + (f"-of-{error_label}" if args.error_of else "")
-                        + (f"-leak{args.leak:g}" if args.leak != 0.02 else "")
-                        + (f"-every{args.every}" if args.every != 50 else "")
-                        + (f"-{args.gate_name}" if args.gate else "")
-                        + (f"-settle{settle_label(args.settle)}" if args.settle else "")
-                        + (f"-tumble-{args.tumble}" if args.tumble != "rises" else "")
-                        + ("-reflect" if args.at_bounds == "reflect" else "")
-                        + ("-between" if args.walk == "episodes" else "")
-                        + (f"-revert{args.revert:g}" if args.revert is not None else "")
-                        + (f"b{args.revert_below:g}" if args.revert_below is not None else "")
-                        + (f"-walk{args.walk_seed}" if args.walk_seed else "")
-                        + (f"-cap{args.max_frames}" if args.max_frames != 20_000 else "")
-                        + (f"-units-{'-'.join(args.units)}" if args.units != TREE
-                           and args.inputs is None else ""))
+    work = args.work / work_name(args, error_label)
     work.mkdir(parents=True, exist_ok=True)
     detuned = work / f"{args.game}-{STARTS[args.start]}.yaml"
     section = REORGANISATION.format(

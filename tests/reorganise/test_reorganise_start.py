@@ -113,3 +113,25 @@ def test_the_inputs_start_replaces_a_units_perception_with_its_candidate_inputs(
 def test_bad_inputs_are_one_line_naming_the_option(text: str) -> None:
     with pytest.raises(SystemExit, match=r"^--inputs "):
         BENCH.inputs_of(text)
+
+
+def test_the_work_directory_names_every_option_of_the_walk(tmp_path: Path) -> None:
+    """A run of other episodes (or another suggestion) gets a directory of its own: in the same
+    one `pct reorganise` went on with the other run's episodes and `pct eval` refused its
+    evaluation. Runs at the defaults keep the names they had."""
+    def name(*argv: str) -> str:
+        return BENCH.work_name(BENCH.options().parse_args(list(argv)), "")
+
+    assert name() == "breakout-paper-x0.3-rate0.1"
+    assert name("--episodes", "50") == name()
+    assert name("--episodes", "150") == "breakout-paper-x0.3-rate0.1-ep150"
+    suggested = tmp_path / "suggested.yaml"
+    suggested.write_text("units: {}\n", encoding="utf-8")
+    other = name("--start", "explore", "--explore", str(suggested))
+    assert other.startswith("breakout-paper-explore-") and other != name("--start", "explore")
+
+
+def test_a_pct_command_that_fails_ends_the_script_in_one_line(tmp_path: Path) -> None:
+    missing = str(tmp_path / "missing.yaml")
+    with pytest.raises(SystemExit, match=r"^pct validate failed \(exit \d+\): pct validate "):
+        BENCH.pct("validate", missing)
