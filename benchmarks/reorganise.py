@@ -225,6 +225,14 @@ def settle_label(text: str) -> str:
     return f"{settle['below']:g}x{settle['episodes']:g}"
 
 
+def against_hand(mean: float, hand: float) -> str:
+    """A mean beside the hand-tuned one: as % of it when that is above 0, else as the
+    difference (on Skiing, -4086 is worse than -4065, not 100.5% of it)."""
+    if hand > 0:
+        return f"{100 * mean / hand:5.1f}% of hand-tuned"
+    return f"{mean - hand:+.1f} against hand-tuned"
+
+
 def work_name(args: argparse.Namespace, error_label: str) -> str:
     """The run's directory under ``--work``: every option that changes the walk or its start is
     in it (an option at its default is left out), so that a different run never resumes
@@ -456,7 +464,7 @@ def main() -> int:
             continue
         r = results[key]
         print(f"  {name:30s} mean {r['mean']:8.1f}  median {r['median']:8.1f}  "
-              f"({100 * r['mean'] / hand_mean:5.1f}% of hand-tuned)" if hand_mean else "")
+              f"({against_hand(r['mean'], hand_mean)})")
     print(f"  reorganising: {len(scores)} episodes (seeds {TRAINING_SEED}-"
           f"{TRAINING_SEED + len(scores) - 1}), {results['reorganise']['frames']:,} frames; "
           f"mean score of the first / last {tenth}: {sum(scores[:tenth]) / tenth:.1f} / "

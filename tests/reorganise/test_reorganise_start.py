@@ -135,3 +135,9 @@ def test_a_pct_command_that_fails_ends_the_script_in_one_line(tmp_path: Path) ->
     missing = str(tmp_path / "missing.yaml")
     with pytest.raises(SystemExit, match=r"^pct validate failed \(exit \d+\): pct validate "):
         BENCH.pct("validate", missing)
+
+
+def test_a_score_is_set_beside_the_hand_tuned_one_the_right_way_round() -> None:
+    assert BENCH.against_hand(356.7, 713.4) == " 50.0% of hand-tuned"
+    assert BENCH.against_hand(-4086.4, -4065.0) == "-21.4 against hand-tuned"  # Skiing: worse
+    assert BENCH.against_hand(3.0, 0.0) == "+3.0 against hand-tuned"
