@@ -233,18 +233,23 @@ def against_hand(mean: float, hand: float) -> str:
     return f"{mean - hand:+.1f} against hand-tuned"
 
 
-def work_name(args: argparse.Namespace, error_label: str) -> str:
-    """The run's directory under ``--work``: every option that changes the walk or its start is
-    in it (an option at its default is left out), so that a different run never resumes
-    another's directory (``pct reorganise`` would go on with its episodes, and ``pct eval``
-    refuse its evaluation)."""
+def start_label(args: argparse.Namespace) -> str:
+    """The start as a part of a directory's name: x0.3, explore, inputs-position-ball_x1-..."""
     label = f"x{args.factor:g}" if args.start == "factor" else args.start
     if args.inputs is not None:
         label += "".join(f"-{unit}-" + "-".join(f"{s}{w:g}" for s, w in signals.items())
                          for unit, signals in args.inputs.items())
     if args.explore is not None:  # another suggestion is another start
         label += "-" + hashlib.sha256(args.explore.read_bytes()).hexdigest()[:8]
-    return (f"{args.game}-{args.protocol}-{label}-rate{args.rate:g}"
+    return label
+
+
+def work_name(args: argparse.Namespace, error_label: str) -> str:
+    """The run's directory under ``--work``: every option that changes the walk or its start is
+    in it (an option at its default is left out), so that a different run never resumes
+    another's directory (``pct reorganise`` would go on with its episodes, and ``pct eval``
+    refuse its evaluation)."""
+    return (f"{args.game}-{args.protocol}-{start_label(args)}-rate{args.rate:g}"
             + (f"-scale{args.error_scale:g}" if args.error_scale != 5.0 else "")
             + (f"-ref{args.reference:g}" if args.reference else "")
             + ("-together" if args.together else "")
@@ -409,7 +414,8 @@ def main() -> int:
     # the hand-tuned and detuned evaluations do not depend on the walk's settings: shared
     shared = args.work / f"{args.game}-{args.protocol}-cap{args.max_frames}-eval{args.eval_episodes}"
     results["hand"] = evaluate(hand, shared / "eval-hand", args)
-    results["before"] = evaluate(str(detuned), shared / f"eval-before-{label}", args)
+    results["before"] = evaluate(str(detuned), shared / f"eval-before-{start_label(args)}",
+                                 args)
     reorg = work / "reorganise"
     seconds = pct("reorganise", str(detuned), "--protocol", args.protocol, "--episodes",
                   str(args.episodes), "--seed", str(TRAINING_SEED), "--max-frames",

@@ -141,3 +141,23 @@ def test_a_score_is_set_beside_the_hand_tuned_one_the_right_way_round() -> None:
     assert BENCH.against_hand(356.7, 713.4) == " 50.0% of hand-tuned"
     assert BENCH.against_hand(-4086.4, -4065.0) == "-21.4 against hand-tuned"  # Skiing: worse
     assert BENCH.against_hand(3.0, 0.0) == "+3.0 against hand-tuned"
+
+
+def test_the_benchmark_runs_from_start_to_results(tmp_path: Path) -> None:
+    """The script end to end, as the docs run it (a subprocess: the script is the point), on a
+    tiny run: its own directory for 2 episodes, the four evaluations, the JSON."""
+    import json
+    import subprocess
+    import sys
+
+    done = subprocess.run(
+        [sys.executable, str(ROOT / "benchmarks" / "reorganise.py"), "--episodes", "2",
+         "--eval-episodes", "1", "--max-frames", "300", "--no-online", "--work",
+         str(tmp_path / "work"), "--results", str(tmp_path / "r.json")],
+        capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    results = json.loads((tmp_path / "r.json").read_text())
+    assert {"hand", "before", "after", "best"} <= set(results)
+    assert len(results["reorganise"]["scores"]) == 2
+    assert (tmp_path / "work" / "breakout-paper-x0.3-rate0.1-cap300-ep2" / "reorganise"
+            / "learnt.yaml").is_file()
