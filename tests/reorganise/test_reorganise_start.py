@@ -11,6 +11,9 @@
 from __future__ import annotations
 
 import importlib.util
+import json
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -146,10 +149,6 @@ def test_a_score_is_set_beside_the_hand_tuned_one_the_right_way_round() -> None:
 def test_the_benchmark_runs_from_start_to_results(tmp_path: Path) -> None:
     """The script end to end, as the docs run it (a subprocess: the script is the point), on a
     tiny run: its own directory for 2 episodes, the four evaluations, the JSON."""
-    import json
-    import subprocess
-    import sys
-
     done = subprocess.run(
         [sys.executable, str(ROOT / "benchmarks" / "reorganise.py"), "--episodes", "2",
          "--eval-episodes", "1", "--max-frames", "300", "--no-online", "--work",
