@@ -5,7 +5,10 @@
   other units' gains) is kept, and the result, with its ``reorganisation:`` section, validates;
 - the stored suggestion is found by the environment id its first line names;
 - a suggestion without the tree is refused in one line naming the file;
-- ``--start factor`` (the default) still writes the shipped gains times the factor.
+- ``--start factor`` (the default) still writes the shipped gains times the factor;
+- the script itself: a run's work directory names every option of its walk, a `pct` command
+  that fails ends it in one line, a score is set beside the hand-tuned one as % only above
+  0, and a tiny run goes from start to results.
 """
 
 from __future__ import annotations
