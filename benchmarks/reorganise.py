@@ -246,7 +246,8 @@ def start_label(args: argparse.Namespace) -> str:
 
 def work_name(args: argparse.Namespace, error_label: str) -> str:
     """The run's directory under ``--work``: every option that changes the walk or its start is
-    in it (an option at its default is left out), so that a different run never resumes
+    in it (an option at its default is left out; a gate or an ``--error-of`` mapping by the
+    name ``--gate-name`` / ``--error-name`` gives it), so that a different run does not resume
     another's directory (``pct reorganise`` would go on with its episodes, and ``pct eval``
     refuse its evaluation)."""
     return (f"{args.game}-{args.protocol}-{start_label(args)}-rate{args.rate:g}"
