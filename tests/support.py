@@ -10,6 +10,7 @@ from __future__ import annotations
 import contextlib
 import faulthandler
 import importlib
+import importlib.util
 import io
 import logging
 import os
@@ -17,11 +18,24 @@ import signal
 import subprocess
 import sys
 import traceback
+import types
 from collections.abc import Iterator
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 HIERARCHIES = ROOT / "hierarchies"
+
+
+def load_script(path: Path, name: str) -> types.ModuleType:
+    """A Python file that is not in a package (a benchmark script, a shared test helper) as a
+    module, registered in ``sys.modules`` under ``name`` as an import would (a dataclass looks
+    its module up there)."""
+    spec = importlib.util.spec_from_file_location(name, path)
+    assert spec is not None and spec.loader is not None, path
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[name] = module
+    spec.loader.exec_module(module)
+    return module
 
 
 def pct_command() -> list[str]:

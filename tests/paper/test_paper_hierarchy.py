@@ -10,11 +10,11 @@ move-direction comparator with its dead band (``toward``), Breakout's wall rule 
 
 from __future__ import annotations
 
-import importlib.util
 import random
 from pathlib import Path
 
 import pytest
+from support import load_script
 
 from pct_core.binding.check import load_checked_spec
 from pct_core.control.hierarchy import Hierarchy
@@ -24,16 +24,8 @@ ROOT = Path(__file__).resolve().parents[2]
 HIERARCHIES = ROOT / "hierarchies"
 PAIRS = [("breakout-paper.yaml", "breakout.yaml"), ("pong-paper.yaml", "pong.yaml")]
 
-
-def _tree_shape():
-    path = ROOT / "tests" / "test_tree_shape.py"
-    spec = importlib.util.spec_from_file_location("_shared_tree_shape", path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module.tree_shape
-
-
-tree_shape = _tree_shape()
+tree_shape = load_script(ROOT / "tests" / "test_tree_shape.py",
+                         "_shared_tree_shape").tree_shape
 
 
 @pytest.mark.parametrize("paper, ours", PAIRS)

@@ -13,7 +13,6 @@
 
 from __future__ import annotations
 
-import importlib.util
 import json
 import subprocess
 import sys
@@ -21,21 +20,12 @@ from pathlib import Path
 
 import pytest
 import yaml
-from support import HIERARCHIES, ROOT
+from support import HIERARCHIES, ROOT, load_script
 
 from pct_core.binding.check import load_checked_spec
 
 
-def _benchmark():
-    """benchmarks/reorganise.py as a module (benchmarks/ is not a package)."""
-    spec = importlib.util.spec_from_file_location("_reorganise_benchmark",
-                                                  ROOT / "benchmarks" / "reorganise.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-BENCH = _benchmark()
+BENCH = load_script(ROOT / "benchmarks" / "reorganise.py", "_reorganise_benchmark")
 SECTION = BENCH.REORGANISATION.format(
     together="true", error_of="\n  error_of: [distance]", measure="absolute", error_scale=5.0,
     reference=2.0, leak=0.02, every=50, rate=0.1, walk_seed=0,

@@ -11,26 +11,14 @@
 
 from __future__ import annotations
 
-import importlib.util
 import json
-import sys
 from pathlib import Path
 
 import pytest
-from support import ROOT
+from support import ROOT, load_script
 
 
-def _tally_module():
-    """benchmarks/reorganise_tally.py as a module (benchmarks/ is not a package)."""
-    spec = importlib.util.spec_from_file_location("_reorganise_tally",
-                                                  ROOT / "benchmarks" / "reorganise_tally.py")
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = module  # (a dataclass looks its module up there)
-    spec.loader.exec_module(module)
-    return module
-
-
-TALLY = _tally_module()
+TALLY = load_script(ROOT / "benchmarks" / "reorganise_tally.py", "_reorganise_tally")
 STORED = ROOT / "benchmarks" / "results"
 
 
