@@ -35,7 +35,7 @@ ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "benchmarks" / "results"
 LINE = 0.9
 """The share of the hand-tuned score a run from a detuned start must reach (issue 28)."""
-WALK = re.compile(r"-walk(\d+)(?=\.json$)")
+WALK = re.compile(r"-walk\d+(?=\.json$)")
 
 
 @dataclass(frozen=True)

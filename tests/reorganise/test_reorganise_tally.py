@@ -50,8 +50,9 @@ def test_the_stored_machado_runs_give_the_counts_the_docs_state():
     assert counts[prefix.format("pong-v5", "0.3")].startswith("learnt.yaml: 7 of 10 at the line")
     assert counts[prefix.format("pong-v5", "3")].startswith("learnt.yaml: 8 of 10 at the line")
     # every walk seed once, in order, beside the hand-tuned score
-    breakout = lines[lines.index(next(line for line in lines if line.startswith(
-        prefix.format("breakout-v5", "3") + " "))):][:12]
+    heading = prefix.format("breakout-v5", "3") + " "
+    start = next(i for i, line in enumerate(lines) if line.startswith(heading))
+    breakout = lines[start:start + 12]
     assert "(hand-tuned 713.4 on the same seeds; the line: 90% of it)" in breakout[0]
     assert [line.split(":")[0].strip() for line in breakout[1:11]] == [
         f"walk seed {k}" for k in range(10)]
