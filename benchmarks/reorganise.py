@@ -256,6 +256,7 @@ def work_name(args: argparse.Namespace, error_label: str) -> str:
             + ("-together" if args.together else "")
             + ("-squared" if args.measure == "squared" else "")
             + (f"-of-{error_label}" if args.error_of else "")
+            + (f"-over-{args.over_name}" if args.over_limit else "")
             + (f"-leak{args.leak:g}" if args.leak != 0.02 else "")
             + (f"-every{args.every}" if args.every != 50 else "")
             + (f"-{args.gate_name}" if args.gate else "")
@@ -307,6 +308,11 @@ def options() -> argparse.ArgumentParser:
                         "give --error-name)")
     parser.add_argument("--error-name", help="names a mapping --error-of in the work "
                         "directory")
+    parser.add_argument("--over-limit", metavar="MAPPING",
+                        help="the section's over_limit, as YAML: e.g. '{distance: 5, position: "
+                        "5}' (each unit's drive beyond its output limit, in half-widths, times "
+                        "the factor, in the measure; then give --over-name)")
+    parser.add_argument("--over-name", help="names --over-limit in the work directory")
     parser.add_argument("--gate", metavar="MAPPING",
                         help="the section's gate, as YAML: e.g. '{signal: steps_to_landing, "
                         "below: 1.5}' (the measure only on the steps the ball reaches the "
@@ -358,6 +364,9 @@ def main() -> int:
         parser.error("--explore is read only with --start explore")
     if args.explore is not None and not args.explore.is_file():
         parser.error(f"--explore: no such file: {args.explore}")
+    if (args.over_limit is None) != (args.over_name is None):
+        parser.error("--over-limit and --over-name go together (the name labels the work "
+                     "directory)")
     if args.revert_below is not None and args.revert is None:
         parser.error("--revert-below is read only with --revert")
     if (args.inputs is not None) != (args.start == "inputs"):
@@ -380,6 +389,7 @@ def main() -> int:
         gate=f"\n  gate: {args.gate}" if args.gate else "", walk_seed=args.walk_seed,
         units=", ".join(args.units),
         parameters=WEIGHTS if args.start == "inputs" else GAINS) \
+        + (f"  over_limit: {args.over_limit}\n" if args.over_limit else "") \
         + (f"  settle: {args.settle}\n" if args.settle else "") \
         + (f"  tumble: {args.tumble}\n" if args.tumble != "rises" else "") \
         + (f"  at_bounds: {args.at_bounds}\n" if args.at_bounds != "clip" else "") \
@@ -407,6 +417,7 @@ def main() -> int:
                      "leak": args.leak, "every": args.every, "rate": args.rate,
                      "error_scale": args.error_scale, "reference": args.reference,
                      "together": args.together, "error_of": args.error_of,
+                     "over_limit": args.over_limit,
                      "measure": args.measure, "gate": args.gate, "settle": args.settle,
                      "tumble": args.tumble, "at_bounds": args.at_bounds, "revert": args.revert,
                      "revert_below": args.revert_below, "walk": args.walk,

@@ -22,7 +22,7 @@ from pct_core.binding.envs import ale_game, env_info
 from pct_core.control.actuator import missing_combinations, parts_of
 from pct_core.control.functions import FunctionParams, FunctionRegistry, OutputFunctionEntry
 from pct_core.control.lookahead import ACTIVE, signal_name
-from pct_core.control.reorganise import LIMITED_FUNCTIONS
+from pct_core.control.reorganise import LIMITED_FUNCTIONS, OVER_LIMIT_FUNCTIONS
 from pct_core.control.signals import (  # noqa: F401  (re-exported: the 0.2 names)
     CORE_SIGNALS,
     PRESS_RATE_PREFIX,
@@ -385,6 +385,22 @@ def _check_reorganisation(loaded: LoadedSpec,
             key = listed.index(name) if isinstance(listed, list) else name
             problems.append(located.problem((*root, "error_of", key), f"unknown unit {name!r}"
                                             + allowed(spec.units)))
+    for name, term in (section.over_limit or {}).items():
+        path = (*root, "over_limit", name)
+        if name not in spec.units:
+            problems.append(located.problem(path, f"unknown unit {name!r}"
+                                            + allowed(spec.units)))
+        elif spec.units[name].kind == SWITCH_KIND:
+            problems.append(located.problem(path, f"unit {name!r} is a switch: it has no "
+                                            "output limit"))
+        elif name in outputs and term.limit is None:
+            entry, params = outputs[name]
+            limit = getattr(params, "limit", None)
+            if entry.name not in OVER_LIMIT_FUNCTIONS or limit is None:
+                problems.append(located.problem(
+                    path, f"unit {name!r} has no output limit its drive could pass (a limit "
+                    f"of one of: {', '.join(OVER_LIMIT_FUNCTIONS)}, or give the term a "
+                    "`limit`)"))
     if section.gate is not None:
         for path, name in _reference_reads((*root, "gate"), section.gate.source(), "unit"):
             if name not in spec.units:

@@ -15,7 +15,9 @@ values), updated every control step::
 where the error is the miss itself; ``every`` then counts those steps; with the gate's
 ``outside`` weight w > 0 the closed steps count too, each as w of an open one:
 ``measure += leak * w * (sum - measure)``; ``error_of`` may give each unit's error a
-factor in the sum, one at the open steps and one at the closed), and every ``every``
+factor in the sum, one at the open steps and one at the closed; ``over_limit`` adds, for
+each unit it names, its drive beyond its output limit in half-widths times a factor: see
+:func:`over_limit`), and every ``every``
 steps each group takes one e-coli step in its own parameter space
 (``log |gain|``, ``log`` of an output limit's half-width, a perception weight as it is):
 
@@ -29,8 +31,9 @@ steps each group takes one e-coli step in its own parameter space
   ``at_bounds: reflect``: reflected off a bound, that component of its direction turned
   back, so a walk does not slide along a bound).
 
-Nothing but the units' errors enters it: the reorganiser never sees a score, a reward
-or a life count (it is given the hierarchy, not the game). Every random draw comes from
+Nothing but the units' errors (and with ``over_limit`` their drives) enters it: the
+reorganiser never sees a score, a reward or a life count (it is given the hierarchy, not the
+game). Every random draw comes from
 one generator seeded by ``(seed, episode)``, so an episode's walk is repeatable from
 the parameters it starts with, which is what makes a run resumable episode by episode.
 A value that did not move is left as it was (not recomputed from its logarithm), so a
@@ -53,6 +56,41 @@ LOG_KINDS = ("gain", "limit")
 """Parameter kinds that move on a log scale of their magnitude, their sign kept."""
 LIMITED_FUNCTIONS = ("proportional", "limit", "integrator", "leaky_integrator")
 """Output functions whose ``limit`` a reorganisation may change (their ``low`` / ``high``)."""
+OVER_LIMIT_FUNCTIONS = ("proportional", "limit")
+"""Output functions whose output is their drive (gain x error) clipped to a limit, so the part
+of the drive beyond it is what the unit asks for and cannot give (``over_limit``)."""
+
+
+def over_limit(unit: ControlUnit, limit: float | None = None) -> float:
+    """How far ``unit``'s drive (gain x error) of its last step is beyond a limit, in
+    half-widths of the limit (0 inside it): beyond +-``limit``, or without it beyond the unit's
+    output limit as it is now (a reorganised limit included)."""
+    if limit is None:
+        low, high = unit.function.low, unit.function.high  # type: ignore[attr-defined]
+    else:
+        low, high = -limit, limit
+    drive = unit.gain * unit.error
+    beyond = drive - high if drive > high else low - drive if drive < low else 0.0
+    return 2.0 * beyond / (high - low)
+
+
+def _limited(hierarchy: Hierarchy, name: str, limit: float | None) -> ControlUnit:
+    """Unit ``name``, if a ``limit`` is given or its output function has a finite
+    ``[low, high]`` limit; else ValueError (an unknown unit too)."""
+    unit = hierarchy.units.get(name)
+    if unit is None:
+        raise ValueError(f"over_limit: unknown unit {name!r} (allowed: "
+                         f"{', '.join(hierarchy.units)})")
+    if limit is not None:
+        return unit
+    low = getattr(unit.function, "low", None)
+    high = getattr(unit.function, "high", None)
+    if not (isinstance(low, float | int) and isinstance(high, float | int)
+            and math.isfinite(low) and math.isfinite(high) and low < high):
+        raise ValueError(f"over_limit: unit {unit.name!r} has no output limit its drive could "
+                         f"pass (a limit of one of: {', '.join(OVER_LIMIT_FUNCTIONS)}, or give "
+                         "the term a `limit`)")
+    return unit
 
 
 @dataclass(frozen=True)
@@ -249,6 +287,9 @@ class Reorganiser:
         if not self._walks:
             raise ValueError("no unit has a parameter that may reorganise")
         self._absolute = spec.measure == "absolute"
+        self._over = tuple((_limited(hierarchy, name, term.limit), term.limit, term.open,
+                            term.closed) for name, term in (spec.over_limit or {}).items())
+        """``over_limit``'s units and factors: their drive beyond the limit, in every measure."""
         self._gate = gate_of(spec, hierarchy)
         self._outside = spec.gate.outside if spec.gate is not None else 0.0
         self._during_play = spec.walk == "play"
@@ -341,7 +382,7 @@ class Reorganiser:
         """The episode's intrinsic error so far: the mean over its measured steps (every step,
         or those the gate opened; with the gate's ``outside`` weight, every step weighted) of
         the sum of every measured unit's squared (or absolute) error, each times its
-        ``error_of`` factor (0 before the first)."""
+        ``error_of`` factor, and of ``over_limit``'s terms (0 before the first)."""
         return self._error_sum / self._weight if self._weight else 0.0
 
     def group_errors(self) -> dict[str, float]:
@@ -366,8 +407,15 @@ class Reorganiser:
         if weight == 0.0:
             return
         leak, total, absolute = self.spec.leak * weight, 0.0, self._absolute
+        over = 0.0
+        for unit, limit, at_open, at_closed in self._over:
+            factor = at_open if is_open else at_closed
+            if factor == 0.0:
+                continue
+            beyond = over_limit(unit, limit)
+            over += factor * (beyond if absolute else beyond * beyond)
         for walk in self._walks:
-            term = 0.0
+            term = over
             factors = walk.open_factors if is_open else walk.closed_factors
             for unit, factor in zip(walk.units, factors):
                 error = unit.error

@@ -747,6 +747,26 @@ class ReorganisationErrorWeight(StrictModel):
         return value
 
 
+class ReorganisationOverLimit(ReorganisationErrorWeight):
+    """One unit's term in ``over_limit``: the factors of its drive beyond a limit at the steps
+    the gate opens and at those it keeps closed (a number is both), and the limit itself: the
+    unit's own output limit, or ``limit`` (a drive beyond +-limit; for a unit whose output has
+    no limit, e.g. the one the actuator reads, whose drive only matters beyond its dead band).
+    """
+
+    limit: float | None = Field(None, gt=0.0, le=1e6, allow_inf_nan=False,
+                                description="The drive's limit, +-limit (default: the unit's "
+                                "output limit; needed for a unit without one). A measure's "
+                                "limit only: the unit's output is not clipped to it.")
+
+    @model_validator(mode="after")
+    def _counts_somewhere(self) -> ReorganisationOverLimit:
+        if self.open == self.closed == 0.0:
+            raise ValueError("both factors are 0, so the term never counts (allowed: a factor "
+                             "above 0 at the open or the closed steps)")
+        return self
+
+
 def _units_at_factor_one(value: Any) -> Any:
     """``error_of`` written as a list of units: each unit's error at factor 1."""
     wanted = "expected a list of unit names, or a mapping unit -> factor"
@@ -825,6 +845,19 @@ reorganisation:
         "-> the factor of its error in the measure: a number, or `{open: F, closed: F}` for "
         "the steps the gate opens and those it keeps closed (e.g. `{distance: {closed: 0}, "
         "press: {open: 0}}`: distance's error at the gate's moments, press's between them).")
+    over_limit: dict[UnitName, ReorganisationOverLimit] | None = Field(
+        None, min_length=1, description="Units whose drive beyond a limit adds to every "
+        "walk's measure: unit -> factor, or `{open: F, closed: F, limit: L}`. A unit's drive is "
+        "its gain times its error; the part of it beyond the limit, in half-widths of the limit "
+        "(0 inside it), times the factor, counts beside the errors at the measured steps "
+        "(squared under `measure: squared`; `open` / `closed` as in `error_of`). The limit is "
+        "the unit's output limit (`proportional` or `limit` with a `limit`), or `limit`: "
+        "+-L, for a unit without one. A unit pushing past its limit asks for what its output "
+        "cannot give, and more of its gain changes nothing it does: without this term a walk "
+        "among gains that saturate their units sees the same error everywhere (a plateau), "
+        "with it the saturated gains measure higher. The actuator's unit has no limit, but a "
+        "drive far beyond its dead band presses as one just beyond it: `limit` there is a few "
+        "dead bands.")
     measure: Literal["squared", "absolute"] = Field(
         "squared", description="What the running measure averages: each unit's squared error "
         "(`squared`), or its absolute value (`absolute`: less ruled by the large errors of a "

@@ -27,11 +27,14 @@ from pathlib import Path
 
 import gymnasium as gym
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 from support import HIERARCHIES, one_line_error, pct_inprocess
 
 from pct_core.binding.check import check_spec, load_checked_spec
 from pct_core.binding.envs import make_env
-from pct_core.control.reorganise import Reorganiser
+from pct_core.control.reorganise import Reorganiser, over_limit
+from pct_core.control.units import ControlUnit, Proportional
 from pct_core.evaluation.plan import make_plan
 from pct_core.play.agent import Agent
 from pct_core.play.reorganise import play_reorganising
@@ -48,6 +51,7 @@ from pct_core.reorganisation.session import (
     ReorganiseSettings,
 )
 from pct_core.spec.load import load_spec
+from pct_core.spec.model import ReorganisationOverLimit
 
 pytestmark = pytest.mark.slow(seconds=16)
 
@@ -430,6 +434,29 @@ def test_error_of_factors_weigh_each_unit_s_error_at_open_and_closed_steps(tmp_p
     assert walk.measures() == {"press": pytest.approx(opened)}  # leak 1: the last step's term
 
 
+def test_over_limit_factors_weigh_each_term_at_open_and_closed_steps(tmp_path, registry):
+    """``{open: 0, closed: 2, limit: 1}``: press's drive beyond +-1 counts only at the closed
+    steps (each at the gate's outside weight); position's term at both, its own limit +-2."""
+    section = ("\nreorganisation:\n  units: [press]\n  parameters: {gain: {low: 0.01, high: "
+               "100.0}}\n  measure: absolute\n  leak: 1.0\n  every: 1000\n"
+               "  error_of: {distance: 1}\n  gate: {unit: loop, above: 0.5, outside: 0.25}\n"
+               "  over_limit: {press: {open: 0, closed: 2, limit: 1.0}, position: 0.5}\n")
+    walk, units = _started_walk(tmp_path, registry, section)
+    press, position = units["press"], units["position"]
+    # (loop's output, distance's, press's and position's errors): a closed step, an open one
+    for output, errors in ((-1.0, (-4.0, 3.0, 1e3)), (1.0, (5.0, 7.0, -1e3))):
+        units["loop"].output = output
+        units["distance"].error, press.error, position.error = errors
+        walk.observe()
+        assert over_limit(position) > 1.0
+        if output < 0:
+            closed = 4.0 + 2 * over_limit(press, 1.0) + 0.5 * over_limit(position)
+            assert over_limit(press, 1.0) == pytest.approx(abs(press.gain * 3.0) - 1.0)
+    opened = 5.0 + 0.5 * over_limit(position)  # press's drive (7 x its gain) not counted
+    assert walk.mean_error == pytest.approx((0.25 * closed + opened) / 1.25)
+    assert walk.measures() == {"press": pytest.approx(opened)}  # leak 1: the last step's term
+
+
 def test_error_of_dumps_in_its_shortest_form_and_reads_back_the_same(tmp_path):
     for written, dumped in (("[distance, press]", ["distance", "press"]),
                             ("{distance: 2, press: {open: 0}}",
@@ -467,6 +494,114 @@ def test_bad_error_of_factors_are_one_line_errors(tmp_path, error_of, gate, key,
     _, _, rest = message.partition(": ")
     assert rest.startswith(key + ":") or rest.startswith(key + " "), message
     assert words in message, message
+
+
+OVER = ("\nreorganisation:\n  units: [distance, position]\n  together: true\n"
+        "  error_of: [press]\n  parameters: {gain: {low: 0.001, high: 100.0}, limit: {low: 0.5, "
+        "high: 50.0}}\n  leak: 1.0\n  every: 1000\n  over_limit: {distance: 2, position: 0.5}\n")
+
+
+@pytest.mark.parametrize("measure", ["absolute", "squared"])
+def test_over_limit_adds_each_unit_s_drive_beyond_its_limit_in_half_widths(tmp_path, registry,
+                                                                            measure):
+    walk, units = _started_walk(tmp_path, registry, OVER + f"  measure: {measure}\n")
+    distance, position = units["distance"], units["position"]  # limits +-12 and +-2
+    power = 1 if measure == "absolute" else 2
+    # (distance's error, position's, press's) -> the drive beyond each limit, in half-widths
+    for errors, beyond in (((30.0, -60.0, 3.0), (0.25, (60 * position.gain - 2) / 2)),
+                           ((-24.0, 24.0, -3.0), (0.0, 0.0)),  # at and inside the limits
+                           ((-48.0, 0.0, 0.0), (1.0, 0.0))):
+        distance.error, position.error, units["press"].error = errors
+        walk.observe()
+        press = abs(errors[2]) ** power
+        assert walk.measures()["all"] == pytest.approx(
+            press + 2 * beyond[0] ** power + 0.5 * beyond[1] ** power)
+    # a reorganised limit is the limit read: distance's half-width 12 -> 24
+    agent_hierarchy = walk.hierarchy
+    agent_hierarchy.retune({("distance", "limit", None): 24.0})
+    distance.error, position.error, units["press"].error = -96.0, 0.0, 0.0
+    walk.observe()
+    assert walk.measures()["all"] == pytest.approx(2 * ((48.0 - 24.0) / 24.0) ** power)
+
+
+@pytest.mark.parametrize("measure", ["absolute", "squared"])
+def test_over_limit_s_own_limit_measures_a_unit_without_one(tmp_path, registry, measure):
+    """``limit: L`` measures press's drive (press has no output limit) beyond +-L; ``open: 0``
+    leaves it out of the open steps (here every step: there is no gate), so only the terms
+    with an open factor count."""
+    section = OVER.replace("{distance: 2, position: 0.5}", "{press: {limit: 1.5, open: 3}, "
+                           "position: {open: 0, closed: 1}}")
+    walk, units = _started_walk(tmp_path, registry, section + f"  measure: {measure}\n")
+    press = units["press"]
+    power = 1 if measure == "absolute" else 2
+    assert press.function.high == math.inf  # the term's limit is the measure's only
+    for error in (0.5, -1.0, 3.0, -6.0, 40.0):
+        units["distance"].error, units["position"].error, press.error = 0.0, 1e3, error
+        walk.observe()
+        beyond = max(abs(press.gain * error) - 1.5, 0.0) / 1.5
+        assert over_limit(press, 1.5) == pytest.approx(beyond)
+        assert walk.measures()["all"] == pytest.approx(abs(error) ** power
+                                                       + 3 * beyond ** power)
+
+
+@given(gain=st.floats(-50, 50), error=st.floats(-1e3, 1e3), limit=st.floats(0.01, 60))
+def test_over_limit_beyond_a_given_limit_is_the_drive_past_plus_or_minus_it(gain, error,
+                                                                             limit):
+    unit = ControlUnit("u", gain, Proportional())
+    unit.error = error
+    beyond = over_limit(unit, limit)
+    assert beyond == pytest.approx(max(abs(gain * error) - limit, 0.0) / limit,
+                                   rel=1e-9, abs=1e-9)
+
+
+@given(gain=st.floats(-50, 50), error=st.floats(-1e3, 1e3), low=st.floats(-30, 29),
+       width=st.floats(0.01, 60))
+def test_over_limit_is_zero_inside_the_limit_and_grows_with_the_drive_beyond_it(gain, error,
+                                                                                 low, width):
+    high = low + width
+    unit = ControlUnit("u", gain, Proportional(low, high))
+    unit.error = error
+    drive, beyond = gain * error, over_limit(unit)
+    assert beyond >= 0.0
+    if low <= drive <= high:
+        assert beyond == 0.0
+    else:
+        nearest = high if drive > high else low
+        assert beyond == pytest.approx(abs(drive - nearest) / (width / 2), rel=1e-9, abs=1e-9)
+
+
+@pytest.mark.parametrize("over, key, words", [
+    ("{nowhere: 1}", "reorganisation.over_limit.nowhere", "unknown unit 'nowhere' (allowed: "),
+    ("{loop: 1}", "reorganisation.over_limit.loop", "unit 'loop' is a switch"),
+    ("{press: 1}", "reorganisation.over_limit.press", "unit 'press' has no output limit its "
+     "drive could pass (a limit of one of: proportional, limit, or give the term a `limit`)"),
+    ("{distance: 0}", "reorganisation.over_limit.distance", "both factors are 0"),
+    ("{distance: {open: 0, closed: 0}}", "reorganisation.over_limit.distance",
+     "both factors are 0"),
+    ("{distance: .nan}", "reorganisation.over_limit.distance", "finite"),
+    ("{press: {limit: 0}}", "reorganisation.over_limit.press.limit", "(allowed: more than 0.0"),
+    ("{press: {limit: .inf}}", "reorganisation.over_limit.press.limit", "finite"),
+    ("{press: {limits: 2}}", "reorganisation.over_limit.press.limits", "limit"),
+    ("{}", "reorganisation.over_limit", "at least 1 item"),
+    ("[distance]", "reorganisation.over_limit", "mapping"),
+])
+def test_bad_over_limit_is_a_one_line_error(tmp_path, over, key, words):
+    spec = spec_file(tmp_path, SECTION + f"  over_limit: {over}\n")
+    result = pct_inprocess("validate", str(spec))
+    assert result.returncode == 2
+    message = one_line_error(result)
+    _, _, rest = message.partition(": ")
+    assert rest.startswith(key + ":") or rest.startswith(key + " "), message
+    assert words in message, message
+
+
+def test_a_hierarchy_built_without_the_checks_still_refuses_a_unit_without_a_limit(tmp_path,
+                                                                                   registry):
+    checked = check_spec(load_spec(spec_file(tmp_path)), registry)
+    section = checked.spec.reorganisation.model_copy(
+        update={"over_limit": {"press": ReorganisationOverLimit(open=1.0, closed=1.0)}})
+    with pytest.raises(ValueError, match="over_limit: unit 'press' has no output limit"):
+        Reorganiser(section, Agent(checked).hierarchy)
 
 
 def _gated_press_walk(tmp_path: Path, registry, leak: float, gate: str):

@@ -1,7 +1,8 @@
 """``benchmarks/reorganise_tally.py``: the counts of issue 28's tables, from the stored runs.
 
 - the stored machado runs of the docs' measure give the counts docs/results.md states (10 and
-  5 of 10 on Breakout, 7 and 8 of 10 on Pong), so those figures are tied to their JSONs;
+  5 of 10 on Breakout, 7 and 8 of 10 on Pong; with `over_limit`, best.yaml 9 and 9, 7 and 9),
+  so those figures are tied to their JSONs;
 - the line is 90% of a hand-tuned score above 0 from a detuned start, the hand-set score
   itself from explore's gains or beside a hand-tuned score of 0 or less (Skiing), and a run
   exactly at it counts;
@@ -49,6 +50,12 @@ def test_the_stored_machado_runs_give_the_counts_the_docs_state():
         "learnt.yaml: 5 of 10 at the line; best.yaml: 6 of 10")
     assert counts[prefix.format("pong-v5", "0.3")].startswith("learnt.yaml: 7 of 10 at the line")
     assert counts[prefix.format("pong-v5", "3")].startswith("learnt.yaml: 8 of 10 at the line")
+    # with the drive beyond a limit (over_limit): best.yaml 34 of 40, learnt.yaml 29
+    with_terms = prefix + "-dz"
+    for game, factor, learnt, best in (("breakout-v5", "0.3", 7, 9), ("breakout-v5", "3", 6, 9),
+                                       ("pong-v5", "0.3", 7, 7), ("pong-v5", "3", 9, 9)):
+        assert counts[with_terms.format(game, factor)].startswith(
+            f"learnt.yaml: {learnt} of 10 at the line; best.yaml: {best} of 10"), (game, factor)
     # every walk seed once, in order, beside the hand-tuned score
     heading = prefix.format("breakout-v5", "3") + " "
     start = next(i for i, line in enumerate(lines) if line.startswith(heading))
