@@ -470,6 +470,18 @@ def test_error_of_dumps_in_its_shortest_form_and_reads_back_the_same(tmp_path):
         assert type(section).model_validate(data["reorganisation"]) == section
 
 
+def _refused(spec: Path, key: str, words: str) -> str:
+    """`pct validate` refuses ``spec`` with exit code 2 and one line whose key is ``key`` and
+    which says ``words``; that line."""
+    result = pct_inprocess("validate", str(spec))
+    assert result.returncode == 2
+    message = one_line_error(result)
+    _, _, rest = message.partition(": ")
+    assert rest.startswith(key + ":") or rest.startswith(key + " "), message
+    assert words in message, message
+    return message
+
+
 @pytest.mark.parametrize("error_of, gate, key, words", [
     ("{distance: 0, press: 0}", "", "reorganisation", "every factor is 0"),
     ("{distance: {closed: 0}}", "", "reorganisation",
@@ -487,13 +499,7 @@ def test_error_of_dumps_in_its_shortest_form_and_reads_back_the_same(tmp_path):
     ("distance", "", "reorganisation.error_of", "got the string 'distance' (a list: [distance])"),
 ])
 def test_bad_error_of_factors_are_one_line_errors(tmp_path, error_of, gate, key, words):
-    spec = spec_file(tmp_path, SECTION + f"  error_of: {error_of}{gate}\n")
-    result = pct_inprocess("validate", str(spec))
-    assert result.returncode == 2
-    message = one_line_error(result)
-    _, _, rest = message.partition(": ")
-    assert rest.startswith(key + ":") or rest.startswith(key + " "), message
-    assert words in message, message
+    _refused(spec_file(tmp_path, SECTION + f"  error_of: {error_of}{gate}\n"), key, words)
 
 
 OVER = ("\nreorganisation:\n  units: [distance, position]\n  together: true\n"
@@ -586,13 +592,7 @@ def test_over_limit_is_zero_inside_the_limit_and_grows_with_the_drive_beyond_it(
     ("[distance]", "reorganisation.over_limit", "mapping"),
 ])
 def test_bad_over_limit_is_a_one_line_error(tmp_path, over, key, words):
-    spec = spec_file(tmp_path, SECTION + f"  over_limit: {over}\n")
-    result = pct_inprocess("validate", str(spec))
-    assert result.returncode == 2
-    message = one_line_error(result)
-    _, _, rest = message.partition(": ")
-    assert rest.startswith(key + ":") or rest.startswith(key + " "), message
-    assert words in message, message
+    _refused(spec_file(tmp_path, SECTION + f"  over_limit: {over}\n"), key, words)
 
 
 def test_a_hierarchy_built_without_the_checks_still_refuses_a_unit_without_a_limit(tmp_path,
@@ -704,13 +704,7 @@ def test_a_signal_gate_opens_on_the_steps_its_signal_says(tmp_path, registry):
 def test_bad_gates_are_one_line_errors(tmp_path, gate, key, words):
     spec = spec_file(tmp_path, SECTION + f"  gate: {gate}\n")
     line = len(BREAKOUT.read_text(encoding="utf-8").splitlines()) + len(SECTION.splitlines()) + 1
-    result = pct_inprocess("validate", str(spec))
-    assert result.returncode == 2
-    message = one_line_error(result)
-    where, _, rest = message.partition(": ")
-    assert where == f"{spec}:{line}", message
-    assert rest.startswith(key + ":") or rest.startswith(key + " "), message
-    assert words in message, message
+    assert _refused(spec, key, words).partition(": ")[0] == f"{spec}:{line}"
 
 
 def test_levels_and_together_group_the_units(tmp_path, registry):
