@@ -49,7 +49,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from pct_core.control.hierarchy import Hierarchy
-from pct_core.control.units import ControlUnit
+from pct_core.control.units import ControlUnit, Proportional
 from pct_core.spec.model import ReorganisationSpec
 
 LOG_KINDS = ("gain", "limit")
@@ -75,18 +75,19 @@ def over_limit(unit: ControlUnit, limit: float | None = None) -> float:
 
 
 def _limited(hierarchy: Hierarchy, name: str, limit: float | None) -> ControlUnit:
-    """Unit ``name``, if a ``limit`` is given or its output function has a finite
-    ``[low, high]`` limit; else ValueError (an unknown unit too)."""
+    """Unit ``name``, if a ``limit`` is given or its output is its drive clipped to a finite
+    ``[low, high]`` (``proportional`` or ``limit``, as the spec checks ask); else ValueError
+    (an unknown unit too)."""
     unit = hierarchy.units.get(name)
     if unit is None:
         raise ValueError(f"over_limit: unknown unit {name!r} (allowed: "
                          f"{', '.join(hierarchy.units)})")
     if limit is not None:
         return unit
-    low = getattr(unit.function, "low", None)
-    high = getattr(unit.function, "high", None)
-    if not (isinstance(low, float | int) and isinstance(high, float | int)
-            and math.isfinite(low) and math.isfinite(high) and low < high):
+    function = unit.function
+    if not (isinstance(function, Proportional)  # Limit is one too
+            and math.isfinite(function.low) and math.isfinite(function.high)
+            and function.low < function.high):
         raise ValueError(f"over_limit: unit {unit.name!r} has no output limit its drive could "
                          f"pass (a limit of one of: {', '.join(OVER_LIMIT_FUNCTIONS)}, or give "
                          "the term a `limit`)")
