@@ -1,8 +1,9 @@
 """``benchmarks/reorganise_tally.py``: the counts of issue 28's tables, from the stored runs.
 
 - the stored machado runs of the docs' measure give the counts docs/results.md states (10 and
-  5 of 10 on Breakout, 7 and 8 of 10 on Pong; with `over_limit`, best.yaml 9 and 9, 7 and 9),
-  so those figures are tied to their JSONs;
+  5 of 10 on Breakout, 7 and 8 of 10 on Pong; with `over_limit`, best.yaml 9 and 9, 7 and 9;
+  the walk during play: Breakout 2 of 5 from each start, Pong 7 and 8 of 10), so those figures
+  are tied to their JSONs;
 - the line is 90% of a hand-tuned score above 0 from a detuned start, the hand-set score
   itself from explore's gains or beside a hand-tuned score of 0 or less (Skiing), and a run
   exactly at it counts;
@@ -64,6 +65,17 @@ def test_the_stored_machado_runs_give_the_counts_the_docs_state():
     assert [line.split(":")[0].strip() for line in breakout[1:11]] == [
         f"walk seed {k}" for k in range(10)]
     assert breakout[5] == "  walk seed 4: 62.5% (73.4%)"
+
+
+def test_the_stored_machado_play_walks_give_the_counts_the_docs_state():
+    """During play: Breakout 2 of 5 from each start, Pong 7 and 8 of 10 (best.yaml 20 of 20)."""
+    counts = _counts(TALLY.tally_files(_stored("reorganise-*-v5-machado-x*-revert2b*.json")))
+    for name, learnt, best, runs in (("breakout-v5-machado-x0.3-revert2b5", 2, 2, 5),
+                                     ("breakout-v5-machado-x3-revert2b5", 2, 2, 5),
+                                     ("pong-v5-machado-x0.3-revert2b4.5", 7, 10, 10),
+                                     ("pong-v5-machado-x3-revert2b4.5", 8, 10, 10)):
+        assert counts[f"reorganise-{name}"].startswith(
+            f"learnt.yaml: {learnt} of {runs} at the line; best.yaml: {best} of {runs}"), name
 
 
 def _result(tmp_path: Path, name: str, *, start: str, hand: float, learnt: float,
