@@ -51,6 +51,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import fcntl
 import hashlib
 import json
 import re
@@ -58,7 +59,8 @@ import shlex
 import subprocess
 import sys
 import time
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterator, Mapping
+from contextlib import contextmanager
 from pathlib import Path
 
 import yaml
@@ -215,6 +217,23 @@ def evaluate(spec: str, out: Path, args: argparse.Namespace, agent: str = "hiera
             "command": f"pct eval --agent {agent} {spec} --protocol {args.protocol} --episodes "
                        f"{args.eval_episodes} --seed 0 --max-frames {args.max_frames} "
                        f"--workers 1 --out {out}"}
+
+
+@contextmanager
+def taking_turns(directory: Path) -> Iterator[None]:
+    """Hold an exclusive lock on ``directory`` (its ``.benchmark-lock``), waiting for it while
+    another run holds it: runs that share the hand-tuned and start evaluations (one per
+    ``--work``, whatever the walk) evaluate them in turn, so the second reuses what the first
+    wrote instead of failing on the lock of the `pct eval` the first is running. The kernel
+    drops the lock when its holder ends, killed or not."""
+    directory.mkdir(parents=True, exist_ok=True)
+    with open(directory / ".benchmark-lock", "w", encoding="utf-8") as handle:
+        try:
+            fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            print(f"waiting for another run's evaluations in {directory}", flush=True)
+            fcntl.flock(handle, fcntl.LOCK_EX)
+        yield
 
 
 def settle_label(text: str) -> str:
@@ -425,9 +444,10 @@ def main() -> int:
                      "inputs": args.inputs}
     # the hand-tuned and detuned evaluations do not depend on the walk's settings: shared
     shared = args.work / f"{args.game}-{args.protocol}-cap{args.max_frames}-eval{args.eval_episodes}"
-    results["hand"] = evaluate(hand, shared / "eval-hand", args)
-    results["before"] = evaluate(str(detuned), shared / f"eval-before-{start_label(args)}",
-                                 args)
+    with taking_turns(shared):
+        results["hand"] = evaluate(hand, shared / "eval-hand", args)
+        results["before"] = evaluate(str(detuned), shared / f"eval-before-{start_label(args)}",
+                                     args)
     reorg = work / "reorganise"
     seconds = pct("reorganise", str(detuned), "--protocol", args.protocol, "--episodes",
                   str(args.episodes), "--seed", str(TRAINING_SEED), "--max-frames",

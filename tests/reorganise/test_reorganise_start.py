@@ -8,7 +8,8 @@
 - ``--start factor`` (the default) still writes the shipped gains times the factor;
 - the script itself: a run's work directory names every option of its walk, a `pct` command
   that fails ends it in one line, a score is set beside the hand-tuned one as % only above
-  0, and a tiny run goes from start to results.
+  0, two runs sharing the evaluations take turns on them, and a tiny run goes from start to
+  results.
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
+import threading
 from pathlib import Path
 
 import pytest
@@ -137,6 +139,23 @@ def test_a_score_is_set_beside_the_hand_tuned_one_the_right_way_round() -> None:
     assert BENCH.against_hand(356.7, 713.4) == " 50.0% of hand-tuned"
     assert BENCH.against_hand(-4086.4, -4065.0) == "-21.4 against hand-tuned"  # Skiing: worse
     assert BENCH.against_hand(3.0, 0.0) == "+3.0 against hand-tuned"
+
+
+def test_two_runs_sharing_the_evaluations_take_turns_on_them(tmp_path: Path, capsys) -> None:
+    order: list[str] = []
+
+    def second() -> None:
+        with BENCH.taking_turns(tmp_path / "shared"):
+            order.append("second")
+
+    with BENCH.taking_turns(tmp_path / "shared"):
+        waiting = threading.Thread(target=second)
+        waiting.start()
+        waiting.join(0.5)  # it waits for the first run's lock (it would have run by now)
+        order.append("first")
+    waiting.join(10)
+    assert order == ["first", "second"]
+    assert "waiting for another run's evaluations in" in capsys.readouterr().out
 
 
 def test_the_benchmark_runs_from_start_to_results(tmp_path: Path) -> None:
