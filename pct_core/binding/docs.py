@@ -25,6 +25,9 @@ _SHORT_FORMS: dict[str, dict[str, Any]] = {
     "ReferenceInput": {"type": "number", "description": "a constant reference"},
     "ReorganisationErrorWeight": {"type": "number", "minimum": 0, "maximum": 1000,
                                   "description": "one factor at every step"},
+    "ReorganisationOverLimit": {"type": "number", "minimum": 0, "maximum": 1000,
+                                "description": "one factor at every step, the unit's own "
+                                "output limit"},
     "PerceptionInput": {"type": "string", "description": "a single signal name"},
     "OutputSpec": {"enum": builtin_functions().names,
                    "description": "an output function name with its defaults"},

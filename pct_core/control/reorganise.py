@@ -33,11 +33,11 @@ steps each group takes one e-coli step in its own parameter space
 
 Nothing but the units' errors (and with ``over_limit`` their drives) enters it: the
 reorganiser never sees a score, a reward or a life count (it is given the hierarchy, not the
-game). Every random draw comes from
-one generator seeded by ``(seed, episode)``, so an episode's walk is repeatable from
-the parameters it starts with, which is what makes a run resumable episode by episode.
-A value that did not move is left as it was (not recomputed from its logarithm), so a
-walk that never moves plays exactly what the spec as written plays.
+game). Every random draw comes from one generator seeded by ``(seed, episode)``, so an
+episode's walk is repeatable from the parameters it starts with, which is what makes a run
+resumable episode by episode. A value that did not move is left as it was (not recomputed
+from its logarithm), so a walk that never moves plays exactly what the spec as written
+plays.
 """
 
 from __future__ import annotations

@@ -55,6 +55,7 @@ TransformName = Literal["none", "abs", "sign"]
 SHORT_FORMS = {
     "ReferenceInput": "a number",
     "ReorganisationErrorWeight": "a number",
+    "ReorganisationOverLimit": "a number",
     "PerceptionInput": "a signal name",
     "OutputSpec": "an output function name",
 }

@@ -585,6 +585,8 @@ def test_over_limit_is_zero_inside_the_limit_and_grows_with_the_drive_beyond_it(
     ("{distance: {open: 0, closed: 0}}", "reorganisation.over_limit.distance",
      "both factors are 0"),
     ("{distance: .nan}", "reorganisation.over_limit.distance", "finite"),
+    ("{distance: yes}", "reorganisation.over_limit.distance",
+     "expected a number or a mapping, got the boolean true"),
     ("{press: {limit: 0}}", "reorganisation.over_limit.press.limit", "(allowed: more than 0.0"),
     ("{press: {limit: .inf}}", "reorganisation.over_limit.press.limit", "finite"),
     ("{press: {limits: 2}}", "reorganisation.over_limit.press.limits", "limit"),
