@@ -123,6 +123,34 @@ def with_unit_value(text: str, spec: Path, unit: str, key: str, value: str,
     return text[:match.start(2)] + new(match.group(2)) + text[match.end(2):]
 
 
+def units_of(text: str) -> dict[str, dict]:
+    """``--add-units``' YAML: unit name -> the unit's mapping; a one-line SystemExit when it is
+    not."""
+    try:
+        units = yaml.safe_load(text)
+    except yaml.YAMLError as error:
+        raise SystemExit(f"--add-units {text!r}: not YAML ({error.problem})") from None
+    if not isinstance(units, dict) or not units or not all(
+            isinstance(name, str) and isinstance(unit, dict) for name, unit in units.items()):
+        raise SystemExit(f"--add-units {text!r}: give a mapping unit -> its mapping, e.g. "
+                         "'{speed: {perception: gate_vy, reference: -1.5, gain: 0}}'")
+    return units
+
+
+def with_units(text: str, spec: Path, units: Mapping[str, Mapping]) -> str:
+    """``text`` with ``units`` added at the top of its ``units:`` mapping, one flow-style line
+    each (the spec's loader checks them as it checks any unit); a one-line SystemExit naming
+    ``spec`` when it has no ``units:`` line."""
+    match = re.search(r"^units:[ \t]*\n", text, flags=re.M)
+    if match is None:
+        raise SystemExit(f"{spec}: no 'units:' line to add --add-units under")
+    lines = "".join(f"  {name}: " + yaml.safe_dump(dict(unit), default_flow_style=True,
+                                                   sort_keys=False, width=10**6)
+                    for name, unit in units.items())
+    return (text[:match.end()] + "  # added by benchmarks/reorganise.py (--add-units)\n" + lines
+            + text[match.end():])
+
+
 def renamed(text: str, suffix: str) -> str:
     """``text`` with the spec's ``name:`` ending in ``-suffix``."""
     return re.sub(r"^name: (.*)$", rf"name: \1-{suffix}", text, count=1, flags=re.M)
@@ -258,6 +286,8 @@ def start_label(args: argparse.Namespace) -> str:
     if args.inputs is not None:
         label += "".join(f"-{unit}-" + "-".join(f"{s}{w:g}" for s, w in signals.items())
                          for unit, signals in args.inputs.items())
+    if args.add_units is not None:  # another spec is another start
+        label += f"-with-{args.add_name}"
     if args.explore is not None:  # another suggestion is another start
         label += "-" + hashlib.sha256(args.explore.read_bytes()).hexdigest()[:8]
     return label
@@ -332,6 +362,12 @@ def options() -> argparse.ArgumentParser:
                         "5}' (each unit's drive beyond its output limit, in half-widths, times "
                         "the factor, in the measure; then give --over-name)")
     parser.add_argument("--over-name", help="names --over-limit in the work directory")
+    parser.add_argument("--add-units", type=units_of, metavar="MAPPING",
+                        help="units added to the start spec, as YAML: e.g. '{speed: "
+                        "{perception: gate_vy, reference: -1.5, gain: 0}}' (a unit of gain 0 "
+                        "measures and does not act: --error-of can count its error); then "
+                        "give --add-name")
+    parser.add_argument("--add-name", help="names --add-units in the work directory")
     parser.add_argument("--gate", metavar="MAPPING",
                         help="the section's gate, as YAML: e.g. '{signal: steps_to_landing, "
                         "below: 1.5}' (the measure only on the steps the ball reaches the "
@@ -386,6 +422,8 @@ def main() -> int:
     if (args.over_limit is None) != (args.over_name is None):
         parser.error("--over-limit and --over-name go together (the name labels the work "
                      "directory)")
+    if (args.add_units is None) != (args.add_name is None):
+        parser.error("--add-units and --add-name go together (the name labels the start)")
     if args.revert_below is not None and args.revert is None:
         parser.error("--revert-below is read only with --revert")
     if (args.inputs is not None) != (args.start == "inputs"):
@@ -427,6 +465,10 @@ def main() -> int:
         detuned.write_text(explore_text(ROOT / hand, suggested, section), encoding="utf-8")
         print(f"start spec (gains of {', '.join(TREE)} from {suggested}: "
               f"{suggested_gains(suggested)}): {detuned}")
+    if args.add_units is not None:
+        detuned.write_text(with_units(detuned.read_text(encoding="utf-8"), ROOT / hand,
+                                      args.add_units), encoding="utf-8")
+        print(f"with the units {', '.join(args.add_units)} added (--add-units)")
 
     results: dict = {"game": args.game, "protocol": args.protocol, "start": args.start,
                      "factor": args.factor if args.start == "factor" else None,
@@ -436,7 +478,7 @@ def main() -> int:
                      "leak": args.leak, "every": args.every, "rate": args.rate,
                      "error_scale": args.error_scale, "reference": args.reference,
                      "together": args.together, "error_of": args.error_of,
-                     "over_limit": args.over_limit,
+                     "over_limit": args.over_limit, "add_units": args.add_units,
                      "measure": args.measure, "gate": args.gate, "settle": args.settle,
                      "tumble": args.tumble, "at_bounds": args.at_bounds, "revert": args.revert,
                      "revert_below": args.revert_below, "walk": args.walk,

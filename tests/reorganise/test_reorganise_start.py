@@ -113,6 +113,46 @@ def test_bad_inputs_are_one_line_naming_the_option(text: str) -> None:
         BENCH.inputs_of(text)
 
 
+SPEED = ("{speed: {description: 'downhill speed, px per frame', perception: gate_vy, "
+         "reference: -1.5, gain: 0}}")
+
+
+def test_added_units_join_the_start_spec_and_measure_without_acting(tmp_path: Path) -> None:
+    """--add-units: the unit is added to the spec's units (every shipped unit and comment
+    kept); with a gain of 0 it plays what the start plays, and error_of may count its error."""
+    units = BENCH.units_of(SPEED)
+    section = SECTION.replace("\n  gate: {unit: blocked, above: 0.5}", "").replace(
+        "error_of: [distance]", "error_of: {distance: 1, speed: 50}")
+    plain = BENCH.explore_text(HIERARCHIES / "skiing.yaml",
+                               BENCH.stored_suggestion("ALE/Skiing-v5"), section)
+    text = BENCH.with_units(plain, HIERARCHIES / "skiing.yaml", units)
+    written, before = _units(text), _units(plain)
+    assert written["speed"] == {"description": "downhill speed, px per frame",
+                                "perception": "gate_vy", "reference": -1.5, "gain": 0}
+    assert {n: u for n, u in written.items() if n != "speed"} == before
+    comments = [line for line in text.splitlines() if line.lstrip().startswith("#")]
+    assert [line for line in comments if "(--add-units)" not in line] == [
+        line for line in plain.splitlines() if line.lstrip().startswith("#")]
+    assert len(comments) == len([line for line in plain.splitlines()
+                                 if line.lstrip().startswith("#")]) + 1
+    path = tmp_path / "skiing-explore.yaml"
+    path.write_text(text, encoding="utf-8")
+    checked = load_checked_spec(path)
+    assert checked.spec.reorganisation.error_weights()["speed"] == (50.0, 50.0)
+
+
+@pytest.mark.parametrize("text", ["[speed]", "{speed: 3}", "{}", "{speed: {gain: 0"])
+def test_bad_added_units_are_one_line_naming_the_option(text: str) -> None:
+    with pytest.raises(SystemExit, match=r"^--add-units "):
+        BENCH.units_of(text)
+
+
+def test_units_are_added_only_to_a_spec_with_a_units_line(tmp_path: Path) -> None:
+    spec = tmp_path / "flow.yaml"
+    with pytest.raises(SystemExit, match=rf"^{spec}: no 'units:' line"):
+        BENCH.with_units("name: x\nunits: {a: {gain: 1}}\n", spec, BENCH.units_of(SPEED))
+
+
 def test_the_work_directory_names_every_option_of_the_walk(tmp_path: Path) -> None:
     """A run of other episodes (or another suggestion) gets a directory of its own: in the same
     one `pct reorganise` went on with the other run's episodes and `pct eval` refused its
@@ -127,6 +167,8 @@ def test_the_work_directory_names_every_option_of_the_walk(tmp_path: Path) -> No
     suggested.write_text("units: {}\n", encoding="utf-8")
     other = name("--start", "explore", "--explore", str(suggested))
     assert other.startswith("breakout-paper-explore-") and other != name("--start", "explore")
+    added = name("--start", "explore", "--add-units", SPEED, "--add-name", "speed")
+    assert added == "breakout-paper-explore-with-speed-rate0.1"
 
 
 def test_a_pct_command_that_fails_ends_the_script_in_one_line(tmp_path: Path) -> None:
