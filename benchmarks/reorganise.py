@@ -19,6 +19,9 @@ below) added, written to ``WORK/<game>-<start>.yaml``. The starts (``STARTS``):
   which of its inputs co-varies with what it controls (issue 28's input functions)? Written to
   ``WORK/<game>-inputs.yaml``.
 
+``--add-units`` adds units to any of them (e.g. one of gain 0, which measures and does not act,
+whose error ``--error-of`` then counts).
+
 Then, every step a `pct` command run as a subprocess (each printed, so every number can be
 re-made by hand):
 
