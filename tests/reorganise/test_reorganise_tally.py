@@ -2,8 +2,8 @@
 
 - the stored machado runs of the docs' measure give the counts docs/results.md states (10 and
   5 of 10 on Breakout, 7 and 8 of 10 on Pong; with `over_limit`, best.yaml 9 and 9, 7 and 9;
-  the walk during play: Breakout 2 of 5 from each start, Pong 7 and 8 of 10), so those figures
-  are tied to their JSONs;
+  the walk during play: Breakout 2 of 5 from each start, Pong 7 and 8 of 10), and the paper
+  protocol's (6 of 12; from explore's gains 0 of 6), so those figures are tied to their JSONs;
 - the line is 90% of a hand-tuned score above 0 from a detuned start, the hand-set score
   itself from explore's gains or beside a hand-tuned score of 0 or less (Skiing), and a run
   exactly at it counts;
@@ -76,6 +76,23 @@ def test_the_stored_machado_play_walks_give_the_counts_the_docs_state():
                                      ("pong-v5-machado-x3-revert2b4.5", 8, 10, 10)):
         assert counts[f"reorganise-{name}"].startswith(
             f"learnt.yaml: {learnt} of {runs} at the line; best.yaml: {best} of {runs}"), name
+
+
+def test_the_stored_paper_protocol_runs_give_the_counts_the_docs_state():
+    """The paper protocol's gated walk during play, walk seeds 0-2: learnt.yaml 6 of 12 at 90%
+    (best.yaml 4 of the 7 runs that kept one); from explore's gains 0 of 6 (best.yaml 2)."""
+    counts = _counts(TALLY.tally_files(_stored("reorganise-*-paper-gated-x*.json")))
+    for name, learnt, best, kept in (("breakout-paper-gated-x0.3", 2, 0, 1),
+                                     ("breakout-paper-gated-x3", 1, 2, 2),
+                                     ("pong-paper-gated-x0.3", 2, 1, 2),
+                                     ("pong-paper-gated-x3", 1, 1, 2)):
+        assert counts[f"reorganise-{name}"].startswith(
+            f"learnt.yaml: {learnt} of 3 at the line; best.yaml: {best} of {kept}"), name
+    explore = _counts(TALLY.tally_files(_stored("reorganise-*-paper-explore-gated*.json")))
+    assert explore["reorganise-breakout-paper-explore-gated"].startswith(
+        "learnt.yaml: 0 of 3 at the line; best.yaml: 2 of 3")
+    assert explore["reorganise-pong-paper-explore-gated"].startswith(
+        "learnt.yaml: 0 of 3 at the line; best.yaml: 0 of 3")
 
 
 def _result(tmp_path: Path, name: str, *, start: str, hand: float, learnt: float,
