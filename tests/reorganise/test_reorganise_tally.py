@@ -41,6 +41,15 @@ def _counts(lines: list[str]) -> dict[str, str]:
     return counts
 
 
+def _assert_counts(pattern: str, expected: tuple[tuple[str, int, int, int, int], ...]) -> None:
+    """The stored runs of ``pattern``: for each command ``name``, ``learnt`` of ``runs`` at the
+    line and ``best`` of the ``kept`` runs that kept a best.yaml."""
+    counts = _counts(TALLY.tally_files(_stored(pattern)))
+    for name, learnt, runs, best, kept in expected:
+        assert counts[f"reorganise-{name}"].startswith(
+            f"learnt.yaml: {learnt} of {runs} at the line; best.yaml: {best} of {kept}"), name
+
+
 def test_the_stored_machado_runs_give_the_counts_the_docs_state():
     lines = TALLY.tally_files(_stored("reorganise-*-v5-machado-x*-between-dpdir*.json"))
     counts = _counts(lines)
@@ -69,30 +78,24 @@ def test_the_stored_machado_runs_give_the_counts_the_docs_state():
 
 def test_the_stored_machado_play_walks_give_the_counts_the_docs_state():
     """During play: Breakout 2 of 5 from each start, Pong 7 and 8 of 10 (best.yaml 20 of 20)."""
-    counts = _counts(TALLY.tally_files(_stored("reorganise-*-v5-machado-x*-revert2b*.json")))
-    for name, learnt, best, runs in (("breakout-v5-machado-x0.3-revert2b5", 2, 2, 5),
-                                     ("breakout-v5-machado-x3-revert2b5", 2, 2, 5),
-                                     ("pong-v5-machado-x0.3-revert2b4.5", 7, 10, 10),
-                                     ("pong-v5-machado-x3-revert2b4.5", 8, 10, 10)):
-        assert counts[f"reorganise-{name}"].startswith(
-            f"learnt.yaml: {learnt} of {runs} at the line; best.yaml: {best} of {runs}"), name
+    _assert_counts("reorganise-*-v5-machado-x*-revert2b*.json",
+                   (("breakout-v5-machado-x0.3-revert2b5", 2, 5, 2, 5),
+                    ("breakout-v5-machado-x3-revert2b5", 2, 5, 2, 5),
+                    ("pong-v5-machado-x0.3-revert2b4.5", 7, 10, 10, 10),
+                    ("pong-v5-machado-x3-revert2b4.5", 8, 10, 10, 10)))
 
 
 def test_the_stored_paper_protocol_runs_give_the_counts_the_docs_state():
     """The paper protocol's gated walk during play, walk seeds 0-2: learnt.yaml 6 of 12 at 90%
     (best.yaml 4 of the 7 runs that kept one); from explore's gains 0 of 6 (best.yaml 2)."""
-    counts = _counts(TALLY.tally_files(_stored("reorganise-*-paper-gated-x*.json")))
-    for name, learnt, best, kept in (("breakout-paper-gated-x0.3", 2, 0, 1),
-                                     ("breakout-paper-gated-x3", 1, 2, 2),
-                                     ("pong-paper-gated-x0.3", 2, 1, 2),
-                                     ("pong-paper-gated-x3", 1, 1, 2)):
-        assert counts[f"reorganise-{name}"].startswith(
-            f"learnt.yaml: {learnt} of 3 at the line; best.yaml: {best} of {kept}"), name
-    explore = _counts(TALLY.tally_files(_stored("reorganise-*-paper-explore-gated*.json")))
-    assert explore["reorganise-breakout-paper-explore-gated"].startswith(
-        "learnt.yaml: 0 of 3 at the line; best.yaml: 2 of 3")
-    assert explore["reorganise-pong-paper-explore-gated"].startswith(
-        "learnt.yaml: 0 of 3 at the line; best.yaml: 0 of 3")
+    _assert_counts("reorganise-*-paper-gated-x*.json",
+                   (("breakout-paper-gated-x0.3", 2, 3, 0, 1),
+                    ("breakout-paper-gated-x3", 1, 3, 2, 2),
+                    ("pong-paper-gated-x0.3", 2, 3, 1, 2),
+                    ("pong-paper-gated-x3", 1, 3, 1, 2)))
+    _assert_counts("reorganise-*-paper-explore-gated*.json",
+                   (("breakout-paper-explore-gated", 0, 3, 2, 3),
+                    ("pong-paper-explore-gated", 0, 3, 0, 3)))
 
 
 def _result(tmp_path: Path, name: str, *, start: str, hand: float, learnt: float,
