@@ -119,7 +119,7 @@ SPEED = ("{speed: {description: 'downhill speed, px per frame', perception: gate
 
 def test_added_units_join_the_start_spec_and_measure_without_acting(tmp_path: Path) -> None:
     """--add-units: the unit is added to the spec's units (every shipped unit and comment
-    kept); with a gain of 0 it plays what the start plays, and error_of may count its error."""
+    kept, one comment line added), the spec loads, and error_of counts the unit's error."""
     units = BENCH.units_of(SPEED)
     section = SECTION.replace("\n  gate: {unit: blocked, above: 0.5}", "").replace(
         "error_of: [distance]", "error_of: {distance: 1, speed: 50}")
