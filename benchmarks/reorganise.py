@@ -144,7 +144,7 @@ def with_units(text: str, spec: Path, units: Mapping[str, Mapping]) -> str:
     """``text`` with ``units`` added at the top of its ``units:`` mapping, one flow-style line
     each (the spec's loader checks them as it checks any unit); a one-line SystemExit naming
     ``spec`` when it has no ``units:`` line."""
-    match = re.search(r"^units:[ \t]*\n", text, flags=re.M)
+    match = re.search(r"^units:[ \t]*(?:#[^\n]*)?\n", text, flags=re.M)  # a comment may follow
     if match is None:
         raise SystemExit(f"{spec}: no 'units:' line to add --add-units under")
     lines = "".join(f"  {name}: " + yaml.safe_dump(dict(unit), default_flow_style=True,

@@ -151,6 +151,9 @@ def test_units_are_added_only_to_a_spec_with_a_units_line(tmp_path: Path) -> Non
     spec = tmp_path / "flow.yaml"
     with pytest.raises(SystemExit, match=rf"^{spec}: no 'units:' line"):
         BENCH.with_units("name: x\nunits: {a: {gain: 1}}\n", spec, BENCH.units_of(SPEED))
+    commented = BENCH.with_units("name: x\nunits:  # the tree\n  a: {gain: 1}\n", spec,
+                                 BENCH.units_of(SPEED))
+    assert set(_units(commented)) == {"speed", "a"}
 
 
 def test_the_work_directory_names_every_option_of_the_walk(tmp_path: Path) -> None:
