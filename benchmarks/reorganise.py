@@ -143,10 +143,14 @@ def units_of(text: str) -> dict[str, dict]:
 def with_units(text: str, spec: Path, units: Mapping[str, Mapping]) -> str:
     """``text`` with ``units`` added at the top of its ``units:`` mapping, one flow-style line
     each (the spec's loader checks them as it checks any unit); a one-line SystemExit naming
-    ``spec`` when it has no ``units:`` line."""
+    ``spec`` when it has no ``units:`` line or already has a unit of one of those names."""
     match = re.search(r"^units:[ \t]*(?:#[^\n]*)?\n", text, flags=re.M)  # a comment may follow
     if match is None:
         raise SystemExit(f"{spec}: no 'units:' line to add --add-units under")
+    taken = sorted(set(units) & set((yaml.safe_load(text) or {}).get("units") or {}))
+    if taken:
+        raise SystemExit(f"{spec}: --add-units: it has unit(s) {', '.join(taken)} already "
+                         "(give the added units other names)")
     lines = "".join(f"  {name}: " + yaml.safe_dump(dict(unit), default_flow_style=True,
                                                    sort_keys=False, width=10**6)
                     for name, unit in units.items())

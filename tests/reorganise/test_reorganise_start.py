@@ -154,6 +154,9 @@ def test_units_are_added_only_to_a_spec_with_a_units_line(tmp_path: Path) -> Non
     commented = BENCH.with_units("name: x\nunits:  # the tree\n  a: {gain: 1}\n", spec,
                                  BENCH.units_of(SPEED))
     assert set(_units(commented)) == {"speed", "a"}
+    with pytest.raises(SystemExit, match=rf"^{spec}: --add-units: it has unit\(s\) speed "
+                                         "already"):
+        BENCH.with_units("name: x\nunits:\n  speed: {gain: 1}\n", spec, BENCH.units_of(SPEED))
 
 
 def test_the_work_directory_names_every_option_of_the_walk(tmp_path: Path) -> None:
